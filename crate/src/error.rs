@@ -1,0 +1,134 @@
+//! The crate's error type: every failure names what went wrong and where.
+
+use std::fmt;
+
+/// Every error ARC Lab reports. Messages are written for the user who caused them:
+/// they name the offending field, value, line or time, and, where there is a choice,
+/// list the valid ones.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Error {
+    /// A configuration value is out of its valid range or not finite.
+    /// `field` is the dotted path of the value (for example `controller.k1`).
+    InvalidValue {
+        /// Dotted path of the offending field.
+        field: String,
+        /// What is wrong with it, including the value.
+        reason: String,
+    },
+    /// A name (preset, controller, effect, key) is not one of the valid choices.
+    UnknownName {
+        /// What kind of name was expected (for example `preset`).
+        kind: String,
+        /// The name given.
+        given: String,
+        /// The valid choices.
+        valid: Vec<String>,
+    },
+    /// The simulation stopped: its state became non-finite or left the travel.
+    Diverged {
+        /// Simulation time at which the run stopped [s].
+        t_s: f64,
+        /// Why it stopped.
+        reason: String,
+    },
+    /// Input data could not be parsed (CSV, JSON, command line).
+    Parse {
+        /// Where: for example `line 12, column "u"` or `--set`.
+        location: String,
+        /// What is wrong.
+        reason: String,
+    },
+    /// Reading or writing a file failed.
+    Io(String),
+}
+
+impl Error {
+    /// Shorthand for [`Error::InvalidValue`].
+    pub fn invalid(field: impl Into<String>, reason: impl Into<String>) -> Self {
+        Error::InvalidValue {
+            field: field.into(),
+            reason: reason.into(),
+        }
+    }
+
+    /// Shorthand for [`Error::UnknownName`].
+    pub fn unknown(kind: &str, given: &str, valid: &[&str]) -> Self {
+        Error::UnknownName {
+            kind: kind.to_string(),
+            given: given.to_string(),
+            valid: valid.iter().map(|s| s.to_string()).collect(),
+        }
+    }
+
+    /// Shorthand for [`Error::Parse`].
+    pub fn parse(location: impl Into<String>, reason: impl Into<String>) -> Self {
+        Error::Parse {
+            location: location.into(),
+            reason: reason.into(),
+        }
+    }
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::InvalidValue { field, reason } => write!(f, "invalid value for {field}: {reason}"),
+            Error::UnknownName { kind, given, valid } => write!(
+                f,
+                "unknown {kind} \"{given}\"; valid choices: {}",
+                valid.join(", ")
+            ),
+            Error::Diverged { t_s, reason } => {
+                write!(f, "simulation stopped at t = {t_s:.6} s: {reason}")
+            }
+            Error::Parse { location, reason } => write!(f, "{location}: {reason}"),
+            Error::Io(msg) => write!(f, "{msg}"),
+        }
+    }
+}
+
+impl std::error::Error for Error {}
+
+/// Result type of the crate.
+pub type Result<T> = std::result::Result<T, Error>;
+
+/// Checks that `value` is finite, else an [`Error::InvalidValue`] naming `field`.
+///
+/// # Errors
+/// When `value` is NaN or infinite.
+pub fn check_finite(field: &str, value: f64) -> Result<f64> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(Error::invalid(
+            field,
+            format!("must be a finite number, got {value}"),
+        ))
+    }
+}
+
+/// Checks that `value` is finite and strictly positive.
+///
+/// # Errors
+/// When `value` is not finite or not > 0.
+pub fn check_positive(field: &str, value: f64) -> Result<f64> {
+    check_finite(field, value)?;
+    if value > 0.0 {
+        Ok(value)
+    } else {
+        Err(Error::invalid(field, format!("must be > 0, got {value}")))
+    }
+}
+
+/// Checks that `value` is finite and >= 0.
+///
+/// # Errors
+/// When `value` is not finite or negative.
+pub fn check_non_negative(field: &str, value: f64) -> Result<f64> {
+    check_finite(field, value)?;
+    if value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(Error::invalid(field, format!("must be >= 0, got {value}")))
+    }
+}

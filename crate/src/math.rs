@@ -1,0 +1,184 @@
+//! Small numerical helpers shared by the plant, the controllers and identification.
+//!
+//! Transcendental functions go through [`libm`] on every target, so a run gives the
+//! same bits natively and in WebAssembly (the platform `exp` of glibc and of the wasm
+//! standard library differ in the last bits).
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{check_positive, Result};
+
+/// `e^x`, identical on every target.
+#[inline]
+pub fn exp(x: f64) -> f64 {
+    libm::exp(x)
+}
+
+/// `tanh(x)`, identical on every target.
+#[inline]
+pub fn tanh(x: f64) -> f64 {
+    libm::tanh(x)
+}
+
+/// `atan(x)`, identical on every target.
+#[inline]
+pub fn atan(x: f64) -> f64 {
+    libm::atan(x)
+}
+
+/// `sin(x)`, identical on every target.
+#[inline]
+pub fn sin(x: f64) -> f64 {
+    libm::sin(x)
+}
+
+/// `cos(x)`, identical on every target.
+#[inline]
+pub fn cos(x: f64) -> f64 {
+    libm::cos(x)
+}
+
+/// `ln(x)`, identical on every target.
+#[inline]
+pub fn ln(x: f64) -> f64 {
+    libm::log(x)
+}
+
+/// Sign of `x` with `sign(0) = 0` (unlike `f64::signum`, which gives `1` for `+0`).
+#[inline]
+pub fn sign(x: f64) -> f64 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}
+
+/// A continuous approximation `Sf(v)` of `sign(v)` used by Coulomb friction (eq. 5)
+/// and by the controllers' friction compensation.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "type", rename_all = "kebab-case")]
+pub enum SignShape {
+    /// `tanh(v / eps)`: reaches 76 % of its final value at `v = eps`.
+    Tanh {
+        /// Smoothing velocity [m/s].
+        eps_mps: f64,
+    },
+    /// `(2/pi) atan(v / eps)`: a slower approach to +-1 than `tanh`.
+    Atan {
+        /// Smoothing velocity [m/s].
+        eps_mps: f64,
+    },
+}
+
+impl Default for SignShape {
+    fn default() -> Self {
+        SignShape::Tanh { eps_mps: 1e-4 }
+    }
+}
+
+impl SignShape {
+    /// Evaluates `Sf(v)` for a velocity `v` [m/s]; the result lies in (-1, 1).
+    #[inline]
+    pub fn eval(&self, v_mps: f64) -> f64 {
+        match *self {
+            SignShape::Tanh { eps_mps } => tanh(v_mps / eps_mps),
+            SignShape::Atan { eps_mps } => std::f64::consts::FRAC_2_PI * atan(v_mps / eps_mps),
+        }
+    }
+
+    /// Checks the smoothing velocity.
+    ///
+    /// # Errors
+    /// When `eps_mps` is not a positive finite number.
+    pub fn validate(&self, field: &str) -> Result<()> {
+        let eps = match *self {
+            SignShape::Tanh { eps_mps } | SignShape::Atan { eps_mps } => eps_mps,
+        };
+        check_positive(&format!("{field}.eps_mps"), eps).map(|_| ())
+    }
+}
+
+/// A small seeded pseudo-random generator (SplitMix64) with Gaussian samples, so noise
+/// is reproducible across runs and targets without a dependency.
+#[derive(Debug, Clone)]
+pub struct Rng {
+    state: u64,
+    spare: Option<f64>,
+}
+
+impl Rng {
+    /// A generator started from `seed`.
+    pub fn new(seed: u64) -> Self {
+        Rng {
+            state: seed ^ 0x9E37_79B9_7F4A_7C15,
+            spare: None,
+        }
+    }
+
+    /// Next raw 64-bit value.
+    pub fn next_u64(&mut self) -> u64 {
+        self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.state;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform sample in [0, 1).
+    pub fn uniform(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+    }
+
+    /// Standard normal sample (Box-Muller, polar-free form).
+    pub fn normal(&mut self) -> f64 {
+        if let Some(s) = self.spare.take() {
+            return s;
+        }
+        // 1 - uniform lies in (0, 1], so the logarithm is finite.
+        let u1 = 1.0 - self.uniform();
+        let u2 = self.uniform();
+        let r = (-2.0 * ln(u1)).sqrt();
+        let a = std::f64::consts::TAU * u2;
+        self.spare = Some(r * sin(a));
+        r * cos(a)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sign_shapes_are_odd_and_bounded() {
+        for shape in [
+            SignShape::Tanh { eps_mps: 1e-3 },
+            SignShape::Atan { eps_mps: 1e-3 },
+        ] {
+            for v in [-1.0, -1e-3, 0.0, 2e-4, 5.0] {
+                let s = shape.eval(v);
+                assert!(s.abs() < 1.0 + 1e-15);
+                assert!((shape.eval(-v) + s).abs() < 1e-15);
+            }
+            assert!(shape.eval(1.0) > 0.99);
+        }
+    }
+
+    #[test]
+    fn normal_samples_have_unit_variance() {
+        let mut rng = Rng::new(7);
+        let n = 200_000;
+        let (mut s, mut s2) = (0.0, 0.0);
+        for _ in 0..n {
+            let x = rng.normal();
+            s += x;
+            s2 += x * x;
+        }
+        let mean = s / n as f64;
+        let var = s2 / n as f64 - mean * mean;
+        assert!(mean.abs() < 0.01, "mean {mean}");
+        assert!((var - 1.0).abs() < 0.02, "var {var}");
+    }
+}

@@ -1,0 +1,350 @@
+//! Force effects: each physical effect of the stage is one value of [`Effect`].
+//!
+//! Sign convention: [`Effect::force_v`] returns the force the effect exerts ON the
+//! carriage, positive along +x, in volts (force divided by the motor force gain). The
+//! plant integrates `m x'' = u + sum of effect forces`; friction effects return `-f`,
+//! so that `m x'' = u - f + D` as in the paper.
+
+use serde::{Deserialize, Serialize};
+
+use super::disturbance::Disturbance;
+use super::lugre::LuGre;
+use crate::error::{check_finite, check_non_negative, check_positive, Error, Result};
+use crate::math::{sin, SignShape};
+
+/// One harmonic of a position-periodic force: `amplitude sin(2 pi k x / pitch + phase)`
+/// for the k-th entry (k = 1, 2, ...).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Harmonic {
+    /// Amplitude: [V] for cogging, a fraction of `u` for ripple.
+    pub amplitude: f64,
+    /// Phase [rad].
+    #[serde(default)]
+    pub phase_rad: f64,
+}
+
+/// A physical effect acting on the carriage.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "type", rename_all = "kebab-case")]
+pub enum Effect {
+    /// Viscous friction `f = B v`.
+    Viscous {
+        /// Viscous coefficient `B` [V/(m/s)].
+        b_v_s_per_m: f64,
+    },
+    /// Coulomb friction `f = Af Sf(v)` with a smooth sign shape (eq. 5).
+    Coulomb {
+        /// Coulomb level `Af` [V].
+        af_v: f64,
+        /// Smooth approximation of sign(v).
+        shape: SignShape,
+    },
+    /// Stribeck static map: the stiction excess over Coulomb,
+    /// `f = alpha1 exp(-|v/vs|) Sf(v)`. Add it to `coulomb` and `viscous` for the
+    /// full static curve `g(v) sgn(v) + B v`.
+    Stribeck {
+        /// Stiction excess `alpha1` [V].
+        alpha1_v: f64,
+        /// Stribeck velocity `vs` [m/s].
+        vs_mps: f64,
+        /// Smooth approximation of sign(v).
+        shape: SignShape,
+    },
+    /// LuGre dynamic friction (bristle state `z`); replaces coulomb + stribeck + viscous.
+    Lugre(LuGre),
+    /// Direction-dependent Coulomb friction: `f = delta |Sf(v)|`, so the friction level
+    /// is `Af + delta` moving in +x and `Af - delta` moving in -x.
+    Asymmetry {
+        /// Half the difference of the two directions' Coulomb levels [V].
+        delta_v: f64,
+        /// Smooth approximation of sign(v).
+        shape: SignShape,
+    },
+    /// Cogging: magnetic attraction of the iron core to the magnets, periodic in position
+    /// and independent of the input: `F = sum_k A_k sin(2 pi k x / pitch + phi_k)` [V].
+    Cogging {
+        /// Magnet pitch [m].
+        pitch_m: f64,
+        /// Harmonics, k = 1, 2, ... (amplitudes in V).
+        harmonics: Vec<Harmonic>,
+    },
+    /// Force ripple: the force gain varies with position,
+    /// `F = u sum_k r_k sin(2 pi k x / pitch + phi_k)` (amplitudes `r_k` are fractions).
+    Ripple {
+        /// Magnet pitch [m].
+        pitch_m: f64,
+        /// Harmonics, k = 1, 2, ... (amplitudes as fractions of u).
+        harmonics: Vec<Harmonic>,
+    },
+    /// A constant force along +x: gravity on an inclined axis, a cable carrier [V].
+    Offset {
+        /// The force [V].
+        offset_v: f64,
+    },
+    /// An external disturbance force.
+    Disturbance(Disturbance),
+    /// A payload added at `time_s`: the moving mass becomes `mass_ratio` times the
+    /// stage's mass from then on.
+    Payload {
+        /// When the payload is added [s].
+        time_s: f64,
+        /// New mass over old mass (2 doubles it).
+        mass_ratio: f64,
+    },
+    /// Carriage vibration with the amplifier on: a sinusoidal force from current noise,
+    /// `F = amplitude sin(2 pi f t)`. At rest it moves the carriage by about
+    /// `amplitude / sigma0` (the bristle spring), about 1 um in the paper.
+    Vibration {
+        /// Force amplitude [V].
+        amplitude_v: f64,
+        /// Frequency [Hz].
+        freq_hz: f64,
+    },
+}
+
+/// Names of all effects, as used in configs and on the command line.
+pub const EFFECT_NAMES: &[&str] = &[
+    "viscous",
+    "coulomb",
+    "stribeck",
+    "lugre",
+    "asymmetry",
+    "cogging",
+    "ripple",
+    "offset",
+    "disturbance",
+    "payload",
+    "vibration",
+];
+
+/// Internal state of an effect during a simulation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum EffectState {
+    /// The effect has no state.
+    None,
+    /// LuGre bristle deflection `z` [m].
+    Bristle {
+        /// Deflection [m].
+        z_m: f64,
+    },
+}
+
+/// What an effect sees of the plant during one sub-step.
+#[derive(Debug, Clone, Copy)]
+pub struct ForceInput {
+    /// Time [s].
+    pub t_s: f64,
+    /// Position [m].
+    pub x_m: f64,
+    /// Velocity [m/s].
+    pub v_mps: f64,
+    /// Motor input actually applied (after saturation and current loop) [V].
+    pub u_v: f64,
+    /// Sub-step length [s].
+    pub h_s: f64,
+}
+
+fn periodic(harmonics: &[Harmonic], pitch_m: f64, x_m: f64) -> f64 {
+    let base = std::f64::consts::TAU * x_m / pitch_m;
+    harmonics
+        .iter()
+        .enumerate()
+        .map(|(k, h)| h.amplitude * sin(base * (k + 1) as f64 + h.phase_rad))
+        .sum()
+}
+
+impl Effect {
+    /// The effect's name (the serde tag), for example `"lugre"`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Effect::Viscous { .. } => "viscous",
+            Effect::Coulomb { .. } => "coulomb",
+            Effect::Stribeck { .. } => "stribeck",
+            Effect::Lugre(_) => "lugre",
+            Effect::Asymmetry { .. } => "asymmetry",
+            Effect::Cogging { .. } => "cogging",
+            Effect::Ripple { .. } => "ripple",
+            Effect::Offset { .. } => "offset",
+            Effect::Disturbance(_) => "disturbance",
+            Effect::Payload { .. } => "payload",
+            Effect::Vibration { .. } => "vibration",
+        }
+    }
+
+    /// A typical instance of the named effect, as the page and `--set` insert it.
+    ///
+    /// # Errors
+    /// When `name` is not one of [`EFFECT_NAMES`].
+    pub fn typical(name: &str) -> Result<Effect> {
+        let shape = SignShape::default();
+        Ok(match name {
+            "viscous" => Effect::Viscous { b_v_s_per_m: 0.166 },
+            "coulomb" => Effect::Coulomb { af_v: 0.15, shape },
+            "stribeck" => Effect::Stribeck {
+                alpha1_v: 0.0861,
+                vs_mps: 0.0022,
+                shape,
+            },
+            "lugre" => Effect::Lugre(LuGre::paper()),
+            "asymmetry" => Effect::Asymmetry { delta_v: 0.02, shape },
+            "cogging" => Effect::Cogging {
+                pitch_m: 0.024,
+                harmonics: vec![Harmonic {
+                    amplitude: 0.08,
+                    phase_rad: 0.0,
+                }],
+            },
+            "ripple" => Effect::Ripple {
+                pitch_m: 0.024,
+                harmonics: vec![Harmonic {
+                    amplitude: 0.03,
+                    phase_rad: 0.0,
+                }],
+            },
+            "offset" => Effect::Offset { offset_v: 0.05 },
+            "disturbance" => Effect::Disturbance(Disturbance::default()),
+            "payload" => Effect::Payload {
+                time_s: 1.0,
+                mass_ratio: 2.0,
+            },
+            "vibration" => Effect::Vibration {
+                amplitude_v: 0.007,
+                freq_hz: 20.0,
+            },
+            other => return Err(Error::unknown("effect", other, EFFECT_NAMES)),
+        })
+    }
+
+    /// True for friction effects (they make up `f` in `m x'' = u - f + D`).
+    pub fn is_friction(&self) -> bool {
+        matches!(
+            self,
+            Effect::Viscous { .. }
+                | Effect::Coulomb { .. }
+                | Effect::Stribeck { .. }
+                | Effect::Lugre(_)
+                | Effect::Asymmetry { .. }
+        )
+    }
+
+    /// Plain-language description of the physics, for the page and the diagnosis.
+    pub fn explanation(&self) -> &'static str {
+        match self {
+            Effect::Viscous { .. } => "Viscous friction: a force proportional to velocity (lubricant shear, eddy currents).",
+            Effect::Coulomb { .. } => "Coulomb friction: a constant force opposing the direction of motion.",
+            Effect::Stribeck { .. } => "Stribeck effect: friction is higher near zero velocity (stiction) and falls to the Coulomb level within a few mm/s.",
+            Effect::Lugre(_) => "LuGre dynamic friction: the contact behaves like elastic bristles, so before sliding the stage moves a few micrometres like a spring (presliding), and friction lags velocity changes.",
+            Effect::Asymmetry { .. } => "Direction-dependent friction: the Coulomb level differs between +x and -x motion (preload, cable carrier, seal orientation).",
+            Effect::Cogging { .. } => "Cogging: the iron core is attracted to the permanent magnets, a force periodic in position with the magnet pitch, present even with zero current.",
+            Effect::Ripple { .. } => "Force ripple: the motor's force per volt varies periodically with position, so the error is proportional to the input and periodic in position.",
+            Effect::Offset { .. } => "Constant offset force: gravity on an inclined axis or the pull of a cable carrier.",
+            Effect::Disturbance(_) => "External disturbance force: steps, vibration, or noise from the environment.",
+            Effect::Payload { .. } => "Payload change: the moving mass changes at a given time, so the inertial force m a no longer matches the model.",
+            Effect::Vibration { .. } => "Carriage vibration: with the amplifier on, current noise shakes the carriage by about a micrometre even at zero input.",
+        }
+    }
+
+    /// Checks every parameter.
+    ///
+    /// # Errors
+    /// When a parameter is not finite or out of its range; the error names
+    /// `field.<parameter>`.
+    pub fn validate(&self, field: &str) -> Result<()> {
+        let f = |p: &str| format!("{field}.{p}");
+        match self {
+            Effect::Viscous { b_v_s_per_m } => {
+                check_non_negative(&f("b_v_s_per_m"), *b_v_s_per_m)?;
+            }
+            Effect::Coulomb { af_v, shape } => {
+                check_non_negative(&f("af_v"), *af_v)?;
+                shape.validate(&f("shape"))?;
+            }
+            Effect::Stribeck {
+                alpha1_v,
+                vs_mps,
+                shape,
+            } => {
+                check_non_negative(&f("alpha1_v"), *alpha1_v)?;
+                check_positive(&f("vs_mps"), *vs_mps)?;
+                shape.validate(&f("shape"))?;
+            }
+            Effect::Lugre(l) => l.validate(field)?,
+            Effect::Asymmetry { delta_v, shape } => {
+                check_finite(&f("delta_v"), *delta_v)?;
+                shape.validate(&f("shape"))?;
+            }
+            Effect::Cogging { pitch_m, harmonics } | Effect::Ripple { pitch_m, harmonics } => {
+                check_positive(&f("pitch_m"), *pitch_m)?;
+                for (k, h) in harmonics.iter().enumerate() {
+                    check_finite(&f(&format!("harmonics.{k}.amplitude")), h.amplitude)?;
+                    check_finite(&f(&format!("harmonics.{k}.phase_rad")), h.phase_rad)?;
+                }
+            }
+            Effect::Offset { offset_v } => {
+                check_finite(&f("offset_v"), *offset_v)?;
+            }
+            Effect::Disturbance(d) => d.validate(field)?,
+            Effect::Payload { time_s, mass_ratio } => {
+                check_non_negative(&f("time_s"), *time_s)?;
+                check_positive(&f("mass_ratio"), *mass_ratio)?;
+            }
+            Effect::Vibration { amplitude_v, freq_hz } => {
+                check_finite(&f("amplitude_v"), *amplitude_v)?;
+                check_positive(&f("freq_hz"), *freq_hz)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// The state this effect starts a simulation with.
+    pub fn initial_state(&self) -> EffectState {
+        match self {
+            Effect::Lugre(_) => EffectState::Bristle { z_m: 0.0 },
+            _ => EffectState::None,
+        }
+    }
+
+    /// Extra moving mass at time `t` [V/(m/s^2)], given the stage's own mass.
+    #[inline]
+    pub fn extra_mass(&self, t_s: f64, base_mass: f64) -> f64 {
+        match *self {
+            Effect::Payload { time_s, mass_ratio } if t_s >= time_s => (mass_ratio - 1.0) * base_mass,
+            _ => 0.0,
+        }
+    }
+
+    /// Force on the carriage [V] over one sub-step, advancing the effect's state.
+    /// Disturbances with their own sample clock use `noise_v`, the value their
+    /// generator holds for this control sample.
+    #[inline]
+    pub fn force_v(&self, state: &mut EffectState, inp: &ForceInput, noise_v: f64) -> f64 {
+        let v = inp.v_mps;
+        match self {
+            Effect::Viscous { b_v_s_per_m } => -b_v_s_per_m * v,
+            Effect::Coulomb { af_v, shape } => -af_v * shape.eval(v),
+            Effect::Stribeck {
+                alpha1_v,
+                vs_mps,
+                shape,
+            } => -alpha1_v * crate::math::exp(-(v / vs_mps).abs()) * shape.eval(v),
+            Effect::Lugre(l) => {
+                let EffectState::Bristle { z_m } = state else {
+                    return 0.0;
+                };
+                let z0 = *z_m;
+                let z1 = l.step_z(z0, v, inp.h_s);
+                *z_m = z1;
+                -l.force_over_step(z0, z1, v, inp.h_s)
+            }
+            Effect::Asymmetry { delta_v, shape } => -delta_v * shape.eval(v).abs(),
+            Effect::Cogging { pitch_m, harmonics } => periodic(harmonics, *pitch_m, inp.x_m),
+            Effect::Ripple { pitch_m, harmonics } => inp.u_v * periodic(harmonics, *pitch_m, inp.x_m),
+            Effect::Offset { offset_v } => *offset_v,
+            Effect::Disturbance(d) => d.deterministic_v(inp.t_s) + noise_v,
+            Effect::Payload { .. } => 0.0,
+            Effect::Vibration { amplitude_v, freq_hz } => {
+                amplitude_v * sin(std::f64::consts::TAU * freq_hz * inp.t_s)
+            }
+        }
+    }
+}

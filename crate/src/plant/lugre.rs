@@ -1,0 +1,191 @@
+//! The LuGre dynamic friction model (Canudas de Wit et al. 1995; paper eq. 6-8, 27).
+//!
+//! ```text
+//! f  = sigma0 z + sigma1(v) z' + alpha2 v
+//! z' = v - sigma0 |v| z / g(v)
+//! g(v) = alpha0 + alpha1 exp(-|v/vs|)        (first-order Stribeck, eq. 27)
+//!      = alpha0 + alpha1 exp(-(v/vs)^2)      (Gaussian Stribeck, eq. 8)
+//! ```
+//!
+//! `z` [m] is the mean bristle deflection. In steady sliding `z = sgn(v) g(v)/sigma0`
+//! and `f = g(v) sgn(v) + alpha2 v`; at rest under a small force `u` the bristles act as
+//! a spring, `z ~ u/sigma0`.
+//!
+//! **Integration.** The bristle equation is stiff while sliding (`sigma0|v|/g ~ 1e5 1/s`
+//! at 2 m/s). With `v` held over a step `h` it is linear in `z`, and [`LuGre::step_z`]
+//! uses its exact solution `z+ = z_ss + (z - z_ss) exp(-a h)`, `a = sigma0|v|/g(v)`.
+//! This is stable for any `h` and keeps `|z| <= (alpha0+alpha1)/sigma0` (property P1).
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{check_non_negative, check_positive, Result};
+use crate::math::exp;
+
+/// Shape of the Stribeck curve `g(v)`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum StribeckForm {
+    /// `alpha1 exp(-|v/vs|)` (eq. 27): the form that fitted the paper's rig best.
+    #[default]
+    Exponential,
+    /// `alpha1 exp(-(v/vs)^2)` (eq. 8).
+    Gaussian,
+}
+
+impl StribeckForm {
+    /// The Stribeck decay factor at velocity `v` for Stribeck velocity `vs` (in (0, 1]).
+    #[inline]
+    pub fn decay(self, v_mps: f64, vs_mps: f64) -> f64 {
+        let r = v_mps / vs_mps;
+        match self {
+            StribeckForm::Exponential => exp(-r.abs()),
+            StribeckForm::Gaussian => exp(-r * r),
+        }
+    }
+}
+
+/// How the bristle damping `sigma1` depends on velocity.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "type", rename_all = "kebab-case")]
+pub enum BristleDamping {
+    /// `sigma1` constant: the original model. With the identified `sigma1 = 1176` it
+    /// produces tens of volts at every high-speed velocity reversal (see PAPER.md).
+    Constant,
+    /// `sigma1(v) = sigma1 exp(-(v/vd)^2)`: damping only in presliding.
+    VelocityDependent {
+        /// Velocity scale of the damping [m/s], of the order of `vs`.
+        vd_mps: f64,
+    },
+}
+
+/// Parameters of the LuGre model. Forces are in volts (normalised by the force gain).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct LuGre {
+    /// Coulomb friction level `alpha0` [V].
+    pub alpha0_v: f64,
+    /// Stiction excess over Coulomb `alpha1` [V].
+    pub alpha1_v: f64,
+    /// Stribeck velocity `vs` [m/s].
+    pub vs_mps: f64,
+    /// Stribeck curve shape.
+    #[serde(default)]
+    pub stribeck: StribeckForm,
+    /// Bristle stiffness `sigma0` [V/m].
+    pub sigma0_v_per_m: f64,
+    /// Bristle damping `sigma1` at zero velocity [V/(m/s)].
+    pub sigma1_v_s_per_m: f64,
+    /// Velocity dependence of the bristle damping.
+    pub damping: BristleDamping,
+    /// Viscous friction `alpha2` [V/(m/s)].
+    pub alpha2_v_s_per_m: f64,
+}
+
+impl LuGre {
+    /// The paper's identified parameters (sec. 4), with velocity-dependent damping
+    /// (`vd = vs`), the project's default. `alpha2` is not printed in the paper; the
+    /// static viscous coefficient `B = 0.166` is used.
+    pub fn paper() -> Self {
+        LuGre {
+            alpha0_v: 0.1236,
+            alpha1_v: 0.0861,
+            vs_mps: 0.0022,
+            stribeck: StribeckForm::Exponential,
+            sigma0_v_per_m: 7000.0,
+            sigma1_v_s_per_m: 1176.0,
+            damping: BristleDamping::VelocityDependent { vd_mps: 0.0022 },
+            alpha2_v_s_per_m: 0.166,
+        }
+    }
+
+    /// Checks every parameter.
+    ///
+    /// # Errors
+    /// When a parameter is not finite, a stiffness or Stribeck velocity is not positive,
+    /// or a level or damping is negative. The error names `field.<parameter>`.
+    pub fn validate(&self, field: &str) -> Result<()> {
+        check_non_negative(&format!("{field}.alpha0_v"), self.alpha0_v)?;
+        check_non_negative(&format!("{field}.alpha1_v"), self.alpha1_v)?;
+        check_positive(
+            &format!("{field}.alpha0_v + alpha1_v"),
+            self.alpha0_v + self.alpha1_v,
+        )?;
+        check_positive(&format!("{field}.vs_mps"), self.vs_mps)?;
+        check_positive(&format!("{field}.sigma0_v_per_m"), self.sigma0_v_per_m)?;
+        check_non_negative(&format!("{field}.sigma1_v_s_per_m"), self.sigma1_v_s_per_m)?;
+        check_non_negative(&format!("{field}.alpha2_v_s_per_m"), self.alpha2_v_s_per_m)?;
+        if let BristleDamping::VelocityDependent { vd_mps } = self.damping {
+            check_positive(&format!("{field}.damping.vd_mps"), vd_mps)?;
+        }
+        Ok(())
+    }
+
+    /// Stribeck curve `g(v)` [V].
+    #[inline]
+    pub fn g(&self, v_mps: f64) -> f64 {
+        self.alpha0_v + self.alpha1_v * self.stribeck.decay(v_mps, self.vs_mps)
+    }
+
+    /// Bristle damping `sigma1(v)` [V/(m/s)].
+    #[inline]
+    pub fn sigma1(&self, v_mps: f64) -> f64 {
+        match self.damping {
+            BristleDamping::Constant => self.sigma1_v_s_per_m,
+            BristleDamping::VelocityDependent { vd_mps } => {
+                let r = v_mps / vd_mps;
+                self.sigma1_v_s_per_m * exp(-r * r)
+            }
+        }
+    }
+
+    /// Bristle bound `(alpha0 + alpha1)/sigma0` [m] (property P1).
+    #[inline]
+    pub fn z_bound_m(&self) -> f64 {
+        (self.alpha0_v + self.alpha1_v) / self.sigma0_v_per_m
+    }
+
+    /// Steady-state deflection `sgn(v) g(v)/sigma0` [m].
+    #[inline]
+    pub fn z_steady_m(&self, v_mps: f64) -> f64 {
+        crate::math::sign(v_mps) * self.g(v_mps) / self.sigma0_v_per_m
+    }
+
+    /// Bristle rate `z' = v - sigma0 |v| z / g(v)` [m/s].
+    #[inline]
+    pub fn z_rate(&self, z_m: f64, v_mps: f64) -> f64 {
+        v_mps - self.sigma0_v_per_m * v_mps.abs() * z_m / self.g(v_mps)
+    }
+
+    /// Exact bristle update over a step `h` [s] with `v` held: returns `z(t+h)`.
+    #[inline]
+    pub fn step_z(&self, z_m: f64, v_mps: f64, h_s: f64) -> f64 {
+        if v_mps == 0.0 {
+            return z_m;
+        }
+        let g = self.g(v_mps);
+        let a = self.sigma0_v_per_m * v_mps.abs() / g;
+        let z_ss = crate::math::sign(v_mps) * g / self.sigma0_v_per_m;
+        z_ss + (z_m - z_ss) * exp(-a * h_s)
+    }
+
+    /// Friction force [V] over a step in which the bristle moved from `z0` to `z1` in
+    /// `h` seconds at velocity `v`: `sigma0 z1 + sigma1(v) (z1 - z0)/h + alpha2 v`.
+    /// Using the mean rate over the step makes the damping impulse exact.
+    #[inline]
+    pub fn force_over_step(&self, z0_m: f64, z1_m: f64, v_mps: f64, h_s: f64) -> f64 {
+        self.sigma0_v_per_m * z1_m + self.sigma1(v_mps) * (z1_m - z0_m) / h_s + self.alpha2_v_s_per_m * v_mps
+    }
+
+    /// Instantaneous friction force [V] `sigma0 z + sigma1(v) z' + alpha2 v`.
+    #[inline]
+    pub fn force(&self, z_m: f64, v_mps: f64) -> f64 {
+        self.sigma0_v_per_m * z_m
+            + self.sigma1(v_mps) * self.z_rate(z_m, v_mps)
+            + self.alpha2_v_s_per_m * v_mps
+    }
+
+    /// Steady sliding friction [V]: `g(v) sgn(v) + alpha2 v`.
+    #[inline]
+    pub fn steady_force(&self, v_mps: f64) -> f64 {
+        crate::math::sign(v_mps) * self.g(v_mps) + self.alpha2_v_s_per_m * v_mps
+    }
+}

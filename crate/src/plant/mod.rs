@@ -1,0 +1,300 @@
+//! The stage: `m x'' = u - f + D`, with `f` friction and `D` the other forces.
+//!
+//! A [`Rig`] is the stage's description (mass, a list of [`Effect`]s with their true
+//! values, input saturation, current-loop lag, travel); a [`Plant`] is a rig in motion.
+//! The plant is advanced over one control sample at a time with the input held
+//! (zero-order hold), in `substeps` sub-steps (explicit velocity update, trapezoidal
+//! position update: exact for a force held over the sub-step); the LuGre bristle
+//! uses its exact exponential update inside each sub-step.
+
+mod disturbance;
+mod effect;
+mod lugre;
+
+pub use disturbance::{Disturbance, NoiseSource};
+pub use effect::{Effect, EffectState, ForceInput, Harmonic, EFFECT_NAMES};
+pub use lugre::{BristleDamping, LuGre, StribeckForm};
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{check_finite, check_positive, Error, Result};
+
+/// A linear-motor stage: everything the simulator needs to know about the hardware.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Rig {
+    /// Moving mass normalised by the force gain, `m = M/kf` [V/(m/s^2)].
+    pub mass_v_s2_per_m: f64,
+    /// The forces acting on the carriage, each with its true parameters.
+    pub effects: Vec<Effect>,
+    /// Amplifier limit `|u| <= saturation_v` [V]; `None`: no limit.
+    pub saturation_v: Option<f64>,
+    /// Time constant of the current loop [s]; `None`: ideal (the paper's assumption,
+    /// bandwidth > 1 kHz).
+    pub current_lag_s: Option<f64>,
+    /// Travel limits `[min, max]` [m]; a run that leaves them stops with an error.
+    pub travel_m: [f64; 2],
+}
+
+impl Default for Rig {
+    fn default() -> Self {
+        Rig::paper()
+    }
+}
+
+impl Rig {
+    /// The paper's Anorad HPG-510-510 X axis as identified in sec. 4: m = 0.12, LuGre
+    /// friction with velocity-dependent bristle damping, 10 V amplifier, 0.51 m travel
+    /// centred on 0. Cogging and ripple were not identified in the paper and are off.
+    pub fn paper() -> Self {
+        Rig {
+            mass_v_s2_per_m: 0.12,
+            effects: vec![Effect::Lugre(LuGre::paper())],
+            saturation_v: Some(10.0),
+            current_lag_s: None,
+            travel_m: [-0.255, 0.255],
+        }
+    }
+
+    /// Checks every value of the rig.
+    ///
+    /// # Errors
+    /// The first invalid value, named by its path (for example
+    /// `rig.effects.0.sigma0_v_per_m`).
+    pub fn validate(&self) -> Result<()> {
+        check_positive("rig.mass_v_s2_per_m", self.mass_v_s2_per_m)?;
+        if let Some(s) = self.saturation_v {
+            check_positive("rig.saturation_v", s)?;
+        }
+        if let Some(tau) = self.current_lag_s {
+            check_positive("rig.current_lag_s", tau)?;
+        }
+        check_finite("rig.travel_m.0", self.travel_m[0])?;
+        check_finite("rig.travel_m.1", self.travel_m[1])?;
+        if self.travel_m[0] >= self.travel_m[1] {
+            return Err(Error::invalid(
+                "rig.travel_m",
+                format!("min {} must be below max {}", self.travel_m[0], self.travel_m[1]),
+            ));
+        }
+        for (i, e) in self.effects.iter().enumerate() {
+            e.validate(&format!("rig.effects.{i} ({})", e.name()))?;
+        }
+        Ok(())
+    }
+
+    /// The first LuGre effect of the rig, if any.
+    pub fn lugre(&self) -> Option<&LuGre> {
+        self.effects.iter().find_map(|e| match e {
+            Effect::Lugre(l) => Some(l),
+            _ => None,
+        })
+    }
+
+    /// The effect with the given name, if present.
+    pub fn effect(&self, name: &str) -> Option<&Effect> {
+        self.effects.iter().find(|e| e.name() == name)
+    }
+}
+
+/// The state of the carriage.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct PlantState {
+    /// Time [s].
+    pub t_s: f64,
+    /// Position [m].
+    pub x_m: f64,
+    /// Velocity [m/s].
+    pub v_mps: f64,
+    /// Acceleration over the last sub-step [m/s^2].
+    pub a_mps2: f64,
+}
+
+/// Forces of the last sub-step, for records and plots.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ForceBreakdown {
+    /// Input applied to the motor after saturation and current loop [V].
+    pub u_applied_v: f64,
+    /// Friction `f` (opposing motion, as in `m x'' = u - f + D`) [V].
+    pub friction_v: f64,
+    /// All other forces `D` (cogging, ripple, offset, disturbances) [V].
+    pub disturbance_v: f64,
+}
+
+/// A rig in motion.
+#[derive(Debug, Clone)]
+pub struct Plant {
+    rig: Rig,
+    states: Vec<EffectState>,
+    noises: Vec<Option<NoiseSource>>,
+    noise_values: Vec<f64>,
+    state: PlantState,
+    u_applied_v: f64,
+    forces: ForceBreakdown,
+}
+
+impl Plant {
+    /// The rig at rest at position `x0_m`, bristles relaxed.
+    ///
+    /// # Errors
+    /// When the rig is invalid or `x0_m` is outside the travel.
+    pub fn new(rig: Rig, x0_m: f64, sample_period_s: f64) -> Result<Self> {
+        rig.validate()?;
+        check_positive("sensor.sample_rate_hz (as period)", sample_period_s)?;
+        if !(rig.travel_m[0]..=rig.travel_m[1]).contains(&x0_m) {
+            return Err(Error::invalid(
+                "trajectory start",
+                format!(
+                    "start position {x0_m} m is outside the travel [{}, {}] m",
+                    rig.travel_m[0], rig.travel_m[1]
+                ),
+            ));
+        }
+        let states = rig.effects.iter().map(Effect::initial_state).collect();
+        let noises: Vec<Option<NoiseSource>> = rig
+            .effects
+            .iter()
+            .map(|e| match e {
+                Effect::Disturbance(d) if d.noise_std_v > 0.0 => Some(NoiseSource::new(d, sample_period_s)),
+                _ => None,
+            })
+            .collect();
+        let noise_values = vec![0.0; rig.effects.len()];
+        Ok(Plant {
+            rig,
+            states,
+            noises,
+            noise_values,
+            state: PlantState {
+                x_m: x0_m,
+                ..PlantState::default()
+            },
+            u_applied_v: 0.0,
+            forces: ForceBreakdown::default(),
+        })
+    }
+
+    /// The rig being simulated.
+    pub fn rig(&self) -> &Rig {
+        &self.rig
+    }
+
+    /// Current state.
+    pub fn state(&self) -> PlantState {
+        self.state
+    }
+
+    /// Forces of the last sub-step.
+    pub fn forces(&self) -> ForceBreakdown {
+        self.forces
+    }
+
+    /// LuGre bristle deflection `z` [m] of the first LuGre effect (0 without one).
+    pub fn bristle_m(&self) -> f64 {
+        self.states
+            .iter()
+            .find_map(|s| match s {
+                EffectState::Bristle { z_m } => Some(*z_m),
+                EffectState::None => None,
+            })
+            .unwrap_or(0.0)
+    }
+
+    /// Saturates a command to the amplifier's limit.
+    #[inline]
+    pub fn saturate(&self, u_v: f64) -> f64 {
+        match self.rig.saturation_v {
+            Some(s) => u_v.clamp(-s, s),
+            None => u_v,
+        }
+    }
+
+    /// Advances from time `t0_s` by `dt_s` with the command `u_cmd_v` held, in
+    /// `substeps` sub-steps. Passing the sample's time (rather than accumulating it)
+    /// keeps long runs free of clock drift.
+    ///
+    /// # Errors
+    /// [`Error::Diverged`] when the state becomes non-finite or leaves the travel.
+    pub fn advance(&mut self, u_cmd_v: f64, t0_s: f64, dt_s: f64, substeps: usize) -> Result<()> {
+        let n = substeps.max(1);
+        let h = dt_s / n as f64;
+        self.state.t_s = t0_s;
+        let u_cmd = self.saturate(u_cmd_v);
+        for (noise, value) in self.noises.iter_mut().zip(self.noise_values.iter_mut()) {
+            if let Some(src) = noise {
+                *value = src.next();
+            }
+        }
+        let lag = self.rig.current_lag_s.map(|tau| 1.0 - crate::math::exp(-h / tau));
+        let m0 = self.rig.mass_v_s2_per_m;
+        for i in 0..n {
+            let s = self.state;
+            let t_s = t0_s + i as f64 * h;
+            self.u_applied_v = match lag {
+                Some(k) => self.u_applied_v + k * (u_cmd - self.u_applied_v),
+                None => u_cmd,
+            };
+            let inp = ForceInput {
+                t_s,
+                x_m: s.x_m,
+                v_mps: s.v_mps,
+                u_v: self.u_applied_v,
+                h_s: h,
+            };
+            let mut mass = m0;
+            let (mut friction, mut dist) = (0.0, 0.0);
+            for ((e, st), nv) in self
+                .rig
+                .effects
+                .iter()
+                .zip(self.states.iter_mut())
+                .zip(self.noise_values.iter())
+            {
+                let f = e.force_v(st, &inp, *nv);
+                if e.is_friction() {
+                    friction -= f;
+                } else {
+                    dist += f;
+                }
+                mass += e.extra_mass(t_s, m0);
+            }
+            let a = (self.u_applied_v - friction + dist) / mass;
+            let v = s.v_mps + h * a;
+            // Trapezoidal position update: exact for the acceleration held over the
+            // sub-step, so the position has no O(h) lead during long accelerations.
+            let x = s.x_m + 0.5 * h * (s.v_mps + v);
+            self.state = PlantState {
+                t_s: t_s + h,
+                x_m: x,
+                v_mps: v,
+                a_mps2: a,
+            };
+            self.forces = ForceBreakdown {
+                u_applied_v: self.u_applied_v,
+                friction_v: friction,
+                disturbance_v: dist,
+            };
+        }
+        self.state.t_s = t0_s + dt_s;
+        let st = self.state;
+        if !(st.x_m.is_finite() && st.v_mps.is_finite()) {
+            return Err(Error::Diverged {
+                t_s: st.t_s,
+                reason: format!(
+                    "the state became non-finite (x = {} m, v = {} m/s)",
+                    st.x_m, st.v_mps
+                ),
+            });
+        }
+        let [lo, hi] = self.rig.travel_m;
+        if st.x_m < lo || st.x_m > hi {
+            return Err(Error::Diverged {
+                t_s: st.t_s,
+                reason: format!(
+                    "the carriage left the travel [{lo}, {hi}] m at x = {:.6} m, v = {:.4} m/s; lower the gains or check the controller's signs",
+                    st.x_m, st.v_mps
+                ),
+            });
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,165 @@
+//! The paper's experiments (sec. 5) as named presets: trajectory, sensor and the
+//! figures the paper reports for them.
+
+use serde::{Deserialize, Serialize};
+
+use crate::control::ControllerConfig;
+use crate::error::{Error, Result};
+use crate::metrics::MetricsConfig;
+use crate::sensor::SensorConfig;
+use crate::sim::SimConfig;
+use crate::trajectory::TrajectoryConfig;
+
+/// Names of the presets.
+pub const PRESET_NAMES: &[&str] = &[
+    "paper-high-speed",
+    "paper-low-speed-1",
+    "paper-low-speed-2",
+    "paper-low-speed-3",
+    "paper-low-speed-3-avg4",
+];
+
+/// What the paper reports for a run (upper bounds, as read from its figures).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Reported {
+    /// Max |e| over the motion [m].
+    pub max_error_m: f64,
+    /// Max |e| at constant velocity [m].
+    pub constant_velocity_error_m: f64,
+    /// |e| at a stop [m].
+    pub settled_error_m: f64,
+    /// The paper's wording.
+    pub note: &'static str,
+}
+
+/// A preset: one of the paper's runs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Preset {
+    /// Name, as on the command line.
+    pub name: &'static str,
+    /// One line for humans.
+    pub description: &'static str,
+    /// The reference.
+    pub trajectory: TrajectoryConfig,
+    /// The sensor used for the run.
+    pub sensor: SensorConfig,
+    /// Settling time used for the "at stop" figure.
+    pub metrics: MetricsConfig,
+    /// What the paper reports.
+    pub reported: Reported,
+}
+
+const HIGH: Reported = Reported {
+    max_error_m: 20e-6,
+    constant_velocity_error_m: 5e-6,
+    settled_error_m: 0.5e-6,
+    note: "at stop <= 0.5 um; at constant 2 m/s <= 5 um; max over the motion mostly <= 20 um",
+};
+
+const LOW: Reported = Reported {
+    max_error_m: 2e-6,
+    constant_velocity_error_m: 0.2e-6,
+    settled_error_m: 0.1e-6,
+    note: "at stop mostly <= 0.1 um; at constant speed <= 0.2 um; max <= 2 um",
+};
+
+fn low_speed(vmax_mps: f64, amax_mps2: f64, distance_m: f64) -> TrajectoryConfig {
+    TrajectoryConfig::Trapezoid {
+        start_m: -distance_m / 2.0,
+        distance_m,
+        vmax_mps,
+        amax_mps2,
+        dwell_s: 1.0,
+        cycles: 1,
+    }
+}
+
+/// The named preset.
+///
+/// # Errors
+/// When `name` is not one of [`PRESET_NAMES`]; the error lists them.
+pub fn preset(name: &str) -> Result<Preset> {
+    let settle = MetricsConfig {
+        settle_time_s: 0.2,
+        cruise_transient_s: 0.2,
+    };
+    let p = match name {
+        "paper-high-speed" => Preset {
+            name: "paper-high-speed",
+            description: "0.4 m back and forth at 2 m/s, 45 m/s^2; 0.5 um encoder",
+            trajectory: TrajectoryConfig::Trapezoid {
+                start_m: -0.2,
+                distance_m: 0.4,
+                vmax_mps: 2.0,
+                amax_mps2: 45.0,
+                dwell_s: 0.4,
+                cycles: 2,
+            },
+            sensor: SensorConfig::encoder(),
+            metrics: MetricsConfig {
+                settle_time_s: 0.1,
+                cruise_transient_s: 0.02,
+            },
+            reported: HIGH,
+        },
+        "paper-low-speed-1" => Preset {
+            name: "paper-low-speed-1",
+            description: "0.1 m at 0.02 m/s, 0.5 m/s^2; 20 nm laser",
+            trajectory: low_speed(0.02, 0.5, 0.1),
+            sensor: SensorConfig::laser(),
+            metrics: settle,
+            reported: LOW,
+        },
+        "paper-low-speed-2" => Preset {
+            name: "paper-low-speed-2",
+            description: "0.01 m at 0.002 m/s, 0.05 m/s^2; 20 nm laser",
+            trajectory: low_speed(0.002, 0.05, 0.01),
+            sensor: SensorConfig::laser(),
+            metrics: settle,
+            reported: LOW,
+        },
+        "paper-low-speed-3" => Preset {
+            name: "paper-low-speed-3",
+            description: "1 mm at 0.2 mm/s, 5 mm/s^2; 20 nm laser",
+            trajectory: low_speed(0.0002, 0.005, 0.001),
+            sensor: SensorConfig::laser(),
+            metrics: settle,
+            reported: LOW,
+        },
+        "paper-low-speed-3-avg4" => Preset {
+            name: "paper-low-speed-3-avg4",
+            description: "1 mm at 0.2 mm/s, 5 mm/s^2; 20 nm laser, velocity averaged over 4 differences",
+            trajectory: low_speed(0.0002, 0.005, 0.001),
+            sensor: SensorConfig {
+                velocity_average: 4,
+                ..SensorConfig::laser()
+            },
+            metrics: settle,
+            reported: LOW,
+        },
+        other => return Err(Error::unknown("preset", other, PRESET_NAMES)),
+    };
+    Ok(p)
+}
+
+impl Preset {
+    /// A run of this preset on the paper's rig with the given controller.
+    pub fn config(&self, controller: ControllerConfig) -> SimConfig {
+        SimConfig {
+            trajectory: self.trajectory.clone(),
+            sensor: self.sensor,
+            metrics: self.metrics,
+            controller,
+            ..SimConfig::default()
+        }
+    }
+}
+
+/// The named preset run with the named controller at its default gains.
+///
+/// # Errors
+/// When either name is unknown.
+pub fn config_for(preset_name: &str, controller_name: &str) -> Result<SimConfig> {
+    let p = preset(preset_name)?;
+    Ok(p.config(ControllerConfig::default_for(controller_name)?))
+}

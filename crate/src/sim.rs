@@ -1,0 +1,448 @@
+//! The sampled-data loop: sample the sensor, compute the control, hold it over the
+//! sample period (zero-order hold) while the plant is integrated in sub-steps.
+//!
+//! At sample `k` (time `t_k = k Ts`) the record holds the state *before* `u_k` is
+//! applied: the reference, the true and measured position, the control and its
+//! terms, the estimates after the update, the bristle state and friction force.
+
+use serde::{Deserialize, Serialize};
+
+use crate::control::{Controller, ControllerConfig, LoopContext, MAX_TERMS};
+use crate::error::{check_positive, Error, Result};
+use crate::metrics::{Metrics, MetricsConfig};
+use crate::plant::{Plant, Rig};
+use crate::sensor::{Sensor, SensorConfig};
+use crate::trajectory::{Trajectory, TrajectoryConfig};
+
+/// Longest run accepted [samples] (about an hour at 5 kHz): beyond this memory for the
+/// record would run out in a browser tab.
+pub const MAX_SAMPLES: usize = 20_000_000;
+
+/// Largest number of plant sub-steps per sample accepted.
+pub const MAX_SUBSTEPS: usize = 1000;
+
+/// Default plant sub-steps per control sample: the paper's metrics move by less than
+/// 1 % against 10x more sub-steps (checked by `tests/substep_convergence.rs`).
+pub const DEFAULT_SUBSTEPS: usize = 16;
+
+/// Everything that defines a run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SimConfig {
+    /// The stage.
+    pub rig: Rig,
+    /// Sampling, quantisation and velocity estimation.
+    pub sensor: SensorConfig,
+    /// The reference.
+    pub trajectory: TrajectoryConfig,
+    /// The controller and its gains.
+    pub controller: ControllerConfig,
+    /// Plant sub-steps per control sample.
+    pub substeps: usize,
+    /// Run length [s]; `None`: the trajectory's duration.
+    pub duration_s: Option<f64>,
+    /// How the paper's figures are computed.
+    pub metrics: MetricsConfig,
+}
+
+impl Default for SimConfig {
+    fn default() -> Self {
+        SimConfig {
+            rig: Rig::paper(),
+            sensor: SensorConfig::encoder(),
+            trajectory: TrajectoryConfig::default(),
+            controller: ControllerConfig::Dcarc(Default::default()),
+            substeps: DEFAULT_SUBSTEPS,
+            duration_s: None,
+            metrics: MetricsConfig::default(),
+        }
+    }
+}
+
+impl SimConfig {
+    /// Checks the whole configuration.
+    ///
+    /// # Errors
+    /// The first invalid value, named by its path.
+    pub fn validate(&self) -> Result<()> {
+        self.rig.validate()?;
+        self.sensor.validate()?;
+        self.trajectory.validate()?;
+        self.controller.validate()?;
+        self.metrics.validate()?;
+        if !(1..=MAX_SUBSTEPS).contains(&self.substeps) {
+            return Err(Error::invalid(
+                "substeps",
+                format!("must be between 1 and {MAX_SUBSTEPS}, got {}", self.substeps),
+            ));
+        }
+        if let Some(d) = self.duration_s {
+            check_positive("duration_s", d)?;
+        }
+        let (lo, hi) = self.trajectory.span_m();
+        let [tmin, tmax] = self.rig.travel_m;
+        if lo < tmin || hi > tmax {
+            return Err(Error::invalid(
+                "trajectory",
+                format!("the reference spans [{lo}, {hi}] m, outside the travel [{tmin}, {tmax}] m"),
+            ));
+        }
+        let n = self.sample_count();
+        if n > MAX_SAMPLES {
+            return Err(Error::invalid(
+                "duration_s",
+                format!("the run would take {n} samples; at most {MAX_SAMPLES} are allowed"),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Run length [s].
+    pub fn duration(&self) -> f64 {
+        match self.duration_s {
+            Some(d) => d,
+            None => self.trajectory.build().map(|t| t.duration_s()).unwrap_or(0.0),
+        }
+    }
+
+    /// Number of samples of the run (including the one at `t = 0`).
+    pub fn sample_count(&self) -> usize {
+        let n = (self.duration() * self.sensor.sample_rate_hz).floor();
+        if n.is_finite() && n >= 0.0 {
+            (n as usize).saturating_add(1)
+        } else {
+            0
+        }
+    }
+}
+
+/// The record of a run, one entry per sample in every column.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Trace {
+    /// Sample time [s].
+    pub t_s: Vec<f64>,
+    /// Reference position [m].
+    pub yd_m: Vec<f64>,
+    /// Reference velocity [m/s].
+    pub vd_mps: Vec<f64>,
+    /// Reference acceleration [m/s^2].
+    pub ad_mps2: Vec<f64>,
+    /// Trajectory phase code (see [`crate::trajectory::Phase::code`]).
+    pub phase: Vec<f64>,
+    /// True position [m].
+    pub x_m: Vec<f64>,
+    /// True velocity [m/s].
+    pub v_mps: Vec<f64>,
+    /// Measured position [m].
+    pub x_meas_m: Vec<f64>,
+    /// Estimated velocity the controller used [m/s].
+    pub v_meas_mps: Vec<f64>,
+    /// Tracking error as measured, `x_meas - yd` [m] (what the paper plots).
+    pub e_m: Vec<f64>,
+    /// True tracking error `x - yd` [m].
+    pub e_true_m: Vec<f64>,
+    /// Control command [V] (before saturation).
+    pub u_v: Vec<f64>,
+    /// Control terms, named by `term_names`.
+    pub terms: [Vec<f64>; MAX_TERMS],
+    /// Parameter estimates, named by `estimate_names`.
+    pub estimates: Vec<Vec<f64>>,
+    /// LuGre bristle deflection of the rig [m] (0 without LuGre).
+    pub z_m: Vec<f64>,
+    /// Friction-state estimate [m] (0 for controllers without an observer).
+    pub z_hat_m: Vec<f64>,
+    /// Friction force `f` over the last sub-step before the sample [V].
+    pub friction_v: Vec<f64>,
+    /// Other forces `D` over the last sub-step before the sample [V].
+    pub disturbance_v: Vec<f64>,
+    /// Names of `terms` with units.
+    pub term_names: Vec<String>,
+    /// Names of `estimates` with units.
+    pub estimate_names: Vec<String>,
+}
+
+impl Trace {
+    fn with_capacity(n: usize, terms: &[&str], estimates: &[&str]) -> Self {
+        let col = || Vec::with_capacity(n);
+        Trace {
+            t_s: col(),
+            yd_m: col(),
+            vd_mps: col(),
+            ad_mps2: col(),
+            phase: col(),
+            x_m: col(),
+            v_mps: col(),
+            x_meas_m: col(),
+            v_meas_mps: col(),
+            e_m: col(),
+            e_true_m: col(),
+            u_v: col(),
+            terms: [col(), col(), col(), col()],
+            estimates: estimates.iter().map(|_| col()).collect(),
+            z_m: col(),
+            z_hat_m: col(),
+            friction_v: col(),
+            disturbance_v: col(),
+            term_names: terms.iter().map(|s| s.to_string()).collect(),
+            estimate_names: estimates.iter().map(|s| s.to_string()).collect(),
+        }
+    }
+
+    /// Number of samples recorded.
+    pub fn len(&self) -> usize {
+        self.t_s.len()
+    }
+
+    /// True when nothing was recorded.
+    pub fn is_empty(&self) -> bool {
+        self.t_s.is_empty()
+    }
+
+    /// The columns of a trace by name: `t`, `yd`, `vd`, `ad`, `phase`, `x`, `v`, `x_meas`,
+    /// `v_meas`, `e`, `e_true`, `u`, `term0`..`term3`, `est0`..`est3`, `z`, `z_hat`,
+    /// `friction`, `disturbance`.
+    ///
+    /// # Errors
+    /// An unknown name.
+    pub fn column(&self, name: &str) -> Result<&[f64]> {
+        let t = self;
+        let col = match name {
+            "t" => &t.t_s,
+            "yd" => &t.yd_m,
+            "vd" => &t.vd_mps,
+            "ad" => &t.ad_mps2,
+            "phase" => &t.phase,
+            "x" => &t.x_m,
+            "v" => &t.v_mps,
+            "x_meas" => &t.x_meas_m,
+            "v_meas" => &t.v_meas_mps,
+            "e" => &t.e_m,
+            "e_true" => &t.e_true_m,
+            "u" => &t.u_v,
+            "term0" => &t.terms[0],
+            "term1" => &t.terms[1],
+            "term2" => &t.terms[2],
+            "term3" => &t.terms[3],
+            "z" => &t.z_m,
+            "z_hat" => &t.z_hat_m,
+            "friction" => &t.friction_v,
+            "disturbance" => &t.disturbance_v,
+            other => {
+                let idx = other.strip_prefix("est").and_then(|s| s.parse::<usize>().ok());
+                match idx.and_then(|i| t.estimates.get(i)) {
+                    Some(c) => c,
+                    None => {
+                        return Err(Error::unknown(
+                            "column",
+                            other,
+                            &[
+                                "t",
+                                "yd",
+                                "vd",
+                                "ad",
+                                "phase",
+                                "x",
+                                "v",
+                                "x_meas",
+                                "v_meas",
+                                "e",
+                                "e_true",
+                                "u",
+                                "term0",
+                                "term1",
+                                "term2",
+                                "term3",
+                                "est0..est3",
+                                "z",
+                                "z_hat",
+                                "friction",
+                                "disturbance",
+                            ],
+                        ))
+                    }
+                }
+            }
+        };
+        Ok(col.as_slice())
+    }
+}
+
+/// A run in progress: advance it sample by sample (the page calls [`Simulation::advance`]
+/// once per animation frame), or [`Simulation::run`] it to the end.
+pub struct Simulation {
+    config: SimConfig,
+    plant: Plant,
+    sensor: Sensor,
+    trajectory: Trajectory,
+    controller: Box<dyn Controller>,
+    trace: Trace,
+    k: usize,
+    n: usize,
+    ts: f64,
+    error: Option<Error>,
+}
+
+impl Simulation {
+    /// Prepares a run; the carriage starts at rest on the reference.
+    ///
+    /// # Errors
+    /// When the configuration is invalid.
+    pub fn new(config: SimConfig) -> Result<Self> {
+        config.validate()?;
+        let trajectory = config.trajectory.build()?;
+        let ts = config.sensor.sample_period_s();
+        let x0 = trajectory.sample(0.0).yd_m;
+        let plant = Plant::new(config.rig.clone(), x0, ts)?;
+        let sensor = Sensor::new(config.sensor, x0)?;
+        let ctx = LoopContext {
+            sample_period_s: ts,
+            saturation_v: config.rig.saturation_v,
+        };
+        let controller = config.controller.build(ctx)?;
+        let n = config.sample_count();
+        let trace = Trace::with_capacity(n, controller.term_names(), controller.estimate_names());
+        Ok(Simulation {
+            config,
+            plant,
+            sensor,
+            trajectory,
+            controller,
+            trace,
+            k: 0,
+            n,
+            ts,
+            error: None,
+        })
+    }
+
+    /// The configuration of the run.
+    pub fn config(&self) -> &SimConfig {
+        &self.config
+    }
+
+    /// The record so far.
+    pub fn trace(&self) -> &Trace {
+        &self.trace
+    }
+
+    /// Total number of samples of the run.
+    pub fn total_samples(&self) -> usize {
+        self.n
+    }
+
+    /// True when the run reached its end or stopped on an error.
+    pub fn is_finished(&self) -> bool {
+        self.k >= self.n || self.error.is_some()
+    }
+
+    /// The error that stopped the run, if any.
+    pub fn error(&self) -> Option<&Error> {
+        self.error.as_ref()
+    }
+
+    /// Replaces the controller's gains during the run, keeping its state.
+    ///
+    /// # Errors
+    /// When the new configuration is invalid or of another controller kind.
+    pub fn retune(&mut self, config: ControllerConfig) -> Result<()> {
+        self.controller.retune(&config)?;
+        self.config.controller = config;
+        Ok(())
+    }
+
+    /// Runs one sample.
+    fn step(&mut self) -> Result<()> {
+        let t = self.k as f64 * self.ts;
+        let r = self.trajectory.sample(t);
+        let st = self.plant.state();
+        let mut meas = self.sensor.measure(t, st.x_m);
+        let window = self.config.sensor.velocity_average;
+        let yd_then = self.trajectory.sample(t - window as f64 * self.ts).yd_m;
+        let vd_seen =
+            self.config
+                .sensor
+                .error_rate
+                .reference_rate(r.yd_m, yd_then, r.vd_mps, window as f64 * self.ts);
+        meas.e_rate_mps = meas.v_mps - vd_seen;
+        let out = self.controller.update(&meas, &r);
+        if !out.u_v.is_finite() {
+            return Err(Error::Diverged {
+                t_s: t,
+                reason: format!(
+                    "the controller's output is not finite ({}); check its gains",
+                    out.u_v
+                ),
+            });
+        }
+        let forces = self.plant.forces();
+        let tr = &mut self.trace;
+        tr.t_s.push(t);
+        tr.yd_m.push(r.yd_m);
+        tr.vd_mps.push(r.vd_mps);
+        tr.ad_mps2.push(r.ad_mps2);
+        tr.phase.push(r.phase.code());
+        tr.x_m.push(st.x_m);
+        tr.v_mps.push(st.v_mps);
+        tr.x_meas_m.push(meas.x_m);
+        tr.v_meas_mps.push(meas.v_mps);
+        tr.e_m.push(meas.x_m - r.yd_m);
+        tr.e_true_m.push(st.x_m - r.yd_m);
+        tr.u_v.push(out.u_v);
+        for (col, v) in tr.terms.iter_mut().zip(out.terms) {
+            col.push(v);
+        }
+        for (col, v) in tr.estimates.iter_mut().zip(self.controller.estimates()) {
+            col.push(*v);
+        }
+        tr.z_m.push(self.plant.bristle_m());
+        tr.z_hat_m.push(self.controller.z_estimate().unwrap_or(0.0));
+        tr.friction_v.push(forces.friction_v);
+        tr.disturbance_v.push(forces.disturbance_v);
+        self.plant.advance(out.u_v, t, self.ts, self.config.substeps)?;
+        self.k += 1;
+        Ok(())
+    }
+
+    /// Advances by up to `samples` samples; returns how many were run.
+    ///
+    /// # Errors
+    /// [`Error::Diverged`] when the run stops; the record keeps every sample up to it,
+    /// and further calls return the same error.
+    pub fn advance(&mut self, samples: usize) -> Result<usize> {
+        if let Some(e) = &self.error {
+            return Err(e.clone());
+        }
+        let end = self.k.saturating_add(samples).min(self.n);
+        let start = self.k;
+        while self.k < end {
+            if let Err(e) = self.step() {
+                self.error = Some(e.clone());
+                return Err(e);
+            }
+        }
+        Ok(self.k - start)
+    }
+
+    /// Runs to the end.
+    ///
+    /// # Errors
+    /// [`Error::Diverged`] when the run stops early.
+    pub fn run(&mut self) -> Result<()> {
+        self.advance(self.n).map(|_| ())
+    }
+
+    /// The paper's figures for the record so far.
+    pub fn metrics(&self) -> Metrics {
+        Metrics::compute(&self.trace, &self.config.metrics)
+    }
+}
+
+/// Runs a configuration to the end and returns its record and figures.
+///
+/// # Errors
+/// When the configuration is invalid or the run diverges.
+pub fn simulate(config: SimConfig) -> Result<(Trace, Metrics)> {
+    let mut sim = Simulation::new(config)?;
+    sim.run()?;
+    let m = sim.metrics();
+    Ok((sim.trace, m))
+}

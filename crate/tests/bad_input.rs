@@ -1,0 +1,139 @@
+//! Bad input gives an error that names the problem, never a panic.
+
+use arclab::control::{ArcGains, ControllerConfig, PidGains};
+use arclab::presets::{config_for, preset};
+use arclab::settings::apply_set;
+use arclab::sim::{SimConfig, Simulation};
+use arclab::Error;
+
+fn err_of(cfg: SimConfig) -> String {
+    match Simulation::new(cfg) {
+        Ok(_) => panic!("configuration should be rejected"),
+        Err(e) => e.to_string(),
+    }
+}
+
+#[test]
+fn zero_or_negative_sample_rate() {
+    for rate in [0.0, -5000.0, f64::NAN, f64::INFINITY] {
+        let mut cfg = SimConfig::default();
+        cfg.sensor.sample_rate_hz = rate;
+        let msg = err_of(cfg);
+        assert!(msg.contains("sensor.sample_rate_hz"), "{msg}");
+    }
+}
+
+#[test]
+fn nan_gain_is_named() {
+    let cfg = SimConfig {
+        controller: ControllerConfig::Dcarc(ArcGains {
+            k1_per_s: f64::NAN,
+            ..ArcGains::default()
+        }),
+        ..SimConfig::default()
+    };
+    assert!(err_of(cfg).contains("controller.k1_per_s"));
+    let cfg = SimConfig {
+        controller: ControllerConfig::Pid(PidGains {
+            kd_v_s_per_m: f64::NAN,
+            ..PidGains::default()
+        }),
+        ..SimConfig::default()
+    };
+    assert!(err_of(cfg).contains("controller.kd_v_s_per_m"));
+    let mut g = ArcGains::default();
+    g.gamma[3] = f64::NAN;
+    let msg = err_of(SimConfig {
+        controller: ControllerConfig::Dcarc(g),
+        ..SimConfig::default()
+    });
+    assert!(msg.contains("controller.gamma.3"), "{msg}");
+}
+
+#[test]
+fn min_above_max_bounds() {
+    let mut g = ArcGains::default();
+    g.theta_min[2] = 0.4;
+    g.theta_max[2] = 0.1;
+    let msg = err_of(SimConfig {
+        controller: ControllerConfig::Dcarc(g),
+        ..SimConfig::default()
+    });
+    assert!(msg.contains("theta_min.2") && msg.contains("above"), "{msg}");
+    let mut g = ArcGains::default();
+    g.theta0[0] = 5.0;
+    let msg = err_of(SimConfig {
+        controller: ControllerConfig::Dcarc(g),
+        ..SimConfig::default()
+    });
+    assert!(msg.contains("theta0.0") && msg.contains("outside"), "{msg}");
+}
+
+#[test]
+fn unknown_names_list_the_choices() {
+    let Err(Error::UnknownName { valid, .. }) = preset("paper-warp-speed") else {
+        panic!("unknown preset must be rejected");
+    };
+    assert!(valid.iter().any(|v| v == "paper-low-speed-3-avg4"));
+    let msg = config_for("paper-high-speed", "fuzzy")
+        .err()
+        .expect("unknown controller")
+        .to_string();
+    assert!(msg.contains("fuzzy") && msg.contains("arc-lugre"), "{msg}");
+}
+
+#[test]
+fn set_rejects_unknown_keys_and_bad_values() {
+    let mut cfg = config_for("paper-high-speed", "dcarc").expect("preset");
+    let msg = apply_set(&mut cfg, "controller.k2_per_s=3")
+        .err()
+        .expect("unknown key")
+        .to_string();
+    assert!(
+        msg.contains("k2_per_s") && msg.contains("k1_per_s"),
+        "lists valid keys: {msg}"
+    );
+    let msg = apply_set(&mut cfg, "k1_per_s=fast")
+        .err()
+        .expect("not a number")
+        .to_string();
+    assert!(msg.contains("k1_per_s"), "{msg}");
+    let msg = apply_set(&mut cfg, "sensor.sample_rate_hz=-1")
+        .err()
+        .expect("negative rate")
+        .to_string();
+    assert!(msg.contains("sensor.sample_rate_hz"), "{msg}");
+    apply_set(&mut cfg, "k1_per_s=500").expect("valid edit");
+    let ControllerConfig::Dcarc(g) = &cfg.controller else {
+        panic!("still dcarc")
+    };
+    assert_eq!(g.k1_per_s, 500.0);
+    apply_set(&mut cfg, "rig.cogging.pitch_m=0.03").expect("adds cogging");
+    assert!(cfg.rig.effect("cogging").is_some());
+    apply_set(&mut cfg, "rig.cogging=off").expect("removes cogging");
+    assert!(cfg.rig.effect("cogging").is_none());
+    apply_set(&mut cfg, "controller.gamma=[1,2,3,4]").expect("array edit");
+}
+
+#[test]
+fn a_diverging_run_stops_with_a_message() {
+    // Positive feedback: the carriage runs away and the run stops at the travel limit.
+    let mut cfg = config_for("paper-high-speed", "pid").expect("preset");
+    cfg.controller = ControllerConfig::Pid(PidGains {
+        kp_v_per_m: 0.0,
+        kd_v_s_per_m: 0.0,
+        ki_v_per_m_s: 0.0,
+        ..PidGains::default()
+    });
+    cfg.rig
+        .effects
+        .push(arclab::plant::Effect::Offset { offset_v: 2.0 });
+    let mut sim = Simulation::new(cfg).expect("valid");
+    let err = sim.run().err().expect("runs away");
+    let Error::Diverged { t_s, reason } = &err else {
+        panic!("{err}")
+    };
+    assert!(*t_s > 0.0 && reason.contains("travel"), "{err}");
+    assert!(sim.trace().len() > 0, "samples up to the stop are kept");
+    assert!(sim.advance(10).is_err(), "a stopped run stays stopped");
+}

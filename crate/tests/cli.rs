@@ -1,0 +1,98 @@
+//! The `arclab` command line: presets, simulate --json with the paper's figures beside
+//! ours, CSV output, and clear errors for bad names and values.
+
+use std::process::Command;
+
+fn arclab(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_arclab"))
+        .args(args)
+        .output()
+        .expect("runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn presets_lists_the_papers_runs() {
+    let (code, out, _) = arclab(&["presets"]);
+    assert_eq!(code, 0);
+    for p in arclab::presets::PRESET_NAMES {
+        assert!(out.contains(p), "{p} missing from:\n{out}");
+    }
+}
+
+#[test]
+fn simulate_json_has_our_figures_and_the_papers() {
+    let (code, out, err) = arclab(&[
+        "simulate",
+        "--preset",
+        "paper-high-speed",
+        "--controller",
+        "dcarc",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
+    for key in [
+        "max_error_m",
+        "constant_velocity_error_m",
+        "settled_error_m",
+        "rms_error_m",
+    ] {
+        assert!(
+            v[key].as_f64().is_some_and(|x| x > 0.0 && x < 1e-3),
+            "{key}: {}",
+            v[key]
+        );
+        assert!(
+            v["paper"][key].as_f64().is_some() || key == "rms_error_m",
+            "paper {key}"
+        );
+    }
+    assert_eq!(v["paper"]["max_error_m"].as_f64(), Some(20e-6));
+}
+
+#[test]
+fn simulate_writes_a_csv_measurement() {
+    let path = std::env::temp_dir().join(format!("arclab-cli-{}.csv", std::process::id()));
+    let p = path.to_string_lossy().to_string();
+    let (code, _, err) = arclab(&[
+        "simulate",
+        "--preset",
+        "paper-high-speed",
+        "--controller",
+        "pid",
+        "--set",
+        "duration_s=0.1",
+        "--out",
+        &p,
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let text = std::fs::read_to_string(&path).expect("written");
+    let _ = std::fs::remove_file(&path);
+    let header = text.lines().find(|l| !l.starts_with('#')).expect("header");
+    assert!(header.starts_with("t,u,x,"), "{header}");
+    let rows = text.lines().filter(|l| !l.starts_with('#')).count() - 1;
+    assert_eq!(rows, 501);
+}
+
+#[test]
+fn bad_names_and_values_are_explained() {
+    let (code, _, err) = arclab(&["simulate", "--preset", "nope"]);
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("unknown preset \"nope\"") && err.contains("paper-high-speed"),
+        "{err}"
+    );
+    let (code, _, err) = arclab(&["simulate", "--controller", "lqr"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("dcarc") && err.contains("pid-ff"), "{err}");
+    let (code, _, err) = arclab(&["simulate", "--set", "sensor.sample_rate_hz=0"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("sensor.sample_rate_hz"), "{err}");
+    let (code, _, err) = arclab(&["simulate", "--set", "controller.k1_per_s=NaN"]);
+    assert_eq!(code, 2, "{err}");
+}
