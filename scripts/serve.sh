@@ -2,6 +2,8 @@
 # Builds the page and serves web/ on localhost (PORT, default 8080).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+export PATH="$HOME/.cargo/bin:$PATH"
+bash scripts/setup.sh --no-browser
 bash scripts/build-web.sh
 port="${PORT:-8080}"
 echo

@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # Installs what the build and the tests need, only where it is missing:
 # the wasm32 target, wasm-bindgen-cli 0.2.130 (must match the crate's pin), wasm-pack,
-# Debian chromium + chromium-driver.
+# Debian chromium + chromium-driver and the end-to-end test's npm packages (both
+# skipped with --no-browser).
 set -euo pipefail
+browser=1
+[ "${1:-}" = "--no-browser" ] && browser=0
 export PATH="$HOME/.cargo/bin:$PATH"
 
 if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
@@ -14,7 +17,12 @@ fi
 if ! command -v wasm-pack >/dev/null 2>&1; then
   cargo install wasm-pack
 fi
-if ! command -v chromium >/dev/null 2>&1 || ! command -v chromedriver >/dev/null 2>&1; then
+if [ "$browser" = 1 ] && { ! command -v chromium >/dev/null 2>&1 || ! command -v chromedriver >/dev/null 2>&1; }; then
   apt-get update
   DEBIAN_FRONTEND=noninteractive apt-get install -y chromium chromium-driver
+fi
+
+# The end-to-end test's npm packages, exactly as pinned by tests/package-lock.json.
+if [ "$browser" = 1 ] && [ ! -d "$(dirname "$0")/../tests/node_modules/playwright-core" ]; then
+  ( cd "$(dirname "$0")/../tests" && npm ci --no-audit --no-fund )
 fi

@@ -14,6 +14,24 @@ pub fn exp(x: f64) -> f64 {
     libm::exp(x)
 }
 
+/// `e^(-x)` for `x >= 0`, for the friction laws evaluated in every plant sub-step.
+///
+/// Beyond `x = 40` it returns exactly 0 (`e^-x < 4.3e-18`, below the rounding of any
+/// sum it enters: sliding fast). Below `x = 1e-4` it uses the cubic Taylor polynomial,
+/// whose truncation error `x^4/24 < 5e-18` is below half an ulp (at rest and in
+/// presliding, where the stage spends most of a run). Only basic arithmetic and
+/// `libm`, so every target gives the same bits.
+#[inline]
+pub fn exp_neg(x: f64) -> f64 {
+    if x > 40.0 {
+        0.0
+    } else if x < 1e-4 {
+        1.0 - x * (1.0 - x * (0.5 - x * (1.0 / 6.0)))
+    } else {
+        libm::exp(-x)
+    }
+}
+
 /// `tanh(x)`, identical on every target.
 #[inline]
 pub fn tanh(x: f64) -> f64 {
@@ -164,6 +182,21 @@ mod tests {
             }
             assert!(shape.eval(1.0) > 0.99);
         }
+    }
+
+    #[test]
+    fn exp_neg_matches_exp_to_rounding() {
+        let mut x = 1e-12;
+        while x < 60.0 {
+            let want = libm::exp(-x);
+            let got = exp_neg(x);
+            assert!(
+                (got - want).abs() <= 4.0 * f64::EPSILON * want + 5e-18,
+                "x = {x}: {got} vs {want}"
+            );
+            x *= 1.07;
+        }
+        assert_eq!(exp_neg(0.0), 1.0);
     }
 
     #[test]

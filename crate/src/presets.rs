@@ -53,14 +53,14 @@ const HIGH: Reported = Reported {
     max_error_m: 20e-6,
     constant_velocity_error_m: 5e-6,
     settled_error_m: 0.5e-6,
-    note: "at stop <= 0.5 um; at constant 2 m/s <= 5 um; max over the motion mostly <= 20 um",
+    note: "at a stop ≤ 0.5 µm; at constant 2 m/s ≤ 5 µm; max over the motion mostly ≤ 20 µm",
 };
 
 const LOW: Reported = Reported {
     max_error_m: 2e-6,
     constant_velocity_error_m: 0.2e-6,
     settled_error_m: 0.1e-6,
-    note: "at stop mostly <= 0.1 um; at constant speed <= 0.2 um; max <= 2 um",
+    note: "at a stop mostly ≤ 0.1 µm; at constant speed ≤ 0.2 µm; max ≤ 2 µm",
 };
 
 fn low_speed(vmax_mps: f64, amax_mps2: f64, distance_m: f64) -> TrajectoryConfig {
@@ -86,7 +86,7 @@ pub fn preset(name: &str) -> Result<Preset> {
     let p = match name {
         "paper-high-speed" => Preset {
             name: "paper-high-speed",
-            description: "0.4 m back and forth at 2 m/s, 45 m/s^2; 0.5 um encoder",
+            description: "0.4 m back and forth at 2 m/s, 45 m/s²; 0.5 µm encoder",
             trajectory: TrajectoryConfig::Trapezoid {
                 start_m: -0.2,
                 distance_m: 0.4,
@@ -104,7 +104,7 @@ pub fn preset(name: &str) -> Result<Preset> {
         },
         "paper-low-speed-1" => Preset {
             name: "paper-low-speed-1",
-            description: "0.1 m at 0.02 m/s, 0.5 m/s^2; 20 nm laser",
+            description: "0.1 m back and forth at 0.02 m/s, 0.5 m/s²; 20 nm laser",
             trajectory: low_speed(0.02, 0.5, 0.1),
             sensor: SensorConfig::laser(),
             metrics: settle,
@@ -112,7 +112,7 @@ pub fn preset(name: &str) -> Result<Preset> {
         },
         "paper-low-speed-2" => Preset {
             name: "paper-low-speed-2",
-            description: "0.01 m at 0.002 m/s, 0.05 m/s^2; 20 nm laser",
+            description: "10 mm back and forth at 2 mm/s, 50 mm/s²; 20 nm laser",
             trajectory: low_speed(0.002, 0.05, 0.01),
             sensor: SensorConfig::laser(),
             metrics: settle,
@@ -120,7 +120,7 @@ pub fn preset(name: &str) -> Result<Preset> {
         },
         "paper-low-speed-3" => Preset {
             name: "paper-low-speed-3",
-            description: "1 mm at 0.2 mm/s, 5 mm/s^2; 20 nm laser",
+            description: "1 mm back and forth at 0.2 mm/s, 5 mm/s²; 20 nm laser",
             trajectory: low_speed(0.0002, 0.005, 0.001),
             sensor: SensorConfig::laser(),
             metrics: settle,
@@ -128,7 +128,8 @@ pub fn preset(name: &str) -> Result<Preset> {
         },
         "paper-low-speed-3-avg4" => Preset {
             name: "paper-low-speed-3-avg4",
-            description: "1 mm at 0.2 mm/s, 5 mm/s^2; 20 nm laser, velocity averaged over 4 differences",
+            description:
+                "1 mm back and forth at 0.2 mm/s, 5 mm/s²; 20 nm laser, velocity averaged over 4 differences",
             trajectory: low_speed(0.0002, 0.005, 0.001),
             sensor: SensorConfig {
                 velocity_average: 4,

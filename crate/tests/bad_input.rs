@@ -76,8 +76,7 @@ fn unknown_names_list_the_choices() {
     };
     assert!(valid.iter().any(|v| v == "paper-low-speed-3-avg4"));
     let msg = config_for("paper-high-speed", "fuzzy")
-        .err()
-        .expect("unknown controller")
+        .expect_err("unknown controller")
         .to_string();
     assert!(msg.contains("fuzzy") && msg.contains("arc-lugre"), "{msg}");
 }
@@ -86,21 +85,18 @@ fn unknown_names_list_the_choices() {
 fn set_rejects_unknown_keys_and_bad_values() {
     let mut cfg = config_for("paper-high-speed", "dcarc").expect("preset");
     let msg = apply_set(&mut cfg, "controller.k2_per_s=3")
-        .err()
-        .expect("unknown key")
+        .expect_err("unknown key")
         .to_string();
     assert!(
         msg.contains("k2_per_s") && msg.contains("k1_per_s"),
         "lists valid keys: {msg}"
     );
     let msg = apply_set(&mut cfg, "k1_per_s=fast")
-        .err()
-        .expect("not a number")
+        .expect_err("not a number")
         .to_string();
     assert!(msg.contains("k1_per_s"), "{msg}");
     let msg = apply_set(&mut cfg, "sensor.sample_rate_hz=-1")
-        .err()
-        .expect("negative rate")
+        .expect_err("negative rate")
         .to_string();
     assert!(msg.contains("sensor.sample_rate_hz"), "{msg}");
     apply_set(&mut cfg, "k1_per_s=500").expect("valid edit");
@@ -129,11 +125,11 @@ fn a_diverging_run_stops_with_a_message() {
         .effects
         .push(arclab::plant::Effect::Offset { offset_v: 2.0 });
     let mut sim = Simulation::new(cfg).expect("valid");
-    let err = sim.run().err().expect("runs away");
+    let err = sim.run().expect_err("runs away");
     let Error::Diverged { t_s, reason } = &err else {
         panic!("{err}")
     };
     assert!(*t_s > 0.0 && reason.contains("travel"), "{err}");
-    assert!(sim.trace().len() > 0, "samples up to the stop are kept");
+    assert!(!sim.trace().is_empty(), "samples up to the stop are kept");
     assert!(sim.advance(10).is_err(), "a stopped run stays stopped");
 }

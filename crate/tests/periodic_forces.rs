@@ -12,6 +12,7 @@ fn force(e: &Effect, x_m: f64, u_v: f64) -> f64 {
         v_mps: 0.3,
         u_v,
         h_s: 1e-5,
+        inv_h: 1e5,
     };
     e.force_v(&mut st, &inp, 0.0)
 }
@@ -87,10 +88,13 @@ fn offset_is_constant_and_friction_opposes_motion() {
                 v_mps: v,
                 u_v: 0.0,
                 h_s: 1e-5,
+                inv_h: 1e5,
             };
             let f = e.force_v(&mut st, &inp, 0.0);
+            // The Stribeck excess has decayed to nothing at 1 m/s (vs = 2.2 mm/s).
+            let vanished = e.name() == "stribeck" && v.abs() > 0.1;
             assert!(
-                f * v < 0.0,
+                f * v < 0.0 || (vanished && f == 0.0),
                 "{} at v = {v}: force {f} must oppose motion",
                 e.name()
             );

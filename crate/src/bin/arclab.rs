@@ -140,7 +140,7 @@ fn simulate(a: &Args) -> Result<(), Error> {
         );
     } else {
         println!("{} / {} ({} samples)", a.preset, cfg.controller.name(), m.samples);
-        println!("{:<28} {:>12} {:>12}", "figure", "simulated um", "paper um");
+        println!("{:<28} {:>12} {:>12}", "figure", "simulated µm", "paper µm");
         let rows = [
             (
                 "max |e| over the motion",
@@ -152,6 +152,7 @@ fn simulate(a: &Args) -> Result<(), Error> {
                 m.constant_velocity_error_m,
                 Some(p.reported.constant_velocity_error_m),
             ),
+            ("  incl. its start transient", m.constant_velocity_full_error_m, None),
             (
                 "max |e| settled at stop",
                 m.settled_error_m,

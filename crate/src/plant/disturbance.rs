@@ -96,7 +96,7 @@ impl NoiseSource {
     }
 
     /// Advances by one sample and returns the new value [V].
-    pub fn next(&mut self) -> f64 {
+    pub fn sample(&mut self) -> f64 {
         if self.gain == 0.0 {
             self.value = 0.0;
             return 0.0;

@@ -8,7 +8,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::disturbance::Disturbance;
-use super::lugre::LuGre;
+use super::lugre::{LuGre, LuGreInverse};
 use crate::error::{check_finite, check_non_negative, check_positive, Error, Result};
 use crate::math::{sin, SignShape};
 
@@ -126,6 +126,8 @@ pub enum EffectState {
     Bristle {
         /// Deflection [m].
         z_m: f64,
+        /// Reciprocals of the model's parameters.
+        inverse: LuGreInverse,
     },
 }
 
@@ -142,6 +144,8 @@ pub struct ForceInput {
     pub u_v: f64,
     /// Sub-step length [s].
     pub h_s: f64,
+    /// `1/h_s` [1/s].
+    pub inv_h: f64,
 }
 
 fn periodic(harmonics: &[Harmonic], pitch_m: f64, x_m: f64) -> f64 {
@@ -299,7 +303,10 @@ impl Effect {
     /// The state this effect starts a simulation with.
     pub fn initial_state(&self) -> EffectState {
         match self {
-            Effect::Lugre(_) => EffectState::Bristle { z_m: 0.0 },
+            Effect::Lugre(l) => EffectState::Bristle {
+                z_m: 0.0,
+                inverse: l.inverse(),
+            },
             _ => EffectState::None,
         }
     }
@@ -326,15 +333,14 @@ impl Effect {
                 alpha1_v,
                 vs_mps,
                 shape,
-            } => -alpha1_v * crate::math::exp(-(v / vs_mps).abs()) * shape.eval(v),
+            } => -alpha1_v * crate::math::exp_neg((v / vs_mps).abs()) * shape.eval(v),
             Effect::Lugre(l) => {
-                let EffectState::Bristle { z_m } = state else {
+                let EffectState::Bristle { z_m, inverse } = state else {
                     return 0.0;
                 };
-                let z0 = *z_m;
-                let z1 = l.step_z(z0, v, inp.h_s);
+                let (z1, f) = l.substep(*z_m, v, inp.h_s, inp.inv_h, inverse);
                 *z_m = z1;
-                -l.force_over_step(z0, z1, v, inp.h_s)
+                -f
             }
             Effect::Asymmetry { delta_v, shape } => -delta_v * shape.eval(v).abs(),
             Effect::Cogging { pitch_m, harmonics } => periodic(harmonics, *pitch_m, inp.x_m),

@@ -19,7 +19,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{check_non_negative, check_positive, Result};
-use crate::math::exp;
+use crate::math::exp_neg;
 
 /// Shape of the Stribeck curve `g(v)`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -36,10 +36,15 @@ impl StribeckForm {
     /// The Stribeck decay factor at velocity `v` for Stribeck velocity `vs` (in (0, 1]).
     #[inline]
     pub fn decay(self, v_mps: f64, vs_mps: f64) -> f64 {
-        let r = v_mps / vs_mps;
+        self.decay_ratio(v_mps / vs_mps)
+    }
+
+    /// The Stribeck decay factor for the velocity ratio `r = v/vs`.
+    #[inline]
+    pub fn decay_ratio(self, r: f64) -> f64 {
         match self {
-            StribeckForm::Exponential => exp(-r.abs()),
-            StribeckForm::Gaussian => exp(-r * r),
+            StribeckForm::Exponential => exp_neg(r.abs()),
+            StribeckForm::Gaussian => exp_neg(r * r),
         }
     }
 }
@@ -56,6 +61,17 @@ pub enum BristleDamping {
         /// Velocity scale of the damping [m/s], of the order of `vs`.
         vd_mps: f64,
     },
+}
+
+/// Reciprocals of LuGre parameters (see [`LuGre::inverse`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LuGreInverse {
+    /// `1/vs` [s/m].
+    pub inv_vs: f64,
+    /// `1/vd` [s/m] (0 for constant damping).
+    pub inv_vd: f64,
+    /// `1/sigma0` [m/V].
+    pub inv_sigma0: f64,
 }
 
 /// Parameters of the LuGre model. Forces are in volts (normalised by the force gain).
@@ -132,7 +148,7 @@ impl LuGre {
             BristleDamping::Constant => self.sigma1_v_s_per_m,
             BristleDamping::VelocityDependent { vd_mps } => {
                 let r = v_mps / vd_mps;
-                self.sigma1_v_s_per_m * exp(-r * r)
+                self.sigma1_v_s_per_m * exp_neg(r * r)
             }
         }
     }
@@ -164,7 +180,7 @@ impl LuGre {
         let g = self.g(v_mps);
         let a = self.sigma0_v_per_m * v_mps.abs() / g;
         let z_ss = crate::math::sign(v_mps) * g / self.sigma0_v_per_m;
-        z_ss + (z_m - z_ss) * exp(-a * h_s)
+        z_ss + (z_m - z_ss) * exp_neg(a * h_s)
     }
 
     /// Friction force [V] over a step in which the bristle moved from `z0` to `z1` in
@@ -173,6 +189,44 @@ impl LuGre {
     #[inline]
     pub fn force_over_step(&self, z0_m: f64, z1_m: f64, v_mps: f64, h_s: f64) -> f64 {
         self.sigma0_v_per_m * z1_m + self.sigma1(v_mps) * (z1_m - z0_m) / h_s + self.alpha2_v_s_per_m * v_mps
+    }
+
+    /// Reciprocals of the parameters, computed once per run so the sub-step needs a
+    /// single division.
+    pub fn inverse(&self) -> LuGreInverse {
+        LuGreInverse {
+            inv_vs: 1.0 / self.vs_mps,
+            inv_vd: match self.damping {
+                BristleDamping::Constant => 0.0,
+                BristleDamping::VelocityDependent { vd_mps } => 1.0 / vd_mps,
+            },
+            inv_sigma0: 1.0 / self.sigma0_v_per_m,
+        }
+    }
+
+    /// One plant sub-step: the exact bristle update over `h` with `v` held, and the
+    /// friction force over the step (as [`LuGre::step_z`] then
+    /// [`LuGre::force_over_step`], with the divisions replaced by reciprocals).
+    /// Returns `(z(t+h) [m], f [V])`.
+    #[inline]
+    pub fn substep(&self, z0_m: f64, v_mps: f64, h_s: f64, inv_h: f64, k: &LuGreInverse) -> (f64, f64) {
+        let g = self.alpha0_v + self.alpha1_v * self.stribeck.decay_ratio(v_mps * k.inv_vs);
+        let z1 = if v_mps == 0.0 {
+            z0_m
+        } else {
+            let a = self.sigma0_v_per_m * v_mps.abs() / g;
+            let z_ss = crate::math::sign(v_mps) * g * k.inv_sigma0;
+            z_ss + (z0_m - z_ss) * exp_neg(a * h_s)
+        };
+        let s1 = match self.damping {
+            BristleDamping::Constant => self.sigma1_v_s_per_m,
+            BristleDamping::VelocityDependent { .. } => {
+                let r = v_mps * k.inv_vd;
+                self.sigma1_v_s_per_m * exp_neg(r * r)
+            }
+        };
+        let f = self.sigma0_v_per_m * z1 + s1 * (z1 - z0_m) * inv_h + self.alpha2_v_s_per_m * v_mps;
+        (z1, f)
     }
 
     /// Instantaneous friction force [V] `sigma0 z + sigma1(v) z' + alpha2 v`.

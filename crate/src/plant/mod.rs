@@ -13,7 +13,7 @@ mod lugre;
 
 pub use disturbance::{Disturbance, NoiseSource};
 pub use effect::{Effect, EffectState, ForceInput, Harmonic, EFFECT_NAMES};
-pub use lugre::{BristleDamping, LuGre, StribeckForm};
+pub use lugre::{BristleDamping, LuGre, LuGreInverse, StribeckForm};
 
 use serde::{Deserialize, Serialize};
 
@@ -193,7 +193,7 @@ impl Plant {
         self.states
             .iter()
             .find_map(|s| match s {
-                EffectState::Bristle { z_m } => Some(*z_m),
+                EffectState::Bristle { z_m, .. } => Some(*z_m),
                 EffectState::None => None,
             })
             .unwrap_or(0.0)
@@ -217,38 +217,41 @@ impl Plant {
     pub fn advance(&mut self, u_cmd_v: f64, t0_s: f64, dt_s: f64, substeps: usize) -> Result<()> {
         let n = substeps.max(1);
         let h = dt_s / n as f64;
-        self.state.t_s = t0_s;
         let u_cmd = self.saturate(u_cmd_v);
         for (noise, value) in self.noises.iter_mut().zip(self.noise_values.iter_mut()) {
             if let Some(src) = noise {
-                *value = src.next();
+                *value = src.sample();
             }
         }
         let lag = self.rig.current_lag_s.map(|tau| 1.0 - crate::math::exp(-h / tau));
         let m0 = self.rig.mass_v_s2_per_m;
+        let inv_h = 1.0 / h;
+        let (mut mass_now, mut inv_mass) = (m0, 1.0 / m0);
+        // Locals in the hot loop; written back once per sample.
+        let (mut x, mut v, mut a) = (self.state.x_m, self.state.v_mps, self.state.a_mps2);
+        let mut u_app = self.u_applied_v;
+        let (mut friction, mut dist) = (0.0, 0.0);
+        let states = &mut self.states;
+        let effects = &self.rig.effects;
+        let noise_values = &self.noise_values;
         for i in 0..n {
-            let s = self.state;
             let t_s = t0_s + i as f64 * h;
-            self.u_applied_v = match lag {
-                Some(k) => self.u_applied_v + k * (u_cmd - self.u_applied_v),
+            u_app = match lag {
+                Some(k) => u_app + k * (u_cmd - u_app),
                 None => u_cmd,
             };
             let inp = ForceInput {
                 t_s,
-                x_m: s.x_m,
-                v_mps: s.v_mps,
-                u_v: self.u_applied_v,
+                x_m: x,
+                v_mps: v,
+                u_v: u_app,
                 h_s: h,
+                inv_h,
             };
             let mut mass = m0;
-            let (mut friction, mut dist) = (0.0, 0.0);
-            for ((e, st), nv) in self
-                .rig
-                .effects
-                .iter()
-                .zip(self.states.iter_mut())
-                .zip(self.noise_values.iter())
-            {
+            friction = 0.0;
+            dist = 0.0;
+            for ((e, st), nv) in effects.iter().zip(states.iter_mut()).zip(noise_values.iter()) {
                 let f = e.force_v(st, &inp, *nv);
                 if e.is_friction() {
                     friction -= f;
@@ -257,24 +260,29 @@ impl Plant {
                 }
                 mass += e.extra_mass(t_s, m0);
             }
-            let a = (self.u_applied_v - friction + dist) / mass;
-            let v = s.v_mps + h * a;
+            if mass != mass_now {
+                mass_now = mass;
+                inv_mass = 1.0 / mass;
+            }
+            a = (u_app - friction + dist) * inv_mass;
+            let v_next = v + h * a;
             // Trapezoidal position update: exact for the acceleration held over the
             // sub-step, so the position has no O(h) lead during long accelerations.
-            let x = s.x_m + 0.5 * h * (s.v_mps + v);
-            self.state = PlantState {
-                t_s: t_s + h,
-                x_m: x,
-                v_mps: v,
-                a_mps2: a,
-            };
-            self.forces = ForceBreakdown {
-                u_applied_v: self.u_applied_v,
-                friction_v: friction,
-                disturbance_v: dist,
-            };
+            x += 0.5 * h * (v + v_next);
+            v = v_next;
         }
-        self.state.t_s = t0_s + dt_s;
+        self.u_applied_v = u_app;
+        self.state = PlantState {
+            t_s: t0_s + dt_s,
+            x_m: x,
+            v_mps: v,
+            a_mps2: a,
+        };
+        self.forces = ForceBreakdown {
+            u_applied_v: u_app,
+            friction_v: friction,
+            disturbance_v: dist,
+        };
         let st = self.state;
         if !(st.x_m.is_finite() && st.v_mps.is_finite()) {
             return Err(Error::Diverged {

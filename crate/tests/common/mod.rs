@@ -65,7 +65,7 @@ pub fn compare(a: &Golden, b: &Golden, rel: f64) -> Result<(), String> {
         let scale = a.rows.iter().map(|r| r[j].abs()).fold(0.0, f64::max).max(1e-300);
         for (k, (ra, rb)) in a.rows.iter().zip(&b.rows).enumerate() {
             let d = (ra[j] - rb[j]).abs() / scale;
-            if !(d <= rel) {
+            if d.is_nan() || d > rel {
                 return Err(format!(
                     "{} / {}: column {name}, row {k} (t = {}): {} vs {} (relative {d:e})",
                     a.preset, a.controller, ra[0], ra[j], rb[j]
@@ -74,7 +74,7 @@ pub fn compare(a: &Golden, b: &Golden, rel: f64) -> Result<(), String> {
         }
     }
     let d = (a.rms_error_m - b.rms_error_m).abs() / a.rms_error_m.abs().max(1e-300);
-    if !(d <= rel) {
+    if d.is_nan() || d > rel {
         return Err(format!("rms error {} vs {}", a.rms_error_m, b.rms_error_m));
     }
     Ok(())
