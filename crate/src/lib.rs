@@ -39,6 +39,8 @@
 //! - [`metrics`]: the paper's figures; [`presets`]: the paper's runs;
 //! - [`settings`]: `key=value` edits of a configuration.
 
+#![warn(missing_docs)]
+
 pub mod control;
 pub mod data;
 pub mod error;

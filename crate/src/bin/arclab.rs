@@ -152,7 +152,11 @@ fn simulate(a: &Args) -> Result<(), Error> {
                 m.constant_velocity_error_m,
                 Some(p.reported.constant_velocity_error_m),
             ),
-            ("  incl. its start transient", m.constant_velocity_full_error_m, None),
+            (
+                "  incl. its start transient",
+                m.constant_velocity_full_error_m,
+                None,
+            ),
             (
                 "max |e| settled at stop",
                 m.settled_error_m,
