@@ -58,12 +58,7 @@ pub fn write_trace_csv<W: Write>(trace: &Trace, comments: &[String], mut out: W)
             }
             let _ = write!(line, "{v:e}");
         }
-        for col in trace
-            .terms
-            .iter()
-            .take(trace.term_names.len())
-            .chain(trace.estimates.iter())
-        {
+        for col in trace.terms.iter().take(trace.term_names.len()).chain(trace.estimates.iter()) {
             let _ = write!(line, ",{:e}", col[k]);
         }
         writeln!(out, "{line}").map_err(io)?;

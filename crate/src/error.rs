@@ -45,10 +45,7 @@ pub enum Error {
 impl Error {
     /// Shorthand for [`Error::InvalidValue`].
     pub fn invalid(field: impl Into<String>, reason: impl Into<String>) -> Self {
-        Error::InvalidValue {
-            field: field.into(),
-            reason: reason.into(),
-        }
+        Error::InvalidValue { field: field.into(), reason: reason.into() }
     }
 
     /// Shorthand for [`Error::UnknownName`].
@@ -62,10 +59,7 @@ impl Error {
 
     /// Shorthand for [`Error::Parse`].
     pub fn parse(location: impl Into<String>, reason: impl Into<String>) -> Self {
-        Error::Parse {
-            location: location.into(),
-            reason: reason.into(),
-        }
+        Error::Parse { location: location.into(), reason: reason.into() }
     }
 }
 
@@ -73,11 +67,9 @@ impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Error::InvalidValue { field, reason } => write!(f, "invalid value for {field}: {reason}"),
-            Error::UnknownName { kind, given, valid } => write!(
-                f,
-                "unknown {kind} \"{given}\"; valid choices: {}",
-                valid.join(", ")
-            ),
+            Error::UnknownName { kind, given, valid } => {
+                write!(f, "unknown {kind} \"{given}\"; valid choices: {}", valid.join(", "))
+            }
             Error::Diverged { t_s, reason } => {
                 write!(f, "simulation stopped at t = {t_s:.6} s: {reason}")
             }
@@ -100,10 +92,7 @@ pub fn check_finite(field: &str, value: f64) -> Result<f64> {
     if value.is_finite() {
         Ok(value)
     } else {
-        Err(Error::invalid(
-            field,
-            format!("must be a finite number, got {value}"),
-        ))
+        Err(Error::invalid(field, format!("must be a finite number, got {value}")))
     }
 }
 

@@ -130,10 +130,7 @@ pub struct Rng {
 impl Rng {
     /// A generator started from `seed`.
     pub fn new(seed: u64) -> Self {
-        Rng {
-            state: seed ^ 0x9E37_79B9_7F4A_7C15,
-            spare: None,
-        }
+        Rng { state: seed ^ 0x9E37_79B9_7F4A_7C15, spare: None }
     }
 
     /// Next raw 64-bit value.
@@ -171,10 +168,7 @@ mod tests {
 
     #[test]
     fn sign_shapes_are_odd_and_bounded() {
-        for shape in [
-            SignShape::Tanh { eps_mps: 1e-3 },
-            SignShape::Atan { eps_mps: 1e-3 },
-        ] {
+        for shape in [SignShape::Tanh { eps_mps: 1e-3 }, SignShape::Atan { eps_mps: 1e-3 }] {
             for v in [-1.0, -1e-3, 0.0, 2e-4, 5.0] {
                 let s = shape.eval(v);
                 assert!(s.abs() < 1.0 + 1e-15);
@@ -190,10 +184,7 @@ mod tests {
         while x < 60.0 {
             let want = libm::exp(-x);
             let got = exp_neg(x);
-            assert!(
-                (got - want).abs() <= 4.0 * f64::EPSILON * want + 5e-18,
-                "x = {x}: {got} vs {want}"
-            );
+            assert!((got - want).abs() <= 4.0 * f64::EPSILON * want + 5e-18, "x = {x}: {got} vs {want}");
             x *= 1.07;
         }
         assert_eq!(exp_neg(0.0), 1.0);

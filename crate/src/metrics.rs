@@ -37,10 +37,7 @@ fn default_cruise_transient() -> f64 {
 
 impl Default for MetricsConfig {
     fn default() -> Self {
-        MetricsConfig {
-            settle_time_s: 0.1,
-            cruise_transient_s: default_cruise_transient(),
-        }
+        MetricsConfig { settle_time_s: 0.1, cruise_transient_s: default_cruise_transient() }
     }
 }
 

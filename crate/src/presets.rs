@@ -79,10 +79,7 @@ fn low_speed(vmax_mps: f64, amax_mps2: f64, distance_m: f64) -> TrajectoryConfig
 /// # Errors
 /// When `name` is not one of [`PRESET_NAMES`]; the error lists them.
 pub fn preset(name: &str) -> Result<Preset> {
-    let settle = MetricsConfig {
-        settle_time_s: 0.2,
-        cruise_transient_s: 0.2,
-    };
+    let settle = MetricsConfig { settle_time_s: 0.2, cruise_transient_s: 0.2 };
     let p = match name {
         "paper-high-speed" => Preset {
             name: "paper-high-speed",
@@ -96,10 +93,7 @@ pub fn preset(name: &str) -> Result<Preset> {
                 cycles: 2,
             },
             sensor: SensorConfig::encoder(),
-            metrics: MetricsConfig {
-                settle_time_s: 0.1,
-                cruise_transient_s: 0.02,
-            },
+            metrics: MetricsConfig { settle_time_s: 0.1, cruise_transient_s: 0.02 },
             reported: HIGH,
         },
         "paper-low-speed-1" => Preset {
@@ -131,10 +125,7 @@ pub fn preset(name: &str) -> Result<Preset> {
             description:
                 "1 mm back and forth at 0.2 mm/s, 5 mm/s²; 20 nm laser, velocity averaged over 4 differences",
             trajectory: low_speed(0.0002, 0.005, 0.001),
-            sensor: SensorConfig {
-                velocity_average: 4,
-                ..SensorConfig::laser()
-            },
+            sensor: SensorConfig { velocity_average: 4, ..SensorConfig::laser() },
             metrics: settle,
             reported: LOW,
         },

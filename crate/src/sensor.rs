@@ -57,10 +57,7 @@ impl SensorConfig {
 
     /// The paper's 20 nm laser interferometer at 5 kHz, raw backward difference.
     pub fn laser() -> Self {
-        SensorConfig {
-            resolution_m: LASER_RESOLUTION_M,
-            ..SensorConfig::encoder()
-        }
+        SensorConfig { resolution_m: LASER_RESOLUTION_M, ..SensorConfig::encoder() }
     }
 
     /// Sample period [s].
@@ -80,10 +77,7 @@ impl SensorConfig {
         if !(1..=MAX_VELOCITY_AVERAGE).contains(&self.velocity_average) {
             return Err(Error::invalid(
                 "sensor.velocity_average",
-                format!(
-                    "must be between 1 and {MAX_VELOCITY_AVERAGE}, got {}",
-                    self.velocity_average
-                ),
+                format!("must be between 1 and {MAX_VELOCITY_AVERAGE}, got {}", self.velocity_average),
             ));
         }
         Ok(())
@@ -149,12 +143,7 @@ impl Sensor {
     /// When the configuration is invalid.
     pub fn new(cfg: SensorConfig, x0_m: f64) -> Result<Self> {
         cfg.validate()?;
-        let mut s = Sensor {
-            cfg,
-            rng: Rng::new(cfg.noise_seed),
-            history: Vec::new(),
-            head: 0,
-        };
+        let mut s = Sensor { cfg, rng: Rng::new(cfg.noise_seed), history: Vec::new(), head: 0 };
         let x0 = s.read_position(x0_m);
         s.history = vec![x0; cfg.velocity_average + 1];
         Ok(s)
@@ -184,12 +173,7 @@ impl Sensor {
         let oldest = self.history[(self.head + 1) % n];
         let window = (n - 1) as f64;
         let v = (x - oldest) * self.cfg.sample_rate_hz / window;
-        Measurement {
-            t_s,
-            x_m: x,
-            v_mps: v,
-            e_rate_mps: 0.0,
-        }
+        Measurement { t_s, x_m: x, v_mps: v, e_rate_mps: 0.0 }
     }
 }
 
@@ -217,11 +201,7 @@ mod tests {
     #[test]
     fn averaged_velocity_of_a_ramp_is_exact() {
         for n in [1, 4] {
-            let cfg = SensorConfig {
-                resolution_m: 0.0,
-                velocity_average: n,
-                ..SensorConfig::encoder()
-            };
+            let cfg = SensorConfig { resolution_m: 0.0, velocity_average: n, ..SensorConfig::encoder() };
             let mut s = Sensor::new(cfg, 0.0).expect("valid");
             let ts = cfg.sample_period_s();
             let mut last = Measurement::default();
@@ -235,10 +215,7 @@ mod tests {
     #[test]
     fn bad_sample_rate_is_named() {
         for rate in [0.0, -5.0, f64::NAN] {
-            let cfg = SensorConfig {
-                sample_rate_hz: rate,
-                ..SensorConfig::encoder()
-            };
+            let cfg = SensorConfig { sample_rate_hz: rate, ..SensorConfig::encoder() };
             let err = Sensor::new(cfg, 0.0).expect_err("invalid rate");
             assert!(err.to_string().contains("sensor.sample_rate_hz"), "{err}");
         }

@@ -13,15 +13,8 @@ use crate::error::{Error, Result};
 use crate::plant::{Effect, EFFECT_NAMES};
 use crate::sim::SimConfig;
 
-const TOP_LEVEL: &[&str] = &[
-    "rig",
-    "sensor",
-    "trajectory",
-    "controller",
-    "substeps",
-    "duration_s",
-    "metrics",
-];
+const TOP_LEVEL: &[&str] =
+    &["rig", "sensor", "trajectory", "controller", "substeps", "duration_s", "metrics"];
 
 /// Applies one `key=value` edit to `config`, then re-checks it.
 ///
@@ -30,10 +23,7 @@ const TOP_LEVEL: &[&str] = &[
 /// type, or a configuration that no longer validates.
 pub fn apply_set(config: &mut SimConfig, assignment: &str) -> Result<()> {
     let Some((key, raw)) = assignment.split_once('=') else {
-        return Err(Error::parse(
-            "--set",
-            format!("expected key=value, got \"{assignment}\""),
-        ));
+        return Err(Error::parse("--set", format!("expected key=value, got \"{assignment}\"")));
     };
     let key = key.trim();
     let raw = raw.trim();
@@ -52,12 +42,8 @@ pub fn apply_set(config: &mut SimConfig, assignment: &str) -> Result<()> {
         let slot = walk(&mut root, &path, key)?;
         *slot = value;
     }
-    let next: SimConfig = serde_json::from_value(root).map_err(|e| {
-        Error::parse(
-            format!("--set {key}"),
-            format!("value \"{raw}\" does not fit: {e}"),
-        )
-    })?;
+    let next: SimConfig = serde_json::from_value(root)
+        .map_err(|e| Error::parse(format!("--set {key}"), format!("value \"{raw}\" does not fit: {e}")))?;
     next.validate()?;
     *config = next;
     Ok(())
@@ -112,9 +98,7 @@ fn edit_effect(root: &mut Value, path: &[&str], value: Value, key: &str) -> Resu
     let Value::Array(list) = effects else {
         return Err(Error::parse("--set", "rig.effects is not a list"));
     };
-    let pos = list
-        .iter()
-        .position(|e| e.get("type").and_then(Value::as_str) == Some(name));
+    let pos = list.iter().position(|e| e.get("type").and_then(Value::as_str) == Some(name));
     if path.len() == 1 {
         let off = matches!(&value, Value::String(s) if s == "off") || value == Value::Bool(false);
         let on = matches!(&value, Value::String(s) if s == "on") || value == Value::Bool(true);
@@ -130,10 +114,7 @@ fn edit_effect(root: &mut Value, path: &[&str], value: Value, key: &str) -> Resu
             }
             return Ok(());
         }
-        return Err(Error::parse(
-            format!("--set {key}"),
-            "an effect is switched with =on or =off",
-        ));
+        return Err(Error::parse(format!("--set {key}"), "an effect is switched with =on or =off"));
     }
     let i = match pos {
         Some(i) => i,

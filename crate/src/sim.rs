@@ -293,25 +293,11 @@ impl Simulation {
         let x0 = trajectory.sample(0.0).yd_m;
         let plant = Plant::new(config.rig.clone(), x0, ts)?;
         let sensor = Sensor::new(config.sensor, x0)?;
-        let ctx = LoopContext {
-            sample_period_s: ts,
-            saturation_v: config.rig.saturation_v,
-        };
+        let ctx = LoopContext { sample_period_s: ts, saturation_v: config.rig.saturation_v };
         let controller = config.controller.build(ctx)?;
         let n = config.sample_count();
         let trace = Trace::with_capacity(n, controller.term_names(), controller.estimate_names());
-        Ok(Simulation {
-            config,
-            plant,
-            sensor,
-            trajectory,
-            controller,
-            trace,
-            k: 0,
-            n,
-            ts,
-            error: None,
-        })
+        Ok(Simulation { config, plant, sensor, trajectory, controller, trace, k: 0, n, ts, error: None })
     }
 
     /// The configuration of the run.
@@ -358,19 +344,13 @@ impl Simulation {
         let window = self.config.sensor.velocity_average;
         let yd_then = self.trajectory.sample(t - window as f64 * self.ts).yd_m;
         let vd_seen =
-            self.config
-                .sensor
-                .error_rate
-                .reference_rate(r.yd_m, yd_then, r.vd_mps, window as f64 * self.ts);
+            self.config.sensor.error_rate.reference_rate(r.yd_m, yd_then, r.vd_mps, window as f64 * self.ts);
         meas.e_rate_mps = meas.v_mps - vd_seen;
         let out = self.controller.update(&meas, &r);
         if !out.u_v.is_finite() {
             return Err(Error::Diverged {
                 t_s: t,
-                reason: format!(
-                    "the controller's output is not finite ({}); check its gains",
-                    out.u_v
-                ),
+                reason: format!("the controller's output is not finite ({}); check its gains", out.u_v),
             });
         }
         let forces = self.plant.forces();

@@ -170,12 +170,9 @@ impl TrajectoryConfig {
                 dwell_s: w,
                 cycles: n,
             } => Params::Ptp(s, d, v, a, Some(j), w, n),
-            TrajectoryConfig::Sine {
-                center_m: c,
-                amplitude_m: a,
-                freq_hz: f,
-                cycles: n,
-            } => Params::Sine(c, a, f, n),
+            TrajectoryConfig::Sine { center_m: c, amplitude_m: a, freq_hz: f, cycles: n } => {
+                Params::Sine(c, a, f, n)
+            }
         }
     }
 
@@ -233,11 +230,7 @@ impl TrajectoryConfig {
                 format!("values too extreme: duration {duration_s} s, span [{lo}, {hi}] m"),
             ));
         }
-        Ok(Trajectory {
-            config: self.clone(),
-            kind,
-            duration_s,
-        })
+        Ok(Trajectory { config: self.clone(), kind, duration_s })
     }
 
     /// The span of positions the reference visits: `(min_m, max_m)` [m].
@@ -294,12 +287,7 @@ fn accel_times(vp: f64, a: f64, j: Option<f64>) -> (f64, f64, f64) {
 
 /// The rest state at `yd_m` [m].
 fn rest(yd_m: f64) -> RefSample {
-    RefSample {
-        yd_m,
-        vd_mps: 0.0,
-        ad_mps2: 0.0,
-        phase: Phase::Dwell,
-    }
+    RefSample { yd_m, vd_mps: 0.0, ad_mps2: 0.0, phase: Phase::Dwell }
 }
 
 impl Ptp {
@@ -315,11 +303,7 @@ impl Ptp {
                 // (stable root), else d = 2 vp sqrt(vp / j).
                 let b = amax * amax / j;
                 let va = 2.0 * dist * amax / (b + (b * b + 4.0 * dist * amax).sqrt());
-                let vp = if va * j >= amax * amax {
-                    va
-                } else {
-                    libm::cbrt(dist * dist * j / 4.0)
-                };
+                let vp = if va * j >= amax * amax { va } else { libm::cbrt(dist * dist * j / 4.0) };
                 vp.min(vmax)
             }
         };
@@ -413,12 +397,7 @@ impl Ptp {
             (true, Phase::Decel) => (-self.sign * v, Phase::Accel),
             (true, ph) => (-self.sign * v, ph),
         };
-        RefSample {
-            yd_m,
-            vd_mps,
-            ad_mps2: self.sign * a,
-            phase,
-        }
+        RefSample { yd_m, vd_mps, ad_mps2: self.sign * a, phase }
     }
 }
 
@@ -482,14 +461,7 @@ mod tests {
     fn ptp(d: f64, v: f64, a: f64, j: Option<f64>, w: f64, n: u32) -> TrajectoryConfig {
         let (start_m, distance_m, vmax_mps, amax_mps2, dwell_s, cycles) = (-0.2, d, v, a, w, n);
         match j {
-            None => TrajectoryConfig::Trapezoid {
-                start_m,
-                distance_m,
-                vmax_mps,
-                amax_mps2,
-                dwell_s,
-                cycles,
-            },
+            None => TrajectoryConfig::Trapezoid { start_m, distance_m, vmax_mps, amax_mps2, dwell_s, cycles },
             Some(jmax_mps3) => TrajectoryConfig::SCurve {
                 start_m,
                 distance_m,
@@ -503,12 +475,7 @@ mod tests {
     }
 
     fn sine(center_m: f64, amplitude_m: f64, freq_hz: f64, cycles: u32) -> TrajectoryConfig {
-        TrajectoryConfig::Sine {
-            center_m,
-            amplitude_m,
-            freq_hz,
-            cycles,
-        }
+        TrajectoryConfig::Sine { center_m, amplitude_m, freq_hz, cycles }
     }
 
     fn close(x: f64, y: f64, tol: f64) -> bool {
@@ -521,14 +488,8 @@ mod tests {
         let Params::Ptp(start, _, vmax, amax, jmax, dwell, cycles) = c.params() else {
             panic!("not point-to-point")
         };
-        let Kind::PointToPoint(p) = tr.kind else {
-            panic!("not point-to-point")
-        };
-        let (n, scale, jmax) = (
-            20_000,
-            start.abs().max(p.end.abs()),
-            jmax.unwrap_or(f64::INFINITY),
-        );
+        let Kind::PointToPoint(p) = tr.kind else { panic!("not point-to-point") };
+        let (n, scale, jmax) = (20_000, start.abs().max(p.end.abs()), jmax.unwrap_or(f64::INFINITY));
         let dt = tr.duration_s() * 1.02 / n as f64;
         let lip = |rate: f64, floor: f64| rate * dt * (1.0 + 1e-9) + floor;
         let mut prev = tr.sample(0.0);
@@ -695,14 +656,8 @@ mod tests {
             (sine(0.0, 0.1, 0.0, 1), "freq_hz"),
             (sine(0.0, 0.1, 1.0, 0), "cycles"),
         ] {
-            let Err(Error::InvalidValue { field, .. }) = c.build() else {
-                panic!("{c:?}")
-            };
-            let want = if want.is_empty() {
-                "trajectory".into()
-            } else {
-                format!("trajectory.{want}")
-            };
+            let Err(Error::InvalidValue { field, .. }) = c.build() else { panic!("{c:?}") };
+            let want = if want.is_empty() { "trajectory".into() } else { format!("trajectory.{want}") };
             assert_eq!(field, want);
         }
     }
@@ -724,10 +679,7 @@ mod tests {
         let cruise = serde_json::to_string(&Phase::Cruise).unwrap();
         assert_eq!(cruise, r#""cruise""#);
         use Phase::*;
-        assert_eq!(
-            [Accel, Cruise, Decel, Dwell, Moving].map(Phase::code),
-            [0.0, 1.0, 2.0, 3.0, 4.0]
-        );
+        assert_eq!([Accel, Cruise, Decel, Dwell, Moving].map(Phase::code), [0.0, 1.0, 2.0, 3.0, 4.0]);
         assert!(Phase::Moving.is_motion() && !Phase::Dwell.is_motion());
     }
 

@@ -26,27 +26,18 @@ fn zero_or_negative_sample_rate() {
 #[test]
 fn nan_gain_is_named() {
     let cfg = SimConfig {
-        controller: ControllerConfig::Dcarc(ArcGains {
-            k1_per_s: f64::NAN,
-            ..ArcGains::default()
-        }),
+        controller: ControllerConfig::Dcarc(ArcGains { k1_per_s: f64::NAN, ..ArcGains::default() }),
         ..SimConfig::default()
     };
     assert!(err_of(cfg).contains("controller.k1_per_s"));
     let cfg = SimConfig {
-        controller: ControllerConfig::Pid(PidGains {
-            kd_v_s_per_m: f64::NAN,
-            ..PidGains::default()
-        }),
+        controller: ControllerConfig::Pid(PidGains { kd_v_s_per_m: f64::NAN, ..PidGains::default() }),
         ..SimConfig::default()
     };
     assert!(err_of(cfg).contains("controller.kd_v_s_per_m"));
     let mut g = ArcGains::default();
     g.gamma[3] = f64::NAN;
-    let msg = err_of(SimConfig {
-        controller: ControllerConfig::Dcarc(g),
-        ..SimConfig::default()
-    });
+    let msg = err_of(SimConfig { controller: ControllerConfig::Dcarc(g), ..SimConfig::default() });
     assert!(msg.contains("controller.gamma.3"), "{msg}");
 }
 
@@ -55,17 +46,11 @@ fn min_above_max_bounds() {
     let mut g = ArcGains::default();
     g.theta_min[2] = 0.4;
     g.theta_max[2] = 0.1;
-    let msg = err_of(SimConfig {
-        controller: ControllerConfig::Dcarc(g),
-        ..SimConfig::default()
-    });
+    let msg = err_of(SimConfig { controller: ControllerConfig::Dcarc(g), ..SimConfig::default() });
     assert!(msg.contains("theta_min.2") && msg.contains("above"), "{msg}");
     let mut g = ArcGains::default();
     g.theta0[0] = 5.0;
-    let msg = err_of(SimConfig {
-        controller: ControllerConfig::Dcarc(g),
-        ..SimConfig::default()
-    });
+    let msg = err_of(SimConfig { controller: ControllerConfig::Dcarc(g), ..SimConfig::default() });
     assert!(msg.contains("theta0.0") && msg.contains("outside"), "{msg}");
 }
 
@@ -75,34 +60,21 @@ fn unknown_names_list_the_choices() {
         panic!("unknown preset must be rejected");
     };
     assert!(valid.iter().any(|v| v == "paper-low-speed-3-avg4"));
-    let msg = config_for("paper-high-speed", "fuzzy")
-        .expect_err("unknown controller")
-        .to_string();
+    let msg = config_for("paper-high-speed", "fuzzy").expect_err("unknown controller").to_string();
     assert!(msg.contains("fuzzy") && msg.contains("arc-lugre"), "{msg}");
 }
 
 #[test]
 fn set_rejects_unknown_keys_and_bad_values() {
     let mut cfg = config_for("paper-high-speed", "dcarc").expect("preset");
-    let msg = apply_set(&mut cfg, "controller.k2_per_s=3")
-        .expect_err("unknown key")
-        .to_string();
-    assert!(
-        msg.contains("k2_per_s") && msg.contains("k1_per_s"),
-        "lists valid keys: {msg}"
-    );
-    let msg = apply_set(&mut cfg, "k1_per_s=fast")
-        .expect_err("not a number")
-        .to_string();
+    let msg = apply_set(&mut cfg, "controller.k2_per_s=3").expect_err("unknown key").to_string();
+    assert!(msg.contains("k2_per_s") && msg.contains("k1_per_s"), "lists valid keys: {msg}");
+    let msg = apply_set(&mut cfg, "k1_per_s=fast").expect_err("not a number").to_string();
     assert!(msg.contains("k1_per_s"), "{msg}");
-    let msg = apply_set(&mut cfg, "sensor.sample_rate_hz=-1")
-        .expect_err("negative rate")
-        .to_string();
+    let msg = apply_set(&mut cfg, "sensor.sample_rate_hz=-1").expect_err("negative rate").to_string();
     assert!(msg.contains("sensor.sample_rate_hz"), "{msg}");
     apply_set(&mut cfg, "k1_per_s=500").expect("valid edit");
-    let ControllerConfig::Dcarc(g) = &cfg.controller else {
-        panic!("still dcarc")
-    };
+    let ControllerConfig::Dcarc(g) = &cfg.controller else { panic!("still dcarc") };
     assert_eq!(g.k1_per_s, 500.0);
     apply_set(&mut cfg, "rig.cogging.pitch_m=0.03").expect("adds cogging");
     assert!(cfg.rig.effect("cogging").is_some());
@@ -121,14 +93,10 @@ fn a_diverging_run_stops_with_a_message() {
         ki_v_per_m_s: 0.0,
         ..PidGains::default()
     });
-    cfg.rig
-        .effects
-        .push(arclab::plant::Effect::Offset { offset_v: 2.0 });
+    cfg.rig.effects.push(arclab::plant::Effect::Offset { offset_v: 2.0 });
     let mut sim = Simulation::new(cfg).expect("valid");
     let err = sim.run().expect_err("runs away");
-    let Error::Diverged { t_s, reason } = &err else {
-        panic!("{err}")
-    };
+    let Error::Diverged { t_s, reason } = &err else { panic!("{err}") };
     assert!(*t_s > 0.0 && reason.contains("travel"), "{err}");
     assert!(!sim.trace().is_empty(), "samples up to the stop are kept");
     assert!(sim.advance(10).is_err(), "a stopped run stays stopped");

@@ -4,10 +4,7 @@
 use std::process::Command;
 
 fn arclab(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_arclab"))
-        .args(args)
-        .output()
-        .expect("runs");
+    let out = Command::new(env!("CARGO_BIN_EXE_arclab")).args(args).output().expect("runs");
     (
         out.status.code().unwrap_or(-1),
         String::from_utf8_lossy(&out.stdout).into_owned(),
@@ -26,31 +23,13 @@ fn presets_lists_the_papers_runs() {
 
 #[test]
 fn simulate_json_has_our_figures_and_the_papers() {
-    let (code, out, err) = arclab(&[
-        "simulate",
-        "--preset",
-        "paper-high-speed",
-        "--controller",
-        "dcarc",
-        "--json",
-    ]);
+    let (code, out, err) =
+        arclab(&["simulate", "--preset", "paper-high-speed", "--controller", "dcarc", "--json"]);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
-    for key in [
-        "max_error_m",
-        "constant_velocity_error_m",
-        "settled_error_m",
-        "rms_error_m",
-    ] {
-        assert!(
-            v[key].as_f64().is_some_and(|x| x > 0.0 && x < 1e-3),
-            "{key}: {}",
-            v[key]
-        );
-        assert!(
-            v["paper"][key].as_f64().is_some() || key == "rms_error_m",
-            "paper {key}"
-        );
+    for key in ["max_error_m", "constant_velocity_error_m", "settled_error_m", "rms_error_m"] {
+        assert!(v[key].as_f64().is_some_and(|x| x > 0.0 && x < 1e-3), "{key}: {}", v[key]);
+        assert!(v["paper"][key].as_f64().is_some() || key == "rms_error_m", "paper {key}");
     }
     assert_eq!(v["paper"]["max_error_m"].as_f64(), Some(20e-6));
 }
@@ -83,10 +62,7 @@ fn simulate_writes_a_csv_measurement() {
 fn bad_names_and_values_are_explained() {
     let (code, _, err) = arclab(&["simulate", "--preset", "nope"]);
     assert_eq!(code, 2);
-    assert!(
-        err.contains("unknown preset \"nope\"") && err.contains("paper-high-speed"),
-        "{err}"
-    );
+    assert!(err.contains("unknown preset \"nope\"") && err.contains("paper-high-speed"), "{err}");
     let (code, _, err) = arclab(&["simulate", "--controller", "lqr"]);
     assert_eq!(code, 2);
     assert!(err.contains("dcarc") && err.contains("pid-ff"), "{err}");

@@ -10,14 +10,8 @@ fn variants() -> Vec<LuGre> {
     let base = LuGre::paper();
     vec![
         base,
-        LuGre {
-            damping: BristleDamping::Constant,
-            ..base
-        },
-        LuGre {
-            stribeck: StribeckForm::Gaussian,
-            ..base
-        },
+        LuGre { damping: BristleDamping::Constant, ..base },
+        LuGre { stribeck: StribeckForm::Gaussian, ..base },
     ]
 }
 
@@ -39,11 +33,7 @@ fn steady_sliding_force_is_the_stribeck_curve() {
             let expected = v.signum() * (l.alpha0_v + l.alpha1_v * l.stribeck.decay(v, l.vs_mps))
                 + l.alpha2_v_s_per_m * v;
             let rel = (f - expected).abs() / expected.abs();
-            assert!(
-                rel < 1e-6,
-                "{:?} v = {v}: f = {f}, g sgn + a2 v = {expected}, rel {rel:e}",
-                l.damping
-            );
+            assert!(rel < 1e-6, "{:?} v = {v}: f = {f}, g sgn + a2 v = {expected}, rel {rel:e}", l.damping);
             assert!((l.steady_force(v) - expected).abs() <= 1e-15 * expected.abs());
         }
     }
@@ -65,9 +55,7 @@ fn hold(plant: &mut Plant, u: f64, seconds: f64) {
     let ts = 2e-4;
     let n = (seconds / ts) as usize;
     for k in 0..n {
-        plant
-            .advance(u, k as f64 * ts, ts, 8)
-            .expect("stays finite and in travel");
+        plant.advance(u, k as f64 * ts, ts, 8).expect("stays finite and in travel");
     }
 }
 
@@ -84,11 +72,7 @@ fn small_input_gives_presliding_displacement_u_over_sigma0() {
                 "{:?}: u = {u} V gives x = {x:e} m, u/sigma0 = {expected:e} m",
                 l.damping
             );
-            assert!(
-                p.state().v_mps.abs() < 1e-7,
-                "at rest after settling: v = {}",
-                p.state().v_mps
-            );
+            assert!(p.state().v_mps.abs() < 1e-7, "at rest after settling: v = {}", p.state().v_mps);
         }
     }
 }
@@ -109,11 +93,7 @@ fn no_sliding_below_break_away_and_sliding_above() {
 
     let mut p = lugre_plant(l);
     hold(&mut p, 1.1 * breakaway, 0.5);
-    assert!(
-        p.state().x_m > 1e-3,
-        "above break-away it slides: x = {}",
-        p.state().x_m
-    );
+    assert!(p.state().x_m > 1e-3, "above break-away it slides: x = {}", p.state().x_m);
 }
 
 proptest! {

@@ -23,20 +23,12 @@ fn run(controller: ControllerConfig) -> (f64, f64) {
         ..SimConfig::default()
     };
     let duration = cfg.duration();
-    cfg.rig.effects.push(Effect::Payload {
-        time_s: duration / 4.0,
-        mass_ratio: 2.0,
-    });
+    cfg.rig.effects.push(Effect::Payload { time_s: duration / 4.0, mass_ratio: 2.0 });
     let mut sim = Simulation::new(cfg).expect("valid");
     sim.run().expect("completes");
     let half = sim.trace().len() / 2;
     let late = Metrics::compute_from(sim.trace(), &sim.config().metrics, half);
-    let est_m = sim
-        .trace()
-        .estimates
-        .first()
-        .and_then(|c| c.last().copied())
-        .unwrap_or(f64::NAN);
+    let est_m = sim.trace().estimates.first().and_then(|c| c.last().copied()).unwrap_or(f64::NAN);
     (late.rms_error_m.expect("samples"), est_m)
 }
 
@@ -44,23 +36,10 @@ fn run(controller: ControllerConfig) -> (f64, f64) {
 fn dcarc_beats_pid_ff_after_a_payload_change() {
     let arc = ArcGains::default();
     let ks = arc.ks1_v_s_per_m + arc.ks2_v_s_per_m;
-    let pid = PidGains {
-        kp_v_per_m: ks * arc.k1_per_s,
-        kd_v_s_per_m: ks,
-        ..PidGains::default()
-    };
+    let pid = PidGains { kp_v_per_m: ks * arc.k1_per_s, kd_v_s_per_m: ks, ..PidGains::default() };
     let (rms_arc, m_hat) = run(ControllerConfig::Dcarc(arc));
-    let (rms_pid, _) = run(ControllerConfig::PidFf(PidFfGains {
-        pid,
-        ..PidFfGains::default()
-    }));
+    let (rms_pid, _) = run(ControllerConfig::PidFf(PidFfGains { pid, ..PidFfGains::default() }));
     println!("last-half RMS error: dcarc {rms_arc:e} m, pid-ff {rms_pid:e} m; m^ = {m_hat}");
-    assert!(
-        rms_arc * 2.0 <= rms_pid,
-        "dcarc {rms_arc:e} m vs pid-ff {rms_pid:e} m"
-    );
-    assert!(
-        (m_hat - 0.24).abs() < 0.05,
-        "DCARC's mass estimate {m_hat} should approach 0.24"
-    );
+    assert!(rms_arc * 2.0 <= rms_pid, "dcarc {rms_arc:e} m vs pid-ff {rms_pid:e} m");
+    assert!((m_hat - 0.24).abs() < 0.05, "DCARC's mass estimate {m_hat} should approach 0.24");
 }

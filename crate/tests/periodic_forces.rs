@@ -6,14 +6,7 @@ use proptest::prelude::*;
 
 fn force(e: &Effect, x_m: f64, u_v: f64) -> f64 {
     let mut st = e.initial_state();
-    let inp = ForceInput {
-        t_s: 0.0,
-        x_m,
-        v_mps: 0.3,
-        u_v,
-        h_s: 1e-5,
-        inv_h: 1e5,
-    };
+    let inp = ForceInput { t_s: 0.0, x_m, v_mps: 0.3, u_v, h_s: 1e-5, inv_h: 1e5 };
     e.force_v(&mut st, &inp, 0.0)
 }
 
@@ -21,14 +14,8 @@ fn cogging(pitch_m: f64) -> Effect {
     Effect::Cogging {
         pitch_m,
         harmonics: vec![
-            Harmonic {
-                amplitude: 0.08,
-                phase_rad: 0.3,
-            },
-            Harmonic {
-                amplitude: 0.02,
-                phase_rad: -1.0,
-            },
+            Harmonic { amplitude: 0.08, phase_rad: 0.3 },
+            Harmonic { amplitude: 0.02, phase_rad: -1.0 },
         ],
     }
 }
@@ -53,13 +40,7 @@ proptest! {
 
 #[test]
 fn cogging_has_the_amplitude_of_its_harmonic_and_no_mean() {
-    let e = Effect::Cogging {
-        pitch_m: 0.024,
-        harmonics: vec![Harmonic {
-            amplitude: 0.08,
-            phase_rad: 0.0,
-        }],
-    };
+    let e = Effect::Cogging { pitch_m: 0.024, harmonics: vec![Harmonic { amplitude: 0.08, phase_rad: 0.0 }] };
     let n = 2400;
     let xs: Vec<f64> = (0..n).map(|i| i as f64 * 0.024 / n as f64).collect();
     let f: Vec<f64> = xs.iter().map(|x| force(&e, *x, 0.0)).collect();
@@ -75,21 +56,10 @@ fn offset_is_constant_and_friction_opposes_motion() {
     assert_eq!(force(&off, 0.1, 3.0), 0.05);
     assert_eq!(force(&off, -0.2, -3.0), 0.05);
     let mut st = EffectState::None;
-    for e in [
-        Effect::typical("viscous"),
-        Effect::typical("coulomb"),
-        Effect::typical("stribeck"),
-    ] {
+    for e in [Effect::typical("viscous"), Effect::typical("coulomb"), Effect::typical("stribeck")] {
         let e = e.expect("known effect");
         for v in [-1.0, -1e-3, 1e-3, 1.0] {
-            let inp = ForceInput {
-                t_s: 0.0,
-                x_m: 0.0,
-                v_mps: v,
-                u_v: 0.0,
-                h_s: 1e-5,
-                inv_h: 1e5,
-            };
+            let inp = ForceInput { t_s: 0.0, x_m: 0.0, v_mps: v, u_v: 0.0, h_s: 1e-5, inv_h: 1e5 };
             let f = e.force_v(&mut st, &inp, 0.0);
             // The Stribeck excess has decayed to nothing at 1 m/s (vs = 2.2 mm/s).
             let vanished = e.name() == "stribeck" && v.abs() > 0.1;

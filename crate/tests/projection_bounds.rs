@@ -9,13 +9,7 @@ use nalgebra::Vector4;
 use proptest::prelude::*;
 
 fn finite_or_wild() -> impl Strategy<Value = f64> {
-    prop_oneof![
-        -1e3f64..1e3,
-        -1e12f64..1e12,
-        Just(f64::NAN),
-        Just(f64::INFINITY),
-        Just(f64::NEG_INFINITY),
-    ]
+    prop_oneof![-1e3f64..1e3, -1e12f64..1e12, Just(f64::NAN), Just(f64::INFINITY), Just(f64::NEG_INFINITY),]
 }
 
 proptest! {

@@ -53,10 +53,7 @@ fn encoder_figures_agree_within_one_count() {
         let a = figures("paper-high-speed", controller, DEFAULT_SUBSTEPS, false);
         let b = figures("paper-high-speed", controller, 10 * DEFAULT_SUBSTEPS, false);
         for (name, (x, y)) in NAMES.iter().zip(a.iter().zip(b.iter())).take(3) {
-            assert!(
-                (x - y).abs() <= count + 0.01 * y.abs(),
-                "{controller}: {name} {x:e} vs {y:e}"
-            );
+            assert!((x - y).abs() <= count + 0.01 * y.abs(), "{controller}: {name} {x:e} vs {y:e}");
         }
     }
 }

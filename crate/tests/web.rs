@@ -45,11 +45,7 @@ fn lab_binding_traces_match_the_core() {
     let je = f.columns.iter().position(|c| c == "e").expect("e kept");
     for (k, row) in f.rows.iter().enumerate() {
         let v = e[k * common::GOLDEN_STRIDE];
-        assert!(
-            (v - row[je]).abs() <= 1e-9 * 20e-6,
-            "sample {k}: {v} vs {}",
-            row[je]
-        );
+        assert!((v - row[je]).abs() <= 1e-9 * 20e-6, "sample {k}: {v} vs {}", row[je]);
     }
     let metrics: serde_json::Value =
         serde_json::from_str(&lab.metrics_json().map_err(JsValue::from).expect("metrics")).expect("json");
@@ -58,19 +54,14 @@ fn lab_binding_traces_match_the_core() {
 
 #[wasm_bindgen_test]
 fn bindings_reject_bad_config_with_message() {
-    let good = default_config_json("paper-high-speed", "dcarc")
-        .map_err(JsValue::from)
-        .expect("config");
+    let good = default_config_json("paper-high-speed", "dcarc").map_err(JsValue::from).expect("config");
     let bad = good.replace("\"sample_rate_hz\":5000.0", "\"sample_rate_hz\":0.0");
     assert_ne!(bad, good, "the sample rate was found in the JSON");
     let err = Lab::new(&bad).err().map(JsValue::from).expect("rejected");
     let msg = js_sys::Error::from(err).message().as_string().unwrap_or_default();
     assert!(msg.contains("sensor.sample_rate_hz"), "{msg}");
 
-    let err = default_config_json("paper-warp-speed", "dcarc")
-        .err()
-        .map(JsValue::from)
-        .expect("rejected");
+    let err = default_config_json("paper-warp-speed", "dcarc").err().map(JsValue::from).expect("rejected");
     let msg = js_sys::Error::from(err).message().as_string().unwrap_or_default();
     assert!(msg.contains("paper-high-speed"), "lists the valid presets: {msg}");
 

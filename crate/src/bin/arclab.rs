@@ -51,11 +51,8 @@ fn parse_args(rest: &[String]) -> Result<Args, Error> {
     };
     let mut it = rest.iter();
     while let Some(flag) = it.next() {
-        let mut value = |name: &str| {
-            it.next()
-                .cloned()
-                .ok_or_else(|| Error::parse(name.to_string(), "missing value"))
-        };
+        let mut value =
+            |name: &str| it.next().cloned().ok_or_else(|| Error::parse(name.to_string(), "missing value"));
         match flag.as_str() {
             "--preset" => a.preset = value("--preset")?,
             "--controller" => a.controller = value("--controller")?,
@@ -105,11 +102,7 @@ fn simulate(a: &Args) -> Result<(), Error> {
     if let Some(path) = &a.out {
         let file = std::fs::File::create(path).map_err(|e| Error::Io(format!("creating {path}: {e}")))?;
         let comments = vec![
-            format!(
-                "arclab simulate --preset {} --controller {}",
-                a.preset,
-                cfg.controller.name()
-            ),
+            format!("arclab simulate --preset {} --controller {}", a.preset, cfg.controller.name()),
             format!("config: {}", serde_json::to_string(&cfg).unwrap_or_default()),
         ];
         write_trace_csv(sim.trace(), &comments, std::io::BufWriter::new(file))?;
@@ -134,34 +127,19 @@ fn simulate(a: &Args) -> Result<(), Error> {
                 "note": p.reported.note,
             },
         });
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&out).map_err(|e| Error::Io(e.to_string()))?
-        );
+        println!("{}", serde_json::to_string_pretty(&out).map_err(|e| Error::Io(e.to_string()))?);
     } else {
         println!("{} / {} ({} samples)", a.preset, cfg.controller.name(), m.samples);
         println!("{:<28} {:>12} {:>12}", "figure", "simulated µm", "paper µm");
         let rows = [
-            (
-                "max |e| over the motion",
-                m.max_error_m,
-                Some(p.reported.max_error_m),
-            ),
+            ("max |e| over the motion", m.max_error_m, Some(p.reported.max_error_m)),
             (
                 "max |e| at constant speed",
                 m.constant_velocity_error_m,
                 Some(p.reported.constant_velocity_error_m),
             ),
-            (
-                "  incl. its start transient",
-                m.constant_velocity_full_error_m,
-                None,
-            ),
-            (
-                "max |e| settled at stop",
-                m.settled_error_m,
-                Some(p.reported.settled_error_m),
-            ),
+            ("  incl. its start transient", m.constant_velocity_full_error_m, None),
+            ("max |e| settled at stop", m.settled_error_m, Some(p.reported.settled_error_m)),
             ("rms e", m.rms_error_m, None),
         ];
         for (name, sim_v, paper_v) in rows {
@@ -197,10 +175,7 @@ fn run(args: &[String]) -> Result<(), Error> {
         }
         "config" => {
             let cfg = build_config(&parse_args(&args[1..])?)?;
-            println!(
-                "{}",
-                serde_json::to_string_pretty(&cfg).map_err(|e| Error::Io(e.to_string()))?
-            );
+            println!("{}", serde_json::to_string_pretty(&cfg).map_err(|e| Error::Io(e.to_string()))?);
             Ok(())
         }
         "simulate" => simulate(&parse_args(&args[1..])?),
@@ -208,11 +183,9 @@ fn run(args: &[String]) -> Result<(), Error> {
             println!("{USAGE}");
             Ok(())
         }
-        other => Err(Error::unknown(
-            "command",
-            other,
-            &["presets", "controllers", "config", "simulate", "help"],
-        )),
+        other => {
+            Err(Error::unknown("command", other, &["presets", "controllers", "config", "simulate", "help"]))
+        }
     }
 }
 

@@ -122,14 +122,8 @@ pub struct ArcLugre {
 impl ArcLugre {
     /// A controller with `z^ = 0` and `D0^ = d0_initial_v`.
     pub fn new(gains: ArcLugreGains, ctx: LoopContext) -> Self {
-        let mut c = ArcLugre {
-            gains,
-            ctx,
-            alpha: 0.0,
-            v_filtered_mps: 0.0,
-            d0: [gains.d0_initial_v],
-            z_hat_m: 0.0,
-        };
+        let mut c =
+            ArcLugre { gains, ctx, alpha: 0.0, v_filtered_mps: 0.0, d0: [gains.d0_initial_v], z_hat_m: 0.0 };
         c.alpha = c.filter_pole();
         c
     }
@@ -202,10 +196,7 @@ impl Controller for ArcLugre {
         if z.is_finite() {
             self.z_hat_m = z.clamp(-bound, bound);
         }
-        ControlOutput {
-            u_v: ua + us1 + us2,
-            terms: [ua, us1, us2, p],
-        }
+        ControlOutput { u_v: ua + us1 + us2, terms: [ua, us1, us2, p] }
     }
 
     fn retune(&mut self, config: &ControllerConfig) -> Result<()> {

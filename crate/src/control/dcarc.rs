@@ -84,13 +84,7 @@ impl ArcGains {
         for (i, g) in self.gamma.iter().enumerate() {
             check_non_negative(&format!("{prefix}gamma.{i} ({})", THETA_NAMES[i]), *g)?;
         }
-        check_bounds(
-            prefix,
-            THETA_NAMES,
-            &self.theta0,
-            &self.theta_min,
-            &self.theta_max,
-        )?;
+        check_bounds(prefix, THETA_NAMES, &self.theta0, &self.theta_min, &self.theta_max)?;
         self.shape.validate(&format!("{prefix}shape"))?;
         check_finite(&format!("{prefix}k1_per_s"), self.k1_per_s)?;
         Ok(())
@@ -121,13 +115,7 @@ pub struct Dcarc {
 impl Dcarc {
     /// A controller starting from `theta^(0)`.
     pub fn new(gains: ArcGains, mode: ArcMode, ctx: LoopContext) -> Self {
-        Dcarc {
-            gains,
-            mode,
-            ctx,
-            theta: Vector4::from(gains.theta0),
-            theta_out: gains.theta0,
-        }
+        Dcarc { gains, mode, ctx, theta: Vector4::from(gains.theta0), theta_out: gains.theta0 }
     }
 
     /// The regressor `phi_d = [-yd'', -yd', -Sf(yd'), 1]`.
@@ -166,11 +154,7 @@ impl Controller for Dcarc {
         let phi = self.regressor(r);
         let ua = -phi.dot(&self.theta);
         let us1 = -g.ks1_v_s_per_m * p;
-        let us2 = if self.mode == ArcMode::Ac {
-            0.0
-        } else {
-            -g.ks2_v_s_per_m * p
-        };
+        let us2 = if self.mode == ArcMode::Ac { 0.0 } else { -g.ks2_v_s_per_m * p };
         // Adapt after computing u, so the command at sample k uses theta^(k).
         let tau = Vector4::from(g.gamma).component_mul(&phi) * p;
         match self.mode {
@@ -187,10 +171,7 @@ impl Controller for Dcarc {
             ArcMode::Drc => {}
         }
         self.theta_out = [self.theta[0], self.theta[1], self.theta[2], self.theta[3]];
-        ControlOutput {
-            u_v: ua + us1 + us2,
-            terms: [ua, us1, us2, p],
-        }
+        ControlOutput { u_v: ua + us1 + us2, terms: [ua, us1, us2, p] }
     }
 
     fn retune(&mut self, config: &ControllerConfig) -> Result<()> {

@@ -161,9 +161,6 @@ pub fn error_and_p(meas: &Measurement, r: &RefSample, k1_per_s: f64) -> (f64, f6
 fn wrong_kind(expected: &str, got: &ControllerConfig) -> Error {
     Error::invalid(
         "controller.type",
-        format!(
-            "cannot retune a {expected} controller with a {} configuration",
-            got.name()
-        ),
+        format!("cannot retune a {expected} controller with a {} configuration", got.name()),
     )
 }

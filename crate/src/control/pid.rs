@@ -57,10 +57,7 @@ impl PidGains {
         check_non_negative(&format!("{prefix}kp_v_per_m"), self.kp_v_per_m)?;
         check_non_negative(&format!("{prefix}ki_v_per_m_s"), self.ki_v_per_m_s)?;
         check_non_negative(&format!("{prefix}kd_v_s_per_m"), self.kd_v_s_per_m)?;
-        check_non_negative(
-            &format!("{prefix}derivative_cutoff_hz"),
-            self.derivative_cutoff_hz,
-        )?;
+        check_non_negative(&format!("{prefix}derivative_cutoff_hz"), self.derivative_cutoff_hz)?;
         check_non_negative(&format!("{prefix}integral_limit_v"), self.integral_limit_v)?;
         Ok(())
     }
@@ -104,10 +101,7 @@ impl PidFfGains {
     pub fn validate(&self, prefix: &str) -> Result<()> {
         self.pid.validate(prefix)?;
         check_non_negative(&format!("{prefix}ff_mass_v_s2_per_m"), self.ff_mass_v_s2_per_m)?;
-        check_non_negative(
-            &format!("{prefix}ff_viscous_v_s_per_m"),
-            self.ff_viscous_v_s_per_m,
-        )?;
+        check_non_negative(&format!("{prefix}ff_viscous_v_s_per_m"), self.ff_viscous_v_s_per_m)?;
         check_non_negative(&format!("{prefix}ff_coulomb_v"), self.ff_coulomb_v)?;
         self.shape.validate(&format!("{prefix}shape"))
     }
@@ -128,15 +122,8 @@ pub struct Pid {
 impl Pid {
     /// A PID at rest (integrator empty).
     pub fn new(gains: PidGains, ff: Option<PidFfGains>, ctx: LoopContext) -> Self {
-        let mut pid = Pid {
-            gains,
-            ff,
-            ctx,
-            alpha: 0.0,
-            integral_m_s: 0.0,
-            de_filtered_mps: 0.0,
-            last_u_v: 0.0,
-        };
+        let mut pid =
+            Pid { gains, ff, ctx, alpha: 0.0, integral_m_s: 0.0, de_filtered_mps: 0.0, last_u_v: 0.0 };
         pid.alpha = pid.filter_pole();
         pid
     }
@@ -184,10 +171,8 @@ impl Controller for Pid {
         self.de_filtered_mps = self.alpha * self.de_filtered_mps + (1.0 - self.alpha) * de;
         // Conditional integration: do not wind up while the amplifier is saturated and
         // the error pushes the command further into saturation.
-        let saturated = self
-            .ctx
-            .saturation_v
-            .is_some_and(|s| self.last_u_v.abs() >= s && (-e * self.last_u_v) > 0.0);
+        let saturated =
+            self.ctx.saturation_v.is_some_and(|s| self.last_u_v.abs() >= s && (-e * self.last_u_v) > 0.0);
         if !saturated {
             self.integral_m_s += e * self.ctx.sample_period_s;
         }
@@ -208,10 +193,7 @@ impl Controller for Pid {
         };
         let u = p + i + d + ff;
         self.last_u_v = u;
-        ControlOutput {
-            u_v: u,
-            terms: [p, i, d, ff],
-        }
+        ControlOutput { u_v: u, terms: [p, i, d, ff] }
     }
 
     fn retune(&mut self, config: &ControllerConfig) -> Result<()> {

@@ -87,12 +87,7 @@ impl NoiseSource {
         let gain = d.noise_std_v * (1.0 - alpha * alpha).sqrt();
         let mut rng = Rng::new(d.noise_seed);
         let value = d.noise_std_v * rng.normal();
-        NoiseSource {
-            rng,
-            alpha,
-            gain,
-            value,
-        }
+        NoiseSource { rng, alpha, gain, value }
     }
 
     /// Advances by one sample and returns the new value [V].

@@ -150,11 +150,7 @@ pub struct ForceInput {
 
 fn periodic(harmonics: &[Harmonic], pitch_m: f64, x_m: f64) -> f64 {
     let base = std::f64::consts::TAU * x_m / pitch_m;
-    harmonics
-        .iter()
-        .enumerate()
-        .map(|(k, h)| h.amplitude * sin(base * (k + 1) as f64 + h.phase_rad))
-        .sum()
+    harmonics.iter().enumerate().map(|(k, h)| h.amplitude * sin(base * (k + 1) as f64 + h.phase_rad)).sum()
 }
 
 impl Effect {
@@ -184,37 +180,21 @@ impl Effect {
         Ok(match name {
             "viscous" => Effect::Viscous { b_v_s_per_m: 0.166 },
             "coulomb" => Effect::Coulomb { af_v: 0.15, shape },
-            "stribeck" => Effect::Stribeck {
-                alpha1_v: 0.0861,
-                vs_mps: 0.0022,
-                shape,
-            },
+            "stribeck" => Effect::Stribeck { alpha1_v: 0.0861, vs_mps: 0.0022, shape },
             "lugre" => Effect::Lugre(LuGre::paper()),
             "asymmetry" => Effect::Asymmetry { delta_v: 0.02, shape },
             "cogging" => Effect::Cogging {
                 pitch_m: 0.024,
-                harmonics: vec![Harmonic {
-                    amplitude: 0.08,
-                    phase_rad: 0.0,
-                }],
+                harmonics: vec![Harmonic { amplitude: 0.08, phase_rad: 0.0 }],
             },
             "ripple" => Effect::Ripple {
                 pitch_m: 0.024,
-                harmonics: vec![Harmonic {
-                    amplitude: 0.03,
-                    phase_rad: 0.0,
-                }],
+                harmonics: vec![Harmonic { amplitude: 0.03, phase_rad: 0.0 }],
             },
             "offset" => Effect::Offset { offset_v: 0.05 },
             "disturbance" => Effect::Disturbance(Disturbance::default()),
-            "payload" => Effect::Payload {
-                time_s: 1.0,
-                mass_ratio: 2.0,
-            },
-            "vibration" => Effect::Vibration {
-                amplitude_v: 0.007,
-                freq_hz: 20.0,
-            },
+            "payload" => Effect::Payload { time_s: 1.0, mass_ratio: 2.0 },
+            "vibration" => Effect::Vibration { amplitude_v: 0.007, freq_hz: 20.0 },
             other => return Err(Error::unknown("effect", other, EFFECT_NAMES)),
         })
     }
@@ -263,11 +243,7 @@ impl Effect {
                 check_non_negative(&f("af_v"), *af_v)?;
                 shape.validate(&f("shape"))?;
             }
-            Effect::Stribeck {
-                alpha1_v,
-                vs_mps,
-                shape,
-            } => {
+            Effect::Stribeck { alpha1_v, vs_mps, shape } => {
                 check_non_negative(&f("alpha1_v"), *alpha1_v)?;
                 check_positive(&f("vs_mps"), *vs_mps)?;
                 shape.validate(&f("shape"))?;
@@ -303,10 +279,7 @@ impl Effect {
     /// The state this effect starts a simulation with.
     pub fn initial_state(&self) -> EffectState {
         match self {
-            Effect::Lugre(l) => EffectState::Bristle {
-                z_m: 0.0,
-                inverse: l.inverse(),
-            },
+            Effect::Lugre(l) => EffectState::Bristle { z_m: 0.0, inverse: l.inverse() },
             _ => EffectState::None,
         }
     }
@@ -329,11 +302,9 @@ impl Effect {
         match self {
             Effect::Viscous { b_v_s_per_m } => -b_v_s_per_m * v,
             Effect::Coulomb { af_v, shape } => -af_v * shape.eval(v),
-            Effect::Stribeck {
-                alpha1_v,
-                vs_mps,
-                shape,
-            } => -alpha1_v * crate::math::exp_neg((v / vs_mps).abs()) * shape.eval(v),
+            Effect::Stribeck { alpha1_v, vs_mps, shape } => {
+                -alpha1_v * crate::math::exp_neg((v / vs_mps).abs()) * shape.eval(v)
+            }
             Effect::Lugre(l) => {
                 let EffectState::Bristle { z_m, inverse } = state else {
                     return 0.0;

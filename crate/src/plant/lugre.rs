@@ -121,10 +121,7 @@ impl LuGre {
     pub fn validate(&self, field: &str) -> Result<()> {
         check_non_negative(&format!("{field}.alpha0_v"), self.alpha0_v)?;
         check_non_negative(&format!("{field}.alpha1_v"), self.alpha1_v)?;
-        check_positive(
-            &format!("{field}.alpha0_v + alpha1_v"),
-            self.alpha0_v + self.alpha1_v,
-        )?;
+        check_positive(&format!("{field}.alpha0_v + alpha1_v"), self.alpha0_v + self.alpha1_v)?;
         check_positive(&format!("{field}.vs_mps"), self.vs_mps)?;
         check_positive(&format!("{field}.sigma0_v_per_m"), self.sigma0_v_per_m)?;
         check_non_negative(&format!("{field}.sigma1_v_s_per_m"), self.sigma1_v_s_per_m)?;

@@ -164,10 +164,7 @@ impl Plant {
             states,
             noises,
             noise_values,
-            state: PlantState {
-                x_m: x0_m,
-                ..PlantState::default()
-            },
+            state: PlantState { x_m: x0_m, ..PlantState::default() },
             u_applied_v: 0.0,
             forces: ForceBreakdown::default(),
         })
@@ -240,14 +237,7 @@ impl Plant {
                 Some(k) => u_app + k * (u_cmd - u_app),
                 None => u_cmd,
             };
-            let inp = ForceInput {
-                t_s,
-                x_m: x,
-                v_mps: v,
-                u_v: u_app,
-                h_s: h,
-                inv_h,
-            };
+            let inp = ForceInput { t_s, x_m: x, v_mps: v, u_v: u_app, h_s: h, inv_h };
             let mut mass = m0;
             friction = 0.0;
             dist = 0.0;
@@ -272,25 +262,13 @@ impl Plant {
             v = v_next;
         }
         self.u_applied_v = u_app;
-        self.state = PlantState {
-            t_s: t0_s + dt_s,
-            x_m: x,
-            v_mps: v,
-            a_mps2: a,
-        };
-        self.forces = ForceBreakdown {
-            u_applied_v: u_app,
-            friction_v: friction,
-            disturbance_v: dist,
-        };
+        self.state = PlantState { t_s: t0_s + dt_s, x_m: x, v_mps: v, a_mps2: a };
+        self.forces = ForceBreakdown { u_applied_v: u_app, friction_v: friction, disturbance_v: dist };
         let st = self.state;
         if !(st.x_m.is_finite() && st.v_mps.is_finite()) {
             return Err(Error::Diverged {
                 t_s: st.t_s,
-                reason: format!(
-                    "the state became non-finite (x = {} m, v = {} m/s)",
-                    st.x_m, st.v_mps
-                ),
+                reason: format!("the state became non-finite (x = {} m, v = {} m/s)", st.x_m, st.v_mps),
             });
         }
         let [lo, hi] = self.rig.travel_m;

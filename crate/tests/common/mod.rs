@@ -5,11 +5,8 @@ use arclab::sim::simulate;
 use serde::{Deserialize, Serialize};
 
 /// Runs compared between targets: (preset, controller).
-pub const GOLDEN_RUNS: &[(&str, &str)] = &[
-    ("paper-high-speed", "dcarc"),
-    ("paper-high-speed", "pid"),
-    ("paper-high-speed", "arc-lugre"),
-];
+pub const GOLDEN_RUNS: &[(&str, &str)] =
+    &[("paper-high-speed", "dcarc"), ("paper-high-speed", "pid"), ("paper-high-speed", "arc-lugre")];
 
 /// Every `GOLDEN_STRIDE`-th sample is kept in the fixture.
 pub const GOLDEN_STRIDE: usize = 25;
@@ -26,22 +23,14 @@ pub struct Golden {
 }
 
 /// The columns kept.
-pub const GOLDEN_COLUMNS: &[&str] = &[
-    "t", "x", "v", "x_meas", "e", "u", "term0", "z", "z_hat", "friction",
-];
+pub const GOLDEN_COLUMNS: &[&str] = &["t", "x", "v", "x_meas", "e", "u", "term0", "z", "z_hat", "friction"];
 
 /// Runs one golden case on the current target.
 pub fn golden(preset: &str, controller: &str) -> Golden {
     let cfg = config_for(preset, controller).expect("preset and controller exist");
     let (trace, metrics) = simulate(cfg).expect("paper run completes");
-    let cols: Vec<&[f64]> = GOLDEN_COLUMNS
-        .iter()
-        .map(|c| trace.column(c).expect("column exists"))
-        .collect();
-    let rows = (0..trace.len())
-        .step_by(GOLDEN_STRIDE)
-        .map(|k| cols.iter().map(|c| c[k]).collect())
-        .collect();
+    let cols: Vec<&[f64]> = GOLDEN_COLUMNS.iter().map(|c| trace.column(c).expect("column exists")).collect();
+    let rows = (0..trace.len()).step_by(GOLDEN_STRIDE).map(|k| cols.iter().map(|c| c[k]).collect()).collect();
     Golden {
         preset: preset.into(),
         controller: controller.into(),
@@ -56,10 +45,7 @@ pub fn golden(preset: &str, controller: &str) -> Golden {
 /// column's largest magnitude, so values near zero are not over-weighted).
 pub fn compare(a: &Golden, b: &Golden, rel: f64) -> Result<(), String> {
     if a.samples != b.samples || a.rows.len() != b.rows.len() {
-        return Err(format!(
-            "{} / {}: {} vs {} samples",
-            a.preset, a.controller, a.samples, b.samples
-        ));
+        return Err(format!("{} / {}: {} vs {} samples", a.preset, a.controller, a.samples, b.samples));
     }
     for (j, name) in a.columns.iter().enumerate() {
         let scale = a.rows.iter().map(|r| r[j].abs()).fold(0.0, f64::max).max(1e-300);
