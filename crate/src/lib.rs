@@ -43,11 +43,13 @@
 
 pub mod control;
 pub mod data;
+pub mod decimate;
 pub mod error;
 pub mod math;
 pub mod metrics;
 pub mod plant;
 pub mod presets;
+pub mod schema;
 pub mod sensor;
 pub mod settings;
 pub mod sim;

@@ -335,6 +335,57 @@ impl Simulation {
         Ok(())
     }
 
+    /// A column of the reference over the whole run (`t`, `yd`, `vd`, `ad`, `phase`),
+    /// available before any sample is run, so the page can draw it first.
+    ///
+    /// # Errors
+    /// An unknown column name.
+    pub fn reference_column(&self, name: &str) -> Result<Vec<f64>> {
+        let f: fn(&crate::trajectory::RefSample, f64) -> f64 = match name {
+            "t" => |_, t| t,
+            "yd" => |r, _| r.yd_m,
+            "vd" => |r, _| r.vd_mps,
+            "ad" => |r, _| r.ad_mps2,
+            "phase" => |r, _| r.phase.code(),
+            other => {
+                return Err(Error::unknown("reference column", other, &["t", "yd", "vd", "ad", "phase"]))
+            }
+        };
+        Ok((0..self.n)
+            .map(|k| {
+                let t = k as f64 * self.ts;
+                f(&self.trajectory.sample(t), t)
+            })
+            .collect())
+    }
+
+    /// The rig's true value of estimate `index` (by its name: `m`, `B`, `Af`, `D0`) at
+    /// every recorded sample (see [`crate::plant::Rig::equivalent_parameters`]).
+    ///
+    /// # Errors
+    /// When the controller has no such estimate.
+    pub fn estimate_truth(&self, index: usize) -> Result<Vec<f64>> {
+        let names = self.controller.estimate_names();
+        let Some(name) = names.get(index) else {
+            return Err(Error::invalid(
+                "estimate",
+                format!("{} has {} estimates, not {}", self.controller.name(), names.len(), index + 1),
+            ));
+        };
+        let slot = match name.split_whitespace().next() {
+            Some("m") => 0,
+            Some("B") => 1,
+            Some("Af") => 2,
+            _ => 3,
+        };
+        Ok(self.trace.t_s.iter().map(|&t| self.config.rig.equivalent_parameters(t)[slot]).collect())
+    }
+
+    /// Simulation time reached [s].
+    pub fn time_s(&self) -> f64 {
+        self.k as f64 * self.ts
+    }
+
     /// Runs one sample.
     fn step(&mut self) -> Result<()> {
         let t = self.k as f64 * self.ts;

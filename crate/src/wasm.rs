@@ -9,8 +9,11 @@
 
 use wasm_bindgen::prelude::*;
 
-use crate::control::ControllerConfig;
+use crate::control::{ControllerConfig, CONTROLLER_NAMES};
+use crate::data::write_trace_csv;
+use crate::plant::{Effect, EFFECT_NAMES};
 use crate::presets::{preset, PRESET_NAMES};
+use crate::schema::{controller_schema, effect_schema, sensor_schema};
 use crate::sim::{SimConfig, Simulation};
 use crate::Error;
 
@@ -54,6 +57,72 @@ pub fn default_config_json(preset_name: &str, controller: &str) -> Result<String
     to_json(&p.config(c))
 }
 
+/// The default gains of a controller, as JSON (`{"type": "dcarc", ...}`).
+///
+/// # Errors
+/// An unknown controller name (the message lists the valid ones).
+#[wasm_bindgen(js_name = defaultControllerJson)]
+pub fn default_controller_json(name: &str) -> Result<String, JsError> {
+    to_json(&ControllerConfig::default_for(name).map_err(js)?)
+}
+
+/// The typical instance of an effect, as JSON (`{"type": "cogging", ...}`).
+///
+/// # Errors
+/// An unknown effect name.
+#[wasm_bindgen(js_name = typicalEffectJson)]
+pub fn typical_effect_json(name: &str) -> Result<String, JsError> {
+    to_json(&Effect::typical(name).map_err(js)?)
+}
+
+/// Names of the controllers, effects and presets, as JSON `{controllers, effects, presets}`.
+#[wasm_bindgen(js_name = namesJson)]
+pub fn names_json() -> Result<String, JsError> {
+    to_json(&serde_json::json!({
+        "controllers": CONTROLLER_NAMES,
+        "effects": EFFECT_NAMES,
+        "presets": PRESET_NAMES,
+    }))
+}
+
+/// The editable gains of a controller (label, unit, default, range), as JSON.
+///
+/// # Errors
+/// An unknown controller name.
+#[wasm_bindgen(js_name = controllerSchemaJson)]
+pub fn controller_schema_json(name: &str) -> Result<String, JsError> {
+    to_json(&controller_schema(name).map_err(js)?)
+}
+
+/// The editable parameters of an effect, as JSON.
+///
+/// # Errors
+/// An unknown effect name.
+#[wasm_bindgen(js_name = effectSchemaJson)]
+pub fn effect_schema_json(name: &str) -> Result<String, JsError> {
+    to_json(&effect_schema(name).map_err(js)?)
+}
+
+/// The editable sensor values, as JSON.
+///
+/// # Errors
+/// Never in practice.
+#[wasm_bindgen(js_name = sensorSchemaJson)]
+pub fn sensor_schema_json() -> Result<String, JsError> {
+    to_json(&sensor_schema().map_err(js)?)
+}
+
+/// Checks a whole configuration without running it; the error names the first bad value.
+///
+/// # Errors
+/// Invalid JSON or an invalid value.
+#[wasm_bindgen(js_name = validateConfig)]
+pub fn validate_config(config_json: &str) -> Result<(), JsError> {
+    let cfg: SimConfig =
+        serde_json::from_str(config_json).map_err(|e| JsError::new(&format!("configuration: {e}")))?;
+    cfg.validate().map_err(js)
+}
+
 /// A simulation session held in wasm memory; JS keeps only this handle.
 #[wasm_bindgen]
 pub struct Lab(Simulation);
@@ -78,6 +147,83 @@ impl Lab {
     /// When the run diverges (the message says when and why).
     pub fn advance(&mut self, samples: usize) -> Result<usize, JsError> {
         self.0.advance(samples).map_err(js)
+    }
+
+    /// Replaces the controller's gains during the run (live tuning), keeping its state.
+    ///
+    /// # Errors
+    /// Invalid JSON, an invalid gain (named), or another controller kind.
+    pub fn retune(&mut self, controller_json: &str) -> Result<(), JsError> {
+        let c: ControllerConfig =
+            serde_json::from_str(controller_json).map_err(|e| JsError::new(&format!("controller: {e}")))?;
+        self.0.retune(c).map_err(js)
+    }
+
+    /// The configuration being run (with the current gains), as JSON.
+    #[wasm_bindgen(js_name = configJson)]
+    pub fn config_json(&self) -> Result<String, JsError> {
+        to_json(self.0.config())
+    }
+
+    /// Simulation time reached [s].
+    #[wasm_bindgen(js_name = timeS)]
+    pub fn time_s(&self) -> f64 {
+        self.0.time_s()
+    }
+
+    /// Sample period [s].
+    #[wasm_bindgen(js_name = samplePeriodS)]
+    pub fn sample_period_s(&self) -> f64 {
+        self.0.config().sensor.sample_period_s()
+    }
+
+    /// A reference column over the whole run (`t`, `yd`, `vd`, `ad`, `phase`), before
+    /// anything has run.
+    ///
+    /// # Errors
+    /// An unknown column name.
+    #[wasm_bindgen(js_name = referenceColumn)]
+    pub fn reference_column(&self, name: &str) -> Result<Vec<f64>, JsError> {
+        self.0.reference_column(name).map_err(js)
+    }
+
+    /// The rig's true value of estimate `index` at every recorded sample.
+    ///
+    /// # Errors
+    /// When there is no such estimate.
+    #[wasm_bindgen(js_name = truthColumn)]
+    pub fn truth_column(&self, index: usize) -> Result<Vec<f64>, JsError> {
+        self.0.estimate_truth(index).map_err(js)
+    }
+
+    /// Per-pixel min/max decimation of a column against time over `[t0, t1]`:
+    /// returns `[x0..xn, y0..yn]` concatenated (`2n` values).
+    ///
+    /// # Errors
+    /// An unknown column name.
+    pub fn decimated(&self, name: &str, t0: f64, t1: f64, buckets: usize) -> Result<Vec<f64>, JsError> {
+        let t = self.0.trace();
+        let y = t.column(name).map_err(js)?;
+        let (mut xs, ys) = crate::decimate::min_max(&t.t_s, y, t0, t1, buckets);
+        xs.extend(ys);
+        Ok(xs)
+    }
+
+    /// The record so far as CSV (the measurement format `t,u,x` first).
+    ///
+    /// # Errors
+    /// When formatting fails.
+    pub fn csv(&self) -> Result<String, JsError> {
+        let mut out = Vec::new();
+        let comments = vec![format!("arclab page export, controller {}", self.0.config().controller.name())];
+        write_trace_csv(self.0.trace(), &comments, &mut out).map_err(js)?;
+        String::from_utf8(out).map_err(|e| JsError::new(&e.to_string()))
+    }
+
+    /// The error that stopped the run, if any.
+    #[wasm_bindgen(js_name = errorMessage)]
+    pub fn error_message(&self) -> Option<String> {
+        self.0.error().map(|e| e.to_string())
     }
 
     /// True at the end of the run or after an error.
@@ -109,7 +255,7 @@ impl Lab {
     }
 
     /// Names of the control terms and estimates, as JSON `{terms, estimates}`.
-    #[wasm_bindgen(js_name = namesJson)]
+    #[wasm_bindgen(js_name = seriesNamesJson)]
     pub fn names_json(&self) -> Result<String, JsError> {
         let t = self.0.trace();
         to_json(&serde_json::json!({"terms": t.term_names, "estimates": t.estimate_names}))

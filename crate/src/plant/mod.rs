@@ -90,6 +90,30 @@ impl Rig {
         })
     }
 
+    /// The rig's equivalent of the static model `[m, B, Af, D0]` that DCARC estimates,
+    /// at time `t`: moving mass (with any payload), viscous coefficient (`B` or LuGre
+    /// `alpha2`), Coulomb level (`Af` or LuGre `alpha0`), constant force (offsets and
+    /// disturbance steps that have happened). The "true values" drawn beside estimates.
+    pub fn equivalent_parameters(&self, t_s: f64) -> [f64; 4] {
+        let m0 = self.mass_v_s2_per_m;
+        let mut p = [m0, 0.0, 0.0, 0.0];
+        for e in &self.effects {
+            p[0] += e.extra_mass(t_s, m0);
+            match e {
+                Effect::Viscous { b_v_s_per_m } => p[1] += b_v_s_per_m,
+                Effect::Coulomb { af_v, .. } => p[2] += af_v,
+                Effect::Lugre(l) => {
+                    p[1] += l.alpha2_v_s_per_m;
+                    p[2] += l.alpha0_v;
+                }
+                Effect::Offset { offset_v } => p[3] += offset_v,
+                Effect::Disturbance(d) if t_s >= d.step_time_s => p[3] += d.step_v,
+                _ => {}
+            }
+        }
+        p
+    }
+
     /// The effect with the given name, if present.
     pub fn effect(&self, name: &str) -> Option<&Effect> {
         self.effects.iter().find(|e| e.name() == name)

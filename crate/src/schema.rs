@@ -1,0 +1,231 @@
+//! Descriptions of every editable value (label, unit, default, slider range), so the
+//! page builds its controls from data instead of repeating the physics' defaults.
+//!
+//! Defaults are read from the default configurations themselves; only the labels,
+//! units and ranges live here.
+
+use serde::Serialize;
+use serde_json::Value;
+
+use crate::control::{ControllerConfig, CONTROLLER_NAMES};
+use crate::error::{Error, Result};
+use crate::plant::{Effect, EFFECT_NAMES};
+use crate::sensor::SensorConfig;
+
+/// One editable value.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ParamSpec {
+    /// Dotted path inside the object the spec belongs to (`k1_per_s`, `gamma.3`).
+    pub key: String,
+    /// Short label with the paper's symbol (`k1`).
+    pub label: String,
+    /// Unit (`1/s`, `V/(m/s)`, `-`).
+    pub unit: String,
+    /// The default value (the paper's where it gives one).
+    pub default: f64,
+    /// Lower end of the slider.
+    pub min: f64,
+    /// Upper end of the slider.
+    pub max: f64,
+    /// Whether the slider is logarithmic.
+    pub log: bool,
+    /// One sentence of explanation.
+    pub help: String,
+}
+
+type Row = (&'static str, &'static str, &'static str, f64, f64, bool, &'static str);
+
+fn lookup<'a>(v: &'a Value, key: &str) -> Option<&'a Value> {
+    key.split('.').try_fold(v, |node, seg| match node {
+        Value::Array(a) => seg.parse::<usize>().ok().and_then(|i| a.get(i)),
+        _ => node.get(seg),
+    })
+}
+
+fn specs(defaults: &Value, rows: &[Row]) -> Result<Vec<ParamSpec>> {
+    rows.iter()
+        .map(|&(key, label, unit, min, max, log, help)| {
+            let default = lookup(defaults, key)
+                .and_then(Value::as_f64)
+                .ok_or_else(|| Error::invalid(format!("schema.{key}"), "no numeric default for this key"))?;
+            Ok(ParamSpec {
+                key: key.into(),
+                label: label.into(),
+                unit: unit.into(),
+                default,
+                min,
+                max,
+                log,
+                help: help.into(),
+            })
+        })
+        .collect()
+}
+
+fn to_value<T: Serialize>(v: &T) -> Result<Value> {
+    serde_json::to_value(v).map_err(|e| Error::parse("schema", e.to_string()))
+}
+
+const ARC_ROWS: &[Row] = &[
+    ("k1_per_s", "k1", "1/s", 10.0, 4000.0, true, "bandwidth of p = e' + k1 e"),
+    ("ks1_v_s_per_m", "ks1", "V/(m/s)", 0.0, 3000.0, false, "stabilising feedback us1 = -ks1 p"),
+    ("ks2_v_s_per_m", "ks2", "V/(m/s)", 0.0, 3000.0, false, "robust feedback us2 = -ks2 p"),
+    ("gamma.0", "Γ m", "-", 0.0, 1000.0, false, "adaptation rate of the mass"),
+    ("gamma.1", "Γ B", "-", 0.0, 1000.0, false, "adaptation rate of viscous friction"),
+    ("gamma.2", "Γ Af", "-", 0.0, 100.0, false, "adaptation rate of Coulomb friction"),
+    ("gamma.3", "Γ D0", "-", 0.0, 20000.0, false, "adaptation rate of the constant disturbance"),
+    ("theta0.0", "m̂(0)", "V s²/m", 0.05, 0.5, false, "initial mass estimate"),
+    ("theta0.1", "B̂(0)", "V s/m", 0.0, 0.5, false, "initial viscous estimate"),
+    ("theta0.2", "Âf(0)", "V", 0.0, 0.5, false, "initial Coulomb estimate"),
+    ("theta0.3", "D̂0(0)", "V", -1.0, 1.0, false, "initial disturbance estimate"),
+    ("shape.eps_mps", "ε Sf", "m/s", 1e-7, 1e-2, true, "smoothing of sign(yd') in the regressor"),
+];
+
+const PID_ROWS: &[Row] = &[
+    ("kp_v_per_m", "kp", "V/m", 0.0, 2e6, false, "proportional gain"),
+    ("ki_v_per_m_s", "ki", "V/(m s)", 0.0, 1e8, false, "integral gain"),
+    ("kd_v_s_per_m", "kd", "V/(m/s)", 0.0, 3000.0, false, "derivative gain"),
+    ("derivative_cutoff_hz", "f_d", "Hz", 0.0, 2500.0, false, "derivative low-pass cut-off (0: none)"),
+    ("integral_limit_v", "I max", "V", 0.0, 10.0, false, "anti-windup clamp of the integral term"),
+];
+
+const PID_FF_ROWS: &[Row] = &[
+    ("ff_mass_v_s2_per_m", "m0", "V s²/m", 0.0, 0.5, false, "nominal mass of the feed-forward"),
+    ("ff_viscous_v_s_per_m", "B0", "V s/m", 0.0, 0.5, false, "nominal viscous friction"),
+    ("ff_coulomb_v", "Af0", "V", 0.0, 0.5, false, "nominal Coulomb friction"),
+];
+
+const ARC_LUGRE_ROWS: &[Row] = &[
+    ("k1_per_s", "k1", "1/s", 10.0, 4000.0, true, "bandwidth of p = e' + k1 e"),
+    ("ks1_v_s_per_m", "ks1", "V/(m/s)", 0.0, 3000.0, false, "stabilising feedback us1 = -ks1 p"),
+    ("ks2_v_s_per_m", "ks2", "V/(m/s)", 0.0, 3000.0, false, "robust feedback us2 = -ks2 p"),
+    ("mass_v_s2_per_m", "m", "V s²/m", 0.05, 0.5, false, "mass the controller assumes"),
+    ("gamma_d", "γD", "-", 0.0, 20000.0, false, "adaptation rate of D0"),
+    ("gamma_z", "γz", "-", 0.0, 1.0, false, "friction-state observer gain"),
+    ("velocity_cutoff_hz", "f_v", "Hz", 0.0, 2500.0, false, "velocity low-pass for the observer (0: raw)"),
+    ("lugre.sigma0_v_per_m", "σ0", "V/m", 1e3, 5e4, true, "bristle stiffness the controller assumes"),
+    ("lugre.sigma1_v_s_per_m", "σ1", "V/(m/s)", 0.0, 3000.0, false, "bristle damping the controller assumes"),
+    ("lugre.alpha0_v", "α0", "V", 0.0, 0.5, false, "Coulomb level the controller assumes"),
+    ("lugre.alpha1_v", "α1", "V", 0.0, 0.5, false, "stiction excess the controller assumes"),
+];
+
+/// The editable gains of a controller, with defaults from
+/// [`ControllerConfig::default_for`].
+///
+/// # Errors
+/// An unknown controller name.
+pub fn controller_schema(name: &str) -> Result<Vec<ParamSpec>> {
+    let cfg = ControllerConfig::default_for(name)?;
+    let v = to_value(&cfg)?;
+    match name {
+        "pid" => specs(&v, PID_ROWS),
+        "pid-ff" => {
+            let mut s = specs(&v, PID_ROWS)?;
+            s.extend(specs(&v, PID_FF_ROWS)?);
+            Ok(s)
+        }
+        "dcarc" | "drc" | "ac" => specs(&v, ARC_ROWS),
+        "arc-lugre" => specs(&v, ARC_LUGRE_ROWS),
+        other => Err(Error::unknown("controller", other, CONTROLLER_NAMES)),
+    }
+}
+
+/// The editable parameters of an effect, with defaults from [`Effect::typical`].
+///
+/// # Errors
+/// An unknown effect name.
+pub fn effect_schema(name: &str) -> Result<Vec<ParamSpec>> {
+    let v = to_value(&Effect::typical(name)?)?;
+    let rows: &[Row] = match name {
+        "viscous" => &[("b_v_s_per_m", "B", "V/(m/s)", 0.0, 1.0, false, "viscous coefficient")],
+        "coulomb" => &[("af_v", "Af", "V", 0.0, 0.5, false, "Coulomb level")],
+        "stribeck" => &[
+            ("alpha1_v", "α1", "V", 0.0, 0.3, false, "stiction excess over Coulomb"),
+            ("vs_mps", "vs", "m/s", 1e-4, 0.05, true, "Stribeck velocity"),
+        ],
+        "lugre" => &[
+            ("alpha0_v", "α0", "V", 0.0, 0.5, false, "Coulomb level"),
+            ("alpha1_v", "α1", "V", 0.0, 0.3, false, "stiction excess"),
+            ("vs_mps", "vs", "m/s", 1e-4, 0.05, true, "Stribeck velocity"),
+            ("sigma0_v_per_m", "σ0", "V/m", 1e3, 5e4, true, "bristle stiffness"),
+            ("sigma1_v_s_per_m", "σ1", "V/(m/s)", 0.0, 3000.0, false, "bristle damping at rest"),
+            ("damping.vd_mps", "vd", "m/s", 1e-4, 0.05, true, "velocity scale of sigma1(v)"),
+            ("alpha2_v_s_per_m", "α2", "V/(m/s)", 0.0, 1.0, false, "viscous friction"),
+        ],
+        "asymmetry" => &[("delta_v", "δ", "V", -0.1, 0.1, false, "half the +x/-x Coulomb difference")],
+        "cogging" => &[
+            ("pitch_m", "pitch", "m", 0.005, 0.06, false, "magnet pitch"),
+            ("harmonics.0.amplitude", "A1", "V", 0.0, 0.3, false, "first-harmonic amplitude"),
+        ],
+        "ripple" => &[
+            ("pitch_m", "pitch", "m", 0.005, 0.06, false, "magnet pitch"),
+            ("harmonics.0.amplitude", "r1", "-", 0.0, 0.2, false, "ripple as a fraction of u"),
+        ],
+        "offset" => &[("offset_v", "F0", "V", -0.5, 0.5, false, "constant force along +x")],
+        "disturbance" => &[
+            ("step_time_s", "t step", "s", 0.0, 10.0, false, "time of the step"),
+            ("step_v", "step", "V", -1.0, 1.0, false, "step height"),
+            ("sine_v", "sine", "V", 0.0, 1.0, false, "sine amplitude"),
+            ("sine_freq_hz", "f sine", "Hz", 0.1, 500.0, true, "sine frequency"),
+            ("noise_std_v", "σ noise", "V", 0.0, 0.5, false, "band-limited noise"),
+            ("noise_bandwidth_hz", "f noise", "Hz", 1.0, 2500.0, true, "noise bandwidth"),
+        ],
+        "payload" => &[
+            ("time_s", "t", "s", 0.0, 10.0, false, "when the payload is added"),
+            ("mass_ratio", "m ratio", "-", 0.2, 5.0, false, "new mass / old mass"),
+        ],
+        "vibration" => &[
+            ("amplitude_v", "A", "V", 0.0, 0.05, false, "force amplitude of amplifier noise"),
+            ("freq_hz", "f", "Hz", 1.0, 500.0, true, "frequency"),
+        ],
+        other => return Err(Error::unknown("effect", other, EFFECT_NAMES)),
+    };
+    specs(&v, rows)
+}
+
+/// The editable sensor values, with the encoder's defaults.
+///
+/// # Errors
+/// Never in practice (kept fallible like the others).
+pub fn sensor_schema() -> Result<Vec<ParamSpec>> {
+    let v = to_value(&SensorConfig::encoder())?;
+    specs(
+        &v,
+        &[
+            ("sample_rate_hz", "fs", "Hz", 500.0, 20000.0, true, "sampling and control rate"),
+            ("resolution_m", "res", "m", 0.0, 5e-6, false, "quantisation step (0: none)"),
+            ("noise_std_m", "σx", "m", 0.0, 1e-6, false, "position noise before quantisation"),
+            ("velocity_average", "N", "-", 1.0, 16.0, false, "backward differences averaged"),
+        ],
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_controller_and_effect_has_a_schema_with_defaults_in_range() {
+        let mut all = Vec::new();
+        for c in CONTROLLER_NAMES {
+            all.extend(controller_schema(c).expect("controller schema"));
+        }
+        for e in EFFECT_NAMES {
+            all.extend(effect_schema(e).expect("effect schema"));
+        }
+        all.extend(sensor_schema().expect("sensor schema"));
+        for s in &all {
+            assert!(
+                s.min <= s.default && s.default <= s.max,
+                "{} default {} outside [{}, {}]",
+                s.key,
+                s.default,
+                s.min,
+                s.max
+            );
+            assert!(!s.log || s.min > 0.0, "{}: a log slider needs min > 0", s.key);
+        }
+        let k1 = controller_schema("dcarc").expect("dcarc").into_iter().find(|s| s.key == "k1_per_s");
+        assert_eq!(k1.map(|s| s.default), Some(400.0), "the paper's k1");
+    }
+}
