@@ -70,3 +70,39 @@ fn bindings_reject_bad_config_with_message() {
     assert!(msg.contains("configuration"), "{msg}");
     assert!(presets_json().is_ok());
 }
+
+#[wasm_bindgen_test]
+fn live_tuning_and_page_helpers_work_in_wasm() {
+    use arclab::wasm::{controller_schema_json, default_controller_json, validate_config};
+    let cfg = default_config_json("paper-high-speed", "pid").map_err(JsValue::from).expect("config");
+    let mut lab = Lab::new(&cfg).map_err(JsValue::from).expect("valid");
+    let total = lab.total_samples();
+    assert_eq!(lab.reference_column("yd").map_err(JsValue::from).expect("yd").len(), total);
+    lab.advance(2000).map_err(JsValue::from).expect("runs");
+
+    let bad = default_controller_json("pid")
+        .map_err(JsValue::from)
+        .expect("pid")
+        .replace("\"kd_v_s_per_m\":600.0", "\"kd_v_s_per_m\":-3.0");
+    let err = lab.retune(&bad).err().map(JsValue::from).expect("rejected");
+    let msg = js_sys::Error::from(err).message().as_string().unwrap_or_default();
+    assert!(msg.contains("controller.kd_v_s_per_m"), "{msg}");
+
+    let good = default_controller_json("pid").map_err(JsValue::from).expect("pid");
+    lab.retune(&good).map_err(JsValue::from).expect("valid retune");
+    lab.advance(total).map_err(JsValue::from).expect("runs");
+    assert!(lab.finished());
+
+    let dec = lab.decimated("e", 0.0, 2.6, 300).map_err(JsValue::from).expect("decimated");
+    assert!(dec.len() <= 2 * 600 + 4 && dec.len() % 2 == 0 && !dec.is_empty());
+    let csv = lab.csv().map_err(JsValue::from).expect("csv");
+    assert_eq!(csv.lines().filter(|l| !l.starts_with('#')).count(), total + 1);
+
+    let schema: serde_json::Value =
+        serde_json::from_str(&controller_schema_json("dcarc").map_err(JsValue::from).expect("schema"))
+            .expect("json");
+    assert_eq!(schema[0]["key"], "k1_per_s");
+    assert_eq!(schema[0]["default"], 400.0);
+    let bad_cfg = cfg.replace("\"kp_v_per_m\":240000.0", "\"kp_v_per_m\":\"fast\"");
+    assert!(validate_config(&bad_cfg).is_err());
+}
