@@ -118,6 +118,25 @@ pub enum TrajectoryConfig {
         /// Number of periods, >= 1.
         cycles: u32,
     },
+    /// A frequency sweep (linear chirp) that excites every effect for identification:
+    /// `yd = start + amplitude (1 - cos phi)`, `phi = 2 pi (f0 t + (f1 - f0) t^2 / (2 T))`,
+    /// with a rest of `dwell_s` before and after. Slow cycles spend time near zero
+    /// velocity (Stribeck, presliding), fast ones accelerate (inertia, payload). `T` is
+    /// rounded to a whole number of cycles so the sweep ends at rest at `start`.
+    Sweep {
+        /// Start (and end) position [m]; the sweep spans `[start, start + 2 amplitude]`.
+        start_m: f64,
+        /// Amplitude [m], > 0.
+        amplitude_m: f64,
+        /// Frequency at the start [Hz], > 0.
+        f_start_hz: f64,
+        /// Frequency at the end [Hz], > 0.
+        f_end_hz: f64,
+        /// Length of the sweep [s], > 0 (rounded to whole cycles).
+        sweep_s: f64,
+        /// Rest before and after [s], >= 0.
+        dwell_s: f64,
+    },
 }
 
 impl Default for TrajectoryConfig {
@@ -141,6 +160,7 @@ impl Default for TrajectoryConfig {
 enum Params {
     Ptp(f64, f64, f64, f64, Option<f64>, f64, u32),
     Sine(f64, f64, f64, u32),
+    Sweep(f64, f64, f64, f64, f64, f64),
 }
 
 fn check_cycles(n: u32) -> Result<()> {
@@ -173,6 +193,9 @@ impl TrajectoryConfig {
             TrajectoryConfig::Sine { center_m: c, amplitude_m: a, freq_hz: f, cycles: n } => {
                 Params::Sine(c, a, f, n)
             }
+            TrajectoryConfig::Sweep { start_m, amplitude_m, f_start_hz, f_end_hz, sweep_s, dwell_s } => {
+                Params::Sweep(start_m, amplitude_m, f_start_hz, f_end_hz, sweep_s, dwell_s)
+            }
         }
     }
 
@@ -202,6 +225,14 @@ impl TrajectoryConfig {
                 check_positive("trajectory.freq_hz", f)?;
                 check_cycles(n)
             }
+            Params::Sweep(st, a, f0, f1, t, w) => {
+                check_finite("trajectory.start_m", st)?;
+                check_positive("trajectory.amplitude_m", a)?;
+                check_positive("trajectory.f_start_hz", f0)?;
+                check_positive("trajectory.f_end_hz", f1)?;
+                check_positive("trajectory.sweep_s", t)?;
+                check_non_negative("trajectory.dwell_s", w).map(|_| ())
+            }
         }
     }
 
@@ -222,6 +253,11 @@ impl TrajectoryConfig {
                 let omega = std::f64::consts::TAU * f;
                 (Kind::Sine(c, a, omega), f64::from(n) / f)
             }
+            Params::Sweep(st, a, f0, f1, t, w) => {
+                let cycles = (0.5 * (f0 + f1) * t).round().max(1.0);
+                let t = 2.0 * cycles / (f0 + f1);
+                (Kind::Sweep { start: st, amp: a, f0, rate: (f1 - f0) / t, length: t, dwell: w }, t + 2.0 * w)
+            }
         };
         let (lo, hi) = self.span_m();
         if !(duration_s.is_finite() && duration_s > 0.0 && lo.is_finite() && hi.is_finite()) {
@@ -238,6 +274,7 @@ impl TrajectoryConfig {
         let (a, b) = match self.params() {
             Params::Ptp(s, d, ..) => (s, s + d),
             Params::Sine(c, a, ..) => (c - a, c + a),
+            Params::Sweep(st, a, ..) => (st, st + 2.0 * a),
         };
         (a.min(b), a.max(b))
     }
@@ -407,6 +444,9 @@ enum Kind {
     PointToPoint(Ptp),
     /// Sine: centre [m], amplitude [m], angular frequency [rad/s].
     Sine(f64, f64, f64),
+    /// Sweep: start [m], amplitude [m], start frequency [Hz], frequency rate [Hz/s],
+    /// sweep length and rest [s].
+    Sweep { start: f64, amp: f64, f0: f64, rate: f64, length: f64, dwell: f64 },
 }
 
 /// A built trajectory with O(1), allocation-free [`Trajectory::sample`].
@@ -429,6 +469,23 @@ impl Trajectory {
             Kind::PointToPoint(ref p) if done => rest(p.start),
             Kind::PointToPoint(ref p) => p.sample(t % p.period),
             Kind::Sine(center, ..) if done => rest(center),
+            Kind::Sweep { start, amp, f0, rate, length, dwell } => {
+                let ts = t - dwell;
+                if done || ts <= 0.0 || ts >= length {
+                    return rest(start);
+                }
+                let tau = std::f64::consts::TAU;
+                let phi = tau * (f0 * ts + 0.5 * rate * ts * ts);
+                let dphi = tau * (f0 + rate * ts);
+                let ddphi = tau * rate;
+                let (s, c) = (sin(phi), cos(phi));
+                RefSample {
+                    yd_m: start + amp * (1.0 - c),
+                    vd_mps: amp * s * dphi,
+                    ad_mps2: amp * (c * dphi * dphi + s * ddphi),
+                    phase: Phase::Moving,
+                }
+            }
             Kind::Sine(center, amp, omega) => {
                 let (s, c) = (sin(omega * t), cos(omega * t));
                 RefSample {
@@ -472,6 +529,36 @@ mod tests {
                 cycles,
             },
         }
+    }
+
+    #[test]
+    fn sweep_starts_and_ends_at_rest_with_consistent_derivatives() {
+        let c = TrajectoryConfig::Sweep {
+            start_m: -0.04,
+            amplitude_m: 0.04,
+            f_start_hz: 0.2,
+            f_end_hz: 3.0,
+            sweep_s: 10.0,
+            dwell_s: 0.5,
+        };
+        let tr = c.build().unwrap();
+        let end = tr.duration_s() - 0.5;
+        for t in [0.0, 0.3, end + 1e-9, tr.duration_s()] {
+            let s = tr.sample(t);
+            assert!(s.yd_m == -0.04 && s.vd_mps == 0.0, "rest at {t}: {s:?}");
+        }
+        let just_before = tr.sample(end - 1e-7);
+        assert!(just_before.vd_mps.abs() < 1e-4 && (just_before.yd_m + 0.04).abs() < 1e-9, "{just_before:?}");
+        let h = 1e-6;
+        for k in 1..200 {
+            let t = 0.5 + k as f64 * 0.05;
+            let (a, b) = (tr.sample(t - h), tr.sample(t + h));
+            let s = tr.sample(t);
+            assert!(close((b.yd_m - a.yd_m) / (2.0 * h), s.vd_mps, 1e-6), "v at {t}");
+            assert!(close((b.vd_mps - a.vd_mps) / (2.0 * h), s.ad_mps2, 1e-4), "a at {t}");
+            assert!(s.yd_m >= -0.04 - 1e-12 && s.yd_m <= 0.04 + 1e-12);
+        }
+        assert_eq!(c.span_m(), (-0.04, 0.04));
     }
 
     fn sine(center_m: f64, amplitude_m: f64, freq_hz: f64, cycles: u32) -> TrajectoryConfig {

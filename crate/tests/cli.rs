@@ -72,3 +72,47 @@ fn bad_names_and_values_are_explained() {
     let (code, _, err) = arclab(&["simulate", "--set", "controller.k1_per_s=NaN"]);
     assert_eq!(code, 2, "{err}");
 }
+
+#[test]
+fn mystery_then_diagnose_names_the_hidden_effect() {
+    let path = std::env::temp_dir().join(format!("arclab-mystery-{}.csv", std::process::id()));
+    let p = path.to_string_lossy().to_string();
+    let (code, _, err) = arclab(&["mystery", "uneven-push", "--seed", "5", "--out", &p]);
+    assert_eq!(code, 0, "{err}");
+    let text = std::fs::read_to_string(&path).expect("written");
+    let header = text.lines().find(|l| !l.starts_with('#')).expect("header");
+    assert_eq!(header, "t,u,x,yd", "the export reveals nothing but the measurement");
+    let (code, out, err) = arclab(&["diagnose", &p, "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
+    assert_eq!(v["verdict"], "ripple");
+    assert!(v["fit"]["residual_rms"].as_f64().is_some() && v["fit"]["fit_percent"].as_f64().is_some());
+    let c = &v["candidates"][0];
+    for key in ["effect", "residual_rms_after", "explained_fraction", "params"] {
+        assert!(!c[key].is_null(), "candidate has {key}");
+    }
+    assert!(c["params"]["pitch_m"].as_f64().is_some_and(|p| (p - 0.02).abs() < 4e-4));
+    let (code, out, err) = arclab(&["fit", &p, "--effects", "ripple", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
+    assert!(v["fit"]["params"]["fraction"].as_f64().is_some_and(|f| (f - 0.05).abs() < 0.005), "{out}");
+    let (code, _, err) = arclab(&["fit", &p, "--effects", "gremlins"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("gremlins") && err.contains("cogging"), "{err}");
+    let _ = std::fs::remove_file(&path);
+}
+
+#[test]
+fn a_malformed_file_is_explained_with_its_line() {
+    let path = std::env::temp_dir().join(format!("arclab-bad-{}.csv", std::process::id()));
+    let mut text = String::from("# a log\nt,u,x\n");
+    for k in 0..300 {
+        let u = if k == 120 { "abc".to_string() } else { "0.1".to_string() };
+        text.push_str(&format!("{},{u},{}\n", k as f64 * 2e-4, k as f64 * 1e-6));
+    }
+    std::fs::write(&path, text).expect("write");
+    let (code, _, err) = arclab(&["diagnose", &path.to_string_lossy()]);
+    let _ = std::fs::remove_file(&path);
+    assert_eq!(code, 2);
+    assert!(err.contains("line 123") && err.contains("\"u\""), "{err}");
+}

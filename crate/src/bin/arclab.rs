@@ -6,12 +6,18 @@
 //! arclab config   --preset NAME --controller NAME [--set key=value ...]
 //! arclab simulate --preset NAME --controller NAME [--config FILE.json] [--set key=value ...]
 //!                 [--out run.csv] [--json]
+//! arclab diagnose DATA.csv [--model MODEL.json] [--json]
+//! arclab fit      DATA.csv --effects a,b,c [--json]
+//! arclab mystery  [NAME] [--seed N] [--out data.csv]
 //! ```
 
 use std::process::ExitCode;
 
 use arclab::control::{ControllerConfig, CONTROLLER_NAMES};
 use arclab::data::write_trace_csv;
+use arclab::identify::mystery::{mysteries, mystery_measurement};
+use arclab::identify::{diagnose, fit_effects, prepare_measurement, IdentifyConfig, ModelEffect};
+use arclab::measurement::{read_csv, write_csv};
 use arclab::presets::{preset, PRESET_NAMES};
 use arclab::settings::apply_set;
 use arclab::sim::{SimConfig, Simulation};
@@ -26,6 +32,16 @@ const USAGE: &str = "usage:
   arclab simulate --preset NAME --controller NAME [--config FILE.json]
                   [--set key=value ...] [--out run.csv] [--json]
                                       run, print the paper's figures
+
+  arclab diagnose DATA.csv [--model MODEL.json] [--json]
+                                      fit the model (inertia + viscous + Coulomb, plus
+                                      the effects listed in MODEL.json) and
+                                      rank the effects it lacks
+  arclab fit DATA.csv --effects a,b,c [--json]
+                                      fit the base model plus these effects
+  arclab mystery [NAME] [--seed N] [--out data.csv]
+                                      list the mystery rigs, or run one and write its
+                                      measurement (t, u, x, yd) without the answer
 
 --set edits the configuration: controller.k1_per_s=500, rig.lugre.sigma0_v_per_m=8000,
 rig.cogging=on, sensor.resolution_m=2e-8, controller.gamma=[10,10,1,2000].
@@ -154,6 +170,170 @@ fn simulate(a: &Args) -> Result<(), Error> {
     Ok(())
 }
 
+/// Options of the identification commands.
+struct IdArgs {
+    data: String,
+    model: Option<String>,
+    effects: Vec<String>,
+    json: bool,
+}
+
+fn parse_id_args(rest: &[String], allow: &[&str]) -> Result<IdArgs, Error> {
+    let Some(data) = rest.first().filter(|a| !a.starts_with("--")) else {
+        return Err(Error::parse("command line", "expected a data file: arclab diagnose DATA.csv"));
+    };
+    let mut a = IdArgs { data: data.clone(), model: None, effects: Vec::new(), json: false };
+    let mut it = rest[1..].iter();
+    while let Some(flag) = it.next() {
+        let mut value =
+            |n: &str| it.next().cloned().ok_or_else(|| Error::parse(n.to_string(), "missing value"));
+        match flag.as_str() {
+            "--model" if allow.contains(&"--model") => a.model = Some(value("--model")?),
+            "--effects" if allow.contains(&"--effects") => {
+                a.effects = value("--effects")?
+                    .split(',')
+                    .map(|s| s.trim().to_string())
+                    .filter(|s| !s.is_empty())
+                    .collect()
+            }
+            "--json" => a.json = true,
+            other => return Err(Error::unknown("option", other, allow)),
+        }
+    }
+    Ok(a)
+}
+
+fn print_json<T: serde::Serialize>(v: &T) -> Result<(), Error> {
+    println!("{}", serde_json::to_string_pretty(v).map_err(|e| Error::Io(e.to_string()))?);
+    Ok(())
+}
+
+fn model_names(path: &str) -> Result<Vec<String>, Error> {
+    let text = std::fs::read_to_string(path).map_err(|e| Error::Io(format!("reading {path}: {e}")))?;
+    let v: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| Error::parse(path.to_string(), e.to_string()))?;
+    let Some(list) = v.get("effects").and_then(|e| e.as_array()) else {
+        return Err(Error::parse(path.to_string(), "expected {\"effects\": [\"cogging\", ...]}"));
+    };
+    list.iter()
+        .map(|e| {
+            e.as_str()
+                .or_else(|| e.get("effect").and_then(|x| x.as_str()))
+                .map(str::to_string)
+                .ok_or_else(|| Error::parse(path.to_string(), "each effect is a name or {\"effect\": name}"))
+        })
+        .collect()
+}
+
+fn diagnose_cmd(rest: &[String]) -> Result<(), Error> {
+    let a = parse_id_args(rest, &["--model", "--json"])?;
+    let cfg = IdentifyConfig::default();
+    let data = read_csv(std::path::Path::new(&a.data))?;
+    let s = prepare_measurement(&data, &cfg)?;
+    let names = match &a.model {
+        Some(p) => model_names(p)?,
+        None => Vec::new(),
+    };
+    let refs: Vec<&str> = names.iter().map(String::as_str).collect();
+    let (model, _) = fit_effects(&s, &refs, &cfg)?;
+    let d = diagnose(&s, &model, cfg.folds)?;
+    if a.json {
+        return print_json(&d);
+    }
+    let with = if names.is_empty() { String::new() } else { format!(" + {}", names.join(" + ")) };
+    println!("model: inertia + viscous + Coulomb{with}");
+    println!(
+        "fit {:.2} %, residual RMS {:.4} V (held-out {:.4} V), {} samples",
+        d.fit.fit_percent,
+        d.fit.residual_rms,
+        d.fit.heldout_rms,
+        s.len()
+    );
+    for (k, v) in &d.fit.params {
+        println!("  {k:<28} {v:>12.6}");
+    }
+    println!(
+        "where it fails: {}",
+        if d.regions.is_empty() { "nowhere in particular".into() } else { d.regions.join("; ") }
+    );
+    println!("\n{:<11} {:>14} {:>10} {:>7}  parameters", "candidate", "residual V", "explains", "blocks");
+    for c in &d.candidates {
+        let params: Vec<String> = c.params.iter().map(|(k, v)| format!("{k} = {v:.5}")).collect();
+        println!(
+            "{:<11} {:>14.5} {:>9.1}% {:>7}  {}",
+            c.effect,
+            c.residual_rms_after,
+            100.0 * c.explained_fraction,
+            c.blocks_improved,
+            params.join(", ")
+        );
+    }
+    println!("\nverdict: {}", d.verdict);
+    if let Some(c) = d.candidates.iter().find(|c| c.effect == d.verdict) {
+        println!("  {}", c.explanation);
+    }
+    if let Some(amb) = &d.ambiguity {
+        println!("note: {amb}");
+    }
+    for u in &d.untested {
+        println!("not tested: {u}");
+    }
+    Ok(())
+}
+
+fn fit_cmd(rest: &[String]) -> Result<(), Error> {
+    let a = parse_id_args(rest, &["--effects", "--json"])?;
+    let cfg = IdentifyConfig::default();
+    let data = read_csv(std::path::Path::new(&a.data))?;
+    let s = prepare_measurement(&data, &cfg)?;
+    let refs: Vec<&str> = a.effects.iter().map(String::as_str).collect();
+    let (model, report): (Vec<ModelEffect>, _) = fit_effects(&s, &refs, &cfg)?;
+    if a.json {
+        return print_json(&serde_json::json!({ "model": model, "fit": report }));
+    }
+    println!(
+        "fit {:.2} %, residual RMS {:.4} V (held-out {:.4} V)",
+        report.fit_percent, report.residual_rms, report.heldout_rms
+    );
+    for (k, v) in &report.params {
+        println!("  {k:<28} {v:>12.6}");
+    }
+    Ok(())
+}
+
+fn mystery_cmd(rest: &[String]) -> Result<(), Error> {
+    let Some(name) = rest.first().filter(|a| !a.starts_with("--")) else {
+        for m in mysteries() {
+            println!("{}", m.name);
+        }
+        return Ok(());
+    };
+    let (mut seed, mut out) = (1u64, None::<String>);
+    let mut it = rest[1..].iter();
+    while let Some(flag) = it.next() {
+        match flag.as_str() {
+            "--seed" => {
+                let v = it.next().ok_or_else(|| Error::parse("--seed", "missing value"))?;
+                seed = v
+                    .parse()
+                    .map_err(|_| Error::parse("--seed", format!("\"{v}\" is not a whole number")))?;
+            }
+            "--out" => out = it.next().cloned(),
+            other => return Err(Error::unknown("option", other, &["--seed", "--out"])),
+        }
+    }
+    let m = mystery_measurement(name, seed)?;
+    match out {
+        Some(path) => {
+            let f = std::fs::File::create(&path).map_err(|e| Error::Io(format!("creating {path}: {e}")))?;
+            write_csv(&m, std::io::BufWriter::new(f))?;
+            println!("wrote {} samples to {path}", m.len());
+        }
+        None => write_csv(&m, std::io::stdout().lock())?,
+    }
+    Ok(())
+}
+
 fn run(args: &[String]) -> Result<(), Error> {
     let Some(cmd) = args.first() else {
         println!("{USAGE}");
@@ -179,13 +359,18 @@ fn run(args: &[String]) -> Result<(), Error> {
             Ok(())
         }
         "simulate" => simulate(&parse_args(&args[1..])?),
+        "diagnose" => diagnose_cmd(&args[1..]),
+        "fit" => fit_cmd(&args[1..]),
+        "mystery" => mystery_cmd(&args[1..]),
         "help" | "--help" | "-h" => {
             println!("{USAGE}");
             Ok(())
         }
-        other => {
-            Err(Error::unknown("command", other, &["presets", "controllers", "config", "simulate", "help"]))
-        }
+        other => Err(Error::unknown(
+            "command",
+            other,
+            &["presets", "controllers", "config", "simulate", "diagnose", "fit", "mystery", "help"],
+        )),
     }
 }
 

@@ -1,0 +1,209 @@
+//! Which effect is missing: every catalogue effect the model lacks is fitted on top of
+//! it and scored by the residual it leaves on held-out blocks; the regions where the
+//! residual concentrates are named in words.
+
+use serde::Serialize;
+
+use super::model::{fit, FitReport, ModelEffect, CATALOGUE};
+use super::search::candidate;
+use super::signals::Signals;
+use crate::error::Result;
+
+/// Smallest share of the held-out residual power a candidate must remove to be named.
+pub const MIN_EXPLAINED: f64 = 0.10;
+
+/// One candidate effect, fitted on top of the model.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Candidate {
+    /// Catalogue name.
+    pub effect: String,
+    /// Held-out residual RMS with the effect added [V].
+    pub residual_rms_after: f64,
+    /// Share of the model's held-out residual power the effect removes.
+    pub explained_fraction: f64,
+    /// Held-out blocks on which it lowers the residual, of all blocks.
+    pub blocks_improved: String,
+    /// Its fitted parameters (units in the names).
+    pub params: std::collections::BTreeMap<String, f64>,
+    /// The physics, in plain words.
+    pub explanation: String,
+}
+
+/// The diagnosis of a model against data.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Diagnosis {
+    /// The model as it is.
+    pub fit: FitReport,
+    /// Candidates, best (lowest held-out residual) first.
+    pub candidates: Vec<Candidate>,
+    /// The effect named (`none` when no candidate removes at least
+    /// [`MIN_EXPLAINED`] of the residual power on most held-out blocks).
+    pub verdict: String,
+    /// Where the residual concentrates, in words.
+    pub regions: Vec<String>,
+    /// When the two best candidates explain the same residual: which experiment tells
+    /// them apart.
+    pub ambiguity: Option<String>,
+    /// Effects that could not be tested on this data, with the reason.
+    pub untested: Vec<String>,
+}
+
+/// Plain-language physics of each catalogue effect.
+pub fn explanation(effect: &str) -> &'static str {
+    match effect {
+        "stribeck" => "Stribeck effect: friction rises above the Coulomb level as the velocity approaches zero (stiction); the residual sits at low speed on both sides of every reversal.",
+        "presliding" => "Presliding (LuGre bristles): before gross sliding the contact behaves like a stiff spring, so after every reversal the friction builds up over micrometres of travel instead of jumping.",
+        "cogging" => "Cogging: the iron core is attracted to the magnets, a force periodic in position with the magnet pitch that acts even at zero current.",
+        "ripple" => "Force ripple: the motor's force per volt varies periodically with position, so the residual is periodic in position and grows with the input.",
+        "payload" => "Payload change: the moving mass changed during the run, so after that time the inertial force no longer matches the model.",
+        "offset" => "Constant offset force: gravity on an inclined axis or the pull of a cable carrier, the same in both directions.",
+        "asymmetry" => "Direction-dependent friction: the Coulomb level differs between +x and -x motion.",
+        "delay" => "Input delay: the force lags the command (current-loop or communication delay), so the residual correlates with the rate of change of the input.",
+        _ => "",
+    }
+}
+
+fn distinguishing_experiment(a: &str, b: &str) -> Option<&'static str> {
+    let pair = |x: &str, y: &str| (a == x && b == y) || (a == y && b == x);
+    if pair("stribeck", "presliding") {
+        Some("Run the presliding step test (Fig. 2: small input steps at rest): presliding gives displacements of about u/sigma0 before break-away; then a slow constant-velocity sweep traces the Stribeck curve.")
+    } else if pair("cogging", "ripple") {
+        Some("Move slowly at constant velocity with two different loads or accelerations: cogging stays the same (it acts at zero current), ripple scales with the input.")
+    } else if pair("offset", "asymmetry") {
+        Some("Compare slow moves in +x and -x: an offset shifts the force the same way in both directions, asymmetry changes the friction level with direction.")
+    } else if pair("payload", "delay") {
+        Some("Repeat the same move before and after the suspected time: a payload changes the force from then on, a delay acts the same throughout.")
+    } else {
+        None
+    }
+}
+
+fn regions(s: &Signals, r: &[f64], diag: &[Candidate]) -> Vec<String> {
+    let n = r.len() as f64;
+    let total: f64 = r.iter().map(|x| x * x).sum::<f64>().max(1e-300);
+    let mut words = Vec::new();
+    let v_slow = 0.01;
+    let (mut e_slow, mut n_slow) = (0.0, 0.0);
+    for (v, x) in s.v_mps.iter().zip(r) {
+        if v.abs() < v_slow {
+            e_slow += x * x;
+            n_slow += 1.0;
+        }
+    }
+    if n_slow > 0.0 && e_slow / total > 2.0 * n_slow / n && e_slow / total > 0.3 {
+        words.push(format!(
+            "at velocity reversals: {:.0} % of the residual power in the {:.0} % of samples below 10 mm/s",
+            100.0 * e_slow / total,
+            100.0 * n_slow / n
+        ));
+    }
+    let best = diag.iter().map(|c| c.explained_fraction).fold(0.0, f64::max);
+    for c in diag.iter().filter(|c| c.explained_fraction >= MIN_EXPLAINED.max(0.8 * best)) {
+        match c.effect.as_str() {
+            "cogging" | "ripple" => {
+                if let Some(p) = c.params.get("pitch_m") {
+                    words.push(format!("periodic in position, {:.1} mm ({})", p * 1e3, c.effect));
+                }
+            }
+            "payload" => {
+                if let Some(t) = c.params.get("time_s") {
+                    words.push(format!("after t = {t:.2} s, proportional to acceleration"));
+                }
+            }
+            "offset" => words.push("a constant bias, the same in both directions".into()),
+            "asymmetry" => words.push("depends on the direction of motion".into()),
+            "delay" => words.push("follows changes of the input with a lag".into()),
+            _ => {}
+        }
+    }
+    let corr = |a: &[f64]| {
+        let (sa, sr, sar) =
+            a.iter().zip(r).fold((0.0, 0.0, 0.0), |(p, q, w), (x, y)| (p + x * x, q + y * y, w + x * y));
+        sar / (sa * sr).sqrt().max(1e-300)
+    };
+    let ca = corr(&s.a_mps2);
+    if ca.abs() > 0.3 {
+        words.push(format!("proportional to acceleration (correlation {ca:.2})"));
+    }
+    words.dedup();
+    words
+}
+
+/// Diagnoses `model` against the signals: fits it, then every catalogue effect it lacks.
+///
+/// # Errors
+/// When the model itself cannot be fitted.
+pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diagnosis> {
+    let base = fit(s, model, folds)?;
+    let base_ms = base.heldout_rms * base.heldout_rms;
+    let mut cands = Vec::new();
+    let mut untested = Vec::new();
+    for &effect in CATALOGUE {
+        if model.iter().any(|e| e.effect == effect) {
+            continue;
+        }
+        let Some(c) = candidate(s, model, effect)? else {
+            untested.push(format!(
+                "{effect}: fewer than 3 periods fit in the travelled range, or no room in the data"
+            ));
+            continue;
+        };
+        let mut effects = model.to_vec();
+        effects.push(c);
+        let Ok(f) = fit(s, &effects, folds) else {
+            untested
+                .push(format!("{effect}: its regressor is indistinguishable from the model's on this data"));
+            continue;
+        };
+        let improved = f.heldout_block_ms.iter().zip(&base.heldout_block_ms).filter(|(a, b)| a < b).count();
+        let mut params = f.params.clone();
+        for key in ["mass_v_s2_per_m", "viscous_v_s_per_m", "coulomb_v"] {
+            if effect != "presliding" || key != "coulomb_v" {
+                params.remove(key);
+            }
+        }
+        params.retain(|k, _| {
+            !k.ends_with("_sin")
+                && !k.ends_with("_cos")
+                && !k.ends_with("_sin_v")
+                && !k.ends_with("_cos_v")
+                && !k.starts_with("cogging_pitch")
+                && !k.starts_with("ripple_pitch")
+                && k != "k_per_m"
+                && k != "payload_mass_v_s2_per_m"
+        });
+        cands.push(Candidate {
+            effect: effect.to_string(),
+            residual_rms_after: f.heldout_rms,
+            explained_fraction: 1.0 - f.heldout_rms * f.heldout_rms / base_ms.max(1e-300),
+            blocks_improved: format!("{improved}/{}", base.heldout_block_ms.len()),
+            params,
+            explanation: explanation(effect).to_string(),
+        });
+    }
+    cands.sort_by(|a, b| a.residual_rms_after.total_cmp(&b.residual_rms_after));
+    // Occam: where two candidates leave the same residual (within 1 %), name the one
+    // with fewer assumptions first (the catalogue lists them in that order for the
+    // pairs that coincide in motion, offset before asymmetry).
+    if cands.len() >= 2 && cands[1].residual_rms_after <= 1.01 * cands[0].residual_rms_after {
+        let rank = |e: &str| CATALOGUE.iter().position(|c| *c == e).unwrap_or(usize::MAX);
+        if rank(&cands[1].effect) < rank(&cands[0].effect) {
+            cands.swap(0, 1);
+        }
+    }
+    let folds_n = base.heldout_block_ms.len();
+    let named = cands.first().filter(|c| {
+        let improved: usize = c.blocks_improved.split('/').next().and_then(|x| x.parse().ok()).unwrap_or(0);
+        c.explained_fraction >= MIN_EXPLAINED && improved * 5 >= folds_n * 4
+    });
+    let verdict = named.map_or_else(|| "none".to_string(), |c| c.effect.clone());
+    let ambiguity = match (named, cands.get(1)) {
+        (Some(a), Some(b)) if b.explained_fraction >= 0.8 * a.explained_fraction => {
+            distinguishing_experiment(&a.effect, &b.effect)
+                .map(|exp| format!("{} and {} explain much the same residual. {exp}", a.effect, b.effect))
+        }
+        _ => None,
+    };
+    let regions = regions(s, &base.residual, &cands);
+    Ok(Diagnosis { fit: base, candidates: cands, verdict, regions, ambiguity, untested })
+}

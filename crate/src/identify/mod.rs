@@ -1,0 +1,150 @@
+//! Model against measurement: fit a model to a measured run, see where it fails, find
+//! the missing physical effect, add it and watch the error fall.
+//!
+//! The base model is inertia + viscous + Coulomb, `u = m a + B v + Af Sf(v)`, fitted by
+//! least squares on filtered signals ([`signals`]); the catalogue ([`CATALOGUE`]) adds
+//! Stribeck, presliding (LuGre bristles), cogging, ripple, payload, offset, asymmetry
+//! and delay, each with its nonlinear parameter found by search ([`search`]) and its
+//! linear ones by least squares. [`diagnose`] ranks the missing effects by the residual
+//! they leave on held-out blocks.
+
+pub mod diagnose;
+pub mod lsq;
+pub mod model;
+pub mod mystery;
+pub mod search;
+pub mod signals;
+
+pub use diagnose::{diagnose, Candidate, Diagnosis};
+pub use model::{fit, FitReport, ModelEffect, CATALOGUE};
+pub use signals::{prepare, Signals};
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{check_positive, Error, Result};
+
+/// Settings of the identification.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct IdentifyConfig {
+    /// Cut-off of the zero-phase low-pass applied to position and input [Hz].
+    pub cutoff_hz: f64,
+    /// Number of contiguous held-out blocks for cross-validation.
+    pub folds: usize,
+}
+
+impl Default for IdentifyConfig {
+    fn default() -> Self {
+        IdentifyConfig { cutoff_hz: 50.0, folds: 5 }
+    }
+}
+
+impl IdentifyConfig {
+    /// Checks the settings.
+    ///
+    /// # Errors
+    /// A non-positive cut-off or fewer than 2 folds.
+    pub fn validate(&self) -> Result<()> {
+        check_positive("identify.cutoff_hz", self.cutoff_hz)?;
+        if !(2..=20).contains(&self.folds) {
+            return Err(Error::invalid("identify.folds", format!("must be 2..=20, got {}", self.folds)));
+        }
+        Ok(())
+    }
+}
+
+/// Fits the base model plus `effects` (catalogue names), each effect's nonlinear
+/// parameter found by search in the order given. Returns the fitted model and its report.
+///
+/// # Errors
+/// An unknown effect name, or data the model cannot be fitted to.
+pub fn fit_effects(
+    s: &Signals,
+    effects: &[&str],
+    cfg: &IdentifyConfig,
+) -> Result<(Vec<ModelEffect>, FitReport)> {
+    let mut model: Vec<ModelEffect> = Vec::new();
+    for &name in effects {
+        if !CATALOGUE.contains(&name) {
+            return Err(Error::unknown("effect", name, CATALOGUE));
+        }
+        let Some(e) = search::candidate(s, &model, name)? else {
+            return Err(Error::invalid(
+                format!("effects.{name}"),
+                "cannot be fitted on this data (too few periods in the travelled range, or no room)",
+            ));
+        };
+        model.push(e);
+    }
+    refine(s, &mut model)?;
+    let report = fit(s, &model, cfg.folds)?;
+    Ok((model, report))
+}
+
+/// One rung of the ladder: the model after adding `added`, and its error.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Rung {
+    /// Effect added at this rung (`base` for the first).
+    pub added: String,
+    /// Held-out residual RMS of the model with it [V].
+    pub heldout_rms: f64,
+    /// Fit of the force prediction [%].
+    pub fit_percent: f64,
+}
+
+/// Adds the diagnosed effect, refits, and diagnoses again, until the verdict is
+/// `none` or `max_steps` effects were added: the error against each model version.
+///
+/// # Errors
+/// When a model cannot be fitted.
+pub fn ladder(s: &Signals, max_steps: usize, cfg: &IdentifyConfig) -> Result<(Vec<Rung>, Vec<ModelEffect>)> {
+    let mut model: Vec<ModelEffect> = Vec::new();
+    let mut rungs = Vec::new();
+    for step in 0..=max_steps {
+        let d = diagnose(s, &model, cfg.folds)?;
+        rungs.push(Rung {
+            added: model.last().map_or_else(|| "base".to_string(), |e| e.effect.clone()),
+            heldout_rms: d.fit.heldout_rms,
+            fit_percent: d.fit.fit_percent,
+        });
+        if d.verdict == "none" || step == max_steps {
+            break;
+        }
+        let Some(e) = search::candidate(s, &model, &d.verdict)? else { break };
+        model.push(e);
+        refine(s, &mut model)?;
+    }
+    Ok((rungs, model))
+}
+
+/// Re-fits every effect's nonlinear parameter with the others in place: an effect
+/// found while another was still missing (a pitch searched against a residual that
+/// also held an offset) is then corrected.
+///
+/// # Errors
+/// When a model cannot be fitted.
+pub fn refine(s: &Signals, model: &mut [ModelEffect]) -> Result<()> {
+    if model.len() < 2 {
+        return Ok(());
+    }
+    for i in 0..model.len() {
+        if model[i].nonlinear.is_empty() {
+            continue;
+        }
+        let others: Vec<ModelEffect> =
+            model.iter().enumerate().filter(|(j, _)| *j != i).map(|(_, e)| e.clone()).collect();
+        if let Some(e) = search::candidate(s, &others, &model[i].effect)? {
+            model[i] = e;
+        }
+    }
+    Ok(())
+}
+
+/// Prepares a measurement for identification with `cfg`'s filter.
+///
+/// # Errors
+/// An invalid measurement or settings.
+pub fn prepare_measurement(m: &crate::measurement::Measurement, cfg: &IdentifyConfig) -> Result<Signals> {
+    cfg.validate()?;
+    m.validate()?;
+    prepare(&m.t_s, &m.u_v, &m.x_m, cfg.cutoff_hz)
+}

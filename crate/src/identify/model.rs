@@ -1,0 +1,258 @@
+//! The model being fitted: the base (inertia + viscous + Coulomb) plus effects of the
+//! catalogue, each with its nonlinear parameters fixed; everything else enters
+//! linearly and is fitted by least squares.
+
+use std::collections::BTreeMap;
+
+use serde::{Deserialize, Serialize};
+
+use super::lsq::{self, LinearFit};
+use super::signals::{phase_pair, Signals};
+use crate::error::{Error, Result};
+use crate::math::{exp_neg, tanh};
+
+/// The effects the identification knows, in the order they are reported.
+pub const CATALOGUE: &[&str] =
+    &["stribeck", "presliding", "cogging", "ripple", "payload", "offset", "asymmetry", "delay"];
+
+/// Smoothing velocity of the sign function used in identification [m/s].
+pub const SIGN_EPS_MPS: f64 = 1e-4;
+
+/// Samples slower than this are left out of every fit [m/s]: at rest the friction
+/// force is whatever holds the stage (stiction), which no static model predicts, and
+/// the encoder's chatter there is pure artefact. Reported residuals still cover them.
+pub const REST_SPEED_MPS: f64 = 1e-3;
+
+/// An effect of the model with its nonlinear parameters (`vs_mps`, `k_per_m`,
+/// `pitch_m`, `time_s`, `delay_s`; none for linear effects).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ModelEffect {
+    /// Catalogue name.
+    pub effect: String,
+    /// Nonlinear parameters by name.
+    pub nonlinear: BTreeMap<String, f64>,
+}
+
+impl ModelEffect {
+    /// An effect with one nonlinear parameter (or none when `name` is empty).
+    pub fn new(effect: &str, name: &str, value: f64) -> Self {
+        let mut nonlinear = BTreeMap::new();
+        if !name.is_empty() {
+            nonlinear.insert(name.to_string(), value);
+        }
+        ModelEffect { effect: effect.to_string(), nonlinear }
+    }
+
+    fn get(&self, name: &str) -> Result<f64> {
+        self.nonlinear.get(name).copied().ok_or_else(|| {
+            Error::invalid(format!("model.{}.{name}", self.effect), "missing nonlinear parameter")
+        })
+    }
+}
+
+/// The result of fitting a model.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FitReport {
+    /// Effects of the model, in order.
+    pub effects: Vec<String>,
+    /// Every parameter by name (units in the names).
+    pub params: BTreeMap<String, f64>,
+    /// RMS of the force residual `u - f_model` [V].
+    pub residual_rms: f64,
+    /// RMS of the residual on held-out blocks [V].
+    pub heldout_rms: f64,
+    /// Held-out mean square per block [V^2].
+    #[serde(skip)]
+    pub heldout_block_ms: Vec<f64>,
+    /// Fit of the force prediction, `100 (1 - |r| / |u - mean u|)` [%].
+    pub fit_percent: f64,
+    /// The residual, one value per sample [V].
+    #[serde(skip)]
+    pub residual: Vec<f64>,
+}
+
+/// Normalised bristle deflection `zeta` in [-1, 1] along the path of `x`:
+/// `d zeta / dx = k (1 - sgn(dx) zeta)`, exactly per position increment. The LuGre
+/// presliding force is `Fc zeta` with `sigma0 = k Fc`.
+pub fn bristle_path(x_m: &[f64], k_per_m: f64) -> Vec<f64> {
+    let mut z = 0.0;
+    let mut out = Vec::with_capacity(x_m.len());
+    let mut prev = x_m.first().copied().unwrap_or(0.0);
+    for &x in x_m {
+        let dx = x - prev;
+        prev = x;
+        if dx != 0.0 {
+            let s = if dx > 0.0 { 1.0 } else { -1.0 };
+            z = s + (z - s) * exp_neg(k_per_m * dx.abs());
+        }
+        out.push(z);
+    }
+    out
+}
+
+/// Shifts `y` later by `delay_s` (linear interpolation; the start is held).
+fn delayed(y: &[f64], delay_s: f64, dt_s: f64) -> Vec<f64> {
+    let d = delay_s / dt_s;
+    let whole = d.floor() as usize;
+    let frac = d - whole as f64;
+    (0..y.len())
+        .map(|k| {
+            let i = k.saturating_sub(whole);
+            let j = i.saturating_sub(1);
+            (1.0 - frac) * y[i] + frac * y[j]
+        })
+        .collect()
+}
+
+/// Regressor columns of a model, their parameter names, and the fitted output.
+pub struct Design {
+    /// Parameter name of each column.
+    pub names: Vec<String>,
+    /// Columns.
+    pub cols: Vec<Vec<f64>>,
+    /// The output regressed on (filtered input, delayed by a `delay` effect).
+    pub y: Vec<f64>,
+}
+
+/// Builds the regressors of the base plus `effects`.
+///
+/// # Errors
+/// An unknown effect or a missing nonlinear parameter.
+pub fn design(s: &Signals, effects: &[ModelEffect]) -> Result<Design> {
+    let sf: Vec<f64> = s.v_mps.iter().map(|v| tanh(v / SIGN_EPS_MPS)).collect();
+    let mut names = vec!["mass_v_s2_per_m".to_string(), "viscous_v_s_per_m".to_string()];
+    let mut cols = vec![s.a_mps2.clone(), s.v_mps.clone()];
+    let presliding = effects.iter().find(|e| e.effect == "presliding");
+    match presliding {
+        Some(e) => cols.push(s.filter(&bristle_path(&s.x_m, e.get("k_per_m")?))),
+        None => cols.push(s.filter(&sf)),
+    }
+    names.push("coulomb_v".into());
+    // The input is held over each sample (zero-order hold), so on average it acts half
+    // a sample late; the base model includes that, a `delay` effect adds to it.
+    let mut y = delayed(&s.u_v, 0.5 * s.dt_s, s.dt_s);
+    for e in effects {
+        match e.effect.as_str() {
+            "presliding" => {}
+            "offset" => {
+                names.push("offset_v".into());
+                cols.push(vec![1.0; s.len()]);
+            }
+            "asymmetry" => {
+                names.push("delta_v".into());
+                cols.push(s.filter(&sf.iter().map(|v| v.abs()).collect::<Vec<_>>()));
+            }
+            "stribeck" => {
+                let vs = e.get("vs_mps")?;
+                names.push("alpha1_v".into());
+                let col: Vec<f64> = s.v_mps.iter().zip(&sf).map(|(v, g)| exp_neg(v.abs() / vs) * g).collect();
+                cols.push(s.filter(&col));
+            }
+            "cogging" => {
+                let (sn, cs) = phase_pair(&s.x_m, e.get("pitch_m")?);
+                names.push("cogging_sin_v".into());
+                cols.push(s.filter(&sn));
+                names.push("cogging_cos_v".into());
+                cols.push(s.filter(&cs));
+            }
+            "ripple" => {
+                let (sn, cs) = phase_pair(&s.x_m, e.get("pitch_m")?);
+                let us: Vec<f64> = s.u_raw_v.iter().zip(&sn).map(|(u, v)| u * v).collect();
+                let uc: Vec<f64> = s.u_raw_v.iter().zip(&cs).map(|(u, v)| u * v).collect();
+                names.push("ripple_sin".into());
+                cols.push(s.filter(&us));
+                names.push("ripple_cos".into());
+                cols.push(s.filter(&uc));
+            }
+            "payload" => {
+                let t0 = e.get("time_s")?;
+                names.push("payload_mass_v_s2_per_m".into());
+                cols.push(
+                    s.t_s.iter().zip(&s.a_mps2).map(|(t, a)| if *t >= t0 { *a } else { 0.0 }).collect(),
+                );
+            }
+            "delay" => y = delayed(&s.u_v, 0.5 * s.dt_s + e.get("delay_s")?, s.dt_s),
+            other => return Err(Error::unknown("effect", other, CATALOGUE)),
+        }
+    }
+    Ok(Design { names, cols, y })
+}
+
+/// Fits the model's linear parameters, with cross-validation on `folds` blocks.
+///
+/// # Errors
+/// As [`design`], or a singular system.
+pub fn fit(s: &Signals, effects: &[ModelEffect], folds: usize) -> Result<FitReport> {
+    let d = design(s, effects)?;
+    let refs: Vec<&[f64]> = d.cols.iter().map(Vec::as_slice).collect();
+    let keep = moving(s);
+    let (kcols, ky) = compress(&d, &keep);
+    let krefs: Vec<&[f64]> = kcols.iter().map(Vec::as_slice).collect();
+    let f: LinearFit = lsq::fit(&krefs, &ky, folds)?;
+    let residual = lsq::residual(&refs, &f.coef, &d.y);
+    let mean = ky.iter().sum::<f64>() / ky.len().max(1) as f64;
+    let spread = (ky.iter().map(|u| (u - mean).powi(2)).sum::<f64>() / ky.len().max(1) as f64).sqrt();
+    let mut params = BTreeMap::new();
+    for (n, c) in d.names.iter().zip(&f.coef) {
+        params.insert(n.clone(), *c);
+    }
+    derived_params(&mut params, effects);
+    Ok(FitReport {
+        effects: effects.iter().map(|e| e.effect.clone()).collect(),
+        params,
+        residual_rms: f.rms,
+        heldout_rms: f.heldout_rms,
+        heldout_block_ms: f.heldout_block_ms,
+        fit_percent: if spread > 0.0 { 100.0 * (1.0 - f.rms / spread) } else { 0.0 },
+        residual,
+    })
+}
+
+/// Which samples the fits use: those moving faster than [`REST_SPEED_MPS`].
+pub fn moving(s: &Signals) -> Vec<bool> {
+    s.v_mps.iter().map(|v| v.abs() >= REST_SPEED_MPS).collect()
+}
+
+/// The kept rows of a design's columns and output.
+pub fn compress(d: &Design, keep: &[bool]) -> (Vec<Vec<f64>>, Vec<f64>) {
+    let pick = |c: &[f64]| c.iter().zip(keep).filter(|(_, k)| **k).map(|(v, _)| *v).collect::<Vec<f64>>();
+    (d.cols.iter().map(|c| pick(c)).collect(), pick(&d.y))
+}
+
+/// Adds the physical parameters derived from the linear coefficients and nonlinear
+/// values (amplitudes and phases of periodic terms, mass ratio, sigma0).
+fn derived_params(p: &mut BTreeMap<String, f64>, effects: &[ModelEffect]) {
+    let m = p.get("mass_v_s2_per_m").copied().unwrap_or(f64::NAN);
+    let fc = p.get("coulomb_v").copied().unwrap_or(f64::NAN);
+    for e in effects {
+        for (k, v) in &e.nonlinear {
+            let key = match (e.effect.as_str(), k.as_str()) {
+                ("cogging", "pitch_m") => "cogging_pitch_m".to_string(),
+                ("ripple", "pitch_m") => "ripple_pitch_m".to_string(),
+                _ => k.clone(),
+            };
+            p.insert(key, *v);
+        }
+        match e.effect.as_str() {
+            "cogging" => {
+                let (a, b) = (p["cogging_sin_v"], p["cogging_cos_v"]);
+                p.insert("amplitude_v".into(), a.hypot(b));
+                p.insert("pitch_m".into(), e.nonlinear.get("pitch_m").copied().unwrap_or(f64::NAN));
+            }
+            "ripple" => {
+                let (a, b) = (p["ripple_sin"], p["ripple_cos"]);
+                p.insert("fraction".into(), a.hypot(b));
+                p.insert("pitch_m".into(), e.nonlinear.get("pitch_m").copied().unwrap_or(f64::NAN));
+            }
+            "payload" => {
+                let dm = p["payload_mass_v_s2_per_m"];
+                p.insert("mass_ratio".into(), (m + dm) / m);
+            }
+            "presliding" => {
+                let k = e.nonlinear.get("k_per_m").copied().unwrap_or(f64::NAN);
+                p.insert("sigma0_v_per_m".into(), k * fc);
+            }
+            _ => {}
+        }
+    }
+}

@@ -1,0 +1,165 @@
+//! Mystery rigs for teaching: a stage whose truth holds effects the model lacks. The
+//! teacher picks (or draws) hidden effects, the lab runs an exciting closed-loop
+//! experiment on it and exports only what a real rig would give: `t`, `u`, `x`
+//! (measured through the encoder) and the reference `yd`.
+
+use crate::control::ControllerConfig;
+use crate::error::{Error, Result};
+use crate::math::{Rng, SignShape};
+use crate::measurement::Measurement;
+use crate::plant::{BristleDamping, Effect, Harmonic, LuGre, Rig};
+use crate::sensor::SensorConfig;
+use crate::sim::{simulate, SimConfig};
+use crate::trajectory::TrajectoryConfig;
+
+/// A named mystery: the effects hidden in its truth.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mystery {
+    /// Name, as shown to the teacher.
+    pub name: &'static str,
+    /// The catalogue names of the hidden effects (the answer).
+    pub answer: &'static [&'static str],
+    /// The hidden effects with their true values.
+    pub hidden: Vec<Effect>,
+}
+
+/// The mysteries that ship with the lab.
+pub fn mysteries() -> Vec<Mystery> {
+    let shape = SignShape::Tanh { eps_mps: 1e-4 };
+    vec![
+        Mystery {
+            name: "sticky-slow",
+            answer: &["stribeck"],
+            hidden: vec![Effect::Stribeck { alpha1_v: 0.08, vs_mps: 0.004, shape }],
+        },
+        Mystery { name: "springy-start", answer: &["presliding"], hidden: vec![presliding(5000.0)] },
+        Mystery {
+            name: "bumpy-road",
+            answer: &["cogging"],
+            hidden: vec![Effect::Cogging {
+                pitch_m: 0.02,
+                harmonics: vec![Harmonic { amplitude: 0.06, phase_rad: 0.4 }],
+            }],
+        },
+        Mystery {
+            name: "uneven-push",
+            answer: &["ripple"],
+            hidden: vec![Effect::Ripple {
+                pitch_m: 0.02,
+                harmonics: vec![Harmonic { amplitude: 0.05, phase_rad: -0.7 }],
+            }],
+        },
+        Mystery {
+            name: "heavy-lunch",
+            answer: &["payload"],
+            hidden: vec![Effect::Payload { time_s: 9.3, mass_ratio: 1.6 }],
+        },
+        Mystery { name: "uphill", answer: &["offset"], hidden: vec![Effect::Offset { offset_v: 0.07 }] },
+        Mystery {
+            name: "one-way-street",
+            answer: &["asymmetry"],
+            hidden: vec![Effect::Asymmetry { delta_v: 0.03, shape }],
+        },
+        Mystery {
+            name: "bumpy-uphill",
+            answer: &["cogging", "offset"],
+            hidden: vec![
+                Effect::Cogging {
+                    pitch_m: 0.02,
+                    harmonics: vec![Harmonic { amplitude: 0.08, phase_rad: 0.4 }],
+                },
+                Effect::Offset { offset_v: 0.04 },
+            ],
+        },
+        Mystery { name: "honest-rig", answer: &[], hidden: vec![] },
+    ]
+}
+
+/// The LuGre presliding of the mysteries: bristles of stiffness `sigma0` on the
+/// Coulomb level of the base rig, no Stribeck excess.
+fn presliding(sigma0_v_per_m: f64) -> Effect {
+    Effect::Lugre(LuGre {
+        alpha0_v: MYSTERY_COULOMB_V,
+        alpha1_v: 0.0,
+        vs_mps: 0.002,
+        stribeck: Default::default(),
+        sigma0_v_per_m,
+        sigma1_v_s_per_m: 50.0,
+        damping: BristleDamping::VelocityDependent { vd_mps: 0.002 },
+        alpha2_v_s_per_m: 0.0,
+    })
+}
+
+/// Coulomb level of the mystery rigs' base [V].
+pub const MYSTERY_COULOMB_V: f64 = 0.1;
+
+/// The visible part of every mystery rig, deliberately unlike the paper's: m = 0.2,
+/// B = 0.25, Af = 0.1. A hidden LuGre replaces its Coulomb term.
+pub fn base_rig(hidden: &[Effect]) -> Rig {
+    let shape = SignShape::Tanh { eps_mps: 1e-4 };
+    let mut effects = vec![Effect::Viscous { b_v_s_per_m: 0.25 }];
+    if !hidden.iter().any(|e| matches!(e, Effect::Lugre(_))) {
+        effects.push(Effect::Coulomb { af_v: MYSTERY_COULOMB_V, shape });
+    }
+    effects.extend(hidden.iter().cloned());
+    Rig { mass_v_s2_per_m: 0.2, effects, ..Rig::paper() }
+}
+
+/// The exciting experiment: a frequency sweep from 0.15 to 3 Hz over 100 mm (slow
+/// cycles for friction near zero velocity, fast ones for inertia), with rests before
+/// and after (a force at rest tells an offset from friction), in closed loop (PID with
+/// feed-forward), through the 0.5 um encoder with 0.2 um of seeded noise.
+pub fn experiment(hidden: &[Effect], seed: u64) -> SimConfig {
+    SimConfig {
+        rig: base_rig(hidden),
+        sensor: SensorConfig { noise_std_m: 0.2e-6, noise_seed: seed, ..SensorConfig::encoder() },
+        trajectory: TrajectoryConfig::Sweep {
+            start_m: -0.05,
+            amplitude_m: 0.05,
+            f_start_hz: 0.15,
+            f_end_hz: 3.0,
+            sweep_s: 14.0,
+            dwell_s: 0.6,
+        },
+        controller: ControllerConfig::default_for("pid-ff")
+            .unwrap_or(ControllerConfig::Pid(Default::default())),
+        ..SimConfig::default()
+    }
+}
+
+/// Runs an experiment and keeps what a real rig would log: `t`, `u`, measured `x`, `yd`.
+///
+/// # Errors
+/// When the run fails.
+pub fn measure(cfg: SimConfig) -> Result<Measurement> {
+    let (trace, _) = simulate(cfg)?;
+    Ok(Measurement {
+        t_s: trace.t_s,
+        u_v: trace.u_v,
+        x_m: trace.x_meas_m,
+        v_mps: None,
+        yd_m: Some(trace.yd_m),
+        comments: vec!["arclab mystery rig: closed-loop frequency-sweep experiment".into()],
+    })
+}
+
+/// The named mystery's measurement.
+///
+/// # Errors
+/// An unknown name (the message lists the mysteries).
+pub fn mystery_measurement(name: &str, seed: u64) -> Result<Measurement> {
+    let all = mysteries();
+    let Some(m) = all.iter().find(|m| m.name == name) else {
+        let names: Vec<&str> = all.iter().map(|m| m.name).collect();
+        return Err(Error::unknown("mystery", name, &names));
+    };
+    measure(experiment(&m.hidden, seed))
+}
+
+/// A mystery drawn from a seed: one of the single-effect mysteries.
+pub fn drawn(seed: u64) -> Mystery {
+    let all = mysteries();
+    let singles: Vec<Mystery> = all.into_iter().filter(|m| m.answer.len() == 1).collect();
+    let i = (Rng::new(seed).next_u64() % singles.len() as u64) as usize;
+    singles[i].clone()
+}

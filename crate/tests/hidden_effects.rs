@@ -1,0 +1,120 @@
+//! The lab finds a hidden effect by name on data from a rig whose truth holds it:
+//! seeded noise, encoder quantisation, closed-loop excitation (a frequency sweep under
+//! PID with feed-forward), rig parameters unlike the paper's (m = 0.2, B = 0.25,
+//! Af = 0.1). Adding the named effect lowers the held-out residual by at least 40 % or
+//! to within 1.2x the noise floor (the base model's residual on the same experiment
+//! without the hidden effect), and its fitted parameters match the truth.
+
+use arclab::identify::mystery::{experiment, measure, mysteries, Mystery};
+use arclab::identify::{diagnose, fit_effects, ladder, prepare_measurement, IdentifyConfig, Signals};
+
+fn mystery(name: &str) -> Mystery {
+    mysteries().into_iter().find(|m| m.name == name).expect("mystery ships")
+}
+
+fn signals(m: &Mystery, seed: u64) -> Signals {
+    let data = measure(experiment(&m.hidden, seed)).expect("experiment runs");
+    prepare_measurement(&data, &IdentifyConfig::default()).expect("prepares")
+}
+
+fn noise_floor(seed: u64) -> f64 {
+    let cfg = IdentifyConfig::default();
+    fit_effects(&signals(&mystery("honest-rig"), seed), &[], &cfg).expect("fits").1.heldout_rms
+}
+
+fn within(name: &str, got: f64, truth: f64, rel: f64) {
+    assert!(
+        (got - truth).abs() <= rel * truth.abs(),
+        "{name}: fitted {got}, truth {truth} (tolerance {rel})"
+    );
+}
+
+/// Diagnoses the named mystery, checks the verdict and the residual drop, returns the
+/// fitted parameters of the named effect.
+fn solve(name: &str, effect: &str) -> std::collections::BTreeMap<String, f64> {
+    let cfg = IdentifyConfig::default();
+    let s = signals(&mystery(name), 11);
+    let d = diagnose(&s, &[], cfg.folds).expect("diagnoses");
+    assert_eq!(d.verdict, effect, "{name}: candidates {:#?}", d.candidates);
+    let (_, after) = fit_effects(&s, &[effect], &cfg).expect("fits");
+    let before = d.fit.heldout_rms;
+    let floor = noise_floor(11);
+    println!("{name}: base {before:e} V -> {:e} V with {effect}; noise floor {floor:e} V", after.heldout_rms);
+    assert!(
+        after.heldout_rms <= 0.6 * before || after.heldout_rms <= 1.2 * floor,
+        "{name}: {before:e} -> {:e} V (floor {floor:e})",
+        after.heldout_rms
+    );
+    let top = &d.candidates[0];
+    assert!(top.explained_fraction > 0.4, "{name}: explains {}", top.explained_fraction);
+    assert!(!top.explanation.is_empty());
+    top.params.clone()
+}
+
+#[test]
+fn cogging_is_found_with_its_pitch_and_amplitude() {
+    let p = solve("bumpy-road", "cogging");
+    within("pitch_m", p["pitch_m"], 0.02, 0.02);
+    within("amplitude_v", p["amplitude_v"], 0.06, 0.10);
+}
+
+#[test]
+fn ripple_is_found_with_its_pitch_and_fraction() {
+    let p = solve("uneven-push", "ripple");
+    within("pitch_m", p["pitch_m"], 0.02, 0.02);
+    within("fraction", p["fraction"], 0.05, 0.10);
+}
+
+#[test]
+fn payload_is_found_with_its_time_and_mass_ratio() {
+    let p = solve("heavy-lunch", "payload");
+    assert!((p["time_s"] - 9.3).abs() <= 0.1, "time_s {}", p["time_s"]);
+    within("mass_ratio", p["mass_ratio"], 1.6, 0.10);
+}
+
+#[test]
+fn offset_is_found_with_its_force() {
+    let p = solve("uphill", "offset");
+    // The offset pushes along +x; the model's term is a force to be supplied, so its
+    // sign is opposite: u = ... - offset.
+    within("offset_v", -p["offset_v"], 0.07, 0.10);
+}
+
+#[test]
+fn presliding_is_named() {
+    let cfg = IdentifyConfig::default();
+    let s = signals(&mystery("springy-start"), 11);
+    let d = diagnose(&s, &[], cfg.folds).expect("diagnoses");
+    assert_eq!(d.verdict, "presliding", "{:#?}", d.candidates);
+    assert!(d.candidates[0].explained_fraction > 0.5);
+}
+
+#[test]
+fn an_honest_rig_gives_none() {
+    let cfg = IdentifyConfig::default();
+    for seed in [11, 12] {
+        let d = diagnose(&signals(&mystery("honest-rig"), seed), &[], cfg.folds).expect("diagnoses");
+        assert_eq!(d.verdict, "none", "seed {seed}: {:#?}", d.candidates);
+    }
+}
+
+#[test]
+fn two_hidden_effects_take_two_ladder_steps_larger_first() {
+    let cfg = IdentifyConfig::default();
+    let s = signals(&mystery("bumpy-uphill"), 11);
+    let (rungs, model) = ladder(&s, 4, &cfg).expect("climbs");
+    let added: Vec<&str> = rungs.iter().map(|r| r.added.as_str()).collect();
+    println!("{rungs:#?}");
+    assert_eq!(added, ["base", "cogging", "offset"], "{rungs:#?}");
+    assert!(rungs.windows(2).all(|w| w[1].heldout_rms < w[0].heldout_rms), "the error falls at every rung");
+    assert!(rungs[2].heldout_rms <= 1.2 * noise_floor(11), "two steps reach the noise floor");
+    assert_eq!(model.len(), 2);
+}
+
+#[test]
+fn offset_and_asymmetry_are_flagged_as_the_same_residual() {
+    let cfg = IdentifyConfig::default();
+    let d = diagnose(&signals(&mystery("one-way-street"), 11), &[], cfg.folds).expect("diagnoses");
+    let amb = d.ambiguity.expect("ambiguity reported");
+    assert!(amb.contains("asymmetry") && amb.contains("offset") && amb.contains("+x"), "{amb}");
+}
