@@ -50,29 +50,48 @@ pub struct LinearFit {
 /// Contiguous segments the data are cut into for cross-validation.
 pub const SEGMENTS: usize = 40;
 
-fn block_sums(cols: &[&[f64]], y: &[f64], ranges: &[std::ops::Range<usize>], scale: &[f64]) -> Sums {
+fn block_sums(
+    cols: &[&[f64]],
+    y: &[f64],
+    keep: Option<&[bool]>,
+    ranges: &[std::ops::Range<usize>],
+    scale: &[f64],
+) -> Sums {
     let p = cols.len();
-    let mut s = Sums::zeros(p);
+    // Flat upper triangle in the hot loop; copied into the matrix once at the end.
+    let mut acc = vec![0.0; p * p];
+    let mut xty = vec![0.0; p];
     let mut row = vec![0.0; p];
+    let (mut yty, mut n) = (0.0, 0);
     for k in ranges.iter().flat_map(|r| r.clone()) {
-        for (j, c) in cols.iter().enumerate() {
-            row[j] = c[k] * scale[j];
+        if keep.is_some_and(|m| !m[k]) {
+            continue;
+        }
+        for (r, (c, sc)) in row.iter_mut().zip(cols.iter().zip(scale)) {
+            *r = c[k] * sc;
         }
         let yk = y[k];
-        for (i, &ri) in row.iter().enumerate() {
-            s.xty[i] += ri * yk;
-            for (j, &rj) in row.iter().enumerate().skip(i) {
-                s.xtx[(i, j)] += ri * rj;
+        for i in 0..p {
+            let ri = row[i];
+            xty[i] += ri * yk;
+            let line = &mut acc[i * p..(i + 1) * p];
+            for (a, rj) in line[i..].iter_mut().zip(&row[i..]) {
+                *a += ri * rj;
             }
         }
-        s.yty += yk * yk;
-        s.n += 1;
+        yty += yk * yk;
+        n += 1;
     }
+    let mut s = Sums::zeros(p);
     for i in 0..p {
-        for j in 0..i {
-            s.xtx[(i, j)] = s.xtx[(j, i)];
+        s.xty[i] = xty[i];
+        for j in i..p {
+            s.xtx[(i, j)] = acc[i * p + j];
+            s.xtx[(j, i)] = acc[i * p + j];
         }
     }
+    s.yty = yty;
+    s.n = n;
     s
 }
 
@@ -92,21 +111,30 @@ fn sse(s: &Sums, beta: &DVector<f64>) -> f64 {
     (s.yty - 2.0 * beta.dot(&s.xty) + (&s.xtx * beta).dot(beta)).max(0.0)
 }
 
-/// Fits `y` on `cols` by least squares, and cross-validates on `folds` contiguous
-/// blocks (each block held out in turn, the others used to fit).
+/// Fits `y` on `cols` by least squares, and cross-validates on `folds` folds of
+/// contiguous segments (each fold held out in turn, the others used to fit).
 ///
 /// # Errors
 /// When there are no columns, lengths differ, or the system is singular.
 pub fn fit(cols: &[&[f64]], y: &[f64], folds: usize) -> Result<LinearFit> {
+    fit_masked(cols, y, None, folds)
+}
+
+/// As [`fit`], using only the samples where `keep` is true.
+///
+/// # Errors
+/// As [`fit`].
+pub fn fit_masked(cols: &[&[f64]], y: &[f64], keep: Option<&[bool]>, folds: usize) -> Result<LinearFit> {
     let p = cols.len();
     let n = y.len();
-    if p == 0 || cols.iter().any(|c| c.len() != n) || n < 2 * p.max(1) {
+    if p == 0 || cols.iter().any(|c| c.len() != n) || keep.is_some_and(|m| m.len() != n) || n < 2 * p.max(1) {
         return Err(Error::invalid("identify", "regressor columns and data do not match"));
     }
     let scale: Vec<f64> = cols
         .iter()
         .map(|c| {
             let ms = c.iter().map(|v| v * v).sum::<f64>() / n as f64;
+            // (scale from all samples: only conditioning depends on it)
             if ms > 0.0 {
                 1.0 / ms.sqrt()
             } else {
@@ -120,7 +148,7 @@ pub fn fit(cols: &[&[f64]], y: &[f64], folds: usize) -> Result<LinearFit> {
     let blocks: Vec<Sums> = (0..folds)
         .map(|f| {
             let ranges: Vec<_> = (f..segments).step_by(folds).map(|b| edges[b]..edges[b + 1]).collect();
-            block_sums(cols, y, &ranges, &scale)
+            block_sums(cols, y, keep, &ranges, &scale)
         })
         .collect();
     let mut total = Sums::zeros(p);
@@ -130,7 +158,8 @@ pub fn fit(cols: &[&[f64]], y: &[f64], folds: usize) -> Result<LinearFit> {
     let Some(beta) = solve(&total) else {
         return Err(Error::invalid("identify", "the regressors are linearly dependent on this data"));
     };
-    let rms = (sse(&total, &beta) / n as f64).sqrt();
+    let used = total.n.max(1) as f64;
+    let rms = (sse(&total, &beta) / used).sqrt();
     let mut held = Vec::with_capacity(folds);
     let mut held_sse = 0.0;
     for (b, blk) in blocks.iter().enumerate() {
@@ -153,9 +182,37 @@ pub fn fit(cols: &[&[f64]], y: &[f64], folds: usize) -> Result<LinearFit> {
     Ok(LinearFit {
         coef: beta.iter().zip(&scale).map(|(b, s)| b * s).collect(),
         rms,
-        heldout_rms: (held_sse / n as f64).sqrt(),
+        heldout_rms: (held_sse / used).sqrt(),
         heldout_block_ms: held,
     })
+}
+
+/// In-sample RMS residual of the fit of `y` on `cols`, using every `stride`-th kept
+/// sample: the cheap objective of the nonlinear searches (the filtered signals are
+/// band-limited far below the sample rate, so a stride of a few loses nothing).
+pub fn rms_only(cols: &[&[f64]], y: &[f64], keep: &[bool], stride: usize) -> f64 {
+    let p = cols.len();
+    let n = y.len();
+    if p == 0 || cols.iter().any(|c| c.len() != n) || keep.len() != n {
+        return f64::INFINITY;
+    }
+    let scale: Vec<f64> = cols
+        .iter()
+        .map(|c| {
+            let ms = c.iter().step_by(stride.max(1)).map(|v| v * v).sum::<f64>();
+            if ms > 0.0 {
+                1.0 / ms.sqrt()
+            } else {
+                1.0
+            }
+        })
+        .collect();
+    let idx: Vec<std::ops::Range<usize>> = (0..n).step_by(stride.max(1)).map(|k| k..k + 1).collect();
+    let sums = block_sums(cols, y, Some(keep), &idx, &scale);
+    match solve(&sums) {
+        Some(b) => (sse(&sums, &b) / sums.n.max(1) as f64).sqrt(),
+        None => f64::INFINITY,
+    }
 }
 
 /// `y - sum coef_j col_j`.

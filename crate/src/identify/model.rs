@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 use super::lsq::{self, LinearFit};
 use super::signals::{phase_pair, Signals};
 use crate::error::{Error, Result};
-use crate::math::{exp_neg, tanh};
+use crate::math::exp_neg;
 
 /// The effects the identification knows, in the order they are reported.
 pub const CATALOGUE: &[&str] =
@@ -119,13 +119,13 @@ pub struct Design {
 /// # Errors
 /// An unknown effect or a missing nonlinear parameter.
 pub fn design(s: &Signals, effects: &[ModelEffect]) -> Result<Design> {
-    let sf: Vec<f64> = s.v_mps.iter().map(|v| tanh(v / SIGN_EPS_MPS)).collect();
+    let sf = &s.sign;
     let mut names = vec!["mass_v_s2_per_m".to_string(), "viscous_v_s_per_m".to_string()];
     let mut cols = vec![s.a_mps2.clone(), s.v_mps.clone()];
     let presliding = effects.iter().find(|e| e.effect == "presliding");
     match presliding {
         Some(e) => cols.push(s.filter(&bristle_path(&s.x_m, e.get("k_per_m")?))),
-        None => cols.push(s.filter(&sf)),
+        None => cols.push(s.coulomb.clone()),
     }
     names.push("coulomb_v".into());
     // The input is held over each sample (zero-order hold), so on average it acts half
@@ -145,7 +145,7 @@ pub fn design(s: &Signals, effects: &[ModelEffect]) -> Result<Design> {
             "stribeck" => {
                 let vs = e.get("vs_mps")?;
                 names.push("alpha1_v".into());
-                let col: Vec<f64> = s.v_mps.iter().zip(&sf).map(|(v, g)| exp_neg(v.abs() / vs) * g).collect();
+                let col: Vec<f64> = s.v_mps.iter().zip(sf).map(|(v, g)| exp_neg(v.abs() / vs) * g).collect();
                 cols.push(s.filter(&col));
             }
             "cogging" => {
@@ -185,13 +185,13 @@ pub fn design(s: &Signals, effects: &[ModelEffect]) -> Result<Design> {
 pub fn fit(s: &Signals, effects: &[ModelEffect], folds: usize) -> Result<FitReport> {
     let d = design(s, effects)?;
     let refs: Vec<&[f64]> = d.cols.iter().map(Vec::as_slice).collect();
-    let keep = moving(s);
-    let (kcols, ky) = compress(&d, &keep);
-    let krefs: Vec<&[f64]> = kcols.iter().map(Vec::as_slice).collect();
-    let f: LinearFit = lsq::fit(&krefs, &ky, folds)?;
+    let keep = &s.moving;
+    let f: LinearFit = lsq::fit_masked(&refs, &d.y, Some(keep), folds)?;
     let residual = lsq::residual(&refs, &f.coef, &d.y);
-    let mean = ky.iter().sum::<f64>() / ky.len().max(1) as f64;
-    let spread = (ky.iter().map(|u| (u - mean).powi(2)).sum::<f64>() / ky.len().max(1) as f64).sqrt();
+    let kept = || d.y.iter().zip(keep).filter(|(_, k)| **k).map(|(u, _)| *u);
+    let count = kept().count().max(1) as f64;
+    let mean = kept().sum::<f64>() / count;
+    let spread = (kept().map(|u| (u - mean).powi(2)).sum::<f64>() / count).sqrt();
     let mut params = BTreeMap::new();
     for (n, c) in d.names.iter().zip(&f.coef) {
         params.insert(n.clone(), *c);
@@ -206,17 +206,6 @@ pub fn fit(s: &Signals, effects: &[ModelEffect], folds: usize) -> Result<FitRepo
         fit_percent: if spread > 0.0 { 100.0 * (1.0 - f.rms / spread) } else { 0.0 },
         residual,
     })
-}
-
-/// Which samples the fits use: those moving faster than [`REST_SPEED_MPS`].
-pub fn moving(s: &Signals) -> Vec<bool> {
-    s.v_mps.iter().map(|v| v.abs() >= REST_SPEED_MPS).collect()
-}
-
-/// The kept rows of a design's columns and output.
-pub fn compress(d: &Design, keep: &[bool]) -> (Vec<Vec<f64>>, Vec<f64>) {
-    let pick = |c: &[f64]| c.iter().zip(keep).filter(|(_, k)| **k).map(|(v, _)| *v).collect::<Vec<f64>>();
-    (d.cols.iter().map(|c| pick(c)).collect(), pick(&d.y))
 }
 
 /// Adds the physical parameters derived from the linear coefficients and nonlinear

@@ -3,7 +3,7 @@
 //! peak of the residual's spectrum over position.
 
 use super::lsq;
-use super::model::{compress, design, moving, ModelEffect};
+use super::model::{design, ModelEffect};
 use super::signals::Signals;
 use crate::error::Result;
 use crate::math::{cos, sin};
@@ -11,14 +11,16 @@ use crate::math::{cos, sin};
 /// Fewest periods of a position-periodic effect inside the travelled range.
 pub const MIN_PERIODS: f64 = 3.0;
 
+/// Every how many samples the search objective looks at.
+pub const SEARCH_STRIDE: usize = 4;
+
 /// In-sample RMS of the model `base + cand`.
 fn objective(s: &Signals, base: &[ModelEffect], cand: &ModelEffect) -> f64 {
     let mut effects = base.to_vec();
     effects.push(cand.clone());
     let Ok(d) = design(s, &effects) else { return f64::INFINITY };
-    let (cols, y) = compress(&d, &moving(s));
-    let refs: Vec<&[f64]> = cols.iter().map(Vec::as_slice).collect();
-    lsq::fit(&refs, &y, 2).map_or(f64::INFINITY, |f| f.rms)
+    let refs: Vec<&[f64]> = d.cols.iter().map(Vec::as_slice).collect();
+    lsq::rms_only(&refs, &d.y, &s.moving, SEARCH_STRIDE)
 }
 
 /// Minimises `f` on `[a, b]` by golden section.
@@ -141,10 +143,10 @@ fn position_peak(x: &[f64], r: &[f64], w: Option<&[f64]>, k_lo: f64, k_hi: f64, 
 pub fn candidate(s: &Signals, base: &[ModelEffect], effect: &str) -> Result<Option<ModelEffect>> {
     Ok(match effect {
         "offset" | "asymmetry" => Some(ModelEffect::new(effect, "", 0.0)),
-        "stribeck" => one(s, base, effect, "vs_mps", true, &log_grid(2e-4, 5e-2, 20)),
-        "presliding" => one(s, base, effect, "k_per_m", true, &log_grid(1e2, 3e6, 24)),
+        "stribeck" => one(s, base, effect, "vs_mps", true, &log_grid(2e-4, 5e-2, 14)),
+        "presliding" => one(s, base, effect, "k_per_m", true, &log_grid(1e2, 3e6, 16)),
         "delay" => {
-            let grid: Vec<f64> = (0..=50).map(|k| k as f64 * 5e-4).collect();
+            let grid: Vec<f64> = (0..=20).map(|k| k as f64 * 1e-3).collect();
             one(s, base, effect, "delay_s", false, &grid)
         }
         "payload" => {

@@ -25,6 +25,12 @@ pub struct Signals {
     /// Acceleration [m/s^2].
     pub a_mps2: Vec<f64>,
 
+    /// `Sf(v)`, the smooth sign of the velocity.
+    pub sign: Vec<f64>,
+    /// `Sf(v)` through the identification filter: the base model's Coulomb column.
+    pub coulomb: Vec<f64>,
+    /// Samples the fits use: moving faster than [`super::model::REST_SPEED_MPS`].
+    pub moving: Vec<bool>,
     /// Sample period [s].
     pub dt_s: f64,
     /// Filter cut-off [Hz].
@@ -132,6 +138,9 @@ pub fn prepare(t_s: &[f64], u_v: &[f64], x_m: &[f64], cutoff_hz: f64) -> Result<
         x_m: xf[lo..hi].to_vec(),
         v_mps: Vec::with_capacity(hi - lo),
         a_mps2: Vec::with_capacity(hi - lo),
+        sign: Vec::new(),
+        coulomb: Vec::new(),
+        moving: Vec::new(),
         dt_s: dt,
         cutoff_hz,
     };
@@ -141,6 +150,9 @@ pub fn prepare(t_s: &[f64], u_v: &[f64], x_m: &[f64], cutoff_hz: f64) -> Result<
         s.v_mps.push(vel[k]);
         s.a_mps2.push((vel[k + 1] - vel[k - 1]) * inv2);
     }
+    s.sign = s.v_mps.iter().map(|v| crate::math::tanh(v / super::model::SIGN_EPS_MPS)).collect();
+    s.coulomb = s.filter(&s.sign);
+    s.moving = s.v_mps.iter().map(|v| v.abs() >= super::model::REST_SPEED_MPS).collect();
     Ok(s)
 }
 
