@@ -152,8 +152,40 @@ pub fn prepare(t_s: &[f64], u_v: &[f64], x_m: &[f64], cutoff_hz: f64) -> Result<
     }
     s.sign = s.v_mps.iter().map(|v| crate::math::tanh(v / super::model::SIGN_EPS_MPS)).collect();
     s.coulomb = s.filter(&s.sign);
-    s.moving = s.v_mps.iter().map(|v| v.abs() >= super::model::REST_SPEED_MPS).collect();
+    let slow: Vec<bool> = s.v_mps.iter().map(|v| v.abs() < super::model::REST_SPEED_MPS).collect();
+    // The filter spreads what happens at rest (stiction, chatter) over about three of
+    // its time constants: keep that far away from rest too.
+    let reach = (DILATE_TIME_CONSTANTS / (std::f64::consts::TAU * cutoff_hz * dt)).ceil() as usize;
+    s.moving = dilate_false(&slow, reach);
     Ok(s)
+}
+
+/// How many filter time constants around a slow sample are left out of the fits.
+pub const DILATE_TIME_CONSTANTS: f64 = 4.0;
+
+/// `true` where no `slow` sample lies within `reach` samples.
+fn dilate_false(slow: &[bool], reach: usize) -> Vec<bool> {
+    let n = slow.len();
+    let mut last_slow: Option<usize> = None;
+    let mut keep = vec![true; n];
+    for k in 0..n {
+        if slow[k] {
+            last_slow = Some(k);
+        }
+        if last_slow.is_some_and(|j| k - j <= reach) {
+            keep[k] = false;
+        }
+    }
+    last_slow = None;
+    for k in (0..n).rev() {
+        if slow[k] {
+            last_slow = Some(k);
+        }
+        if last_slow.is_some_and(|j| j - k <= reach) {
+            keep[k] = false;
+        }
+    }
+    keep
 }
 
 /// `sin` and `cos` of `2 pi x / pitch` for every position.
