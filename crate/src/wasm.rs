@@ -123,6 +123,36 @@ pub fn validate_config(config_json: &str) -> Result<(), JsError> {
     cfg.validate().map_err(js)
 }
 
+/// Diagnoses a measurement given as CSV text against the base model plus `effects`
+/// (a JSON list of catalogue names): the same result as `arclab diagnose --json`.
+///
+/// # Errors
+/// A malformed file (the message names the line and column) or unknown effects.
+#[wasm_bindgen(js_name = diagnoseCsv)]
+pub fn diagnose_csv(csv: &str, effects_json: &str) -> Result<String, JsError> {
+    use crate::identify::{diagnose, fit_effects, prepare_measurement, IdentifyConfig};
+    let names: Vec<String> =
+        serde_json::from_str(effects_json).map_err(|e| JsError::new(&format!("effects: {e}")))?;
+    let refs: Vec<&str> = names.iter().map(String::as_str).collect();
+    let cfg = IdentifyConfig::default();
+    let data = crate::measurement::parse_csv(csv).map_err(js)?;
+    let s = prepare_measurement(&data, &cfg).map_err(js)?;
+    let (model, _) = fit_effects(&s, &refs, &cfg).map_err(js)?;
+    to_json(&diagnose(&s, &model, cfg.folds).map_err(js)?)
+}
+
+/// The measurement of a mystery rig as CSV (`t,u,x,yd`), for teacher mode.
+///
+/// # Errors
+/// An unknown mystery (the message lists them).
+#[wasm_bindgen(js_name = mysteryCsv)]
+pub fn mystery_csv(name: &str, seed: u32) -> Result<String, JsError> {
+    let m = crate::identify::mystery::mystery_measurement(name, u64::from(seed)).map_err(js)?;
+    let mut out = Vec::new();
+    crate::measurement::write_csv(&m, &mut out).map_err(js)?;
+    String::from_utf8(out).map_err(|e| JsError::new(&e.to_string()))
+}
+
 /// A simulation session held in wasm memory; JS keeps only this handle.
 #[wasm_bindgen]
 pub struct Lab(Simulation);

@@ -106,3 +106,19 @@ fn live_tuning_and_page_helpers_work_in_wasm() {
     let bad_cfg = cfg.replace("\"kp_v_per_m\":240000.0", "\"kp_v_per_m\":\"fast\"");
     assert!(validate_config(&bad_cfg).is_err());
 }
+
+#[wasm_bindgen_test]
+fn diagnosis_in_wasm_names_the_hidden_effect_like_native() {
+    use arclab::wasm::{diagnose_csv, mystery_csv};
+    let csv = mystery_csv("bumpy-road", 3).map_err(JsValue::from).expect("mystery");
+    let d: serde_json::Value =
+        serde_json::from_str(&diagnose_csv(&csv, "[]").map_err(JsValue::from).expect("diagnoses"))
+            .expect("json");
+    assert_eq!(d["verdict"], "cogging");
+    let pitch = d["candidates"][0]["params"]["pitch_m"].as_f64().expect("pitch");
+    assert!((pitch - 0.02).abs() < 4e-4, "pitch {pitch}");
+    let bad = csv.replacen("\n0", "\nzero", 1);
+    let err = diagnose_csv(&bad, "[]").err().map(JsValue::from).expect("rejected");
+    let msg = js_sys::Error::from(err).message().as_string().unwrap_or_default();
+    assert!(msg.contains("line") && msg.contains("\"t\""), "{msg}");
+}
