@@ -1,0 +1,77 @@
+// Every controller in a slot, every effect of the rig, the sine and the low-speed runs:
+// each runs to the end with no console error, no NaN in a plot or in the table.
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import { figures, open, runId, setup, waitDone } from "./helpers.mjs";
+
+const ctx = setup();
+
+async function clean(page, what) {
+  const bad = await page.evaluate(() =>
+    window.arclab.plots.flatMap((u) =>
+      u.data.some((col) => col.some((v) => typeof v === "number" && !Number.isFinite(v))) ? [u.root.className] : [],
+    ),
+  );
+  assert.deepEqual(bad, [], `${what}: no NaN or infinity in a plot`);
+  const text = await page.textContent("#metrics");
+  assert.doesNotMatch(text, /NaN|Infinity|undefined|null/, `${what}: table`);
+  const f = await figures(page);
+  for (const slot of ["A", "B"]) {
+    for (const [k, v] of Object.entries(f[slot])) assert.match(v, /^(\d+(\.\d+)?|–)$/, `${what}: ${slot} ${k} = "${v}"`);
+    assert.match(f[slot].max_error_m, /^\d/, `${what}: slot ${slot} has a max error`);
+  }
+}
+
+test("every controller runs in slot B, drawing its terms and estimates", async () => {
+  const page = await open(ctx);
+  await waitDone(page);
+  await page.selectOption("#speed", "max");
+  const names = await page.$$eval("#ctrl-B option", (os) => os.map((o) => o.value));
+  assert.deepEqual(names.sort(), ["ac", "arc-lugre", "dcarc", "drc", "pid", "pid-ff"]);
+  for (const name of names) {
+    const run = await runId(page);
+    await page.selectOption("#ctrl-B", name);
+    await waitDone(page, run);
+    await clean(page, name);
+    const gains = await page.$$eval("#slot-B .param input.p-num", (els) => els.length);
+    assert.ok(gains >= 5, `${name}: ${gains} gains editable`);
+    if (name === "arc-lugre") {
+      const zhat = await page.evaluate(() => {
+        const u = window.arclab.plot("friction");
+        const i = u.series.findIndex((s) => s.label === "B ẑ");
+        return i > 0 ? u.data[i].filter((v) => typeof v === "number").length : 0;
+      });
+      assert.ok(zhat > 100, "the observer's ẑ is drawn against z");
+    }
+  }
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test("every effect of the rig runs, and so do the sine and a low-speed paper run", async () => {
+  const page = await open(ctx);
+  await waitDone(page);
+  await page.selectOption("#speed", "max");
+  const effects = await page.$$eval("[data-testid^='fx-']", (els) =>
+    els.filter((e) => e.type === "checkbox" && !e.checked).map((e) => e.dataset.testid),
+  );
+  assert.equal(effects.length, 10, "ten effects besides LuGre");
+  for (const id of effects) {
+    const run = await runId(page);
+    await page.getByTestId(id).check();
+    await waitDone(page, run);
+    await clean(page, id);
+  }
+  const rig = (await page.evaluate(() => window.arclab.configs()))[0].rig;
+  assert.equal(rig.effects.length, 11, "all effects at once");
+  for (const traj of ["custom-sine", "paper-low-speed-3-avg4"]) {
+    const run = await runId(page);
+    await page.selectOption("#trajectory", traj);
+    await waitDone(page, run);
+    await clean(page, traj);
+  }
+  const f = await figures(page);
+  assert.equal(f.paper.max_error_m, "≤ 2");
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});

@@ -1,0 +1,436 @@
+// ARC Lab page: wires the wasm core (pkg/arclab.js) to the controls, the two
+// simulation slots, the plots and the figures table. The state object (state.js) is
+// the single source of truth: every control edits it, then either retunes a running
+// lab (gains: live tuning) or restarts both labs (anything else).
+
+import init, * as api from "../pkg/arclab.js";
+import { el } from "./controls.js";
+import { splitName } from "./format.js";
+import { CUSTOM_TRAJECTORIES, PRESETS, controllerLong, controllerShort } from "./labels.js";
+import { clearMessage, clearMessages, initMessages, messageTexts, setMessage } from "./messages.js";
+import { MetricsTable } from "./metrics.js";
+import { Panels, hintFor } from "./panels.js";
+import { Plots } from "./plots.js";
+import { Runner } from "./runner.js";
+import {
+  SLOTS,
+  SPEEDS,
+  clearLocal,
+  clone,
+  decodeState,
+  defaultState,
+  hashToken,
+  loadLocal,
+  normalizeState,
+  saveLocal,
+  slotConfig,
+  writeHash,
+} from "./state.js";
+
+const $ = (id) => document.getElementById(id);
+const RESTART_DEBOUNCE_MS = 250;
+const METRICS_EVERY_MS = 120;
+const PERSIST_DEBOUNCE_MS = 150;
+
+// Inline icons: the fonts of a lecture-room PC may lack the media-control glyphs.
+const ICON = {
+  play: '<svg viewBox="0 0 16 16" aria-hidden="true"><path d="M4 2.5v11l9-5.5z"/></svg>',
+  pause: '<svg viewBox="0 0 16 16" aria-hidden="true"><path d="M3.5 2.5h3v11h-3zM9.5 2.5h3v11h-3z"/></svg>',
+  step: '<svg viewBox="0 0 16 16" aria-hidden="true"><path d="M3 2.5v11l7-5.5zM11 2.5h2.5v11H11z"/></svg>',
+  restart:
+    '<svg viewBox="0 0 16 16" aria-hidden="true"><path d="M8 2.5a5.5 5.5 0 1 1-5.3 4H1l2.6-3 2.6 3H4.3A4 4 0 1 0 8 4z"/></svg>',
+};
+
+function download(blob, name) {
+  const a = el("a", { href: URL.createObjectURL(blob), download: name });
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(a.href), 30_000);
+}
+
+class App extends Panels {
+  constructor() {
+    super();
+    this.runId = 0;
+    this.restartTimer = 0;
+    this.persistTimer = 0;
+    this.lastMetrics = 0;
+    this.metricsCost = 0;
+    this.fxMemory = {};
+    this.firstTraceMs = null;
+    this.holdPaused = false; // the lecturer paused: rebuilt runs wait at t = 0 for Play
+  }
+
+  async start() {
+    initMessages($("messages"));
+    this.names = JSON.parse(api.namesJson());
+    this.presets = JSON.parse(api.presetsJson());
+    this.schemas = { ctrl: {}, fx: {}, sensor: JSON.parse(api.sensorSchemaJson()) };
+    for (const c of this.names.controllers) this.schemas.ctrl[c] = JSON.parse(api.controllerSchemaJson(c));
+    for (const e of this.names.effects) this.schemas.fx[e] = JSON.parse(api.effectSchemaJson(e));
+    this.paperRig = defaultState(api).rig;
+    this.state = await this.restoreState();
+
+    this.metrics = new MetricsTable($("metrics"), $("metrics-note"));
+    this.runner = new Runner(api, {
+      onFrame: (done) => this.onFrame(done),
+      onSlotError: (i, msg, t) => this.onSlotError(i, msg, t),
+      onDone: () => this.onDone(),
+    });
+    this.plots = new Plots($("plots"), {
+      getLabs: () => this.runner.labs,
+      onFirstTrace: () => this.onFirstTrace(),
+    });
+
+    this.buildTopBar();
+    this.buildTrajectoryPanel();
+    SLOTS.forEach((_, i) => this.buildSlot(i));
+    this.buildRigPanel();
+    this.bindKeys();
+    this.exposeHooks();
+    document.body.classList.add("ready");
+    performance.mark("arclab:page-built");
+    this.restart();
+  }
+
+  // A link's state first, else the last session, else the paper's defaults. A bad link
+  // says so and falls back; it never leaves a blank page.
+  async restoreState() {
+    const token = hashToken();
+    if (token) {
+      try {
+        return normalizeState(await decodeState(token), api);
+      } catch (err) {
+        setMessage(
+          "link",
+          `This link's configuration could not be used (${err.message}). The page starts from the paper's defaults instead.`,
+        );
+        return defaultState(api);
+      }
+    }
+    const saved = loadLocal();
+    if (saved) {
+      try {
+        return normalizeState(saved, api);
+      } catch {
+        clearLocal();
+      }
+    }
+    return defaultState(api);
+  }
+
+  // --- top bar -------------------------------------------------------------------
+
+  buildTopBar() {
+    const traj = $("trajectory");
+    traj.replaceChildren(
+      el(
+        "optgroup",
+        { label: "Paper runs (sec. 5)" },
+        this.presets.map((p) => el("option", { value: p.name, text: PRESETS[p.name] ?? p.name })),
+      ),
+      el(
+        "optgroup",
+        { label: "Custom" },
+        Object.entries(CUSTOM_TRAJECTORIES).map(([v, c]) => el("option", { value: v, text: c.label })),
+      ),
+    );
+    traj.value = this.state.traj;
+    traj.addEventListener("change", () => this.setTrajectory(traj.value));
+
+    const speed = $("speed");
+    speed.replaceChildren(...Object.entries(SPEEDS).map(([v, t]) => el("option", { value: v, text: t })));
+    speed.value = this.state.speed;
+    speed.addEventListener("change", () => {
+      this.state.speed = speed.value;
+      this.runner.setSpeed(speed.value);
+      this.persist();
+      this.updateStatus();
+    });
+
+    $("play").addEventListener("click", () => this.togglePlay());
+    $("step").innerHTML = `${ICON.step}<span>Step</span>`;
+    $("step").addEventListener("click", () => this.step());
+    $("restart").innerHTML = `${ICON.restart}<span>Restart</span>`;
+    $("restart").addEventListener("click", () => this.restart({ keepView: true, play: true }));
+    $("share").addEventListener("click", () => this.share());
+    SLOTS.forEach((tag, i) => $(`csv-${tag}`).addEventListener("click", () => this.exportCsv(i)));
+    $("png").addEventListener("click", () => this.exportPng());
+    $("reset-all").addEventListener("click", () => this.resetAll());
+    $("toggle-controls").addEventListener("click", () => {
+      const hidden = document.body.classList.toggle("controls-hidden");
+      $("toggle-controls").setAttribute("aria-pressed", String(hidden));
+      $("toggle-controls").textContent = hidden ? "Show controls" : "Hide controls";
+    });
+    $("zoom-reset").addEventListener("click", () => this.plots.resetView());
+    $("zoom-out").addEventListener("click", () => this.plots.zoomBy(2));
+    $("zoom-in").addEventListener("click", () => this.plots.zoomBy(0.5));
+    $("pan-left").addEventListener("click", () => this.plots.panBy(-0.25));
+    $("pan-right").addEventListener("click", () => this.plots.panBy(0.25));
+    this.updatePlayButton();
+  }
+
+  updatePlayButton() {
+    const playing = this.runner.playing;
+    const b = $("play");
+    b.innerHTML = playing ? `${ICON.pause}<span>Pause</span>` : `${ICON.play}<span>Play</span>`;
+    b.setAttribute("aria-pressed", String(playing));
+    b.title = playing ? "Pause both slots (Space)" : "Play both slots (Space)";
+  }
+
+  updateStatus() {
+    const t = this.runner.time;
+    const end = this.runner.endTime;
+    const what = this.runner.finished()
+      ? "finished"
+      : this.runner.playing
+        ? `running, ${SPEEDS[this.state.speed].toLowerCase()}`
+        : "paused";
+    $("status").textContent = `t = ${t.toFixed(3)} s of ${end.toFixed(3)} s · ${what}`;
+  }
+
+  // --- running -------------------------------------------------------------------
+
+  scheduleRestart(keepView) {
+    clearTimeout(this.restartTimer);
+    this.restartTimer = setTimeout(() => this.restart({ keepView }), RESTART_DEBOUNCE_MS);
+  }
+
+  // Rebuilds both labs at t = 0 and draws the reference; plays unless the lecturer paused.
+  restart({ keepView = false, play = !this.holdPaused } = {}) {
+    if (play) this.holdPaused = false;
+    clearTimeout(this.restartTimer);
+    this.runId++;
+    document.body.dataset.done = "0";
+    document.body.dataset.run = String(this.runId);
+    clearMessages("run:");
+    this.runner.load(SLOTS.map((_, i) => slotConfig(this.state, i)));
+    const slots = [];
+    this.runner.labs.forEach((lab, i) => {
+      if (!lab) return;
+      const names = JSON.parse(lab.seriesNamesJson());
+      slots.push({
+        i,
+        tag: SLOTS[i],
+        short: controllerShort(this.state.ctrl[i].type),
+        terms: names.terms.map((n, index) => ({ index, ...splitName(n) })),
+        estimates: names.estimates.map((n, index) => ({ index, ...splitName(n) })),
+        observer: this.state.ctrl[i].type === "arc-lugre",
+      });
+    });
+    const first = this.runner.labs.find(Boolean);
+    const reference = first ? { t: first.referenceColumn("t"), yd: first.referenceColumn("yd") } : null;
+    this.plots.configure({ slots, endTime: this.runner.endTime, reference, keepView });
+    this.lastMetrics = 0;
+    this.renderMetrics();
+    this.runner.setSpeed(this.state.speed);
+    if (!first) this.onDone();
+    else if (play) this.runner.play();
+    this.updatePlayButton();
+    this.updateStatus();
+  }
+
+  onFrame(done) {
+    this.plots.update({ refreshTruth: done });
+    // The figures are computed over the whole record (O(n)): refreshed a few times a
+    // second, less often when a long record makes them costly.
+    const now = performance.now();
+    if (done || now - this.lastMetrics > Math.max(METRICS_EVERY_MS, 20 * this.metricsCost)) {
+      this.renderMetrics();
+      this.metricsCost = performance.now() - now;
+      this.lastMetrics = performance.now();
+    }
+    this.updateStatus();
+  }
+
+  onDone() {
+    if (!this.runner.finished()) return;
+    this.plots.update({ refreshTruth: true });
+    this.renderMetrics();
+    this.updatePlayButton();
+    this.updateStatus();
+    document.body.dataset.done = "1";
+  }
+
+  onFirstTrace() {
+    if (this.firstTraceMs !== null) return;
+    this.firstTraceMs = performance.now();
+    performance.mark("arclab:first-trace");
+    document.body.dataset.firstTraceMs = this.firstTraceMs.toFixed(1);
+  }
+
+  onSlotError(i, msg, t) {
+    const tag = SLOTS[i];
+    const who = `Slot ${tag} (${controllerLong(this.state.ctrl[i].type)})`;
+    setMessage(
+      `run:${i}`,
+      t === null ? `${who} cannot start: ${msg}. ${hintFor(msg, tag)}` : `${who} stopped: ${msg}. ${hintFor(msg, tag)}`,
+    );
+  }
+
+  renderMetrics() {
+    const preset = this.presets.find((p) => p.name === this.state.traj);
+    const slots = SLOTS.map((tag, i) => {
+      const lab = this.runner.labs[i];
+      let metrics = null;
+      let status = "";
+      if (lab) {
+        metrics = lab.len() > 0 ? JSON.parse(lab.metricsJson()) : null;
+        if (this.runner.errors[i]) status = "(stopped)";
+        else if (!lab.finished()) status = "(running)";
+      } else {
+        status = "(not run)";
+      }
+      return { tag, name: controllerShort(this.state.ctrl[i].type), metrics, status };
+    });
+    this.metrics.render(slots, preset ? preset.reported : null);
+  }
+
+  togglePlay() {
+    if (this.runner.playing) {
+      this.runner.pause();
+      this.holdPaused = true;
+    } else if (this.runner.finished()) {
+      this.restart({ keepView: true, play: true });
+    } else {
+      this.holdPaused = false;
+      this.runner.play();
+    }
+    this.updatePlayButton();
+    this.updateStatus();
+  }
+
+  step() {
+    const n = Number($("step-n").value);
+    if (!Number.isInteger(n) || n < 1) {
+      setMessage("step", `Step: “${$("step-n").value}” is not a whole number of samples. Type 1 or more.`);
+      return;
+    }
+    clearMessage("step");
+    if (this.runner.finished()) return;
+    this.holdPaused = true;
+    this.runner.step(n);
+    this.updatePlayButton();
+  }
+
+  bindKeys() {
+    // Another shared link pasted into this tab: load its configuration. (The page's own
+    // hash updates use history.replaceState, which fires no hashchange.)
+    window.addEventListener("hashchange", () => location.reload());
+    document.addEventListener("keydown", (e) => {
+      if (e.ctrlKey || e.metaKey || e.altKey) return;
+      const t = e.target;
+      if (t instanceof HTMLInputElement || t instanceof HTMLSelectElement || t instanceof HTMLTextAreaElement) return;
+      if (e.key === " " && !(t instanceof HTMLButtonElement)) {
+        e.preventDefault();
+        this.togglePlay();
+      } else if (e.key === "r" || e.key === "R") {
+        this.restart({ keepView: true, play: true });
+      }
+    });
+  }
+
+  // --- keep and share ------------------------------------------------------------
+
+  persist() {
+    clearTimeout(this.persistTimer);
+    this.persistTimer = setTimeout(() => this.persistNow(), PERSIST_DEBOUNCE_MS);
+  }
+
+  async persistNow() {
+    clearTimeout(this.persistTimer);
+    saveLocal(this.state);
+    return writeHash(this.state);
+  }
+
+  async share() {
+    const url = await this.persistNow();
+    const input = $("share-url");
+    input.value = url;
+    $("share-box").hidden = false;
+    input.focus();
+    input.select();
+    let note = "Select the link and copy it (Ctrl+C).";
+    try {
+      await navigator.clipboard.writeText(url);
+      note = "Copied to the clipboard.";
+    } catch {
+      // no clipboard permission (e.g. over plain http): the selected field remains
+    }
+    $("share-note").textContent = note;
+  }
+
+  resetAll() {
+    clearLocal();
+    clearMessages("");
+    this.state = defaultState(api);
+    $("trajectory").value = this.state.traj;
+    $("speed").value = this.state.speed;
+    this.persist();
+    this.buildTrajectoryPanel();
+    SLOTS.forEach((_, i) => this.buildSlot(i));
+    this.buildRigPanel();
+    this.restart();
+  }
+
+  fileStem() {
+    return this.state.traj.replace(/[^a-z0-9-]/gi, "");
+  }
+
+  exportCsv(i) {
+    const lab = this.runner.labs[i];
+    if (!lab || lab.len() === 0) {
+      setMessage("export", `Slot ${SLOTS[i]} has no samples to export yet: press Play first.`);
+      return;
+    }
+    clearMessage("export");
+    const name = `arclab-${this.fileStem()}-${SLOTS[i]}-${this.state.ctrl[i].type}.csv`;
+    download(new Blob([lab.csv()], { type: "text/csv" }), name);
+  }
+
+  async exportPng() {
+    const heading = `ARC Lab · ${PRESETS[this.state.traj] ?? CUSTOM_TRAJECTORIES[this.state.traj]?.label} · A ${controllerShort(
+      this.state.ctrl[0].type,
+    )} vs B ${controllerShort(this.state.ctrl[1].type)} · t = ${this.runner.time.toFixed(3)} s`;
+    try {
+      const blob = await this.plots.exportPng(heading);
+      download(blob, `arclab-${this.fileStem()}-plots.png`);
+      clearMessage("export");
+    } catch (err) {
+      setMessage("export", `The PNG could not be made: ${err.message}.`);
+    }
+  }
+
+  // Stable hooks for the end-to-end tests and the benchmark.
+  exposeHooks() {
+    const app = this;
+    window.arclab = {
+      get plots() {
+        return app.plots.instances;
+      },
+      plot: (id) => app.plots.byId(id),
+      state: () => clone(app.state),
+      configs: () => app.runner.labs.map((l) => (l ? JSON.parse(l.configJson()) : null)),
+      metrics: () => app.runner.labs.map((l) => (l ? JSON.parse(l.metricsJson()) : null)),
+      lengths: () => app.runner.labs.map((l) => (l ? l.len() : 0)),
+      messages: () => messageTexts(),
+      view: () => ({ ...app.plots.view }),
+      setView: (a, b) => app.plots.setView(a, b),
+      shareUrl: () => app.persistNow(),
+      frames: () => app.runner.frames,
+      frameStats: () => ({ ...app.runner.stats }),
+      redrawFromScratch: () => {
+        app.plots.cache.clear();
+        app.plots.update();
+      },
+    };
+  }
+}
+
+// Loads the wasm core, then builds the page; main.js shows any failure in the page.
+export async function start() {
+  await init();
+  performance.mark("arclab:wasm-ready");
+  await new App().start();
+}

@@ -1,0 +1,65 @@
+// Number formatting and display units. Every number the page shows goes through
+// here, so a missing or non-finite value prints "–" instead of NaN.
+
+export const DASH = "–";
+
+export const isNum = (v) => typeof v === "number" && Number.isFinite(v);
+
+// Compact, readable numbers for inputs and legends: 4 significant digits, exponent
+// only for very large or very small magnitudes (2.4e5, 1e-7).
+export function fmtNum(v, digits = 4) {
+  if (!isNum(v)) return DASH;
+  if (v === 0) return "0";
+  const a = Math.abs(v);
+  if (a >= 1e5 || a < 1e-3) {
+    const [m, e] = v.toExponential(digits - 1).split("e");
+    return `${trimZeros(m)}e${Number(e)}`;
+  }
+  // toPrecision would print 2000 as "2.00e+3"; fixed decimals never use an exponent.
+  const decimals = Math.max(0, digits - 1 - Math.floor(Math.log10(a)));
+  return trimZeros(v.toFixed(decimals));
+}
+
+function trimZeros(s) {
+  return s.includes(".") ? s.replace(/\.?0+$/, "") : s;
+}
+
+// Fixed decimals chosen by magnitude, for the metrics table (µm and V).
+export function fmtFigure(v) {
+  if (!isNum(v)) return DASH;
+  const a = Math.abs(v);
+  if (a >= 100) return v.toFixed(0);
+  if (a >= 10) return v.toFixed(1);
+  if (a >= 1) return v.toFixed(2);
+  return v.toFixed(3);
+}
+
+// Parses what a person typed: accepts "2.4e5", "0,5" and surrounding spaces.
+export function parseNumber(text) {
+  const t = String(text).trim().replace(",", ".");
+  if (t === "" || !/^[-+]?(\d+\.?\d*|\.\d+)(e[-+]?\d+)?$/i.test(t)) return null;
+  const v = Number(t);
+  return Number.isFinite(v) ? v : null;
+}
+
+// The schemas give SI units; tiny lengths and speeds read better in µm, mm or mm/s.
+// Returns the unit shown and the factor from SI to it.
+export function displayUnit(unit, max) {
+  const m = Math.abs(max);
+  if (unit === "m" && m > 0 && m <= 1e-5) return { unit: "µm", factor: 1e6 };
+  if (unit === "m" && m > 0 && m <= 0.1) return { unit: "mm", factor: 1e3 };
+  if (unit === "m/s" && m > 0 && m <= 0.1) return { unit: "mm/s", factor: 1e3 };
+  return { unit: prettyUnit(unit), factor: 1 };
+}
+
+// "V s^2/m" -> "V s²/m"; "-" (dimensionless) -> "–".
+export function prettyUnit(unit) {
+  if (unit === "-" || unit === "") return "–";
+  return unit.replace(/\^2/g, "²").replace(/\^3/g, "³").replace(/\^-1/g, "⁻¹");
+}
+
+// Splits a series name with its unit, "m [V s^2/m]" -> {symbol: "m", unit: "V s²/m"}.
+export function splitName(name) {
+  const m = /^(.*?)\s*\[(.*)\]\s*$/.exec(name);
+  return m ? { symbol: m[1], unit: prettyUnit(m[2]) } : { symbol: name, unit: "" };
+}

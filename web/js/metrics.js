@@ -1,0 +1,80 @@
+// The figures table: the paper's figures of merit for each slot, beside what the paper
+// reports for the preset (its numbers are bounds read from its figures: "≤ 20 µm").
+
+import { DASH, fmtFigure, isNum } from "./format.js";
+import { el } from "./controls.js";
+
+const ROWS = [
+  { key: "max_error_m", label: "max |e| over the motion", unit: "µm", k: 1e6, paper: true },
+  { key: "constant_velocity_error_m", label: "max |e| at constant speed", unit: "µm", k: 1e6, paper: true },
+  { key: "settled_error_m", label: "max |e| settled at a stop", unit: "µm", k: 1e6, paper: true },
+  { key: "rms_error_m", label: "RMS e over the run", unit: "µm", k: 1e6 },
+  { key: "rms_control_v", label: "control effort, RMS u", unit: "V", k: 1 },
+  { key: "max_control_v", label: "control effort, max |u|", unit: "V", k: 1 },
+];
+
+const SLOT_TAGS = ["A", "B"];
+
+export class MetricsTable {
+  constructor(table, note) {
+    this.table = table;
+    this.note = note;
+    this.cells = new Map();
+    this.heads = [];
+    const head = el(
+      "tr",
+      {},
+      el("th", { scope: "col", text: "figure" }),
+      SLOT_TAGS.map((tag) => {
+        const th = el("th", { scope: "col", class: `slot-${tag}`, "data-testid": `metrics-head-${tag}` });
+        this.heads.push(th);
+        return th;
+      }),
+      el("th", { scope: "col", class: "paper", text: "paper reports" }),
+    );
+    const body = ROWS.map((row) =>
+      el(
+        "tr",
+        { "data-row": row.key },
+        el("th", { scope: "row" }, `${row.label} `, el("span", { class: "unit", text: `[${row.unit}]` })),
+        SLOT_TAGS.map((tag) => {
+          const td = el("td", { class: `num slot-${tag}`, "data-testid": `metric-${tag}-${row.key}`, text: DASH });
+          this.cells.set(`${tag}:${row.key}`, td);
+          return td;
+        }),
+        (() => {
+          const td = el("td", { class: "num paper", "data-testid": `metric-paper-${row.key}`, text: DASH });
+          this.cells.set(`paper:${row.key}`, td);
+          return td;
+        })(),
+      ),
+    );
+    table.replaceChildren(el("thead", {}, head), el("tbody", {}, body));
+  }
+
+  // slots: [{tag, name, metrics | null, status}]; reported: the preset's figures or null.
+  render(slots, reported) {
+    slots.forEach((s, i) => {
+      this.heads[i].replaceChildren(
+        el("span", { class: "swatch", "aria-hidden": "true" }),
+        ` ${s.tag} · ${s.name}`,
+        ...(s.status ? [el("span", { class: "status", text: ` ${s.status}` })] : []),
+      );
+    });
+    for (const row of ROWS) {
+      const values = slots.map((s) => (s.metrics && isNum(s.metrics[row.key]) ? s.metrics[row.key] * row.k : null));
+      slots.forEach((s, i) => {
+        const td = this.cells.get(`${s.tag}:${row.key}`);
+        td.textContent = fmtFigure(values[i]);
+        // The smaller error (or effort) of the two is bold: the comparison at a glance.
+        const other = values[1 - i];
+        td.classList.toggle("best", isNum(values[i]) && isNum(other) && values[i] < other * 0.999);
+      });
+      const paper = reported && row.paper && isNum(reported[row.key]) ? `≤ ${+(reported[row.key] * row.k).toPrecision(3)}` : DASH;
+      this.cells.get(`paper:${row.key}`).textContent = paper;
+    }
+    this.note.textContent = reported
+      ? `Paper (DCARC on the real rig): ${reported.note}. Bold: the smaller of A and B.`
+      : "Custom trajectory: the paper reports no figures for it. Bold: the smaller of A and B.";
+  }
+}

@@ -1,0 +1,155 @@
+// The two simulation sessions (slots A and B) and the transport: both labs advance by
+// the same number of samples in each animation frame, so they stay on one time axis.
+// Real time: the samples of the elapsed wall time; 10x: ten times that; as fast as
+// possible: as many as fit in a time budget per frame, then one redraw.
+
+const FRAME_BUDGET_MS = 8;
+const MAX_CHUNK = 500; // samples per advance call in "max" mode: keeps the budget check fine-grained
+const MAX_WALL_STEP_S = 0.1; // a hidden tab's long pause does not become one giant step
+
+export class Runner {
+  constructor(wasm, { onFrame, onSlotError, onDone }) {
+    this.wasm = wasm;
+    this.onFrame = onFrame;
+    this.onSlotError = onSlotError;
+    this.onDone = onDone;
+    this.labs = [null, null];
+    this.errors = [null, null];
+    this.playing = false;
+    this.speed = "realtime";
+    this.acc = 0;
+    this.last = null;
+    this.raf = 0;
+    this.frames = 0;
+    this.stats = { frames: 0, advanceMs: 0, drawMs: 0, maxDrawMs: 0 }; // read by the benchmark
+    this.tick = this.tick.bind(this);
+  }
+
+  // Builds both sessions from their SimConfigs; a slot whose config is rejected stays
+  // empty and reports why, the other still runs.
+  load(configs) {
+    this.stop();
+    this.free();
+    configs.forEach((cfg, i) => {
+      try {
+        this.labs[i] = new this.wasm.Lab(JSON.stringify(cfg));
+        this.errors[i] = null;
+      } catch (err) {
+        this.labs[i] = null;
+        this.errors[i] = String(err?.message ?? err);
+        this.onSlotError(i, this.errors[i], null);
+      }
+    });
+    this.acc = 0;
+    this.frames = 0;
+    this.stats = { frames: 0, advanceMs: 0, drawMs: 0, maxDrawMs: 0 };
+  }
+
+  free() {
+    for (const lab of this.labs) lab?.free();
+    this.labs = [null, null];
+  }
+
+  get samplePeriod() {
+    const lab = this.labs.find(Boolean);
+    return lab ? lab.samplePeriodS() : 2e-4;
+  }
+
+  // The run's end time [s], from the longest slot.
+  get endTime() {
+    let t = 0;
+    for (const lab of this.labs) if (lab) t = Math.max(t, (lab.totalSamples() - 1) * lab.samplePeriodS());
+    return t > 0 ? t : 1;
+  }
+
+  get time() {
+    let t = 0;
+    for (const lab of this.labs) if (lab) t = Math.max(t, Math.max(0, lab.len() - 1) * lab.samplePeriodS());
+    return t;
+  }
+
+  finished() {
+    return this.labs.every((lab) => !lab || lab.finished());
+  }
+
+  // Runs `n` more samples on every unfinished lab; a diverging lab keeps its record
+  // up to the failure and reports the Rust message (it says when and why).
+  advance(n) {
+    if (n <= 0) return;
+    this.labs.forEach((lab, i) => {
+      if (!lab || lab.finished()) return;
+      try {
+        lab.advance(n);
+      } catch (err) {
+        this.errors[i] = String(err?.message ?? err);
+        this.onSlotError(i, this.errors[i], lab.timeS());
+      }
+    });
+  }
+
+  setSpeed(speed) {
+    this.speed = speed;
+    this.acc = 0;
+  }
+
+  play() {
+    if (this.finished()) return;
+    this.playing = true;
+    this.last = null;
+    cancelAnimationFrame(this.raf);
+    this.raf = requestAnimationFrame(this.tick);
+  }
+
+  pause() {
+    this.playing = false;
+    cancelAnimationFrame(this.raf);
+  }
+
+  stop() {
+    this.pause();
+  }
+
+  step(n) {
+    this.pause();
+    this.advance(n);
+    this.onFrame(true);
+    if (this.finished()) this.onDone();
+  }
+
+  // Live tuning: new gains for one slot's running session, keeping its state.
+  retune(i, controller) {
+    const lab = this.labs[i];
+    if (!lab) return;
+    lab.retune(JSON.stringify(controller));
+  }
+
+  tick(now) {
+    if (!this.playing) return;
+    const dt = this.last === null ? 1 / 60 : Math.min((now - this.last) / 1000, MAX_WALL_STEP_S);
+    this.last = now;
+    const t0 = performance.now();
+    if (this.speed === "max") {
+      while (!this.finished() && performance.now() - t0 < FRAME_BUDGET_MS) this.advance(MAX_CHUNK);
+    } else {
+      this.acc += (dt * (this.speed === "10x" ? 10 : 1)) / this.samplePeriod;
+      const n = Math.floor(this.acc);
+      this.acc -= n;
+      this.advance(n);
+    }
+    this.frames++;
+    const done = this.finished();
+    const t1 = performance.now();
+    this.onFrame(done);
+    const t2 = performance.now();
+    this.stats.frames++;
+    this.stats.advanceMs += t1 - t0;
+    this.stats.drawMs += t2 - t1;
+    this.stats.maxDrawMs = Math.max(this.stats.maxDrawMs, t2 - t1);
+    if (done) {
+      this.playing = false;
+      this.onDone();
+    } else {
+      this.raf = requestAnimationFrame(this.tick);
+    }
+  }
+}

@@ -1,0 +1,204 @@
+// The page's whole configuration as one plain object (trajectory, rig, sensor, both
+// controllers, speed) and how it travels: into a SimConfig per slot, into the URL
+// hash (so a copied link reproduces the run) and into localStorage (so a reload
+// resumes the last session).
+
+import { CUSTOM_TRAJECTORIES } from "./labels.js";
+
+export const SPEEDS = { realtime: "Real time", "10x": "10× real time", max: "As fast as possible" };
+export const SLOTS = ["A", "B"];
+const STORAGE_KEY = "arclab.session.v1";
+const VERSION = 1;
+
+export const clone = (v) => JSON.parse(JSON.stringify(v));
+const isObj = (v) => v !== null && typeof v === "object" && !Array.isArray(v);
+
+// Dotted paths as the schemas give them: "gamma.3", "harmonics.0.amplitude".
+export function getPath(obj, key) {
+  return key.split(".").reduce((node, seg) => (node == null ? undefined : node[seg]), obj);
+}
+
+export function setPath(obj, key, value) {
+  const segs = key.split(".");
+  let node = obj;
+  for (const seg of segs.slice(0, -1)) node = node[seg];
+  node[segs[segs.length - 1]] = value;
+}
+
+// Values of `over` replace those of `base`, recursively for objects; arrays of
+// numbers are replaced whole. Keeps fields a shared link from an older page lacks.
+function deepMerge(base, over) {
+  if (!isObj(base) || !isObj(over)) return over === undefined ? base : over;
+  const out = { ...base };
+  for (const [k, v] of Object.entries(over)) out[k] = k in base ? deepMerge(base[k], v) : v;
+  return out;
+}
+
+export function defaultState(wasm) {
+  const cfg = JSON.parse(wasm.defaultConfigJson("paper-high-speed", "dcarc"));
+  return {
+    v: VERSION,
+    traj: "paper-high-speed",
+    trajectory: cfg.trajectory,
+    sensor: cfg.sensor,
+    metrics: cfg.metrics,
+    rig: cfg.rig,
+    substeps: cfg.substeps,
+    ctrl: [cfg.controller, JSON.parse(wasm.defaultControllerJson("pid"))],
+    speed: "realtime",
+  };
+}
+
+// The SimConfig of slot i: both slots share everything but the controller.
+export function slotConfig(state, i, controller = state.ctrl[i]) {
+  return {
+    rig: state.rig,
+    sensor: state.sensor,
+    trajectory: state.trajectory,
+    controller,
+    substeps: state.substeps,
+    duration_s: null,
+    metrics: state.metrics,
+  };
+}
+
+// Picking a paper run brings its trajectory, sensor and figure settings (the rig and
+// the controllers stay as they are); a custom one starts from the current motion.
+export function chooseTrajectory(state, choice, wasm) {
+  const custom = CUSTOM_TRAJECTORIES[choice];
+  if (!custom) {
+    const cfg = JSON.parse(wasm.defaultConfigJson(choice, "pid"));
+    state.traj = choice;
+    state.trajectory = cfg.trajectory;
+    state.sensor = cfg.sensor;
+    state.metrics = cfg.metrics;
+    return;
+  }
+  const cur = state.trajectory;
+  const ptp = cur.type === "trapezoid" || cur.type === "s-curve";
+  const base = ptp
+    ? {
+        start_m: cur.start_m,
+        distance_m: cur.distance_m,
+        vmax_mps: cur.vmax_mps,
+        amax_mps2: cur.amax_mps2,
+        dwell_s: cur.dwell_s,
+        cycles: cur.cycles,
+      }
+    : { start_m: -0.2, distance_m: 0.4, vmax_mps: 2, amax_mps2: 45, dwell_s: 0.4, cycles: 2 };
+  state.traj = choice;
+  if (custom.type === "trapezoid") state.trajectory = { type: "trapezoid", ...base };
+  else if (custom.type === "s-curve")
+    state.trajectory = { type: "s-curve", ...base, jmax_mps3: cur.jmax_mps3 ?? 5000 };
+  else
+    state.trajectory =
+      cur.type === "sine" ? { ...cur } : { type: "sine", center_m: 0, amplitude_m: 0.05, freq_hz: 1, cycles: 3 };
+}
+
+// Turns whatever a link or storage held into a complete, valid state, or throws
+// with the Rust message naming the offending field.
+export function normalizeState(raw, wasm) {
+  if (!isObj(raw)) throw new Error("the saved settings are not an object");
+  const names = JSON.parse(wasm.namesJson());
+  const d = defaultState(wasm);
+  const s = clone(d);
+  const known = [...names.presets, ...Object.keys(CUSTOM_TRAJECTORIES)];
+  if (typeof raw.traj === "string" && known.includes(raw.traj)) s.traj = raw.traj;
+  if (isObj(raw.trajectory)) s.trajectory = raw.trajectory;
+  if (isObj(raw.sensor)) s.sensor = deepMerge(d.sensor, raw.sensor);
+  if (isObj(raw.metrics)) s.metrics = deepMerge(d.metrics, raw.metrics);
+  if (Number.isInteger(raw.substeps)) s.substeps = raw.substeps;
+  if (isObj(raw.rig)) {
+    s.rig = deepMerge(d.rig, { ...raw.rig, effects: d.rig.effects });
+    if (Array.isArray(raw.rig.effects)) {
+      s.rig.effects = raw.rig.effects
+        .filter((e) => isObj(e) && names.effects.includes(e.type))
+        .map((e) => {
+          const merged = deepMerge(JSON.parse(wasm.typicalEffectJson(e.type)), e);
+          if (isObj(e.damping)) merged.damping = e.damping; // a tagged enum: take it whole
+          return merged;
+        });
+    }
+  }
+  if (Array.isArray(raw.ctrl)) {
+    s.ctrl = [0, 1].map((i) => {
+      const c = raw.ctrl[i];
+      if (!isObj(c) || !names.controllers.includes(c.type)) return d.ctrl[i];
+      return deepMerge(JSON.parse(wasm.defaultControllerJson(c.type)), c);
+    });
+  }
+  if (typeof raw.speed === "string" && raw.speed in SPEEDS) s.speed = raw.speed;
+  for (let i = 0; i < 2; i++) wasm.validateConfig(JSON.stringify(slotConfig(s, i)));
+  return s;
+}
+
+// --- URL hash: "#s=z.<base64url of deflate-raw JSON>" (or "j." for plain JSON where
+// CompressionStream is missing). Compressed, a full state is about 600 characters.
+
+function toB64url(bytes) {
+  let bin = "";
+  for (let i = 0; i < bytes.length; i += 0x8000) bin += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
+  return btoa(bin).replace(/\+/g, "-").replace(/\//g, "_").replace(/=+$/, "");
+}
+
+function fromB64url(text) {
+  const bin = atob(text.replace(/-/g, "+").replace(/_/g, "/"));
+  return Uint8Array.from(bin, (c) => c.charCodeAt(0));
+}
+
+async function pipe(bytes, stream) {
+  const out = new Response(new Blob([bytes]).stream().pipeThrough(stream));
+  return new Uint8Array(await out.arrayBuffer());
+}
+
+export async function encodeState(state) {
+  const bytes = new TextEncoder().encode(JSON.stringify(state));
+  if (typeof CompressionStream === "function") {
+    return `z.${toB64url(await pipe(bytes, new CompressionStream("deflate-raw")))}`;
+  }
+  return `j.${toB64url(bytes)}`;
+}
+
+export async function decodeState(token) {
+  const [kind, body] = [token.slice(0, 2), token.slice(2)];
+  let bytes = fromB64url(body);
+  if (kind === "z.") bytes = await pipe(bytes, new DecompressionStream("deflate-raw"));
+  else if (kind !== "j.") throw new Error("unknown link format");
+  return JSON.parse(new TextDecoder().decode(bytes));
+}
+
+export function hashToken(hash = location.hash) {
+  return new URLSearchParams(hash.replace(/^#/, "")).get("s");
+}
+
+export async function writeHash(state) {
+  const url = new URL(location.href);
+  url.hash = `s=${await encodeState(state)}`;
+  history.replaceState(null, "", url);
+  return url.href;
+}
+
+export function saveLocal(state) {
+  try {
+    localStorage.setItem(STORAGE_KEY, JSON.stringify(state));
+  } catch {
+    // storage full or disabled (private mode): the URL still carries the state
+  }
+}
+
+export function loadLocal() {
+  try {
+    const text = localStorage.getItem(STORAGE_KEY);
+    return text ? JSON.parse(text) : null;
+  } catch {
+    return null;
+  }
+}
+
+export function clearLocal() {
+  try {
+    localStorage.removeItem(STORAGE_KEY);
+  } catch {
+    // nothing to clear
+  }
+}
