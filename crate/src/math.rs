@@ -17,16 +17,25 @@ pub fn exp(x: f64) -> f64 {
 /// `e^(-x)` for `x >= 0`, for the friction laws evaluated in every plant sub-step.
 ///
 /// Beyond `x = 40` it returns exactly 0 (`e^-x < 4.3e-18`, below the rounding of any
-/// sum it enters: sliding fast). Below `x = 1e-4` it uses the cubic Taylor polynomial,
-/// whose truncation error `x^4/24 < 5e-18` is below half an ulp (at rest and in
-/// presliding, where the stage spends most of a run). Only basic arithmetic and
+/// sum it enters: sliding fast). Below `x = 1/32` it uses the degree-8 Taylor
+/// polynomial, whose truncation error `x^9/9! < 1e-19` is below half an ulp (at rest and
+/// in presliding, where the stage spends most of a run). Only basic arithmetic and
 /// `libm`, so every target gives the same bits.
 #[inline]
 pub fn exp_neg(x: f64) -> f64 {
     if x > 40.0 {
         0.0
-    } else if x < 1e-4 {
-        1.0 - x * (1.0 - x * (0.5 - x * (1.0 / 6.0)))
+    } else if x < 1.0 / 32.0 {
+        // Degree-8 Taylor polynomial of e^-x in Estrin's form (short dependency chain:
+        // this sits on the critical path of every plant sub-step).
+        let y = -x;
+        let y2 = y * y;
+        let y4 = y2 * y2;
+        let a = 1.0 + y;
+        let b = 0.5 + y * (1.0 / 6.0);
+        let c = 1.0 / 24.0 + y * (1.0 / 120.0);
+        let d = 1.0 / 720.0 + y * (1.0 / 5040.0);
+        (a + y2 * b) + y4 * ((c + y2 * d) + y4 * (1.0 / 40320.0))
     } else {
         libm::exp(-x)
     }
