@@ -71,6 +71,18 @@ pub fn ln(x: f64) -> f64 {
     libm::log(x)
 }
 
+/// Pole of a discrete first-order low-pass `y <- a y + (1 - a) x` with cut-off
+/// `cutoff_hz` at sample period `ts_s`: `a = exp(-2 pi fc Ts)`; 0 (no filtering) for a
+/// cut-off of 0.
+#[inline]
+pub fn lowpass_pole(cutoff_hz: f64, ts_s: f64) -> f64 {
+    if cutoff_hz > 0.0 {
+        exp(-std::f64::consts::TAU * cutoff_hz * ts_s)
+    } else {
+        0.0
+    }
+}
+
 /// Sign of `x` with `sign(0) = 0` (unlike `f64::signum`, which gives `1` for `+0`).
 #[inline]
 pub fn sign(x: f64) -> f64 {

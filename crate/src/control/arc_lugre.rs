@@ -129,11 +129,7 @@ impl ArcLugre {
     }
 
     fn filter_pole(&self) -> f64 {
-        if self.gains.velocity_cutoff_hz > 0.0 {
-            exp(-std::f64::consts::TAU * self.gains.velocity_cutoff_hz * self.ctx.sample_period_s)
-        } else {
-            0.0
-        }
+        crate::math::lowpass_pole(self.gains.velocity_cutoff_hz, self.ctx.sample_period_s)
     }
 }
 

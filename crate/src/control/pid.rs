@@ -14,7 +14,7 @@ use serde::{Deserialize, Serialize};
 
 use super::{error_and_p, wrong_kind, ControlOutput, Controller, ControllerConfig, LoopContext};
 use crate::error::{check_non_negative, Result};
-use crate::math::{exp, SignShape};
+use crate::math::SignShape;
 use crate::sensor::Measurement;
 use crate::trajectory::RefSample;
 
@@ -129,11 +129,7 @@ impl Pid {
     }
 
     fn filter_pole(&self) -> f64 {
-        if self.gains.derivative_cutoff_hz > 0.0 {
-            exp(-std::f64::consts::TAU * self.gains.derivative_cutoff_hz * self.ctx.sample_period_s)
-        } else {
-            0.0
-        }
+        crate::math::lowpass_pole(self.gains.derivative_cutoff_hz, self.ctx.sample_period_s)
     }
 }
 
