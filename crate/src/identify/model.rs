@@ -10,6 +10,7 @@ use super::lsq::{self, LinearFit};
 use super::signals::{phase_pair, Signals};
 use crate::error::{Error, Result};
 use crate::math::exp_neg;
+use crate::plant::StribeckForm;
 
 /// The effects the identification knows, in the order they are reported.
 pub const CATALOGUE: &[&str] =
@@ -145,7 +146,12 @@ pub fn design(s: &Signals, effects: &[ModelEffect]) -> Result<Design> {
             "stribeck" => {
                 let vs = e.get("vs_mps")?;
                 names.push("alpha1_v".into());
-                let col: Vec<f64> = s.v_mps.iter().zip(sf).map(|(v, g)| exp_neg(v.abs() / vs) * g).collect();
+                let col: Vec<f64> = s
+                    .v_mps
+                    .iter()
+                    .zip(sf)
+                    .map(|(v, g)| StribeckForm::Exponential.decay(*v, vs) * g)
+                    .collect();
                 cols.push(s.filter(&col));
             }
             "cogging" => {

@@ -8,7 +8,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::disturbance::Disturbance;
-use super::lugre::{LuGre, LuGreInverse};
+use super::lugre::{LuGre, LuGreInverse, StribeckForm};
 use crate::error::{check_finite, check_non_negative, check_positive, Error, Result};
 use crate::math::{sin, SignShape};
 
@@ -303,7 +303,7 @@ impl Effect {
             Effect::Viscous { b_v_s_per_m } => -b_v_s_per_m * v,
             Effect::Coulomb { af_v, shape } => -af_v * shape.eval(v),
             Effect::Stribeck { alpha1_v, vs_mps, shape } => {
-                -alpha1_v * crate::math::exp_neg((v / vs_mps).abs()) * shape.eval(v)
+                -alpha1_v * StribeckForm::Exponential.decay(v, *vs_mps) * shape.eval(v)
             }
             Effect::Lugre(l) => {
                 let EffectState::Bristle { z_m, inverse } = state else {
