@@ -40,7 +40,24 @@ function fps(frames) {
 
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 
-async function runPage(browser, url) {
+// Frames of `runs` replays (the Restart button) in one page already loaded and warm:
+// the steady state a class sees after the first run.
+async function warmRuns(page, runs) {
+  const out = [];
+  for (let k = 0; k < runs; k++) {
+    await page.waitForTimeout(300);
+    const from = await page.evaluate(() => window.__probe.length);
+    await page.click("#restart");
+    await page.waitForFunction((f) => window.__probe.length > f + 2 && document.body.dataset.done === "1", from, { timeout: TIMEOUT });
+    const r = await page.evaluate((f) => ({ probe: window.__probe.slice(f), total: window.arclab.lengths()[0], stats: window.arclab.frameStats() }), from);
+    const start = r.probe.findIndex((fr) => fr[1] > 0 && fr[1] < r.total);
+    const end = r.probe.findIndex((fr, i) => i > start && fr[1] >= r.total && fr[2] >= r.total);
+    out.push({ ...fps(r.probe.slice(start, end + 1)), stats: r.stats });
+  }
+  return out;
+}
+
+async function runPage(browser, url, replays = 0) {
   const context = await browser.newContext({ viewport: { width: 1400, height: 1000 } });
   await context.addInitScript(PROBE);
   const page = await context.newPage();
@@ -64,6 +81,7 @@ async function runPage(browser, url) {
       domReady: nav ? nav.domContentLoadedEventEnd : NaN,
     };
   });
+  result.warm = await warmRuns(page, replays);
   await context.close();
   if (errors.length) throw new Error(`console errors: ${errors.join("; ")}`);
   return result;
@@ -157,7 +175,7 @@ const browser = await launch();
 try {
   const high = await highSpeedUrl(browser, server.url);
   const runs = [];
-  for (let i = 0; i < REPEATS; i++) runs.push(await runPage(browser, high));
+  for (let i = 0; i < REPEATS; i++) runs.push(await runPage(browser, high, 4));
   const total = runs[0].lengths[0];
   const stats = runs.map((r) => ({
     ...fps(runFrames(r.probe, total)),
@@ -197,8 +215,23 @@ try {
       ["animation frames during the run", median(stats.map((s) => s.frames))],
       ["frames per second during the run", f1(median(stats.map((s) => s.fps)))],
       ["longest frame during the run", `${f1(median(stats.map((s) => s.worst)))} ms`],
-      ["per frame: lab.advance (8 ms budget)", `${f1(median(stats.map((s) => s.perFrame.advanceMs / s.perFrame.frames)))} ms`],
+      ["per frame: lab.advance (adaptive budget)", `${f1(median(stats.map((s) => s.perFrame.advanceMs / s.perFrame.frames)))} ms`],
       ["per frame: decimate + setData + figures", `${f1(median(stats.map((s) => s.perFrame.drawMs / s.perFrame.frames)))} ms`],
+    ],
+  );
+  // Replays in the warm page: every frame of all of them pooled.
+  const warm = runs.flatMap((r) => r.warm);
+  const frames = warm.reduce((a, w) => a + w.frames, 0);
+  const ms = warm.reduce((a, w) => a + w.ms, 0);
+  table(
+    `Paper-high-speed replayed with Restart in the warm page (${warm.length} replays pooled)`,
+    ["figure", "value"],
+    [
+      ["animation frames during the replays", frames],
+      ["frames per second during the replays", f1((frames / ms) * 1000)],
+      ["median frames per replay", median(warm.map((w) => w.frames))],
+      ["median replay duration", `${f1(median(warm.map((w) => w.ms)))} ms`],
+      ["longest frame", `${f1(Math.max(...warm.map((w) => w.worst).filter(Number.isFinite)))} ms`],
     ],
   );
   table("Long run (frames per second over the whole run and over its last quarter)", ["run", "samples/slot", "frames", "fps", "fps last 25 %", "worst frame ms (last 25 %)", "advance ms/frame", "redraw ms/frame"], longRows);

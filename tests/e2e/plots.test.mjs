@@ -22,7 +22,11 @@ test("drag-zoom re-decimates every plot over the new range; double-click resets"
   await page.mouse.down();
   await page.mouse.move(box.x + box.width * 0.3, y, { steps: 5 });
   await page.mouse.up();
-  await page.waitForFunction(() => window.arclab.view().x1 - window.arclab.view().x0 < 0.5);
+  // The view changes at once; the plots follow at the next animation frame.
+  await page.waitForFunction(() => {
+    const { x0, x1 } = window.arclab.view();
+    return x1 - x0 < 0.5 && window.arclab.plots.every((u) => u.scales.x.min === x0 && u.scales.x.max === x1);
+  });
   const zoomed = await page.evaluate(() => {
     const { x0, x1 } = window.arclab.view();
     return {

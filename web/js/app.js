@@ -232,7 +232,7 @@ class App extends Panels {
   }
 
   onFrame(done) {
-    this.plots.update({ refreshTruth: done });
+    this.plots.update({ refreshTruth: done, onscreenOnly: !done });
     // The figures are computed over the whole record (O(n)): refreshed a few times a
     // second, less often when a long record makes them costly.
     const now = performance.now();
@@ -246,7 +246,6 @@ class App extends Panels {
 
   onDone() {
     if (!this.runner.finished()) return;
-    this.plots.update({ refreshTruth: true });
     this.renderMetrics();
     this.updatePlayButton();
     this.updateStatus();

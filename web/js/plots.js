@@ -140,6 +140,11 @@ export class Plots {
     this.firstTraceSeen = false;
     this.collapsed = new Set();
     this.hidden = new Map(); // series label -> hidden, kept across rebuilds
+    // Plots scrolled out of the window are not redrawn while a run grows (their canvases
+    // would be rasterised for nobody); they catch up when they scroll back in, and every
+    // plot is brought up to date at the end of a run.
+    this.offscreen = new Set();
+    this.visibility = new IntersectionObserver((entries) => this.onVisibility(entries), { rootMargin: "120px 0px" });
     new ResizeObserver(() => this.resize()).observe(root);
   }
 
@@ -234,8 +239,25 @@ export class Plots {
     return `${sym} [${def.unit}]`;
   }
 
+  onVisibility(entries) {
+    let stale = false;
+    for (const e of entries) {
+      const p = this.plots.find((q) => q.section === e.target);
+      if (!p) continue;
+      if (e.isIntersecting) {
+        this.offscreen.delete(p.def.id);
+        stale ||= p.stale;
+      } else {
+        this.offscreen.add(p.def.id);
+      }
+    }
+    if (stale) this.scheduleRedraw();
+  }
+
   build(specs) {
     for (const p of this.plots) p.u.destroy();
+    this.visibility.disconnect();
+    this.offscreen.clear();
     this.root.replaceChildren();
     this.plots = [];
     for (const { def, series } of specs) {
@@ -285,6 +307,7 @@ export class Plots {
       setFold();
       p.u = new uPlot(this.options(def, series), [[]], host);
       this.plots.push(p);
+      this.visibility.observe(section);
     }
     this.resize();
   }
@@ -494,14 +517,17 @@ export class Plots {
 
   // --- data ----------------------------------------------------------------------
 
-  // Re-decimates every visible plot over the view and hands the result to uPlot.
-  // `refreshTruth` forces the truth columns to be re-read (at the end of a run).
-  update({ refreshTruth = true } = {}) {
+  // Re-decimates every shown plot over the view and hands the result to uPlot.
+  // `refreshTruth` forces the truth columns to be re-read (at the end of a run);
+  // `onscreenOnly` (the frames of a growing run) leaves plots outside the window stale.
+  update({ refreshTruth = true, onscreenOnly = false } = {}) {
     const labs = this.getLabs();
     const { x0, x1 } = this.view;
     let drew = false;
     for (const p of this.plots) {
       if (this.collapsed.has(p.def.id)) continue;
+      p.stale = onscreenOnly && this.offscreen.has(p.def.id);
+      if (p.stale) continue;
       const buckets = Math.max(64, Math.round(p.u.bbox.width || p.host.clientWidth));
       const tables = p.series.map((s) => this.fetch(s, labs, x0, x1, buckets, refreshTruth));
       const data = mergeJoin(tables);
@@ -659,6 +685,12 @@ export class Plots {
 
   // One PNG of every shown plot with its title and a legend drawn from the series.
   async exportPng(heading) {
+    // Plots left stale off screen during a run are brought up to date (uPlot draws in a
+    // microtask, done before this function goes on).
+    if (this.plots.some((p) => p.stale)) {
+      this.update({ refreshTruth: false });
+      await Promise.resolve();
+    }
     const dpr = uPlot.pxRatio || 1;
     const shown = this.plots.filter((p) => !this.collapsed.has(p.def.id));
     const canvases = shown.map((p) => p.u.root.querySelector("canvas"));

@@ -1,9 +1,13 @@
 // The two simulation sessions (slots A and B) and the transport: both labs advance by
 // the same number of samples in each animation frame, so they stay on one time axis.
 // Real time: the samples of the elapsed wall time; 10x: ten times that; as fast as
-// possible: as many as fit in a time budget per frame, then one redraw.
+// possible: as many as fit in a time budget per frame, then one redraw. That budget
+// adapts so the whole frame (simulation, redraw, the browser's raster) keeps to about
+// 60 frames per second: what the redraw leaves of a 16.7 ms frame goes to simulation.
 
-const FRAME_BUDGET_MS = 8;
+const TARGET_FRAME_MS = 1000 / 60;
+const MIN_BUDGET_MS = 2; // the simulation always moves on, however slow the redraw
+const MAX_BUDGET_MS = 12;
 const MAX_CHUNK = 500; // samples per advance call in "max" mode: keeps the budget check fine-grained
 const MAX_WALL_STEP_S = 0.1; // a hidden tab's long pause does not become one giant step
 
@@ -22,6 +26,7 @@ export class Runner {
     this.raf = 0;
     this.frames = 0;
     this.stats = { frames: 0, advanceMs: 0, drawMs: 0, maxDrawMs: 0 }; // read by the benchmark
+    this.budgetMs = 8; // simulation time per frame in "max" mode, adapted in tick()
     this.tick = this.tick.bind(this);
   }
 
@@ -125,11 +130,17 @@ export class Runner {
 
   tick(now) {
     if (!this.playing) return;
-    const dt = this.last === null ? 1 / 60 : Math.min((now - this.last) / 1000, MAX_WALL_STEP_S);
+    const frameMs = this.last === null ? null : now - this.last;
+    const dt = frameMs === null ? 1 / 60 : Math.min(frameMs / 1000, MAX_WALL_STEP_S);
     this.last = now;
     const t0 = performance.now();
     if (this.speed === "max") {
-      while (!this.finished() && performance.now() - t0 < FRAME_BUDGET_MS) this.advance(MAX_CHUNK);
+      // Frame-rate feedback: a frame longer than the target (by the raster, or the
+      // redraw) takes the excess off the next budget, a shorter one gives it back.
+      if (frameMs !== null && frameMs < 250) {
+        this.budgetMs = Math.min(MAX_BUDGET_MS, Math.max(MIN_BUDGET_MS, this.budgetMs + 0.5 * (TARGET_FRAME_MS + 1 - frameMs)));
+      }
+      while (!this.finished() && performance.now() - t0 < this.budgetMs) this.advance(MAX_CHUNK);
     } else {
       this.acc += (dt * (this.speed === "10x" ? 10 : 1)) / this.samplePeriod;
       const n = Math.floor(this.acc);
