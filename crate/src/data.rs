@@ -18,7 +18,7 @@ pub fn write_trace_csv<W: Write>(trace: &Trace, comments: &[String], mut out: W)
         writeln!(out, "# {c}").map_err(io)?;
     }
     let mut header =
-        String::from("t,u,x,v,yd,vd,ad,phase,x_true,v_true,e,e_true,z,z_hat,friction,disturbance");
+        String::from("t,u,x,v,yd,vd,ad,phase,x_true,v_true,e,e_true,z,z_hat,friction,disturbance,u_applied");
     for name in &trace.term_names {
         let _ = write!(header, ",term:{name}");
     }
@@ -27,7 +27,7 @@ pub fn write_trace_csv<W: Write>(trace: &Trace, comments: &[String], mut out: W)
     }
     writeln!(
         out,
-        "# units: t [s], u [V], x [m] measured, v [m/s] estimated, yd [m], vd [m/s], ad [m/s^2], phase code (0 accel, 1 cruise, 2 decel, 3 dwell, 4 moving), x_true [m], v_true [m/s], e = x - yd [m], e_true [m], z and z_hat [m], friction and disturbance [V]"
+        "# units: t [s], u [V], x [m] measured, v [m/s] estimated, yd [m], vd [m/s], ad [m/s^2], phase code (0 accel, 1 cruise, 2 decel, 3 dwell, 4 moving), x_true [m], v_true [m/s], e = x - yd [m], e_true [m], z and z_hat [m], friction and disturbance [V], u_applied [V] after saturation and current loop"
     )
     .map_err(io)?;
     writeln!(out, "{header}").map_err(io)?;
@@ -51,6 +51,7 @@ pub fn write_trace_csv<W: Write>(trace: &Trace, comments: &[String], mut out: W)
             trace.z_hat_m[k],
             trace.friction_v[k],
             trace.disturbance_v[k],
+            trace.u_applied_v[k],
         ];
         for (i, v) in cols.iter().enumerate() {
             if i > 0 {

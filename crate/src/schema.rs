@@ -29,6 +29,8 @@ pub struct ParamSpec {
     pub max: f64,
     /// Whether the slider is logarithmic.
     pub log: bool,
+    /// Whether the value is a whole number (counts, seeds): the default is one in JSON.
+    pub integer: bool,
     /// One sentence of explanation.
     pub help: String,
 }
@@ -45,9 +47,11 @@ fn lookup<'a>(v: &'a Value, key: &str) -> Option<&'a Value> {
 fn specs(defaults: &Value, rows: &[Row]) -> Result<Vec<ParamSpec>> {
     rows.iter()
         .map(|&(key, label, unit, min, max, log, help)| {
-            let default = lookup(defaults, key)
+            let node = lookup(defaults, key);
+            let default = node
                 .and_then(Value::as_f64)
                 .ok_or_else(|| Error::invalid(format!("schema.{key}"), "no numeric default for this key"))?;
+            let integer = node.is_some_and(|v| v.is_u64() || v.is_i64());
             Ok(ParamSpec {
                 key: key.into(),
                 label: label.into(),
@@ -56,6 +60,7 @@ fn specs(defaults: &Value, rows: &[Row]) -> Result<Vec<ParamSpec>> {
                 min,
                 max,
                 log,
+                integer,
                 help: help.into(),
             })
         })
@@ -79,6 +84,14 @@ const ARC_ROWS: &[Row] = &[
     ("theta0.2", "Âf(0)", "V", 0.0, 0.5, false, "initial Coulomb estimate"),
     ("theta0.3", "D̂0(0)", "V", -1.0, 1.0, false, "initial disturbance estimate"),
     ("shape.eps_mps", "ε Sf", "m/s", 1e-7, 1e-2, true, "smoothing of sign(yd') in the regressor"),
+    ("theta_min.0", "m min", "V s²/m", 0.0, 0.5, false, "projection: lower bound of m̂"),
+    ("theta_max.0", "m max", "V s²/m", 0.05, 2.0, false, "projection: upper bound of m̂"),
+    ("theta_min.1", "B min", "V s/m", 0.0, 0.5, false, "projection: lower bound of B̂"),
+    ("theta_max.1", "B max", "V s/m", 0.0, 2.0, false, "projection: upper bound of B̂"),
+    ("theta_min.2", "Af min", "V", 0.0, 0.5, false, "projection: lower bound of Âf"),
+    ("theta_max.2", "Af max", "V", 0.0, 2.0, false, "projection: upper bound of Âf"),
+    ("theta_min.3", "D0 min", "V", -5.0, 0.0, false, "projection: lower bound of D̂0"),
+    ("theta_max.3", "D0 max", "V", 0.0, 5.0, false, "projection: upper bound of D̂0"),
 ];
 
 const PID_ROWS: &[Row] = &[
@@ -107,6 +120,11 @@ const ARC_LUGRE_ROWS: &[Row] = &[
     ("lugre.sigma1_v_s_per_m", "σ1", "V/(m/s)", 0.0, 3000.0, false, "bristle damping the controller assumes"),
     ("lugre.alpha0_v", "α0", "V", 0.0, 0.5, false, "Coulomb level the controller assumes"),
     ("lugre.alpha1_v", "α1", "V", 0.0, 0.5, false, "stiction excess the controller assumes"),
+    ("lugre.vs_mps", "vs", "m/s", 1e-4, 0.05, true, "Stribeck velocity the controller assumes"),
+    ("lugre.alpha2_v_s_per_m", "α2", "V/(m/s)", 0.0, 1.0, false, "viscous friction the controller assumes"),
+    ("d0_initial_v", "D̂0(0)", "V", -1.0, 1.0, false, "initial disturbance estimate"),
+    ("d0_min_v", "D0 min", "V", -5.0, 0.0, false, "projection: lower bound of D̂0"),
+    ("d0_max_v", "D0 max", "V", 0.0, 5.0, false, "projection: upper bound of D̂0"),
 ];
 
 /// The editable gains of a controller, with defaults from
@@ -196,6 +214,15 @@ pub fn sensor_schema() -> Result<Vec<ParamSpec>> {
             ("resolution_m", "res", "m", 0.0, 5e-6, false, "quantisation step (0: none)"),
             ("noise_std_m", "σx", "m", 0.0, 1e-6, false, "position noise before quantisation"),
             ("velocity_average", "N", "-", 1.0, 16.0, false, "backward differences averaged"),
+            (
+                "noise_seed",
+                "seed",
+                "-",
+                0.0,
+                1000.0,
+                false,
+                "seed of the position noise (same seed, same run)",
+            ),
         ],
     )
 }
@@ -226,6 +253,26 @@ mod tests {
             assert!(!s.log || s.min > 0.0, "{}: a log slider needs min > 0", s.key);
         }
         let k1 = controller_schema("dcarc").expect("dcarc").into_iter().find(|s| s.key == "k1_per_s");
-        assert_eq!(k1.map(|s| s.default), Some(400.0), "the paper's k1");
+        assert_eq!(k1.as_ref().map(|s| s.default), Some(400.0), "the paper's k1");
+        assert_eq!(k1.map(|s| s.integer), Some(false), "a gain is a real number");
+        let sensor = sensor_schema().expect("sensor schema");
+        for key in ["velocity_average", "noise_seed"] {
+            assert!(sensor.iter().any(|s| s.key == key && s.integer), "{key} is a whole number");
+        }
+    }
+
+    #[test]
+    fn projection_bounds_and_observer_model_are_editable() {
+        let dcarc = controller_schema("dcarc").expect("dcarc");
+        for i in 0..4 {
+            for side in ["theta_min", "theta_max"] {
+                let key = format!("{side}.{i}");
+                assert!(dcarc.iter().any(|s| s.key == key), "{key} in the dcarc schema");
+            }
+        }
+        let lugre = controller_schema("arc-lugre").expect("arc-lugre");
+        for key in ["d0_min_v", "d0_max_v", "d0_initial_v", "lugre.vs_mps", "lugre.alpha2_v_s_per_m"] {
+            assert!(lugre.iter().any(|s| s.key == key), "{key} in the arc-lugre schema");
+        }
     }
 }

@@ -142,6 +142,10 @@ pub struct Trace {
     pub e_true_m: Vec<f64>,
     /// Control command [V] (before saturation).
     pub u_v: Vec<f64>,
+    /// Input the motor applied over the last sub-step before the sample, after the
+    /// saturation and the current loop [V]: where it differs from `u_v`, the amplifier
+    /// clipped or the current lagged.
+    pub u_applied_v: Vec<f64>,
     /// Control terms, named by `term_names`.
     pub terms: [Vec<f64>; MAX_TERMS],
     /// Parameter estimates, named by `estimate_names`.
@@ -176,6 +180,7 @@ impl Trace {
             e_m: col(),
             e_true_m: col(),
             u_v: col(),
+            u_applied_v: col(),
             terms: [col(), col(), col(), col()],
             estimates: estimates.iter().map(|_| col()).collect(),
             z_m: col(),
@@ -198,7 +203,7 @@ impl Trace {
     }
 
     /// The columns of a trace by name: `t`, `yd`, `vd`, `ad`, `phase`, `x`, `v`, `x_meas`,
-    /// `v_meas`, `e`, `e_true`, `u`, `term0`..`term3`, `est0`..`est3`, `z`, `z_hat`,
+    /// `v_meas`, `e`, `e_true`, `u`, `u_applied`, `term0`..`term3`, `est0`..`est3`, `z`, `z_hat`,
     /// `friction`, `disturbance`.
     ///
     /// # Errors
@@ -218,6 +223,7 @@ impl Trace {
             "e" => &t.e_m,
             "e_true" => &t.e_true_m,
             "u" => &t.u_v,
+            "u_applied" => &t.u_applied_v,
             "term0" => &t.terms[0],
             "term1" => &t.terms[1],
             "term2" => &t.terms[2],
@@ -247,6 +253,7 @@ impl Trace {
                                 "e",
                                 "e_true",
                                 "u",
+                                "u_applied",
                                 "term0",
                                 "term1",
                                 "term2",
@@ -418,6 +425,7 @@ impl Simulation {
         tr.e_m.push(meas.x_m - r.yd_m);
         tr.e_true_m.push(st.x_m - r.yd_m);
         tr.u_v.push(out.u_v);
+        tr.u_applied_v.push(forces.u_applied_v);
         for (col, v) in tr.terms.iter_mut().zip(out.terms) {
             col.push(v);
         }

@@ -20,8 +20,10 @@
 //! or to its target (deceleration), so each move ends exactly at its target and
 //! micrometre moves keep full relative precision.
 //!
-//! **Sine** ([`TrajectoryConfig::Sine`]): `yd = center + A sin(2 pi f t)` for
-//! `cycles / f` seconds.
+//! **Sine** ([`TrajectoryConfig::Sine`]): `yd = center - A cos(2 pi f t)` for
+//! `cycles / f` seconds: it starts and ends at rest at the lower turning point
+//! `center - A` (a soft start: velocity is continuous, only the acceleration steps, as
+//! in a trapezoid), and swings over `[center - A, center + A]`.
 //!
 //! After the end, [`Trajectory::sample`] returns the final rest state ([`Phase::Dwell`]).
 
@@ -460,7 +462,7 @@ pub struct Trajectory {
 impl Trajectory {
     /// The reference at time `t_s` [s]. `t_s < 0` (or NaN) is taken as 0; from
     /// `t_s >= duration` on, the final rest state ([`Phase::Dwell`], at the start
-    /// position for back-and-forth moves, at the centre for a sine).
+    /// position for back-and-forth moves, at `center - A` for a sine).
     #[inline]
     pub fn sample(&self, t_s: f64) -> RefSample {
         let t = if t_s > 0.0 { t_s } else { 0.0 };
@@ -468,7 +470,7 @@ impl Trajectory {
         match self.kind {
             Kind::PointToPoint(ref p) if done => rest(p.start),
             Kind::PointToPoint(ref p) => p.sample(t % p.period),
-            Kind::Sine(center, ..) if done => rest(center),
+            Kind::Sine(center, amp, _) if done => rest(center - amp),
             Kind::Sweep { start, amp, f0, rate, length, dwell } => {
                 let ts = t - dwell;
                 if done || ts <= 0.0 || ts >= length {
@@ -489,9 +491,9 @@ impl Trajectory {
             Kind::Sine(center, amp, omega) => {
                 let (s, c) = (sin(omega * t), cos(omega * t));
                 RefSample {
-                    yd_m: center + amp * s,
-                    vd_mps: amp * omega * c,
-                    ad_mps2: -amp * omega * omega * s,
+                    yd_m: center - amp * c,
+                    vd_mps: amp * omega * s,
+                    ad_mps2: amp * omega * omega * c,
                     phase: Phase::Moving,
                 }
             }
@@ -714,9 +716,16 @@ mod tests {
             assert!(close((s1.yd_m - s0.yd_m) / (2.0 * h), m.vd_mps, 1e-6));
             assert!(close((s1.vd_mps - s0.vd_mps) / (2.0 * h), m.ad_mps2, 1e-5));
         }
-        let peak = tr.sample(0.125);
+        // A soft start: at rest at the lower turning point, the velocity continuous.
+        let start = tr.sample(0.0);
+        assert!(close(start.yd_m, 0.05, 1e-15) && start.vd_mps == 0.0, "{start:?}");
+        let omega = 2.0 * std::f64::consts::TAU;
+        assert!(tr.sample(1e-4).vd_mps.abs() <= 0.05 * omega * omega * 1e-4, "v grows as A w^2 t");
+        let peak = tr.sample(0.25);
         assert!(close(peak.yd_m, 0.15, 1e-15) && close(peak.vd_mps, 0.0, 1e-12));
-        assert_eq!(tr.sample(1.5), rest(0.1));
+        // It ends at rest where it started: no velocity step at the end either.
+        assert!(tr.sample(1.5 - 1e-9).vd_mps.abs() < 1e-6);
+        assert_eq!(tr.sample(1.5), rest(0.05));
     }
 
     #[test]

@@ -75,6 +75,16 @@ pub fn typical_effect_json(name: &str) -> Result<String, JsError> {
     to_json(&Effect::typical(name).map_err(js)?)
 }
 
+/// The plain-language physics of an effect (one or two sentences), as the rig panel
+/// shows it.
+///
+/// # Errors
+/// An unknown effect name.
+#[wasm_bindgen(js_name = effectExplanation)]
+pub fn effect_explanation(name: &str) -> Result<String, JsError> {
+    Ok(Effect::typical(name).map_err(js)?.explanation().to_string())
+}
+
 /// Names of the controllers, effects and presets, as JSON `{controllers, effects, presets}`.
 #[wasm_bindgen(js_name = namesJson)]
 pub fn names_json() -> Result<String, JsError> {

@@ -83,3 +83,27 @@ fn constant_sigma1_pitfall_at_high_speed_reversals() {
     assert!(peak_const > 3.0 * peak_vd, "velocity-dependent sigma1: peak friction {peak_vd} V");
     assert!(err_const > 100e-6 && err_vd < 20e-6, "{err_const:e} m vs {err_vd:e} m");
 }
+
+#[test]
+fn applied_input_is_the_command_clipped_by_the_amplifier() {
+    // A tight amplifier limit: the paper's fast move needs about 8.5 V and gets 3 V.
+    let mut cfg = config_for("paper-high-speed", "pid").expect("preset");
+    cfg.duration_s = Some(0.3);
+    cfg.rig.saturation_v = Some(3.0);
+    let (trace, _) = simulate(cfg).expect("runs");
+    let mut clipped = 0;
+    // u_applied[k] is what acted over the interval before sample k: the held u[k-1].
+    for k in 1..trace.len() {
+        let want = trace.u_v[k - 1].clamp(-3.0, 3.0);
+        assert!(
+            (trace.u_applied_v[k] - want).abs() < 1e-12,
+            "sample {k}: {} vs {want}",
+            trace.u_applied_v[k]
+        );
+        if trace.u_v[k - 1].abs() > 3.0 {
+            clipped += 1;
+        }
+    }
+    assert!(clipped > 10, "the limit was reached ({clipped} samples)");
+    assert_eq!(trace.column("u_applied").expect("a column").len(), trace.len());
+}

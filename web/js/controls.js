@@ -161,10 +161,11 @@ export function selectRow({ id, label, options, value, onChange, help }) {
  * Rows for a list of specs over one object; grouped under headings by `groupOf`.
  * get(key) -> SI value; commit(spec, value, opts) -> error or null; report(spec, text).
  */
-export function paramList({ idPrefix, specs, get, commit, report, groupOf }) {
+export function paramList({ idPrefix, specs, get, commit, report, groupOf, foldedGroups = [] }) {
   const box = el("div", { class: "params" });
   const rows = new Map();
   let group = null;
+  let fold = null; // the rows of a folded group, shown by a click on its heading
   // Rows of one group together, groups in the order they first appear.
   if (groupOf) {
     const order = [...new Set(specs.map((s) => groupOf(s.key)))];
@@ -175,7 +176,21 @@ export function paramList({ idPrefix, specs, get, commit, report, groupOf }) {
       const g = groupOf(spec.key);
       if (g !== group) {
         group = g;
-        box.append(el("h4", { class: "group", text: g }));
+        if (foldedGroups.includes(g)) {
+          const rowsOf = [];
+          const head = el("button", { type: "button", class: "group fold-group", "aria-expanded": "false", text: `${g} ▸` });
+          head.addEventListener("click", () => {
+            const open = head.getAttribute("aria-expanded") !== "true";
+            head.setAttribute("aria-expanded", String(open));
+            head.textContent = `${g} ${open ? "▾" : "▸"}`;
+            for (const r of rowsOf) r.hidden = !open;
+          });
+          box.append(head);
+          fold = rowsOf;
+        } else {
+          fold = null;
+          box.append(el("h4", { class: "group", text: g }));
+        }
       }
     }
     const row = paramRow({
@@ -186,6 +201,10 @@ export function paramList({ idPrefix, specs, get, commit, report, groupOf }) {
       report: (text) => report?.(spec, text),
     });
     rows.set(spec.key, row);
+    if (fold) {
+      row.el.hidden = true;
+      fold.push(row.el);
+    }
     box.append(row.el);
   }
   return {

@@ -25,21 +25,20 @@ export const CONTROLLERS = {
 export const controllerShort = (type) => CONTROLLERS[type]?.short ?? type;
 export const controllerLong = (type) => CONTROLLERS[type]?.long ?? type;
 
+// The effects' names; their physics (the help under each name) comes from the core,
+// `effectExplanation`, the same sentences the identification uses.
 export const EFFECTS = {
-  lugre: {
-    name: "LuGre dynamic friction",
-    help: "Elastic bristles: presliding spring motion and friction that lags velocity. Replaces Coulomb + Stribeck + viscous.",
-  },
-  viscous: { name: "Viscous friction", help: "A force proportional to velocity." },
-  coulomb: { name: "Coulomb friction", help: "A constant force opposing the motion (static model, eq. 5)." },
-  stribeck: { name: "Stribeck effect", help: "Extra friction near zero velocity (stiction) on top of Coulomb." },
-  asymmetry: { name: "Direction asymmetry", help: "The Coulomb level differs between +x and −x motion." },
-  cogging: { name: "Cogging", help: "Attraction of the iron core to the magnets, periodic in position." },
-  ripple: { name: "Force ripple", help: "The force per volt varies with position: an error proportional to u." },
-  offset: { name: "Constant offset force", help: "Gravity on an inclined axis, or a cable carrier's pull." },
-  payload: { name: "Payload change", help: "The moving mass changes at a given time." },
-  disturbance: { name: "External disturbance", help: "A step, a sine and band-limited noise." },
-  vibration: { name: "Carriage vibration", help: "Amplifier current noise shakes the carriage about 1 µm at rest." },
+  lugre: { name: "LuGre dynamic friction" },
+  viscous: { name: "Viscous friction" },
+  coulomb: { name: "Coulomb friction" },
+  stribeck: { name: "Stribeck effect" },
+  asymmetry: { name: "Direction asymmetry" },
+  cogging: { name: "Cogging" },
+  ripple: { name: "Force ripple" },
+  offset: { name: "Constant offset force" },
+  payload: { name: "Payload change" },
+  disturbance: { name: "External disturbance" },
+  vibration: { name: "Carriage vibration" },
 };
 
 // Order of the rig panel: the paper's rig first, then the effects one adds in class.
@@ -71,11 +70,15 @@ export const CUSTOM_TRAJECTORIES = {
   "custom-sine": { type: "sine", label: "Custom sine" },
 };
 
+// The projection's bounds are rarely changed in class: shown folded.
+export const PROJECTION_GROUP = "Projection bounds";
+
 // Groups of gains by key prefix, so long gain lists read as the paper's structure.
 export function gainGroup(key) {
   if (key.startsWith("gamma.") || ["gamma_d", "gamma_z", "velocity_cutoff_hz"].includes(key))
     return "Adaptation and observer";
-  if (key.startsWith("theta0.")) return "Initial estimates θ̂(0)";
+  if (key.startsWith("theta0.") || key === "d0_initial_v") return "Initial estimates θ̂(0)";
+  if (key.startsWith("theta_m") || key === "d0_min_v" || key === "d0_max_v") return PROJECTION_GROUP;
   if (key.startsWith("lugre.") || key === "mass_v_s2_per_m") return "Model the controller assumes";
   if (key.startsWith("shape.")) return "Sign shape Sf";
   if (key.startsWith("ff_")) return "Feed-forward";

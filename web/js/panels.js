@@ -6,11 +6,24 @@
 import * as api from "../pkg/arclab.js";
 import { el, paramList, selectRow } from "./controls.js";
 import { displayUnit, fmtNum } from "./format.js";
-import { CONTROLLERS, EFFECTS, EFFECT_ORDER, controllerLong, controllerShort, gainGroup } from "./labels.js";
+import { CONTROLLERS, EFFECTS, EFFECT_ORDER, controllerLong, controllerShort, gainGroup, PROJECTION_GROUP } from "./labels.js";
 import { clearMessage, clearMessages, setMessage } from "./messages.js";
 import { SLOTS, chooseTrajectory, clone, getPath, setPath, slotConfig } from "./state.js";
 
 const $ = (id) => document.getElementById(id);
+
+// The core's explanation of an effect without its leading "Name: " (the panel shows the
+// name above it).
+function effectHelp(name) {
+  try {
+    const text = api.effectExplanation(name);
+    const colon = text.indexOf(": ");
+    const body = colon > 0 && colon < 40 ? text.slice(colon + 2) : text;
+    return body.charAt(0).toUpperCase() + body.slice(1);
+  } catch {
+    return "";
+  }
+}
 
 // Specs of the custom trajectories' fields, in the schema format of the wasm side.
 const MM = { unit: "mm", factor: 1e3 };
@@ -162,6 +175,7 @@ export class Panels {
       specs: this.schemas.ctrl[ctrl.type],
       get: (key) => getPath(this.state.ctrl[i], key),
       groupOf: gainGroup,
+      foldedGroups: [PROJECTION_GROUP],
       commit: (spec, v) => this.commitGain(i, spec.key, v, spec),
       report: (spec, text) =>
         setMessage(`gain:${i}:${spec.key}`, text ? `Slot ${tag} (${controllerShort(ctrl.type)}), ${text}` : null),
@@ -312,14 +326,16 @@ export class Panels {
     const stage = [
       { key: "mass_v_s2_per_m", label: "m", unit: "V s^2/m", default: this.paperRig.mass_v_s2_per_m, min: 0.02, max: 1, log: true, help: "moving mass over force gain, m = M/kf" },
       { key: "saturation_v", label: "u max", unit: "V", default: this.paperRig.saturation_v ?? 10, min: 1, max: 50, help: "amplifier limit |u| ≤ u max" },
+      { key: "current_lag_s", label: "τ i", unit: "s", default: this.paperRig.current_lag_s ?? 0, min: 0, max: 0.005, help: "current-loop lag: the force follows u through a first-order lag (0: none)" },
     ];
     const list = paramList({
       idPrefix: "rig",
       specs: stage,
-      get: (key) => this.state.rig[key],
+      get: (key) => this.state.rig[key] ?? (key === "current_lag_s" ? 0 : null),
       commit: (spec, v) =>
         this.commitShared("rig", `rig:${spec.key}`, `Rig, ${spec.label}`, (rig) => {
-          rig[spec.key] = v;
+          // No lag is `null` in the Rust config (Option), shown as 0 here.
+          rig[spec.key] = spec.key === "current_lag_s" && v === 0 ? null : v;
         }),
       report: (spec, text) => setMessage(`rig:${spec.key}`, text ? `Rig: ${text}` : null),
     });
@@ -351,7 +367,7 @@ export class Panels {
       });
       const head = el(
         "div",
-        { class: "effect-head", title: on ? null : EFFECTS[name]?.help },
+        { class: "effect-head", title: on ? null : effectHelp(name) },
         check,
         el("label", { for: `fx-${name}-on`, text: EFFECTS[name]?.name ?? name }),
       );
@@ -360,7 +376,7 @@ export class Panels {
         inactive.push(box);
         continue;
       }
-      box.append(el("p", { class: "help", text: EFFECTS[name]?.help ?? "" }));
+      box.append(el("p", { class: "help", text: effectHelp(name) }));
       this.effectParams(box, name, current);
       active.push(box);
     }
@@ -439,7 +455,7 @@ export class Panels {
   }
 
   rigSensor() {
-    const specs = this.schemas.sensor.map((s) => (s.key === "velocity_average" ? { ...s, integer: true } : s));
+    const specs = this.schemas.sensor;
     const list = paramList({
       idPrefix: "sensor",
       specs,

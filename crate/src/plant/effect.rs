@@ -217,7 +217,7 @@ impl Effect {
             Effect::Viscous { .. } => "Viscous friction: a force proportional to velocity (lubricant shear, eddy currents).",
             Effect::Coulomb { .. } => "Coulomb friction: a constant force opposing the direction of motion.",
             Effect::Stribeck { .. } => "Stribeck effect: friction is higher near zero velocity (stiction) and falls to the Coulomb level within a few mm/s.",
-            Effect::Lugre(_) => "LuGre dynamic friction: the contact behaves like elastic bristles, so before sliding the stage moves a few micrometres like a spring (presliding), and friction lags velocity changes.",
+            Effect::Lugre(_) => "LuGre dynamic friction: the contact behaves like elastic bristles, so before sliding the stage moves a few micrometres like a spring (presliding), and friction lags velocity changes. It holds Coulomb, Stribeck and viscous friction in one model.",
             Effect::Asymmetry { .. } => "Direction-dependent friction: the Coulomb level differs between +x and -x motion (preload, cable carrier, seal orientation).",
             Effect::Cogging { .. } => "Cogging: the iron core is attracted to the permanent magnets, a force periodic in position with the magnet pitch, present even with zero current.",
             Effect::Ripple { .. } => "Force ripple: the motor's force per volt varies periodically with position, so the error is proportional to the input and periodic in position.",
