@@ -103,6 +103,29 @@ fn mystery_then_diagnose_names_the_hidden_effect() {
 }
 
 #[test]
+fn a_drawn_mystery_on_a_chosen_trajectory_is_solved_by_its_answer() {
+    use arclab::identify::mystery::drawn;
+    let path = std::env::temp_dir().join(format!("arclab-drawn-{}.csv", std::process::id()));
+    let p = path.to_string_lossy().to_string();
+    // A closed-loop back-and-forth move instead of the default sweep.
+    let traj = r#"trajectory={"type":"trapezoid","start_m":-0.05,"distance_m":0.1,"vmax_mps":0.1,"amax_mps2":2,"dwell_s":0.5,"cycles":4}"#;
+    let (code, out, err) = arclab(&["mystery", "drawn", "--seed", "4", "--set", traj, "--out", &p]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("62001 samples"), "4 cycles of (0.5 s dwell + 1.05 s move) x 2 at 5 kHz: {out}");
+    let text = std::fs::read_to_string(&path).expect("written");
+    let answer = drawn(4);
+    assert!(!text.contains(answer.name), "the file does not name its mystery");
+    let (code, out, err) = arclab(&["diagnose", &p, "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
+    assert_eq!(v["verdict"], answer.answer[0], "drawn {}: {out}", answer.name);
+    let (code, _, err) = arclab(&["mystery", "drawn", "--set", "trajectory.vmax_mps=-1"]);
+    assert_eq!(code, 2, "a bad experiment is refused");
+    assert!(err.contains("vmax_mps"), "{err}");
+    let _ = std::fs::remove_file(&path);
+}
+
+#[test]
 fn a_malformed_file_is_explained_with_its_line() {
     let path = std::env::temp_dir().join(format!("arclab-bad-{}.csv", std::process::id()));
     let mut text = String::from("# a log\nt,u,x\n");

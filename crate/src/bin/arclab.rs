@@ -8,14 +8,14 @@
 //!                 [--out run.csv] [--json]
 //! arclab diagnose DATA.csv [--model MODEL.json] [--json]
 //! arclab fit      DATA.csv --effects a,b,c [--json]
-//! arclab mystery  [NAME] [--seed N] [--out data.csv]
+//! arclab mystery  [NAME|drawn] [--seed N] [--set key=value ...] [--out data.csv]
 //! ```
 
 use std::process::ExitCode;
 
 use arclab::control::{ControllerConfig, CONTROLLER_NAMES};
 use arclab::data::write_trace_csv;
-use arclab::identify::mystery::{mysteries, mystery_measurement};
+use arclab::identify::mystery::{drawn, experiment, measure, mysteries};
 use arclab::identify::{diagnose, fit_effects, prepare_measurement, IdentifyConfig, ModelEffect};
 use arclab::measurement::{read_csv, write_csv};
 use arclab::presets::{preset, PRESET_NAMES};
@@ -39,9 +39,11 @@ const USAGE: &str = "usage:
                                       rank the effects it lacks
   arclab fit DATA.csv --effects a,b,c [--json]
                                       fit the base model plus these effects
-  arclab mystery [NAME] [--seed N] [--out data.csv]
+  arclab mystery [NAME|drawn] [--seed N] [--set key=value ...] [--out data.csv]
                                       list the mystery rigs, or run one and write its
-                                      measurement (t, u, x, yd) without the answer
+                                      measurement (t, u, x, yd) without the answer;
+                                      `drawn` picks one from the seed, --set changes
+                                      the experiment (trajectory=..., sensor..., controller...)
 
 --set edits the configuration: controller.k1_per_s=500, rig.lugre.sigma0_v_per_m=8000,
 rig.cogging=on, sensor.resolution_m=2e-8, controller.gamma=[10,10,1,2000].
@@ -308,7 +310,7 @@ fn mystery_cmd(rest: &[String]) -> Result<(), Error> {
         }
         return Ok(());
     };
-    let (mut seed, mut out) = (1u64, None::<String>);
+    let (mut seed, mut out, mut sets) = (1u64, None::<String>, Vec::new());
     let mut it = rest[1..].iter();
     while let Some(flag) = it.next() {
         match flag.as_str() {
@@ -319,10 +321,30 @@ fn mystery_cmd(rest: &[String]) -> Result<(), Error> {
                     .map_err(|_| Error::parse("--seed", format!("\"{v}\" is not a whole number")))?;
             }
             "--out" => out = it.next().cloned(),
-            other => return Err(Error::unknown("option", other, &["--seed", "--out"])),
+            "--set" => {
+                sets.push(it.next().ok_or_else(|| Error::parse("--set", "missing key=value"))?.clone())
+            }
+            other => return Err(Error::unknown("option", other, &["--seed", "--out", "--set"])),
         }
     }
-    let m = mystery_measurement(name, seed)?;
+    // `drawn`: one of the single-effect mysteries, chosen by the seed, name withheld.
+    let hidden = if name == "drawn" {
+        drawn(seed).hidden
+    } else {
+        let all = mysteries();
+        let Some(m) = all.iter().find(|m| m.name == name) else {
+            let mut names: Vec<&str> = all.iter().map(|m| m.name).collect();
+            names.push("drawn");
+            return Err(Error::unknown("mystery", name, &names));
+        };
+        m.hidden.clone()
+    };
+    // The experiment (trajectory, sensor, controller) can be changed with --set.
+    let mut cfg = experiment(&hidden, seed);
+    for s in &sets {
+        apply_set(&mut cfg, s)?;
+    }
+    let m = measure(cfg)?;
     match out {
         Some(path) => {
             let f = std::fs::File::create(&path).map_err(|e| Error::Io(format!("creating {path}: {e}")))?;
