@@ -14,6 +14,7 @@ pub mod model;
 pub mod mystery;
 pub mod search;
 pub mod signals;
+pub mod views;
 
 pub use diagnose::{diagnose, Candidate, Diagnosis};
 pub use model::{fit, FitReport, ModelEffect, CATALOGUE};

@@ -1,0 +1,845 @@
+//! Views of a fitted model against its measurement, for the model page: the force
+//! prediction and its residual, the model's motion under the measured input over short
+//! re-initialised windows, and where the residual lives (scatter against the state,
+//! spectra over position and time, auto- and cross-correlation with 99 % bands).
+//!
+//! Everything here reads the fitted model ([`FitReport`] and its [`ModelEffect`]s);
+//! nothing is fitted again except in [`analyse`], which runs the same fit and
+//! diagnosis as `arclab diagnose`.
+
+use serde::Serialize;
+
+use super::diagnose::{diagnose, Diagnosis};
+use super::model::{bristle_path, design, ModelEffect, REST_SPEED_MPS, SIGN_EPS_MPS};
+use super::signals::Signals;
+use super::{fit_effects, IdentifyConfig};
+use crate::error::{Error, Result};
+use crate::math::{cos, exp_neg, sin, tanh};
+use crate::measurement::Measurement;
+use crate::plant::StribeckForm;
+
+/// Two-sided 99 % quantile of the standard normal distribution.
+pub const Z_99: f64 = 2.576;
+
+/// Default length of the windows of the motion view [s].
+pub const DEFAULT_WINDOW_S: f64 = 0.1;
+
+/// Points of a decimated scatter plot, at most.
+pub const SCATTER_POINTS: usize = 4000;
+
+/// Half-width of the 99 % band of a sample correlation of `n` white samples:
+/// `2.576 / sqrt(n)`.
+pub fn band_99(n: usize) -> f64 {
+    Z_99 / (n.max(1) as f64).sqrt()
+}
+
+/// Fit of a prediction, `100 (1 - |meas - pred| / |meas - mean meas|)` [%]: 100 for a
+/// perfect prediction, 0 for one no better than the mean, negative when worse.
+pub fn fit_percent(meas: &[f64], pred: &[f64]) -> f64 {
+    let n = meas.len().min(pred.len());
+    if n == 0 {
+        return 0.0;
+    }
+    let mean = meas[..n].iter().sum::<f64>() / n as f64;
+    let about = vec![mean; n];
+    fit_percent_about(&meas[..n], &pred[..n], &about)
+}
+
+/// Fit of a prediction against a baseline series instead of the mean:
+/// `100 (1 - |meas - pred| / |meas - about|)` [%]; 0 when `meas` equals `about`.
+pub fn fit_percent_about(meas: &[f64], pred: &[f64], about: &[f64]) -> f64 {
+    let (mut err, mut spread) = (0.0, 0.0);
+    for ((m, p), a) in meas.iter().zip(pred).zip(about) {
+        err += (m - p) * (m - p);
+        spread += (m - a) * (m - a);
+    }
+    if spread > 0.0 {
+        100.0 * (1.0 - (err / spread).sqrt())
+    } else {
+        0.0
+    }
+}
+
+/// Root mean square of `x` (0 when empty).
+pub fn rms(x: &[f64]) -> f64 {
+    if x.is_empty() {
+        0.0
+    } else {
+        (x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt()
+    }
+}
+
+/// The model's force law with its fitted parameters, evaluated on unfiltered states:
+/// `u(t - delay) = (m + dm [t >= t_payload]) a + f(x, v, zeta, u)`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ForceModel {
+    /// Mass [V s^2/m].
+    pub mass_v_s2_per_m: f64,
+    /// Mass added by a payload from `payload_time_s` on [V s^2/m].
+    pub payload_mass_v_s2_per_m: f64,
+    /// Time of the payload change [s] (infinite without one).
+    pub payload_time_s: f64,
+    /// Viscous coefficient [V s/m].
+    pub viscous_v_s_per_m: f64,
+    /// Coulomb level [V].
+    pub coulomb_v: f64,
+    /// Bristle stiffness per metre of the presliding effect [1/m], if present.
+    pub presliding_k_per_m: Option<f64>,
+    /// Constant offset [V].
+    pub offset_v: f64,
+    /// Direction-dependent friction `delta |Sf(v)|` [V].
+    pub delta_v: f64,
+    /// Stribeck excess [V] and its velocity [m/s].
+    pub stribeck: Option<(f64, f64)>,
+    /// Cogging: pitch [m], sine and cosine amplitudes [V].
+    pub cogging: Option<(f64, f64, f64)>,
+    /// Force ripple: pitch [m], sine and cosine fractions of the input.
+    pub ripple: Option<(f64, f64, f64)>,
+    /// Input delay beyond the zero-order hold [s].
+    pub delay_s: f64,
+}
+
+impl ForceModel {
+    /// The force law of `effects` with the parameters of a fit (`FitReport::params`).
+    ///
+    /// # Errors
+    /// A parameter the fit should have given is missing, or the mass is not positive
+    /// (the motion cannot be simulated).
+    pub fn new(effects: &[ModelEffect], params: &std::collections::BTreeMap<String, f64>) -> Result<Self> {
+        let get = |name: &str| {
+            params
+                .get(name)
+                .copied()
+                .ok_or_else(|| Error::invalid(format!("model.{name}"), "missing from the fit"))
+        };
+        let nl = |e: &ModelEffect, name: &str| {
+            e.nonlinear
+                .get(name)
+                .copied()
+                .ok_or_else(|| Error::invalid(format!("model.{}.{name}", e.effect), "missing from the fit"))
+        };
+        let mut f = ForceModel {
+            mass_v_s2_per_m: get("mass_v_s2_per_m")?,
+            payload_mass_v_s2_per_m: 0.0,
+            payload_time_s: f64::INFINITY,
+            viscous_v_s_per_m: get("viscous_v_s_per_m")?,
+            coulomb_v: get("coulomb_v")?,
+            presliding_k_per_m: None,
+            offset_v: 0.0,
+            delta_v: 0.0,
+            stribeck: None,
+            cogging: None,
+            ripple: None,
+            delay_s: 0.0,
+        };
+        for e in effects {
+            match e.effect.as_str() {
+                "presliding" => f.presliding_k_per_m = Some(nl(e, "k_per_m")?),
+                "offset" => f.offset_v = get("offset_v")?,
+                "asymmetry" => f.delta_v = get("delta_v")?,
+                "stribeck" => f.stribeck = Some((get("alpha1_v")?, nl(e, "vs_mps")?)),
+                "cogging" => {
+                    f.cogging = Some((nl(e, "pitch_m")?, get("cogging_sin_v")?, get("cogging_cos_v")?));
+                }
+                "ripple" => f.ripple = Some((nl(e, "pitch_m")?, get("ripple_sin")?, get("ripple_cos")?)),
+                "payload" => {
+                    f.payload_time_s = nl(e, "time_s")?;
+                    f.payload_mass_v_s2_per_m = get("payload_mass_v_s2_per_m")?;
+                }
+                "delay" => f.delay_s = nl(e, "delay_s")?,
+                other => return Err(Error::unknown("effect", other, super::CATALOGUE)),
+            }
+        }
+        let m = f.mass_v_s2_per_m;
+        let m2 = m + f.payload_mass_v_s2_per_m;
+        if !(m > 0.0 && m2 > 0.0 && m.is_finite() && m2.is_finite()) {
+            return Err(Error::invalid(
+                "model.mass_v_s2_per_m",
+                format!("fitted mass {m:.4} V s^2/m (with payload {m2:.4}) is not positive: the motion cannot be simulated"),
+            ));
+        }
+        Ok(f)
+    }
+
+    /// Mass at time `t_s` [V s^2/m].
+    pub fn mass_at(&self, t_s: f64) -> f64 {
+        if t_s >= self.payload_time_s {
+            self.mass_v_s2_per_m + self.payload_mass_v_s2_per_m
+        } else {
+            self.mass_v_s2_per_m
+        }
+    }
+
+    /// Every force but inertia [V] at position `x_m`, velocity `v_mps`, bristle
+    /// deflection `zeta` (used with presliding) and undelayed input `u_v` (ripple).
+    pub fn force_v(&self, x_m: f64, v_mps: f64, zeta: f64, u_v: f64) -> f64 {
+        let sf = tanh(v_mps / SIGN_EPS_MPS);
+        let mut f = self.viscous_v_s_per_m * v_mps + self.offset_v + self.delta_v * sf.abs();
+        f += self.coulomb_v * if self.presliding_k_per_m.is_some() { zeta } else { sf };
+        if let Some((a1, vs)) = self.stribeck {
+            f += a1 * StribeckForm::Exponential.decay(v_mps, vs) * sf;
+        }
+        if let Some((p, cs, cc)) = self.cogging {
+            let w = std::f64::consts::TAU * x_m / p;
+            f += cs * sin(w) + cc * cos(w);
+        }
+        if let Some((p, rs, rc)) = self.ripple {
+            let w = std::f64::consts::TAU * x_m / p;
+            f += u_v * (rs * sin(w) + rc * cos(w));
+        }
+        f
+    }
+
+    /// Substeps per sample period `dt_s` that keep the explicit integration stable
+    /// against the stiffest term (the smoothed Coulomb slope, the bristles).
+    fn substeps(&self, dt_s: f64) -> usize {
+        let m = self.mass_v_s2_per_m.min(self.mass_v_s2_per_m + self.payload_mass_v_s2_per_m);
+        let mut slope = self.viscous_v_s_per_m.abs()
+            + (self.coulomb_v.abs() + self.delta_v.abs()) / SIGN_EPS_MPS
+            + self.stribeck.map_or(0.0, |(a, _)| a.abs() / SIGN_EPS_MPS);
+        if self.presliding_k_per_m.is_some() {
+            slope -= self.coulomb_v.abs() / SIGN_EPS_MPS;
+        }
+        let by_damping = dt_s * slope / (0.3 * m);
+        let by_spring =
+            self.presliding_k_per_m.map_or(0.0, |k| dt_s * (self.coulomb_v.abs() * k / m).sqrt() / 0.3);
+        (by_damping.max(by_spring).ceil() as usize).clamp(1, 256)
+    }
+}
+
+/// The model's motion under the measured input, re-initialised from the measured
+/// (filtered) state at the start of every window so it cannot drift.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WindowSim {
+    /// Simulated position, one value per sample of the signals [m].
+    pub x_sim_m: Vec<f64>,
+    /// Index of the first sample of every window.
+    pub starts: Vec<usize>,
+    /// Windows where the simulation left the finite numbers (replaced by the
+    /// measurement, counted here).
+    pub diverged: usize,
+}
+
+/// Simulates `model` over windows of `window_s` on the signals' grid: each window starts
+/// at the filtered `x`, `v` (and bristle state along the filtered path), and integrates
+/// `m a = u(t - delay) - f(x, v, zeta, u)` with the input held over each sample.
+///
+/// The input is the filtered one, like the state it starts from: a closed loop's input
+/// jitters from sample to sample (the controller answers the encoder's steps), and so
+/// does the true velocity, by about `du dt / m`; a filtered start velocity misses that
+/// jitter, and under the raw input the window would drift by it. Under the filtered
+/// input the model's motion is the filtered motion, which differs from the measured
+/// position only by the encoder's noise.
+///
+/// # Errors
+/// A window shorter than one sample.
+pub fn simulate_windows(s: &Signals, model: &ForceModel, window_s: f64) -> Result<WindowSim> {
+    let n = s.len();
+    let dt = s.dt_s;
+    if !(window_s.is_finite() && window_s >= dt) {
+        return Err(Error::invalid(
+            "views.window_s",
+            format!("{window_s} s must be at least one sample period ({dt} s)"),
+        ));
+    }
+    let per_window = ((window_s / dt).round() as usize).max(1);
+    let zeta_path = model.presliding_k_per_m.map(|k| bristle_path(&s.x_m, k));
+    let sub = model.substeps(dt);
+    let h = dt / sub as f64;
+    let delay_samples = model.delay_s / dt;
+    let u_in = |k: usize| {
+        let d = k as f64 - delay_samples;
+        if d <= 0.0 {
+            return s.u_v[0];
+        }
+        let i = d.floor() as usize;
+        let frac = d - i as f64;
+        let a = s.u_v[i.min(n - 1)];
+        let b = s.u_v[(i + 1).min(n - 1)];
+        a + frac * (b - a)
+    };
+    let mut out = WindowSim { x_sim_m: vec![0.0; n], starts: Vec::new(), diverged: 0 };
+    let mut k0 = 0;
+    while k0 < n {
+        let k1 = (k0 + per_window).min(n);
+        out.starts.push(k0);
+        let (mut x, mut v) = (s.x_m[k0], s.v_mps[k0]);
+        let mut zeta = zeta_path.as_ref().map_or(0.0, |z| z[k0]);
+        let mut finite = true;
+        for k in k0..k1 {
+            out.x_sim_m[k] = x;
+            let (u, u_now, m) = (u_in(k), s.u_v[k], model.mass_at(s.t_s[k]));
+            for _ in 0..sub {
+                let a = (u - model.force_v(x, v, zeta, u_now)) / m;
+                v += h * a;
+                let dx = h * v;
+                x += dx;
+                if let Some(kp) = model.presliding_k_per_m {
+                    if dx != 0.0 {
+                        let sgn = dx.signum();
+                        zeta = sgn + (zeta - sgn) * exp_neg(kp * dx.abs());
+                    }
+                }
+            }
+            if !(x.is_finite() && v.is_finite()) {
+                finite = false;
+                break;
+            }
+        }
+        if !finite {
+            out.diverged += 1;
+            out.x_sim_m[k0..k1].copy_from_slice(&s.x_m[k0..k1]);
+        }
+        k0 = k1;
+    }
+    Ok(out)
+}
+
+/// Direction of motion a position spectrum is taken over.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Direction {
+    /// Every moving sample.
+    Both,
+    /// Samples moving towards +x.
+    Positive,
+    /// Samples moving towards -x.
+    Negative,
+}
+
+/// An amplitude spectrum: for each frequency the amplitude of the sinusoid it holds.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Spectrum {
+    /// Frequencies (cycles per metre or Hz, as the producer says).
+    pub freq: Vec<f64>,
+    /// Amplitude at each frequency [V].
+    pub amplitude_v: Vec<f64>,
+    /// Frequency of the largest amplitude (0 when empty).
+    pub peak_freq: f64,
+}
+
+/// In-place radix-2 FFT of `(re, im)`; the length must be a power of two.
+fn fft(re: &mut [f64], im: &mut [f64]) {
+    let n = re.len();
+    let mut j = 0;
+    for i in 1..n {
+        let mut bit = n >> 1;
+        while j & bit != 0 {
+            j ^= bit;
+            bit >>= 1;
+        }
+        j |= bit;
+        if i < j {
+            re.swap(i, j);
+            im.swap(i, j);
+        }
+    }
+    let mut len = 2;
+    while len <= n {
+        let ang = -std::f64::consts::TAU / len as f64;
+        let (wr, wi) = (cos(ang), sin(ang));
+        for start in (0..n).step_by(len) {
+            let (mut cr, mut ci) = (1.0, 0.0);
+            for k in 0..len / 2 {
+                let (a, b) = (start + k, start + k + len / 2);
+                let tr = re[b] * cr - im[b] * ci;
+                let ti = re[b] * ci + im[b] * cr;
+                re[b] = re[a] - tr;
+                im[b] = im[a] - ti;
+                re[a] += tr;
+                im[a] += ti;
+                let nr = cr * wr - ci * wi;
+                ci = cr * wi + ci * wr;
+                cr = nr;
+            }
+        }
+        len <<= 1;
+    }
+}
+
+/// Amplitude spectrum of `y` sampled every `step` (mean removed, Hann window,
+/// zero-padded `pad` times): frequencies up to `max_freq`.
+fn amplitude_spectrum(y: &[f64], step: f64, pad: usize, max_freq: f64) -> (Vec<f64>, Vec<f64>) {
+    let n = y.len();
+    if n < 4 {
+        return (Vec::new(), Vec::new());
+    }
+    let mean = y.iter().sum::<f64>() / n as f64;
+    let size = (n * pad.max(1)).next_power_of_two();
+    let mut re = vec![0.0; size];
+    let mut im = vec![0.0; size];
+    let mut wsum = 0.0;
+    for (k, v) in y.iter().enumerate() {
+        let w = 0.5 - 0.5 * cos(std::f64::consts::TAU * k as f64 / (n - 1) as f64);
+        re[k] = (v - mean) * w;
+        wsum += w;
+    }
+    fft(&mut re, &mut im);
+    let df = 1.0 / (size as f64 * step);
+    let top = ((max_freq / df).floor() as usize).min(size / 2);
+    let freq = (0..=top).map(|k| k as f64 * df).collect();
+    let amp = (0..=top).map(|k| 2.0 * re[k].hypot(im[k]) / wsum).collect();
+    (freq, amp)
+}
+
+fn with_peak(freq: Vec<f64>, amplitude_v: Vec<f64>) -> Spectrum {
+    let peak_freq = amplitude_v
+        .iter()
+        .enumerate()
+        .skip(1)
+        .max_by(|a, b| a.1.total_cmp(b.1))
+        .map_or(0.0, |(k, _)| freq[k]);
+    Spectrum { freq, amplitude_v, peak_freq }
+}
+
+/// Grid points of the position spectrum's resampling.
+pub const POSITION_BINS: usize = 4096;
+
+/// Spectrum of the residual over position [cycles per metre]: the residual of the
+/// samples moving in `dir` (faster than [`REST_SPEED_MPS`]) is averaged on a uniform
+/// grid of [`POSITION_BINS`] points over the travelled range (empty cells
+/// interpolated), then Fourier-transformed, up to `max_per_m`.
+///
+/// # Errors
+/// Fewer than 16 grid cells visited, or no travel.
+pub fn position_spectrum(
+    x_m: &[f64],
+    v_mps: &[f64],
+    r: &[f64],
+    dir: Direction,
+    max_per_m: f64,
+) -> Result<Spectrum> {
+    let take = |v: f64| match dir {
+        Direction::Both => v.abs() > REST_SPEED_MPS,
+        Direction::Positive => v > REST_SPEED_MPS,
+        Direction::Negative => v < -REST_SPEED_MPS,
+    };
+    let (mut lo, mut hi) = (f64::MAX, f64::MIN);
+    for (x, v) in x_m.iter().zip(v_mps) {
+        if take(*v) {
+            lo = lo.min(*x);
+            hi = hi.max(*x);
+        }
+    }
+    if !(hi > lo) {
+        return Err(Error::invalid("views.position_spectrum", format!("no travel moving {dir:?}")));
+    }
+    let bins = POSITION_BINS;
+    let dx = (hi - lo) / (bins - 1) as f64;
+    let mut sum = vec![0.0; bins];
+    let mut count = vec![0usize; bins];
+    for ((x, v), e) in x_m.iter().zip(v_mps).zip(r) {
+        if take(*v) {
+            let b = (((x - lo) / dx).round() as usize).min(bins - 1);
+            sum[b] += e;
+            count[b] += 1;
+        }
+    }
+    let filled: Vec<usize> = (0..bins).filter(|&b| count[b] > 0).collect();
+    if filled.len() < 16 {
+        return Err(Error::invalid(
+            "views.position_spectrum",
+            format!("only {} of {bins} position cells visited moving {dir:?}", filled.len()),
+        ));
+    }
+    let mut grid = vec![0.0; bins];
+    for w in filled.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let (ya, yb) = (sum[a] / count[a] as f64, sum[b] / count[b] as f64);
+        for (j, g) in grid.iter_mut().enumerate().take(b + 1).skip(a) {
+            *g = ya + (yb - ya) * (j - a) as f64 / (b - a) as f64;
+        }
+    }
+    let (first, last) = (filled[0], filled[filled.len() - 1]);
+    let (y0, y1) = (sum[first] / count[first] as f64, sum[last] / count[last] as f64);
+    grid[..first].iter_mut().for_each(|g| *g = y0);
+    grid[last..].iter_mut().for_each(|g| *g = y1);
+    let (f, a) = amplitude_spectrum(&grid, dx, 8, max_per_m);
+    Ok(with_peak(f, a))
+}
+
+/// Spectrum of the residual over time [Hz] by Welch's method: Hann-windowed
+/// segments of up to 8192 samples overlapping by half, amplitudes averaged in power;
+/// frequencies up to `max_hz`.
+pub fn time_spectrum(r: &[f64], dt_s: f64, max_hz: f64) -> Spectrum {
+    let n = r.len();
+    let seg = (n / 4).max(16).next_power_of_two().min(8192).min(n.next_power_of_two() / 2).max(4);
+    if n < seg || seg < 4 {
+        return with_peak(Vec::new(), Vec::new());
+    }
+    let mut power: Vec<f64> = Vec::new();
+    let mut freq = Vec::new();
+    let mut count = 0.0_f64;
+    let mut start = 0;
+    while start + seg <= n {
+        let (f, a) = amplitude_spectrum(&r[start..start + seg], dt_s, 1, max_hz);
+        if power.is_empty() {
+            power = vec![0.0; a.len()];
+            freq = f;
+        }
+        for (p, v) in power.iter_mut().zip(&a) {
+            *p += v * v;
+        }
+        count += 1.0;
+        start += seg / 2;
+    }
+    let amp = power.iter().map(|p| (p / count.max(1.0)).sqrt()).collect();
+    with_peak(freq, amp)
+}
+
+/// Normalised autocorrelation of `y` (mean removed) for lags `0..=max_lag`
+/// (biased estimate, so lag 0 is 1).
+pub fn autocorrelation(y: &[f64], max_lag: usize) -> Vec<f64> {
+    cross_correlation_one_sided(y, y, max_lag)
+}
+
+fn centred(y: &[f64]) -> Vec<f64> {
+    let mean = y.iter().sum::<f64>() / y.len().max(1) as f64;
+    y.iter().map(|v| v - mean).collect()
+}
+
+/// `sum a[k + lag] b[k] / (N sd_a sd_b)` for lags `0..=max_lag`.
+fn cross_correlation_one_sided(a: &[f64], b: &[f64], max_lag: usize) -> Vec<f64> {
+    let n = a.len().min(b.len());
+    let (a, b) = (centred(&a[..n]), centred(&b[..n]));
+    let norm = (a.iter().map(|v| v * v).sum::<f64>() * b.iter().map(|v| v * v).sum::<f64>()).sqrt();
+    (0..=max_lag.min(n.saturating_sub(1)))
+        .map(|lag| {
+            let s: f64 = a[lag..].iter().zip(&b[..n - lag]).map(|(x, y)| x * y).sum();
+            if norm > 0.0 {
+                s / norm
+            } else {
+                0.0
+            }
+        })
+        .collect()
+}
+
+/// Normalised cross-correlation `rho(lag) = corr(a[k + lag], b[k])` for lags
+/// `-max_lag..=max_lag` (index `max_lag` is lag 0). A peak at a positive lag means `a`
+/// follows `b`.
+pub fn cross_correlation(a: &[f64], b: &[f64], max_lag: usize) -> Vec<f64> {
+    let pos = cross_correlation_one_sided(a, b, max_lag);
+    let neg = cross_correlation_one_sided(b, a, max_lag);
+    neg.iter().skip(1).rev().chain(pos.iter()).copied().collect()
+}
+
+/// Indices of at most `points` samples spread evenly over `0..n`.
+pub fn stride_indices(n: usize, points: usize) -> Vec<usize> {
+    let step = n.div_ceil(points.max(1)).max(1);
+    (0..n).step_by(step).collect()
+}
+
+/// A min/max envelope of several series on one time axis: per bucket, two points (at
+/// the bucket's first and last sample time) carrying each series' extremes in the
+/// order they occur, so peaks survive decimation and every series shares `t_s`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Envelope {
+    /// Time [s].
+    pub t_s: Vec<f64>,
+    /// The series, decimated.
+    pub series: Vec<Vec<f64>>,
+}
+
+/// Decimates `series` (all as long as `t_s`) over `[t0_s, t1_s]` into about
+/// `2 * buckets` points; a range of no more samples is returned whole.
+pub fn envelope(t_s: &[f64], series: &[&[f64]], t0_s: f64, t1_s: f64, buckets: usize) -> Envelope {
+    let lo = t_s.partition_point(|&t| t < t0_s);
+    let hi = t_s.partition_point(|&t| t <= t1_s).max(lo);
+    let n = hi - lo;
+    let buckets = buckets.max(1);
+    if n <= 2 * buckets {
+        return Envelope {
+            t_s: t_s[lo..hi].to_vec(),
+            series: series.iter().map(|y| y[lo..hi].to_vec()).collect(),
+        };
+    }
+    let mut out = Envelope { t_s: Vec::with_capacity(2 * buckets), series: vec![Vec::new(); series.len()] };
+    for b in 0..buckets {
+        let a = lo + b * n / buckets;
+        let e = (lo + (b + 1) * n / buckets).max(a + 1);
+        out.t_s.push(t_s[a]);
+        out.t_s.push(t_s[e - 1]);
+        for (y, o) in series.iter().zip(out.series.iter_mut()) {
+            let seg = &y[a..e];
+            let (mut imin, mut imax) = (0, 0);
+            for (i, v) in seg.iter().enumerate() {
+                if *v < seg[imin] {
+                    imin = i;
+                }
+                if *v > seg[imax] {
+                    imax = i;
+                }
+            }
+            let (first, second) = if imin <= imax { (seg[imin], seg[imax]) } else { (seg[imax], seg[imin]) };
+            o.push(first);
+            o.push(second);
+        }
+    }
+    out
+}
+
+/// Full-resolution prediction of one model, aligned with the signals.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Prediction {
+    /// Time [s].
+    pub t_s: Vec<f64>,
+    /// Measured input as fitted (filtered, delayed by half a sample) [V].
+    pub u_meas_v: Vec<f64>,
+    /// The model's force `f_model(x, v, a)` [V].
+    pub u_pred_v: Vec<f64>,
+    /// Force residual `u - f_model` [V].
+    pub residual_v: Vec<f64>,
+    /// Measured position, as logged [m].
+    pub x_meas_m: Vec<f64>,
+    /// The model's position, simulated over re-initialised windows [m].
+    pub x_sim_m: Vec<f64>,
+    /// Window length of the motion view [s].
+    pub window_s: f64,
+    /// Windows where the simulation diverged.
+    pub diverged_windows: usize,
+}
+
+/// Figures of one model against the measurement.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Summary {
+    /// Effects of the model on top of the base, in order.
+    pub effects: Vec<String>,
+    /// Fit of the force prediction (moving samples) [%].
+    pub force_fit_percent: f64,
+    /// RMS of the force residual (moving samples) [V].
+    pub residual_rms_v: f64,
+    /// RMS of the residual on held-out blocks [V].
+    pub heldout_rms_v: f64,
+    /// Fit of the simulated displacement within each window [%].
+    pub motion_fit_percent: f64,
+    /// RMS of measured minus simulated position [m].
+    pub motion_error_rms_m: f64,
+    /// Window length of the motion view [s].
+    pub window_s: f64,
+    /// Windows where the simulation diverged.
+    pub diverged_windows: usize,
+    /// Fitted parameters (units in the names).
+    pub params: std::collections::BTreeMap<String, f64>,
+}
+
+/// One model fitted and diagnosed, with its prediction.
+#[derive(Debug, Clone)]
+pub struct Analysis {
+    /// The model (base plus these effects, nonlinear parameters found by search).
+    pub model: Vec<ModelEffect>,
+    /// Its diagnosis, as `arclab diagnose` gives it.
+    pub diagnosis: Diagnosis,
+    /// Its prediction.
+    pub prediction: Prediction,
+    /// Its figures.
+    pub summary: Summary,
+}
+
+/// Index of the measurement sample at the signals' first time.
+fn offset_in(m: &Measurement, s: &Signals) -> Result<usize> {
+    let (Some(t0), Some(ts0)) = (m.t_s.first(), s.t_s.first()) else {
+        return Err(Error::invalid("measurement", "no samples"));
+    };
+    let lo = ((ts0 - t0) / s.dt_s).round();
+    if !(lo >= 0.0) || lo as usize + s.len() > m.len() {
+        return Err(Error::invalid("measurement", "does not cover the prepared signals"));
+    }
+    Ok(lo as usize)
+}
+
+/// Fits the base plus `effects` (in order), diagnoses it like `arclab diagnose`, and
+/// predicts force and motion (windows of `window_s`).
+///
+/// # Errors
+/// An unknown or unfittable effect, a bad window, or a measurement that does not match
+/// the signals.
+pub fn analyse(
+    m: &Measurement,
+    s: &Signals,
+    effects: &[&str],
+    cfg: &IdentifyConfig,
+    window_s: f64,
+) -> Result<Analysis> {
+    let (model, _) = fit_effects(s, effects, cfg)?;
+    let diagnosis = diagnose(s, &model, cfg.folds)?;
+    let fit = &diagnosis.fit;
+    let d = design(s, &model)?;
+    let u_pred_v: Vec<f64> = d.y.iter().zip(&fit.residual).map(|(y, r)| y - r).collect();
+    let force = ForceModel::new(&model, &fit.params)?;
+    let sim = simulate_windows(s, &force, window_s)?;
+    let lo = offset_in(m, s)?;
+    let x_meas_m = m.x_m[lo..lo + s.len()].to_vec();
+    let start_of: Vec<f64> = {
+        let mut v = vec![0.0; s.len()];
+        let mut starts = sim.starts.iter().peekable();
+        let mut current = 0.0;
+        for (k, slot) in v.iter_mut().enumerate() {
+            if starts.peek().is_some_and(|&&st| st == k) {
+                starts.next();
+                current = sim.x_sim_m[k];
+            }
+            *slot = current;
+        }
+        v
+    };
+    let summary = Summary {
+        effects: model.iter().map(|e| e.effect.clone()).collect(),
+        force_fit_percent: fit.fit_percent,
+        residual_rms_v: fit.residual_rms,
+        heldout_rms_v: fit.heldout_rms,
+        motion_fit_percent: fit_percent_about(&x_meas_m, &sim.x_sim_m, &start_of),
+        motion_error_rms_m: rms(&x_meas_m.iter().zip(&sim.x_sim_m).map(|(a, b)| a - b).collect::<Vec<_>>()),
+        window_s,
+        diverged_windows: sim.diverged,
+        params: fit.params.clone(),
+    };
+    let prediction = Prediction {
+        t_s: s.t_s.clone(),
+        u_meas_v: d.y,
+        u_pred_v,
+        residual_v: fit.residual.clone(),
+        x_meas_m,
+        x_sim_m: sim.x_sim_m,
+        window_s,
+        diverged_windows: sim.diverged,
+    };
+    Ok(Analysis { model, diagnosis, prediction, summary })
+}
+
+/// Residual against the state, decimated for scatter plots.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Scatter {
+    /// Time [s].
+    pub t_s: Vec<f64>,
+    /// Position [m].
+    pub x_m: Vec<f64>,
+    /// Velocity [m/s].
+    pub v_mps: Vec<f64>,
+    /// Acceleration [m/s^2].
+    pub a_mps2: Vec<f64>,
+    /// Residual [V].
+    pub residual_v: Vec<f64>,
+}
+
+/// Auto- and cross-correlations of the residual with their 99 % band.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Correlations {
+    /// Lags of the autocorrelation [s], from 0.
+    pub acf_lag_s: Vec<f64>,
+    /// Autocorrelation of the residual.
+    pub acf: Vec<f64>,
+    /// Lags of the cross-correlation [s], negative to positive.
+    pub xcf_lag_s: Vec<f64>,
+    /// Correlation of the residual at `t + lag` with the input at `t`.
+    pub xcf: Vec<f64>,
+    /// Half-width of the 99 % band, `2.576 / sqrt(N)`.
+    pub band: f64,
+    /// Samples used (the residual sampled at twice the filter cut-off).
+    pub samples: usize,
+    /// Their spacing [s].
+    pub step_s: f64,
+    /// Share of autocorrelation lags (from the first) outside the band.
+    pub acf_outside_fraction: f64,
+    /// Share of cross-correlation lags outside the band.
+    pub xcf_outside_fraction: f64,
+}
+
+/// Spectra of the residual.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Spectra {
+    /// Over position, every moving sample [cycles per metre].
+    pub position_both: Option<Spectrum>,
+    /// Over position, moving towards +x.
+    pub position_positive: Option<Spectrum>,
+    /// Over position, moving towards -x.
+    pub position_negative: Option<Spectrum>,
+    /// Over time [Hz].
+    pub time: Spectrum,
+}
+
+/// Largest spatial frequency shown [cycles per metre] (a pitch of 0.5 mm).
+pub const MAX_PER_M: f64 = 2000.0;
+
+/// Where the residual lives: scatter, spectra and correlations.
+pub fn failure_views(s: &Signals, p: &Prediction) -> (Scatter, Spectra, Correlations) {
+    let idx = stride_indices(s.len(), SCATTER_POINTS);
+    let pick = |y: &[f64]| idx.iter().map(|&k| y[k]).collect::<Vec<f64>>();
+    let scatter = Scatter {
+        t_s: pick(&s.t_s),
+        x_m: pick(&s.x_m),
+        v_mps: pick(&s.v_mps),
+        a_mps2: pick(&s.a_mps2),
+        residual_v: pick(&p.residual_v),
+    };
+    let r = &p.residual_v;
+    let pos = |d| position_spectrum(&s.x_m, &s.v_mps, r, d, MAX_PER_M).ok();
+    let spectra = Spectra {
+        position_both: pos(Direction::Both),
+        position_positive: pos(Direction::Positive),
+        position_negative: pos(Direction::Negative),
+        time: time_spectrum(r, s.dt_s, (4.0 * s.cutoff_hz).min(0.5 / s.dt_s)),
+    };
+    let stride = ((0.5 / (s.cutoff_hz * s.dt_s)).round() as usize).max(1);
+    let rd: Vec<f64> = r.iter().step_by(stride).copied().collect();
+    let ud: Vec<f64> = s.u_v.iter().step_by(stride).copied().collect();
+    let step_s = stride as f64 * s.dt_s;
+    let max_lag = ((2.0 / step_s).round() as usize).min(rd.len() / 4).max(1);
+    let acf = autocorrelation(&rd, max_lag);
+    let xcf = cross_correlation(&rd, &ud, max_lag);
+    let band = band_99(rd.len());
+    let outside = |c: &[f64]| c.iter().filter(|v| v.abs() > band).count() as f64 / c.len().max(1) as f64;
+    let correlations = Correlations {
+        acf_lag_s: (0..acf.len()).map(|k| k as f64 * step_s).collect(),
+        acf_outside_fraction: outside(acf.get(1..).unwrap_or(&[])),
+        acf,
+        xcf_lag_s: (0..xcf.len()).map(|k| (k as f64 - max_lag as f64) * step_s).collect(),
+        xcf_outside_fraction: outside(&xcf),
+        xcf,
+        band,
+        samples: rd.len(),
+        step_s,
+    };
+    (scatter, spectra, correlations)
+}
+
+/// Everything the page draws for one model, decimated: JSON-ready.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PageViews {
+    /// Figures of the model.
+    pub summary: Summary,
+    /// Its diagnosis.
+    pub diagnosis: Diagnosis,
+    /// Measured u, predicted u, residual, measured x, simulated x over the whole run.
+    pub overview: Envelope,
+    /// Residual against the state.
+    pub scatter: Scatter,
+    /// Residual spectra.
+    pub spectra: Spectra,
+    /// Residual correlations.
+    pub correlations: Correlations,
+}
+
+/// Buckets of the whole-run overview.
+pub const OVERVIEW_BUCKETS: usize = 1500;
+
+/// The series of a prediction in the order of [`PageViews::overview`].
+pub fn prediction_series(p: &Prediction) -> [&[f64]; 5] {
+    [&p.u_meas_v, &p.u_pred_v, &p.residual_v, &p.x_meas_m, &p.x_sim_m]
+}
+
+/// Builds the page's views of an analysis.
+pub fn page_views(s: &Signals, a: &Analysis) -> PageViews {
+    let p = &a.prediction;
+    let (t0, t1) = (p.t_s.first().copied().unwrap_or(0.0), p.t_s.last().copied().unwrap_or(0.0));
+    let overview = envelope(&p.t_s, &prediction_series(p), t0, t1, OVERVIEW_BUCKETS);
+    let (scatter, spectra, correlations) = failure_views(s, p);
+    PageViews {
+        summary: a.summary.clone(),
+        diagnosis: a.diagnosis.clone(),
+        overview,
+        scatter,
+        spectra,
+        correlations,
+    }
+}
