@@ -59,5 +59,7 @@ pub mod trajectory;
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
+#[cfg(target_arch = "wasm32")]
+pub mod wasm_model;
 
 pub use error::{Error, Result};

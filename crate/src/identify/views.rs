@@ -421,7 +421,7 @@ pub fn position_spectrum(
             hi = hi.max(*x);
         }
     }
-    if !(hi > lo) {
+    if hi.partial_cmp(&lo) != Some(std::cmp::Ordering::Greater) {
         return Err(Error::invalid("views.position_spectrum", format!("no travel moving {dir:?}")));
     }
     let bins = POSITION_BINS;
@@ -642,7 +642,7 @@ fn offset_in(m: &Measurement, s: &Signals) -> Result<usize> {
         return Err(Error::invalid("measurement", "no samples"));
     };
     let lo = ((ts0 - t0) / s.dt_s).round();
-    if !(lo >= 0.0) || lo as usize + s.len() > m.len() {
+    if lo.is_nan() || lo < 0.0 || lo as usize + s.len() > m.len() {
         return Err(Error::invalid("measurement", "does not cover the prepared signals"));
     }
     Ok(lo as usize)
@@ -720,6 +720,8 @@ pub struct Scatter {
     pub a_mps2: Vec<f64>,
     /// Residual [V].
     pub residual_v: Vec<f64>,
+    /// Whether each sample is one the fits use (moving, away from rest).
+    pub moving: Vec<bool>,
 }
 
 /// Auto- and cross-correlations of the residual with their 99 % band.
@@ -771,6 +773,7 @@ pub fn failure_views(s: &Signals, p: &Prediction) -> (Scatter, Spectra, Correlat
         v_mps: pick(&s.v_mps),
         a_mps2: pick(&s.a_mps2),
         residual_v: pick(&p.residual_v),
+        moving: idx.iter().map(|&k| s.moving[k]).collect(),
     };
     let r = &p.residual_v;
     let pos = |d| position_spectrum(&s.x_m, &s.v_mps, r, d, MAX_PER_M).ok();
