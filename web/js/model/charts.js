@@ -1,0 +1,124 @@
+// uPlot charts of the model page, styled like the lab's plots: a card with a title, a
+// subtitle saying what is drawn, axes labelled with their units, legible fonts.
+
+import uPlot from "../../vendor/uPlot.esm.js";
+
+export const C = {
+  meas: "#1b2430",
+  model: "#1f5fc4",
+  before: "#d35400",
+  resid: "#b3261e",
+  band: "#6b7785",
+  pos: "#1f8a4c",
+  neg: "#8e44ad",
+};
+const INK = "#1b2430";
+const GRID = "#e3e7ec";
+const FONT = "14px system-ui, -apple-system, 'Segoe UI', sans-serif";
+const LABEL_FONT = "600 14px system-ui, -apple-system, 'Segoe UI', sans-serif";
+
+function axis(label, extra = {}) {
+  return {
+    label,
+    stroke: INK,
+    font: FONT,
+    labelFont: LABEL_FONT,
+    labelSize: 22,
+    grid: { stroke: GRID, width: 1 },
+    ticks: { stroke: GRID, width: 1 },
+    ...extra,
+  };
+}
+
+// A chart card in `host`: {id, title, sub, x: "label [unit]", y: "label [unit]",
+// series: [{label, color, dash, width, points}], scatter, logY, height}.
+export class Chart {
+  constructor(host, def) {
+    this.def = def;
+    const card = document.createElement("figure");
+    card.className = "plot mplot";
+    card.dataset.testid = `chart-${def.id}`;
+    const head = document.createElement("figcaption");
+    head.className = "plot-head";
+    const h = document.createElement("h3");
+    h.textContent = def.title;
+    this.subEl = document.createElement("span");
+    this.subEl.className = "sub";
+    this.subEl.textContent = def.sub ?? "";
+    head.append(h, this.subEl);
+    this.plotHost = document.createElement("div");
+    this.plotHost.className = "plot-host";
+    card.append(head, this.plotHost);
+    host.append(card);
+    this.card = card;
+    this.u = null;
+  }
+
+  setSub(text) {
+    this.subEl.textContent = text;
+  }
+
+  width() {
+    return Math.max(320, this.plotHost.clientWidth || this.card.clientWidth - 20);
+  }
+
+  build(seriesDefs) {
+    const d = this.def;
+    const series = [
+      { label: d.x },
+      ...seriesDefs.map((s) => ({
+        label: s.label,
+        stroke: s.color,
+        width: s.width ?? (d.scatter ? 1 : 1.6),
+        dash: s.dash,
+        paths: d.scatter ? () => null : undefined,
+        points: d.scatter
+          ? { show: true, size: s.size ?? 3, stroke: s.color, fill: s.color, width: 0 }
+          : { show: false },
+        spanGaps: false,
+      })),
+    ];
+    const opts = {
+      width: this.width(),
+      height: d.height ?? 250,
+      pxAlign: 0,
+      legend: { show: true, live: false },
+      cursor: { drag: { x: !d.scatter, y: false }, points: { show: false } },
+      scales: {
+        x: { time: false },
+        y: d.logY ? { distr: 3 } : { auto: true, range: (u, lo, hi) => (this.yRange ? this.yRange : uPlot.rangeNum(lo, hi, 0.1, true)) },
+      },
+      axes: [
+        axis(d.x),
+        axis(d.y, {
+          size: 70,
+          values: d.logY ? (u, splits) => splits.map((v) => (v == null ? "" : v >= 1 ? String(v) : Number(v.toPrecision(1)).toString())) : undefined,
+        }),
+      ],
+      series,
+      hooks: d.hooks ?? {},
+    };
+    this.u?.destroy();
+    this.u = new uPlot(opts, [[], ...seriesDefs.map(() => [])], this.plotHost);
+    this.key = seriesDefs.map((s) => s.label).join("|");
+  }
+
+  // data: [x, y1, y2, ...] with seriesDefs matching.
+  // yRange: [min, max] to fix the vertical scale, or nothing for auto.
+  set(seriesDefs, data, yRange) {
+    const key = seriesDefs.map((s) => s.label).join("|");
+    if (!this.u || key !== this.key) this.build(seriesDefs);
+    this.yRange = yRange;
+    this.u.setData(data, true);
+  }
+
+  resize() {
+    if (this.u) this.u.setSize({ width: this.width(), height: this.def.height ?? 250 });
+  }
+}
+
+// Sorts the pairs (x[i], ys[j][i]) by x, as uPlot wants its x ascending.
+export function sortedBy(x, ...ys) {
+  const idx = x.map((_, i) => i).sort((a, b) => x[a] - x[b]);
+  return [idx.map((i) => x[i]), ...ys.map((y) => idx.map((i) => y[i]))];
+}

@@ -1,0 +1,81 @@
+// The model page's worker: parsing, filtering, fitting and diagnosing run here, so a
+// file of a million rows never freezes the page. One request at a time; every answer
+// carries the request's id; progress messages name the phase.
+//
+// Requests: {id, op: "load", file | csv, name} · {id, op: "mystery", name | seed, load}
+// · {id, op: "analyse", effects, window_s} · {id, op: "detail", effects, window_s, t0, t1,
+// buckets} · {id, op: "rung", effects}.
+
+import init, { ModelSession, drawnMysteryCsv, mysteryCsv, mysteryNamesJson } from "../../pkg/arclab.js";
+
+let session = null;
+const ready = init();
+
+const progress = (id, phase) => postMessage({ id, progress: phase });
+
+function load(id, text, name) {
+  progress(id, `parsing ${name} (${(text.length / 1e6).toFixed(1)} MB) and filtering`);
+  const t = performance.now();
+  const next = new ModelSession(text);
+  session?.free();
+  session = next;
+  const info = JSON.parse(session.infoJson());
+  return { ...info, name, load_ms: performance.now() - t };
+}
+
+async function handle(msg) {
+  const { id, op } = msg;
+  await ready;
+  switch (op) {
+    case "names":
+      return JSON.parse(mysteryNamesJson());
+    case "load": {
+      let text = msg.csv;
+      if (msg.file) {
+        progress(id, `reading ${msg.file.name} (${(msg.file.size / 1e6).toFixed(1)} MB)`);
+        text = await msg.file.text();
+      }
+      return load(id, text, msg.name ?? msg.file?.name ?? "data");
+    }
+    case "mystery": {
+      progress(id, "running the mystery rig's experiment");
+      const csv = msg.name ? mysteryCsv(msg.name, msg.seed >>> 0) : drawnMysteryCsv(msg.seed >>> 0);
+      const out = { csv };
+      if (msg.load) out.info = load(id, csv, msg.label);
+      return out;
+    }
+    case "analyse": {
+      if (!session) throw new Error("no measurement loaded");
+      progress(id, `fitting the model and diagnosing ${msg.effects.length ? "base + " + msg.effects.join(" + ") : "the base model"}`);
+      const t = performance.now();
+      const json = session.analyse(JSON.stringify(msg.effects), msg.window_s);
+      const views = JSON.parse(json);
+      views.analyse_ms = performance.now() - t;
+      return views;
+    }
+    case "detail": {
+      if (!session) throw new Error("no measurement loaded");
+      return JSON.parse(session.detail(JSON.stringify(msg.effects), msg.window_s, msg.t0, msg.t1, msg.buckets));
+    }
+    case "rung": {
+      if (!session) throw new Error("no measurement loaded");
+      progress(id, `fitting base + ${msg.effects.join(" + ")}`);
+      return JSON.parse(session.rung(JSON.stringify(msg.effects)));
+    }
+    default:
+      throw new Error(`unknown request ${op}`);
+  }
+}
+
+let queue = Promise.resolve();
+onmessage = (e) => {
+  const msg = e.data;
+  queue = queue.then(async () => {
+    try {
+      const result = await handle(msg);
+      postMessage({ id: msg.id, ok: true, result });
+    } catch (err) {
+      postMessage({ id: msg.id, ok: false, error: String(err?.message ?? err) });
+    }
+  });
+};
