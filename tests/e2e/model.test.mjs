@@ -1,0 +1,100 @@
+// The model page end to end: a mystery rig's CSV (written by the native CLI) loaded
+// through the file input shows the same verdict as `arclab diagnose FILE --json`;
+// adding the verdict effect lowers the held-out residual in the ladder and removing it
+// restores the base; a malformed CSV shows an error naming its line and column; no
+// console errors. The screenshot lands in tests/artifacts/model.png.
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import { spawnSync } from "node:child_process";
+import { existsSync, mkdtempSync, writeFileSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { dirname, join } from "node:path";
+import { fileURLToPath } from "node:url";
+import { LONG, artifacts, open, setup } from "./helpers.mjs";
+
+const ctx = setup();
+const root = join(dirname(fileURLToPath(import.meta.url)), "../..");
+// The release binary `cargo test --release` / `cargo build --release` leaves behind.
+const bin = process.env.ARCLAB_BIN ?? join(process.env.CARGO_TARGET_DIR ?? join(root, "target"), "release", "arclab");
+const tmp = mkdtempSync(join(tmpdir(), "arclab-model-"));
+
+function cli(...args) {
+  assert.ok(
+    existsSync(bin),
+    `the native CLI ${bin} is missing: build it with \`cargo build --release --bin arclab\` (scripts/test.sh does, through cargo test --release), or point ARCLAB_BIN at it`,
+  );
+  const r = spawnSync(bin, args, { encoding: "utf8", maxBuffer: 64 << 20 });
+  assert.equal(r.status, 0, `arclab ${args.join(" ")} failed: ${r.stderr}`);
+  return r.stdout;
+}
+
+const ready = (page, n) =>
+  page.waitForFunction((k) => Number(document.body.dataset.ready) >= k && document.body.dataset.busy === "0", n, { timeout: LONG });
+const rungs = (page) => page.$$eval("[data-testid^='rung-']", (els) => els.map((e) => Number(e.dataset.rms)));
+
+test("a mystery CSV shows the native verdict; adding it lowers the ladder; removing it restores the base", async () => {
+  const file = join(tmp, "mystery-a.csv");
+  cli("mystery", "bumpy-road", "--seed", "2", "--out", file);
+  const native = JSON.parse(cli("diagnose", file, "--json"));
+  assert.notEqual(native.verdict, "none", "the mystery hides an effect");
+
+  const page = await open(ctx, "model.html", { viewport: { width: 1500, height: 1000 } });
+  await page.waitForFunction(() => document.body.dataset.started === "1", null, { timeout: LONG });
+  await page.setInputFiles("[data-testid='csv-file']", file);
+  await ready(page, 1);
+  assert.equal(await page.textContent("[data-testid='verdict-name']"), native.verdict, "same verdict as the CLI");
+  const first = await page.$eval("[data-testid='candidates'] tr[data-testid^='cand-']", (tr) => tr.dataset.testid.slice(5));
+  assert.equal(first, native.candidates[0].effect, "same best candidate as the CLI");
+  const shownRms = await page.textContent("[data-testid='fig-heldout']");
+  assert.match(shownRms, new RegExp(`${Number((native.fit.heldout_rms * 1e3).toPrecision(3))} mV`), "same held-out RMS");
+  const info = await page.textContent("[data-testid='info']");
+  assert.match(info, /samples/);
+  const [base] = await rungs(page);
+  assert.ok(Math.abs(base - native.fit.heldout_rms) < 1e-9 * Math.max(1, base), `base rung ${base} vs native ${native.fit.heldout_rms}`);
+
+  await page.click(`[data-testid='add-${native.verdict}']`);
+  await ready(page, 2);
+  const after = await rungs(page);
+  assert.equal(after.length, 2, "the ladder has base and + the effect");
+  assert.ok(after[1] < 0.5 * after[0], `adding ${native.verdict} lowers the held-out residual: ${after[0]} -> ${after[1]}`);
+  assert.ok(await page.isVisible(`[data-testid='chip-${native.verdict}']`));
+  // Before/after overlays are drawn, and nothing in any chart is NaN.
+  const labels = await page.evaluate(() => window.modelPage.charts.resid.u.series.map((s) => s.label));
+  assert.ok(labels.some((l) => /^before: base/.test(l)), `residual overlay: ${labels}`);
+  const bad = await page.evaluate(() =>
+    Object.entries(window.modelPage.charts).flatMap(([k, c]) =>
+      c.u.data.some((col) => col.some((v) => v !== null && !Number.isFinite(v))) ? [k] : [],
+    ),
+  );
+  assert.deepEqual(bad, [], "no NaN or infinity in a chart");
+  await page.screenshot({ path: join(artifacts, "model.png"), fullPage: true });
+
+  await page.click(`[data-testid='remove-${native.verdict}']`);
+  await ready(page, 3);
+  assert.deepEqual(await rungs(page), [after[0]], "back to the base model");
+  assert.equal(await page.textContent("[data-testid='verdict-name']"), native.verdict);
+  assert.deepEqual(page.problems, [], "no console errors");
+  await page.context().close();
+});
+
+test("a malformed CSV shows an error naming its line and column, and the page keeps working", async () => {
+  const file = join(tmp, "bad.csv");
+  writeFileSync(file, "# a comment\nt,u,x\n0,0.1,0\n2e-4,abc,1e-7\n");
+  const page = await open(ctx, "model.html");
+  await page.waitForFunction(() => document.body.dataset.started === "1", null, { timeout: LONG });
+  await page.setInputFiles("[data-testid='csv-file']", file);
+  const err = page.getByTestId("error");
+  await err.waitFor({ timeout: LONG });
+  const text = await err.textContent();
+  assert.match(text, /line 4, column "u"/, text);
+  assert.match(text, /abc/);
+  assert.equal(await page.evaluate(() => document.body.dataset.busy), "0", "not left busy");
+  // A mystery rig still loads afterwards (teacher mode, straight into the analysis).
+  await page.selectOption("[data-testid='mystery']", "uphill");
+  await page.click("[data-testid='mystery-load']");
+  await ready(page, 1);
+  assert.equal(await page.textContent("[data-testid='verdict-name']"), "offset");
+  assert.equal(await page.getByTestId("error").count(), 0, "the error is cleared");
+  assert.deepEqual(page.problems, [], "no console errors");
+  await page.context().close();
+});
