@@ -52,6 +52,7 @@ test("a mystery CSV shows the native verdict; adding it lowers the ladder; remov
   const [base] = await rungs(page);
   assert.ok(Math.abs(base - native.fit.heldout_rms) < 1e-9 * Math.max(1, base), `base rung ${base} vs native ${native.fit.heldout_rms}`);
 
+  await page.screenshot({ path: join(artifacts, "model-base.png"), fullPage: true });
   await page.click(`[data-testid='add-${native.verdict}']`);
   await ready(page, 2);
   const after = await rungs(page);
