@@ -6,7 +6,7 @@
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { spawnSync } from "node:child_process";
-import { existsSync, mkdtempSync, writeFileSync } from "node:fs";
+import { existsSync, mkdtempSync, readFileSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
@@ -90,6 +90,14 @@ test("a malformed CSV shows an error naming its line and column, and the page ke
   assert.match(text, /line 4, column "u"/, text);
   assert.match(text, /abc/);
   assert.equal(await page.evaluate(() => document.body.dataset.busy), "0", "not left busy");
+  // Teacher mode: a mystery drawn from a seed downloads as t,u,x,yd without its name.
+  await page.fill("[data-testid='seed']", "7");
+  const [dl] = await Promise.all([page.waitForEvent("download", { timeout: LONG }), page.click("[data-testid='mystery-download']")]);
+  assert.match(dl.suggestedFilename(), /^mystery-7-[a-z0-9]+\.csv$/);
+  const csv = readFileSync(await dl.path(), "utf8");
+  assert.match(csv, /^t,u,x,yd$/m);
+  const names = await page.$$eval("[data-testid='mystery'] option", (os) => os.map((o) => o.value).filter((v) => v !== "drawn"));
+  for (const n of names) assert.ok(!csv.includes(n), `the file does not name the rig (${n})`);
   // A mystery rig still loads afterwards (teacher mode, straight into the analysis).
   await page.selectOption("[data-testid='mystery']", "uphill");
   await page.click("[data-testid='mystery-load']");

@@ -494,11 +494,16 @@ function setModel(effects, { keepPrevious = false } = {}) {
 
 async function render(views) {
   for (const id of ["fit-panel", "diag-panel", "where-panel"]) $(id).hidden = false;
+  // One section per task, so the page answers input between them.
+  const yieldToPage = () => new Promise((ok) => setTimeout(ok, 0));
   drawFigures();
   drawFit();
+  await yieldToPage();
   drawDiagnosis();
   drawLadder();
+  await yieldToPage();
   drawWhere();
+  await yieldToPage();
   await loadDetail();
   showMessage("");
   $("status").textContent = `${modelName(state.effects)}: analysed in ${fmt(views.analyse_ms / 1000, 2)} s in the worker`;
