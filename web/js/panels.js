@@ -326,7 +326,7 @@ export class Panels {
     const stage = [
       { key: "mass_v_s2_per_m", label: "m", unit: "V s^2/m", default: this.paperRig.mass_v_s2_per_m, min: 0.02, max: 1, log: true, help: "moving mass over force gain, m = M/kf" },
       { key: "saturation_v", label: "u max", unit: "V", default: this.paperRig.saturation_v ?? 10, min: 1, max: 50, help: "amplifier limit |u| ≤ u max" },
-      { key: "current_lag_s", label: "τ i", unit: "s", default: this.paperRig.current_lag_s ?? 0, min: 0, max: 0.005, help: "current-loop lag: the force follows u through a first-order lag (0: none)" },
+      { key: "current_lag_s", label: "τ i", unit: "s", display: { unit: "ms", factor: 1e3 }, default: this.paperRig.current_lag_s ?? 0, min: 0, max: 0.005, help: "current-loop lag: the force follows u through a first-order lag (0: none)" },
     ];
     const list = paramList({
       idPrefix: "rig",
