@@ -122,3 +122,30 @@ fn diagnosis_in_wasm_names_the_hidden_effect_like_native() {
     let msg = js_sys::Error::from(err).message().as_string().unwrap_or_default();
     assert!(msg.contains("line") && msg.contains("\"t\""), "{msg}");
 }
+
+#[wasm_bindgen_test]
+fn model_session_diagnoses_adds_the_effect_and_rejects_bad_files() {
+    use arclab::wasm::{diagnose_csv, mystery_csv};
+    use arclab::wasm_model::ModelSession;
+    let csv = mystery_csv("bumpy-road", 3).map_err(JsValue::from).expect("mystery");
+    let mut session = ModelSession::new(&csv).map_err(JsValue::from).expect("parses");
+    let views: serde_json::Value =
+        serde_json::from_str(&session.analyse("[]", 0.1).map_err(JsValue::from).expect("analyses"))
+            .expect("json");
+    let direct: serde_json::Value =
+        serde_json::from_str(&diagnose_csv(&csv, "[]").map_err(JsValue::from).expect("diagnoses"))
+            .expect("json");
+    assert_eq!(views["diagnosis"]["verdict"], direct["verdict"], "the page's session and diagnoseCsv agree");
+    assert_eq!(views["diagnosis"]["verdict"], "cogging");
+    let rung = |effects: &str| -> f64 {
+        let r: serde_json::Value =
+            serde_json::from_str(&session.rung(effects).map_err(JsValue::from).expect("fits")).expect("json");
+        r["heldout_rms_v"].as_f64().expect("rms")
+    };
+    let (before, after) = (rung("[]"), rung("[\"cogging\"]"));
+    assert!(after < 0.6 * before, "adding cogging lowers the held-out residual: {before} -> {after} V");
+    let bad = csv.replacen("\n0", "\nzero", 1);
+    let err = ModelSession::new(&bad).err().map(JsValue::from).expect("rejected");
+    let msg = js_sys::Error::from(err).message().as_string().unwrap_or_default();
+    assert!(msg.contains("line") && msg.contains("\"t\""), "{msg}");
+}
