@@ -397,9 +397,26 @@ fn run(args: &[String]) -> Result<(), Error> {
 }
 
 fn main() -> ExitCode {
+    // `arclab diagnose m.csv | head`: a reader that stops early closes the pipe, and
+    // `println!` panics on the failed write. That is the reader's choice, not an error:
+    // leave quietly, as Unix tools do (exit status 141 = 128 + SIGPIPE).
+    let default_hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        let text = info
+            .payload()
+            .downcast_ref::<String>()
+            .map(String::as_str)
+            .or_else(|| info.payload().downcast_ref::<&str>().copied())
+            .unwrap_or("");
+        if text.contains("Broken pipe") {
+            std::process::exit(141);
+        }
+        default_hook(info);
+    }));
     let args: Vec<String> = std::env::args().skip(1).collect();
     match run(&args) {
         Ok(()) => ExitCode::SUCCESS,
+        Err(Error::Io(msg)) if msg.contains("Broken pipe") => ExitCode::from(141),
         Err(e) => {
             eprintln!("arclab: error: {e}");
             ExitCode::from(2)
