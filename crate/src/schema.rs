@@ -127,6 +127,13 @@ const ARC_LUGRE_ROWS: &[Row] = &[
     ("d0_max_v", "D0 max", "V", 0.0, 5.0, false, "projection: upper bound of D̂0"),
 ];
 
+const STEPS_ROWS: &[Row] = &[
+    ("step_v", "Δu", "V", 1e-3, 0.1, true, "height of each input step"),
+    ("steps", "n", "-", 1.0, 30.0, false, "levels in each direction"),
+    ("hold_s", "hold", "s", 0.01, 2.0, true, "how long each level is held"),
+    ("delay_s", "rest", "s", 0.0, 2.0, false, "rest at zero input before the first step"),
+];
+
 /// The editable gains of a controller, with defaults from
 /// [`ControllerConfig::default_for`].
 ///
@@ -144,6 +151,7 @@ pub fn controller_schema(name: &str) -> Result<Vec<ParamSpec>> {
         }
         "dcarc" | "drc" | "ac" => specs(&v, ARC_ROWS),
         "arc-lugre" => specs(&v, ARC_LUGRE_ROWS),
+        "steps" => specs(&v, STEPS_ROWS),
         other => Err(Error::unknown("controller", other, CONTROLLER_NAMES)),
     }
 }

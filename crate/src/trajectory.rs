@@ -120,6 +120,14 @@ pub enum TrajectoryConfig {
         /// Number of periods, >= 1.
         cycles: u32,
     },
+    /// Rest at one position for a time: the reference of an open-loop experiment (the
+    /// presliding steps), or of a regulation test.
+    Hold {
+        /// Position [m].
+        position_m: f64,
+        /// How long [s], > 0.
+        duration_s: f64,
+    },
     /// A frequency sweep (linear chirp) that excites every effect for identification:
     /// `yd = start + amplitude (1 - cos phi)`, `phi = 2 pi (f0 t + (f1 - f0) t^2 / (2 T))`,
     /// with a rest of `dwell_s` before and after. Slow cycles spend time near zero
@@ -163,6 +171,7 @@ enum Params {
     Ptp(f64, f64, f64, f64, Option<f64>, f64, u32),
     Sine(f64, f64, f64, u32),
     Sweep(f64, f64, f64, f64, f64, f64),
+    Hold(f64, f64),
 }
 
 fn check_cycles(n: u32) -> Result<()> {
@@ -198,6 +207,7 @@ impl TrajectoryConfig {
             TrajectoryConfig::Sweep { start_m, amplitude_m, f_start_hz, f_end_hz, sweep_s, dwell_s } => {
                 Params::Sweep(start_m, amplitude_m, f_start_hz, f_end_hz, sweep_s, dwell_s)
             }
+            TrajectoryConfig::Hold { position_m, duration_s } => Params::Hold(position_m, duration_s),
         }
     }
 
@@ -235,6 +245,10 @@ impl TrajectoryConfig {
                 check_positive("trajectory.sweep_s", t)?;
                 check_non_negative("trajectory.dwell_s", w).map(|_| ())
             }
+            Params::Hold(x, t) => {
+                check_finite("trajectory.position_m", x)?;
+                check_positive("trajectory.duration_s", t).map(|_| ())
+            }
         }
     }
 
@@ -260,6 +274,7 @@ impl TrajectoryConfig {
                 let t = 2.0 * cycles / (f0 + f1);
                 (Kind::Sweep { start: st, amp: a, f0, rate: (f1 - f0) / t, length: t, dwell: w }, t + 2.0 * w)
             }
+            Params::Hold(x, t) => (Kind::Hold(x), t),
         };
         let (lo, hi) = self.span_m();
         if !(duration_s.is_finite() && duration_s > 0.0 && lo.is_finite() && hi.is_finite()) {
@@ -277,6 +292,7 @@ impl TrajectoryConfig {
             Params::Ptp(s, d, ..) => (s, s + d),
             Params::Sine(c, a, ..) => (c - a, c + a),
             Params::Sweep(st, a, ..) => (st, st + 2.0 * a),
+            Params::Hold(x, _) => (x, x),
         };
         (a.min(b), a.max(b))
     }
@@ -449,6 +465,8 @@ enum Kind {
     /// Sweep: start [m], amplitude [m], start frequency [Hz], frequency rate [Hz/s],
     /// sweep length and rest [s].
     Sweep { start: f64, amp: f64, f0: f64, rate: f64, length: f64, dwell: f64 },
+    /// Rest at a position [m].
+    Hold(f64),
 }
 
 /// A built trajectory with O(1), allocation-free [`Trajectory::sample`].
@@ -471,6 +489,7 @@ impl Trajectory {
             Kind::PointToPoint(ref p) if done => rest(p.start),
             Kind::PointToPoint(ref p) => p.sample(t % p.period),
             Kind::Sine(center, amp, _) if done => rest(center - amp),
+            Kind::Hold(x) => rest(x),
             Kind::Sweep { start, amp, f0, rate, length, dwell } => {
                 let ts = t - dwell;
                 if done || ts <= 0.0 || ts >= length {

@@ -20,6 +20,11 @@ export const CONTROLLERS = {
   },
   drc: { short: "DRC", long: "DRC (robust only)", help: "The robust feedback of DCARC with adaptation off." },
   ac: { short: "AC", long: "AC (adaptive only)", help: "Adaptation without the robust term: fragile to disturbances." },
+  steps: {
+    short: "Steps",
+    long: "Open-loop input steps (Fig. 2)",
+    help: "No feedback: the input rises in small held steps, then falls (the paper's Fig. 2). Below break-away each step settles at about u/σ0 (presliding). Pick the trajectory “Hold at rest” and the 20 nm laser to watch it.",
+  },
 };
 
 export const controllerShort = (type) => CONTROLLERS[type]?.short ?? type;
@@ -68,6 +73,7 @@ export const CUSTOM_TRAJECTORIES = {
   "custom-trapezoid": { type: "trapezoid", label: "Custom trapezoid" },
   "custom-s-curve": { type: "s-curve", label: "Custom S-curve (jerk-limited)" },
   "custom-sine": { type: "sine", label: "Custom sine" },
+  "custom-hold": { type: "hold", label: "Hold at rest (for open-loop steps)" },
 };
 
 // The projection's bounds are rarely changed in class: shown folded.
@@ -82,5 +88,6 @@ export function gainGroup(key) {
   if (key.startsWith("lugre.") || key === "mass_v_s2_per_m") return "Model the controller assumes";
   if (key.startsWith("shape.")) return "Sign shape Sf";
   if (key.startsWith("ff_")) return "Feed-forward";
+  if (["step_v", "steps", "hold_s", "delay_s"].includes(key)) return "Input staircase";
   return "Feedback";
 }

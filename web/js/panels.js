@@ -42,6 +42,10 @@ const SINE_SPECS = [
   { key: "freq_hz", label: "frequency", unit: "Hz", default: 1, min: 0.01, max: 50, log: true, help: "frequency" },
   { key: "cycles", label: "cycles", unit: "-", default: 3, min: 1, max: 50, integer: true, help: "periods" },
 ];
+const HOLD_SPECS = [
+  { key: "position_m", label: "position", unit: "m", display: MM, default: 0, min: -0.255, max: 0.255, help: "where the carriage rests" },
+  { key: "duration_s", label: "duration", unit: "s", default: 14.6, min: 0.1, max: 60, log: true, help: "length of the run" },
+];
 const SHAPE_OPTIONS = [
   ["tanh", "tanh(v/ε)"],
   ["atan", "(2/π) atan(v/ε)"],
@@ -100,15 +104,18 @@ export class Panels {
       );
     } else {
       const type = s.trajectory.type;
-      const specs = type === "sine" ? SINE_SPECS : PTP_SPECS.filter((p) => type === "s-curve" || p.key !== "jmax_mps3");
+      const specs =
+        type === "sine" ? SINE_SPECS : type === "hold" ? HOLD_SPECS : PTP_SPECS.filter((p) => type === "s-curve" || p.key !== "jmax_mps3");
       body.push(
         el("p", {
           class: "traj-desc",
           id: "trajectory-desc",
           text:
             type === "sine"
-              ? "y_d = centre + A sin(2π f t); the paper reports no figures for custom runs."
-              : `Back and forth, ${type === "s-curve" ? "jerk-limited" : "trapezoidal velocity"}; travel ±255 mm.`,
+              ? "y_d = centre − A cos(2π f t): starts and ends at rest; the paper reports no figures for custom runs."
+              : type === "hold"
+                ? "The reference rests at one position: for the open-loop input steps (slot controller “Open-loop input steps”) or a regulation test."
+                : `Back and forth, ${type === "s-curve" ? "jerk-limited" : "trapezoidal velocity"}; travel ±255 mm.`,
         }),
       );
       const list = paramList({

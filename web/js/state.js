@@ -90,6 +90,8 @@ export function chooseTrajectory(state, choice, wasm) {
   if (custom.type === "trapezoid") state.trajectory = { type: "trapezoid", ...base };
   else if (custom.type === "s-curve")
     state.trajectory = { type: "s-curve", ...base, jmax_mps3: cur.jmax_mps3 ?? 5000 };
+  else if (custom.type === "hold")
+    state.trajectory = cur.type === "hold" ? { ...cur } : { type: "hold", position_m: 0, duration_s: 14.6 };
   else
     state.trajectory =
       cur.type === "sine" ? { ...cur } : { type: "sine", center_m: 0, amplitude_m: 0.05, freq_hz: 1, cycles: 3 };

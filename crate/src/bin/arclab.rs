@@ -8,14 +8,16 @@
 //!                 [--out run.csv] [--json]
 //! arclab diagnose DATA.csv [--model MODEL.json] [--json]
 //! arclab fit      DATA.csv --effects a,b,c [--json]
-//! arclab mystery  [NAME|drawn] [--seed N] [--set key=value ...] [--out data.csv]
+//! arclab steps    DATA.csv [--json]
+//! arclab mystery  [NAME|drawn] [--seed N] [--experiment sweep|steps] [--set key=value ...] [--out data.csv]
 //! ```
 
 use std::process::ExitCode;
 
 use arclab::control::{ControllerConfig, CONTROLLER_NAMES};
 use arclab::data::write_trace_csv;
-use arclab::identify::mystery::{drawn, experiment, measure, mysteries};
+use arclab::identify::mystery::{drawn, experiment, measure, mysteries, step_experiment};
+use arclab::identify::steps::analyse_steps;
 use arclab::identify::{diagnose, fit_effects, prepare_measurement, IdentifyConfig, ModelEffect};
 use arclab::measurement::{read_csv, write_csv};
 use arclab::presets::{preset, PRESET_NAMES};
@@ -39,7 +41,11 @@ const USAGE: &str = "usage:
                                       rank the effects it lacks
   arclab fit DATA.csv --effects a,b,c [--json]
                                       fit the base model plus these effects
-  arclab mystery [NAME|drawn] [--seed N] [--set key=value ...] [--out data.csv]
+  arclab steps DATA.csv [--json]      read a presliding step experiment (Fig. 2): the
+                                      settled displacement of each input level, sigma0,
+                                      break-away, and whether the rig has bristles
+  arclab mystery [NAME|drawn] [--seed N] [--experiment sweep|steps]
+                 [--set key=value ...] [--out data.csv]
                                       list the mystery rigs, or run one and write its
                                       measurement (t, u, x, yd) without the answer;
                                       `drawn` picks one from the seed, --set changes
@@ -303,6 +309,45 @@ fn fit_cmd(rest: &[String]) -> Result<(), Error> {
     Ok(())
 }
 
+fn steps_cmd(rest: &[String]) -> Result<(), Error> {
+    let Some(path) = rest.first().filter(|a| !a.starts_with("--")) else {
+        return Err(Error::parse("steps", "usage: arclab steps DATA.csv [--json]"));
+    };
+    let json = match rest.get(1).map(String::as_str) {
+        None => false,
+        Some("--json") => true,
+        Some(other) => return Err(Error::unknown("option", other, &["--json"])),
+    };
+    let data = read_csv(std::path::Path::new(path))?;
+    let r = analyse_steps(&data)?;
+    if json {
+        return print_json(&r);
+    }
+    println!("{:>9}  {:>9}  {:>14}  {:>14}  settled", "t [s]", "u [V]", "x - x0 [um]", "late [um]");
+    for l in &r.levels {
+        println!(
+            "{:>9.3}  {:>9.4}  {:>14.3}  {:>14.3}  {}",
+            l.t0_s,
+            l.u_v,
+            l.displacement_m * 1e6,
+            l.late_motion_m * 1e6,
+            if l.settled { "yes" } else { "no" }
+        );
+    }
+    println!("noise at rest {:.1} nm", r.noise_m * 1e9);
+    if let Some(s0) = r.sigma0_v_per_m {
+        let level = r.friction_level_v.map_or(String::new(), |g| format!(", friction level {g:.4} V"));
+        println!("sigma0 {s0:.0} V/m{level}");
+    }
+    for (dir, b) in ["+x", "-x"].iter().zip(r.breakaway_v) {
+        if let Some(u) = b {
+            println!("break-away in {dir} at {u:.4} V (the first level that did not settle)");
+        }
+    }
+    println!("verdict: {}\n  {}", r.verdict, r.summary);
+    Ok(())
+}
+
 fn mystery_cmd(rest: &[String]) -> Result<(), Error> {
     let Some(name) = rest.first().filter(|a| !a.starts_with("--")) else {
         for m in mysteries() {
@@ -310,7 +355,7 @@ fn mystery_cmd(rest: &[String]) -> Result<(), Error> {
         }
         return Ok(());
     };
-    let (mut seed, mut out, mut sets) = (1u64, None::<String>, Vec::new());
+    let (mut seed, mut out, mut sets, mut steps) = (1u64, None::<String>, Vec::new(), false);
     let mut it = rest[1..].iter();
     while let Some(flag) = it.next() {
         match flag.as_str() {
@@ -324,7 +369,15 @@ fn mystery_cmd(rest: &[String]) -> Result<(), Error> {
             "--set" => {
                 sets.push(it.next().ok_or_else(|| Error::parse("--set", "missing key=value"))?.clone())
             }
-            other => return Err(Error::unknown("option", other, &["--seed", "--out", "--set"])),
+            "--experiment" => match it.next().map(String::as_str) {
+                Some("sweep") => steps = false,
+                Some("steps") => steps = true,
+                Some(other) => return Err(Error::unknown("experiment", other, &["sweep", "steps"])),
+                None => return Err(Error::parse("--experiment", "missing value (sweep or steps)")),
+            },
+            other => {
+                return Err(Error::unknown("option", other, &["--seed", "--out", "--set", "--experiment"]))
+            }
         }
     }
     // `drawn`: one of the single-effect mysteries, chosen by the seed, name withheld.
@@ -340,7 +393,7 @@ fn mystery_cmd(rest: &[String]) -> Result<(), Error> {
         m.hidden.clone()
     };
     // The experiment (trajectory, sensor, controller) can be changed with --set.
-    let mut cfg = experiment(&hidden, seed);
+    let mut cfg = if steps { step_experiment(&hidden, seed) } else { experiment(&hidden, seed) };
     for s in &sets {
         apply_set(&mut cfg, s)?;
     }
@@ -383,6 +436,7 @@ fn run(args: &[String]) -> Result<(), Error> {
         "simulate" => simulate(&parse_args(&args[1..])?),
         "diagnose" => diagnose_cmd(&args[1..]),
         "fit" => fit_cmd(&args[1..]),
+        "steps" => steps_cmd(&args[1..]),
         "mystery" => mystery_cmd(&args[1..]),
         "help" | "--help" | "-h" => {
             println!("{USAGE}");
@@ -391,7 +445,7 @@ fn run(args: &[String]) -> Result<(), Error> {
         other => Err(Error::unknown(
             "command",
             other,
-            &["presets", "controllers", "config", "simulate", "diagnose", "fit", "mystery", "help"],
+            &["presets", "controllers", "config", "simulate", "diagnose", "fit", "steps", "mystery", "help"],
         )),
     }
 }

@@ -1,5 +1,6 @@
 //! Controllers: PID, PID with feed-forward, Bin Yao's DCARC (and its DRC and AC
-//! neighbours), and ARC with LuGre compensation and a friction-state observer.
+//! neighbours), ARC with LuGre compensation and a friction-state observer, and the
+//! open-loop input steps of the paper's presliding experiment.
 //!
 //! All share the [`Controller`] trait, so the simulator, the page and the CLI never
 //! match on controller kinds. Each returns a per-term breakdown of its output.
@@ -11,10 +12,12 @@ mod arc_lugre;
 mod dcarc;
 mod pid;
 pub mod projection;
+mod steps;
 
 pub use arc_lugre::{ArcLugre, ArcLugreGains};
 pub use dcarc::{ArcGains, ArcMode, Dcarc, THETA_NAMES};
 pub use pid::{Pid, PidFfGains, PidGains};
+pub use steps::{StepInput, Steps};
 
 use serde::{Deserialize, Serialize};
 
@@ -67,7 +70,7 @@ pub struct LoopContext {
 }
 
 /// Names of all controllers, as used on the command line.
-pub const CONTROLLER_NAMES: &[&str] = &["pid", "pid-ff", "dcarc", "arc-lugre", "drc", "ac"];
+pub const CONTROLLER_NAMES: &[&str] = &["pid", "pid-ff", "dcarc", "arc-lugre", "drc", "ac", "steps"];
 
 /// A controller and its gains, as serde data: `{"type": "dcarc", "k1_per_s": 400, ...}`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -85,6 +88,8 @@ pub enum ControllerConfig {
     Drc(ArcGains),
     /// Adaptive control: adaptation without projection or robust term `us2`.
     Ac(ArcGains),
+    /// Open loop: a staircase of input steps (the presliding experiment, Fig. 2).
+    Steps(StepInput),
 }
 
 impl ControllerConfig {
@@ -101,6 +106,7 @@ impl ControllerConfig {
             "arc-lugre" => ControllerConfig::ArcLugre(ArcLugreGains::default()),
             "drc" => ControllerConfig::Drc(ArcGains::default()),
             "ac" => ControllerConfig::Ac(ArcGains::default()),
+            "steps" => ControllerConfig::Steps(StepInput::default()),
             other => return Err(Error::unknown("controller", other, CONTROLLER_NAMES)),
         })
     }
@@ -114,6 +120,7 @@ impl ControllerConfig {
             ControllerConfig::ArcLugre(_) => "arc-lugre",
             ControllerConfig::Drc(_) => "drc",
             ControllerConfig::Ac(_) => "ac",
+            ControllerConfig::Steps(_) => "steps",
         }
     }
 
@@ -129,6 +136,7 @@ impl ControllerConfig {
                 g.validate("controller.")
             }
             ControllerConfig::ArcLugre(g) => g.validate("controller."),
+            ControllerConfig::Steps(s) => s.validate("controller."),
         }
     }
 
@@ -145,6 +153,7 @@ impl ControllerConfig {
             ControllerConfig::Drc(g) => Box::new(Dcarc::new(*g, ArcMode::Drc, ctx)),
             ControllerConfig::Ac(g) => Box::new(Dcarc::new(*g, ArcMode::Ac, ctx)),
             ControllerConfig::ArcLugre(g) => Box::new(ArcLugre::new(*g, ctx)),
+            ControllerConfig::Steps(s) => Box::new(Steps::new(*s)),
         })
     }
 }

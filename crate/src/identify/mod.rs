@@ -14,6 +14,7 @@ pub mod model;
 pub mod mystery;
 pub mod search;
 pub mod signals;
+pub mod steps;
 pub mod views;
 
 pub use diagnose::{diagnose, Candidate, Diagnosis};
@@ -140,12 +141,29 @@ pub fn refine(s: &Signals, model: &mut [ModelEffect]) -> Result<()> {
     Ok(())
 }
 
+/// Fewest moving samples (faster than the mask's 1 mm/s) the fits accept.
+pub const MIN_MOVING_SAMPLES: usize = 500;
+
 /// Prepares a measurement for identification with `cfg`'s filter.
 ///
 /// # Errors
-/// An invalid measurement or settings.
+/// An invalid measurement or settings, or a record with too little motion to fit the
+/// base model (fewer than [`MIN_MOVING_SAMPLES`] moving samples; a presliding step
+/// experiment is read by [`steps::analyse_steps`] instead).
 pub fn prepare_measurement(m: &crate::measurement::Measurement, cfg: &IdentifyConfig) -> Result<Signals> {
     cfg.validate()?;
     m.validate()?;
-    prepare(&m.t_s, &m.u_v, &m.x_m, cfg.cutoff_hz)
+    let s = prepare(&m.t_s, &m.u_v, &m.x_m, cfg.cutoff_hz)?;
+    let moving = s.moving.iter().filter(|k| **k).count();
+    if moving < MIN_MOVING_SAMPLES {
+        return Err(Error::invalid(
+            "data.x",
+            format!(
+                "only {moving} samples move faster than 1 mm/s (at least {MIN_MOVING_SAMPLES} are needed to fit \
+                 mass, viscous and Coulomb friction); a record at rest under input steps is a presliding \
+                 experiment: read it with `arclab steps`"
+            ),
+        ));
+    }
+    Ok(s)
 }

@@ -3,7 +3,7 @@
 //! experiment on it and exports only what a real rig would give: `t`, `u`, `x`
 //! (measured through the encoder) and the reference `yd`.
 
-use crate::control::ControllerConfig;
+use crate::control::{ControllerConfig, StepInput};
 use crate::error::{Error, Result};
 use crate::math::{Rng, SignShape};
 use crate::measurement::Measurement;
@@ -127,11 +127,31 @@ pub fn experiment(hidden: &[Effect], seed: u64) -> SimConfig {
     }
 }
 
+/// The paper's presliding experiment (Fig. 2) on a mystery rig: at rest, open loop,
+/// input steps of 10 mV up to 70 mV in each direction (below the base rig's 0.1 V
+/// Coulomb level), each held 0.3 s, through the 20 nm laser with 5 nm of seeded noise.
+/// Read it with [`crate::identify::steps::analyse_steps`].
+pub fn step_experiment(hidden: &[Effect], seed: u64) -> SimConfig {
+    let input = StepInput { step_v: 0.01, steps: 7, hold_s: 0.3, delay_s: 0.3 };
+    SimConfig {
+        rig: base_rig(hidden),
+        sensor: SensorConfig { noise_std_m: 5e-9, noise_seed: seed, ..SensorConfig::laser() },
+        trajectory: TrajectoryConfig::Hold { position_m: 0.0, duration_s: input.duration_s() },
+        controller: ControllerConfig::Steps(input),
+        ..SimConfig::default()
+    }
+}
+
 /// Runs an experiment and keeps what a real rig would log: `t`, `u`, measured `x`, `yd`.
 ///
 /// # Errors
 /// When the run fails.
 pub fn measure(cfg: SimConfig) -> Result<Measurement> {
+    let what = match (&cfg.controller, &cfg.trajectory) {
+        (ControllerConfig::Steps(_), _) => "open-loop input-step (presliding) experiment",
+        (_, TrajectoryConfig::Sweep { .. }) => "closed-loop frequency-sweep experiment",
+        _ => "closed-loop experiment",
+    };
     let (trace, _) = simulate(cfg)?;
     Ok(Measurement {
         t_s: trace.t_s,
@@ -139,7 +159,7 @@ pub fn measure(cfg: SimConfig) -> Result<Measurement> {
         x_m: trace.x_meas_m,
         v_mps: None,
         yd_m: Some(trace.yd_m),
-        comments: vec!["arclab mystery rig: closed-loop frequency-sweep experiment".into()],
+        comments: vec![format!("arclab mystery rig: {what}")],
     })
 }
 
