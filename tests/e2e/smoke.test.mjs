@@ -27,14 +27,14 @@ test("every controller runs in slot B, drawing its terms and estimates", async (
   await waitDone(page);
   await page.selectOption("#speed", "max");
   const names = await page.$$eval("#ctrl-B option", (os) => os.map((o) => o.value));
-  assert.deepEqual(names.sort(), ["ac", "arc-lugre", "dcarc", "drc", "pid", "pid-ff"]);
+  assert.deepEqual(names.sort(), ["ac", "arc-lugre", "dcarc", "drc", "pid", "pid-ff", "steps"]);
   for (const name of names) {
     const run = await runId(page);
     await page.selectOption("#ctrl-B", name);
     await waitDone(page, run);
     await clean(page, name);
     const gains = await page.$$eval("#slot-B .param input.p-num", (els) => els.length);
-    assert.ok(gains >= 5, `${name}: ${gains} gains editable`);
+    assert.ok(gains >= (name === "steps" ? 4 : 5), `${name}: ${gains} gains editable`);
     if (name === "arc-lugre") {
       const zhat = await page.evaluate(() => {
         const u = window.arclab.plot("friction");
@@ -44,6 +44,32 @@ test("every controller runs in slot B, drawing its terms and estimates", async (
       assert.ok(zhat > 100, "the observer's ẑ is drawn against z");
     }
   }
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test("the presliding experiment: open-loop steps on a carriage at rest settle at z = u/σ0", async () => {
+  const page = await open(ctx);
+  await waitDone(page);
+  await page.selectOption("#speed", "max");
+  let run = await runId(page);
+  await page.selectOption("#trajectory", "custom-hold");
+  await waitDone(page, run);
+  run = await runId(page);
+  await page.selectOption("#ctrl-B", "steps");
+  await waitDone(page, run);
+  const z = await page.evaluate(() => {
+    const u = window.arclab.plot("friction");
+    const i = u.series.findIndex((s) => s.label.startsWith("B "));
+    const ys = u.data[i].filter((v) => typeof v === "number");
+    return { max: Math.max(...ys), min: Math.min(...ys) };
+  });
+  // The top step, 0.16 V on the paper's sigma0 = 7000 V/m: 22.9 um of bristle deflection,
+  // both ways; A (DCARC) holds the carriage still.
+  assert.ok(Math.abs(z.max - 0.16 / 7000 * 1e6) < 1.5, `z peaks at ${z.max} um`);
+  assert.ok(Math.abs(z.min + 0.16 / 7000 * 1e6) < 1.5, `z troughs at ${z.min} um`);
+  const f = await figures(page);
+  assert.equal(f.B.max_error_m, "–", "no motion in the reference: no figure over the motion");
   assert.deepEqual(page.problems, []);
   await page.close();
 });
