@@ -153,3 +153,54 @@ pub fn drawn_mystery_csv(seed: u32) -> Result<String, JsError> {
     write_csv(&m, &mut out).map_err(js)?;
     String::from_utf8(out).map_err(|e| JsError::new(&e.to_string()))
 }
+
+/// The presliding step experiment (the paper's Fig. 2, open loop, 20 nm laser) on a
+/// mystery rig, as CSV without its name; `name` = `drawn` picks one from `seed`.
+///
+/// # Errors
+/// An unknown mystery (the message lists them), or a failed run.
+#[wasm_bindgen(js_name = mysteryStepsCsv)]
+pub fn mystery_steps_csv(name: &str, seed: u32) -> Result<String, JsError> {
+    use crate::identify::mystery::{measure, step_experiment};
+    let hidden = if name == "drawn" {
+        drawn(u64::from(seed)).hidden
+    } else {
+        let all = mysteries();
+        let Some(m) = all.iter().find(|m| m.name == name) else {
+            let mut names: Vec<&str> = all.iter().map(|m| m.name).collect();
+            names.push("drawn");
+            return Err(js(Error::unknown("mystery", name, &names)));
+        };
+        m.hidden.clone()
+    };
+    let m = measure(step_experiment(&hidden, u64::from(seed))).map_err(js)?;
+    let mut out = Vec::new();
+    write_csv(&m, &mut out).map_err(js)?;
+    String::from_utf8(out).map_err(|e| JsError::new(&e.to_string()))
+}
+
+/// Reads a presliding step experiment given as CSV: `{report, trace}` as JSON, with the
+/// report of [`crate::identify::steps::analyse_steps`] and the record decimated over
+/// time (`trace.t_s`, `trace.series = [u_v, x_m]`), as `arclab steps --json` prints the
+/// report.
+///
+/// # Errors
+/// A malformed file (line and column named), or a record that is not a step experiment.
+#[wasm_bindgen(js_name = stepsJson)]
+pub fn steps_json(csv: &str) -> Result<String, JsError> {
+    let m = parse_csv(csv).map_err(js)?;
+    m.validate().map_err(js)?;
+    let report = crate::identify::steps::analyse_steps(&m).map_err(js)?;
+    let (t0, t1) = (m.t_s.first().copied().unwrap_or(0.0), m.t_s.last().copied().unwrap_or(0.0));
+    let trace = envelope(&m.t_s, &[&m.u_v, &m.x_m], t0, t1, 1500);
+    let (lo, hi) = m.x_m.iter().fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(*x), b.max(*x)));
+    to_json(&serde_json::json!({
+        "report": report,
+        "trace": trace,
+        "samples": m.len(),
+        "duration_s": t1 - t0,
+        "sample_rate_hz": 1.0 / m.sample_period_s(),
+        "range_m": hi - lo,
+        "comments": m.comments,
+    }))
+}

@@ -64,7 +64,7 @@ test("a mystery CSV shows the native verdict; adding it lowers the ladder; remov
   assert.ok(labels.some((l) => /^before: base/.test(l)), `residual overlay: ${labels}`);
   const bad = await page.evaluate(() =>
     Object.entries(window.modelPage.charts).flatMap(([k, c]) =>
-      c.u.data.some((col) => col.some((v) => v !== null && !Number.isFinite(v))) ? [k] : [],
+      c.u?.data.some((col) => col.some((v) => v !== null && !Number.isFinite(v))) ? [k] : [],
     ),
   );
   assert.deepEqual(bad, [], "no NaN or infinity in a chart");
@@ -104,6 +104,37 @@ test("a malformed CSV shows an error naming its line and column, and the page ke
   await ready(page, 1);
   assert.equal(await page.textContent("[data-testid='verdict-name']"), "offset");
   assert.equal(await page.getByTestId("error").count(), 0, "the error is cleared");
+  assert.deepEqual(page.problems, [], "no console errors");
+  await page.context().close();
+});
+
+test("a presliding step experiment is read as the paper's Fig. 2, with the CLI's sigma0", async () => {
+  const file = join(tmp, "steps.csv");
+  cli("mystery", "springy-start", "--seed", "3", "--experiment", "steps", "--out", file);
+  const native = JSON.parse(cli("steps", file, "--json"));
+  assert.equal(native.verdict, "presliding");
+  const page = await open(ctx, "model.html", { viewport: { width: 1500, height: 1000 } });
+  await page.waitForFunction(() => document.body.dataset.started === "1", null, { timeout: LONG });
+  await page.setInputFiles("[data-testid='csv-file']", file);
+  await ready(page, 1);
+  assert.equal(await page.textContent("[data-testid='steps-verdict-name']"), "presliding");
+  const shown = await page.textContent("[data-testid='fig-sigma0']");
+  assert.match(shown, new RegExp(`${Number(native.sigma0_v_per_m.toPrecision(4))} V/m`), `${shown} vs ${native.sigma0_v_per_m}`);
+  assert.ok(await page.isHidden("#fit-panel"), "no motion fit for a record at rest");
+  const levels = await page.$$eval("[data-testid='steps-levels'] tr", (rows) => rows.length - 1);
+  assert.equal(levels, native.levels.length, "every level in the table");
+  await page.screenshot({ path: join(artifacts, "model-steps.png"), fullPage: true });
+  // The same rig without bristles, from the teacher's picker: it creeps.
+  await page.selectOption("[data-testid='mystery']", "honest-rig");
+  await page.selectOption("[data-testid='experiment']", "steps");
+  await page.click("[data-testid='mystery-load']");
+  await ready(page, 2);
+  assert.equal(await page.textContent("[data-testid='steps-verdict-name']"), "creep");
+  // And back to a motion experiment: the fit panels return.
+  await page.selectOption("[data-testid='experiment']", "sweep");
+  await page.click("[data-testid='mystery-load']");
+  await ready(page, 3);
+  assert.ok(await page.isVisible("#fit-panel") && (await page.isHidden("#steps-panel")));
   assert.deepEqual(page.problems, [], "no console errors");
   await page.context().close();
 });

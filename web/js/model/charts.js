@@ -66,17 +66,18 @@ export class Chart {
     const d = this.def;
     const series = [
       { label: d.x },
-      ...seriesDefs.map((s) => ({
-        label: s.label,
-        stroke: s.color,
-        width: s.width ?? (d.scatter ? 1 : 1.6),
-        dash: s.dash,
-        paths: d.scatter ? () => null : undefined,
-        points: d.scatter
-          ? { show: true, size: s.size ?? 3, stroke: s.color, fill: s.color, width: 0 }
-          : { show: false },
-        spanGaps: false,
-      })),
+      ...seriesDefs.map((s) => {
+        const dots = s.scatter ?? d.scatter; // a series may differ from its chart
+        return {
+          label: s.label,
+          stroke: s.color,
+          width: s.width ?? (dots ? 1 : 1.6),
+          dash: s.dash,
+          paths: dots ? () => null : undefined,
+          points: dots ? { show: true, size: s.size ?? 3, stroke: s.color, fill: s.color, width: 0 } : { show: false },
+          spanGaps: s.spanGaps ?? false,
+        };
+      }),
     ];
     const opts = {
       width: this.width(),

@@ -123,6 +123,9 @@ function makeCharts() {
   const sp = $("charts-spectra");
   charts.px = new Chart(sp, { id: "spec-x", title: "Residual spectrum over position", x: "spatial frequency [cycles/m]", y: "amplitude [mV]", logY: true, height: 230 });
   charts.pt = new Chart(sp, { id: "spec-t", title: "Residual spectrum over time", x: "frequency [Hz]", y: "amplitude [mV]", logY: true, height: 230 });
+  const stp = $("charts-steps");
+  charts.stepsTime = new Chart(stp, { id: "steps-time", title: "The staircase: input and position over time", x: "time [s]", y: "u [mV], x − x(0) [µm]", height: 240 });
+  charts.stepsCurve = new Chart(stp, { id: "steps-curve", title: "Settled displacement against input", x: "u [V]", y: "x − x₀ [µm]", height: 240 });
   const co = $("charts-corr");
   charts.acf = new Chart(co, { id: "acf", title: "Autocorrelation of the residual", x: "lag [s]", y: "correlation", height: 220 });
   charts.xcf = new Chart(co, { id: "xcf", title: "Cross-correlation residual vs input", x: "lag [s] (residual after input > 0)", y: "correlation", height: 220 });
@@ -523,7 +526,91 @@ function showInfo(info) {
   document.body.dataset.loadMs = String(info.load_ms);
 }
 
+// The presliding step experiment: no motion to fit, a staircase to read.
+function renderSteps(info) {
+  for (const id of ["fit-panel", "diag-panel", "where-panel"]) $(id).hidden = true;
+  $("steps-panel").hidden = false;
+  const { report: r, trace } = info.steps;
+  const box = $("steps-verdict");
+  box.replaceChildren();
+  box.dataset.verdict = r.verdict;
+  const h = document.createElement("div");
+  h.className = "verdict-main";
+  h.innerHTML = `Reading: <strong data-testid="steps-verdict-name"></strong>`;
+  h.querySelector("strong").textContent = r.verdict;
+  const p = document.createElement("p");
+  // The core writes plain ASCII (for the terminal); the page sets the symbols.
+  const text = r.summary.replace(/sigma0/g, "σ0").replace(/ um\b/g, " µm").replace(/R\^2/g, "R²");
+  p.textContent = text.charAt(0).toUpperCase() + text.slice(1);
+  box.append(h, p);
+  const brk = (b) => (b == null ? "none in range" : `${fmt(b, 3)} V`);
+  $("steps-figs").replaceChildren(
+    fig("bristle stiffness σ0", r.sigma0_v_per_m == null ? "–" : `${fmt(r.sigma0_v_per_m, 4)} V/m`, "initial slope of the curve", "fig-sigma0"),
+    fig("friction level g", r.friction_level_v == null ? "–" : `${fmt(r.friction_level_v, 3)} V`, "where the curve bends to", "fig-friction-level"),
+    fig("noise at rest", `${fmt(r.noise_m * 1e9, 2)} nm`, "per sample", "fig-noise"),
+    fig("break-away +x / −x", `${brk(r.breakaway_v[0])} / ${brk(r.breakaway_v[1])}`, "first level that did not settle", "fig-breakaway"),
+  );
+  // Over time: u in mV and x in µm share one axis (both are small numbers).
+  const x0 = trace.series[1][0] ?? 0;
+  charts.stepsTime.set(
+    [
+      { label: "u [mV]", color: C.before },
+      { label: "x − x(0) [µm]", color: C.meas },
+    ],
+    [trace.t_s, scale(trace.series[0], 1e3), trace.series[1].map((x) => (x - x0) * 1e6)],
+  );
+  // Settled levels against the fitted virgin curve x = -(g/σ0) ln(1 - |u|/g) sgn u.
+  const lv = r.levels.filter((l) => l.u_v !== 0);
+  const us = lv.map((l) => l.u_v);
+  const umax = Math.max(...us.map(Math.abs), 1e-6);
+  const grid = Array.from({ length: 121 }, (_, i) => -umax + (2 * umax * i) / 120);
+  const curve = (u) => {
+    if (r.sigma0_v_per_m == null) return null;
+    const g = r.friction_level_v;
+    const x = g == null ? u / r.sigma0_v_per_m : (-(g / r.sigma0_v_per_m) * Math.log1p(-Math.abs(u) / g)) * Math.sign(u);
+    return x * 1e6;
+  };
+  const pts = [...us, ...grid].map((u, i) => [u, i < us.length ? i : -1]).sort((a, b) => a[0] - b[0]);
+  const settledY = pts.map(([, i]) => (i >= 0 && lv[i].settled ? lv[i].displacement_m * 1e6 : null));
+  const movingY = pts.map(([, i]) => (i >= 0 && !lv[i].settled ? lv[i].displacement_m * 1e6 : null));
+  const curveY = pts.map(([u, i]) => (i < 0 ? curve(u) : null));
+  charts.stepsCurve.set(
+    [
+      { label: "settled level", color: C.model, scatter: true, size: 9 },
+      { label: "did not settle", color: C.resid, scatter: true, size: 9 },
+      { label: r.sigma0_v_per_m == null ? "no curve fitted" : "fitted presliding curve", color: C.meas, width: 1.6, spanGaps: true },
+    ],
+    [pts.map(([u]) => u), settledY, movingY, curveY],
+  );
+  const t = $("steps-levels");
+  t.replaceChildren();
+  const row = (cells, tag = "td") => {
+    const tr = document.createElement("tr");
+    for (const c of cells) {
+      const td = document.createElement(tag);
+      td.textContent = c;
+      tr.append(td);
+    }
+    return tr;
+  };
+  t.append(row(["from t [s]", "u [V]", "x − x₀ [µm]", "still moving over the last half [µm]", "settled"], "th"));
+  for (const l of r.levels) {
+    t.append(row([fmt(l.t0_s, 4), fmt(l.u_v, 3), fmt(l.displacement_m * 1e6, 4), fmt(l.late_motion_m * 1e6, 3), l.settled ? "yes" : "no"]));
+  }
+  $("status").textContent = `presliding step experiment read: ${r.verdict}`;
+  document.body.dataset.ready = String(Number(document.body.dataset.ready) + 1);
+}
+
 async function loaded(info) {
+  if (info.kind === "steps") {
+    const { samples, duration_s, sample_rate_hz, range_m, comments } = info.steps;
+    showInfo({ ...info, samples, duration_s, sample_rate_hz, range_m, comments });
+    state.info = info;
+    state.current = null;
+    renderSteps(info);
+    return;
+  }
+  $("steps-panel").hidden = true;
   state.info = info;
   state.rungs.clear();
   state.previous = null;
@@ -553,7 +640,11 @@ function mysterySeed() {
 function mysteryArgs() {
   const seed = mysterySeed();
   const name = $("mystery").value;
-  return name === "drawn" ? { seed, label: `mystery drawn from seed ${seed}` } : { name, seed, label: `mystery rig “${name}”, seed ${seed}` };
+  const experiment = $("experiment").value;
+  const what = experiment === "steps" ? ", input steps" : "";
+  return name === "drawn"
+    ? { seed, experiment, label: `mystery drawn from seed ${seed}${what}` }
+    : { name, seed, experiment, label: `mystery rig “${name}”, seed ${seed}${what}` };
 }
 
 function download(text, name) {

@@ -2,11 +2,19 @@
 // file of a million rows never freezes the page. One request at a time; every answer
 // carries the request's id; progress messages name the phase.
 //
-// Requests: {id, op: "load", file | csv, name} · {id, op: "mystery", name | seed, load}
+// Requests: {id, op: "load", file | csv, name} · {id, op: "mystery", name | seed,
+// experiment: "sweep" | "steps", load}
 // · {id, op: "analyse", effects, window_s} · {id, op: "detail", effects, window_s, t0, t1,
 // buckets} · {id, op: "rung", effects}.
 
-import init, { ModelSession, drawnMysteryCsv, mysteryCsv, mysteryNamesJson } from "../../pkg/arclab.js";
+import init, {
+  ModelSession,
+  drawnMysteryCsv,
+  mysteryCsv,
+  mysteryNamesJson,
+  mysteryStepsCsv,
+  stepsJson,
+} from "../../pkg/arclab.js";
 
 let session = null;
 const ready = init();
@@ -16,11 +24,23 @@ const progress = (id, phase) => postMessage({ id, progress: phase });
 function load(id, text, name) {
   progress(id, `parsing ${name} (${(text.length / 1e6).toFixed(1)} MB) and filtering`);
   const t = performance.now();
-  const next = new ModelSession(text);
+  let next;
+  try {
+    next = new ModelSession(text);
+  } catch (err) {
+    // A carriage at rest under input steps is the presliding experiment: read it as
+    // one (the motion fits have nothing to fit).
+    if (!/presliding experiment/.test(String(err?.message ?? err))) throw err;
+    progress(id, "reading the input steps (presliding experiment)");
+    const steps = JSON.parse(stepsJson(text));
+    session?.free();
+    session = null;
+    return { kind: "steps", name, steps, load_ms: performance.now() - t };
+  }
   session?.free();
   session = next;
   const info = JSON.parse(session.infoJson());
-  return { ...info, name, load_ms: performance.now() - t };
+  return { kind: "motion", ...info, name, load_ms: performance.now() - t };
 }
 
 async function handle(msg) {
@@ -39,7 +59,13 @@ async function handle(msg) {
     }
     case "mystery": {
       progress(id, "running the mystery rig's experiment");
-      const csv = msg.name ? mysteryCsv(msg.name, msg.seed >>> 0) : drawnMysteryCsv(msg.seed >>> 0);
+      const seed = msg.seed >>> 0;
+      const csv =
+        msg.experiment === "steps"
+          ? mysteryStepsCsv(msg.name ?? "drawn", seed)
+          : msg.name
+            ? mysteryCsv(msg.name, seed)
+            : drawnMysteryCsv(seed);
       const out = { csv };
       if (msg.load) out.info = load(id, csv, msg.label);
       return out;
