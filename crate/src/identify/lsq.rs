@@ -215,6 +215,189 @@ pub fn rms_only(cols: &[&[f64]], y: &[f64], keep: &[bool], stride: usize) -> f64
     }
 }
 
+/// Where a column of the full regressor sits: one of the fixed columns, or one of the
+/// trial columns supplied per evaluation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Slot {
+    /// Index into the fixed columns.
+    Fixed(usize),
+    /// Index into the trial columns.
+    Trial(usize),
+}
+
+/// The search objective of [`rms_only`] for a regressor of which most columns stay the
+/// same from one trial to the next: their scaled cross sums over the strided kept
+/// samples are formed once, and each trial adds only the sums that involve its own
+/// columns (a block update of the normal equations). The sums are accumulated in the
+/// same order as [`rms_only`] does, so the result is the same to the last bit.
+#[derive(Debug, Clone)]
+pub struct FixedGram {
+    /// Strided sample indices (every `stride`-th sample, kept or not).
+    strided: Vec<usize>,
+    /// Positions into `strided` of the kept samples.
+    kept: Vec<usize>,
+    /// Scaled fixed columns at the kept strided samples.
+    fixed: Vec<Vec<f64>>,
+    /// Upper triangle of the fixed columns' cross sums, `fixed.len()` squared, row-major.
+    ff: Vec<f64>,
+    /// The output at the kept strided samples (when fixed).
+    y: Option<Vec<f64>>,
+    /// Cross sums of the fixed columns with the fixed output.
+    fy: Vec<f64>,
+    /// Sum of squares of the fixed output.
+    yty: f64,
+}
+
+fn column_scale(strided_values: impl Iterator<Item = f64>) -> f64 {
+    let ms = strided_values.map(|v| v * v).sum::<f64>();
+    if ms > 0.0 {
+        1.0 / ms.sqrt()
+    } else {
+        1.0
+    }
+}
+
+impl FixedGram {
+    /// Prepares the sums of `fixed` columns (and of the output `y`, when it does not
+    /// change between trials) over every `stride`-th sample where `keep` is true.
+    /// Returns `None` when lengths differ.
+    pub fn new(fixed: &[&[f64]], y: Option<&[f64]>, keep: &[bool], stride: usize) -> Option<Self> {
+        let n = keep.len();
+        if fixed.iter().any(|c| c.len() != n) || y.is_some_and(|y| y.len() != n) {
+            return None;
+        }
+        let strided: Vec<usize> = (0..n).step_by(stride.max(1)).collect();
+        let kept: Vec<usize> =
+            strided.iter().enumerate().filter(|(_, k)| keep[**k]).map(|(i, _)| i).collect();
+        let scale: Vec<f64> = fixed.iter().map(|c| column_scale(strided.iter().map(|k| c[*k]))).collect();
+        let cols: Vec<Vec<f64>> = fixed
+            .iter()
+            .zip(&scale)
+            .map(|(c, sc)| kept.iter().map(|i| c[strided[*i]] * sc).collect())
+            .collect();
+        let p = cols.len();
+        let mut ff = vec![0.0; p * p];
+        let yk: Option<Vec<f64>> = y.map(|y| kept.iter().map(|i| y[strided[*i]]).collect());
+        let mut fy = vec![0.0; p];
+        let mut yty = 0.0;
+        for r in 0..kept.len() {
+            for i in 0..p {
+                let ri = cols[i][r];
+                if let Some(y) = &yk {
+                    fy[i] += ri * y[r];
+                }
+                for j in i..p {
+                    ff[i * p + j] += ri * cols[j][r];
+                }
+            }
+            if let Some(y) = &yk {
+                yty += y[r] * y[r];
+            }
+        }
+        Some(FixedGram { strided, kept, fixed: cols, ff, y: yk, fy, yty })
+    }
+
+    /// The sample indices the sums run over (every `stride`-th kept sample), in order.
+    pub fn samples(&self) -> impl Iterator<Item = usize> + '_ {
+        self.kept.iter().map(|i| self.strided[*i])
+    }
+
+    /// In-sample RMS residual of the fit on the columns in `order` (fixed ones and
+    /// `trial` ones, full length), of the fixed output or of `trial_y` (given at
+    /// [`FixedGram::samples`]) when given: what [`rms_only`] returns for the same
+    /// columns in the same order.
+    pub fn rms_with(&self, order: &[Slot], trial: &[&[f64]], trial_y: Option<&[f64]>) -> f64 {
+        let n = self.strided.last().map_or(0, |k| k + 1);
+        let m = self.kept.len();
+        if trial.iter().any(|c| c.len() < n) || trial_y.is_some_and(|y| y.len() != m) {
+            return f64::INFINITY;
+        }
+        let t_cols: Vec<Vec<f64>> = trial
+            .iter()
+            .map(|c| {
+                let sc = column_scale(self.strided.iter().map(|k| c[*k]));
+                self.samples().map(|k| c[k] * sc).collect()
+            })
+            .collect();
+        let Some(y) = trial_y.or(self.y.as_deref()) else { return f64::INFINITY };
+        let col = |s: Slot| -> &[f64] {
+            match s {
+                Slot::Fixed(i) => &self.fixed[i],
+                Slot::Trial(j) => &t_cols[j],
+            }
+        };
+        // The sums that involve a trial column (or the output, when it is a trial
+        // one), all in one pass over the samples; the rest was prepared. Each sum is
+        // accumulated sample by sample in order, as `rms_only` does.
+        let y_trial = trial_y.is_some();
+        let p = order.len();
+        // (row, column) of the normal matrix (column `p` is the output), and operands.
+        let mut targets: Vec<(usize, usize)> = Vec::new();
+        let mut operands: Vec<(&[f64], &[f64])> = Vec::new();
+        for a in 0..p {
+            for b in a..p {
+                if matches!((order[a], order[b]), (Slot::Fixed(_), Slot::Fixed(_))) {
+                    continue;
+                }
+                targets.push((a, b));
+                operands.push((col(order[a]), col(order[b])));
+            }
+            if y_trial || matches!(order[a], Slot::Trial(_)) {
+                targets.push((a, p));
+                operands.push((col(order[a]), y));
+            }
+        }
+        if y_trial {
+            targets.push((p, p));
+            operands.push((y, y));
+        }
+        // Leading samples where every trial column is exactly zero add exact zeros to
+        // every sum that involves one: start after them (a payload column before its
+        // time).
+        let start = if y_trial {
+            0
+        } else {
+            t_cols.iter().map(|c| c.iter().position(|v| *v != 0.0).unwrap_or(m)).min().unwrap_or(0)
+        };
+        let mut acc = vec![0.0; targets.len()];
+        for r in start..m {
+            for (a, (x, z)) in acc.iter_mut().zip(&operands) {
+                *a += x[r] * z[r];
+            }
+        }
+        let pf = self.fixed.len();
+        let mut sums = Sums::zeros(p);
+        for a in 0..p {
+            for b in a..p {
+                if let (Slot::Fixed(i), Slot::Fixed(j)) = (order[a], order[b]) {
+                    let v = self.ff[i.min(j) * pf + i.max(j)];
+                    sums.xtx[(a, b)] = v;
+                    sums.xtx[(b, a)] = v;
+                }
+            }
+            if let (Slot::Fixed(i), false) = (order[a], y_trial) {
+                sums.xty[a] = self.fy[i];
+            }
+        }
+        sums.yty = self.yty;
+        for ((a, b), v) in targets.iter().zip(&acc) {
+            match (*a == p, *b == p) {
+                (true, _) => sums.yty = *v,
+                (false, true) => sums.xty[*a] = *v,
+                _ => {
+                    sums.xtx[(*a, *b)] = *v;
+                    sums.xtx[(*b, *a)] = *v;
+                }
+            }
+        }
+        sums.n = m;
+        match solve(&sums) {
+            Some(b) => (sse(&sums, &b) / sums.n.max(1) as f64).sqrt(),
+            None => f64::INFINITY,
+        }
+    }
+}
+
 /// `y - sum coef_j col_j`.
 pub fn residual(cols: &[&[f64]], coef: &[f64], y: &[f64]) -> Vec<f64> {
     (0..y.len()).map(|k| y[k] - cols.iter().zip(coef).map(|(c, b)| c[k] * b).sum::<f64>()).collect()

@@ -84,7 +84,11 @@ pub fn bristle_path(x_m: &[f64], k_per_m: f64) -> Vec<f64> {
         prev = x;
         if dx != 0.0 {
             let s = if dx > 0.0 { 1.0 } else { -1.0 };
-            z = s + (z - s) * exp_neg(k_per_m * dx.abs());
+            // Once the bristles are fully deflected the update gives `s` again
+            // exactly: skip the exponential there (most of a run).
+            if z != s {
+                z = s + (z - s) * exp_neg(k_per_m * dx.abs());
+            }
         }
         out.push(z);
     }
@@ -93,16 +97,130 @@ pub fn bristle_path(x_m: &[f64], k_per_m: f64) -> Vec<f64> {
 
 /// Shifts `y` later by `delay_s` (linear interpolation; the start is held).
 fn delayed(y: &[f64], delay_s: f64, dt_s: f64) -> Vec<f64> {
+    let idx: Vec<usize> = (0..y.len()).collect();
+    delayed_at(y, delay_s, dt_s, &idx)
+}
+
+/// [`delayed`] at the samples `idx` only.
+fn delayed_at(y: &[f64], delay_s: f64, dt_s: f64, idx: &[usize]) -> Vec<f64> {
     let d = delay_s / dt_s;
     let whole = d.floor() as usize;
     let frac = d - whole as f64;
-    (0..y.len())
-        .map(|k| {
+    idx.iter()
+        .map(|&k| {
             let i = k.saturating_sub(whole);
             let j = i.saturating_sub(1);
             (1.0 - frac) * y[i] + frac * y[j]
         })
         .collect()
+}
+
+/// The output regressed on: the filtered input, delayed by half a sample (the
+/// zero-order hold) plus `delay_s`.
+pub fn input_delayed(s: &Signals, delay_s: f64) -> Vec<f64> {
+    delayed(&s.u_v, 0.5 * s.dt_s + delay_s, s.dt_s)
+}
+
+/// [`input_delayed`] at the samples `idx` only (each below [`Signals::len`]).
+pub fn input_delayed_at(s: &Signals, delay_s: f64, idx: &[usize]) -> Vec<f64> {
+    delayed_at(&s.u_v, 0.5 * s.dt_s + delay_s, s.dt_s, idx)
+}
+
+/// The filtered bristle column of presliding with `k_per_m`: it replaces the base
+/// model's Coulomb column.
+pub fn presliding_column(s: &Signals, k_per_m: f64) -> Vec<f64> {
+    s.filter(&bristle_path(&s.x_m, k_per_m))
+}
+
+/// Appends the columns (and their parameter names) that effect `e` adds to the base
+/// model; none for `presliding` (it replaces the Coulomb column, see
+/// [`presliding_column`]) and `delay` (it shifts the output, see [`input_delayed`]).
+///
+/// # Errors
+/// An unknown effect or a missing nonlinear parameter.
+pub fn effect_columns(
+    s: &Signals,
+    e: &ModelEffect,
+    names: &mut Vec<String>,
+    cols: &mut Vec<Vec<f64>>,
+) -> Result<()> {
+    let from = cols.len();
+    if effect_columns_raw(s, e, names, cols)? {
+        let mut refs: Vec<&mut [f64]> = cols[from..].iter_mut().map(Vec::as_mut_slice).collect();
+        s.filter_in_place(&mut refs);
+    }
+    Ok(())
+}
+
+/// As [`effect_columns`], before the identification filter: returns whether the
+/// appended columns still need it ([`Signals::filter_in_place`]).
+///
+/// # Errors
+/// As [`effect_columns`].
+pub fn effect_columns_raw(
+    s: &Signals,
+    e: &ModelEffect,
+    names: &mut Vec<String>,
+    cols: &mut Vec<Vec<f64>>,
+) -> Result<bool> {
+    let sf = &s.sign;
+    Ok(match e.effect.as_str() {
+        "presliding" | "delay" => false,
+        "offset" => {
+            names.push("offset_v".into());
+            cols.push(vec![1.0; s.len()]);
+            false
+        }
+        "asymmetry" => {
+            names.push("delta_v".into());
+            cols.push(sf.iter().map(|v| v.abs()).collect());
+            true
+        }
+        "stribeck" => {
+            let vs = e.get("vs_mps")?;
+            names.push("alpha1_v".into());
+            cols.push(
+                s.v_mps.iter().zip(sf).map(|(v, g)| StribeckForm::Exponential.decay(*v, vs) * g).collect(),
+            );
+            true
+        }
+        "cogging" => {
+            let (sn, cs) = phase_pair(&s.x_m, e.get("pitch_m")?);
+            names.push("cogging_sin_v".into());
+            cols.push(sn);
+            names.push("cogging_cos_v".into());
+            cols.push(cs);
+            true
+        }
+        "ripple" => {
+            let (mut sn, mut cs) = phase_pair(&s.x_m, e.get("pitch_m")?);
+            for ((u, a), b) in s.u_raw_v.iter().zip(&mut sn).zip(&mut cs) {
+                *a *= u;
+                *b *= u;
+            }
+            names.push("ripple_sin".into());
+            cols.push(sn);
+            names.push("ripple_cos".into());
+            cols.push(cs);
+            true
+        }
+        "payload" => {
+            let t0 = e.get("time_s")?;
+            names.push("payload_mass_v_s2_per_m".into());
+            cols.push(s.t_s.iter().zip(&s.a_mps2).map(|(t, a)| if *t >= t0 { *a } else { 0.0 }).collect());
+            false
+        }
+        other => return Err(Error::unknown("effect", other, CATALOGUE)),
+    })
+}
+
+/// How many columns `effect` adds to the base model ([`effect_columns`]).
+pub fn added_columns(effect: &str) -> usize {
+    match effect {
+        "cogging" | "ripple" => 2,
+        "presliding" | "delay" => 0,
+        _ => 1,
+    }
 }
 
 /// Regressor columns of a model, their parameter names, and the fitted output.
@@ -120,65 +238,22 @@ pub struct Design {
 /// # Errors
 /// An unknown effect or a missing nonlinear parameter.
 pub fn design(s: &Signals, effects: &[ModelEffect]) -> Result<Design> {
-    let sf = &s.sign;
     let mut names = vec!["mass_v_s2_per_m".to_string(), "viscous_v_s_per_m".to_string()];
     let mut cols = vec![s.a_mps2.clone(), s.v_mps.clone()];
     let presliding = effects.iter().find(|e| e.effect == "presliding");
     match presliding {
-        Some(e) => cols.push(s.filter(&bristle_path(&s.x_m, e.get("k_per_m")?))),
+        Some(e) => cols.push(presliding_column(s, e.get("k_per_m")?)),
         None => cols.push(s.coulomb.clone()),
     }
     names.push("coulomb_v".into());
     // The input is held over each sample (zero-order hold), so on average it acts half
     // a sample late; the base model includes that, a `delay` effect adds to it.
-    let mut y = delayed(&s.u_v, 0.5 * s.dt_s, s.dt_s);
+    let mut y = input_delayed(s, 0.0);
     for e in effects {
         match e.effect.as_str() {
             "presliding" => {}
-            "offset" => {
-                names.push("offset_v".into());
-                cols.push(vec![1.0; s.len()]);
-            }
-            "asymmetry" => {
-                names.push("delta_v".into());
-                cols.push(s.filter(&sf.iter().map(|v| v.abs()).collect::<Vec<_>>()));
-            }
-            "stribeck" => {
-                let vs = e.get("vs_mps")?;
-                names.push("alpha1_v".into());
-                let col: Vec<f64> = s
-                    .v_mps
-                    .iter()
-                    .zip(sf)
-                    .map(|(v, g)| StribeckForm::Exponential.decay(*v, vs) * g)
-                    .collect();
-                cols.push(s.filter(&col));
-            }
-            "cogging" => {
-                let (sn, cs) = phase_pair(&s.x_m, e.get("pitch_m")?);
-                names.push("cogging_sin_v".into());
-                cols.push(s.filter(&sn));
-                names.push("cogging_cos_v".into());
-                cols.push(s.filter(&cs));
-            }
-            "ripple" => {
-                let (sn, cs) = phase_pair(&s.x_m, e.get("pitch_m")?);
-                let us: Vec<f64> = s.u_raw_v.iter().zip(&sn).map(|(u, v)| u * v).collect();
-                let uc: Vec<f64> = s.u_raw_v.iter().zip(&cs).map(|(u, v)| u * v).collect();
-                names.push("ripple_sin".into());
-                cols.push(s.filter(&us));
-                names.push("ripple_cos".into());
-                cols.push(s.filter(&uc));
-            }
-            "payload" => {
-                let t0 = e.get("time_s")?;
-                names.push("payload_mass_v_s2_per_m".into());
-                cols.push(
-                    s.t_s.iter().zip(&s.a_mps2).map(|(t, a)| if *t >= t0 { *a } else { 0.0 }).collect(),
-                );
-            }
-            "delay" => y = delayed(&s.u_v, 0.5 * s.dt_s + e.get("delay_s")?, s.dt_s),
-            other => return Err(Error::unknown("effect", other, CATALOGUE)),
+            "delay" => y = input_delayed(s, e.get("delay_s")?),
+            _ => effect_columns(s, e, &mut names, &mut cols)?,
         }
     }
     Ok(Design { names, cols, y })

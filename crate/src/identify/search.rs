@@ -3,7 +3,7 @@
 //! peak of the residual's spectrum over position.
 
 use super::lsq;
-use super::model::{design, ModelEffect};
+use super::model::{self, design, ModelEffect};
 use super::signals::Signals;
 use crate::error::Result;
 use crate::math::{cos, sin};
@@ -14,13 +14,130 @@ pub const MIN_PERIODS: f64 = 3.0;
 /// Every how many samples the search objective looks at.
 pub const SEARCH_STRIDE: usize = 4;
 
-/// In-sample RMS of the model `base + cand`.
-fn objective(s: &Signals, base: &[ModelEffect], cand: &ModelEffect) -> f64 {
+/// In-sample RMS of the model `base + cand`, every column built anew.
+fn objective_full(s: &Signals, base: &[ModelEffect], cand: &ModelEffect) -> f64 {
     let mut effects = base.to_vec();
     effects.push(cand.clone());
     let Ok(d) = design(s, &effects) else { return f64::INFINITY };
     let refs: Vec<&[f64]> = d.cols.iter().map(Vec::as_slice).collect();
     lsq::rms_only(&refs, &d.y, &s.moving, SEARCH_STRIDE)
+}
+
+/// The search objective for one candidate effect on top of `base`: the base model's
+/// columns and their sums are prepared once ([`lsq::FixedGram`]), each trial builds
+/// only the candidate's own columns. Gives the same values as building the whole
+/// design per trial; falls back to that when the base already holds the effect.
+struct Objective<'a> {
+    s: &'a Signals,
+    base: &'a [ModelEffect],
+    /// The prepared base (`None`: build everything per trial).
+    fast: Option<(lsq::FixedGram, Vec<lsq::Slot>)>,
+}
+
+impl<'a> Objective<'a> {
+    fn new(s: &'a Signals, base: &'a [ModelEffect], effect: &str) -> Self {
+        let fast =
+            if base.iter().any(|e| e.effect == effect) { None } else { Self::prepare(s, base, effect) };
+        Objective { s, base, fast }
+    }
+
+    fn prepare(s: &Signals, base: &[ModelEffect], effect: &str) -> Option<(lsq::FixedGram, Vec<lsq::Slot>)> {
+        use lsq::Slot::{Fixed, Trial};
+        let d = design(s, base).ok()?;
+        let pb = d.cols.len();
+        let (fixed, order): (Vec<&[f64]>, Vec<lsq::Slot>) = match effect {
+            // The bristle column takes the Coulomb column's place (index 2).
+            "presliding" => {
+                let fixed = d.cols.iter().enumerate().filter(|(i, _)| *i != 2).map(|(_, c)| c.as_slice());
+                let order = (0..pb).map(|i| match i {
+                    2 => Trial(0),
+                    i if i < 2 => Fixed(i),
+                    i => Fixed(i - 1),
+                });
+                (fixed.collect(), order.collect())
+            }
+            "delay" => (d.cols.iter().map(Vec::as_slice).collect(), (0..pb).map(Fixed).collect()),
+            _ => {
+                let order = (0..pb).map(Fixed).chain((0..model::added_columns(effect)).map(Trial)).collect();
+                (d.cols.iter().map(Vec::as_slice).collect(), order)
+            }
+        };
+        let y = (effect != "delay").then_some(d.y.as_slice());
+        let gram = lsq::FixedGram::new(&fixed, y, &s.moving, SEARCH_STRIDE)?;
+        Some((gram, order))
+    }
+
+    /// In-sample RMS (every [`SEARCH_STRIDE`]-th kept sample) with each of `cands`
+    /// added in turn; the candidates' columns go through the filter side by side.
+    fn eval_many(&self, cands: &[ModelEffect]) -> Vec<f64> {
+        // A few at a time: enough to fill the filter's lanes, little memory.
+        cands.chunks(4).flat_map(|c| self.eval_chunk(c)).collect()
+    }
+
+    fn eval_chunk(&self, cands: &[ModelEffect]) -> Vec<f64> {
+        let Some((gram, order)) = &self.fast else {
+            return cands.iter().map(|c| objective_full(self.s, self.base, c)).collect();
+        };
+        // Each candidate's raw columns, then one filter pass over all that need it.
+        let mut cols: Vec<Vec<f64>> = Vec::new();
+        let mut filtered: Vec<bool> = Vec::new();
+        let trials: Vec<Option<TrialColumns>> =
+            cands.iter().map(|c| self.trial_columns(gram, c, &mut cols, &mut filtered)).collect();
+        let mut refs: Vec<&mut [f64]> =
+            cols.iter_mut().zip(&filtered).filter(|(_, f)| **f).map(|(c, _)| c.as_mut_slice()).collect();
+        self.s.filter_in_place(&mut refs);
+        trials
+            .iter()
+            .map(|t| match t {
+                Some(t) => {
+                    let refs: Vec<&[f64]> = cols[t.cols.clone()].iter().map(Vec::as_slice).collect();
+                    gram.rms_with(order, &refs, t.y.as_deref())
+                }
+                None => f64::INFINITY,
+            })
+            .collect()
+    }
+
+    /// Appends `cand`'s raw columns to `cols` (and to `filtered` whether each still
+    /// needs the filter); `None` when the candidate lacks its parameter.
+    fn trial_columns(
+        &self,
+        gram: &lsq::FixedGram,
+        cand: &ModelEffect,
+        cols: &mut Vec<Vec<f64>>,
+        filtered: &mut Vec<bool>,
+    ) -> Option<TrialColumns> {
+        let s = self.s;
+        let from = cols.len();
+        let value = |name: &str| cand.nonlinear.get(name).copied();
+        let y = match cand.effect.as_str() {
+            "presliding" => {
+                cols.push(model::bristle_path(&s.x_m, value("k_per_m")?));
+                filtered.push(true);
+                None
+            }
+            "delay" => {
+                let idx: Vec<usize> = gram.samples().collect();
+                Some(model::input_delayed_at(s, value("delay_s")?, &idx))
+            }
+            _ => {
+                let mut names = Vec::new();
+                let Ok(f) = model::effect_columns_raw(s, cand, &mut names, cols) else {
+                    cols.truncate(from);
+                    return None;
+                };
+                filtered.resize(cols.len(), f);
+                None
+            }
+        };
+        Some(TrialColumns { cols: from..cols.len(), y })
+    }
+}
+
+/// Where one trial's columns sit in a batch, and its output when it has its own.
+struct TrialColumns {
+    cols: std::ops::Range<usize>,
+    y: Option<Vec<f64>>,
 }
 
 /// Minimises `f` on `[a, b]` by golden section.
@@ -53,12 +170,12 @@ fn golden(mut a: f64, mut b: f64, iters: usize, f: &mut dyn FnMut(f64) -> f64) -
 
 /// Grid search over `grid` (in the search variable), then golden section between the
 /// best point's neighbours. `to_param` maps the search variable to the parameter.
-fn grid_then_golden(grid: &[f64], f: &mut dyn FnMut(f64) -> f64) -> Option<(f64, f64)> {
-    let vals: Vec<f64> = grid.iter().map(|g| f(*g)).collect();
+fn grid_then_golden(grid: &[f64], f: &mut dyn FnMut(&[f64]) -> Vec<f64>) -> Option<(f64, f64)> {
+    let vals: Vec<f64> = f(grid);
     let (i, _) = vals.iter().enumerate().filter(|(_, v)| v.is_finite()).min_by(|a, b| a.1.total_cmp(b.1))?;
     let lo = grid[i.saturating_sub(1)];
     let hi = grid[(i + 1).min(grid.len() - 1)];
-    let (x, fx) = golden(lo, hi, 18, f);
+    let (x, fx) = golden(lo, hi, 18, &mut |g| f(&[g]).first().copied().unwrap_or(f64::INFINITY));
     if fx <= vals[i] {
         Some((x, fx))
     } else {
@@ -78,9 +195,11 @@ fn one(
     log: bool,
     grid: &[f64],
 ) -> Option<ModelEffect> {
-    let mut f = |g: f64| {
-        let v = if log { g.exp() } else { g };
-        objective(s, base, &ModelEffect::new(effect, name, v))
+    let obj = Objective::new(s, base, effect);
+    let mut f = |gs: &[f64]| {
+        let cands: Vec<ModelEffect> =
+            gs.iter().map(|g| ModelEffect::new(effect, name, if log { g.exp() } else { *g })).collect();
+        obj.eval_many(&cands)
     };
     let (g, _) = grid_then_golden(grid, &mut f)?;
     Some(ModelEffect::new(effect, name, if log { g.exp() } else { g }))
@@ -171,10 +290,79 @@ pub fn candidate(s: &Signals, base: &[ModelEffect], effect: &str) -> Result<Opti
             };
             let step = 0.2 / range;
             let (lo, hi) = ((k - step).max(1.0 / p_max), (k + step).min(1.0 / p_min));
-            let mut f = |kk: f64| objective(s, base, &ModelEffect::new(effect, "pitch_m", 1.0 / kk));
+            let obj = Objective::new(s, base, effect);
+            let mut f = |kk: f64| {
+                obj.eval_many(&[ModelEffect::new(effect, "pitch_m", 1.0 / kk)])
+                    .first()
+                    .copied()
+                    .unwrap_or(f64::INFINITY)
+            };
             let (kb, _) = golden(lo, hi, 20, &mut f);
             Some(ModelEffect::new(effect, "pitch_m", 1.0 / kb))
         }
         _ => None,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::identify::signals::prepare;
+
+    /// A stage-like record: a sweep with reversals, an input that depends on it.
+    fn signals() -> Signals {
+        let dt = 2e-4;
+        let n = 12_000;
+        let t: Vec<f64> = (0..n).map(|k| k as f64 * dt).collect();
+        let x: Vec<f64> =
+            t.iter().map(|t| 0.03 * (std::f64::consts::TAU * (0.5 + 0.4 * t) * t).sin()).collect();
+        let u: Vec<f64> = t
+            .iter()
+            .zip(&x)
+            .map(|(t, x)| 0.1 * (3.0 * t).cos() + 0.05 * (300.0 * x).sin() + 0.02 * (t * 7.0).sin())
+            .collect();
+        prepare(&t, &u, &x, 50.0).expect("prepares")
+    }
+
+    #[test]
+    fn the_prepared_objective_gives_the_same_bits_as_the_whole_design() {
+        let s = signals();
+        let bases: Vec<Vec<ModelEffect>> = vec![
+            vec![],
+            vec![ModelEffect::new("presliding", "k_per_m", 3e4)],
+            vec![ModelEffect::new("delay", "delay_s", 1e-3), ModelEffect::new("offset", "", 0.0)],
+            vec![ModelEffect::new("cogging", "pitch_m", 0.01)],
+        ];
+        let trials = [
+            ModelEffect::new("stribeck", "vs_mps", 3e-3),
+            ModelEffect::new("presliding", "k_per_m", 5e4),
+            ModelEffect::new("cogging", "pitch_m", 0.011),
+            ModelEffect::new("ripple", "pitch_m", 0.013),
+            ModelEffect::new("payload", "time_s", 1.1),
+            ModelEffect::new("delay", "delay_s", 2.5e-3),
+        ];
+        for base in &bases {
+            for cand in &trials {
+                let obj = Objective::new(&s, base, &cand.effect);
+                let fast = obj.eval_many(std::slice::from_ref(cand))[0];
+                let full = objective_full(&s, base, cand);
+                assert!(fast.is_finite(), "{base:?} + {cand:?}");
+                assert_eq!(fast.to_bits(), full.to_bits(), "{base:?} + {cand:?}: {fast} vs {full}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_batch_of_trials_gives_the_values_one_by_one() {
+        let s = signals();
+        let cands: Vec<ModelEffect> = [1e-3, 2e-3, 4e-3, 8e-3, 1.6e-2, 3.2e-2]
+            .iter()
+            .map(|v| ModelEffect::new("stribeck", "vs_mps", *v))
+            .collect();
+        let obj = Objective::new(&s, &[], "stribeck");
+        let batch = obj.eval_many(&cands);
+        for (c, b) in cands.iter().zip(&batch) {
+            assert_eq!(b.to_bits(), objective_full(&s, &[], c).to_bits(), "{c:?}");
+        }
+    }
 }

@@ -54,6 +54,11 @@ impl Signals {
         filtfilt(col, self.cutoff_hz, self.dt_s)
     }
 
+    /// [`Signals::filter`] in place on several columns at once.
+    pub fn filter_in_place(&self, cols: &mut [&mut [f64]]) {
+        filtfilt_many(cols, self.cutoff_hz, self.dt_s);
+    }
+
     /// Travelled range `max x - min x` [m].
     pub fn range_m(&self) -> f64 {
         let (lo, hi) = self.x_m.iter().fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(*x), b.max(*x)));
@@ -78,29 +83,66 @@ impl Biquad {
         Biquad { b: [b0, 2.0 * b0, b0], a: [2.0 * (k * k - 1.0) * norm, (1.0 - k / q + k * k) * norm] }
     }
 
-    fn run(&self, x: &mut [f64]) {
-        // Start in steady state at the first value, so the edge does not ring.
-        let Some(&x0) = x.first() else { return };
-        let (mut s1, mut s2) = (x0 * (1.0 - self.b[0]), x0 * (self.b[2] - self.a[1]));
-        for v in x.iter_mut() {
-            let inp = *v;
-            let out = self.b[0] * inp + s1;
-            s1 = self.b[1] * inp - self.a[0] * out + s2;
-            s2 = self.b[2] * inp - self.a[1] * out;
-            *v = out;
+    /// Runs the section over `L` equally long columns at once, forward or backward in
+    /// time. Each column sees exactly the arithmetic of a pass on its own; running
+    /// several side by side only hides the latency of the recursion.
+    fn run_lanes<const L: usize>(&self, cols: &mut [&mut [f64]; L], backward: bool) {
+        let n = cols[0].len();
+        if n == 0 || cols.iter().any(|c| c.len() != n) {
+            return;
         }
+        let first = if backward { n - 1 } else { 0 };
+        // Start in steady state at the first value, so the edge does not ring.
+        let mut s1 = [0.0; L];
+        let mut s2 = [0.0; L];
+        for l in 0..L {
+            let x0 = cols[l][first];
+            s1[l] = x0 * (1.0 - self.b[0]);
+            s2[l] = x0 * (self.b[2] - self.a[1]);
+        }
+        let mut step = |k: usize| {
+            for l in 0..L {
+                let inp = cols[l][k];
+                let out = self.b[0] * inp + s1[l];
+                s1[l] = self.b[1] * inp - self.a[0] * out + s2[l];
+                s2[l] = self.b[2] * inp - self.a[1] * out;
+                cols[l][k] = out;
+            }
+        };
+        if backward {
+            (0..n).rev().for_each(&mut step);
+        } else {
+            (0..n).for_each(&mut step);
+        }
+    }
+
+    /// Forward, then backward, over `L` columns at once.
+    fn filtfilt_lanes<const L: usize>(&self, mut cols: [&mut [f64]; L]) {
+        self.run_lanes(&mut cols, false);
+        self.run_lanes(&mut cols, true);
     }
 }
 
 /// Zero-phase low-pass: the biquad forward, then backward.
 pub fn filtfilt(x: &[f64], fc_hz: f64, dt_s: f64) -> Vec<f64> {
-    let f = Biquad::butterworth(fc_hz, dt_s);
     let mut y = x.to_vec();
-    f.run(&mut y);
-    y.reverse();
-    f.run(&mut y);
-    y.reverse();
+    filtfilt_many(&mut [y.as_mut_slice()], fc_hz, dt_s);
     y
+}
+
+/// [`filtfilt`] in place on several columns of equal length, four at a time (the
+/// same values as one by one, faster).
+pub fn filtfilt_many(cols: &mut [&mut [f64]], fc_hz: f64, dt_s: f64) {
+    let f = Biquad::butterworth(fc_hz, dt_s);
+    for chunk in cols.chunks_mut(4) {
+        match chunk {
+            [a, b, c, d] => f.filtfilt_lanes([&mut **a, &mut **b, &mut **c, &mut **d]),
+            [a, b, c] => f.filtfilt_lanes([&mut **a, &mut **b, &mut **c]),
+            [a, b] => f.filtfilt_lanes([&mut **a, &mut **b]),
+            [a] => f.filtfilt_lanes([&mut **a]),
+            _ => {}
+        }
+    }
 }
 
 /// Filters and differentiates a measurement.
