@@ -83,43 +83,133 @@ impl Biquad {
         Biquad { b: [b0, 2.0 * b0, b0], a: [2.0 * (k * k - 1.0) * norm, (1.0 - k / q + k * k) * norm] }
     }
 
-    /// Runs the section over `L` equally long columns at once, forward or backward in
-    /// time. Each column sees exactly the arithmetic of a pass on its own; running
-    /// several side by side only hides the latency of the recursion.
-    fn run_lanes<const L: usize>(&self, cols: &mut [&mut [f64]; L], backward: bool) {
-        let n = cols[0].len();
-        if n == 0 || cols.iter().any(|c| c.len() != n) {
-            return;
+    /// The steady state of the section at a constant input `x0`.
+    fn rest_state(&self, x0: f64) -> (f64, f64) {
+        (x0 * (1.0 - self.b[0]), x0 * (self.b[2] - self.a[1]))
+    }
+
+    /// Samples after which the section has forgotten its state to below 1e-20: its
+    /// poles have the radius `sqrt(a2)`.
+    fn memory_samples(&self) -> usize {
+        let r = self.a[1].max(0.0).sqrt();
+        if r <= 0.0 {
+            return 1;
         }
-        let first = if backward { n - 1 } else { 0 };
-        // Start in steady state at the first value, so the edge does not ring.
-        let mut s1 = [0.0; L];
-        let mut s2 = [0.0; L];
-        for l in 0..L {
-            let x0 = cols[l][first];
-            s1[l] = x0 * (1.0 - self.b[0]);
-            s2[l] = x0 * (self.b[2] - self.a[1]);
+        if r >= 1.0 {
+            return usize::MAX;
         }
-        let mut step = |k: usize| {
-            for l in 0..L {
-                let inp = cols[l][k];
-                let out = self.b[0] * inp + s1[l];
-                s1[l] = self.b[1] * inp - self.a[0] * out + s2[l];
-                s2[l] = self.b[2] * inp - self.a[1] * out;
-                cols[l][k] = out;
-            }
-        };
-        if backward {
-            (0..n).rev().for_each(&mut step);
+        let m = (-46.0 / r.ln()).ceil();
+        if m.is_finite() && m < 1e12 {
+            m as usize
         } else {
-            (0..n).for_each(&mut step);
+            usize::MAX
         }
     }
 
-    /// Forward, then backward, over `L` columns at once.
-    fn filtfilt_lanes<const L: usize>(&self, mut cols: [&mut [f64]; L]) {
-        self.run_lanes(&mut cols, false);
-        self.run_lanes(&mut cols, true);
+    /// Runs the section forward over `L` runs of samples at once, each from its own
+    /// state (the runs may differ in length). Each run sees exactly the arithmetic of
+    /// a pass on its own; running several side by side only hides the latency of the
+    /// recursion.
+    fn run_lanes<const L: usize>(&self, lanes: &mut [&mut [f64]; L], mut state: [(f64, f64); L]) {
+        let common = lanes.iter().map(|l| l.len()).min().unwrap_or(0);
+        let b = self.b;
+        let a = self.a;
+        // Sample by sample across the lanes (the lanes are the inner loop on purpose).
+        #[allow(clippy::needless_range_loop)]
+        for k in 0..common {
+            for l in 0..L {
+                let (s1, s2) = &mut state[l];
+                let inp = lanes[l][k];
+                let out = b[0] * inp + *s1;
+                *s1 = b[1] * inp - a[0] * out + *s2;
+                *s2 = b[2] * inp - a[1] * out;
+                lanes[l][k] = out;
+            }
+        }
+        for l in 0..L {
+            let (mut s1, mut s2) = state[l];
+            for v in lanes[l][common..].iter_mut() {
+                let inp = *v;
+                let out = b[0] * inp + s1;
+                s1 = b[1] * inp - a[0] * out + s2;
+                s2 = b[2] * inp - a[1] * out;
+                *v = out;
+            }
+        }
+    }
+
+    /// The state after running over `x` from the rest state at its first value,
+    /// outputs discarded.
+    fn warm_state(&self, x: &[f64]) -> (f64, f64) {
+        let Some(&x0) = x.first() else { return (0.0, 0.0) };
+        let (mut s1, mut s2) = self.rest_state(x0);
+        for &inp in x {
+            let out = self.b[0] * inp + s1;
+            s1 = self.b[1] * inp - self.a[0] * out + s2;
+            s2 = self.b[2] * inp - self.a[1] * out;
+        }
+        (s1, s2)
+    }
+
+    /// One forward pass over each column (at most four, equally long), every column
+    /// cut into `parts` consecutive pieces that run side by side. A piece other than
+    /// the first starts from the state reached by running over the
+    /// [`Biquad::memory_samples`] samples before it: the same as the state of a
+    /// single pass to below 1e-20 of the signal, so the outputs agree with one
+    /// uninterrupted pass to the last bit or so.
+    fn forward_in_parts(&self, cols: &mut [&mut [f64]], parts: usize) {
+        let n = cols.first().map_or(0, |c| c.len());
+        let warm = self.memory_samples();
+        let parts = if n / parts.max(1) > warm.saturating_mul(2) { parts.max(1) } else { 1 };
+        let edges: Vec<usize> = (0..=parts).map(|p| p * n / parts).collect();
+        let mut states = Vec::with_capacity(cols.len() * parts);
+        for c in cols.iter() {
+            if c.len() != n || n == 0 {
+                return;
+            }
+            states.push(self.rest_state(c[0]));
+            for &e in &edges[1..parts] {
+                states.push(self.warm_state(&c[e - warm..e]));
+            }
+        }
+        let mut lanes: Vec<&mut [f64]> = Vec::with_capacity(states.len());
+        for c in cols.iter_mut() {
+            let mut rest: &mut [f64] = c;
+            for p in 0..parts {
+                let (head, tail) = rest.split_at_mut(edges[p + 1] - edges[p]);
+                lanes.push(head);
+                rest = tail;
+            }
+        }
+        macro_rules! run {
+            ($l:literal) => {{
+                let st: [(f64, f64); $l] = std::array::from_fn(|i| states[i]);
+                if let Ok(mut ls) = <[&mut [f64]; $l]>::try_from(lanes) {
+                    self.run_lanes(&mut ls, st);
+                }
+            }};
+        }
+        match states.len() {
+            1 => run!(1),
+            2 => run!(2),
+            3 => run!(3),
+            4 => run!(4),
+            _ => {}
+        }
+    }
+
+    /// Forward, then backward, over at most four equally long columns at once; fewer
+    /// columns are cut into pieces to fill four lanes.
+    fn filtfilt_lanes(&self, cols: &mut [&mut [f64]]) {
+        let parts = 4 / cols.len().clamp(1, 4);
+        self.forward_in_parts(cols, parts);
+        for c in cols.iter_mut() {
+            c.reverse();
+        }
+        self.forward_in_parts(cols, parts);
+        for c in cols.iter_mut() {
+            c.reverse();
+        }
     }
 }
 
@@ -130,18 +220,12 @@ pub fn filtfilt(x: &[f64], fc_hz: f64, dt_s: f64) -> Vec<f64> {
     y
 }
 
-/// [`filtfilt`] in place on several columns of equal length, four at a time (the
-/// same values as one by one, faster).
+/// [`filtfilt`] in place on several columns of equal length, four at a time side by
+/// side (a single column is cut into four pieces that run side by side).
 pub fn filtfilt_many(cols: &mut [&mut [f64]], fc_hz: f64, dt_s: f64) {
     let f = Biquad::butterworth(fc_hz, dt_s);
     for chunk in cols.chunks_mut(4) {
-        match chunk {
-            [a, b, c, d] => f.filtfilt_lanes([&mut **a, &mut **b, &mut **c, &mut **d]),
-            [a, b, c] => f.filtfilt_lanes([&mut **a, &mut **b, &mut **c]),
-            [a, b] => f.filtfilt_lanes([&mut **a, &mut **b]),
-            [a] => f.filtfilt_lanes([&mut **a]),
-            _ => {}
-        }
+        f.filtfilt_lanes(chunk);
     }
 }
 
@@ -230,15 +314,116 @@ fn dilate_false(slow: &[bool], reach: usize) -> Vec<bool> {
     keep
 }
 
+/// Every how many samples [`phase_pair`] takes `sin` and `cos` afresh.
+pub const PHASE_ANCHOR_SAMPLES: usize = 32;
+
+/// Largest phase step [rad] [`phase_pair`] advances by rotation; a larger step
+/// takes `sin` and `cos` afresh.
+const MAX_ROTATION_RAD: f64 = 0.25;
+
 /// `sin` and `cos` of `2 pi x / pitch` for every position.
+///
+/// The position moves little from one sample to the next, so the pair is advanced by
+/// rotating through the small phase step (its `sin` and `cos` by their Taylor series,
+/// exact to rounding below [`MAX_ROTATION_RAD`]) and taken afresh every
+/// [`PHASE_ANCHOR_SAMPLES`] samples: within a few 1e-15 of `sin` and `cos` of every
+/// sample, at a fraction of the cost. Basic arithmetic only, so every target gives the
+/// same bits.
 pub fn phase_pair(x_m: &[f64], pitch_m: f64) -> (Vec<f64>, Vec<f64>) {
     let w = std::f64::consts::TAU / pitch_m;
-    x_m.iter().map(|x| (sin(w * x), cos(w * x))).unzip()
+    let n = x_m.len();
+    let (mut sn, mut cs) = (Vec::with_capacity(n), Vec::with_capacity(n));
+    let (mut s, mut c) = (0.0, 0.0);
+    for (k, &x) in x_m.iter().enumerate() {
+        let d = if k == 0 { f64::INFINITY } else { w * (x - x_m[k - 1]) };
+        if k % PHASE_ANCHOR_SAMPLES == 0 || d.abs() > MAX_ROTATION_RAD {
+            s = sin(w * x);
+            c = cos(w * x);
+        } else {
+            let (sd, cd) = small_sin_cos(d);
+            (s, c) = (s * cd + c * sd, c * cd - s * sd);
+        }
+        sn.push(s);
+        cs.push(c);
+    }
+    (sn, cs)
+}
+
+/// `sin d` and `cos d` for `|d| <= 0.25` by their Taylor series (the first omitted
+/// terms are below 1e-17).
+#[inline]
+fn small_sin_cos(d: f64) -> (f64, f64) {
+    const S: [f64; 6] =
+        [-1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0, 1.0 / 362_880.0, -1.0 / 39_916_800.0, 1.0 / 6_227_020_800.0];
+    const C: [f64; 6] =
+        [-0.5, 1.0 / 24.0, -1.0 / 720.0, 1.0 / 40_320.0, -1.0 / 3_628_800.0, 1.0 / 479_001_600.0];
+    let d2 = d * d;
+    let ps = S[0] + d2 * (S[1] + d2 * (S[2] + d2 * (S[3] + d2 * (S[4] + d2 * S[5]))));
+    let pc = C[0] + d2 * (C[1] + d2 * (C[2] + d2 * (C[3] + d2 * (C[4] + d2 * C[5]))));
+    (d + d * d2 * ps, 1.0 + d2 * pc)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// One uninterrupted pass forward, then one backward.
+    fn filtfilt_reference(x: &[f64], fc_hz: f64, dt_s: f64) -> Vec<f64> {
+        let f = Biquad::butterworth(fc_hz, dt_s);
+        let mut y = x.to_vec();
+        for _ in 0..2 {
+            let (mut s1, mut s2) = f.rest_state(y[0]);
+            for v in y.iter_mut() {
+                let inp = *v;
+                let out = f.b[0] * inp + s1;
+                s1 = f.b[1] * inp - f.a[0] * out + s2;
+                s2 = f.b[2] * inp - f.a[1] * out;
+                *v = out;
+            }
+            y.reverse();
+        }
+        y
+    }
+
+    #[test]
+    fn filtering_in_pieces_side_by_side_matches_one_pass() {
+        let mut rng = crate::math::Rng::new(5);
+        let n = 40_001;
+        let cols: Vec<Vec<f64>> = (0..6)
+            .map(|c| (0..n).map(|k| (k as f64 * 1e-3 * (c + 1) as f64).sin() + 0.3 * rng.normal()).collect())
+            .collect();
+        for take in 1..=6 {
+            let mut out: Vec<Vec<f64>> = cols[..take].to_vec();
+            let mut refs: Vec<&mut [f64]> = out.iter_mut().map(Vec::as_mut_slice).collect();
+            filtfilt_many(&mut refs, 50.0, 2e-4);
+            for (o, c) in out.iter().zip(&cols) {
+                let r = filtfilt_reference(c, 50.0, 2e-4);
+                let worst = o.iter().zip(&r).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+                // The direct form's own rounding noise at this cut-off is about 2e-14
+                // (one pass with `s1` summed in another order differs by that much):
+                // the pieces agree with one pass to within that noise.
+                assert!(worst < 1e-13, "{take} columns: off by {worst:e}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_phase_pair_follows_sin_and_cos() {
+        // Slow and fast motion, a reversal, a jump larger than the rotation limit.
+        let mut x: Vec<f64> = (0..5000).map(|k| 0.04 * (k as f64 * 1e-3).sin()).collect();
+        x[2500] += 1e-3;
+        for pitch in [1e-3, 0.012, 0.02, 0.05] {
+            let (sn, cs) = phase_pair(&x, pitch);
+            let w = std::f64::consts::TAU / pitch;
+            for (k, xk) in x.iter().enumerate() {
+                // The phase `w x` itself carries a rounding error of its size times
+                // the machine epsilon.
+                let tol = 1e-14 + 4.0 * f64::EPSILON * (w * xk).abs();
+                assert!((sn[k] - (w * xk).sin()).abs() < tol, "sin at {k}, pitch {pitch}");
+                assert!((cs[k] - (w * xk).cos()).abs() < tol, "cos at {k}, pitch {pitch}");
+            }
+        }
+    }
 
     #[test]
     fn derivatives_of_a_sine_are_right() {
