@@ -91,9 +91,12 @@ fn stribeck_is_found_with_its_level_and_velocity() {
 fn presliding_is_found_with_its_stiffness() {
     let p = solve("springy-start", "presliding");
     within("coulomb_v", p["coulomb_v"], 0.1, 0.10);
-    // Known gap (issue 4): the bristle damping sigma1 of the truth is not in the
-    // candidate yet, which biases sigma0 high by about 11 %; held to 15 % here.
-    within("sigma0_v_per_m", p["sigma0_v_per_m"], 5000.0, 0.15);
+    // The candidate carries the LuGre bristle damping sigma1(v) dz/dt (with the
+    // paper's vd); without it the damping force, which adds to the spring force while
+    // the bristles deflect, made them look about 11 % stiffer. sigma0 comes out
+    // about 5120 (+2.5 %). sigma1 itself (truth 50) is only loosely determined.
+    within("sigma0_v_per_m", p["sigma0_v_per_m"], 5000.0, 0.10);
+    assert!(p["sigma1_v_s_per_m"] > 0.0, "sigma1 {}", p["sigma1_v_s_per_m"]);
 }
 
 #[test]

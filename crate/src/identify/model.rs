@@ -126,15 +126,45 @@ pub fn input_delayed_at(s: &Signals, delay_s: f64, idx: &[usize]) -> Vec<f64> {
     delayed_at(&s.u_v, 0.5 * s.dt_s + delay_s, s.dt_s, idx)
 }
 
-/// The filtered bristle column of presliding with `k_per_m`: it replaces the base
-/// model's Coulomb column.
-pub fn presliding_column(s: &Signals, k_per_m: f64) -> Vec<f64> {
-    s.filter(&bristle_path(&s.x_m, k_per_m))
+/// Velocity scale of the presliding candidate's bristle damping, `sigma1(v) = sigma1
+/// exp(-(v/vd)^2)` [m/s]: the paper's identified value (the same as its `vs`), as in
+/// [`crate::plant::LuGre::paper`]. The excitation does not pin it down on its own (the
+/// held-out residual of a mystery rig stays within its noise for vd from 1.5 to
+/// 3 mm/s), so it is fixed rather than searched.
+pub const PRESLIDING_DAMPING_VD_MPS: f64 = 0.0022;
+
+/// The presliding columns with `k_per_m`, unfiltered: the normalised bristle
+/// deflection `zeta` (it replaces the base model's Coulomb column, coefficient `Fc`)
+/// and the bristle rate of the LuGre damping term `sigma1(v) dz/dt`, which is
+/// `(v - |v| zeta) exp(-(v/vd)^2)` with `vd` = [`PRESLIDING_DAMPING_VD_MPS`]
+/// (coefficient `sigma1`). Without the damping the bristles look stiffer than they
+/// are: the damping force adds to the spring force while the bristles are still
+/// deflecting.
+pub fn presliding_columns_raw(s: &Signals, k_per_m: f64) -> [Vec<f64>; 2] {
+    let zeta = bristle_path(&s.x_m, k_per_m);
+    let inv_vd = 1.0 / PRESLIDING_DAMPING_VD_MPS;
+    let rate = s
+        .v_mps
+        .iter()
+        .zip(&zeta)
+        .map(|(v, z)| {
+            let r = v * inv_vd;
+            (v - v.abs() * z) * exp_neg(r * r)
+        })
+        .collect();
+    [zeta, rate]
+}
+
+/// [`presliding_columns_raw`] through the identification filter.
+pub fn presliding_columns(s: &Signals, k_per_m: f64) -> [Vec<f64>; 2] {
+    let [mut zeta, mut rate] = presliding_columns_raw(s, k_per_m);
+    s.filter_in_place(&mut [zeta.as_mut_slice(), rate.as_mut_slice()]);
+    [zeta, rate]
 }
 
 /// Appends the columns (and their parameter names) that effect `e` adds to the base
 /// model; none for `presliding` (it replaces the Coulomb column, see
-/// [`presliding_column`]) and `delay` (it shifts the output, see [`input_delayed`]).
+/// [`presliding_columns`]) and `delay` (it shifts the output, see [`input_delayed`]).
 ///
 /// # Errors
 /// An unknown effect or a missing nonlinear parameter.
@@ -240,18 +270,28 @@ pub struct Design {
 pub fn design(s: &Signals, effects: &[ModelEffect]) -> Result<Design> {
     let mut names = vec!["mass_v_s2_per_m".to_string(), "viscous_v_s_per_m".to_string()];
     let mut cols = vec![s.a_mps2.clone(), s.v_mps.clone()];
-    let presliding = effects.iter().find(|e| e.effect == "presliding");
+    let presliding = effects.iter().position(|e| e.effect == "presliding");
+    let mut damping = None;
     match presliding {
-        Some(e) => cols.push(presliding_column(s, e.get("k_per_m")?)),
+        Some(i) => {
+            let [bristle, damp] = presliding_columns(s, effects[i].get("k_per_m")?);
+            cols.push(bristle);
+            damping = Some(damp);
+        }
         None => cols.push(s.coulomb.clone()),
     }
     names.push("coulomb_v".into());
     // The input is held over each sample (zero-order hold), so on average it acts half
     // a sample late; the base model includes that, a `delay` effect adds to it.
     let mut y = input_delayed(s, 0.0);
-    for e in effects {
+    for (i, e) in effects.iter().enumerate() {
         match e.effect.as_str() {
-            "presliding" => {}
+            "presliding" => {
+                if let (Some(col), true) = (damping.take(), presliding == Some(i)) {
+                    names.push("sigma1_v_s_per_m".into());
+                    cols.push(col);
+                }
+            }
             "delay" => y = input_delayed(s, e.get("delay_s")?),
             _ => effect_columns(s, e, &mut names, &mut cols)?,
         }
@@ -324,5 +364,37 @@ fn derived_params(p: &mut BTreeMap<String, f64>, effects: &[ModelEffect]) {
             }
             _ => {}
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::plant::{BristleDamping, LuGre};
+
+    #[test]
+    fn the_presliding_damping_velocity_is_the_papers() {
+        let BristleDamping::VelocityDependent { vd_mps } = LuGre::paper().damping else {
+            panic!("the paper's damping depends on velocity")
+        };
+        assert_eq!(vd_mps, PRESLIDING_DAMPING_VD_MPS);
+    }
+
+    #[test]
+    fn the_bristle_rate_is_the_lugre_deflection_rate() {
+        // dz/dt = v - sigma0 |v| z / g = v - |v| zeta; zero once fully deflected.
+        let s = crate::identify::signals::prepare(
+            &(0..4000).map(|k| k as f64 * 2e-4).collect::<Vec<_>>(),
+            &[0.0; 4000],
+            &(0..4000).map(|k| 1e-6 * k as f64).collect::<Vec<_>>(),
+            50.0,
+        )
+        .expect("prepares");
+        let [zeta, rate] = presliding_columns_raw(&s, 5e4);
+        let last = s.len() - 1;
+        assert!((zeta[last] - 1.0).abs() < 1e-12 && rate[last].abs() < 1e-12);
+        let v = s.v_mps[10];
+        let r = v / PRESLIDING_DAMPING_VD_MPS;
+        assert!((rate[10] - (v - v.abs() * zeta[10]) * (-r * r).exp()).abs() < 1e-15);
     }
 }

@@ -46,14 +46,17 @@ impl<'a> Objective<'a> {
         let d = design(s, base).ok()?;
         let pb = d.cols.len();
         let (fixed, order): (Vec<&[f64]>, Vec<lsq::Slot>) = match effect {
-            // The bristle column takes the Coulomb column's place (index 2).
+            // The bristle column takes the Coulomb column's place (index 2), the
+            // damping column comes last.
             "presliding" => {
                 let fixed = d.cols.iter().enumerate().filter(|(i, _)| *i != 2).map(|(_, c)| c.as_slice());
-                let order = (0..pb).map(|i| match i {
-                    2 => Trial(0),
-                    i if i < 2 => Fixed(i),
-                    i => Fixed(i - 1),
-                });
+                let order = (0..pb)
+                    .map(|i| match i {
+                        2 => Trial(0),
+                        i if i < 2 => Fixed(i),
+                        i => Fixed(i - 1),
+                    })
+                    .chain([Trial(1)]);
                 (fixed.collect(), order.collect())
             }
             "delay" => (d.cols.iter().map(Vec::as_slice).collect(), (0..pb).map(Fixed).collect()),
@@ -112,8 +115,8 @@ impl<'a> Objective<'a> {
         let value = |name: &str| cand.nonlinear.get(name).copied();
         let y = match cand.effect.as_str() {
             "presliding" => {
-                cols.push(model::bristle_path(&s.x_m, value("k_per_m")?));
-                filtered.push(true);
+                cols.extend(model::presliding_columns_raw(s, value("k_per_m")?));
+                filtered.extend([true, true]);
                 None
             }
             "delay" => {
@@ -361,8 +364,11 @@ mod tests {
             .collect();
         let obj = Objective::new(&s, &[], "stribeck");
         let batch = obj.eval_many(&cands);
+        // One column alone is filtered in pieces, four side by side as a whole: the
+        // two agree to within the filter's rounding noise.
         for (c, b) in cands.iter().zip(&batch) {
-            assert_eq!(b.to_bits(), objective_full(&s, &[], c).to_bits(), "{c:?}");
+            let full = objective_full(&s, &[], c);
+            assert!((b - full).abs() <= 1e-10 * full, "{c:?}: {b} vs {full}");
         }
     }
 }
