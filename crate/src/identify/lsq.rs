@@ -236,6 +236,8 @@ pub struct FixedGram {
     strided: Vec<usize>,
     /// Positions into `strided` of the kept samples.
     kept: Vec<usize>,
+    /// The kept strided samples' indices.
+    samples: Vec<usize>,
     /// Scaled fixed columns at the kept strided samples.
     fixed: Vec<Vec<f64>>,
     /// Upper triangle of the fixed columns' cross sums, `fixed.len()` squared, row-major.
@@ -294,12 +296,13 @@ impl FixedGram {
                 yty += y[r] * y[r];
             }
         }
-        Some(FixedGram { strided, kept, fixed: cols, ff, y: yk, fy, yty })
+        let samples = kept.iter().map(|i| strided[*i]).collect();
+        Some(FixedGram { strided, kept, samples, fixed: cols, ff, y: yk, fy, yty })
     }
 
     /// The sample indices the sums run over (every `stride`-th kept sample), in order.
     pub fn samples(&self) -> impl Iterator<Item = usize> + '_ {
-        self.kept.iter().map(|i| self.strided[*i])
+        self.samples.iter().copied()
     }
 
     /// In-sample RMS residual of the fit on the columns in `order` (fixed ones and
@@ -359,10 +362,27 @@ impl FixedGram {
         } else {
             t_cols.iter().map(|c| c.iter().position(|v| *v != 0.0).unwrap_or(m)).min().unwrap_or(0)
         };
-        let mut acc = vec![0.0; targets.len()];
-        for r in start..m {
-            for (a, (x, z)) in acc.iter_mut().zip(&operands) {
-                *a += x[r] * z[r];
+        let mut acc = vec![0.0; operands.len()];
+        // Four sums side by side (each still sample by sample in order).
+        for (chunk, out) in operands.chunks(4).zip(acc.chunks_mut(4)) {
+            match chunk {
+                [a, b, c, d] => {
+                    let (a0, a1, b0, b1) = (&a.0[start..m], &a.1[start..m], &b.0[start..m], &b.1[start..m]);
+                    let (c0, c1, d0, d1) = (&c.0[start..m], &c.1[start..m], &d.0[start..m], &d.1[start..m]);
+                    let mut s = [0.0; 4];
+                    for r in 0..m - start {
+                        s[0] += a0[r] * a1[r];
+                        s[1] += b0[r] * b1[r];
+                        s[2] += c0[r] * c1[r];
+                        s[3] += d0[r] * d1[r];
+                    }
+                    out.copy_from_slice(&s);
+                }
+                rest => {
+                    for ((x, z), o) in rest.iter().zip(out.iter_mut()) {
+                        *o = x[start..m].iter().zip(&z[start..m]).fold(0.0, |acc, (p, q)| acc + p * q);
+                    }
+                }
             }
         }
         let pf = self.fixed.len();

@@ -116,14 +116,18 @@ impl Biquad {
         let a = self.a;
         // Sample by sample across the lanes (the lanes are the inner loop on purpose).
         #[allow(clippy::needless_range_loop)]
-        for k in 0..common {
-            for l in 0..L {
-                let (s1, s2) = &mut state[l];
-                let inp = lanes[l][k];
-                let out = b[0] * inp + *s1;
-                *s1 = b[1] * inp - a[0] * out + *s2;
-                *s2 = b[2] * inp - a[1] * out;
-                lanes[l][k] = out;
+        {
+            // Each lane cut to the common length, so the index stays in bounds.
+            let ls: [&mut [f64]; L] = lanes.each_mut().map(|x| &mut x[..common]);
+            for k in 0..common {
+                for l in 0..L {
+                    let (s1, s2) = &mut state[l];
+                    let inp = ls[l][k];
+                    let out = b[0] * inp + *s1;
+                    *s1 = b[1] * inp - a[0] * out + *s2;
+                    *s2 = b[2] * inp - a[1] * out;
+                    ls[l][k] = out;
+                }
             }
         }
         for l in 0..L {
