@@ -58,41 +58,65 @@ fn block_sums(
     scale: &[f64],
 ) -> Sums {
     let p = cols.len();
-    // Flat upper triangle in the hot loop; copied into the matrix once at the end.
-    let mut acc = vec![0.0; p * p];
-    let mut xty = vec![0.0; p];
-    let mut row = vec![0.0; p];
-    let (mut yty, mut n) = (0.0, 0);
-    for k in ranges.iter().flat_map(|r| r.clone()) {
-        if keep.is_some_and(|m| !m[k]) {
-            continue;
+    // The kept samples, every column scaled and gathered once; then each sum runs over
+    // them sample by sample in order, four sums side by side.
+    let idx: Vec<usize> =
+        ranges.iter().flat_map(|r| r.clone()).filter(|k| !keep.is_some_and(|m| !m[*k])).collect();
+    let rows: Vec<Vec<f64>> =
+        cols.iter().zip(scale).map(|(c, sc)| idx.iter().map(|k| c[*k] * sc).collect()).collect();
+    let yk: Vec<f64> = idx.iter().map(|k| y[*k]).collect();
+    let mut operands: Vec<(&[f64], &[f64])> = Vec::with_capacity(p * (p + 3) / 2 + 1);
+    for i in 0..p {
+        for j in i..p {
+            operands.push((&rows[i], &rows[j]));
         }
-        for (r, (c, sc)) in row.iter_mut().zip(cols.iter().zip(scale)) {
-            *r = c[k] * sc;
+        operands.push((&rows[i], &yk));
+    }
+    operands.push((&yk, &yk));
+    let acc = dot_many(&operands, 0);
+    let mut s = Sums::zeros(p);
+    let mut it = acc.iter();
+    for i in 0..p {
+        for j in i..p {
+            let v = it.next().copied().unwrap_or(0.0);
+            s.xtx[(i, j)] = v;
+            s.xtx[(j, i)] = v;
         }
-        let yk = y[k];
-        for i in 0..p {
-            let ri = row[i];
-            xty[i] += ri * yk;
-            let line = &mut acc[i * p..(i + 1) * p];
-            for (a, rj) in line[i..].iter_mut().zip(&row[i..]) {
-                *a += ri * rj;
+        s.xty[i] = it.next().copied().unwrap_or(0.0);
+    }
+    s.yty = it.next().copied().unwrap_or(0.0);
+    s.n = idx.len();
+    s
+}
+
+/// `sum_r x[r] z[r]` over `r` from `start` for every pair of equally long slices, each
+/// sum accumulated in order of `r`, four side by side.
+fn dot_many(operands: &[(&[f64], &[f64])], start: usize) -> Vec<f64> {
+    let mut acc = vec![0.0; operands.len()];
+    for (chunk, out) in operands.chunks(4).zip(acc.chunks_mut(4)) {
+        let m = chunk.iter().map(|(x, z)| x.len().min(z.len())).min().unwrap_or(0);
+        let start = start.min(m);
+        match chunk {
+            [a, b, c, d] => {
+                let (a0, a1, b0, b1) = (&a.0[start..m], &a.1[start..m], &b.0[start..m], &b.1[start..m]);
+                let (c0, c1, d0, d1) = (&c.0[start..m], &c.1[start..m], &d.0[start..m], &d.1[start..m]);
+                let mut s = [0.0; 4];
+                for r in 0..m - start {
+                    s[0] += a0[r] * a1[r];
+                    s[1] += b0[r] * b1[r];
+                    s[2] += c0[r] * c1[r];
+                    s[3] += d0[r] * d1[r];
+                }
+                out.copy_from_slice(&s);
+            }
+            rest => {
+                for ((x, z), o) in rest.iter().zip(out.iter_mut()) {
+                    *o = x[start..m].iter().zip(&z[start..m]).fold(0.0, |acc, (p, q)| acc + p * q);
+                }
             }
         }
-        yty += yk * yk;
-        n += 1;
     }
-    let mut s = Sums::zeros(p);
-    for i in 0..p {
-        s.xty[i] = xty[i];
-        for j in i..p {
-            s.xtx[(i, j)] = acc[i * p + j];
-            s.xtx[(j, i)] = acc[i * p + j];
-        }
-    }
-    s.yty = yty;
-    s.n = n;
-    s
+    acc
 }
 
 fn solve(s: &Sums) -> Option<DVector<f64>> {
@@ -362,29 +386,7 @@ impl FixedGram {
         } else {
             t_cols.iter().map(|c| c.iter().position(|v| *v != 0.0).unwrap_or(m)).min().unwrap_or(0)
         };
-        let mut acc = vec![0.0; operands.len()];
-        // Four sums side by side (each still sample by sample in order).
-        for (chunk, out) in operands.chunks(4).zip(acc.chunks_mut(4)) {
-            match chunk {
-                [a, b, c, d] => {
-                    let (a0, a1, b0, b1) = (&a.0[start..m], &a.1[start..m], &b.0[start..m], &b.1[start..m]);
-                    let (c0, c1, d0, d1) = (&c.0[start..m], &c.1[start..m], &d.0[start..m], &d.1[start..m]);
-                    let mut s = [0.0; 4];
-                    for r in 0..m - start {
-                        s[0] += a0[r] * a1[r];
-                        s[1] += b0[r] * b1[r];
-                        s[2] += c0[r] * c1[r];
-                        s[3] += d0[r] * d1[r];
-                    }
-                    out.copy_from_slice(&s);
-                }
-                rest => {
-                    for ((x, z), o) in rest.iter().zip(out.iter_mut()) {
-                        *o = x[start..m].iter().zip(&z[start..m]).fold(0.0, |acc, (p, q)| acc + p * q);
-                    }
-                }
-            }
-        }
+        let acc = dot_many(&operands, start);
         let pf = self.fixed.len();
         let mut sums = Sums::zeros(p);
         for a in 0..p {
