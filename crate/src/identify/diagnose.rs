@@ -4,8 +4,8 @@
 
 use serde::Serialize;
 
-use super::model::{fit, FitReport, ModelEffect, CATALOGUE};
-use super::search::candidate;
+use super::model::{fit, fit_with, FitReport, ModelEffect, CATALOGUE};
+use super::search::candidate_given;
 use super::signals::Signals;
 use crate::error::Result;
 
@@ -142,7 +142,7 @@ pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diag
         if model.iter().any(|e| e.effect == effect) {
             continue;
         }
-        let Some(c) = candidate(s, model, effect)? else {
+        let Some(c) = candidate_given(s, model, effect, Some(&base.residual))? else {
             untested.push(format!(
                 "{effect}: fewer than 3 periods fit in the travelled range, or no room in the data"
             ));
@@ -150,7 +150,8 @@ pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diag
         };
         let mut effects = model.to_vec();
         effects.push(c);
-        let Ok(f) = fit(s, &effects, folds) else {
+        // (The candidate's own residual is not needed: only its held-out scores.)
+        let Ok(f) = fit_with(s, &effects, folds, false) else {
             untested
                 .push(format!("{effect}: its regressor is indistinguishable from the model's on this data"));
             continue;

@@ -304,11 +304,21 @@ pub fn design(s: &Signals, effects: &[ModelEffect]) -> Result<Design> {
 /// # Errors
 /// As [`design`], or a singular system.
 pub fn fit(s: &Signals, effects: &[ModelEffect], folds: usize) -> Result<FitReport> {
+    fit_with(s, effects, folds, true)
+}
+
+/// As [`fit`]; without the per-sample residual (left empty) unless `residual`.
+pub(crate) fn fit_with(
+    s: &Signals,
+    effects: &[ModelEffect],
+    folds: usize,
+    residual: bool,
+) -> Result<FitReport> {
     let d = design(s, effects)?;
     let refs: Vec<&[f64]> = d.cols.iter().map(Vec::as_slice).collect();
     let keep = &s.moving;
     let f: LinearFit = lsq::fit_masked(&refs, &d.y, Some(keep), folds)?;
-    let residual = lsq::residual(&refs, &f.coef, &d.y);
+    let residual = if residual { lsq::residual(&refs, &f.coef, &d.y) } else { Vec::new() };
     let kept = || d.y.iter().zip(keep).filter(|(_, k)| **k).map(|(u, _)| *u);
     let count = kept().count().max(1) as f64;
     let mean = kept().sum::<f64>() / count;

@@ -263,6 +263,20 @@ fn position_peak(x: &[f64], r: &[f64], w: Option<&[f64]>, k_lo: f64, k_hi: f64, 
 /// # Errors
 /// When the base model cannot be fitted.
 pub fn candidate(s: &Signals, base: &[ModelEffect], effect: &str) -> Result<Option<ModelEffect>> {
+    candidate_given(s, base, effect, None)
+}
+
+/// As [`candidate`], given the base model's residual when it is at hand (the
+/// position-periodic candidates start from its spectrum).
+///
+/// # Errors
+/// As [`candidate`].
+pub(crate) fn candidate_given(
+    s: &Signals,
+    base: &[ModelEffect],
+    effect: &str,
+    base_residual: Option<&[f64]>,
+) -> Result<Option<ModelEffect>> {
     Ok(match effect {
         "offset" | "asymmetry" => Some(ModelEffect::new(effect, "", 0.0)),
         "stribeck" => one(s, base, effect, "vs_mps", true, &log_grid(2e-4, 5e-2, 14)),
@@ -286,9 +300,16 @@ pub fn candidate(s: &Signals, base: &[ModelEffect], effect: &str) -> Result<Opti
             if p_max <= p_min {
                 return Ok(None);
             }
-            let fit = super::model::fit(s, base, 2)?;
+            let fitted;
+            let residual = match base_residual {
+                Some(r) if r.len() == s.len() => r,
+                _ => {
+                    fitted = super::model::fit(s, base, 2)?;
+                    fitted.residual.as_slice()
+                }
+            };
             let w = (effect == "ripple").then_some(s.u_raw_v.as_slice());
-            let Some(k) = position_peak(&s.x_m, &fit.residual, w, 1.0 / p_max, 1.0 / p_min, range) else {
+            let Some(k) = position_peak(&s.x_m, residual, w, 1.0 / p_max, 1.0 / p_min, range) else {
                 return Ok(None);
             };
             let step = 0.2 / range;
