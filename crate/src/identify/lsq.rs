@@ -329,21 +329,34 @@ impl FixedGram {
         self.samples.iter().copied()
     }
 
+    /// Every `stride`-th sample's index, kept or not, in order.
+    pub fn strided_samples(&self) -> &[usize] {
+        &self.strided
+    }
+
     /// In-sample RMS residual of the fit on the columns in `order` (fixed ones and
-    /// `trial` ones, full length), of the fixed output or of `trial_y` (given at
+    /// `trial` ones, full length or given at [`FixedGram::strided_samples`] only),
+    /// of the fixed output or of `trial_y` (given at
     /// [`FixedGram::samples`]) when given: what [`rms_only`] returns for the same
     /// columns in the same order.
     pub fn rms_with(&self, order: &[Slot], trial: &[&[f64]], trial_y: Option<&[f64]>) -> f64 {
         let n = self.strided.last().map_or(0, |k| k + 1);
         let m = self.kept.len();
-        if trial.iter().any(|c| c.len() < n) || trial_y.is_some_and(|y| y.len() != m) {
+        let ns = self.strided.len();
+        if trial.iter().any(|c| c.len() < n && c.len() != ns) || trial_y.is_some_and(|y| y.len() != m) {
             return f64::INFINITY;
         }
         let t_cols: Vec<Vec<f64>> = trial
             .iter()
             .map(|c| {
-                let sc = column_scale(self.strided.iter().map(|k| c[*k]));
-                self.samples().map(|k| c[k] * sc).collect()
+                if c.len() == ns {
+                    // Given at the strided samples only.
+                    let sc = column_scale(c.iter().copied());
+                    self.kept.iter().map(|i| c[*i] * sc).collect()
+                } else {
+                    let sc = column_scale(self.strided.iter().map(|k| c[*k]));
+                    self.samples().map(|k| c[k] * sc).collect()
+                }
             })
             .collect();
         let Some(y) = trial_y.or(self.y.as_deref()) else { return f64::INFINITY };

@@ -119,6 +119,15 @@ impl<'a> Objective<'a> {
                 filtered.extend([true, true]);
                 None
             }
+            // Not filtered: needed at the strided samples only.
+            "payload" => {
+                let t0 = value("time_s")?;
+                let col =
+                    gram.strided_samples().iter().map(|&k| if s.t_s[k] >= t0 { s.a_mps2[k] } else { 0.0 });
+                cols.push(col.collect());
+                filtered.push(false);
+                None
+            }
             "delay" => {
                 let idx: Vec<usize> = gram.samples().collect();
                 Some(model::input_delayed_at(s, value("delay_s")?, &idx))
