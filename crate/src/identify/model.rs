@@ -84,7 +84,11 @@ pub fn bristle_path(x_m: &[f64], k_per_m: f64) -> Vec<f64> {
         prev = x;
         if dx != 0.0 {
             let s = if dx > 0.0 { 1.0 } else { -1.0 };
-            z = s + (z - s) * exp_neg(k_per_m * dx.abs());
+            // Once the bristles are fully deflected the update gives `s` again
+            // exactly: skip the exponential there (most of a run).
+            if z != s {
+                z = s + (z - s) * exp_neg(k_per_m * dx.abs());
+            }
         }
         out.push(z);
     }
@@ -93,16 +97,160 @@ pub fn bristle_path(x_m: &[f64], k_per_m: f64) -> Vec<f64> {
 
 /// Shifts `y` later by `delay_s` (linear interpolation; the start is held).
 fn delayed(y: &[f64], delay_s: f64, dt_s: f64) -> Vec<f64> {
+    let idx: Vec<usize> = (0..y.len()).collect();
+    delayed_at(y, delay_s, dt_s, &idx)
+}
+
+/// [`delayed`] at the samples `idx` only.
+fn delayed_at(y: &[f64], delay_s: f64, dt_s: f64, idx: &[usize]) -> Vec<f64> {
     let d = delay_s / dt_s;
     let whole = d.floor() as usize;
     let frac = d - whole as f64;
-    (0..y.len())
-        .map(|k| {
+    idx.iter()
+        .map(|&k| {
             let i = k.saturating_sub(whole);
             let j = i.saturating_sub(1);
             (1.0 - frac) * y[i] + frac * y[j]
         })
         .collect()
+}
+
+/// The output regressed on: the filtered input, delayed by half a sample (the
+/// zero-order hold) plus `delay_s`.
+pub fn input_delayed(s: &Signals, delay_s: f64) -> Vec<f64> {
+    delayed(&s.u_v, 0.5 * s.dt_s + delay_s, s.dt_s)
+}
+
+/// [`input_delayed`] at the samples `idx` only (each below [`Signals::len`]).
+pub fn input_delayed_at(s: &Signals, delay_s: f64, idx: &[usize]) -> Vec<f64> {
+    delayed_at(&s.u_v, 0.5 * s.dt_s + delay_s, s.dt_s, idx)
+}
+
+/// Velocity scale of the presliding candidate's bristle damping, `sigma1(v) = sigma1
+/// exp(-(v/vd)^2)` [m/s]: the paper's identified value (the same as its `vs`), as in
+/// [`crate::plant::LuGre::paper`]. The excitation does not pin it down on its own (the
+/// held-out residual of a mystery rig stays within its noise for vd from 1.5 to
+/// 3 mm/s), so it is fixed rather than searched.
+pub const PRESLIDING_DAMPING_VD_MPS: f64 = 0.0022;
+
+/// The presliding columns with `k_per_m`, unfiltered: the normalised bristle
+/// deflection `zeta` (it replaces the base model's Coulomb column, coefficient `Fc`)
+/// and the bristle rate of the LuGre damping term `sigma1(v) dz/dt`, which is
+/// `(v - |v| zeta) exp(-(v/vd)^2)` with `vd` = [`PRESLIDING_DAMPING_VD_MPS`]
+/// (coefficient `sigma1`). Without the damping the bristles look stiffer than they
+/// are: the damping force adds to the spring force while the bristles are still
+/// deflecting.
+pub fn presliding_columns_raw(s: &Signals, k_per_m: f64) -> [Vec<f64>; 2] {
+    let zeta = bristle_path(&s.x_m, k_per_m);
+    let inv_vd = 1.0 / PRESLIDING_DAMPING_VD_MPS;
+    let rate = s
+        .v_mps
+        .iter()
+        .zip(&zeta)
+        .map(|(v, z)| {
+            let r = v * inv_vd;
+            (v - v.abs() * z) * exp_neg(r * r)
+        })
+        .collect();
+    [zeta, rate]
+}
+
+/// [`presliding_columns_raw`] through the identification filter.
+pub fn presliding_columns(s: &Signals, k_per_m: f64) -> [Vec<f64>; 2] {
+    let [mut zeta, mut rate] = presliding_columns_raw(s, k_per_m);
+    s.filter_in_place(&mut [zeta.as_mut_slice(), rate.as_mut_slice()]);
+    [zeta, rate]
+}
+
+/// Appends the columns (and their parameter names) that effect `e` adds to the base
+/// model; none for `presliding` (it replaces the Coulomb column, see
+/// [`presliding_columns`]) and `delay` (it shifts the output, see [`input_delayed`]).
+///
+/// # Errors
+/// An unknown effect or a missing nonlinear parameter.
+pub fn effect_columns(
+    s: &Signals,
+    e: &ModelEffect,
+    names: &mut Vec<String>,
+    cols: &mut Vec<Vec<f64>>,
+) -> Result<()> {
+    let from = cols.len();
+    if effect_columns_raw(s, e, names, cols)? {
+        let mut refs: Vec<&mut [f64]> = cols[from..].iter_mut().map(Vec::as_mut_slice).collect();
+        s.filter_in_place(&mut refs);
+    }
+    Ok(())
+}
+
+/// As [`effect_columns`], before the identification filter: returns whether the
+/// appended columns still need it ([`Signals::filter_in_place`]).
+///
+/// # Errors
+/// As [`effect_columns`].
+pub fn effect_columns_raw(
+    s: &Signals,
+    e: &ModelEffect,
+    names: &mut Vec<String>,
+    cols: &mut Vec<Vec<f64>>,
+) -> Result<bool> {
+    let sf = &s.sign;
+    Ok(match e.effect.as_str() {
+        "presliding" | "delay" => false,
+        "offset" => {
+            names.push("offset_v".into());
+            cols.push(vec![1.0; s.len()]);
+            false
+        }
+        "asymmetry" => {
+            names.push("delta_v".into());
+            cols.push(sf.iter().map(|v| v.abs()).collect());
+            true
+        }
+        "stribeck" => {
+            let vs = e.get("vs_mps")?;
+            names.push("alpha1_v".into());
+            cols.push(
+                s.v_mps.iter().zip(sf).map(|(v, g)| StribeckForm::Exponential.decay(*v, vs) * g).collect(),
+            );
+            true
+        }
+        "cogging" => {
+            let (sn, cs) = phase_pair(&s.x_m, e.get("pitch_m")?);
+            names.push("cogging_sin_v".into());
+            cols.push(sn);
+            names.push("cogging_cos_v".into());
+            cols.push(cs);
+            true
+        }
+        "ripple" => {
+            let (mut sn, mut cs) = phase_pair(&s.x_m, e.get("pitch_m")?);
+            for ((u, a), b) in s.u_raw_v.iter().zip(&mut sn).zip(&mut cs) {
+                *a *= u;
+                *b *= u;
+            }
+            names.push("ripple_sin".into());
+            cols.push(sn);
+            names.push("ripple_cos".into());
+            cols.push(cs);
+            true
+        }
+        "payload" => {
+            let t0 = e.get("time_s")?;
+            names.push("payload_mass_v_s2_per_m".into());
+            cols.push(s.t_s.iter().zip(&s.a_mps2).map(|(t, a)| if *t >= t0 { *a } else { 0.0 }).collect());
+            false
+        }
+        other => return Err(Error::unknown("effect", other, CATALOGUE)),
+    })
+}
+
+/// How many columns `effect` adds to the base model ([`effect_columns`]).
+pub fn added_columns(effect: &str) -> usize {
+    match effect {
+        "cogging" | "ripple" => 2,
+        "presliding" | "delay" => 0,
+        _ => 1,
+    }
 }
 
 /// Regressor columns of a model, their parameter names, and the fitted output.
@@ -120,65 +268,32 @@ pub struct Design {
 /// # Errors
 /// An unknown effect or a missing nonlinear parameter.
 pub fn design(s: &Signals, effects: &[ModelEffect]) -> Result<Design> {
-    let sf = &s.sign;
     let mut names = vec!["mass_v_s2_per_m".to_string(), "viscous_v_s_per_m".to_string()];
     let mut cols = vec![s.a_mps2.clone(), s.v_mps.clone()];
-    let presliding = effects.iter().find(|e| e.effect == "presliding");
+    let presliding = effects.iter().position(|e| e.effect == "presliding");
+    let mut damping = None;
     match presliding {
-        Some(e) => cols.push(s.filter(&bristle_path(&s.x_m, e.get("k_per_m")?))),
+        Some(i) => {
+            let [bristle, damp] = presliding_columns(s, effects[i].get("k_per_m")?);
+            cols.push(bristle);
+            damping = Some(damp);
+        }
         None => cols.push(s.coulomb.clone()),
     }
     names.push("coulomb_v".into());
     // The input is held over each sample (zero-order hold), so on average it acts half
     // a sample late; the base model includes that, a `delay` effect adds to it.
-    let mut y = delayed(&s.u_v, 0.5 * s.dt_s, s.dt_s);
-    for e in effects {
+    let mut y = input_delayed(s, 0.0);
+    for (i, e) in effects.iter().enumerate() {
         match e.effect.as_str() {
-            "presliding" => {}
-            "offset" => {
-                names.push("offset_v".into());
-                cols.push(vec![1.0; s.len()]);
+            "presliding" => {
+                if let (Some(col), true) = (damping.take(), presliding == Some(i)) {
+                    names.push("sigma1_v_s_per_m".into());
+                    cols.push(col);
+                }
             }
-            "asymmetry" => {
-                names.push("delta_v".into());
-                cols.push(s.filter(&sf.iter().map(|v| v.abs()).collect::<Vec<_>>()));
-            }
-            "stribeck" => {
-                let vs = e.get("vs_mps")?;
-                names.push("alpha1_v".into());
-                let col: Vec<f64> = s
-                    .v_mps
-                    .iter()
-                    .zip(sf)
-                    .map(|(v, g)| StribeckForm::Exponential.decay(*v, vs) * g)
-                    .collect();
-                cols.push(s.filter(&col));
-            }
-            "cogging" => {
-                let (sn, cs) = phase_pair(&s.x_m, e.get("pitch_m")?);
-                names.push("cogging_sin_v".into());
-                cols.push(s.filter(&sn));
-                names.push("cogging_cos_v".into());
-                cols.push(s.filter(&cs));
-            }
-            "ripple" => {
-                let (sn, cs) = phase_pair(&s.x_m, e.get("pitch_m")?);
-                let us: Vec<f64> = s.u_raw_v.iter().zip(&sn).map(|(u, v)| u * v).collect();
-                let uc: Vec<f64> = s.u_raw_v.iter().zip(&cs).map(|(u, v)| u * v).collect();
-                names.push("ripple_sin".into());
-                cols.push(s.filter(&us));
-                names.push("ripple_cos".into());
-                cols.push(s.filter(&uc));
-            }
-            "payload" => {
-                let t0 = e.get("time_s")?;
-                names.push("payload_mass_v_s2_per_m".into());
-                cols.push(
-                    s.t_s.iter().zip(&s.a_mps2).map(|(t, a)| if *t >= t0 { *a } else { 0.0 }).collect(),
-                );
-            }
-            "delay" => y = delayed(&s.u_v, 0.5 * s.dt_s + e.get("delay_s")?, s.dt_s),
-            other => return Err(Error::unknown("effect", other, CATALOGUE)),
+            "delay" => y = input_delayed(s, e.get("delay_s")?),
+            _ => effect_columns(s, e, &mut names, &mut cols)?,
         }
     }
     Ok(Design { names, cols, y })
@@ -189,11 +304,21 @@ pub fn design(s: &Signals, effects: &[ModelEffect]) -> Result<Design> {
 /// # Errors
 /// As [`design`], or a singular system.
 pub fn fit(s: &Signals, effects: &[ModelEffect], folds: usize) -> Result<FitReport> {
+    fit_with(s, effects, folds, true)
+}
+
+/// As [`fit`]; without the per-sample residual (left empty) unless `residual`.
+pub(crate) fn fit_with(
+    s: &Signals,
+    effects: &[ModelEffect],
+    folds: usize,
+    residual: bool,
+) -> Result<FitReport> {
     let d = design(s, effects)?;
     let refs: Vec<&[f64]> = d.cols.iter().map(Vec::as_slice).collect();
     let keep = &s.moving;
     let f: LinearFit = lsq::fit_masked(&refs, &d.y, Some(keep), folds)?;
-    let residual = lsq::residual(&refs, &f.coef, &d.y);
+    let residual = if residual { lsq::residual(&refs, &f.coef, &d.y) } else { Vec::new() };
     let kept = || d.y.iter().zip(keep).filter(|(_, k)| **k).map(|(u, _)| *u);
     let count = kept().count().max(1) as f64;
     let mean = kept().sum::<f64>() / count;
@@ -249,5 +374,37 @@ fn derived_params(p: &mut BTreeMap<String, f64>, effects: &[ModelEffect]) {
             }
             _ => {}
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::plant::{BristleDamping, LuGre};
+
+    #[test]
+    fn the_presliding_damping_velocity_is_the_papers() {
+        let BristleDamping::VelocityDependent { vd_mps } = LuGre::paper().damping else {
+            panic!("the paper's damping depends on velocity")
+        };
+        assert_eq!(vd_mps, PRESLIDING_DAMPING_VD_MPS);
+    }
+
+    #[test]
+    fn the_bristle_rate_is_the_lugre_deflection_rate() {
+        // dz/dt = v - sigma0 |v| z / g = v - |v| zeta; zero once fully deflected.
+        let s = crate::identify::signals::prepare(
+            &(0..4000).map(|k| k as f64 * 2e-4).collect::<Vec<_>>(),
+            &[0.0; 4000],
+            &(0..4000).map(|k| 1e-6 * k as f64).collect::<Vec<_>>(),
+            50.0,
+        )
+        .expect("prepares");
+        let [zeta, rate] = presliding_columns_raw(&s, 5e4);
+        let last = s.len() - 1;
+        assert!((zeta[last] - 1.0).abs() < 1e-12 && rate[last].abs() < 1e-12);
+        let v = s.v_mps[10];
+        let r = v / PRESLIDING_DAMPING_VD_MPS;
+        assert!((rate[10] - (v - v.abs() * zeta[10]) * (-r * r).exp()).abs() < 1e-15);
     }
 }
