@@ -34,6 +34,10 @@ fn every_preset_runs_with_every_controller() {
             let cfg = config_for(p, c).expect("names exist");
             let (trace, m) = simulate(cfg).unwrap_or_else(|e| panic!("{p} / {c}: {e}"));
             assert!(trace.e_m.iter().all(|e| e.is_finite()), "{p} / {c}");
+            if *c == "steps" {
+                // Open loop: the carriage is not made to follow the reference.
+                continue;
+            }
             assert!(m.max_error_m.expect("moves") < 1e-3, "{p} / {c}: {:?}", m.max_error_m);
         }
     }
