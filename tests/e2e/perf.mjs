@@ -1,8 +1,11 @@
 // Benchmark of the page (not a test): run with `cd tests && node e2e/perf.mjs` after
 // `bash scripts/build-web.sh`. Prints
 //   - frames per second while both slots run paper-high-speed "as fast as possible"
-//     (rAF frames from the first sample to the end), and time from navigation to the
-//     first drawn trace and to the end of the run (median of a few page loads);
+//     (rAF frames from the first sample to the end, the first run after the page loads),
+//     and time from navigation to the first drawn trace and to the end of the run
+//     (median of a few page loads);
+//   - frames per second when the finished run's full-length traces are decimated and
+//     redrawn in every frame (both slots, all plots);
 //   - frames per second near the end of a long run (a ~20 s custom trapezoid, about
 //     100 000 samples per slot), where every redraw decimates the longest traces,
 //     at "as fast as possible" and at 10x real time;
@@ -40,24 +43,32 @@ function fps(frames) {
 
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 
-// Frames of `runs` replays (the Restart button) in one page already loaded and warm:
-// the steady state a class sees after the first run.
-async function warmRuns(page, runs) {
-  const out = [];
-  for (let k = 0; k < runs; k++) {
-    await page.waitForTimeout(300);
-    const from = await page.evaluate(() => window.__probe.length);
-    await page.click("#restart");
-    await page.waitForFunction((f) => window.__probe.length > f + 2 && document.body.dataset.done === "1", from, { timeout: TIMEOUT });
-    const r = await page.evaluate((f) => ({ probe: window.__probe.slice(f), total: window.arclab.lengths()[0], stats: window.arclab.frameStats() }), from);
-    const start = r.probe.findIndex((fr) => fr[1] > 0 && fr[1] < r.total);
-    const end = r.probe.findIndex((fr, i) => i > start && fr[1] >= r.total && fr[2] >= r.total);
-    out.push({ ...fps(r.probe.slice(start, end + 1)), stats: r.stats });
-  }
-  return out;
+// Frames per second while every plot of both slots is decimated afresh and redrawn each
+// frame from the full-length record (the cost of a frame of a finished run, or of zoom
+// and pan), over `ms` of wall time in the warm page.
+async function fullRedraws(page, ms) {
+  return page.evaluate(
+    (ms) =>
+      new Promise((done) => {
+        const frames = [];
+        const loop = (t) => {
+          frames.push(t);
+          if (t - frames[0] >= ms) {
+            let worst = 0;
+            for (let i = 1; i < frames.length; i++) worst = Math.max(worst, frames[i] - frames[i - 1]);
+            done({ frames: frames.length - 1, ms: t - frames[0], worst });
+            return;
+          }
+          window.arclab.redrawFromScratch();
+          requestAnimationFrame(loop);
+        };
+        requestAnimationFrame(loop);
+      }),
+    ms,
+  );
 }
 
-async function runPage(browser, url, replays = 0) {
+async function runPage(browser, url, redrawMs = 0) {
   const context = await browser.newContext({ viewport: { width: 1400, height: 1000 } });
   await context.addInitScript(PROBE);
   const page = await context.newPage();
@@ -81,7 +92,7 @@ async function runPage(browser, url, replays = 0) {
       domReady: nav ? nav.domContentLoadedEventEnd : NaN,
     };
   });
-  result.warm = await warmRuns(page, replays);
+  result.redraw = redrawMs ? await fullRedraws(page, redrawMs) : null;
   await context.close();
   if (errors.length) throw new Error(`console errors: ${errors.join("; ")}`);
   return result;
@@ -175,7 +186,7 @@ const browser = await launch();
 try {
   const high = await highSpeedUrl(browser, server.url);
   const runs = [];
-  for (let i = 0; i < REPEATS; i++) runs.push(await runPage(browser, high, 4));
+  for (let i = 0; i < REPEATS; i++) runs.push(await runPage(browser, high, 3000));
   const total = runs[0].lengths[0];
   const stats = runs.map((r) => ({
     ...fps(runFrames(r.probe, total)),
@@ -219,19 +230,17 @@ try {
       ["per frame: decimate + setData + figures", `${f1(median(stats.map((s) => s.perFrame.drawMs / s.perFrame.frames)))} ms`],
     ],
   );
-  // Replays in the warm page: every frame of all of them pooled.
-  const warm = runs.flatMap((r) => r.warm);
-  const frames = warm.reduce((a, w) => a + w.frames, 0);
-  const ms = warm.reduce((a, w) => a + w.ms, 0);
+  // Full-length traces redrawn every frame in the warm page, pooled over the loads.
+  const rd = runs.map((r) => r.redraw);
+  const frames = rd.reduce((a, w) => a + w.frames, 0);
+  const ms = rd.reduce((a, w) => a + w.ms, 0);
   table(
-    `Paper-high-speed replayed with Restart in the warm page (${warm.length} replays pooled)`,
+    `Paper-high-speed finished, full-length traces of both slots decimated afresh and redrawn every frame (${rd.length} x 3 s)`,
     ["figure", "value"],
     [
-      ["animation frames during the replays", frames],
-      ["frames per second during the replays", f1((frames / ms) * 1000)],
-      ["median frames per replay", median(warm.map((w) => w.frames))],
-      ["median replay duration", `${f1(median(warm.map((w) => w.ms)))} ms`],
-      ["longest frame", `${f1(Math.max(...warm.map((w) => w.worst).filter(Number.isFinite)))} ms`],
+      ["animation frames", frames],
+      ["frames per second", f1((frames / ms) * 1000)],
+      ["longest frame", `${f1(Math.max(...rd.map((w) => w.worst)))} ms`],
     ],
   );
   table("Long run (frames per second over the whole run and over its last quarter)", ["run", "samples/slot", "frames", "fps", "fps last 25 %", "worst frame ms (last 25 %)", "advance ms/frame", "redraw ms/frame"], longRows);

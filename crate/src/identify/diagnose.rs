@@ -129,6 +129,48 @@ fn regions(s: &Signals, r: &[f64], diag: &[Candidate]) -> Vec<String> {
     words
 }
 
+/// What became of one candidate of the catalogue.
+enum Outcome {
+    /// Searched and fitted: its report.
+    Fitted(FitReport),
+    /// Not tested, and why.
+    Untested(String),
+}
+
+/// `f` over `items`, results in the order of `items`. Natively the items are spread over
+/// the available cores (scoped threads taking the next item in turn); in wasm, one
+/// after the other.
+fn par_map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> {
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        use std::sync::atomic::{AtomicUsize, Ordering};
+        use std::sync::Mutex;
+        let workers = std::thread::available_parallelism().map_or(1, |n| n.get()).min(items.len());
+        if workers > 1 {
+            let next = AtomicUsize::new(0);
+            let slots: Vec<Mutex<Option<R>>> = items.iter().map(|_| Mutex::new(None)).collect();
+            std::thread::scope(|scope| {
+                for _ in 0..workers {
+                    scope.spawn(|| loop {
+                        let i = next.fetch_add(1, Ordering::Relaxed);
+                        let Some(item) = items.get(i) else { break };
+                        let r = f(item);
+                        if let Ok(mut slot) = slots[i].lock() {
+                            *slot = Some(r);
+                        }
+                    });
+                }
+            });
+            let out: Vec<R> = slots.into_iter().filter_map(|m| m.into_inner().ok().flatten()).collect();
+            if out.len() == items.len() {
+                return out;
+            }
+            // A worker panicked (a bug): fall through and redo the work on this thread.
+        }
+    }
+    items.iter().map(f).collect()
+}
+
 /// Diagnoses `model` against the signals: fits it, then every catalogue effect it lacks.
 ///
 /// # Errors
@@ -138,23 +180,33 @@ pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diag
     let base_ms = base.heldout_rms * base.heldout_rms;
     let mut cands = Vec::new();
     let mut untested = Vec::new();
-    for &effect in CATALOGUE {
-        if model.iter().any(|e| e.effect == effect) {
-            continue;
-        }
+    let missing: Vec<&str> =
+        CATALOGUE.iter().copied().filter(|&effect| !model.iter().any(|e| e.effect == effect)).collect();
+    // Each candidate is searched and fitted on its own: natively they share the cores
+    // (results are gathered in catalogue order, so the diagnosis is the same).
+    let outcomes = par_map(&missing, |&effect| -> Result<Outcome> {
         let Some(c) = candidate_given(s, model, effect, Some(&base.residual))? else {
-            untested.push(format!(
+            return Ok(Outcome::Untested(format!(
                 "{effect}: fewer than 3 periods fit in the travelled range, or no room in the data"
-            ));
-            continue;
+            )));
         };
         let mut effects = model.to_vec();
         effects.push(c);
         // (The candidate's own residual is not needed: only its held-out scores.)
-        let Ok(f) = fit_with(s, &effects, folds, false) else {
-            untested
-                .push(format!("{effect}: its regressor is indistinguishable from the model's on this data"));
-            continue;
+        Ok(match fit_with(s, &effects, folds, false) {
+            Ok(f) => Outcome::Fitted(f),
+            Err(_) => Outcome::Untested(format!(
+                "{effect}: its regressor is indistinguishable from the model's on this data"
+            )),
+        })
+    });
+    for (&effect, outcome) in missing.iter().zip(outcomes) {
+        let f = match outcome? {
+            Outcome::Fitted(f) => f,
+            Outcome::Untested(why) => {
+                untested.push(why);
+                continue;
+            }
         };
         let improved = f.heldout_block_ms.iter().zip(&base.heldout_block_ms).filter(|(a, b)| a < b).count();
         let mut params = f.params.clone();
@@ -207,4 +259,19 @@ pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diag
     };
     let regions = regions(s, &base.residual, &cands);
     Ok(Diagnosis { fit: base, candidates: cands, verdict, regions, ambiguity, untested })
+}
+
+#[cfg(test)]
+mod par_tests {
+    use super::par_map;
+
+    #[test]
+    fn par_map_keeps_the_order_of_its_items() {
+        let items: Vec<u64> = (0..37).collect();
+        // Uneven work, so workers finish out of order.
+        let out = par_map(&items, |&i| (0..(i % 5) * 20_000).fold(i, |a, k| a.wrapping_add(k % 3)) - i);
+        let want: Vec<u64> = items.iter().map(|&i| (0..(i % 5) * 20_000).fold(0, |a, k| a + k % 3)).collect();
+        assert_eq!(out, want);
+        assert!(par_map(&[] as &[u64], |&i| i).is_empty());
+    }
 }
