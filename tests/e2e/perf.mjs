@@ -142,8 +142,9 @@ function sizes() {
     ["wasm (pkg/*.wasm)", "pkg", (f) => f.endsWith(".wasm")],
     ["wasm glue (pkg/*.js)", "pkg", (f) => f.endsWith(".js")],
     ["page JS (main.js, js/*.js)", ".", (f) => f === "main.js" || /^js\/[^/]+\.js$/.test(f)],
+    ["model page JS (js/model/*.js)", ".", (f) => /^js\/model\/[^/]+\.js$/.test(f)],
     ["uPlot (vendor/*)", "vendor", () => true],
-    ["HTML + CSS", ".", (f) => f === "index.html" || f === "style.css"],
+    ["HTML + CSS", ".", (f) => /^(index|model)\.html$|^(style|model)\.css$/.test(f)],
   ];
   const list = (dir) =>
     readdirSync(join(web, dir), { recursive: true })
