@@ -266,7 +266,8 @@ const PARAM = {
   offset_v: ["offset", "mV", 1e3],
   delta_v: ["asymmetry", "mV", 1e3],
   delay_s: ["delay", "ms", 1e3],
-  sigma0_v_per_m: ["σ0", "V/µm", 1e-6],
+  sigma0_v_per_m: ["σ0", "V/m", 1],
+  sigma1_v_s_per_m: ["σ1", "V/(m/s)", 1],
 };
 function paramText(params) {
   return Object.entries(params)
