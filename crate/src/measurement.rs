@@ -170,6 +170,20 @@ impl Measurement {
         self.t_s.is_empty()
     }
 
+    /// Time from the first sample to the last [s] (0 when empty).
+    pub fn duration_s(&self) -> f64 {
+        match (self.t_s.first(), self.t_s.last()) {
+            (Some(first), Some(last)) => last - first,
+            _ => 0.0,
+        }
+    }
+
+    /// Travelled range `max x - min x` [m] (0 when empty).
+    pub fn range_m(&self) -> f64 {
+        let (lo, hi) = self.x_m.iter().fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(*x), b.max(*x)));
+        (hi - lo).max(0.0)
+    }
+
     /// Mean sample period [s]: `(t_last - t_first) / (len - 1)`; NaN with fewer than two
     /// samples.
     pub fn sample_period_s(&self) -> f64 {

@@ -157,10 +157,9 @@ pub fn diagnose_csv(csv: &str, effects_json: &str) -> Result<String, JsError> {
 /// An unknown mystery (the message lists them).
 #[wasm_bindgen(js_name = mysteryCsv)]
 pub fn mystery_csv(name: &str, seed: u32) -> Result<String, JsError> {
-    let m = crate::identify::mystery::mystery_measurement(name, u64::from(seed)).map_err(js)?;
-    let mut out = Vec::new();
-    crate::measurement::write_csv(&m, &mut out).map_err(js)?;
-    String::from_utf8(out).map_err(|e| JsError::new(&e.to_string()))
+    crate::wasm_model::csv_text(
+        &crate::identify::mystery::mystery_measurement(name, u64::from(seed)).map_err(js)?,
+    )
 }
 
 /// A simulation session held in wasm memory; JS keeps only this handle.

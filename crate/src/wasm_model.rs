@@ -4,7 +4,9 @@
 
 use wasm_bindgen::prelude::*;
 
-use crate::identify::mystery::{drawn, mysteries, mystery_measurement};
+use crate::identify::mystery::{
+    hidden_effects, measure, mysteries, mystery_measurement, step_experiment, DRAWN,
+};
 use crate::identify::views::{analyse, envelope, page_views, prediction_series, Analysis};
 use crate::identify::{fit_effects, prepare_measurement, IdentifyConfig, Signals};
 use crate::measurement::{parse_csv, write_csv, Measurement};
@@ -21,6 +23,27 @@ fn to_json<T: serde::Serialize>(v: &T) -> Result<String, JsError> {
 fn effect_names(effects_json: &str) -> Result<Vec<String>, JsError> {
     serde_json::from_str(effects_json)
         .map_err(|e| JsError::new(&format!("effects: {e} (expected a JSON list of names)")))
+}
+
+/// What a loaded file holds, as the page's info line shows it: samples, duration,
+/// sample rate, travelled range, which optional columns it has, its comments.
+fn measurement_info(m: &Measurement) -> serde_json::Value {
+    serde_json::json!({
+        "samples": m.len(),
+        "duration_s": m.duration_s(),
+        "sample_rate_hz": 1.0 / m.sample_period_s(),
+        "range_m": m.range_m(),
+        "has_v": m.v_mps.is_some(),
+        "has_yd": m.yd_m.is_some(),
+        "comments": m.comments,
+    })
+}
+
+/// A measurement as CSV text (`t,u,x[,v][,yd]`).
+pub(crate) fn csv_text(m: &Measurement) -> Result<String, JsError> {
+    let mut out = Vec::new();
+    write_csv(m, &mut out).map_err(js)?;
+    String::from_utf8(out).map_err(|e| JsError::new(&e.to_string()))
 }
 
 /// Analyses kept per session (the current model and the one before, for overlays).
@@ -54,19 +77,11 @@ impl ModelSession {
     /// optional columns it has, its comments, and the samples the fits use.
     #[wasm_bindgen(js_name = infoJson)]
     pub fn info_json(&self) -> Result<String, JsError> {
-        let (lo, hi) = self.m.x_m.iter().fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(*x), b.max(*x)));
-        to_json(&serde_json::json!({
-            "samples": self.m.len(),
-            "duration_s": self.m.t_s.last().copied().unwrap_or(0.0) - self.m.t_s.first().copied().unwrap_or(0.0),
-            "sample_rate_hz": 1.0 / self.m.sample_period_s(),
-            "range_m": hi - lo,
-            "has_v": self.m.v_mps.is_some(),
-            "has_yd": self.m.yd_m.is_some(),
-            "comments": self.m.comments,
-            "fitted_samples": self.s.len(),
-            "moving_samples": self.s.moving.iter().filter(|k| **k).count(),
-            "cutoff_hz": self.cfg.cutoff_hz,
-        }))
+        let mut info = measurement_info(&self.m);
+        info["fitted_samples"] = self.s.len().into();
+        info["moving_samples"] = self.s.moving.iter().filter(|k| **k).count().into();
+        info["cutoff_hz"] = self.cfg.cutoff_hz.into();
+        to_json(&info)
     }
 
     fn analysis(&mut self, effects_json: &str, window_s: f64) -> Result<&Analysis, JsError> {
@@ -147,11 +162,7 @@ pub fn mystery_names_json() -> Result<String, JsError> {
 /// When the experiment fails.
 #[wasm_bindgen(js_name = drawnMysteryCsv)]
 pub fn drawn_mystery_csv(seed: u32) -> Result<String, JsError> {
-    let mystery = drawn(u64::from(seed));
-    let m = mystery_measurement(mystery.name, u64::from(seed)).map_err(js)?;
-    let mut out = Vec::new();
-    write_csv(&m, &mut out).map_err(js)?;
-    String::from_utf8(out).map_err(|e| JsError::new(&e.to_string()))
+    csv_text(&mystery_measurement(DRAWN, u64::from(seed)).map_err(js)?)
 }
 
 /// The presliding step experiment (the paper's Fig. 2, open loop, 20 nm laser) on a
@@ -161,22 +172,8 @@ pub fn drawn_mystery_csv(seed: u32) -> Result<String, JsError> {
 /// An unknown mystery (the message lists them), or a failed run.
 #[wasm_bindgen(js_name = mysteryStepsCsv)]
 pub fn mystery_steps_csv(name: &str, seed: u32) -> Result<String, JsError> {
-    use crate::identify::mystery::{measure, step_experiment};
-    let hidden = if name == "drawn" {
-        drawn(u64::from(seed)).hidden
-    } else {
-        let all = mysteries();
-        let Some(m) = all.iter().find(|m| m.name == name) else {
-            let mut names: Vec<&str> = all.iter().map(|m| m.name).collect();
-            names.push("drawn");
-            return Err(js(Error::unknown("mystery", name, &names)));
-        };
-        m.hidden.clone()
-    };
-    let m = measure(step_experiment(&hidden, u64::from(seed))).map_err(js)?;
-    let mut out = Vec::new();
-    write_csv(&m, &mut out).map_err(js)?;
-    String::from_utf8(out).map_err(|e| JsError::new(&e.to_string()))
+    let hidden = hidden_effects(name, u64::from(seed)).map_err(js)?;
+    csv_text(&measure(step_experiment(&hidden, u64::from(seed))).map_err(js)?)
 }
 
 /// Reads a presliding step experiment given as CSV: `{report, trace}` as JSON, with the
@@ -191,16 +188,10 @@ pub fn steps_json(csv: &str) -> Result<String, JsError> {
     let m = parse_csv(csv).map_err(js)?;
     m.validate().map_err(js)?;
     let report = crate::identify::steps::analyse_steps(&m).map_err(js)?;
-    let (t0, t1) = (m.t_s.first().copied().unwrap_or(0.0), m.t_s.last().copied().unwrap_or(0.0));
-    let trace = envelope(&m.t_s, &[&m.u_v, &m.x_m], t0, t1, 1500);
-    let (lo, hi) = m.x_m.iter().fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(*x), b.max(*x)));
-    to_json(&serde_json::json!({
-        "report": report,
-        "trace": trace,
-        "samples": m.len(),
-        "duration_s": t1 - t0,
-        "sample_rate_hz": 1.0 / m.sample_period_s(),
-        "range_m": hi - lo,
-        "comments": m.comments,
-    }))
+    let t0 = m.t_s.first().copied().unwrap_or(0.0);
+    let trace = envelope(&m.t_s, &[&m.u_v, &m.x_m], t0, t0 + m.duration_s(), 1500);
+    let mut out = measurement_info(&m);
+    out["report"] = serde_json::to_value(&report).map_err(|e| JsError::new(&e.to_string()))?;
+    out["trace"] = serde_json::to_value(&trace).map_err(|e| JsError::new(&e.to_string()))?;
+    to_json(&out)
 }

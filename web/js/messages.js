@@ -42,6 +42,7 @@ function render() {
     const item = document.createElement("div");
     item.className = `message ${level}`;
     item.dataset.key = key;
+    item.dataset.testid = level;
     item.setAttribute("role", level === "error" ? "alert" : "status");
     const span = document.createElement("span");
     span.textContent = text;

@@ -16,7 +16,7 @@ use std::process::ExitCode;
 
 use arclab::control::{ControllerConfig, CONTROLLER_NAMES};
 use arclab::data::write_trace_csv;
-use arclab::identify::mystery::{drawn, experiment, measure, mysteries, step_experiment};
+use arclab::identify::mystery::{experiment, hidden_effects, measure, mysteries, step_experiment};
 use arclab::identify::steps::analyse_steps;
 use arclab::identify::{diagnose, fit_effects, prepare_measurement, IdentifyConfig, ModelEffect};
 use arclab::measurement::{read_csv, write_csv};
@@ -381,17 +381,7 @@ fn mystery_cmd(rest: &[String]) -> Result<(), Error> {
         }
     }
     // `drawn`: one of the single-effect mysteries, chosen by the seed, name withheld.
-    let hidden = if name == "drawn" {
-        drawn(seed).hidden
-    } else {
-        let all = mysteries();
-        let Some(m) = all.iter().find(|m| m.name == name) else {
-            let mut names: Vec<&str> = all.iter().map(|m| m.name).collect();
-            names.push("drawn");
-            return Err(Error::unknown("mystery", name, &names));
-        };
-        m.hidden.clone()
-    };
+    let hidden = hidden_effects(name, seed)?;
     // The experiment (trajectory, sensor, controller) can be changed with --set.
     let mut cfg = if steps { step_experiment(&hidden, seed) } else { experiment(&hidden, seed) };
     for s in &sets {

@@ -163,17 +163,33 @@ pub fn measure(cfg: SimConfig) -> Result<Measurement> {
     })
 }
 
-/// The named mystery's measurement.
+/// The name that stands for a mystery drawn from the seed ([`drawn`]), name withheld.
+pub const DRAWN: &str = "drawn";
+
+/// The hidden effects of the named mystery, or of the one drawn from `seed` when `name`
+/// is [`DRAWN`].
+///
+/// # Errors
+/// An unknown name (the message lists the mysteries and `drawn`).
+pub fn hidden_effects(name: &str, seed: u64) -> Result<Vec<Effect>> {
+    if name == DRAWN {
+        return Ok(drawn(seed).hidden);
+    }
+    let all = mysteries();
+    let mut names: Vec<&str> = all.iter().map(|m| m.name).collect();
+    if let Some(m) = all.iter().find(|m| m.name == name) {
+        return Ok(m.hidden.clone());
+    }
+    names.push(DRAWN);
+    Err(Error::unknown("mystery", name, &names))
+}
+
+/// The named (or drawn) mystery's measurement on the default sweep experiment.
 ///
 /// # Errors
 /// An unknown name (the message lists the mysteries).
 pub fn mystery_measurement(name: &str, seed: u64) -> Result<Measurement> {
-    let all = mysteries();
-    let Some(m) = all.iter().find(|m| m.name == name) else {
-        let names: Vec<&str> = all.iter().map(|m| m.name).collect();
-        return Err(Error::unknown("mystery", name, &names));
-    };
-    measure(experiment(&m.hidden, seed))
+    measure(experiment(&hidden_effects(name, seed)?, seed))
 }
 
 /// A mystery drawn from a seed: one of the single-effect mysteries.

@@ -4,6 +4,7 @@
 // (worker.js); this module only draws. Hooks for tests: body[data-ready] counts the
 // analyses drawn, body[data-busy] is "1" while the worker works, window.modelPage.
 
+import { initMessages, setMessage } from "../messages.js";
 import { C, Chart, sortedBy } from "./charts.js";
 
 const $ = (id) => document.getElementById(id);
@@ -11,30 +12,10 @@ const fmt = (v, d = 3) => (Number.isFinite(v) ? Number(v.toPrecision(d)).toStrin
 const mV = (v) => `${fmt(v * 1e3)} mV`;
 
 // ---------------------------------------------------------------- messages and busy
-function showMessage(text, level = "error") {
-  const box = $("messages");
-  box.replaceChildren();
-  if (!text) {
-    box.hidden = true;
-    return;
-  }
-  const item = document.createElement("div");
-  item.className = `message ${level}`;
-  item.setAttribute("role", level === "error" ? "alert" : "status");
-  item.dataset.testid = level === "error" ? "error" : "info";
-  const strong = document.createElement("strong");
-  strong.textContent = level === "error" ? "Cannot use this: " : "";
-  const span = document.createElement("span");
-  span.textContent = text;
-  const x = document.createElement("button");
-  x.className = "dismiss";
-  x.type = "button";
-  x.textContent = "×";
-  x.title = "dismiss";
-  x.addEventListener("click", () => showMessage(""));
-  item.append(strong, span, x);
-  box.append(item);
-  box.hidden = false;
+// The lab's message area (messages.js), with one entry: what cannot be used, and why.
+initMessages($("messages"));
+function showMessage(text) {
+  setMessage("model", text ? `Cannot use this: ${text}` : null);
 }
 
 let busyTimer = null;
