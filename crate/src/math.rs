@@ -19,12 +19,17 @@ pub fn exp(x: f64) -> f64 {
 /// Beyond `x = 40` it returns exactly 0 (`e^-x < 4.3e-18`, below the rounding of any
 /// sum it enters: sliding fast). Below `x = 1/32` it uses the degree-8 Taylor
 /// polynomial, whose truncation error `x^9/9! < 1e-19` is below half an ulp (at rest and
-/// in presliding, where the stage spends most of a run). Only basic arithmetic and
-/// `libm`, so every target gives the same bits.
+/// in presliding, where the stage spends most of a run). In between, `e^-x = 2^-k e^-r`
+/// with `k` the nearest integer to `x/ln 2` and `|r| <= ln(2)/2`, `e^-r` by its degree-13
+/// Taylor polynomial (truncation below `4e-18`): within a few ulp of the correctly
+/// rounded value and, unlike `libm::exp`, free of a division on the sub-step's critical
+/// path. Only basic arithmetic, so every target gives the same bits.
 #[inline]
 pub fn exp_neg(x: f64) -> f64 {
     if x > 40.0 {
         0.0
+    } else if x >= 1.0 / 32.0 {
+        exp_neg_reduced(x)
     } else if x < 1.0 / 32.0 {
         // Degree-8 Taylor polynomial of e^-x in Estrin's form (short dependency chain:
         // this sits on the critical path of every plant sub-step).
@@ -37,8 +42,38 @@ pub fn exp_neg(x: f64) -> f64 {
         let d = 1.0 / 720.0 + y * (1.0 / 5040.0);
         (a + y2 * b) + y4 * ((c + y2 * d) + y4 * (1.0 / 40320.0))
     } else {
+        // NaN (and negative input, outside the contract) takes the general path.
         libm::exp(-x)
     }
+}
+
+/// `e^-x` for `1/32 <= x <= 40` by range reduction (see [`exp_neg`]).
+#[inline]
+fn exp_neg_reduced(x: f64) -> f64 {
+    // ln 2 split so that `k * LN2_HI` is exact for every k used here (k <= 58).
+    const LN2_HI: f64 = 6.931_471_803_691_238e-1;
+    const LN2_LO: f64 = 1.908_214_929_270_587_7e-10;
+    // x >= 0: the truncating cast of x/ln2 + 1/2 is the nearest integer.
+    let k = (x * std::f64::consts::LOG2_E + 0.5) as i32;
+    let kf = f64::from(k);
+    let y = kf * LN2_LO - (x - kf * LN2_HI); // -r, |y| <= 0.347
+    let y2 = y * y;
+    let y4 = y2 * y2;
+    let y8 = y4 * y4;
+    // Taylor coefficients 1/n! of e^y in Estrin's form.
+    let p01 = 1.0 + y;
+    let p23 = 0.5 + y * (1.0 / 6.0);
+    let p45 = 1.0 / 24.0 + y * (1.0 / 120.0);
+    let p67 = 1.0 / 720.0 + y * (1.0 / 5040.0);
+    let p89 = 1.0 / 40_320.0 + y * (1.0 / 362_880.0);
+    let p1011 = 1.0 / 3_628_800.0 + y * (1.0 / 39_916_800.0);
+    let p1213 = 1.0 / 479_001_600.0 + y * (1.0 / 6_227_020_800.0);
+    let lo = (p01 + y2 * p23) + y4 * (p45 + y2 * p67);
+    let hi = (p89 + y2 * p1011) + y4 * p1213;
+    let e_y = lo + y8 * hi;
+    // 2^-k exactly, from the exponent bits (1023 - k >= 965: a normal number).
+    let scale = f64::from_bits(((1023 - k) as u64) << 52);
+    e_y * scale
 }
 
 /// `tanh(x)`, identical on every target.
@@ -209,6 +244,27 @@ mod tests {
             x *= 1.07;
         }
         assert_eq!(exp_neg(0.0), 1.0);
+    }
+
+    #[test]
+    fn reduced_exp_neg_is_within_two_ulp_everywhere() {
+        // Dense over the range-reduced interval, including both sides of every
+        // reduction boundary x = (k + 1/2) ln 2.
+        let ulp = |v: f64| f64::from_bits(v.to_bits() + 1) - v;
+        let mut worst: f64 = 0.0;
+        let n = 400_000;
+        let mut points: Vec<f64> =
+            (0..=n).map(|i| 1.0 / 32.0 + (40.0 - 1.0 / 32.0) * i as f64 / n as f64).collect();
+        for k in 0..58 {
+            let b = (k as f64 + 0.5) * std::f64::consts::LN_2;
+            points.extend([b, f64::from_bits(b.to_bits() - 1), f64::from_bits(b.to_bits() + 1)]);
+        }
+        for x in points.into_iter().filter(|x| (1.0 / 32.0..=40.0).contains(x)) {
+            let want = libm::exp(-x);
+            let err = (exp_neg(x) - want).abs() / ulp(want);
+            worst = worst.max(err);
+        }
+        assert!(worst <= 2.0, "worst error {worst} ulp");
     }
 
     #[test]
