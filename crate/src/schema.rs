@@ -201,7 +201,7 @@ pub fn effect_schema(name: &str) -> Result<Vec<ParamSpec>> {
             ("mass_ratio", "m ratio", "-", 0.2, 5.0, false, "new mass / old mass"),
         ],
         "vibration" => &[
-            ("amplitude_v", "A", "V", 0.0, 0.05, false, "force amplitude of amplifier noise"),
+            ("amplitude_v", "A", "V", 0.0, 0.5, false, "force amplitude of amplifier noise"),
             ("freq_hz", "f", "Hz", 1.0, 500.0, true, "frequency"),
         ],
         other => return Err(Error::unknown("effect", other, EFFECT_NAMES)),

@@ -92,8 +92,11 @@ pub enum Effect {
         mass_ratio: f64,
     },
     /// Carriage vibration with the amplifier on: a sinusoidal force from current noise,
-    /// `F = amplitude sin(2 pi f t)`. At rest it moves the carriage by about
-    /// `amplitude / sigma0` (the bristle spring), about 1 um in the paper.
+    /// `F = amplitude sin(2 pi f t)`. At rest the LuGre bristles carry it as a damped
+    /// spring, so the carriage moves by `amplitude / |sigma0 - m w^2 + j sigma1(0) w|`
+    /// (`w = 2 pi f`): `amplitude / sigma0` only well below `sigma0 / sigma1(0)`
+    /// (0.95 Hz on the paper's rig, whose bristle damping is heavy). The typical 0.15 V
+    /// at 20 Hz gives the paper's "about 1 um at zero input" on the paper's rig.
     Vibration {
         /// Force amplitude [V].
         amplitude_v: f64,
@@ -194,7 +197,7 @@ impl Effect {
             "offset" => Effect::Offset { offset_v: 0.05 },
             "disturbance" => Effect::Disturbance(Disturbance::default()),
             "payload" => Effect::Payload { time_s: 1.0, mass_ratio: 2.0 },
-            "vibration" => Effect::Vibration { amplitude_v: 0.007, freq_hz: 20.0 },
+            "vibration" => Effect::Vibration { amplitude_v: 0.15, freq_hz: 20.0 },
             other => return Err(Error::unknown("effect", other, EFFECT_NAMES)),
         })
     }
