@@ -141,3 +141,65 @@ impl Metrics {
         m
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A 1 kHz record: accelerate 0-0.1 s, cruise 0.1-0.3 s, decelerate 0.3-0.4 s,
+    /// dwell 0.4-0.6 s; error 0.1 um everywhere except the marked samples.
+    fn record() -> Trace {
+        let mut t = Trace::default();
+        for k in 0..600 {
+            let ts = k as f64 * 1e-3;
+            let phase = match k {
+                0..=99 => Phase::Accel,
+                100..=299 => Phase::Cruise,
+                300..=399 => Phase::Decel,
+                _ => Phase::Dwell,
+            };
+            let e = match k {
+                50 => -5e-6,  // accelerating
+                105 => 3e-6,  // cruise, inside the 20 ms transient
+                200 => -1e-6, // cruise, after it
+                450 => 2e-6,  // stopped, within the 0.1 s settle time
+                550 => -4e-7, // settled
+                _ => 1e-7,
+            };
+            t.t_s.push(ts);
+            t.phase.push(phase.code());
+            t.e_m.push(e);
+            t.u_v.push(if k == 10 { -7.0 } else { 1.0 });
+        }
+        t
+    }
+
+    #[test]
+    fn figures_follow_the_phases() {
+        let m = Metrics::compute(&record(), &MetricsConfig::default());
+        assert_eq!(m.max_error_m, Some(5e-6), "max over the motion");
+        assert_eq!(m.constant_velocity_full_error_m, Some(3e-6), "whole cruise");
+        assert_eq!(m.constant_velocity_error_m, Some(1e-6), "cruise after its transient");
+        assert_eq!(m.settled_error_m, Some(4e-7), "stopped for 0.1 s");
+        assert_eq!(m.max_control_v, Some(7.0));
+        assert_eq!(m.samples, 600);
+        let e2 = 595.0 * 1e-14 + 25e-12 + 9e-12 + 1e-12 + 4e-12 + 0.16e-12;
+        let rms = (e2 / 600.0f64).sqrt();
+        assert!((m.rms_error_m.expect("rms") - rms).abs() < 1e-15, "rms {:?} vs {rms}", m.rms_error_m);
+        let u_rms = ((599.0 + 49.0) / 600.0f64).sqrt();
+        assert!((m.rms_control_v.expect("effort") - u_rms).abs() < 1e-12);
+    }
+
+    #[test]
+    fn absent_phases_give_none_and_start_skips_samples() {
+        let mut t = record();
+        t.phase.iter_mut().for_each(|p| *p = Phase::Moving.code());
+        let m = Metrics::compute(&t, &MetricsConfig::default());
+        assert_eq!((m.constant_velocity_error_m, m.settled_error_m), (None, None));
+        assert_eq!(m.max_error_m, Some(5e-6));
+        let late = Metrics::compute_from(&record(), &MetricsConfig::default(), 300);
+        assert_eq!(late.samples, 300);
+        assert_eq!(late.max_error_m, Some(1e-7), "only the deceleration moves after sample 300");
+        assert_eq!(late.settled_error_m, Some(4e-7), "the stop began before `start` and still counts");
+    }
+}

@@ -213,6 +213,46 @@ mod tests {
     }
 
     #[test]
+    fn noise_has_its_standard_deviation_and_seed() {
+        let cfg = SensorConfig { resolution_m: 0.0, noise_std_m: 2e-7, ..SensorConfig::encoder() };
+        let mut s = Sensor::new(cfg, 0.01).expect("valid");
+        let xs: Vec<f64> = (0..100_000).map(|k| s.measure(k as f64, 0.01).x_m - 0.01).collect();
+        let mean = xs.iter().sum::<f64>() / xs.len() as f64;
+        let std = (xs.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / xs.len() as f64).sqrt();
+        assert!(mean.abs() < 3e-9 && (std - 2e-7).abs() < 4e-9, "mean {mean:e}, std {std:e}");
+        let mut again = Sensor::new(cfg, 0.01).expect("valid");
+        assert_eq!(again.measure(0.0, 0.01).x_m - 0.01, xs[0], "the same seed, the same noise");
+    }
+
+    #[test]
+    fn quantised_velocity_comes_in_steps_of_resolution_over_window() {
+        // A ramp at 1.3 mm/s through the 0.5 um encoder at 5 kHz: each estimate is a
+        // whole number of velocity quanta q/(N Ts) (2.5 mm/s for N = 1, 0.625 for N = 4),
+        // their mean is the true speed, and averaging N differences divides the
+        // quantum, hence the error bound, by N.
+        let speed = 1.3e-3;
+        for n in [1usize, 4] {
+            let cfg = SensorConfig { velocity_average: n, ..SensorConfig::encoder() };
+            let mut s = Sensor::new(cfg, 0.0).expect("valid");
+            let ts = cfg.sample_period_s();
+            let quantum = cfg.resolution_m / (n as f64 * ts);
+            let vs: Vec<f64> =
+                (1..=20_000).map(|k| s.measure(k as f64 * ts, speed * k as f64 * ts).v_mps).collect();
+            for v in &vs[n..] {
+                let steps = v / quantum;
+                assert!((steps - steps.round()).abs() < 1e-6, "N = {n}: {v} is not a multiple of {quantum}");
+                assert!(
+                    (v - speed).abs() <= quantum + 1e-12,
+                    "N = {n}: error {} above one quantum",
+                    v - speed
+                );
+            }
+            let mean = vs[n..].iter().sum::<f64>() / (vs.len() - n) as f64;
+            assert!((mean - speed).abs() < 1e-3 * speed, "N = {n}: mean {mean}");
+        }
+    }
+
+    #[test]
     fn bad_sample_rate_is_named() {
         for rate in [0.0, -5.0, f64::NAN] {
             let cfg = SensorConfig { sample_rate_hz: rate, ..SensorConfig::encoder() };
