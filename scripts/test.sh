@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs every test suite, as CI does:
-#   1. style: cargo fmt --check, clippy -D warnings (native and wasm32);
+#   1. style: cargo fmt --check, clippy -D warnings (native and wasm32), rustdoc -D warnings;
 #   2. native: unit, integration and doc tests (release build: the physics tests run
 #      full paper trajectories);
 #   3. wasm: the wasm-bindgen tests of crate/tests/web.rs in headless Chromium;
@@ -29,6 +29,9 @@ cargo clippy --all-targets -- -D warnings
 
 step "clippy (wasm32)"
 cargo clippy -p arclab --lib --target wasm32-unknown-unknown -- -D warnings
+
+step "rustdoc (warnings are errors: broken links, unit tags taken as links)"
+RUSTDOCFLAGS="-D warnings" cargo doc --no-deps -p arclab
 
 step "native tests"
 cargo test --release --workspace 2>&1 | tee "$logs/native.txt"

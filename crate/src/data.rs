@@ -1,5 +1,5 @@
 //! Records out as CSV. The first three columns are the measurement format ARC Lab
-//! reads back (`t` [s], `u` [V], `x` [m], measured position), so any simulated run is
+//! reads back (`t` \[s\], `u` \[V\], `x` \[m\], measured position), so any simulated run is
 //! also a measurement; the other columns carry the simulator's truth and internals.
 
 use std::fmt::Write as _;

@@ -26,7 +26,7 @@ pub enum Error {
     },
     /// The simulation stopped: its state became non-finite or left the travel.
     Diverged {
-        /// Simulation time at which the run stopped [s].
+        /// Simulation time at which the run stopped \[s\].
         t_s: f64,
         /// Why it stopped.
         reason: String,

@@ -11,8 +11,8 @@
 //! 2e-4,1.3e-1,1e-7,5e-4,1e-7
 //! ```
 //!
-//! - Required columns: `t` [s], `u` [V], `x` [m] (measured position). Optional: `v` [m/s]
-//!   (velocity) and `yd` [m] (reference). Any other column is ignored, so the CSV the
+//! - Required columns: `t` \[s\], `u` \[V\], `x` \[m\] (measured position). Optional: `v` [m/s]
+//!   (velocity) and `yd` \[m\] (reference). Any other column is ignored, so the CSV the
 //!   simulator exports ([`crate::data::write_trace_csv`]) reads back as a measurement.
 //! - Header names are trimmed and case-insensitive; `t_s`, `u_v`, `x_m`, `v_mps` and
 //!   `yd_m` are accepted as aliases. Naming one column twice (`t` and `t_s`) is an error;
@@ -46,34 +46,34 @@ use crate::error::{Error, Result};
 /// Fewest samples a measurement may have: identification needs a few hundred.
 pub const MIN_SAMPLES: usize = 200;
 
-/// Largest plausible |x| and |yd| [m]; more suggests millimetres or encoder counts.
+/// Largest plausible |x| and |yd| \[m\]; more suggests millimetres or encoder counts.
 const MAX_POSITION_M: f64 = 10.0;
-/// Largest plausible |u| [V]; more suggests millivolts or DAC counts.
+/// Largest plausible |u| \[V\]; more suggests millivolts or DAC counts.
 const MAX_INPUT_V: f64 = 1000.0;
-/// Shortest plausible sample period [s].
+/// Shortest plausible sample period \[s\].
 const MIN_PERIOD_S: f64 = 1e-6;
-/// Longest plausible sample period [s].
+/// Longest plausible sample period \[s\].
 const MAX_PERIOD_S: f64 = 1.0;
 /// Largest allowed deviation of one time step from the median step, relative.
 const UNIFORM_TOLERANCE: f64 = 0.01;
 /// Longest field text quoted in an error message [chars].
 const MAX_QUOTED_CHARS: usize = 40;
 
-/// A measured run: uniformly sampled t [s], u [V], x [m], optional v [m/s], yd [m].
+/// A measured run: uniformly sampled t \[s\], u \[V\], x \[m\], optional v [m/s], yd \[m\].
 ///
 /// All signal vectors have one entry per sample. Build one with [`parse_csv`] or
 /// [`read_csv`], or in memory and then check it with [`Measurement::validate`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct Measurement {
-    /// Sample times [s], strictly increasing and uniformly spaced.
+    /// Sample times \[s\], strictly increasing and uniformly spaced.
     pub t_s: Vec<f64>,
-    /// Control input [V] (the motor command, force in volts as everywhere in ARC Lab).
+    /// Control input \[V\] (the motor command, force in volts as everywhere in ARC Lab).
     pub u_v: Vec<f64>,
-    /// Measured position [m].
+    /// Measured position \[m\].
     pub x_m: Vec<f64>,
     /// Measured or estimated velocity [m/s], when the file has a `v` column.
     pub v_mps: Option<Vec<f64>>,
-    /// Reference position [m], when the file has a `yd` column.
+    /// Reference position \[m\], when the file has a `yd` column.
     pub yd_m: Option<Vec<f64>>,
     /// The `#` comment lines in file order, without the `#` and one following space.
     pub comments: Vec<String>,
@@ -170,7 +170,7 @@ impl Measurement {
         self.t_s.is_empty()
     }
 
-    /// Time from the first sample to the last [s] (0 when empty).
+    /// Time from the first sample to the last \[s\] (0 when empty).
     pub fn duration_s(&self) -> f64 {
         match (self.t_s.first(), self.t_s.last()) {
             (Some(first), Some(last)) => last - first,
@@ -178,13 +178,13 @@ impl Measurement {
         }
     }
 
-    /// Travelled range `max x - min x` [m] (0 when empty).
+    /// Travelled range `max x - min x` \[m\] (0 when empty).
     pub fn range_m(&self) -> f64 {
         let (lo, hi) = self.x_m.iter().fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(*x), b.max(*x)));
         (hi - lo).max(0.0)
     }
 
-    /// Mean sample period [s]: `(t_last - t_first) / (len - 1)`; NaN with fewer than two
+    /// Mean sample period \[s\]: `(t_last - t_first) / (len - 1)`; NaN with fewer than two
     /// samples.
     pub fn sample_period_s(&self) -> f64 {
         match (self.t_s.first(), self.t_s.last()) {

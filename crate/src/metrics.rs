@@ -24,9 +24,9 @@ use crate::trajectory::Phase;
 /// How the figures are computed.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct MetricsConfig {
-    /// Time after the reference stops before the error counts as settled [s].
+    /// Time after the reference stops before the error counts as settled \[s\].
     pub settle_time_s: f64,
-    /// Time after the constant-velocity part begins before its error counts [s].
+    /// Time after the constant-velocity part begins before its error counts \[s\].
     #[serde(default = "default_cruise_transient")]
     pub cruise_transient_s: f64,
 }
@@ -56,19 +56,19 @@ impl MetricsConfig {
 /// The figures of one run.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Metrics {
-    /// Max |e| over the motion [m].
+    /// Max |e| over the motion \[m\].
     pub max_error_m: Option<f64>,
-    /// Max |e| at constant velocity, after the cruise transient [m].
+    /// Max |e| at constant velocity, after the cruise transient \[m\].
     pub constant_velocity_error_m: Option<f64>,
-    /// Max |e| over the whole constant-velocity part [m].
+    /// Max |e| over the whole constant-velocity part \[m\].
     pub constant_velocity_full_error_m: Option<f64>,
-    /// Max |e| once settled after a stop [m].
+    /// Max |e| once settled after a stop \[m\].
     pub settled_error_m: Option<f64>,
-    /// RMS of e over the run [m].
+    /// RMS of e over the run \[m\].
     pub rms_error_m: Option<f64>,
-    /// RMS of the control command [V].
+    /// RMS of the control command \[V\].
     pub rms_control_v: Option<f64>,
-    /// Max |u| [V].
+    /// Max |u| \[V\].
     pub max_control_v: Option<f64>,
     /// Samples the figures were computed from.
     pub samples: usize,

@@ -22,11 +22,11 @@ pub const PRESET_NAMES: &[&str] = &[
 /// What the paper reports for a run (upper bounds, as read from its figures).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Reported {
-    /// Max |e| over the motion [m].
+    /// Max |e| over the motion \[m\].
     pub max_error_m: f64,
-    /// Max |e| at constant velocity [m].
+    /// Max |e| at constant velocity \[m\].
     pub constant_velocity_error_m: f64,
-    /// |e| at a stop [m].
+    /// |e| at a stop \[m\].
     pub settled_error_m: f64,
     /// The paper's wording.
     pub note: &'static str,

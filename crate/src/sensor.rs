@@ -11,21 +11,21 @@ use serde::{Deserialize, Serialize};
 use crate::error::{check_non_negative, check_positive, Error, Result};
 use crate::math::Rng;
 
-/// Resolution of the paper's linear encoder [m].
+/// Resolution of the paper's linear encoder \[m\].
 pub const ENCODER_RESOLUTION_M: f64 = 0.5e-6;
-/// Resolution of the paper's laser interferometer [m].
+/// Resolution of the paper's laser interferometer \[m\].
 pub const LASER_RESOLUTION_M: f64 = 20e-9;
-/// Longest velocity-averaging window accepted [samples].
+/// Longest velocity-averaging window accepted \[samples\].
 pub const MAX_VELOCITY_AVERAGE: usize = 1000;
 
 /// Sensor settings.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SensorConfig {
-    /// Sampling (and control) rate [Hz]; the paper uses 5 kHz.
+    /// Sampling (and control) rate \[Hz\]; the paper uses 5 kHz.
     pub sample_rate_hz: f64,
-    /// Quantisation step [m]; 0: no quantisation.
+    /// Quantisation step \[m\]; 0: no quantisation.
     pub resolution_m: f64,
-    /// Standard deviation of additive position noise before quantisation [m].
+    /// Standard deviation of additive position noise before quantisation \[m\].
     pub noise_std_m: f64,
     /// Seed of the noise generator.
     pub noise_seed: u64,
@@ -60,7 +60,7 @@ impl SensorConfig {
         SensorConfig { resolution_m: LASER_RESOLUTION_M, ..SensorConfig::encoder() }
     }
 
-    /// Sample period [s].
+    /// Sample period \[s\].
     pub fn sample_period_s(&self) -> f64 {
         1.0 / self.sample_rate_hz
     }
@@ -87,9 +87,9 @@ impl SensorConfig {
 /// What the controller receives at one sample.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Measurement {
-    /// Sample time [s].
+    /// Sample time \[s\].
     pub t_s: f64,
-    /// Measured position [m].
+    /// Measured position \[m\].
     pub x_m: f64,
     /// Estimated velocity [m/s].
     pub v_mps: f64,

@@ -14,7 +14,7 @@ use crate::plant::{Plant, Rig};
 use crate::sensor::{Sensor, SensorConfig};
 use crate::trajectory::{Trajectory, TrajectoryConfig};
 
-/// Longest run accepted [samples] (about an hour at 5 kHz): beyond this memory for the
+/// Longest run accepted \[samples\] (about an hour at 5 kHz): beyond this memory for the
 /// record would run out in a browser tab.
 pub const MAX_SAMPLES: usize = 20_000_000;
 
@@ -38,7 +38,7 @@ pub struct SimConfig {
     pub controller: ControllerConfig,
     /// Plant sub-steps per control sample.
     pub substeps: usize,
-    /// Run length [s]; `None`: the trajectory's duration.
+    /// Run length \[s\]; `None`: the trajectory's duration.
     pub duration_s: Option<f64>,
     /// How the paper's figures are computed.
     pub metrics: MetricsConfig,
@@ -96,7 +96,7 @@ impl SimConfig {
         Ok(())
     }
 
-    /// Run length [s].
+    /// Run length \[s\].
     pub fn duration(&self) -> f64 {
         match self.duration_s {
             Some(d) => d,
@@ -118,9 +118,9 @@ impl SimConfig {
 /// The record of a run, one entry per sample in every column.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Trace {
-    /// Sample time [s].
+    /// Sample time \[s\].
     pub t_s: Vec<f64>,
-    /// Reference position [m].
+    /// Reference position \[m\].
     pub yd_m: Vec<f64>,
     /// Reference velocity [m/s].
     pub vd_mps: Vec<f64>,
@@ -128,35 +128,35 @@ pub struct Trace {
     pub ad_mps2: Vec<f64>,
     /// Trajectory phase code (see [`crate::trajectory::Phase::code`]).
     pub phase: Vec<f64>,
-    /// True position [m].
+    /// True position \[m\].
     pub x_m: Vec<f64>,
     /// True velocity [m/s].
     pub v_mps: Vec<f64>,
-    /// Measured position [m].
+    /// Measured position \[m\].
     pub x_meas_m: Vec<f64>,
     /// Estimated velocity the controller used [m/s].
     pub v_meas_mps: Vec<f64>,
-    /// Tracking error as measured, `x_meas - yd` [m] (what the paper plots).
+    /// Tracking error as measured, `x_meas - yd` \[m\] (what the paper plots).
     pub e_m: Vec<f64>,
-    /// True tracking error `x - yd` [m].
+    /// True tracking error `x - yd` \[m\].
     pub e_true_m: Vec<f64>,
-    /// Control command [V] (before saturation).
+    /// Control command \[V\] (before saturation).
     pub u_v: Vec<f64>,
     /// Input the motor applied over the last sub-step before the sample, after the
-    /// saturation and the current loop [V]: where it differs from `u_v`, the amplifier
+    /// saturation and the current loop \[V\]: where it differs from `u_v`, the amplifier
     /// clipped or the current lagged.
     pub u_applied_v: Vec<f64>,
     /// Control terms, named by `term_names`.
     pub terms: [Vec<f64>; MAX_TERMS],
     /// Parameter estimates, named by `estimate_names`.
     pub estimates: Vec<Vec<f64>>,
-    /// LuGre bristle deflection of the rig [m] (0 without LuGre).
+    /// LuGre bristle deflection of the rig \[m\] (0 without LuGre).
     pub z_m: Vec<f64>,
-    /// Friction-state estimate [m] (0 for controllers without an observer).
+    /// Friction-state estimate \[m\] (0 for controllers without an observer).
     pub z_hat_m: Vec<f64>,
-    /// Friction force `f` over the last sub-step before the sample [V].
+    /// Friction force `f` over the last sub-step before the sample \[V\].
     pub friction_v: Vec<f64>,
-    /// Other forces `D` over the last sub-step before the sample [V].
+    /// Other forces `D` over the last sub-step before the sample \[V\].
     pub disturbance_v: Vec<f64>,
     /// Names of `terms` with units.
     pub term_names: Vec<String>,
@@ -388,7 +388,7 @@ impl Simulation {
         Ok(self.trace.t_s.iter().map(|&t| self.config.rig.equivalent_parameters(t)[slot]).collect())
     }
 
-    /// Simulation time reached [s].
+    /// Simulation time reached \[s\].
     pub fn time_s(&self) -> f64 {
         self.k as f64 * self.ts
     }

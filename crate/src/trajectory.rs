@@ -1,4 +1,4 @@
-//! Reference trajectories: desired position `yd` [m], velocity `yd'` [m/s] and
+//! Reference trajectories: desired position `yd` \[m\], velocity `yd'` [m/s] and
 //! acceleration `yd''` [m/s^2] at any time.
 //!
 //! **Point-to-point, back and forth** ([`TrajectoryConfig::Trapezoid`] and
@@ -63,7 +63,7 @@ impl Phase {
 /// One sample of the reference.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RefSample {
-    /// Desired position `yd` [m].
+    /// Desired position `yd` \[m\].
     pub yd_m: f64,
     /// Desired velocity `yd'` [m/s].
     pub vd_mps: f64,
@@ -79,24 +79,24 @@ pub struct RefSample {
 pub enum TrajectoryConfig {
     /// Trapezoidal velocity point-to-point, back and forth.
     Trapezoid {
-        /// Start (and return) position [m].
+        /// Start (and return) position \[m\].
         start_m: f64,
-        /// Signed length of the first move [m], non-zero; negative moves in -x first.
+        /// Signed length of the first move \[m\], non-zero; negative moves in -x first.
         distance_m: f64,
         /// Velocity limit [m/s], > 0.
         vmax_mps: f64,
         /// Acceleration limit [m/s^2], > 0.
         amax_mps2: f64,
-        /// Rest after each move [s], >= 0.
+        /// Rest after each move \[s\], >= 0.
         dwell_s: f64,
         /// Number of back-and-forth cycles, >= 1.
         cycles: u32,
     },
     /// Jerk-limited (7-segment) S-curve point-to-point, back and forth.
     SCurve {
-        /// Start (and return) position [m].
+        /// Start (and return) position \[m\].
         start_m: f64,
-        /// Signed length of the first move [m], non-zero; negative moves in -x first.
+        /// Signed length of the first move \[m\], non-zero; negative moves in -x first.
         distance_m: f64,
         /// Velocity limit [m/s], > 0.
         vmax_mps: f64,
@@ -104,18 +104,18 @@ pub enum TrajectoryConfig {
         amax_mps2: f64,
         /// Jerk limit [m/s^3], > 0.
         jmax_mps3: f64,
-        /// Rest after each move [s], >= 0.
+        /// Rest after each move \[s\], >= 0.
         dwell_s: f64,
         /// Number of back-and-forth cycles, >= 1.
         cycles: u32,
     },
     /// `yd = center + amplitude * sin(2 pi f t)`, for `cycles` periods.
     Sine {
-        /// Centre position [m].
+        /// Centre position \[m\].
         center_m: f64,
-        /// Amplitude [m], > 0.
+        /// Amplitude \[m\], > 0.
         amplitude_m: f64,
-        /// Frequency [Hz], > 0.
+        /// Frequency \[Hz\], > 0.
         freq_hz: f64,
         /// Number of periods, >= 1.
         cycles: u32,
@@ -123,9 +123,9 @@ pub enum TrajectoryConfig {
     /// Rest at one position for a time: the reference of an open-loop experiment (the
     /// presliding steps), or of a regulation test.
     Hold {
-        /// Position [m].
+        /// Position \[m\].
         position_m: f64,
-        /// How long [s], > 0.
+        /// How long \[s\], > 0.
         duration_s: f64,
     },
     /// A frequency sweep (linear chirp) that excites every effect for identification:
@@ -134,17 +134,17 @@ pub enum TrajectoryConfig {
     /// velocity (Stribeck, presliding), fast ones accelerate (inertia, payload). `T` is
     /// rounded to a whole number of cycles so the sweep ends at rest at `start`.
     Sweep {
-        /// Start (and end) position [m]; the sweep spans `[start, start + 2 amplitude]`.
+        /// Start (and end) position \[m\]; the sweep spans `[start, start + 2 amplitude]`.
         start_m: f64,
-        /// Amplitude [m], > 0.
+        /// Amplitude \[m\], > 0.
         amplitude_m: f64,
-        /// Frequency at the start [Hz], > 0.
+        /// Frequency at the start \[Hz\], > 0.
         f_start_hz: f64,
-        /// Frequency at the end [Hz], > 0.
+        /// Frequency at the end \[Hz\], > 0.
         f_end_hz: f64,
-        /// Length of the sweep [s], > 0 (rounded to whole cycles).
+        /// Length of the sweep \[s\], > 0 (rounded to whole cycles).
         sweep_s: f64,
-        /// Rest before and after [s], >= 0.
+        /// Rest before and after \[s\], >= 0.
         dwell_s: f64,
     },
 }
@@ -286,7 +286,7 @@ impl TrajectoryConfig {
         Ok(Trajectory { config: self.clone(), kind, duration_s })
     }
 
-    /// The span of positions the reference visits: `(min_m, max_m)` [m].
+    /// The span of positions the reference visits: `(min_m, max_m)` \[m\].
     pub fn span_m(&self) -> (f64, f64) {
         let (a, b) = match self.params() {
             Params::Ptp(s, d, ..) => (s, s + d),
@@ -302,14 +302,14 @@ impl TrajectoryConfig {
 /// positive distance `|d|` and mapped to the world by `start`, `end` and `sign`.
 #[derive(Debug, Clone, Copy)]
 struct Ptp {
-    /// Start and target [m] and the direction of the first move (+-1).
+    /// Start and target \[m\] and the direction of the first move (+-1).
     start: f64,
     end: f64,
     sign: f64,
-    /// Dwell after each move and cycle period `2 T + 2 dwell` [s].
+    /// Dwell after each move and cycle period `2 T + 2 dwell` \[s\].
     dwell: f64,
     period: f64,
-    /// Durations [s]: jerk phase `Tj`, constant acceleration `Tc`, acceleration phase
+    /// Durations \[s\]: jerk phase `Tj`, constant acceleration `Tc`, acceleration phase
     /// `Ta = 2 Tj + Tc`, cruise `Tv`, move `T = 2 Ta + Tv`.
     t_j: f64,
     t_c: f64,
@@ -320,7 +320,7 @@ struct Ptp {
     jerk: f64,
     a_peak: f64,
     v_peak: f64,
-    /// Distance [m] and velocity [m/s] at `Tj` and at `Tj + Tc`; distance at `Ta`.
+    /// Distance \[m\] and velocity [m/s] at `Tj` and at `Tj + Tc`; distance at `Ta`.
     p1: f64,
     v1: f64,
     p2: f64,
@@ -340,7 +340,7 @@ fn accel_times(vp: f64, a: f64, j: Option<f64>) -> (f64, f64, f64) {
     }
 }
 
-/// The rest state at `yd_m` [m].
+/// The rest state at `yd_m` \[m\].
 fn rest(yd_m: f64) -> RefSample {
     RefSample { yd_m, vd_mps: 0.0, ad_mps2: 0.0, phase: Phase::Dwell }
 }
@@ -394,7 +394,7 @@ impl Ptp {
         p
     }
 
-    /// Distance [m], velocity and acceleration at `tau` [s] into the acceleration phase.
+    /// Distance \[m\], velocity and acceleration at `tau` \[s\] into the acceleration phase.
     #[inline]
     fn accel(&self, tau: f64) -> (f64, f64, f64) {
         let tau = tau.max(0.0).min(self.t_a);
@@ -427,7 +427,7 @@ impl Ptp {
         }
     }
 
-    /// The reference at `tau` [s] into a cycle.
+    /// The reference at `tau` \[s\] into a cycle.
     #[inline]
     fn sample(&self, tau: f64) -> RefSample {
         let t_move = self.t_move;
@@ -460,12 +460,12 @@ impl Ptp {
 enum Kind {
     /// Back-and-forth point-to-point moves.
     PointToPoint(Ptp),
-    /// Sine: centre [m], amplitude [m], angular frequency [rad/s].
+    /// Sine: centre \[m\], amplitude \[m\], angular frequency [rad/s].
     Sine(f64, f64, f64),
-    /// Sweep: start [m], amplitude [m], start frequency [Hz], frequency rate [Hz/s],
-    /// sweep length and rest [s].
+    /// Sweep: start \[m\], amplitude \[m\], start frequency \[Hz\], frequency rate [Hz/s],
+    /// sweep length and rest \[s\].
     Sweep { start: f64, amp: f64, f0: f64, rate: f64, length: f64, dwell: f64 },
-    /// Rest at a position [m].
+    /// Rest at a position \[m\].
     Hold(f64),
 }
 
@@ -478,7 +478,7 @@ pub struct Trajectory {
 }
 
 impl Trajectory {
-    /// The reference at time `t_s` [s]. `t_s < 0` (or NaN) is taken as 0; from
+    /// The reference at time `t_s` \[s\]. `t_s < 0` (or NaN) is taken as 0; from
     /// `t_s >= duration` on, the final rest state ([`Phase::Dwell`], at the start
     /// position for back-and-forth moves, at `center - A` for a sine).
     #[inline]
@@ -519,7 +519,7 @@ impl Trajectory {
         }
     }
 
-    /// Total duration [s]: `cycles * (2 T_move + 2 dwell_s)`, or `cycles / freq_hz`.
+    /// Total duration \[s\]: `cycles * (2 T_move + 2 dwell_s)`, or `cycles / freq_hz`.
     pub fn duration_s(&self) -> f64 {
         self.duration_s
     }

@@ -204,13 +204,13 @@ impl Lab {
         to_json(self.0.config())
     }
 
-    /// Simulation time reached [s].
+    /// Simulation time reached \[s\].
     #[wasm_bindgen(js_name = timeS)]
     pub fn time_s(&self) -> f64 {
         self.0.time_s()
     }
 
-    /// Sample period [s].
+    /// Sample period \[s\].
     #[wasm_bindgen(js_name = samplePeriodS)]
     pub fn sample_period_s(&self) -> f64 {
         self.0.config().sensor.sample_period_s()

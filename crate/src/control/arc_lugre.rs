@@ -41,16 +41,16 @@ pub struct ArcLugreGains {
     pub lugre: LuGre,
     /// Adaptation rate of `D0^`.
     pub gamma_d: f64,
-    /// Initial `D0^` [V].
+    /// Initial `D0^` \[V\].
     pub d0_initial_v: f64,
-    /// Lower bound of `D0^` [V].
+    /// Lower bound of `D0^` \[V\].
     pub d0_min_v: f64,
-    /// Upper bound of `D0^` [V].
+    /// Upper bound of `D0^` \[V\].
     pub d0_max_v: f64,
     /// Observer gain `gammaZ` (dimensionless).
     pub gamma_z: f64,
     /// Cut-off of the first-order low-pass on the velocity used by the observer and
-    /// the compensation [Hz]; 0: raw backward difference.
+    /// the compensation \[Hz\]; 0: raw backward difference.
     pub velocity_cutoff_hz: f64,
 }
 

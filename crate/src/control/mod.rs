@@ -31,7 +31,7 @@ pub const MAX_TERMS: usize = 4;
 /// A controller's output at one sample: the command and its parts.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ControlOutput {
-    /// Command to the amplifier [V] (before saturation).
+    /// Command to the amplifier \[V\] (before saturation).
     pub u_v: f64,
     /// The parts named by [`Controller::term_names`] (unused entries are 0).
     pub terms: [f64; MAX_TERMS],
@@ -49,7 +49,7 @@ pub trait Controller {
     fn update(&mut self, meas: &Measurement, reference: &RefSample) -> ControlOutput;
     /// Current parameter estimates, in the order of [`Controller::estimate_names`].
     fn estimates(&self) -> &[f64];
-    /// The friction-state estimate `z^` [m], for controllers that observe it.
+    /// The friction-state estimate `z^` \[m\], for controllers that observe it.
     fn z_estimate(&self) -> Option<f64> {
         None
     }
@@ -63,9 +63,9 @@ pub trait Controller {
 /// What every controller may need to know of the loop it runs in.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LoopContext {
-    /// Control period [s].
+    /// Control period \[s\].
     pub sample_period_s: f64,
-    /// Amplifier limit [V], for anti-windup (`None`: unlimited).
+    /// Amplifier limit \[V\], for anti-windup (`None`: unlimited).
     pub saturation_v: Option<f64>,
 }
 

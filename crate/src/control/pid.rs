@@ -27,9 +27,9 @@ pub struct PidGains {
     pub ki_v_per_m_s: f64,
     /// Derivative gain [V/(m/s)].
     pub kd_v_s_per_m: f64,
-    /// Cut-off of the derivative's first-order low-pass [Hz]; 0: unfiltered.
+    /// Cut-off of the derivative's first-order low-pass \[Hz\]; 0: unfiltered.
     pub derivative_cutoff_hz: f64,
-    /// Largest magnitude of the integral term [V].
+    /// Largest magnitude of the integral term \[V\].
     pub integral_limit_v: f64,
 }
 
@@ -73,7 +73,7 @@ pub struct PidFfGains {
     pub ff_mass_v_s2_per_m: f64,
     /// Nominal viscous coefficient [V/(m/s)].
     pub ff_viscous_v_s_per_m: f64,
-    /// Nominal Coulomb level [V].
+    /// Nominal Coulomb level \[V\].
     pub ff_coulomb_v: f64,
     /// Sign shape used on `yd'`.
     pub shape: SignShape,

@@ -23,13 +23,13 @@ use crate::trajectory::RefSample;
 /// The staircase of input levels.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct StepInput {
-    /// Height of each step [V] (> 0).
+    /// Height of each step \[V\] (> 0).
     pub step_v: f64,
     /// Number of levels in each direction (1..=100).
     pub steps: u32,
-    /// How long each level is held [s] (> 0).
+    /// How long each level is held \[s\] (> 0).
     pub hold_s: f64,
-    /// Rest at zero input before the first step [s] (>= 0).
+    /// Rest at zero input before the first step \[s\] (>= 0).
     pub delay_s: f64,
 }
 
@@ -61,7 +61,7 @@ impl StepInput {
         Ok(())
     }
 
-    /// The input level at time `t_s` [V].
+    /// The input level at time `t_s` \[V\].
     pub fn level_v(&self, t_s: f64) -> f64 {
         let k = ((t_s - self.delay_s) / self.hold_s).floor();
         if k.is_nan() || k < 0.0 {
@@ -77,7 +77,7 @@ impl StepInput {
         level * self.step_v
     }
 
-    /// Time from the start to the end of the last level back at zero [s].
+    /// Time from the start to the end of the last level back at zero \[s\].
     pub fn duration_s(&self) -> f64 {
         self.delay_s + (2 * u64::from(self.steps) + 2) as f64 * self.hold_s
     }

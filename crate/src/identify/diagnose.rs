@@ -17,7 +17,7 @@ pub const MIN_EXPLAINED: f64 = 0.10;
 pub struct Candidate {
     /// Catalogue name.
     pub effect: String,
-    /// Held-out residual RMS with the effect added [V].
+    /// Held-out residual RMS with the effect added \[V\].
     pub residual_rms_after: f64,
     /// Share of the model's held-out residual power the effect removes.
     pub explained_fraction: f64,

@@ -5,7 +5,7 @@
 //! least squares on filtered signals ([`signals`]); the catalogue ([`CATALOGUE`]) adds
 //! Stribeck, presliding (LuGre bristles), cogging, ripple, payload, offset, asymmetry
 //! and delay, each with its nonlinear parameter found by search ([`search`]) and its
-//! linear ones by least squares. [`diagnose`] ranks the missing effects by the residual
+//! linear ones by least squares. [`diagnose()`] ranks the missing effects by the residual
 //! they leave on held-out blocks.
 
 pub mod diagnose;
@@ -28,7 +28,7 @@ use crate::error::{check_positive, Error, Result};
 /// Settings of the identification.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct IdentifyConfig {
-    /// Cut-off of the zero-phase low-pass applied to position and input [Hz].
+    /// Cut-off of the zero-phase low-pass applied to position and input \[Hz\].
     pub cutoff_hz: f64,
     /// Number of contiguous held-out blocks for cross-validation.
     pub folds: usize,
@@ -87,7 +87,7 @@ pub fn fit_effects(
 pub struct Rung {
     /// Effect added at this rung (`base` for the first).
     pub added: String,
-    /// Held-out residual RMS of the model with it [V].
+    /// Held-out residual RMS of the model with it \[V\].
     pub heldout_rms: f64,
     /// Fit of the force prediction [%].
     pub fit_percent: f64,

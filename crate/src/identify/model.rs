@@ -58,16 +58,16 @@ pub struct FitReport {
     pub effects: Vec<String>,
     /// Every parameter by name (units in the names).
     pub params: BTreeMap<String, f64>,
-    /// RMS of the force residual `u - f_model` [V].
+    /// RMS of the force residual `u - f_model` \[V\].
     pub residual_rms: f64,
-    /// RMS of the residual on held-out blocks [V].
+    /// RMS of the residual on held-out blocks \[V\].
     pub heldout_rms: f64,
     /// Held-out mean square per block [V^2].
     #[serde(skip)]
     pub heldout_block_ms: Vec<f64>,
     /// Fit of the force prediction, `100 (1 - |r| / |u - mean u|)` [%].
     pub fit_percent: f64,
-    /// The residual, one value per sample [V].
+    /// The residual, one value per sample \[V\].
     #[serde(skip)]
     pub residual: Vec<f64>,
 }

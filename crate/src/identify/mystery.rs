@@ -90,7 +90,7 @@ fn presliding(sigma0_v_per_m: f64) -> Effect {
     })
 }
 
-/// Coulomb level of the mystery rigs' base [V].
+/// Coulomb level of the mystery rigs' base \[V\].
 pub const MYSTERY_COULOMB_V: f64 = 0.1;
 
 /// The visible part of every mystery rig, deliberately unlike the paper's: m = 0.2,

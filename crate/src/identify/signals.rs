@@ -12,13 +12,13 @@ use crate::math::{cos, sin};
 /// Filtered signals on a uniform grid.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Signals {
-    /// Time [s].
+    /// Time \[s\].
     pub t_s: Vec<f64>,
-    /// Filtered input [V].
+    /// Filtered input \[V\].
     pub u_v: Vec<f64>,
-    /// Input as measured [V] (for regressors that multiply it, filtered afterwards).
+    /// Input as measured \[V\] (for regressors that multiply it, filtered afterwards).
     pub u_raw_v: Vec<f64>,
-    /// Filtered position [m].
+    /// Filtered position \[m\].
     pub x_m: Vec<f64>,
     /// Velocity [m/s].
     pub v_mps: Vec<f64>,
@@ -31,9 +31,9 @@ pub struct Signals {
     pub coulomb: Vec<f64>,
     /// Samples the fits use: moving faster than [`super::model::REST_SPEED_MPS`].
     pub moving: Vec<bool>,
-    /// Sample period [s].
+    /// Sample period \[s\].
     pub dt_s: f64,
-    /// Filter cut-off [Hz].
+    /// Filter cut-off \[Hz\].
     pub cutoff_hz: f64,
 }
 
@@ -59,7 +59,7 @@ impl Signals {
         filtfilt_many(cols, self.cutoff_hz, self.dt_s);
     }
 
-    /// Travelled range `max x - min x` [m].
+    /// Travelled range `max x - min x` \[m\].
     pub fn range_m(&self) -> f64 {
         let (lo, hi) = self.x_m.iter().fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(*x), b.max(*x)));
         (hi - lo).max(0.0)
@@ -321,7 +321,7 @@ fn dilate_false(slow: &[bool], reach: usize) -> Vec<bool> {
 /// Every how many samples [`phase_pair`] takes `sin` and `cos` afresh.
 pub const PHASE_ANCHOR_SAMPLES: usize = 32;
 
-/// Largest phase step [rad] [`phase_pair`] advances by rotation; a larger step
+/// Largest phase step \[rad\] [`phase_pair`] advances by rotation; a larger step
 /// takes `sin` and `cos` afresh.
 const MAX_ROTATION_RAD: f64 = 0.25;
 
@@ -329,7 +329,7 @@ const MAX_ROTATION_RAD: f64 = 0.25;
 ///
 /// The position moves little from one sample to the next, so the pair is advanced by
 /// rotating through the small phase step (its `sin` and `cos` by their Taylor series,
-/// exact to rounding below [`MAX_ROTATION_RAD`]) and taken afresh every
+/// exact to rounding below `MAX_ROTATION_RAD` (0.25 rad)) and taken afresh every
 /// [`PHASE_ANCHOR_SAMPLES`] samples: within a few 1e-15 of `sin` and `cos` of every
 /// sample, at a fraction of the cost. Basic arithmetic only, so every target gives the
 /// same bits.

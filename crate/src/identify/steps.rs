@@ -24,7 +24,7 @@ use serde::Serialize;
 use crate::error::{Error, Result};
 use crate::measurement::Measurement;
 
-/// Shortest level analysed [samples]: 20 ms at 5 kHz.
+/// Shortest level analysed \[samples\]: 20 ms at 5 kHz.
 const MIN_LEVEL_SAMPLES: usize = 100;
 /// A level has settled when it moved over its last half less than this fraction of its
 /// displacement (plus the noise allowance).
@@ -35,15 +35,15 @@ const MIN_SETTLED: usize = 3;
 /// One level of constant input.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct StepLevel {
-    /// Start and end time of the level [s].
+    /// Start and end time of the level \[s\].
     pub t0_s: f64,
-    /// End time [s].
+    /// End time \[s\].
     pub t1_s: f64,
-    /// Input [V].
+    /// Input \[V\].
     pub u_v: f64,
-    /// Settled position minus that of the preceding zero-input level [m].
+    /// Settled position minus that of the preceding zero-input level \[m\].
     pub displacement_m: f64,
-    /// How far the carriage still moved over the level's last half [m].
+    /// How far the carriage still moved over the level's last half \[m\].
     pub late_motion_m: f64,
     /// Whether it came to rest (late motion within `SETTLE_FRACTION` of the displacement).
     pub settled: bool,
@@ -54,16 +54,16 @@ pub struct StepLevel {
 pub struct StepReport {
     /// Every level of constant input, in time order.
     pub levels: Vec<StepLevel>,
-    /// Position noise at rest (standard deviation over the zero levels' last fifths) [m].
+    /// Position noise at rest (standard deviation over the zero levels' last fifths) \[m\].
     pub noise_m: f64,
     /// Bristle stiffness, the initial slope of the presliding curve [V/m].
     pub sigma0_v_per_m: Option<f64>,
-    /// Friction level `g` the curve bends towards [V] (`None`: no curvature seen, the
+    /// Friction level `g` the curve bends towards \[V\] (`None`: no curvature seen, the
     /// levels stayed far below it).
     pub friction_level_v: Option<f64>,
     /// Fraction of the settled displacements' variance (about zero) the curve explains.
     pub linearity_r2: Option<f64>,
-    /// First level that did not settle, in +x and in -x [V] (`None`: all settled).
+    /// First level that did not settle, in +x and in -x \[V\] (`None`: all settled).
     pub breakaway_v: [Option<f64>; 2],
     /// `presliding` (a spring), `creep` (no spring, keeps moving), `stuck` (no motion),
     /// or `drift` (it moves at zero input: a constant force acts).

@@ -3,7 +3,7 @@
 //! re-initialised windows, and where the residual lives (scatter against the state,
 //! spectra over position and time, auto- and cross-correlation with 99 % bands).
 //!
-//! Everything here reads the fitted model ([`FitReport`] and its [`ModelEffect`]s);
+//! Everything here reads the fitted model ([`FitReport`](super::FitReport) and its [`ModelEffect`]s);
 //! nothing is fitted again except in [`analyse`], which runs the same fit and
 //! diagnosis as `arclab diagnose`.
 
@@ -21,7 +21,7 @@ use crate::plant::StribeckForm;
 /// Two-sided 99 % quantile of the standard normal distribution.
 pub const Z_99: f64 = 2.576;
 
-/// Default length of the windows of the motion view [s].
+/// Default length of the windows of the motion view \[s\].
 pub const DEFAULT_WINDOW_S: f64 = 0.1;
 
 /// Points of a decimated scatter plot, at most.
@@ -77,25 +77,25 @@ pub struct ForceModel {
     pub mass_v_s2_per_m: f64,
     /// Mass added by a payload from `payload_time_s` on [V s^2/m].
     pub payload_mass_v_s2_per_m: f64,
-    /// Time of the payload change [s] (infinite without one).
+    /// Time of the payload change \[s\] (infinite without one).
     pub payload_time_s: f64,
     /// Viscous coefficient [V s/m].
     pub viscous_v_s_per_m: f64,
-    /// Coulomb level [V].
+    /// Coulomb level \[V\].
     pub coulomb_v: f64,
     /// Bristle stiffness per metre of the presliding effect [1/m], if present.
     pub presliding_k_per_m: Option<f64>,
-    /// Constant offset [V].
+    /// Constant offset \[V\].
     pub offset_v: f64,
-    /// Direction-dependent friction `delta |Sf(v)|` [V].
+    /// Direction-dependent friction `delta |Sf(v)|` \[V\].
     pub delta_v: f64,
-    /// Stribeck excess [V] and its velocity [m/s].
+    /// Stribeck excess \[V\] and its velocity [m/s].
     pub stribeck: Option<(f64, f64)>,
-    /// Cogging: pitch [m], sine and cosine amplitudes [V].
+    /// Cogging: pitch \[m\], sine and cosine amplitudes \[V\].
     pub cogging: Option<(f64, f64, f64)>,
-    /// Force ripple: pitch [m], sine and cosine fractions of the input.
+    /// Force ripple: pitch \[m\], sine and cosine fractions of the input.
     pub ripple: Option<(f64, f64, f64)>,
-    /// Input delay beyond the zero-order hold [s].
+    /// Input delay beyond the zero-order hold \[s\].
     pub delay_s: f64,
 }
 
@@ -170,7 +170,7 @@ impl ForceModel {
         }
     }
 
-    /// Every force but inertia [V] at position `x_m`, velocity `v_mps`, bristle
+    /// Every force but inertia \[V\] at position `x_m`, velocity `v_mps`, bristle
     /// deflection `zeta` (used with presliding) and undelayed input `u_v` (ripple).
     pub fn force_v(&self, x_m: f64, v_mps: f64, zeta: f64, u_v: f64) -> f64 {
         let sf = tanh(v_mps / SIGN_EPS_MPS);
@@ -211,7 +211,7 @@ impl ForceModel {
 /// (filtered) state at the start of every window so it cannot drift.
 #[derive(Debug, Clone, PartialEq)]
 pub struct WindowSim {
-    /// Simulated position, one value per sample of the signals [m].
+    /// Simulated position, one value per sample of the signals \[m\].
     pub x_sim_m: Vec<f64>,
     /// Index of the first sample of every window.
     pub starts: Vec<usize>,
@@ -312,7 +312,7 @@ pub enum Direction {
 pub struct Spectrum {
     /// Frequencies (cycles per metre or Hz, as the producer says).
     pub freq: Vec<f64>,
-    /// Amplitude at each frequency [V].
+    /// Amplitude at each frequency \[V\].
     pub amplitude_v: Vec<f64>,
     /// Frequency of the largest amplitude (0 when empty).
     pub peak_freq: f64,
@@ -458,7 +458,7 @@ pub fn position_spectrum(
     Ok(with_peak(f, a))
 }
 
-/// Spectrum of the residual over time [Hz] by Welch's method: Hann-windowed
+/// Spectrum of the residual over time \[Hz\] by Welch's method: Hann-windowed
 /// segments of up to 8192 samples overlapping by half, amplitudes averaged in power;
 /// frequencies up to `max_hz`.
 pub fn time_spectrum(r: &[f64], dt_s: f64, max_hz: f64) -> Spectrum {
@@ -535,7 +535,7 @@ pub fn stride_indices(n: usize, points: usize) -> Vec<usize> {
 /// order they occur, so peaks survive decimation and every series shares `t_s`.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Envelope {
-    /// Time [s].
+    /// Time \[s\].
     pub t_s: Vec<f64>,
     /// The series, decimated.
     pub series: Vec<Vec<f64>>,
@@ -582,19 +582,19 @@ pub fn envelope(t_s: &[f64], series: &[&[f64]], t0_s: f64, t1_s: f64, buckets: u
 /// Full-resolution prediction of one model, aligned with the signals.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Prediction {
-    /// Time [s].
+    /// Time \[s\].
     pub t_s: Vec<f64>,
-    /// Measured input as fitted (filtered, delayed by half a sample) [V].
+    /// Measured input as fitted (filtered, delayed by half a sample) \[V\].
     pub u_meas_v: Vec<f64>,
-    /// The model's force `f_model(x, v, a)` [V].
+    /// The model's force `f_model(x, v, a)` \[V\].
     pub u_pred_v: Vec<f64>,
-    /// Force residual `u - f_model` [V].
+    /// Force residual `u - f_model` \[V\].
     pub residual_v: Vec<f64>,
-    /// Measured position, as logged [m].
+    /// Measured position, as logged \[m\].
     pub x_meas_m: Vec<f64>,
-    /// The model's position, simulated over re-initialised windows [m].
+    /// The model's position, simulated over re-initialised windows \[m\].
     pub x_sim_m: Vec<f64>,
-    /// Window length of the motion view [s].
+    /// Window length of the motion view \[s\].
     pub window_s: f64,
     /// Windows where the simulation diverged.
     pub diverged_windows: usize,
@@ -607,15 +607,15 @@ pub struct Summary {
     pub effects: Vec<String>,
     /// Fit of the force prediction (moving samples) [%].
     pub force_fit_percent: f64,
-    /// RMS of the force residual (moving samples) [V].
+    /// RMS of the force residual (moving samples) \[V\].
     pub residual_rms_v: f64,
-    /// RMS of the residual on held-out blocks [V].
+    /// RMS of the residual on held-out blocks \[V\].
     pub heldout_rms_v: f64,
     /// Fit of the simulated displacement within each window [%].
     pub motion_fit_percent: f64,
-    /// RMS of measured minus simulated position [m].
+    /// RMS of measured minus simulated position \[m\].
     pub motion_error_rms_m: f64,
-    /// Window length of the motion view [s].
+    /// Window length of the motion view \[s\].
     pub window_s: f64,
     /// Windows where the simulation diverged.
     pub diverged_windows: usize,
@@ -710,15 +710,15 @@ pub fn analyse(
 /// Residual against the state, decimated for scatter plots.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Scatter {
-    /// Time [s].
+    /// Time \[s\].
     pub t_s: Vec<f64>,
-    /// Position [m].
+    /// Position \[m\].
     pub x_m: Vec<f64>,
     /// Velocity [m/s].
     pub v_mps: Vec<f64>,
     /// Acceleration [m/s^2].
     pub a_mps2: Vec<f64>,
-    /// Residual [V].
+    /// Residual \[V\].
     pub residual_v: Vec<f64>,
     /// Whether each sample is one the fits use (moving, away from rest).
     pub moving: Vec<bool>,
@@ -727,11 +727,11 @@ pub struct Scatter {
 /// Auto- and cross-correlations of the residual with their 99 % band.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Correlations {
-    /// Lags of the autocorrelation [s], from 0.
+    /// Lags of the autocorrelation \[s\], from 0.
     pub acf_lag_s: Vec<f64>,
     /// Autocorrelation of the residual.
     pub acf: Vec<f64>,
-    /// Lags of the cross-correlation [s], negative to positive.
+    /// Lags of the cross-correlation \[s\], negative to positive.
     pub xcf_lag_s: Vec<f64>,
     /// Correlation of the residual at `t + lag` with the input at `t`.
     pub xcf: Vec<f64>,
@@ -739,7 +739,7 @@ pub struct Correlations {
     pub band: f64,
     /// Samples used (the residual sampled at twice the filter cut-off).
     pub samples: usize,
-    /// Their spacing [s].
+    /// Their spacing \[s\].
     pub step_s: f64,
     /// Share of autocorrelation lags (from the first) outside the band.
     pub acf_outside_fraction: f64,
@@ -756,7 +756,7 @@ pub struct Spectra {
     pub position_positive: Option<Spectrum>,
     /// Over position, moving towards -x.
     pub position_negative: Option<Spectrum>,
-    /// Over time [Hz].
+    /// Over time \[Hz\].
     pub time: Spectrum,
 }
 

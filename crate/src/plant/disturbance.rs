@@ -5,21 +5,21 @@ use serde::{Deserialize, Serialize};
 use crate::error::{check_finite, check_non_negative, check_positive, Result};
 use crate::math::{exp, sin, Rng};
 
-/// An external disturbance force on the carriage, positive along +x [V].
+/// An external disturbance force on the carriage, positive along +x \[V\].
 /// The parts add up; set an amplitude to zero to leave a part out.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Disturbance {
-    /// Time of the step [s].
+    /// Time of the step \[s\].
     pub step_time_s: f64,
-    /// Step height [V] (0: no step).
+    /// Step height \[V\] (0: no step).
     pub step_v: f64,
-    /// Sine amplitude [V] (0: no sine).
+    /// Sine amplitude \[V\] (0: no sine).
     pub sine_v: f64,
-    /// Sine frequency [Hz].
+    /// Sine frequency \[Hz\].
     pub sine_freq_hz: f64,
-    /// Standard deviation of the band-limited noise [V] (0: no noise).
+    /// Standard deviation of the band-limited noise \[V\] (0: no noise).
     pub noise_std_v: f64,
-    /// Bandwidth of the noise (first-order low-pass of white noise) [Hz].
+    /// Bandwidth of the noise (first-order low-pass of white noise) \[Hz\].
     pub noise_bandwidth_hz: f64,
     /// Seed of the noise generator.
     pub noise_seed: u64,
@@ -55,7 +55,7 @@ impl Disturbance {
         Ok(())
     }
 
-    /// The step and sine parts at time `t` [V].
+    /// The step and sine parts at time `t` \[V\].
     #[inline]
     pub fn deterministic_v(&self, t_s: f64) -> f64 {
         let step = if t_s >= self.step_time_s { self.step_v } else { 0.0 };
@@ -90,7 +90,7 @@ impl NoiseSource {
         NoiseSource { rng, alpha, gain, value }
     }
 
-    /// Advances by one sample and returns the new value [V].
+    /// Advances by one sample and returns the new value \[V\].
     pub fn sample(&mut self) -> f64 {
         if self.gain == 0.0 {
             self.value = 0.0;

@@ -16,9 +16,9 @@ use crate::math::{sin, SignShape};
 /// for the k-th entry (k = 1, 2, ...).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Harmonic {
-    /// Amplitude: [V] for cogging, a fraction of `u` for ripple.
+    /// Amplitude: \[V\] for cogging, a fraction of `u` for ripple.
     pub amplitude: f64,
-    /// Phase [rad].
+    /// Phase \[rad\].
     #[serde(default)]
     pub phase_rad: f64,
 }
@@ -34,7 +34,7 @@ pub enum Effect {
     },
     /// Coulomb friction `f = Af Sf(v)` with a smooth sign shape (eq. 5).
     Coulomb {
-        /// Coulomb level `Af` [V].
+        /// Coulomb level `Af` \[V\].
         af_v: f64,
         /// Smooth approximation of sign(v).
         shape: SignShape,
@@ -43,7 +43,7 @@ pub enum Effect {
     /// `f = alpha1 exp(-|v/vs|) Sf(v)`. Add it to `coulomb` and `viscous` for the
     /// full static curve `g(v) sgn(v) + B v`.
     Stribeck {
-        /// Stiction excess `alpha1` [V].
+        /// Stiction excess `alpha1` \[V\].
         alpha1_v: f64,
         /// Stribeck velocity `vs` [m/s].
         vs_mps: f64,
@@ -55,15 +55,15 @@ pub enum Effect {
     /// Direction-dependent Coulomb friction: `f = delta |Sf(v)|`, so the friction level
     /// is `Af + delta` moving in +x and `Af - delta` moving in -x.
     Asymmetry {
-        /// Half the difference of the two directions' Coulomb levels [V].
+        /// Half the difference of the two directions' Coulomb levels \[V\].
         delta_v: f64,
         /// Smooth approximation of sign(v).
         shape: SignShape,
     },
     /// Cogging: magnetic attraction of the iron core to the magnets, periodic in position
-    /// and independent of the input: `F = sum_k A_k sin(2 pi k x / pitch + phi_k)` [V].
+    /// and independent of the input: `F = sum_k A_k sin(2 pi k x / pitch + phi_k)` \[V\].
     Cogging {
-        /// Magnet pitch [m].
+        /// Magnet pitch \[m\].
         pitch_m: f64,
         /// Harmonics, k = 1, 2, ... (amplitudes in V).
         harmonics: Vec<Harmonic>,
@@ -71,14 +71,14 @@ pub enum Effect {
     /// Force ripple: the force gain varies with position,
     /// `F = u sum_k r_k sin(2 pi k x / pitch + phi_k)` (amplitudes `r_k` are fractions).
     Ripple {
-        /// Magnet pitch [m].
+        /// Magnet pitch \[m\].
         pitch_m: f64,
         /// Harmonics, k = 1, 2, ... (amplitudes as fractions of u).
         harmonics: Vec<Harmonic>,
     },
-    /// A constant force along +x: gravity on an inclined axis, a cable carrier [V].
+    /// A constant force along +x: gravity on an inclined axis, a cable carrier \[V\].
     Offset {
-        /// The force [V].
+        /// The force \[V\].
         offset_v: f64,
     },
     /// An external disturbance force.
@@ -86,7 +86,7 @@ pub enum Effect {
     /// A payload added at `time_s`: the moving mass becomes `mass_ratio` times the
     /// stage's mass from then on.
     Payload {
-        /// When the payload is added [s].
+        /// When the payload is added \[s\].
         time_s: f64,
         /// New mass over old mass (2 doubles it).
         mass_ratio: f64,
@@ -98,9 +98,9 @@ pub enum Effect {
     /// (0.95 Hz on the paper's rig, whose bristle damping is heavy). The typical 0.15 V
     /// at 20 Hz gives the paper's "about 1 um at zero input" on the paper's rig.
     Vibration {
-        /// Force amplitude [V].
+        /// Force amplitude \[V\].
         amplitude_v: f64,
-        /// Frequency [Hz].
+        /// Frequency \[Hz\].
         freq_hz: f64,
     },
 }
@@ -125,9 +125,9 @@ pub const EFFECT_NAMES: &[&str] = &[
 pub enum EffectState {
     /// The effect has no state.
     None,
-    /// LuGre bristle deflection `z` [m].
+    /// LuGre bristle deflection `z` \[m\].
     Bristle {
-        /// Deflection [m].
+        /// Deflection \[m\].
         z_m: f64,
         /// Reciprocals of the model's parameters.
         inverse: LuGreInverse,
@@ -137,15 +137,15 @@ pub enum EffectState {
 /// What an effect sees of the plant during one sub-step.
 #[derive(Debug, Clone, Copy)]
 pub struct ForceInput {
-    /// Time [s].
+    /// Time \[s\].
     pub t_s: f64,
-    /// Position [m].
+    /// Position \[m\].
     pub x_m: f64,
     /// Velocity [m/s].
     pub v_mps: f64,
-    /// Motor input actually applied (after saturation and current loop) [V].
+    /// Motor input actually applied (after saturation and current loop) \[V\].
     pub u_v: f64,
-    /// Sub-step length [s].
+    /// Sub-step length \[s\].
     pub h_s: f64,
     /// `1/h_s` [1/s].
     pub inv_h: f64,
@@ -296,7 +296,7 @@ impl Effect {
         }
     }
 
-    /// Force on the carriage [V] over one sub-step, advancing the effect's state.
+    /// Force on the carriage \[V\] over one sub-step, advancing the effect's state.
     /// Disturbances with their own sample clock use `noise_v`, the value their
     /// generator holds for this control sample.
     #[inline]

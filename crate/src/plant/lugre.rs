@@ -7,7 +7,7 @@
 //!      = alpha0 + alpha1 exp(-(v/vs)^2)      (Gaussian Stribeck, eq. 8)
 //! ```
 //!
-//! `z` [m] is the mean bristle deflection. In steady sliding `z = sgn(v) g(v)/sigma0`
+//! `z` \[m\] is the mean bristle deflection. In steady sliding `z = sgn(v) g(v)/sigma0`
 //! and `f = g(v) sgn(v) + alpha2 v`; at rest under a small force `u` the bristles act as
 //! a spring, `z ~ u/sigma0`.
 //!
@@ -77,9 +77,9 @@ pub struct LuGreInverse {
 /// Parameters of the LuGre model. Forces are in volts (normalised by the force gain).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct LuGre {
-    /// Coulomb friction level `alpha0` [V].
+    /// Coulomb friction level `alpha0` \[V\].
     pub alpha0_v: f64,
-    /// Stiction excess over Coulomb `alpha1` [V].
+    /// Stiction excess over Coulomb `alpha1` \[V\].
     pub alpha1_v: f64,
     /// Stribeck velocity `vs` [m/s].
     pub vs_mps: f64,
@@ -132,7 +132,7 @@ impl LuGre {
         Ok(())
     }
 
-    /// Stribeck curve `g(v)` [V].
+    /// Stribeck curve `g(v)` \[V\].
     #[inline]
     pub fn g(&self, v_mps: f64) -> f64 {
         self.alpha0_v + self.alpha1_v * self.stribeck.decay(v_mps, self.vs_mps)
@@ -150,13 +150,13 @@ impl LuGre {
         }
     }
 
-    /// Bristle bound `(alpha0 + alpha1)/sigma0` [m] (property P1).
+    /// Bristle bound `(alpha0 + alpha1)/sigma0` \[m\] (property P1).
     #[inline]
     pub fn z_bound_m(&self) -> f64 {
         (self.alpha0_v + self.alpha1_v) / self.sigma0_v_per_m
     }
 
-    /// Steady-state deflection `sgn(v) g(v)/sigma0` [m].
+    /// Steady-state deflection `sgn(v) g(v)/sigma0` \[m\].
     #[inline]
     pub fn z_steady_m(&self, v_mps: f64) -> f64 {
         crate::math::sign(v_mps) * self.g(v_mps) / self.sigma0_v_per_m
@@ -168,7 +168,7 @@ impl LuGre {
         v_mps - self.sigma0_v_per_m * v_mps.abs() * z_m / self.g(v_mps)
     }
 
-    /// Exact bristle update over a step `h` [s] with `v` held: returns `z(t+h)`.
+    /// Exact bristle update over a step `h` \[s\] with `v` held: returns `z(t+h)`.
     #[inline]
     pub fn step_z(&self, z_m: f64, v_mps: f64, h_s: f64) -> f64 {
         if v_mps == 0.0 {
@@ -180,7 +180,7 @@ impl LuGre {
         z_ss + (z_m - z_ss) * exp_neg(a * h_s)
     }
 
-    /// Friction force [V] over a step in which the bristle moved from `z0` to `z1` in
+    /// Friction force \[V\] over a step in which the bristle moved from `z0` to `z1` in
     /// `h` seconds at velocity `v`: `sigma0 z1 + sigma1(v) (z1 - z0)/h + alpha2 v`.
     /// Using the mean rate over the step makes the damping impulse exact.
     #[inline]
@@ -226,7 +226,7 @@ impl LuGre {
         (z1, f)
     }
 
-    /// Instantaneous friction force [V] `sigma0 z + sigma1(v) z' + alpha2 v`.
+    /// Instantaneous friction force \[V\] `sigma0 z + sigma1(v) z' + alpha2 v`.
     #[inline]
     pub fn force(&self, z_m: f64, v_mps: f64) -> f64 {
         self.sigma0_v_per_m * z_m
@@ -234,7 +234,7 @@ impl LuGre {
             + self.alpha2_v_s_per_m * v_mps
     }
 
-    /// Steady sliding friction [V]: `g(v) sgn(v) + alpha2 v`.
+    /// Steady sliding friction \[V\]: `g(v) sgn(v) + alpha2 v`.
     #[inline]
     pub fn steady_force(&self, v_mps: f64) -> f64 {
         crate::math::sign(v_mps) * self.g(v_mps) + self.alpha2_v_s_per_m * v_mps

@@ -26,12 +26,12 @@ pub struct Rig {
     pub mass_v_s2_per_m: f64,
     /// The forces acting on the carriage, each with its true parameters.
     pub effects: Vec<Effect>,
-    /// Amplifier limit `|u| <= saturation_v` [V]; `None`: no limit.
+    /// Amplifier limit `|u| <= saturation_v` \[V\]; `None`: no limit.
     pub saturation_v: Option<f64>,
-    /// Time constant of the current loop [s]; `None`: ideal (the paper's assumption,
+    /// Time constant of the current loop \[s\]; `None`: ideal (the paper's assumption,
     /// bandwidth > 1 kHz).
     pub current_lag_s: Option<f64>,
-    /// Travel limits `[min, max]` [m]; a run that leaves them stops with an error.
+    /// Travel limits `[min, max]` \[m\]; a run that leaves them stops with an error.
     pub travel_m: [f64; 2],
 }
 
@@ -123,9 +123,9 @@ impl Rig {
 /// The state of the carriage.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct PlantState {
-    /// Time [s].
+    /// Time \[s\].
     pub t_s: f64,
-    /// Position [m].
+    /// Position \[m\].
     pub x_m: f64,
     /// Velocity [m/s].
     pub v_mps: f64,
@@ -136,11 +136,11 @@ pub struct PlantState {
 /// Forces of the last sub-step, for records and plots.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ForceBreakdown {
-    /// Input applied to the motor after saturation and current loop [V].
+    /// Input applied to the motor after saturation and current loop \[V\].
     pub u_applied_v: f64,
-    /// Friction `f` (opposing motion, as in `m x'' = u - f + D`) [V].
+    /// Friction `f` (opposing motion, as in `m x'' = u - f + D`) \[V\].
     pub friction_v: f64,
-    /// All other forces `D` (cogging, ripple, offset, disturbances) [V].
+    /// All other forces `D` (cogging, ripple, offset, disturbances) \[V\].
     pub disturbance_v: f64,
 }
 
@@ -209,7 +209,7 @@ impl Plant {
         self.forces
     }
 
-    /// LuGre bristle deflection `z` [m] of the first LuGre effect (0 without one).
+    /// LuGre bristle deflection `z` \[m\] of the first LuGre effect (0 without one).
     pub fn bristle_m(&self) -> f64 {
         self.states
             .iter()
