@@ -1,6 +1,6 @@
 //! Bad input gives an error that names the problem, never a panic.
 
-use arclab::control::{ArcGains, ControllerConfig, PidGains};
+use arclab::control::{ArcGains, ArcLugreGains, ControllerConfig, PidGains};
 use arclab::presets::{config_for, preset};
 use arclab::settings::apply_set;
 use arclab::sim::{SimConfig, Simulation};
@@ -52,6 +52,13 @@ fn min_above_max_bounds() {
     g.theta0[0] = 5.0;
     let msg = err_of(SimConfig { controller: ControllerConfig::Dcarc(g), ..SimConfig::default() });
     assert!(msg.contains("theta0.0") && msg.contains("outside"), "{msg}");
+    // ARC-LuGre's D0 bounds are named by their own keys.
+    let g = ArcLugreGains { d0_min_v: 0.5, d0_max_v: -0.5, ..ArcLugreGains::default() };
+    let msg = err_of(SimConfig { controller: ControllerConfig::ArcLugre(g), ..SimConfig::default() });
+    assert!(msg.contains("controller.d0_min_v") && msg.contains("above"), "{msg}");
+    let g = ArcLugreGains { d0_initial_v: 2.0, ..ArcLugreGains::default() };
+    let msg = err_of(SimConfig { controller: ControllerConfig::ArcLugre(g), ..SimConfig::default() });
+    assert!(msg.contains("controller.d0_initial_v") && msg.contains("outside"), "{msg}");
 }
 
 #[test]

@@ -19,8 +19,9 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::projection::check_interval;
 use super::{error_and_p, wrong_kind, ControlOutput, Controller, ControllerConfig, LoopContext};
-use crate::error::{check_finite, check_non_negative, check_positive, Error, Result};
+use crate::error::{check_non_negative, check_positive, Result};
 use crate::math::exp;
 use crate::plant::LuGre;
 use crate::sensor::Measurement;
@@ -89,21 +90,12 @@ impl ArcLugreGains {
         check_non_negative(&format!("{prefix}gamma_d"), self.gamma_d)?;
         check_non_negative(&format!("{prefix}gamma_z"), self.gamma_z)?;
         check_non_negative(&format!("{prefix}velocity_cutoff_hz"), self.velocity_cutoff_hz)?;
-        let lo = check_finite(&format!("{prefix}d0_min_v"), self.d0_min_v)?;
-        let hi = check_finite(&format!("{prefix}d0_max_v"), self.d0_max_v)?;
-        let d0 = check_finite(&format!("{prefix}d0_initial_v"), self.d0_initial_v)?;
-        if lo > hi {
-            return Err(Error::invalid(
-                format!("{prefix}d0_min_v"),
-                format!("lower bound {lo} is above upper bound {hi}"),
-            ));
-        }
-        if !(lo..=hi).contains(&d0) {
-            return Err(Error::invalid(
-                format!("{prefix}d0_initial_v"),
-                format!("initial estimate {d0} is outside [{lo}, {hi}]"),
-            ));
-        }
+        check_interval(
+            [&format!("{prefix}d0_min_v"), &format!("{prefix}d0_max_v"), &format!("{prefix}d0_initial_v")],
+            self.d0_min_v,
+            self.d0_max_v,
+            self.d0_initial_v,
+        )?;
         Ok(())
     }
 }

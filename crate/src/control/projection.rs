@@ -52,21 +52,38 @@ pub fn project_step<const N: usize>(
 /// Names the first offending component, for example `controller.theta_min.2`.
 pub fn check_bounds(field: &str, names: &[&str], initial: &[f64], min: &[f64], max: &[f64]) -> Result<()> {
     for (i, name) in names.iter().enumerate() {
-        let lo = check_finite(&format!("{field}theta_min.{i} ({name})"), min[i])?;
-        let hi = check_finite(&format!("{field}theta_max.{i} ({name})"), max[i])?;
-        let x0 = check_finite(&format!("{field}theta0.{i} ({name})"), initial[i])?;
-        if lo > hi {
-            return Err(Error::invalid(
-                format!("{field}theta_min.{i} ({name})"),
-                format!("lower bound {lo} is above upper bound {hi}"),
-            ));
-        }
-        if !(lo..=hi).contains(&x0) {
-            return Err(Error::invalid(
-                format!("{field}theta0.{i} ({name})"),
-                format!("initial estimate {x0} is outside its bounds [{lo}, {hi}]"),
-            ));
-        }
+        check_interval(
+            [
+                &format!("{field}theta_min.{i} ({name})"),
+                &format!("{field}theta_max.{i} ({name})"),
+                &format!("{field}theta0.{i} ({name})"),
+            ],
+            min[i],
+            max[i],
+            initial[i],
+        )?;
+    }
+    Ok(())
+}
+
+/// Checks one estimate's interval: `min`, `max` and `initial` finite, `min <= max`, and
+/// `initial` in `[min, max]`; `fields` names them in that order.
+///
+/// # Errors
+/// Names the offending value by its field.
+pub fn check_interval(fields: [&str; 3], min: f64, max: f64, initial: f64) -> Result<()> {
+    let [min_field, max_field, initial_field] = fields;
+    let lo = check_finite(min_field, min)?;
+    let hi = check_finite(max_field, max)?;
+    let x0 = check_finite(initial_field, initial)?;
+    if lo > hi {
+        return Err(Error::invalid(min_field, format!("lower bound {lo} is above upper bound {hi}")));
+    }
+    if !(lo..=hi).contains(&x0) {
+        return Err(Error::invalid(
+            initial_field,
+            format!("initial estimate {x0} is outside its bounds [{lo}, {hi}]"),
+        ));
     }
     Ok(())
 }
