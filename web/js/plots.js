@@ -6,6 +6,7 @@
 
 import uPlot from "../vendor/uPlot.esm.js";
 import { fmtNum, isNum } from "./format.js";
+import { GRID, INK, font } from "./plotstyle.js";
 
 export const COLORS = {
   // Terms are lighter, translucent shades of their slot's colour.
@@ -14,10 +15,8 @@ export const COLORS = {
   ref: "#a7b0bb",
   truth: "#1b2430",
 };
-const INK = "#1b2430";
-const GRID = "#e3e7ec";
-const FONT = "15px system-ui, -apple-system, 'Segoe UI', sans-serif";
-const LABEL_FONT = "600 15px system-ui, -apple-system, 'Segoe UI', sans-serif";
+const FONT = font(15);
+const LABEL_FONT = font(15, 600);
 const TERM_DASH = [[], [9, 4], [2, 3], [12, 3, 2, 3]];
 const DENSE_TRAVEL = 12; // px of vertical stroke per px of width above which a trace is a band
 const Y_AXIS_SIZE = 74; // one fixed width for every plot keeps their time axes aligned

@@ -2,6 +2,7 @@
 // subtitle saying what is drawn, axes labelled with their units, legible fonts.
 
 import uPlot from "../../vendor/uPlot.esm.js";
+import { GRID, INK, font } from "../plotstyle.js";
 
 export const C = {
   meas: "#1b2430",
@@ -12,10 +13,8 @@ export const C = {
   pos: "#1f8a4c",
   neg: "#8e44ad",
 };
-const INK = "#1b2430";
-const GRID = "#e3e7ec";
-const FONT = "14px system-ui, -apple-system, 'Segoe UI', sans-serif";
-const LABEL_FONT = "600 14px system-ui, -apple-system, 'Segoe UI', sans-serif";
+const FONT = font(14);
+const LABEL_FONT = font(14, 600);
 
 function axis(label, extra = {}) {
   return {
