@@ -20,8 +20,30 @@ const TOP_LEVEL: &[&str] =
 ///
 /// # Errors
 /// An unknown key (the error lists the valid keys at that level), a value of the wrong
-/// type, or a configuration that no longer validates.
+/// type or not finite, or a configuration that no longer validates.
 pub fn apply_set(config: &mut SimConfig, assignment: &str) -> Result<()> {
+    apply_sets(config, &[assignment])
+}
+
+/// Applies `key=value` edits in order, then checks the result once, so edits that are
+/// only consistent together (bounds moved past the initial estimate, then the estimate)
+/// can be given in any order. On error `config` is left unchanged.
+///
+/// # Errors
+/// As [`apply_set`], for the first edit that fails; then the final configuration's
+/// first invalid value.
+pub fn apply_sets<S: AsRef<str>>(config: &mut SimConfig, assignments: &[S]) -> Result<()> {
+    let mut next = config.clone();
+    for a in assignments {
+        edit(&mut next, a.as_ref())?;
+    }
+    next.validate()?;
+    *config = next;
+    Ok(())
+}
+
+/// One edit, checked only for keys and types.
+fn edit(config: &mut SimConfig, assignment: &str) -> Result<()> {
     let Some((key, raw)) = assignment.split_once('=') else {
         return Err(Error::parse("--set", format!("expected key=value, got \"{assignment}\"")));
     };
@@ -34,6 +56,10 @@ pub fn apply_set(config: &mut SimConfig, assignment: &str) -> Result<()> {
     if !TOP_LEVEL.contains(&path[0]) {
         path.insert(0, "controller");
     }
+    // JSON has no NaN or infinity: name them here rather than as a type mismatch.
+    if raw.parse::<f64>().is_ok_and(|x| !x.is_finite()) {
+        return Err(Error::invalid(path.join("."), format!("must be a finite number, got {raw}")));
+    }
     let value: Value = serde_json::from_str(raw).unwrap_or_else(|_| Value::String(raw.to_string()));
     let mut root = serde_json::to_value(&*config).map_err(|e| Error::parse("--set", e.to_string()))?;
     if path[0] == "rig" && path.len() >= 2 && EFFECT_NAMES.contains(&path[1]) {
@@ -42,10 +68,8 @@ pub fn apply_set(config: &mut SimConfig, assignment: &str) -> Result<()> {
         let slot = walk(&mut root, &path, key)?;
         *slot = value;
     }
-    let next: SimConfig = serde_json::from_value(root)
+    *config = serde_json::from_value(root)
         .map_err(|e| Error::parse(format!("--set {key}"), format!("value \"{raw}\" does not fit: {e}")))?;
-    next.validate()?;
-    *config = next;
     Ok(())
 }
 

@@ -2,7 +2,7 @@
 
 use arclab::control::{ArcGains, ArcLugreGains, ControllerConfig, PidGains};
 use arclab::presets::{config_for, preset};
-use arclab::settings::apply_set;
+use arclab::settings::{apply_set, apply_sets};
 use arclab::sim::{SimConfig, Simulation};
 use arclab::Error;
 
@@ -88,6 +88,30 @@ fn set_rejects_unknown_keys_and_bad_values() {
     apply_set(&mut cfg, "rig.cogging=off").expect("removes cogging");
     assert!(cfg.rig.effect("cogging").is_none());
     apply_set(&mut cfg, "controller.gamma=[1,2,3,4]").expect("array edit");
+    for raw in ["NaN", "inf", "-inf"] {
+        let msg = apply_set(&mut cfg, &format!("k1_per_s={raw}")).expect_err("not finite").to_string();
+        assert!(msg.contains("controller.k1_per_s") && msg.contains("finite"), "{msg}");
+    }
+}
+
+#[test]
+fn sets_are_checked_together_and_leave_the_config_alone_on_error() {
+    // Moving Af^'s bounds above its initial estimate is only consistent once the
+    // estimate moves too: given together, in either order, the edits are accepted.
+    let base = config_for("paper-high-speed", "dcarc").expect("preset");
+    let edits = ["controller.theta_min.2=0.4", "controller.theta_max.2=0.6", "controller.theta0.2=0.5"];
+    for order in [[0, 1, 2], [2, 1, 0]] {
+        let mut cfg = base.clone();
+        let list: Vec<&str> = order.iter().map(|&i| edits[i]).collect();
+        apply_sets(&mut cfg, &list).expect("consistent together");
+        let ControllerConfig::Dcarc(g) = &cfg.controller else { panic!("still dcarc") };
+        assert_eq!((g.theta_min[2], g.theta_max[2], g.theta0[2]), (0.4, 0.6, 0.5));
+    }
+    let mut cfg = base.clone();
+    let msg =
+        apply_sets(&mut cfg, &["k1_per_s=500", "controller.theta_min.2=0.4"]).expect_err("theta0 outside");
+    assert!(msg.to_string().contains("controller.theta0.2"), "{msg}");
+    assert_eq!(cfg, base, "a failed set of edits changes nothing");
 }
 
 #[test]

@@ -21,7 +21,7 @@ use arclab::identify::steps::analyse_steps;
 use arclab::identify::{diagnose, fit_effects, prepare_measurement, IdentifyConfig, ModelEffect};
 use arclab::measurement::{read_csv, write_csv};
 use arclab::presets::{preset, PRESET_NAMES};
-use arclab::settings::apply_set;
+use arclab::settings::apply_sets;
 use arclab::sim::{SimConfig, Simulation};
 use arclab::Error;
 use serde_json::json;
@@ -106,9 +106,7 @@ fn build_config(a: &Args) -> Result<SimConfig, Error> {
         }
         None => p.config(ControllerConfig::default_for(&a.controller)?),
     };
-    for s in &a.sets {
-        apply_set(&mut cfg, s)?;
-    }
+    apply_sets(&mut cfg, &a.sets)?;
     cfg.validate()?;
     Ok(cfg)
 }
@@ -384,9 +382,7 @@ fn mystery_cmd(rest: &[String]) -> Result<(), Error> {
     let hidden = hidden_effects(name, seed)?;
     // The experiment (trajectory, sensor, controller) can be changed with --set.
     let mut cfg = if steps { step_experiment(&hidden, seed) } else { experiment(&hidden, seed) };
-    for s in &sets {
-        apply_set(&mut cfg, s)?;
-    }
+    apply_sets(&mut cfg, &sets)?;
     let m = measure(cfg)?;
     match out {
         Some(path) => {
