@@ -70,6 +70,8 @@ test("the presliding experiment: open-loop steps on a carriage at rest settle at
   assert.ok(Math.abs(z.min + 0.16 / 7000 * 1e6) < 1.5, `z troughs at ${z.min} um`);
   const f = await figures(page);
   assert.equal(f.B.max_error_m, "–", "no motion in the reference: no figure over the motion");
+  const note = await page.textContent("#metrics-note");
+  assert.match(note, /B runs open loop \(input steps\): e is the displacement/, note);
   assert.deepEqual(page.problems, []);
   await page.close();
 });

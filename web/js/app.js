@@ -281,7 +281,8 @@ class App extends Panels {
       } else {
         status = "(not run)";
       }
-      return { tag, name: controllerShort(this.state.ctrl[i].type), metrics, status };
+      const type = this.state.ctrl[i].type;
+      return { tag, name: controllerShort(type), metrics, status, openLoop: type === "steps" };
     });
     this.metrics.render(slots, preset ? preset.reported : null);
   }

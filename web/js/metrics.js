@@ -52,7 +52,9 @@ export class MetricsTable {
     table.replaceChildren(el("thead", {}, head), el("tbody", {}, body));
   }
 
-  // slots: [{tag, name, metrics | null, status}]; reported: the preset's figures or null.
+  // slots: [{tag, name, metrics | null, status, openLoop}]; reported: the preset's
+  // figures or null. An open-loop slot (input steps) tracks nothing: its e is the
+  // carriage's displacement from the held reference, and the note says so.
   render(slots, reported) {
     slots.forEach((s, i) => {
       this.heads[i].replaceChildren(
@@ -73,8 +75,13 @@ export class MetricsTable {
       const paper = reported && row.paper && isNum(reported[row.key]) ? `≤ ${+(reported[row.key] * row.k).toPrecision(3)}` : DASH;
       this.cells.get(`paper:${row.key}`).textContent = paper;
     }
-    this.note.textContent = reported
-      ? `Paper (DCARC on the real rig): ${reported.note}. Bold: the smaller of A and B.`
-      : "Custom trajectory: the paper reports no figures for it. Bold: the smaller of A and B.";
+    const open = slots.filter((s) => s.openLoop).map((s) => s.tag);
+    const openNote = open.length
+      ? ` ${open.join(" and ")} ${open.length > 1 ? "run" : "runs"} open loop (input steps): e is the displacement from the held position, not a tracking error.`
+      : "";
+    this.note.textContent =
+      (reported
+        ? `Paper (DCARC on the real rig): ${reported.note}. Bold: the smaller of A and B.`
+        : "Custom trajectory: the paper reports no figures for it. Bold: the smaller of A and B.") + openNote;
   }
 }
