@@ -31,16 +31,12 @@ pub fn exp_neg(x: f64) -> f64 {
     } else if x >= 1.0 / 32.0 {
         exp_neg_reduced(x)
     } else if x < 1.0 / 32.0 {
-        // Degree-8 Taylor polynomial of e^-x in Estrin's form (short dependency chain:
-        // this sits on the critical path of every plant sub-step).
+        // Degree-8 Taylor polynomial (short dependency chain: this sits on the critical
+        // path of every plant sub-step).
         let y = -x;
         let y2 = y * y;
         let y4 = y2 * y2;
-        let a = 1.0 + y;
-        let b = 0.5 + y * (1.0 / 6.0);
-        let c = 1.0 / 24.0 + y * (1.0 / 120.0);
-        let d = 1.0 / 720.0 + y * (1.0 / 5040.0);
-        (a + y2 * b) + y4 * ((c + y2 * d) + y4 * (1.0 / 40320.0))
+        taylor_exp_7(y, y2, y4) + (y4 * y4) * (1.0 / 40_320.0)
     } else {
         // NaN (and negative input, outside the contract) takes the general path.
         libm::exp(-x)
@@ -59,21 +55,26 @@ fn exp_neg_reduced(x: f64) -> f64 {
     let y = kf * LN2_LO - (x - kf * LN2_HI); // -r, |y| <= 0.347
     let y2 = y * y;
     let y4 = y2 * y2;
-    let y8 = y4 * y4;
-    // Taylor coefficients 1/n! of e^y in Estrin's form.
+    // Degree-13 Taylor polynomial: terms 8 to 13 in Estrin's form on top of the first 8.
+    let p89 = 1.0 / 40_320.0 + y * (1.0 / 362_880.0);
+    let p1011 = 1.0 / 3_628_800.0 + y * (1.0 / 39_916_800.0);
+    let p1213 = 1.0 / 479_001_600.0 + y * (1.0 / 6_227_020_800.0);
+    let high = (p89 + y2 * p1011) + y4 * p1213;
+    let e_y = taylor_exp_7(y, y2, y4) + (y4 * y4) * high;
+    // 2^-k exactly, from the exponent bits (1023 - k >= 965: a normal number).
+    let scale = f64::from_bits(((1023 - k) as u64) << 52);
+    e_y * scale
+}
+
+/// The degree-7 Taylor polynomial of `e^y`, `sum y^n/n!` for n <= 7, in Estrin's form
+/// (`y2 = y^2`, `y4 = y^4` given).
+#[inline]
+fn taylor_exp_7(y: f64, y2: f64, y4: f64) -> f64 {
     let p01 = 1.0 + y;
     let p23 = 0.5 + y * (1.0 / 6.0);
     let p45 = 1.0 / 24.0 + y * (1.0 / 120.0);
     let p67 = 1.0 / 720.0 + y * (1.0 / 5040.0);
-    let p89 = 1.0 / 40_320.0 + y * (1.0 / 362_880.0);
-    let p1011 = 1.0 / 3_628_800.0 + y * (1.0 / 39_916_800.0);
-    let p1213 = 1.0 / 479_001_600.0 + y * (1.0 / 6_227_020_800.0);
-    let lo = (p01 + y2 * p23) + y4 * (p45 + y2 * p67);
-    let hi = (p89 + y2 * p1011) + y4 * p1213;
-    let e_y = lo + y8 * hi;
-    // 2^-k exactly, from the exponent bits (1023 - k >= 965: a normal number).
-    let scale = f64::from_bits(((1023 - k) as u64) << 52);
-    e_y * scale
+    (p01 + y2 * p23) + y4 * (p45 + y2 * p67)
 }
 
 /// `tanh(x)`, identical on every target.
