@@ -8,7 +8,7 @@ use crate::identify::mystery::{
     hidden_effects, measure, mysteries, mystery_measurement, step_experiment, DRAWN,
 };
 use crate::identify::views::{analyse, envelope, page_views, prediction_series, Analysis};
-use crate::identify::{fit_effects, prepare_measurement, IdentifyConfig, Signals};
+use crate::identify::{check_motion, fit_effects, moving_samples, prepare_signals, IdentifyConfig, Signals};
 use crate::measurement::{parse_csv, write_csv, Measurement};
 use crate::Error;
 
@@ -61,7 +61,9 @@ pub struct ModelSession {
 
 #[wasm_bindgen]
 impl ModelSession {
-    /// Parses CSV text (`t,u,x` with optional `v`, `yd`) and prepares it.
+    /// Parses CSV text (`t,u,x` with optional `v`, `yd`) and prepares it. A record at
+    /// rest is accepted too: [`ModelSession::is_steps`] tells, and only
+    /// [`ModelSession::steps_json`] reads it.
     ///
     /// # Errors
     /// A malformed file: the message names the line and the column.
@@ -69,8 +71,40 @@ impl ModelSession {
     pub fn new(csv: &str) -> Result<ModelSession, JsError> {
         let m = parse_csv(csv).map_err(js)?;
         let cfg = IdentifyConfig::default();
-        let s = prepare_measurement(&m, &cfg).map_err(js)?;
+        let s = prepare_signals(&m, &cfg).map_err(js)?;
         Ok(ModelSession { m, s, cfg, cache: Vec::new() })
+    }
+
+    /// True for a record at rest under input steps (too little motion for the motion
+    /// fits): read it with [`ModelSession::steps_json`].
+    #[wasm_bindgen(js_name = isSteps)]
+    pub fn is_steps(&self) -> bool {
+        check_motion(&self.s).is_err()
+    }
+
+    /// The record read as a presliding step experiment: the file info with `report`
+    /// ([`crate::identify::steps::analyse_steps`], as `arclab steps --json` prints it) and
+    /// `trace`, the record decimated over time (`trace.t_s`, `trace.series = [u_v, x_m]`),
+    /// as JSON.
+    ///
+    /// # Errors
+    /// When the record is not a staircase of input steps at rest.
+    #[wasm_bindgen(js_name = stepsJson)]
+    pub fn steps_json(&self) -> Result<String, JsError> {
+        let m = &self.m;
+        let report = crate::identify::steps::analyse_steps(m).map_err(js)?;
+        let t0 = m.t_s.first().copied().unwrap_or(0.0);
+        let trace = envelope(&m.t_s, &[&m.u_v, &m.x_m], t0, t0 + m.duration_s(), 1500);
+        let mut out = measurement_info(m);
+        out["report"] = serde_json::to_value(&report).map_err(|e| JsError::new(&e.to_string()))?;
+        out["trace"] = serde_json::to_value(&trace).map_err(|e| JsError::new(&e.to_string()))?;
+        to_json(&out)
+    }
+
+    /// The signals the motion fits use, or the reason this record has none to offer.
+    fn motion(&self) -> Result<&Signals, JsError> {
+        check_motion(&self.s).map_err(js)?;
+        Ok(&self.s)
     }
 
     /// What was loaded, as JSON: samples, duration, sample rate, travelled range, which
@@ -79,7 +113,7 @@ impl ModelSession {
     pub fn info_json(&self) -> Result<String, JsError> {
         let mut info = measurement_info(&self.m);
         info["fitted_samples"] = self.s.len().into();
-        info["moving_samples"] = self.s.moving.iter().filter(|k| **k).count().into();
+        info["moving_samples"] = moving_samples(&self.s).into();
         info["cutoff_hz"] = self.cfg.cutoff_hz.into();
         to_json(&info)
     }
@@ -92,7 +126,7 @@ impl ModelSession {
             self.cache.push(hit);
         } else {
             let refs: Vec<&str> = names.iter().map(String::as_str).collect();
-            let a = analyse(&self.m, &self.s, &refs, &self.cfg, window_s).map_err(js)?;
+            let a = analyse(&self.m, self.motion()?, &refs, &self.cfg, window_s).map_err(js)?;
             if self.cache.len() >= CACHED {
                 self.cache.remove(0);
             }
@@ -139,7 +173,7 @@ impl ModelSession {
     pub fn rung(&self, effects_json: &str) -> Result<String, JsError> {
         let names = effect_names(effects_json)?;
         let refs: Vec<&str> = names.iter().map(String::as_str).collect();
-        let (_, f) = fit_effects(&self.s, &refs, &self.cfg).map_err(js)?;
+        let (_, f) = fit_effects(self.motion()?, &refs, &self.cfg).map_err(js)?;
         to_json(&serde_json::json!({
             "effects": names,
             "residual_rms_v": f.residual_rms,
@@ -174,24 +208,4 @@ pub fn drawn_mystery_csv(seed: u32) -> Result<String, JsError> {
 pub fn mystery_steps_csv(name: &str, seed: u32) -> Result<String, JsError> {
     let hidden = hidden_effects(name, u64::from(seed)).map_err(js)?;
     csv_text(&measure(step_experiment(&hidden, u64::from(seed))).map_err(js)?)
-}
-
-/// Reads a presliding step experiment given as CSV: `{report, trace}` as JSON, with the
-/// report of [`crate::identify::steps::analyse_steps`] and the record decimated over
-/// time (`trace.t_s`, `trace.series = [u_v, x_m]`), as `arclab steps --json` prints the
-/// report.
-///
-/// # Errors
-/// A malformed file (line and column named), or a record that is not a step experiment.
-#[wasm_bindgen(js_name = stepsJson)]
-pub fn steps_json(csv: &str) -> Result<String, JsError> {
-    let m = parse_csv(csv).map_err(js)?;
-    m.validate().map_err(js)?;
-    let report = crate::identify::steps::analyse_steps(&m).map_err(js)?;
-    let t0 = m.t_s.first().copied().unwrap_or(0.0);
-    let trace = envelope(&m.t_s, &[&m.u_v, &m.x_m], t0, t0 + m.duration_s(), 1500);
-    let mut out = measurement_info(&m);
-    out["report"] = serde_json::to_value(&report).map_err(|e| JsError::new(&e.to_string()))?;
-    out["trace"] = serde_json::to_value(&trace).map_err(|e| JsError::new(&e.to_string()))?;
-    to_json(&out)
 }

@@ -148,4 +148,21 @@ fn model_session_diagnoses_adds_the_effect_and_rejects_bad_files() {
     let err = ModelSession::new(&bad).err().map(JsValue::from).expect("rejected");
     let msg = js_sys::Error::from(err).message().as_string().unwrap_or_default();
     assert!(msg.contains("line") && msg.contains("\"t\""), "{msg}");
+    assert!(!session.is_steps(), "a sweep is a motion record");
+}
+
+#[wasm_bindgen_test]
+fn model_session_reads_a_record_at_rest_as_the_presliding_experiment() {
+    use arclab::wasm_model::{mystery_steps_csv, ModelSession};
+    let csv = mystery_steps_csv("springy-start", 3).map_err(JsValue::from).expect("mystery");
+    let session = ModelSession::new(&csv).map_err(JsValue::from).expect("parses");
+    assert!(session.is_steps(), "at rest under input steps");
+    let steps: serde_json::Value =
+        serde_json::from_str(&session.steps_json().map_err(JsValue::from).expect("reads the steps"))
+            .expect("json");
+    let sigma0 = steps["report"]["sigma0_v_per_m"].as_f64().expect("sigma0");
+    assert!((sigma0 - 5000.0).abs() < 500.0, "springy-start's bristles: sigma0 = {sigma0}");
+    let err = session.rung("[]").err().map(JsValue::from).expect("no motion to fit");
+    let msg = js_sys::Error::from(err).message().as_string().unwrap_or_default();
+    assert!(msg.contains("arclab steps"), "{msg}");
 }

@@ -151,10 +151,18 @@ pub const MIN_MOVING_SAMPLES: usize = 500;
 /// base model (fewer than [`MIN_MOVING_SAMPLES`] moving samples; a presliding step
 /// experiment is read by [`steps::analyse_steps`] instead).
 pub fn prepare_measurement(m: &crate::measurement::Measurement, cfg: &IdentifyConfig) -> Result<Signals> {
-    cfg.validate()?;
-    m.validate()?;
-    let s = prepare(&m.t_s, &m.u_v, &m.x_m, cfg.cutoff_hz)?;
-    let moving = s.moving.iter().filter(|k| **k).count();
+    let s = prepare_signals(m, cfg)?;
+    check_motion(&s)?;
+    Ok(s)
+}
+
+/// Checks that a record moves enough for the motion fits.
+///
+/// # Errors
+/// Fewer than [`MIN_MOVING_SAMPLES`] moving samples; the message points a record at
+/// rest under input steps to `arclab steps`.
+pub fn check_motion(s: &Signals) -> Result<()> {
+    let moving = moving_samples(s);
     if moving < MIN_MOVING_SAMPLES {
         return Err(Error::invalid(
             "data.x",
@@ -165,5 +173,22 @@ pub fn prepare_measurement(m: &crate::measurement::Measurement, cfg: &IdentifyCo
             ),
         ));
     }
-    Ok(s)
+    Ok(())
+}
+
+/// The filtered signals of a measurement, without the check that it moves enough to
+/// fit (for callers that read a record at rest another way, as the model page does).
+///
+/// # Errors
+/// An invalid measurement or settings.
+pub fn prepare_signals(m: &crate::measurement::Measurement, cfg: &IdentifyConfig) -> Result<Signals> {
+    cfg.validate()?;
+    m.validate()?;
+    prepare(&m.t_s, &m.u_v, &m.x_m, cfg.cutoff_hz)
+}
+
+/// Samples faster than the motion mask's 1 mm/s: the motion fits need at least
+/// [`MIN_MOVING_SAMPLES`].
+pub fn moving_samples(s: &Signals) -> usize {
+    s.moving.iter().filter(|k| **k).count()
 }

@@ -13,7 +13,6 @@ import init, {
   mysteryCsv,
   mysteryNamesJson,
   mysteryStepsCsv,
-  stepsJson,
 } from "../../pkg/arclab.js";
 
 let session = null;
@@ -24,15 +23,17 @@ const progress = (id, phase) => postMessage({ id, progress: phase });
 function load(id, text, name) {
   progress(id, `parsing ${name} (${(text.length / 1e6).toFixed(1)} MB) and filtering`);
   const t = performance.now();
-  let next;
-  try {
-    next = new ModelSession(text);
-  } catch (err) {
+  const next = new ModelSession(text);
+  if (next.isSteps()) {
     // A carriage at rest under input steps is the presliding experiment: read it as
-    // one (the motion fits have nothing to fit).
-    if (!/presliding experiment/.test(String(err?.message ?? err))) throw err;
+    // one (the motion fits have nothing to fit). A failure keeps the loaded session.
     progress(id, "reading the input steps (presliding experiment)");
-    const steps = JSON.parse(stepsJson(text));
+    let steps;
+    try {
+      steps = JSON.parse(next.stepsJson());
+    } finally {
+      next.free();
+    }
     session?.free();
     session = null;
     return { kind: "steps", name, steps, load_ms: performance.now() - t };
