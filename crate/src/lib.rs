@@ -42,9 +42,11 @@
 #![warn(missing_docs)]
 
 pub mod control;
+pub mod convergence;
 pub mod data;
 pub mod decimate;
 pub mod error;
+pub mod feasibility;
 pub mod identify;
 pub mod math;
 pub mod measurement;

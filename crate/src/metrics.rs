@@ -9,8 +9,16 @@
 //!   `1/k1` once the cruise starts. `constant_velocity_full_error_m` keeps that decay in;
 //! - `settled_error_m`: max |e| at a stop, once `settle_time_s` has passed since the
 //!   reference stopped;
+//! - `steady_stop_error_m`: max |e| over the last `steady_window_s` of every stop (the
+//!   paper's "steady-state error when the system comes to a stop"): once the loop's slowest
+//!   transient is over. DCARC's `D0^` picks up the holding force that `Af^ Sf(yd')` drops
+//!   when `yd'` reaches 0 with the time constant `ks / Gamma_4` (0.3 s at the paper's
+//!   gains), so 0.2 s after the stop it is still settling;
 //! - `rms_error_m`: RMS of e over the whole run;
-//! - `rms_control_v` and `max_control_v`: control effort.
+//! - `rms_control_v` and `max_control_v`: control effort, as commanded;
+//!   `max_applied_control_v`: the largest input the amplifier gave (after its limit);
+//! - `saturated_s`, `first_saturation_s`: how long, and from when, the command exceeded
+//!   the amplifier's limit (the `saturated` column of the record).
 //!
 //! `e` is the measured tracking error, as in the paper's plots. Figures whose phase
 //! does not occur (a sine has no constant-velocity part) are `None`.
@@ -29,6 +37,13 @@ pub struct MetricsConfig {
     /// Time after the constant-velocity part begins before its error counts \[s\].
     #[serde(default = "default_cruise_transient")]
     pub cruise_transient_s: f64,
+    /// Length of the end of each stop over which the steady-state error counts \[s\].
+    #[serde(default = "default_steady_window")]
+    pub steady_window_s: f64,
+}
+
+fn default_steady_window() -> f64 {
+    0.2
 }
 
 fn default_cruise_transient() -> f64 {
@@ -37,7 +52,11 @@ fn default_cruise_transient() -> f64 {
 
 impl Default for MetricsConfig {
     fn default() -> Self {
-        MetricsConfig { settle_time_s: 0.1, cruise_transient_s: default_cruise_transient() }
+        MetricsConfig {
+            settle_time_s: 0.1,
+            cruise_transient_s: default_cruise_transient(),
+            steady_window_s: default_steady_window(),
+        }
     }
 }
 
@@ -49,6 +68,7 @@ impl MetricsConfig {
     pub fn validate(&self) -> Result<()> {
         check_non_negative("metrics.settle_time_s", self.settle_time_s)?;
         check_non_negative("metrics.cruise_transient_s", self.cruise_transient_s)?;
+        check_non_negative("metrics.steady_window_s", self.steady_window_s)?;
         Ok(())
     }
 }
@@ -64,12 +84,20 @@ pub struct Metrics {
     pub constant_velocity_full_error_m: Option<f64>,
     /// Max |e| once settled after a stop \[m\].
     pub settled_error_m: Option<f64>,
+    /// Max |e| over the last `steady_window_s` of every stop \[m\].
+    pub steady_stop_error_m: Option<f64>,
     /// RMS of e over the run \[m\].
     pub rms_error_m: Option<f64>,
     /// RMS of the control command \[V\].
     pub rms_control_v: Option<f64>,
-    /// Max |u| \[V\].
+    /// Max |u| as commanded \[V\].
     pub max_control_v: Option<f64>,
+    /// Max |u| the amplifier applied \[V\].
+    pub max_applied_control_v: Option<f64>,
+    /// Time the command spent beyond the amplifier's limit \[s\].
+    pub saturated_s: f64,
+    /// First time the command exceeded the limit \[s\] (`None`: never).
+    pub first_saturation_s: Option<f64>,
     /// Samples the figures were computed from.
     pub samples: usize,
 }
@@ -86,13 +114,24 @@ impl Metrics {
 
     /// Computes the figures from sample `start` on (for example the last half of a run).
     pub fn compute_from(trace: &Trace, cfg: &MetricsConfig, start: usize) -> Metrics {
+        let t0 = trace.t_s.get(start).copied().unwrap_or(f64::INFINITY);
+        Self::compute_window(trace, cfg, t0, f64::INFINITY)
+    }
+
+    /// Computes the figures over the samples with `t0_s <= t <= t1_s` (a zoomed window,
+    /// or "after the payload changed"). Phases are followed over the whole record, so a
+    /// stop or a cruise that began before `t0_s` keeps its own start time.
+    pub fn compute_window(trace: &Trace, cfg: &MetricsConfig, t0_s: f64, t1_s: f64) -> Metrics {
         let mut m = Metrics::default();
         let (mut se2, mut su2) = (0.0, 0.0);
         let dwell = Phase::Dwell.code();
         let cruise = Phase::Cruise.code();
+        let n = trace.len();
+        let ts = if n > 1 { trace.t_s[1] - trace.t_s[0] } else { 0.0 };
+        let dwell_ends = dwell_end_times(trace);
         let mut stop_time: Option<f64> = None;
         let mut cruise_time: Option<f64> = None;
-        let n = trace.len();
+        let mut stop_index = 0usize;
         for k in 0..n {
             let ph = trace.phase[k];
             let t = trace.t_s[k];
@@ -100,8 +139,8 @@ impl Metrics {
                 if stop_time.is_none() {
                     stop_time = Some(t);
                 }
-            } else {
-                stop_time = None;
+            } else if stop_time.take().is_some() {
+                stop_index += 1;
             }
             if ph == cruise {
                 if cruise_time.is_none() {
@@ -110,7 +149,7 @@ impl Metrics {
             } else {
                 cruise_time = None;
             }
-            if k < start {
+            if t < t0_s || t > t1_s {
                 continue;
             }
             let e = trace.e_m[k].abs();
@@ -118,6 +157,13 @@ impl Metrics {
             se2 += e * e;
             su2 += u * u;
             m.max_control_v = max_opt(m.max_control_v, u.abs());
+            if let Some(ua) = trace.u_applied_v.get(k) {
+                m.max_applied_control_v = max_opt(m.max_applied_control_v, ua.abs());
+            }
+            if trace.saturated.get(k).is_some_and(|s| *s > 0.5) {
+                m.saturated_s += ts;
+                m.first_saturation_s.get_or_insert(t);
+            }
             if ph != dwell {
                 m.max_error_m = max_opt(m.max_error_m, e);
             }
@@ -127,9 +173,14 @@ impl Metrics {
                     m.constant_velocity_error_m = max_opt(m.constant_velocity_error_m, e);
                 }
             }
-            if let Some(ts) = stop_time {
-                if t - ts >= cfg.settle_time_s {
+            if let Some(ts0) = stop_time {
+                if t - ts0 >= cfg.settle_time_s {
                     m.settled_error_m = max_opt(m.settled_error_m, e);
+                }
+                let end = dwell_ends.get(stop_index).copied().unwrap_or(f64::INFINITY);
+                // Only stops long enough to hold a settle time and a steady window.
+                if end - ts0 >= cfg.settle_time_s + cfg.steady_window_s && end - t <= cfg.steady_window_s {
+                    m.steady_stop_error_m = max_opt(m.steady_stop_error_m, e);
                 }
             }
             m.samples += 1;
@@ -140,6 +191,27 @@ impl Metrics {
         }
         m
     }
+}
+
+/// The time of the last sample of every stop (dwell), in order; a stop still running at
+/// the end of the record ends at its last sample.
+fn dwell_end_times(trace: &Trace) -> Vec<f64> {
+    let dwell = Phase::Dwell.code();
+    let mut ends = Vec::new();
+    let mut in_dwell = false;
+    for (k, ph) in trace.phase.iter().enumerate() {
+        let d = *ph == dwell;
+        if in_dwell && !d {
+            ends.push(trace.t_s[k - 1]);
+        }
+        in_dwell = d;
+    }
+    if in_dwell {
+        if let Some(t) = trace.t_s.last() {
+            ends.push(*t);
+        }
+    }
+    ends
 }
 
 #[cfg(test)]

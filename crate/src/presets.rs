@@ -17,7 +17,14 @@ pub const PRESET_NAMES: &[&str] = &[
     "paper-low-speed-2",
     "paper-low-speed-3",
     "paper-low-speed-3-avg4",
+    "excitation",
 ];
+
+/// Adaptation rates of the `excitation` preset, `Gamma = diag(20, 2000, 2000, 2000)`:
+/// with the paper's `Gamma_3 = 1`, `Af^` has a time constant of at least
+/// `ks / Gamma_3 = 600 s` on any trajectory (its regressor `Sf(yd')` is at most 1), so no
+/// run of a lecture's length can show it converge.
+pub const EXCITATION_GAMMA: [f64; 4] = [20.0, 2000.0, 2000.0, 2000.0];
 
 /// What the paper reports for a run (upper bounds, as read from its figures).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -45,8 +52,10 @@ pub struct Preset {
     pub sensor: SensorConfig,
     /// Settling time used for the "at stop" figure.
     pub metrics: MetricsConfig,
-    /// What the paper reports.
-    pub reported: Reported,
+    /// What the paper reports (`None`: not one of the paper's runs).
+    pub reported: Option<Reported>,
+    /// Adaptation rates this preset sets for DCARC and AC (`None`: the paper's).
+    pub gamma: Option<[f64; 4]>,
 }
 
 const HIGH: Reported = Reported {
@@ -79,7 +88,7 @@ fn low_speed(vmax_mps: f64, amax_mps2: f64, distance_m: f64) -> TrajectoryConfig
 /// # Errors
 /// When `name` is not one of [`PRESET_NAMES`]; the error lists them.
 pub fn preset(name: &str) -> Result<Preset> {
-    let settle = MetricsConfig { settle_time_s: 0.2, cruise_transient_s: 0.2 };
+    let settle = MetricsConfig { settle_time_s: 0.2, cruise_transient_s: 0.2, steady_window_s: 0.2 };
     let p = match name {
         "paper-high-speed" => Preset {
             name: "paper-high-speed",
@@ -93,8 +102,9 @@ pub fn preset(name: &str) -> Result<Preset> {
                 cycles: 2,
             },
             sensor: SensorConfig::encoder(),
-            metrics: MetricsConfig { settle_time_s: 0.1, cruise_transient_s: 0.02 },
-            reported: HIGH,
+            metrics: MetricsConfig { settle_time_s: 0.1, cruise_transient_s: 0.02, steady_window_s: 0.2 },
+            reported: Some(HIGH),
+            gamma: None,
         },
         "paper-low-speed-1" => Preset {
             name: "paper-low-speed-1",
@@ -102,7 +112,8 @@ pub fn preset(name: &str) -> Result<Preset> {
             trajectory: low_speed(0.02, 0.5, 0.1),
             sensor: SensorConfig::laser(),
             metrics: settle,
-            reported: LOW,
+            reported: Some(LOW),
+            gamma: None,
         },
         "paper-low-speed-2" => Preset {
             name: "paper-low-speed-2",
@@ -110,7 +121,8 @@ pub fn preset(name: &str) -> Result<Preset> {
             trajectory: low_speed(0.002, 0.05, 0.01),
             sensor: SensorConfig::laser(),
             metrics: settle,
-            reported: LOW,
+            reported: Some(LOW),
+            gamma: None,
         },
         "paper-low-speed-3" => Preset {
             name: "paper-low-speed-3",
@@ -118,7 +130,8 @@ pub fn preset(name: &str) -> Result<Preset> {
             trajectory: low_speed(0.0002, 0.005, 0.001),
             sensor: SensorConfig::laser(),
             metrics: settle,
-            reported: LOW,
+            reported: Some(LOW),
+            gamma: None,
         },
         "paper-low-speed-3-avg4" => Preset {
             name: "paper-low-speed-3-avg4",
@@ -127,7 +140,17 @@ pub fn preset(name: &str) -> Result<Preset> {
             trajectory: low_speed(0.0002, 0.005, 0.001),
             sensor: SensorConfig { velocity_average: 4, ..SensorConfig::laser() },
             metrics: settle,
-            reported: LOW,
+            reported: Some(LOW),
+            gamma: None,
+        },
+        "excitation" => Preset {
+            name: "excitation",
+            description: "persistent excitation: sine 0.2 m at 1.5 Hz, 15 cycles, Gamma = diag(20, 2000, 2000, 2000); every DCARC estimate converges to the rig's values",
+            trajectory: TrajectoryConfig::Sine { center_m: 0.0, amplitude_m: 0.2, freq_hz: 1.5, cycles: 15 },
+            sensor: SensorConfig::encoder(),
+            metrics: MetricsConfig::default(),
+            reported: None,
+            gamma: Some(EXCITATION_GAMMA),
         },
         other => return Err(Error::unknown("preset", other, PRESET_NAMES)),
     };
@@ -136,7 +159,12 @@ pub fn preset(name: &str) -> Result<Preset> {
 
 impl Preset {
     /// A run of this preset on the paper's rig with the given controller.
-    pub fn config(&self, controller: ControllerConfig) -> SimConfig {
+    pub fn config(&self, mut controller: ControllerConfig) -> SimConfig {
+        if let (Some(gamma), ControllerConfig::Dcarc(g) | ControllerConfig::Ac(g)) =
+            (self.gamma, &mut controller)
+        {
+            g.gamma = gamma;
+        }
         SimConfig {
             trajectory: self.trajectory.clone(),
             sensor: self.sensor,

@@ -146,6 +146,8 @@ pub struct Trace {
     /// saturation and the current loop \[V\]: where it differs from `u_v`, the amplifier
     /// clipped or the current lagged.
     pub u_applied_v: Vec<f64>,
+    /// 1 where the command exceeded the amplifier's limit (the amplifier clipped it), else 0.
+    pub saturated: Vec<f64>,
     /// Control terms, named by `term_names`.
     pub terms: [Vec<f64>; MAX_TERMS],
     /// Parameter estimates, named by `estimate_names`.
@@ -181,6 +183,7 @@ impl Trace {
             e_true_m: col(),
             u_v: col(),
             u_applied_v: col(),
+            saturated: col(),
             terms: [col(), col(), col(), col()],
             estimates: estimates.iter().map(|_| col()).collect(),
             z_m: col(),
@@ -203,7 +206,7 @@ impl Trace {
     }
 
     /// The columns of a trace by name: `t`, `yd`, `vd`, `ad`, `phase`, `x`, `v`, `x_meas`,
-    /// `v_meas`, `e`, `e_true`, `u`, `u_applied`, `term0`..`term3`, `est0`..`est3`, `z`, `z_hat`,
+    /// `v_meas`, `e`, `e_true`, `u`, `u_applied`, `saturated`, `term0`..`term3`, `est0`..`est3`, `z`, `z_hat`,
     /// `friction`, `disturbance`.
     ///
     /// # Errors
@@ -224,6 +227,7 @@ impl Trace {
             "e_true" => &t.e_true_m,
             "u" => &t.u_v,
             "u_applied" => &t.u_applied_v,
+            "saturated" => &t.saturated,
             "term0" => &t.terms[0],
             "term1" => &t.terms[1],
             "term2" => &t.terms[2],
@@ -254,6 +258,7 @@ impl Trace {
                                 "e_true",
                                 "u",
                                 "u_applied",
+                                "saturated",
                                 "term0",
                                 "term1",
                                 "term2",
@@ -426,6 +431,8 @@ impl Simulation {
         tr.e_true_m.push(st.x_m - r.yd_m);
         tr.u_v.push(out.u_v);
         tr.u_applied_v.push(forces.u_applied_v);
+        let clipped = self.config.rig.saturation_v.is_some_and(|s| out.u_v.abs() > s);
+        tr.saturated.push(if clipped { 1.0 } else { 0.0 });
         for (col, v) in tr.terms.iter_mut().zip(out.terms) {
             col.push(v);
         }

@@ -5,7 +5,7 @@
 //! arclab controllers
 //! arclab config   --preset NAME --controller NAME [--set key=value ...]
 //! arclab simulate --preset NAME --controller NAME [--config FILE.json] [--set key=value ...]
-//!                 [--out run.csv] [--json]
+//!                 [--out run.csv] [--json] [--window t0,t1]
 //! arclab diagnose DATA.csv [--model MODEL.json] [--json]
 //! arclab fit      DATA.csv --effects a,b,c [--json]
 //! arclab steps    DATA.csv [--json]
@@ -15,11 +15,14 @@
 use std::process::ExitCode;
 
 use arclab::control::{ControllerConfig, CONTROLLER_NAMES};
+use arclab::convergence::assess;
 use arclab::data::write_trace_csv;
+use arclab::feasibility::check as check_feasibility;
 use arclab::identify::mystery::{experiment, hidden_effects, measure, mysteries, step_experiment};
 use arclab::identify::steps::analyse_steps;
 use arclab::identify::{diagnose, fit_effects, prepare_measurement, IdentifyConfig, ModelEffect};
 use arclab::measurement::{read_csv, write_csv};
+use arclab::metrics::Metrics;
 use arclab::presets::{preset, PRESET_NAMES};
 use arclab::settings::apply_sets;
 use arclab::sim::{SimConfig, Simulation};
@@ -32,8 +35,11 @@ const USAGE: &str = "usage:
   arclab config   --preset NAME --controller NAME [--set key=value ...]
                                       print the full configuration as JSON
   arclab simulate --preset NAME --controller NAME [--config FILE.json]
-                  [--set key=value ...] [--out run.csv] [--json]
-                                      run, print the paper's figures
+                  [--set key=value ...] [--out run.csv] [--json] [--window t0,t1]
+                                      run, print the paper's figures (over a
+                                      window of time with --window), whether
+                                      the amplifier can drive the reference,
+                                      and whether each estimate converged
 
   arclab diagnose DATA.csv [--model MODEL.json] [--json]
                                       fit the model (inertia + viscous + Coulomb, plus
@@ -62,6 +68,23 @@ struct Args {
     sets: Vec<String>,
     out: Option<String>,
     json: bool,
+    window: Option<(f64, f64)>,
+}
+
+/// Parses `--window t0,t1` (seconds).
+fn parse_window(text: &str) -> Result<(f64, f64), Error> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    let bad = || Error::parse("--window", format!("expected t0,t1 in seconds with t0 < t1, got {text:?}"));
+    let [a, b] = parts.as_slice() else {
+        return Err(bad());
+    };
+    let (Ok(t0), Ok(t1)) = (a.parse::<f64>(), b.parse::<f64>()) else {
+        return Err(bad());
+    };
+    if !(t0.is_finite() && t1.is_finite() && t0 < t1) {
+        return Err(bad());
+    }
+    Ok((t0, t1))
 }
 
 fn parse_args(rest: &[String]) -> Result<Args, Error> {
@@ -72,6 +95,7 @@ fn parse_args(rest: &[String]) -> Result<Args, Error> {
         sets: Vec::new(),
         out: None,
         json: false,
+        window: None,
     };
     let mut it = rest.iter();
     while let Some(flag) = it.next() {
@@ -84,11 +108,12 @@ fn parse_args(rest: &[String]) -> Result<Args, Error> {
             "--set" => a.sets.push(value("--set")?),
             "--out" => a.out = Some(value("--out")?),
             "--json" => a.json = true,
+            "--window" => a.window = Some(parse_window(&value("--window")?)?),
             other => {
                 return Err(Error::unknown(
                     "option",
                     other,
-                    &["--preset", "--controller", "--config", "--set", "--out", "--json"],
+                    &["--preset", "--controller", "--config", "--set", "--out", "--json", "--window"],
                 ))
             }
         }
@@ -115,12 +140,26 @@ fn um(x: Option<f64>) -> String {
     x.map_or("-".into(), |v| format!("{:.3}", v * 1e6))
 }
 
+/// One figure against the paper's bound: the mark printed beside it.
+fn paper_mark(sim_v: Option<f64>, paper_v: Option<f64>) -> &'static str {
+    match (sim_v, paper_v) {
+        (Some(s), Some(p)) if s <= p * (1.0 + 1e-9) => "within",
+        (Some(_), Some(_)) => "MISSED",
+        _ => "",
+    }
+}
+
 fn simulate(a: &Args) -> Result<(), Error> {
     let cfg = build_config(a)?;
     let p = preset(&a.preset)?;
+    let feasible = check_feasibility(&cfg)?;
     let mut sim = Simulation::new(cfg.clone())?;
     let run = sim.run();
-    let m = sim.metrics();
+    let m = match a.window {
+        Some((t0, t1)) => Metrics::compute_window(sim.trace(), &cfg.metrics, t0, t1),
+        None => sim.metrics(),
+    };
+    let estimates = assess(sim.trace(), &cfg);
     if let Some(path) = &a.out {
         let file = std::fs::File::create(path).map_err(|e| Error::Io(format!("creating {path}: {e}")))?;
         let comments = vec![
@@ -130,48 +169,88 @@ fn simulate(a: &Args) -> Result<(), Error> {
         write_trace_csv(sim.trace(), &comments, std::io::BufWriter::new(file))?;
     }
     run?;
+    let r = p.reported.as_ref();
+    let rows = [
+        ("max |e| over the motion", "max_error_m", m.max_error_m, r.map(|r| r.max_error_m)),
+        (
+            "max |e| at constant speed",
+            "constant_velocity_error_m",
+            m.constant_velocity_error_m,
+            r.map(|r| r.constant_velocity_error_m),
+        ),
+        (
+            "  incl. its start transient",
+            "constant_velocity_full_error_m",
+            m.constant_velocity_full_error_m,
+            None,
+        ),
+        ("max |e| settled at stop", "settled_error_m", m.settled_error_m, None),
+        (
+            "  steady state at stop",
+            "steady_stop_error_m",
+            m.steady_stop_error_m,
+            r.map(|r| r.settled_error_m),
+        ),
+        ("rms e", "rms_error_m", m.rms_error_m, None),
+    ];
     if a.json {
-        let out = json!({
+        let mut figures = serde_json::Map::new();
+        let mut check = serde_json::Map::new();
+        for (_, key, sim_v, paper_v) in rows {
+            figures.insert(key.into(), json!(sim_v));
+            if paper_v.is_some() {
+                check.insert(key.into(), json!(paper_mark(sim_v, paper_v)));
+            }
+        }
+        let mut out = json!({
             "preset": a.preset,
             "controller": cfg.controller.name(),
             "samples": m.samples,
-            "max_error_m": m.max_error_m,
-            "constant_velocity_error_m": m.constant_velocity_error_m,
-            "constant_velocity_full_error_m": m.constant_velocity_full_error_m,
-            "settled_error_m": m.settled_error_m,
-            "rms_error_m": m.rms_error_m,
+            "window_s": a.window.map(|(t0, t1)| [t0, t1]),
             "rms_control_v": m.rms_control_v,
             "max_control_v": m.max_control_v,
-            "paper": {
-                "max_error_m": p.reported.max_error_m,
-                "constant_velocity_error_m": p.reported.constant_velocity_error_m,
-                "settled_error_m": p.reported.settled_error_m,
-                "note": p.reported.note,
-            },
+            "max_applied_control_v": m.max_applied_control_v,
+            "saturated_s": m.saturated_s,
+            "first_saturation_s": m.first_saturation_s,
+            "feasibility": feasible,
+            "estimates": estimates,
+            "paper": r.map(|r| json!({
+                "max_error_m": r.max_error_m,
+                "constant_velocity_error_m": r.constant_velocity_error_m,
+                "settled_error_m": r.settled_error_m,
+                "steady_stop_error_m": r.settled_error_m,
+                "note": r.note,
+                "check": check,
+            })),
         });
+        if let Some(obj) = out.as_object_mut() {
+            obj.extend(figures);
+        }
         println!("{}", serde_json::to_string_pretty(&out).map_err(|e| Error::Io(e.to_string()))?);
     } else {
-        println!("{} / {} ({} samples)", a.preset, cfg.controller.name(), m.samples);
-        println!("{:<28} {:>12} {:>12}", "figure", "simulated µm", "paper µm");
-        let rows = [
-            ("max |e| over the motion", m.max_error_m, Some(p.reported.max_error_m)),
-            (
-                "max |e| at constant speed",
-                m.constant_velocity_error_m,
-                Some(p.reported.constant_velocity_error_m),
-            ),
-            ("  incl. its start transient", m.constant_velocity_full_error_m, None),
-            ("max |e| settled at stop", m.settled_error_m, Some(p.reported.settled_error_m)),
-            ("rms e", m.rms_error_m, None),
-        ];
-        for (name, sim_v, paper_v) in rows {
-            println!("{name:<28} {:>12} {:>12}", um(sim_v), um(paper_v));
+        let window = a.window.map_or(String::new(), |(t0, t1)| format!(", window {t0} s to {t1} s"));
+        println!("{} / {} ({} samples{window})", a.preset, cfg.controller.name(), m.samples);
+        println!("{}", feasible.message);
+        println!("{:<30} {:>12} {:>12}", "figure", "simulated µm", "paper µm");
+        for (name, _, sim_v, paper_v) in rows {
+            println!("{name:<30} {:>12} {:>12}  {}", um(sim_v), um(paper_v), paper_mark(sim_v, paper_v));
         }
         println!(
-            "control effort: rms {:.3} V, max {:.3} V",
+            "control effort: rms {:.3} V, max {:.3} V commanded, {:.3} V applied",
             m.rms_control_v.unwrap_or(0.0),
-            m.max_control_v.unwrap_or(0.0)
+            m.max_control_v.unwrap_or(0.0),
+            m.max_applied_control_v.unwrap_or(0.0)
         );
+        match m.first_saturation_s {
+            Some(t) => println!(
+                "SATURATED: the command exceeded the amplifier's limit for {:.1} ms, first at t = {t:.4} s (adaptation frozen meanwhile)",
+                m.saturated_s * 1e3
+            ),
+            None => println!("the amplifier never saturated"),
+        }
+        for e in &estimates {
+            println!("estimate {}", e.message);
+        }
     }
     Ok(())
 }

@@ -166,9 +166,10 @@ impl Controller for ArcLugre {
             - self.d0[0];
         let us1 = -g.ks1_v_s_per_m * p;
         let us2 = -g.ks2_v_s_per_m * p;
-        // D0^' = Proj(gammaD p), discrete: step and clamp.
+        // D0^' = Proj(gammaD p), discrete: step and clamp; frozen while the amplifier
+        // clips the command (see `LoopContext::saturates`).
         let d0 = self.d0[0] + ts * g.gamma_d * p;
-        if d0.is_finite() {
+        if d0.is_finite() && !self.ctx.saturates(ua + us1 + us2) {
             self.d0[0] = d0.clamp(g.d0_min_v, g.d0_max_v);
         }
         // Observer: exact solution of z' = -a z + b over one sample, then projection.

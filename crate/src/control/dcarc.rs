@@ -15,6 +15,10 @@
 //! - `dcarc`: the above, with projection.
 //! - `drc`: no adaptation (`theta^ = theta^(0)` fixed), robust feedback `us1 + us2`.
 //! - `ac`: adaptation without projection and without the robust term `us2`.
+//!
+//! Adaptation stops while the command exceeds the amplifier's limit (this project's
+//! choice, standard practice for adaptive laws under input saturation; the paper's
+//! runs never saturate): the law assumes the commanded input acts.
 
 use nalgebra::Vector4;
 use serde::{Deserialize, Serialize};
@@ -155,9 +159,15 @@ impl Controller for Dcarc {
         let ua = -phi.dot(&self.theta);
         let us1 = -g.ks1_v_s_per_m * p;
         let us2 = if self.mode == ArcMode::Ac { 0.0 } else { -g.ks2_v_s_per_m * p };
-        // Adapt after computing u, so the command at sample k uses theta^(k).
+        // Adapt after computing u, so the command at sample k uses theta^(k). While the
+        // amplifier clips u the law's premise (the commanded u acts) fails: p then grows
+        // from the missing input, not from a parameter error, and the estimates would
+        // wind up (m^ to its bound on an infeasible payload run). Adaptation is frozen
+        // then, as an integrator's anti-windup is.
+        let u = ua + us1 + us2;
         let tau = Vector4::from(g.gamma).component_mul(&phi) * p;
-        match self.mode {
+        let mode = if self.ctx.saturates(u) { ArcMode::Drc } else { self.mode };
+        match mode {
             ArcMode::Dcarc => {
                 let (lo, hi) = (Vector4::from(g.theta_min), Vector4::from(g.theta_max));
                 project_step(&mut self.theta, &tau, self.ctx.sample_period_s, &lo, &hi);
@@ -171,7 +181,7 @@ impl Controller for Dcarc {
             ArcMode::Drc => {}
         }
         self.theta_out = [self.theta[0], self.theta[1], self.theta[2], self.theta[3]];
-        ControlOutput { u_v: ua + us1 + us2, terms: [ua, us1, us2, p] }
+        ControlOutput { u_v: u, terms: [ua, us1, us2, p] }
     }
 
     fn retune(&mut self, config: &ControllerConfig) -> Result<()> {

@@ -16,7 +16,7 @@ mod steps;
 
 pub use arc_lugre::{ArcLugre, ArcLugreGains};
 pub use dcarc::{ArcGains, ArcMode, Dcarc, THETA_NAMES};
-pub use pid::{Pid, PidFfGains, PidGains};
+pub use pid::{Pid, PidFfGains, PidGains, PID_INTEGRAL_CORNER_OF_K1, PID_RULE};
 pub use steps::{StepInput, Steps};
 
 use serde::{Deserialize, Serialize};
@@ -67,6 +67,16 @@ pub struct LoopContext {
     pub sample_period_s: f64,
     /// Amplifier limit \[V\], for anti-windup (`None`: unlimited).
     pub saturation_v: Option<f64>,
+}
+
+impl LoopContext {
+    /// True when the amplifier would clip the command `u_v`: adaptive laws freeze
+    /// then (their premise, that the commanded input acts, fails) and PID's integral
+    /// stops winding up.
+    #[inline]
+    pub fn saturates(&self, u_v: f64) -> bool {
+        self.saturation_v.is_some_and(|s| u_v.abs() > s)
+    }
 }
 
 /// Names of all controllers, as used on the command line.

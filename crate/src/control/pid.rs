@@ -34,21 +34,36 @@ pub struct PidGains {
 }
 
 impl Default for PidGains {
-    /// The feedback of the paper's DCARC written as PID: `kp = ks k1 = 240000 V/m`,
-    /// `kd = ks = 600 V/(m/s)`, plus integral action with its zero at 100 rad/s
-    /// (`ki = 100 kp`), derivative filtered at 2 kHz.
+    /// The rule's gains ([`PidGains::same_bandwidth`]) for the paper's ARC loop,
+    /// `k1 = 400 1/s`, `ks = 600 V/(m/s)`: `kp = 240000 V/m`, `kd = 600 V/(m/s)`,
+    /// `ki = 2.4e7 V/(m s)`, derivative filtered at 2 kHz.
     fn default() -> Self {
+        PidGains::same_bandwidth(400.0, 600.0)
+    }
+}
+
+/// Where the rule puts PID's integral zero, as a fraction of the error bandwidth `k1`.
+pub const PID_INTEGRAL_CORNER_OF_K1: f64 = 0.25;
+
+/// The rule behind PID's default gains, in words (shown on the page beside the gains).
+pub const PID_RULE: &str = "PID gets the ARC loop's own feedback: us = -ks p with p = e' + k1 e is the PD law kp = ks k1, kd = ks (same closed-loop bandwidth: e falls with k1, p with ks/m); the integral adds a zero at k1/4 (ki = kp k1/4), a quarter of the error bandwidth, so it removes steady errors without eating the phase margin. PID + FF adds the nominal model (m0, B0, Af0 = DCARC's initial estimates) as fixed feed-forward.";
+
+impl PidGains {
+    /// The stated rule ([`PID_RULE`]): the PD part of the ARC loop with error bandwidth
+    /// `k1_per_s` and feedback gain `ks_v_s_per_m` (`kp = ks k1`, `kd = ks`), an integral
+    /// zero at `k1/4` (`ki = kp k1 / 4`), the derivative filtered at 2 kHz and the
+    /// integral term limited to 5 V.
+    pub fn same_bandwidth(k1_per_s: f64, ks_v_s_per_m: f64) -> PidGains {
+        let kp = ks_v_s_per_m * k1_per_s;
         PidGains {
-            kp_v_per_m: 600.0 * 400.0,
-            ki_v_per_m_s: 100.0 * 600.0 * 400.0,
-            kd_v_s_per_m: 600.0,
+            kp_v_per_m: kp,
+            ki_v_per_m_s: kp * k1_per_s * PID_INTEGRAL_CORNER_OF_K1,
+            kd_v_s_per_m: ks_v_s_per_m,
             derivative_cutoff_hz: 2000.0,
             integral_limit_v: 5.0,
         }
     }
-}
 
-impl PidGains {
     /// Checks the gains.
     ///
     /// # Errors

@@ -196,7 +196,7 @@ impl Effect {
             },
             "offset" => Effect::Offset { offset_v: 0.05 },
             "disturbance" => Effect::Disturbance(Disturbance::default()),
-            "payload" => Effect::Payload { time_s: 1.0, mass_ratio: 2.0 },
+            "payload" => Effect::Payload { time_s: 1.0, mass_ratio: 1.3 },
             "vibration" => Effect::Vibration { amplitude_v: 0.15, freq_hz: 20.0 },
             other => return Err(Error::unknown("effect", other, EFFECT_NAMES)),
         })
