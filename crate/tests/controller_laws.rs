@@ -38,8 +38,15 @@ fn close(a: f64, b: f64) -> bool {
 }
 
 /// One sample of the paper's DCARC, transcribed from PAPER.md: returns
-/// `(u, [ua, us1, us2, p])` and advances `theta`.
-fn dcarc_reference(g: &ArcGains, theta: &mut [f64; 4], m: &Measurement, r: &RefSample) -> (f64, [f64; 4]) {
+/// `(u, [ua, us1, us2, p])` and advances `theta`, except while `|u|` exceeds the
+/// amplifier's `limit_v` (this project's anti-windup: adaptation frozen in saturation).
+fn dcarc_reference(
+    g: &ArcGains,
+    theta: &mut [f64; 4],
+    m: &Measurement,
+    r: &RefSample,
+    limit_v: f64,
+) -> (f64, [f64; 4]) {
     let e = m.x_m - r.yd_m;
     let p = m.e_rate_mps + g.k1_per_s * e;
     let sf = g.shape.eval(r.vd_mps);
@@ -48,6 +55,10 @@ fn dcarc_reference(g: &ArcGains, theta: &mut [f64; 4], m: &Measurement, r: &RefS
     let ua = theta[0] * r.ad_mps2 + theta[1] * r.vd_mps + theta[2] * sf - theta[3];
     let us1 = -g.ks1_v_s_per_m * p;
     let us2 = -g.ks2_v_s_per_m * p;
+    let u = ua + us1 + us2;
+    if u.abs() > limit_v {
+        return (u, [ua, us1, us2, p]);
+    }
     for i in 0..4 {
         let rate = g.gamma[i] * phi_d[i] * p;
         let stopped =
@@ -67,18 +78,21 @@ proptest! {
             1..300,
         ),
         gamma_scale in 0.1f64..1000.0,
+        limited in any::<bool>(),
     ) {
         // Large adaptation rates drive estimates onto their bounds, so the projection's
         // stops are exercised too.
         let d = ArcGains::default();
         let g = ArcGains { gamma: d.gamma.map(|x| x * gamma_scale), ..d };
-        let mut c = Dcarc::new(g, ArcMode::Dcarc, ctx(Some(10.0)));
+        // With and without an amplifier limit: unlimited, every sample adapts.
+        let limit = if limited { 10.0 } else { f64::INFINITY };
+        let mut c = Dcarc::new(g, ArcMode::Dcarc, ctx(limited.then_some(10.0)));
         let mut theta = g.theta0;
         for (k, (e, e_rate, yd, vd, ad)) in samples.into_iter().enumerate() {
             let m = meas(k, yd + e, vd + e_rate, e_rate);
             let r = reference(yd, vd, ad);
             let out = c.update(&m, &r);
-            let (u, terms) = dcarc_reference(&g, &mut theta, &m, &r);
+            let (u, terms) = dcarc_reference(&g, &mut theta, &m, &r, limit);
             prop_assert!(close(out.u_v, u), "sample {k}: u = {} vs eq. 14 {u}", out.u_v);
             for (i, (a, b)) in out.terms.iter().zip(terms.iter()).enumerate() {
                 prop_assert!(close(*a, *b), "sample {k}: term {i} = {a} vs {b}");
@@ -215,4 +229,21 @@ fn arc_lugre_compensates_steady_friction_at_steady_sliding() {
             assert_eq!(c.estimates()[0], g.d0_initial_v, "p = 0: D0^ does not move");
         }
     }
+}
+
+#[test]
+fn pid_defaults_follow_the_stated_rule() {
+    use arclab::control::{PidGains, PID_INTEGRAL_CORNER_OF_K1, PID_RULE};
+    let arc = arclab::control::ArcGains::default();
+    let ks = arc.ks1_v_s_per_m + arc.ks2_v_s_per_m;
+    let rule = PidGains::same_bandwidth(arc.k1_per_s, ks);
+    assert_eq!(PidGains::default(), rule, "PID's defaults are the rule at DCARC's k1 and ks");
+    assert_eq!(rule.kp_v_per_m, 240_000.0);
+    assert_eq!(rule.kd_v_s_per_m, 600.0);
+    // The integral zero ki/kp sits at k1/4 = 100 rad/s.
+    assert!((rule.ki_v_per_m_s / rule.kp_v_per_m - PID_INTEGRAL_CORNER_OF_K1 * arc.k1_per_s).abs() < 1e-9);
+    let faster = PidGains::same_bandwidth(800.0, 600.0);
+    assert_eq!(faster.kp_v_per_m, 2.0 * rule.kp_v_per_m);
+    assert_eq!(faster.ki_v_per_m_s, 4.0 * rule.ki_v_per_m_s);
+    assert!(PID_RULE.contains("kp = ks k1") && PID_RULE.contains("k1/4"));
 }
