@@ -88,5 +88,30 @@ fn main() -> Result<(), arclab::Error> {
         }
         println!("{row}");
     }
+    println!("\nThe 2 m/s run with a model error: max |e| over the motion / at constant speed / RMS [µm]\n");
+    println!("| rig | {} |", CONTROLLERS.join(" | "));
+    println!("|---|{}", "---|".repeat(CONTROLLERS.len()));
+    let cases: [(&str, &[&str]); 2] = [
+        (
+            "friction 2x (alpha0 0.25 V, alpha2 0.4 V s/m)",
+            &["rig.lugre.alpha0_v=0.25", "rig.lugre.alpha2_v_s_per_m=0.4"],
+        ),
+        ("1 V step disturbance at 0.5 s", &["rig.disturbance.step_v=1.0"]),
+    ];
+    for (name, sets) in cases {
+        let mut row = format!("| {name} |");
+        for c in CONTROLLERS {
+            let mut cfg = config_for("paper-high-speed", c)?;
+            arclab::settings::apply_sets(&mut cfg, sets)?;
+            let (m, _) = run(cfg, 0.0)?;
+            row += &format!(
+                " {} / {} / {} |",
+                um(m.max_error_m),
+                um(m.constant_velocity_error_m),
+                um(m.rms_error_m)
+            );
+        }
+        println!("{row}");
+    }
     Ok(())
 }

@@ -68,7 +68,11 @@ impl fmt::Display for Error {
         match self {
             Error::InvalidValue { field, reason } => write!(f, "invalid value for {field}: {reason}"),
             Error::UnknownName { kind, given, valid } => {
-                write!(f, "unknown {kind} \"{given}\"; valid choices: {}", valid.join(", "))
+                write!(f, "unknown {kind} \"{}\"", echo(given))?;
+                if let Some(n) = nearest(given, valid.iter().map(String::as_str)) {
+                    write!(f, " (did you mean \"{n}\"?)")?;
+                }
+                write!(f, "; valid choices: {}", valid.join(", "))
             }
             Error::Diverged { t_s, reason } => {
                 write!(f, "simulation stopped at t = {t_s:.6} s: {reason}")
@@ -80,6 +84,67 @@ impl fmt::Display for Error {
 }
 
 impl std::error::Error for Error {}
+
+/// Longest echo of a user's value in an error message \[characters\].
+pub const ECHO_MAX_CHARS: usize = 60;
+
+/// A user's value as an error message echoes it: whole when short, else its start and
+/// its length (a 100 000-digit number must not make a 100 KB message).
+pub fn echo(value: &str) -> String {
+    let n = value.chars().count();
+    if n <= ECHO_MAX_CHARS {
+        value.to_string()
+    } else {
+        let head: String = value.chars().take(ECHO_MAX_CHARS).collect();
+        format!("{head}... ({n} characters)")
+    }
+}
+
+/// A number as an error message prints it: fixed-point when moderate, else in
+/// scientific notation (a diverged position must not print 300 digits).
+pub fn num(x: f64) -> String {
+    if x == 0.0 {
+        "0".into()
+    } else if x.is_finite() && (1e-3..1e6).contains(&x.abs()) {
+        // Six significant digits, trailing zeros trimmed.
+        let digits = (5 - x.abs().log10().floor() as i32).max(0) as usize;
+        let s = format!("{x:.digits$}");
+        if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            s
+        }
+    } else {
+        format!("{x:.3e}")
+    }
+}
+
+/// Edit distance (Levenshtein) between two names, for "did you mean" suggestions.
+pub fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut prev: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut cur = vec![i + 1; b.len() + 1];
+        for (j, cb) in b.iter().enumerate() {
+            let sub = prev[j] + usize::from(ca != *cb);
+            cur[j + 1] = sub.min(prev[j + 1] + 1).min(cur[j] + 1);
+        }
+        prev = cur;
+    }
+    prev[b.len()]
+}
+
+/// The valid name nearest to `given`, when it is near enough to be a likely typo (at
+/// most a third of its length, and at least 1, edits away).
+pub fn nearest<'a, I: IntoIterator<Item = &'a str>>(given: &str, valid: I) -> Option<&'a str> {
+    let limit = (given.chars().count() / 3).max(1);
+    valid
+        .into_iter()
+        .map(|v| (edit_distance(given, v), v))
+        .filter(|(d, _)| *d <= limit)
+        .min_by_key(|(d, _)| *d)
+        .map(|(_, v)| v)
+}
 
 /// Result type of the crate.
 pub type Result<T> = std::result::Result<T, Error>;

@@ -9,7 +9,7 @@
 
 use serde_json::Value;
 
-use crate::error::{Error, Result};
+use crate::error::{echo, Error, Result};
 use crate::plant::{Effect, EFFECT_NAMES};
 use crate::sim::SimConfig;
 
@@ -49,33 +49,137 @@ fn edit(config: &mut SimConfig, assignment: &str) -> Result<()> {
     };
     let key = key.trim();
     let raw = raw.trim();
-    let mut path: Vec<&str> = key.split('.').filter(|s| !s.is_empty()).collect();
-    if path.is_empty() {
+    if key.is_empty() {
         return Err(Error::parse("--set", "empty key"));
     }
+    let mut path: Vec<&str> = key.split('.').collect();
+    if path.iter().any(|s| s.trim().is_empty()) {
+        return Err(Error::parse(
+            format!("--set {}", echo(key)),
+            "a key has an empty part (two dots, or a dot at an end); write e.g. controller.k1_per_s",
+        ));
+    }
+    let mut root = serde_json::to_value(&*config).map_err(|e| Error::parse("--set", e.to_string()))?;
     if !TOP_LEVEL.contains(&path[0]) {
+        let is_gain =
+            root.get("controller").and_then(Value::as_object).is_some_and(|c| c.contains_key(path[0]));
+        if !is_gain {
+            return Err(unknown_top_level(&root, path[0], key));
+        }
         path.insert(0, "controller");
     }
     // JSON has no NaN or infinity: name them here rather than as a type mismatch.
     if raw.parse::<f64>().is_ok_and(|x| !x.is_finite()) {
-        return Err(Error::invalid(path.join("."), format!("must be a finite number, got {raw}")));
+        return Err(Error::invalid(path.join("."), format!("must be a finite number, got {}", echo(raw))));
     }
-    let value: Value = serde_json::from_str(raw).unwrap_or_else(|_| Value::String(raw.to_string()));
-    let mut root = serde_json::to_value(&*config).map_err(|e| Error::parse("--set", e.to_string()))?;
+    let value: Value = match serde_json::from_str(raw) {
+        Ok(v) => v,
+        Err(e) if raw.starts_with('[') || raw.starts_with('{') => {
+            let lower = raw.to_ascii_lowercase();
+            let reason = if lower.contains("nan") || lower.contains("inf") {
+                "NaN and infinity are not numbers here: every entry must be a finite number".to_string()
+            } else {
+                format!("not valid JSON ({e})")
+            };
+            return Err(Error::invalid(path.join("."), format!("{reason}, got {}", echo(raw))));
+        }
+        Err(_) => Value::String(raw.to_string()),
+    };
+    let given = value.clone();
     if path[0] == "rig" && path.len() >= 2 && EFFECT_NAMES.contains(&path[1]) {
         edit_effect(&mut root, &path[1..], value, key)?;
     } else {
-        let slot = walk(&mut root, &path, key)?;
+        let slot = walk(&mut root, &path, key, "")?;
         *slot = value;
     }
-    *config = serde_json::from_value(root)
-        .map_err(|e| Error::parse(format!("--set {key}"), format!("value \"{raw}\" does not fit: {e}")))?;
+    let next: SimConfig = serde_json::from_value(root).map_err(|e| {
+        Error::parse(format!("--set {}", echo(key)), format!("value \"{}\" does not fit: {e}", echo(raw)))
+    })?;
+    // serde ignores fields it does not know inside a JSON value: read the edited place
+    // back and name any key of the value that did not arrive.
+    let back = serde_json::to_value(&next).map_err(|e| Error::parse("--set", e.to_string()))?;
+    if let Some(slot) = lookup(&back, &path) {
+        unknown_fields(&given, slot, &path.join("."))?;
+    }
+    *config = next;
     Ok(())
 }
 
-fn walk<'a>(mut node: &'a mut Value, path: &[&str], key: &str) -> Result<&'a mut Value> {
+/// The error for a first key that is neither a section nor a controller gain.
+fn unknown_top_level(root: &Value, given: &str, key: &str) -> Error {
+    let mut valid: Vec<String> = TOP_LEVEL.iter().map(|s| s.to_string()).collect();
+    if let Some(c) = root.get("controller").and_then(Value::as_object) {
+        valid.extend(c.keys().filter(|k| k.as_str() != "type").cloned());
+    }
+    Error::UnknownName {
+        kind: format!(
+            "key at the top level (a section, or a gain of the controller) in --set {}:",
+            echo(key)
+        ),
+        given: given.to_string(),
+        valid,
+    }
+}
+
+/// The value at `path` in `root`, following effect names under `rig` as `edit` does.
+fn lookup<'a>(root: &'a Value, path: &[&str]) -> Option<&'a Value> {
+    let mut node = root;
+    let mut i = 0;
+    while i < path.len() {
+        let seg = path[i];
+        if i == 1 && path[0] == "rig" && EFFECT_NAMES.contains(&seg) {
+            let list = node.get("effects")?.as_array()?;
+            node = list.iter().find(|e| e.get("type").and_then(Value::as_str) == Some(seg))?;
+        } else {
+            node = match node {
+                Value::Object(m) => m.get(seg)?,
+                Value::Array(a) => a.get(seg.parse::<usize>().ok()?)?,
+                _ => return None,
+            };
+        }
+        i += 1;
+    }
+    Some(node)
+}
+
+/// Every key of the user's JSON `given` must be in what the configuration read (`got`).
+fn unknown_fields(given: &Value, got: &Value, at: &str) -> Result<()> {
+    match (given, got) {
+        (Value::Object(g), Value::Object(t)) => {
+            for (k, v) in g {
+                match t.get(k) {
+                    Some(tv) => unknown_fields(v, tv, &format!("{at}.{k}"))?,
+                    None => {
+                        return Err(Error::UnknownName {
+                            kind: format!("field in the value of {at}"),
+                            given: k.clone(),
+                            valid: t.keys().cloned().collect(),
+                        })
+                    }
+                }
+            }
+            Ok(())
+        }
+        (Value::Array(g), Value::Array(t)) => {
+            for (i, (gv, tv)) in g.iter().zip(t).enumerate() {
+                unknown_fields(gv, tv, &format!("{at}.{i}"))?;
+            }
+            Ok(())
+        }
+        _ => Ok(()),
+    }
+}
+
+/// Follows `path` into `node`; `prefix` names where `node` sits in the configuration
+/// (for errors: `rig.lugre`), empty at the root.
+fn walk<'a>(mut node: &'a mut Value, path: &[&str], key: &str, prefix: &str) -> Result<&'a mut Value> {
     for (depth, seg) in path.iter().enumerate() {
-        let here = path[..depth].join(".");
+        let inner = path[..depth].join(".");
+        let here = match (prefix.is_empty(), inner.is_empty()) {
+            (true, _) => inner,
+            (false, true) => prefix.to_string(),
+            (false, false) => format!("{prefix}.{inner}"),
+        };
         node = match node {
             Value::Object(map) => {
                 let valid: Vec<String> = map.keys().filter(|k| k.as_str() != "type").cloned().collect();
@@ -84,8 +188,9 @@ fn walk<'a>(mut node: &'a mut Value, path: &[&str], key: &str) -> Result<&'a mut
                     _ => {
                         return Err(Error::UnknownName {
                             kind: format!(
-                                "key in \"{}\" (from --set {key})",
-                                if here.is_empty() { "config" } else { &here }
+                                "key in \"{}\" (from --set {})",
+                                if here.is_empty() { "the configuration's top level" } else { &here },
+                                echo(key)
                             ),
                             given: seg.to_string(),
                             valid,
@@ -99,16 +204,16 @@ fn walk<'a>(mut node: &'a mut Value, path: &[&str], key: &str) -> Result<&'a mut
                     Some(v) => v,
                     None => {
                         return Err(Error::parse(
-                            format!("--set {key}"),
-                            format!("\"{seg}\" is not an index of {here} (0..{len})"),
+                            format!("--set {}", echo(key)),
+                            format!("\"{}\" is not an index of {here} (0..{len})", echo(seg)),
                         ))
                     }
                 }
             }
             _ => {
                 return Err(Error::parse(
-                    format!("--set {key}"),
-                    format!("{here} is a single value and has no field \"{seg}\""),
+                    format!("--set {}", echo(key)),
+                    format!("{here} is a single value and has no field \"{}\"", echo(seg)),
                 ))
             }
         };
@@ -118,7 +223,7 @@ fn walk<'a>(mut node: &'a mut Value, path: &[&str], key: &str) -> Result<&'a mut
 
 fn edit_effect(root: &mut Value, path: &[&str], value: Value, key: &str) -> Result<()> {
     let name = path[0];
-    let effects = walk(root, &["rig", "effects"], key)?;
+    let effects = walk(root, &["rig", "effects"], key, "")?;
     let Value::Array(list) = effects else {
         return Err(Error::parse("--set", "rig.effects is not a list"));
     };
@@ -138,7 +243,7 @@ fn edit_effect(root: &mut Value, path: &[&str], value: Value, key: &str) -> Resu
             }
             return Ok(());
         }
-        return Err(Error::parse(format!("--set {key}"), "an effect is switched with =on or =off"));
+        return Err(Error::parse(format!("--set {}", echo(key)), "an effect is switched with =on or =off"));
     }
     let i = match pos {
         Some(i) => i,
@@ -147,7 +252,7 @@ fn edit_effect(root: &mut Value, path: &[&str], value: Value, key: &str) -> Resu
             list.len() - 1
         }
     };
-    let slot = walk(&mut list[i], &path[1..], key)?;
+    let slot = walk(&mut list[i], &path[1..], key, &format!("rig.{name}"))?;
     *slot = value;
     Ok(())
 }

@@ -14,9 +14,16 @@ use crate::plant::{Plant, Rig};
 use crate::sensor::{Sensor, SensorConfig};
 use crate::trajectory::{Trajectory, TrajectoryConfig};
 
-/// Longest run accepted \[samples\] (about an hour at 5 kHz): beyond this memory for the
-/// record would run out in a browser tab.
-pub const MAX_SAMPLES: usize = 20_000_000;
+/// Bytes the record holds per sample: 26 columns of `f64` at most (time, reference,
+/// states, measurement, errors, command and applied input, saturation, 4 terms, 4
+/// estimates, bristle state and estimate, forces).
+pub const RECORD_BYTES_PER_SAMPLE: usize = 26 * 8;
+
+/// Largest record a run may hold \[bytes\]: 1 GB, which a laptop and a browser tab survive.
+pub const MAX_RECORD_BYTES: usize = 1_000_000_000;
+
+/// Longest run accepted \[samples\]: 4.8 million, 960 s at 5 kHz (a 1 GB record).
+pub const MAX_SAMPLES: usize = MAX_RECORD_BYTES / RECORD_BYTES_PER_SAMPLE;
 
 /// Largest number of plant sub-steps per sample accepted.
 pub const MAX_SUBSTEPS: usize = 1000;
@@ -88,9 +95,19 @@ impl SimConfig {
         }
         let n = self.sample_count();
         if n > MAX_SAMPLES {
+            let rate = self.sensor.sample_rate_hz;
+            let duration = self.duration();
+            let field = if rate > 1e5 { "sensor.sample_rate_hz" } else { "duration_s" };
             return Err(Error::invalid(
-                "duration_s",
-                format!("the run would take {n} samples; at most {MAX_SAMPLES} are allowed"),
+                field,
+                format!(
+                    "{} s at {} Hz is {n} samples, a record of {:.1} GB; at most {MAX_SAMPLES} samples (1 GB, {} s at {} Hz) are allowed: shorten the run (duration_s or the trajectory) or lower sensor.sample_rate_hz",
+                    crate::error::num(duration),
+                    crate::error::num(rate),
+                    (n as f64) * RECORD_BYTES_PER_SAMPLE as f64 / 1e9,
+                    crate::error::num(MAX_SAMPLES as f64 / rate),
+                    crate::error::num(rate)
+                ),
             ));
         }
         Ok(())
@@ -413,7 +430,7 @@ impl Simulation {
         if !out.u_v.is_finite() {
             return Err(Error::Diverged {
                 t_s: t,
-                reason: format!("the controller's output is not finite ({}); check its gains", out.u_v),
+                reason: format!("the controller's output is not finite ({})", out.u_v),
             });
         }
         let forces = self.plant.forces();
@@ -461,6 +478,12 @@ impl Simulation {
         let start = self.k;
         while self.k < end {
             if let Err(e) = self.step() {
+                let e = match e {
+                    Error::Diverged { t_s, reason } => {
+                        Error::Diverged { t_s, reason: format!("{reason}; {}", likely_cause(&self.config)) }
+                    }
+                    other => other,
+                };
                 self.error = Some(e.clone());
                 return Err(e);
             }
@@ -480,6 +503,43 @@ impl Simulation {
     pub fn metrics(&self) -> Metrics {
         Metrics::compute(&self.trace, &self.config.metrics)
     }
+}
+
+/// The sampled velocity loop is stable while `kv Ts / m` stays below about 2 (`kv`: the
+/// controller's velocity gain, `ks` of ARC or `kd` of PID): beyond it each sample's
+/// correction overshoots.
+pub const VELOCITY_LOOP_LIMIT: f64 = 2.0;
+
+/// The likely cause of a diverged run, in words naming the value to change.
+pub fn likely_cause(config: &SimConfig) -> String {
+    let m = config.rig.mass_v_s2_per_m;
+    let rate = config.sensor.sample_rate_hz;
+    let ts = 1.0 / rate;
+    let Some(kv) = config.controller.velocity_gain_v_s_per_m() else {
+        return "the open-loop input drove the carriage off the travel: lower controller.step_v or controller.steps".into();
+    };
+    let ratio = kv * ts / m;
+    if ratio > VELOCITY_LOOP_LIMIT {
+        let num = crate::error::num;
+        let what = format!(
+            "the velocity gain {} V/(m/s) is too strong for the mass and the sample rate: kv Ts / m = {} > {VELOCITY_LOOP_LIMIT}",
+            num(kv),
+            num(ratio)
+        );
+        return if m < 1e-3 {
+            format!("likely cause: rig.mass_v_s2_per_m = {} V s^2/m is unphysically small ({what}); the paper's stage has 0.12", num(m))
+        } else if rate < 1000.0 {
+            format!(
+                "likely cause: sensor.sample_rate_hz = {} Hz is too slow ({what}); raise it to at least {} Hz or lower the gains",
+                num(rate),
+                num(kv / (VELOCITY_LOOP_LIMIT * m))
+            )
+        } else {
+            format!("likely cause: {what}; lower the controller's ks (or kd)")
+        };
+    }
+    "likely cause: the gains are too high or a sign is wrong; lower the gains or check the controller's signs"
+        .into()
 }
 
 /// Runs a configuration to the end and returns its record and figures.

@@ -132,3 +132,84 @@ fn a_diverging_run_stops_with_a_message() {
     assert!(!sim.trace().is_empty(), "samples up to the stop are kept");
     assert!(sim.advance(10).is_err(), "a stopped run stays stopped");
 }
+
+fn set_err(sets: &[&str]) -> String {
+    let mut cfg = config_for("paper-high-speed", "dcarc").expect("preset");
+    let before = cfg.clone();
+    let msg = match apply_sets(&mut cfg, sets) {
+        Ok(()) => panic!("{sets:?} should be refused"),
+        Err(e) => e.to_string(),
+    };
+    assert_eq!(cfg, before, "a refused edit leaves the configuration unchanged");
+    msg
+}
+
+#[test]
+fn a_misspelt_key_suggests_the_nearest_valid_one_at_its_level() {
+    let msg = set_err(&["substep=16"]);
+    assert!(msg.contains("top level") && msg.contains("did you mean \"substeps\""), "{msg}");
+    let msg = set_err(&["k1_per_sx=3"]);
+    assert!(msg.contains("did you mean \"k1_per_s\""), "{msg}");
+    let msg = set_err(&["rig.lugre.sigma0=8000"]);
+    assert!(msg.contains("\"rig.lugre\"") && msg.contains("did you mean \"sigma0_v_per_m\""), "{msg}");
+    let msg = set_err(&["rig.lugre.foo=1"]);
+    assert!(msg.contains("\"rig.lugre\"") && !msg.contains("\"config\""), "{msg}");
+}
+
+#[test]
+fn empty_key_parts_unknown_json_fields_and_nan_in_lists_are_refused() {
+    let msg = set_err(&["controller..k1_per_s=1"]);
+    assert!(msg.contains("empty part"), "{msg}");
+    let msg = set_err(&["controller.k1_per_s.=1"]);
+    assert!(msg.contains("empty part"), "{msg}");
+    let traj = r#"trajectory={"type":"trapezoid","start_m":-0.2,"distance_m":0.4,"vmax_mps":2,"amax_mps2":45,"dwell_s":0.4,"cycles":2,"x":1}"#;
+    let msg = set_err(&[traj]);
+    assert!(msg.contains("\"x\"") && msg.contains("trajectory"), "{msg}");
+    let msg = set_err(&[r#"rig.lugre.damping={"type":"velocity-dependent","vd_mps":0.002,"vdd":1}"#]);
+    assert!(msg.contains("\"vdd\""), "{msg}");
+    for bad in ["controller.gamma=[10,NaN,1,2000]", "controller.gamma=[10,inf,1,2000]"] {
+        let msg = set_err(&[bad]);
+        assert!(msg.contains("controller.gamma") && msg.contains("finite number"), "{msg}");
+    }
+}
+
+#[test]
+fn echoed_values_are_cut_to_a_readable_length() {
+    let huge = format!("controller.shape={}", "9".repeat(100_000));
+    let msg = set_err(&[&huge]);
+    assert!(msg.len() < 2000, "{} characters", msg.len());
+    assert!(msg.contains("100000 characters"), "{}", &msg[..msg.len().min(300)]);
+    let deep = format!("controller.gamma={}{}", "[".repeat(5000), "]".repeat(5000));
+    let msg = set_err(&[&deep]);
+    assert!(msg.len() < 2000, "{} characters", msg.len());
+}
+
+fn diverged(sets: &[&str]) -> String {
+    let mut cfg = config_for("paper-high-speed", "dcarc").expect("preset");
+    apply_sets(&mut cfg, sets).expect("valid edits");
+    let mut sim = Simulation::new(cfg).expect("valid");
+    match sim.run() {
+        Ok(()) => panic!("{sets:?} should diverge"),
+        Err(e) => e.to_string(),
+    }
+}
+
+#[test]
+fn divergence_names_its_likely_cause() {
+    let msg = diverged(&["rig.mass_v_s2_per_m=1e-12"]);
+    assert!(msg.contains("likely cause: rig.mass_v_s2_per_m"), "{msg}");
+    assert!(msg.len() < 600, "a diverged position prints in scientific notation: {msg}");
+    let msg = diverged(&["sensor.sample_rate_hz=1"]);
+    assert!(msg.contains("likely cause: sensor.sample_rate_hz") && msg.contains("2500 Hz"), "{msg}");
+    let msg = diverged(&["controller.ks2_v_s_per_m=20000"]);
+    assert!(msg.contains("likely cause") && msg.contains("ks"), "{msg}");
+}
+
+#[test]
+fn the_run_length_cap_names_what_made_the_run_long_and_the_memory() {
+    let msg = set_err(&["sensor.sample_rate_hz=1e9"]);
+    assert!(msg.contains("sensor.sample_rate_hz") && msg.contains("GB"), "{msg}");
+    let msg = set_err(&["duration_s=3999"]);
+    assert!(msg.contains("duration_s") && msg.contains("1 GB"), "{msg}");
+    assert!(arclab::sim::MAX_SAMPLES * arclab::sim::RECORD_BYTES_PER_SAMPLE <= 1_000_000_000);
+}

@@ -134,6 +134,19 @@ impl ControllerConfig {
         }
     }
 
+    /// The gain on the velocity error \[V/(m/s)\]: `ks = ks1 + ks2` of the ARC family
+    /// (`ks1` alone for AC), `kd` of PID; `None` for the open-loop steps.
+    pub fn velocity_gain_v_s_per_m(&self) -> Option<f64> {
+        match self {
+            ControllerConfig::Pid(g) => Some(g.kd_v_s_per_m),
+            ControllerConfig::PidFf(g) => Some(g.pid.kd_v_s_per_m),
+            ControllerConfig::Dcarc(g) | ControllerConfig::Drc(g) => Some(g.ks1_v_s_per_m + g.ks2_v_s_per_m),
+            ControllerConfig::Ac(g) => Some(g.ks1_v_s_per_m),
+            ControllerConfig::ArcLugre(g) => Some(g.ks1_v_s_per_m + g.ks2_v_s_per_m),
+            ControllerConfig::Steps(_) => None,
+        }
+    }
+
     /// Checks every gain and bound.
     ///
     /// # Errors

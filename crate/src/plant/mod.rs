@@ -17,7 +17,7 @@ pub use lugre::{BristleDamping, LuGre, LuGreInverse, StribeckForm};
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{check_finite, check_positive, Error, Result};
+use crate::error::{check_finite, check_positive, num, Error, Result};
 
 /// A linear-motor stage: everything the simulator needs to know about the hardware.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -292,7 +292,11 @@ impl Plant {
         if !(st.x_m.is_finite() && st.v_mps.is_finite()) {
             return Err(Error::Diverged {
                 t_s: st.t_s,
-                reason: format!("the state became non-finite (x = {} m, v = {} m/s)", st.x_m, st.v_mps),
+                reason: format!(
+                    "the state became non-finite (x = {} m, v = {} m/s)",
+                    num(st.x_m),
+                    num(st.v_mps)
+                ),
             });
         }
         let [lo, hi] = self.rig.travel_m;
@@ -300,8 +304,9 @@ impl Plant {
             return Err(Error::Diverged {
                 t_s: st.t_s,
                 reason: format!(
-                    "the carriage left the travel [{lo}, {hi}] m at x = {:.6} m, v = {:.4} m/s; lower the gains or check the controller's signs",
-                    st.x_m, st.v_mps
+                    "the carriage left the travel [{lo}, {hi}] m at x = {} m, v = {} m/s",
+                    num(st.x_m),
+                    num(st.v_mps)
                 ),
             });
         }
