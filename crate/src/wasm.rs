@@ -9,7 +9,7 @@
 
 use wasm_bindgen::prelude::*;
 
-use crate::control::{ControllerConfig, CONTROLLER_NAMES};
+use crate::control::{ControllerConfig, PidGains, CONTROLLER_NAMES, PID_RULE};
 use crate::data::write_trace_csv;
 use crate::plant::{Effect, EFFECT_NAMES};
 use crate::presets::{preset, PRESET_NAMES};
@@ -131,6 +131,34 @@ pub fn validate_config(config_json: &str) -> Result<(), JsError> {
     let cfg: SimConfig =
         serde_json::from_str(config_json).map_err(|e| JsError::new(&format!("configuration: {e}")))?;
     cfg.validate().map_err(js)
+}
+
+/// Can the amplifier drive the reference of a configuration at all? The inverse-dynamics
+/// check of [`crate::feasibility::check`] (verdict, peak input and its parts, message),
+/// as JSON, before anything runs.
+///
+/// # Errors
+/// Invalid JSON or an invalid configuration, with the offending field named.
+#[wasm_bindgen(js_name = feasibilityJson)]
+pub fn feasibility_json(config_json: &str) -> Result<String, JsError> {
+    let cfg: SimConfig =
+        serde_json::from_str(config_json).map_err(|e| JsError::new(&format!("configuration: {e}")))?;
+    to_json(&crate::feasibility::check(&cfg).map_err(js)?)
+}
+
+/// PID's stated tuning rule for an ARC loop of error bandwidth `k1_per_s` and feedback
+/// gain `ks_v_s_per_m` ([`PidGains::same_bandwidth`]), as JSON `{gains, rule}`: `gains`
+/// in the controller's own keys (`kp_v_per_m`, ...), `rule` the text of [`PID_RULE`].
+///
+/// # Errors
+/// A non-positive or non-finite `k1_per_s` or `ks_v_s_per_m`.
+#[wasm_bindgen(js_name = pidRuleJson)]
+pub fn pid_rule_json(k1_per_s: f64, ks_v_s_per_m: f64) -> Result<String, JsError> {
+    crate::error::check_positive("controller.k1_per_s", k1_per_s).map_err(js)?;
+    crate::error::check_positive("controller.ks_v_s_per_m", ks_v_s_per_m).map_err(js)?;
+    let gains = PidGains::same_bandwidth(k1_per_s, ks_v_s_per_m);
+    gains.validate("controller.").map_err(js)?;
+    to_json(&serde_json::json!({ "gains": gains, "rule": PID_RULE }))
 }
 
 /// Diagnoses a measurement given as CSV text against the base model plus `effects`
@@ -291,6 +319,14 @@ impl Lab {
     #[wasm_bindgen(js_name = metricsJson)]
     pub fn metrics_json(&self) -> Result<String, JsError> {
         to_json(&self.0.metrics())
+    }
+
+    /// Whether each parameter estimate converged on the record so far
+    /// ([`crate::convergence::assess`]: status, time constant, final value, drift,
+    /// message), as a JSON list; empty for a controller that estimates nothing.
+    #[wasm_bindgen(js_name = convergenceJson)]
+    pub fn convergence_json(&self) -> Result<String, JsError> {
+        to_json(&crate::convergence::assess(self.0.trace(), self.0.config()))
     }
 
     /// Names of the control terms and estimates, as JSON `{terms, estimates}`.

@@ -166,3 +166,130 @@ fn model_session_reads_a_record_at_rest_as_the_presliding_experiment() {
     let msg = js_sys::Error::from(err).message().as_string().unwrap_or_default();
     assert!(msg.contains("arclab steps"), "{msg}");
 }
+
+/// The paper's high-speed run with the rig panel's payload effect at `mass_ratio`.
+fn payload_config(mass_ratio: f64) -> arclab::sim::SimConfig {
+    let mut cfg = config_for("paper-high-speed", "dcarc").expect("preset");
+    cfg.rig.effects.push(arclab::plant::Effect::Payload { time_s: 1.0, mass_ratio });
+    cfg
+}
+
+#[wasm_bindgen_test]
+fn feasibility_binding_matches_the_core_and_tells_the_infeasible_payload() {
+    use arclab::feasibility::check;
+    use arclab::wasm::feasibility_json;
+    for (ratio, verdict) in [(1.3, "feasible"), (2.0, "infeasible")] {
+        let cfg = payload_config(ratio);
+        let json = serde_json::to_string(&cfg).expect("serialise");
+        let page: serde_json::Value =
+            serde_json::from_str(&feasibility_json(&json).map_err(JsValue::from).expect("checks"))
+                .expect("json");
+        let core = check(&cfg).expect("core check");
+        assert_eq!(page["verdict"], verdict, "payload x{ratio}: {}", page["message"]);
+        let peak = page["peak_v"].as_f64().expect("peak");
+        assert!(
+            (peak - core.peak_v).abs() <= 1e-12 * core.peak_v.abs().max(1.0),
+            "{peak} vs {}",
+            core.peak_v
+        );
+        assert_eq!(page["message"].as_str(), Some(core.message.as_str()));
+        assert_eq!(page["limit_v"].as_f64(), core.limit_v);
+    }
+    // x2 at 1 s on the 2 m/s run needs about 11.7 V of the 10 V amplifier (native figure).
+    let x2 = check(&payload_config(2.0)).expect("core check");
+    assert!((x2.peak_v - 11.7).abs() < 0.1, "peak {}", x2.peak_v);
+    assert!(x2.message.contains("Infeasible") && x2.message.contains(" V"), "{}", x2.message);
+
+    let err = feasibility_json("{not json").err().map(JsValue::from).expect("rejected");
+    let msg = js_sys::Error::from(err).message().as_string().unwrap_or_default();
+    assert!(msg.contains("configuration"), "{msg}");
+}
+
+#[wasm_bindgen_test]
+fn pid_rule_binding_gives_the_rule_and_its_words() {
+    use arclab::control::{PidGains, PID_RULE};
+    use arclab::wasm::{default_controller_json, pid_rule_json};
+    let rule: serde_json::Value =
+        serde_json::from_str(&pid_rule_json(400.0, 600.0).map_err(JsValue::from).expect("rule"))
+            .expect("json");
+    assert_eq!(rule["rule"].as_str(), Some(PID_RULE));
+    let defaults: serde_json::Value =
+        serde_json::from_str(&default_controller_json("pid").map_err(JsValue::from).expect("pid"))
+            .expect("json");
+    for key in ["kp_v_per_m", "ki_v_per_m_s", "kd_v_s_per_m", "derivative_cutoff_hz", "integral_limit_v"] {
+        assert_eq!(
+            rule["gains"][key], defaults[key],
+            "PID's default {key} is the rule at k1 = 400, ks = 600"
+        );
+    }
+    let other: serde_json::Value =
+        serde_json::from_str(&pid_rule_json(500.0, 300.0).map_err(JsValue::from).expect("rule"))
+            .expect("json");
+    let core = PidGains::same_bandwidth(500.0, 300.0);
+    assert_eq!(other["gains"]["kp_v_per_m"].as_f64(), Some(core.kp_v_per_m));
+    assert_eq!(other["gains"]["ki_v_per_m_s"].as_f64(), Some(core.ki_v_per_m_s));
+    assert_eq!(other["gains"]["kd_v_s_per_m"].as_f64(), Some(core.kd_v_s_per_m));
+    for (k1, ks) in [(0.0, 600.0), (400.0, f64::NAN)] {
+        assert!(pid_rule_json(k1, ks).is_err(), "k1 = {k1}, ks = {ks} refused");
+    }
+}
+
+#[wasm_bindgen_test]
+fn convergence_binding_matches_the_core_and_the_excitation_run_converges() {
+    use arclab::convergence::assess;
+    use arclab::sim::Simulation;
+    let cfg = config_for("excitation", "dcarc").expect("preset");
+    let json = serde_json::to_string(&cfg).expect("serialise");
+    let mut lab = Lab::new(&json).map_err(JsValue::from).expect("valid config");
+    let early: Vec<serde_json::Value> =
+        serde_json::from_str(&lab.convergence_json().map_err(JsValue::from).expect("json")).expect("list");
+    assert!(early.is_empty(), "nothing recorded, nothing assessed");
+    while !lab.finished() {
+        lab.advance(5000).map_err(JsValue::from).expect("runs");
+    }
+    let page: Vec<serde_json::Value> =
+        serde_json::from_str(&lab.convergence_json().map_err(JsValue::from).expect("json")).expect("list");
+    let mut sim = Simulation::new(cfg.clone()).expect("valid");
+    sim.advance(usize::MAX).expect("runs");
+    let core = assess(sim.trace(), &cfg);
+    assert_eq!(page.len(), 4, "four DCARC estimates");
+    assert_eq!(page.len(), core.len());
+    for (p, c) in page.iter().zip(&core) {
+        assert_eq!(p["name"].as_str(), Some(c.name.as_str()));
+        assert_eq!(p["status"], "converged", "{}: {}", c.name, c.message);
+        let (tp, tc) = (p["time_constant_s"].as_f64().expect("tau"), c.time_constant_s.expect("tau"));
+        assert!((tp - tc).abs() <= 1e-9 * tc, "{}: {tp} vs {tc}", c.name);
+        assert!(
+            (p["final_value"].as_f64().expect("final") - c.final_value).abs()
+                <= 1e-12 * c.final_value.abs().max(1.0)
+        );
+    }
+
+    // PID estimates nothing: an empty list, not an error.
+    let pid =
+        serde_json::to_string(&config_for("paper-high-speed", "pid").expect("preset")).expect("serialise");
+    let mut lab = Lab::new(&pid).map_err(JsValue::from).expect("valid config");
+    lab.advance(1000).map_err(JsValue::from).expect("runs");
+    assert_eq!(lab.convergence_json().map_err(JsValue::from).expect("json"), "[]");
+}
+
+#[wasm_bindgen_test]
+fn saturated_column_marks_the_infeasible_payload_run() {
+    let cfg = payload_config(2.0);
+    let mut lab =
+        Lab::new(&serde_json::to_string(&cfg).expect("serialise")).map_err(JsValue::from).expect("valid");
+    while !lab.finished() {
+        lab.advance(5000).map_err(JsValue::from).expect("runs");
+    }
+    let sat = lab.column("saturated").map_err(JsValue::from).expect("column");
+    let marked = sat.iter().filter(|&&s| s > 0.5).count();
+    assert!(marked > 0, "the amplifier limits somewhere");
+    let metrics: serde_json::Value =
+        serde_json::from_str(&lab.metrics_json().map_err(JsValue::from).expect("metrics")).expect("json");
+    let ts = lab.sample_period_s();
+    let saturated_s = metrics["saturated_s"].as_f64().expect("saturated_s");
+    assert!((saturated_s - marked as f64 * ts).abs() <= 2.0 * ts, "{saturated_s} s vs {marked} samples");
+    assert!(metrics["max_applied_control_v"].as_f64().expect("applied") <= 10.0 + 1e-9);
+    let dec = lab.decimated("saturated", 0.0, 2.6, 200).map_err(JsValue::from).expect("decimated");
+    assert!(dec[dec.len() / 2..].iter().any(|&v| v > 0.5), "the decimation keeps the marks");
+}
