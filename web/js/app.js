@@ -5,6 +5,8 @@
 
 import init, * as api from "../pkg/arclab.js";
 import { el } from "./controls.js";
+import { ConvergenceView } from "./convergence.js";
+import { checkFeasibility } from "./feasibility.js";
 import { splitName } from "./format.js";
 import { CUSTOM_TRAJECTORIES, PRESETS, controllerLong, controllerShort } from "./labels.js";
 import { clearMessage, clearMessages, initMessages, messageTexts, setMessage } from "./messages.js";
@@ -73,6 +75,8 @@ class App extends Panels {
     this.state = await this.restoreState();
 
     this.metrics = new MetricsTable($("metrics"), $("metrics-note"));
+    this.convergence = new ConvergenceView();
+    this.feasibility = [null, null];
     this.runner = new Runner(api, {
       onFrame: (done) => this.onFrame(done),
       onSlotError: (i, msg, t) => this.onSlotError(i, msg, t),
@@ -81,6 +85,7 @@ class App extends Panels {
     this.plots = new Plots($("plots"), {
       getLabs: () => this.runner.labs,
       onFirstTrace: () => this.onFirstTrace(),
+      extras: { estimate: this.convergence.el },
     });
 
     this.buildTopBar();
@@ -124,12 +129,10 @@ class App extends Panels {
 
   buildTopBar() {
     const traj = $("trajectory");
+    const option = (p) => el("option", { value: p.name, text: PRESETS[p.name] ?? p.name });
     traj.replaceChildren(
-      el(
-        "optgroup",
-        { label: "Paper runs (sec. 5)" },
-        this.presets.map((p) => el("option", { value: p.name, text: PRESETS[p.name] ?? p.name })),
-      ),
+      el("optgroup", { label: "Paper runs (sec. 5)" }, this.presets.filter((p) => p.reported).map(option)),
+      el("optgroup", { label: "Lab runs" }, this.presets.filter((p) => !p.reported).map(option)),
       el(
         "optgroup",
         { label: "Custom" },
@@ -205,7 +208,12 @@ class App extends Panels {
     document.body.dataset.done = "0";
     document.body.dataset.run = String(this.runId);
     clearMessages("run:");
-    this.runner.load(SLOTS.map((_, i) => slotConfig(this.state, i)));
+    const configs = SLOTS.map((_, i) => slotConfig(this.state, i));
+    // Before the run: can the amplifier drive this reference at all? Said, never hidden.
+    const { checks, notice } = checkFeasibility(api, configs);
+    this.feasibility = checks;
+    if (notice) setMessage("run:feasibility", notice, "warn");
+    this.runner.load(configs);
     const slots = [];
     this.runner.labs.forEach((lab, i) => {
       if (!lab) return;
@@ -285,6 +293,25 @@ class App extends Panels {
       return { tag, name: controllerShort(type), metrics, status, openLoop: type === "steps" };
     });
     this.metrics.render(slots, preset ? preset.reported : null);
+    this.renderConvergence(slots.map((s) => s.metrics));
+  }
+
+  // Beside the estimate plot: did each estimate converge on the record so far (O(n) in
+  // the core, refreshed with the figures).
+  renderConvergence(metrics) {
+    this.convergence.render(
+      SLOTS.map((tag, i) => {
+        const lab = this.runner.labs[i];
+        const items = lab && lab.len() > 0 ? JSON.parse(lab.convergenceJson()) : null;
+        return {
+          tag,
+          short: controllerShort(this.state.ctrl[i].type),
+          items,
+          running: Boolean(lab && !lab.finished()),
+          saturatedS: metrics[i]?.saturated_s ?? 0,
+        };
+      }),
+    );
   }
 
   togglePlay() {
@@ -413,6 +440,9 @@ class App extends Panels {
       state: () => clone(app.state),
       configs: () => app.runner.labs.map((l) => (l ? JSON.parse(l.configJson()) : null)),
       metrics: () => app.runner.labs.map((l) => (l ? JSON.parse(l.metricsJson()) : null)),
+      feasibility: () => clone(app.feasibility),
+      convergence: () => app.runner.labs.map((l) => (l ? JSON.parse(l.convergenceJson()) : null)),
+      saturation: () => clone(app.plots.saturation),
       lengths: () => app.runner.labs.map((l) => (l ? l.len() : 0)),
       messages: () => messageTexts(),
       view: () => ({ ...app.plots.view }),

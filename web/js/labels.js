@@ -6,7 +6,7 @@ export const CONTROLLERS = {
   "pid-ff": {
     short: "PID+FF",
     long: "PID + feed-forward",
-    help: "PID plus a fixed feed-forward from the nominal mass and friction.",
+    help: "PID plus a fixed feed-forward from the nominal model: m0, B0, Af0 are DCARC's initial estimates θ̂(0), not the rig's true values (Feed-forward gains below).",
   },
   dcarc: {
     short: "DCARC",
@@ -67,6 +67,7 @@ export const PRESETS = {
   "paper-low-speed-2": "Paper · low speed 2 (10 mm at 2 mm/s)",
   "paper-low-speed-3": "Paper · low speed 3 (1 mm at 0.2 mm/s)",
   "paper-low-speed-3-avg4": "Paper · low speed 3, 4-point velocity",
+  excitation: "Persistent excitation (sine 0.2 m at 1.5 Hz, raised Γ)",
 };
 
 export const CUSTOM_TRAJECTORIES = {

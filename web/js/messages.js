@@ -9,7 +9,7 @@ export function initMessages(element) {
   render();
 }
 
-// level: "error" (red) or "info" (blue).
+// level: "error" (red), "warn" (amber: the run goes on, but read this) or "info" (blue).
 export function setMessage(key, text, level = "error") {
   if (!text) return clearMessage(key);
   entries.set(key, { text, level });
@@ -43,7 +43,7 @@ function render() {
     item.className = `message ${level}`;
     item.dataset.key = key;
     item.dataset.testid = level;
-    item.setAttribute("role", level === "error" ? "alert" : "status");
+    item.setAttribute("role", level === "info" ? "status" : "alert");
     const span = document.createElement("span");
     span.textContent = text;
     const close = document.createElement("button");

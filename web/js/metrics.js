@@ -4,13 +4,19 @@
 import { DASH, fmtFigure, isNum } from "./format.js";
 import { el } from "./controls.js";
 
+// `paper`: the key of the preset's reported figure this row is held against. The
+// paper's "at a stop" is the steady state, the end of each stop (steady_stop_error_m);
+// the error from the settling time on (settled_error_m) still holds the settling tail.
 const ROWS = [
-  { key: "max_error_m", label: "max |e| over the motion", unit: "µm", k: 1e6, paper: true },
-  { key: "constant_velocity_error_m", label: "max |e| at constant speed", unit: "µm", k: 1e6, paper: true },
-  { key: "settled_error_m", label: "max |e| settled at a stop", unit: "µm", k: 1e6, paper: true },
+  { key: "max_error_m", label: "max |e| over the motion", unit: "µm", k: 1e6, paper: "max_error_m" },
+  { key: "constant_velocity_error_m", label: "max |e| at constant speed", unit: "µm", k: 1e6, paper: "constant_velocity_error_m" },
+  { key: "steady_stop_error_m", label: "max |e| at a stop (steady state)", unit: "µm", k: 1e6, paper: "settled_error_m" },
+  { key: "settled_error_m", label: "max |e| once settled after a stop", unit: "µm", k: 1e6 },
   { key: "rms_error_m", label: "RMS e over the run", unit: "µm", k: 1e6 },
   { key: "rms_control_v", label: "control effort, RMS u", unit: "V", k: 1 },
-  { key: "max_control_v", label: "control effort, max |u|", unit: "V", k: 1 },
+  { key: "max_control_v", label: "max |u| commanded", unit: "V", k: 1 },
+  { key: "max_applied_control_v", label: "max |u| applied (after the amplifier)", unit: "V", k: 1 },
+  { key: "saturated_s", label: "time the amplifier limits u", unit: "s", k: 1, alert: true },
 ];
 
 const SLOT_TAGS = ["A", "B"];
@@ -71,8 +77,10 @@ export class MetricsTable {
         // The smaller error (or effort) of the two is bold: the comparison at a glance.
         const other = values[1 - i];
         td.classList.toggle("best", isNum(values[i]) && isNum(other) && values[i] < other * 0.999);
+        // Time at the limit is never a merit: any of it is flagged, in both slots.
+        if (row.alert) td.classList.toggle("alert", isNum(values[i]) && values[i] > 0);
       });
-      const paper = reported && row.paper && isNum(reported[row.key]) ? `≤ ${+(reported[row.key] * row.k).toPrecision(3)}` : DASH;
+      const paper = reported && row.paper && isNum(reported[row.paper]) ? `≤ ${+(reported[row.paper] * row.k).toPrecision(3)}` : DASH;
       this.cells.get(`paper:${row.key}`).textContent = paper;
     }
     const open = slots.filter((s) => s.openLoop).map((s) => s.tag);
@@ -82,6 +90,18 @@ export class MetricsTable {
     this.note.textContent =
       (reported
         ? `Paper (DCARC on the real rig): ${reported.note}. Bold: the smaller of A and B.`
-        : "Custom trajectory: the paper reports no figures for it. Bold: the smaller of A and B.") + openNote;
+        : "The paper reports no figures for this run. Bold: the smaller of A and B.") + saturatedNote(slots) + openNote;
   }
+}
+
+// While the amplifier limits u, the error figures measure the amplifier, not the
+// controller: the note says so whenever a slot saturated.
+function saturatedNote(slots) {
+  const hit = slots.filter((s) => s.metrics && isNum(s.metrics.saturated_s) && s.metrics.saturated_s > 0);
+  if (!hit.length) return "";
+  const parts = hit.map((s) => {
+    const from = isNum(s.metrics.first_saturation_s) ? ` from t = ${s.metrics.first_saturation_s.toFixed(3)} s` : "";
+    return `${s.tag} for ${s.metrics.saturated_s.toFixed(3)} s${from}`;
+  });
+  return ` The amplifier limited u (${parts.join("; ")}): shaded on the control and error plots; there the errors say what the amplifier allows, not what the controller can do.`;
 }

@@ -8,7 +8,8 @@ import { el, paramList, selectRow } from "./controls.js";
 import { displayUnit, fmtNum } from "./format.js";
 import { CONTROLLERS, EFFECTS, EFFECT_ORDER, controllerLong, controllerShort, gainGroup, PROJECTION_GROUP } from "./labels.js";
 import { clearMessage, clearMessages, setMessage } from "./messages.js";
-import { SLOTS, chooseTrajectory, clone, getPath, setPath, slotConfig } from "./state.js";
+import { PID_FAMILY, ruleBox } from "./pidrule.js";
+import { SLOTS, chooseTrajectory, clone, controllerFor, getPath, setPath, slotConfig } from "./state.js";
 
 const $ = (id) => document.getElementById(id);
 
@@ -67,7 +68,7 @@ export class Panels {
 
   setTrajectory(choice) {
     const next = clone(this.state);
-    chooseTrajectory(next, choice, api);
+    const presetNotes = chooseTrajectory(next, choice, api);
     try {
       api.validateConfig(JSON.stringify(slotConfig(next, 0)));
     } catch (err) {
@@ -80,6 +81,11 @@ export class Panels {
     this.persist();
     this.buildTrajectoryPanel();
     this.buildRigPanel(); // a paper run brings its own sensor
+    // A preset may bring gains of its own (the excitation run's adaptation rates Γ).
+    for (const { i, text } of presetNotes) {
+      this.buildSlot(i);
+      setMessage(`traj:gains:${i}`, `Slot ${SLOTS[i]} (${controllerShort(this.state.ctrl[i].type)}): ${text}`, "info");
+    }
     this.restart();
   }
 
@@ -91,16 +97,19 @@ export class Panels {
     if (preset) {
       body.push(
         el("p", { class: "traj-desc", id: "trajectory-desc", text: preset.description }),
-        el("button", {
-          type: "button",
-          class: "small",
-          id: "edit-custom",
-          text: "Edit as a custom trapezoid",
-          onclick: () => {
-            $("trajectory").value = "custom-trapezoid";
-            this.setTrajectory("custom-trapezoid");
-          },
-        }),
+        (() => {
+          const custom = s.trajectory.type === "sine" ? ["custom-sine", "Edit as a custom sine"] : ["custom-trapezoid", "Edit as a custom trapezoid"];
+          return el("button", {
+            type: "button",
+            class: "small",
+            id: "edit-custom",
+            text: custom[1],
+            onclick: () => {
+              $("trajectory").value = custom[0];
+              this.setTrajectory(custom[0]);
+            },
+          });
+        })(),
       );
     } else {
       const type = s.trajectory.type;
@@ -157,10 +166,11 @@ export class Panels {
     );
     select.value = ctrl.type;
     select.addEventListener("change", () => {
-      this.state.ctrl[i] = JSON.parse(api.defaultControllerJson(select.value));
+      this.state.ctrl[i] = controllerFor(this.state.traj, select.value, api);
       clearMessages(`gain:${i}:`);
       this.persist();
       this.buildSlot(i);
+      this.refreshRule(1 - i);
       this.restart({ keepView: true });
     });
     const resetAll = el("button", {
@@ -170,10 +180,11 @@ export class Panels {
       text: "↺ all",
       title: `Reset every gain of slot ${tag} to the paper's defaults`,
       onclick: () => {
-        this.state.ctrl[i] = JSON.parse(api.defaultControllerJson(this.state.ctrl[i].type));
+        this.state.ctrl[i] = controllerFor(this.state.traj, this.state.ctrl[i].type, api);
         clearMessages(`gain:${i}:`);
         this.persist();
         this.buildSlot(i);
+        this.refreshRule(1 - i);
         this.applyGains(i);
       },
     });
@@ -188,6 +199,10 @@ export class Panels {
         setMessage(`gain:${i}:${spec.key}`, text ? `Slot ${tag} (${controllerShort(ctrl.type)}), ${text}` : null),
     });
     const extras = [];
+    this.ruleBoxes ??= [null, null];
+    this.ruleBoxes[i] = PID_FAMILY.has(ctrl.type)
+      ? ruleBox({ api, getState: () => this.state, i, onApply: (gains) => this.applyRule(i, gains) })
+      : null;
     if (ctrl.shape) {
       extras.push(
         selectRow({
@@ -209,9 +224,32 @@ export class Panels {
         resetAll,
       ),
       el("p", { class: "help", text: CONTROLLERS[ctrl.type]?.help ?? "" }),
+      ...(this.ruleBoxes[i] ? [this.ruleBoxes[i].el] : []),
       list.el,
       ...extras,
     );
+  }
+
+  // The rule box of slot i (if it runs PID) re-reads the other slot's k1 and ks.
+  refreshRule(i) {
+    this.ruleBoxes?.[i]?.refresh();
+  }
+
+  // "Auto-tune to the same bandwidth": the rule's kp, ki, kd for slot i, checked by the
+  // core like any typed gain, then applied (live during a run, else a replay).
+  applyRule(i, gains) {
+    const ctrl = { ...clone(this.state.ctrl[i]), ...gains };
+    try {
+      api.validateConfig(JSON.stringify(slotConfig(this.state, i, ctrl)));
+    } catch (err) {
+      setMessage(`gain:${i}:rule`, `Slot ${SLOTS[i]}: the rule's gains are refused: ${err.message}.`);
+      return;
+    }
+    clearMessages(`gain:${i}:`);
+    this.state.ctrl[i] = ctrl;
+    this.persist();
+    this.buildSlot(i);
+    this.applyGains(i);
   }
 
   commitGain(i, key, value, spec) {
@@ -234,6 +272,8 @@ export class Panels {
     this.state.ctrl[i] = ctrl;
     this.persist();
     this.applyGains(i);
+    this.refreshRule(i); // its own gains may now follow the rule, or not
+    this.refreshRule(1 - i); // k1 or ks of this slot move the other slot's rule
     return null;
   }
 

@@ -7,6 +7,7 @@
 import uPlot from "../vendor/uPlot.esm.js";
 import { fmtNum, isNum } from "./format.js";
 import { GRID, INK, font } from "./plotstyle.js";
+import { drawBands, intervals, span } from "./saturation.js";
 
 export const COLORS = {
   // Terms are lighter, translucent shades of their slot's colour.
@@ -23,9 +24,9 @@ const Y_AXIS_SIZE = 74; // one fixed width for every plot keeps their time axes 
 const SYNC = uPlot.sync("arclab-time");
 
 const DEFS = [
-  { id: "error", title: "Tracking error", sub: "e = x_meas − y_d (measured)", unit: "µm", minSpan: 0.5 },
+  { id: "error", title: "Tracking error", sub: "e = x_meas − y_d (measured)", unit: "µm", minSpan: 0.5, marks: true },
   { id: "position", title: "Position and reference", sub: "true x against y_d", unit: "mm", minSpan: 0.01 },
-  { id: "control", title: "Control input and its terms", sub: "u and the controller's voltage terms", unit: "V", minSpan: 0.1 },
+  { id: "control", title: "Control input and its terms", sub: "u as commanded and the controller's voltage terms", unit: "V", minSpan: 0.1, marks: true },
   { id: "estimate", title: "Parameter estimate", sub: "θ̂ of each slot; dashed: the rig's true value", unit: "", minSpan: 0.01 },
   { id: "friction", title: "Friction state", sub: "bristle deflection z of each rig; dashed: observer ẑ", unit: "µm", minSpan: 0.5 },
 ];
@@ -123,8 +124,11 @@ function tick(v) {
 }
 
 export class Plots {
-  constructor(root, { getLabs, onFirstTrace }) {
+  // extras: {plotId: element} shown under that plot, kept across rebuilds (the
+  // estimates' convergence under the estimate plot).
+  constructor(root, { getLabs, onFirstTrace, extras = {} }) {
     this.root = root;
+    this.extras = extras;
     this.getLabs = getLabs;
     this.onFirstTrace = onFirstTrace;
     this.plots = [];
@@ -138,6 +142,7 @@ export class Plots {
     this.redrawPending = false;
     this.firstTraceSeen = false;
     this.collapsed = new Set();
+    this.saturation = []; // [{tag, color, intervals}] of the view, for the shaded marks
     this.hidden = new Map(); // series label -> hidden, kept across rebuilds
     // Plots scrolled out of the window are not redrawn while a run grows (their canvases
     // would be rasterised for nobody); they catch up when they scroll back in, and every
@@ -274,6 +279,15 @@ export class Plots {
       h.append(" ", sub);
       head.append(h);
       if (def.id === "estimate") head.append(this.estimatePicker());
+      let satNote = null;
+      if (def.marks) {
+        satNote = document.createElement("span");
+        satNote.className = "sat-note";
+        satNote.dataset.testid = `sat-note-${def.id}`;
+        satNote.hidden = true;
+        head.append(satNote);
+      }
+      const extra = this.extras[def.id] ?? null;
       if (def.id === "friction" && !this.slots.some((s) => s.observer)) {
         const note = document.createElement("span");
         note.className = "note";
@@ -287,9 +301,10 @@ export class Plots {
       const host = document.createElement("div");
       host.className = "plot-host";
       section.append(head, host);
+      if (extra) section.append(extra);
       head.append(fold);
       this.root.append(section);
-      const p = { def, series, section, host, u: null };
+      const p = { def, series, section, host, satNote, u: null };
       const setFold = () => {
         const c = this.collapsed.has(def.id);
         section.classList.toggle("collapsed", c);
@@ -416,6 +431,7 @@ export class Plots {
             u.setSelect({ left: 0, top: 0, width: 0, height: 0 }, false);
           },
         ],
+        draw: def.marks ? [(u) => drawBands(u, this.saturation)] : [],
         setSeries: [
           (u, i) => {
             if (i != null && u.series[i]) this.hidden.set(u.series[i].label, !u.series[i].show);
@@ -523,11 +539,17 @@ export class Plots {
     const labs = this.getLabs();
     const { x0, x1 } = this.view;
     let drew = false;
+    let marked = false;
     for (const p of this.plots) {
       if (this.collapsed.has(p.def.id)) continue;
       p.stale = onscreenOnly && this.offscreen.has(p.def.id);
       if (p.stale) continue;
       const buckets = Math.max(64, Math.round(p.u.bbox.width || p.host.clientWidth));
+      if (p.def.marks && !marked) {
+        this.saturation = this.saturationBands(labs, x0, x1, buckets);
+        marked = true;
+      }
+      if (p.satNote) this.showSaturationNote(p.satNote);
       const tables = p.series.map((s) => this.fetch(s, labs, x0, x1, buckets, refreshTruth));
       const data = mergeJoin(tables);
       this.adaptWidths(p, tables, buckets);
@@ -538,6 +560,28 @@ export class Plots {
       this.firstTraceSeen = true;
       this.onFirstTrace?.();
     }
+  }
+
+  // The intervals of the view where each slot's amplifier limited u (cached and
+  // incremental like any decimated column).
+  saturationBands(labs, x0, x1, buckets) {
+    const sig = `${x0}:${x1}:${buckets}`;
+    const out = [];
+    for (const s of this.slots ?? []) {
+      const lab = labs[s.i];
+      if (!lab || lab.len() === 0) continue;
+      const [xs, ys] = this.decimatedColumn(lab, { slot: s.i, col: "saturated", k: 1 }, x0, x1, buckets, sig);
+      out.push({ tag: s.tag, color: COLORS[s.tag].main, intervals: intervals(xs, ys, x0, x1, buckets) });
+    }
+    return out;
+  }
+
+  showSaturationNote(node) {
+    const hit = this.saturation.filter((b) => b.intervals.length);
+    node.hidden = hit.length === 0;
+    node.textContent = hit.length
+      ? `shaded: the amplifier at its limit (${hit.map((b) => `${b.tag} ≈ ${span(b.intervals).toFixed(2)} s`).join(", ")} in view)`
+      : "";
   }
 
   // A trace whose min/max decimation zig-zags over many times the plot's height per

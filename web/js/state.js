@@ -62,9 +62,56 @@ export function slotConfig(state, i, controller = state.ctrl[i]) {
   };
 }
 
+// The gains a preset sets for a controller type beyond its defaults, {key: value}
+// (the excitation run's adaptation rates Γ); {} for a custom trajectory.
+export function presetGains(choice, type, wasm) {
+  if (CUSTOM_TRAJECTORIES[choice]) return {};
+  try {
+    const preset = JSON.parse(wasm.defaultConfigJson(choice, type)).controller;
+    const plain = JSON.parse(wasm.defaultControllerJson(type));
+    const out = {};
+    for (const [k, v] of Object.entries(preset)) if (JSON.stringify(v) !== JSON.stringify(plain[k])) out[k] = v;
+    return out;
+  } catch {
+    return {};
+  }
+}
+
+// A controller's default gains on the run `choice`: the paper's, plus what the preset sets.
+export function controllerFor(choice, type, wasm) {
+  return { ...JSON.parse(wasm.defaultControllerJson(type)), ...clone(presetGains(choice, type, wasm)) };
+}
+
+const gainName = (k) => (k === "gamma" ? "the adaptation rates Γ" : k);
+const showValue = (v) => (Array.isArray(v) ? `[${v.join(", ")}]` : String(v));
+
 // Picking a paper run brings its trajectory, sensor and figure settings (the rig and
-// the controllers stay as they are); a custom one starts from the current motion.
+// the controllers stay as they are, but for gains the preset itself sets, such as the
+// excitation run's Γ; leaving that preset restores the defaults of those gains unless
+// they were edited); a custom one starts from the current motion. Returns
+// [{i, text}]: the slots whose gains the choice changed, in words.
 export function chooseTrajectory(state, choice, wasm) {
+  const notes = [];
+  const prev = state.traj;
+  state.ctrl.forEach((ctrl, i) => {
+    const before = presetGains(prev, ctrl.type, wasm);
+    const after = presetGains(choice, ctrl.type, wasm);
+    const plain = JSON.parse(wasm.defaultControllerJson(ctrl.type));
+    const changed = [];
+    // Editing the same motion as a custom one keeps them.
+    const keep = Boolean(CUSTOM_TRAJECTORIES[choice]);
+    for (const [k, v] of Object.entries(before)) {
+      if (keep || k in after || JSON.stringify(ctrl[k]) !== JSON.stringify(v)) continue;
+      ctrl[k] = clone(plain[k]);
+      changed.push(`${gainName(k)} back to the paper's ${showValue(plain[k])}`);
+    }
+    for (const [k, v] of Object.entries(after)) {
+      if (JSON.stringify(ctrl[k]) === JSON.stringify(v)) continue;
+      ctrl[k] = clone(v);
+      changed.push(`${gainName(k)} = ${showValue(v)}`);
+    }
+    if (changed.length) notes.push({ i, text: `this run sets ${changed.join(", ")} (the preset's own gains).` });
+  });
   const custom = CUSTOM_TRAJECTORIES[choice];
   if (!custom) {
     const cfg = JSON.parse(wasm.defaultConfigJson(choice, "pid"));
@@ -72,7 +119,7 @@ export function chooseTrajectory(state, choice, wasm) {
     state.trajectory = cfg.trajectory;
     state.sensor = cfg.sensor;
     state.metrics = cfg.metrics;
-    return;
+    return notes;
   }
   const cur = state.trajectory;
   const ptp = cur.type === "trapezoid" || cur.type === "s-curve";
@@ -95,6 +142,7 @@ export function chooseTrajectory(state, choice, wasm) {
   else
     state.trajectory =
       cur.type === "sine" ? { ...cur } : { type: "sine", center_m: 0, amplitude_m: 0.05, freq_hz: 1, cycles: 3 };
+  return notes;
 }
 
 // Turns whatever a link or storage held into a complete, valid state, or throws

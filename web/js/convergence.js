@@ -1,0 +1,70 @@
+// Under the parameter estimate plot: for each slot that adapts, whether each estimate
+// converged on the run so far, and its adaptation time constant. The verdicts come from
+// the core (Lab.convergenceJson: persistent excitation decides); this only shows them.
+
+import { el } from "./controls.js";
+import { fmtNum, isNum, splitName } from "./format.js";
+
+const FROZEN_NOTE_S = 0.01;
+
+const hat = (symbol) => `${symbol[0]}\u0302${symbol.slice(1)}`;
+
+const LEGEND =
+  "converged: excited (the run lasts ≥ 3 τ) and steady over its last third · settling: excited, still moving · not excited: the run is short against τ, so the estimate stays near its start, right or wrong · not adapted: Γ = 0. τ = ks/(Γ s), s the estimate's own share of the regressor's excitation.";
+
+export class ConvergenceView {
+  constructor() {
+    this.el = el("div", { class: "convergence", "data-testid": "convergence", hidden: true });
+  }
+
+  // slots: [{tag, short, items: [{name, status, time_constant_s, message}] | null,
+//          running, saturatedS}]
+  render(slots) {
+    const shown = slots.filter((s) => s.items?.length);
+    this.el.hidden = shown.length === 0;
+    if (!shown.length) return;
+    const rows = shown.map((s) =>
+      el(
+        "div",
+        { class: `conv-row slot-${s.tag}` },
+        el("span", { class: "conv-slot", text: `${s.tag} · ${s.short}${s.running ? " (so far)" : ""}` }),
+        s.items.map((c, k) => {
+          const { symbol } = splitName(c.name);
+          const tau = isNum(c.time_constant_s) ? `τ ${fmtNum(c.time_constant_s, 3)} s` : "τ –";
+          return el(
+            "span",
+            {
+              class: `conv-item ${c.status}`,
+              title: c.message,
+              "data-testid": `conv-${s.tag}-${k}`,
+              "data-status": c.status,
+            },
+            el("span", { class: "conv-name", text: hat(symbol) }),
+            el("span", { class: "conv-status", text: c.status.replace(/-/g, " ") }),
+            el("span", { class: "conv-tau", text: tau }),
+          );
+        }),
+      ),
+    );
+    // DCARC, AC and ARC-LuGre freeze adaptation while the amplifier clips u: an
+    // estimate that "converged" then may only have stopped, short of the truth.
+    // (A few samples at the limit freeze nothing that matters: the figures table and the
+    // shaded marks still show them.)
+    const frozen = shown.filter((s) => s.saturatedS >= FROZEN_NOTE_S);
+    const caveat = frozen.length
+      ? el("p", {
+          class: "conv-caveat",
+          "data-testid": "conv-caveat",
+          text: `Adaptation was frozen while the amplifier limited u (${frozen
+            .map((s) => `${s.tag}: ${s.saturatedS.toFixed(3)} s`)
+            .join(", ")}): a "converged" estimate may have stopped short of the true value; compare it with the dashed line.`,
+        })
+      : null;
+    this.el.replaceChildren(
+      el("h4", { class: "conv-head", text: "Did each estimate converge?" }),
+      ...rows,
+      ...(caveat ? [caveat] : []),
+      el("p", { class: "note conv-legend", text: LEGEND }),
+    );
+  }
+}

@@ -1,0 +1,36 @@
+// Saturation told before a run: the core's inverse-dynamics check (feasibilityJson)
+// on each slot's configuration. An infeasible or marginal reference gets a warning that
+// names the peak input and how far it is from the amplifier's limit; a feasible one
+// says nothing. No physics here: the numbers and the sentence come from the core.
+
+import { SLOTS } from "./state.js";
+
+const WARN = new Set(["infeasible", "marginal"]);
+
+// What to change, for a person at the page.
+const ADVICE = "To fit: lower a max or v max (Edit as a custom trapezoid), the payload's m ratio, or raise u max (rig panel).";
+
+/**
+ * Checks every slot's configuration; returns {checks, notice}: `checks[i]` the core's
+ * verdict for slot i (null when its configuration is rejected), `notice` the warning
+ * text, or null when every slot is feasible.
+ */
+export function checkFeasibility(api, configs) {
+  const checks = configs.map((cfg) => {
+    try {
+      return JSON.parse(api.feasibilityJson(JSON.stringify(cfg)));
+    } catch {
+      return null; // the run itself reports a bad configuration
+    }
+  });
+  const warned = checks.map((c, i) => ({ c, tag: SLOTS[i] })).filter(({ c }) => c && WARN.has(c.verdict));
+  if (!warned.length) return { checks, notice: null };
+  // Both slots share rig and reference, so their checks agree: one sentence for both
+  // (the slot is named only when they differ).
+  const texts = [...new Set(warned.map(({ c }) => c.message))];
+  const body =
+    texts.length === 1 && warned.length === SLOTS.length
+      ? texts[0]
+      : warned.map(({ c, tag }) => `Slot ${tag}: ${c.message}`).join(" ");
+  return { checks, notice: `${body} ${ADVICE}` };
+}
