@@ -172,14 +172,15 @@ test("the rig panel collapses, and effects toggle into the rig", async () => {
     ["lugre", "payload"],
   );
   assert.deepEqual(rig.effects[0].damping, { type: "constant" });
-  // The payload doubles the mass at t = 1 s: the true m steps in the estimate plot.
+  // The typical payload (x1.3 at t = 1 s, feasible on this run) steps the true m in the
+  // estimate plot from 0.12 to 0.156.
   const truth = await page.evaluate(() => {
     const u = window.arclab.plot("estimate");
     const i = u.series.findIndex((s) => s.label === "true m");
     const ys = u.data[i].filter((v) => typeof v === "number");
     return [Math.min(...ys), Math.max(...ys)];
   });
-  assert.ok(Math.abs(truth[0] - 0.12) < 1e-9 && Math.abs(truth[1] - 0.24) < 1e-9, `true m ${truth}`);
+  assert.ok(Math.abs(truth[0] - 0.12) < 1e-9 && Math.abs(truth[1] - 0.12 * 1.3) < 1e-9, `true m ${truth}`);
   assert.deepEqual(page.problems, []);
   await page.close();
 });
