@@ -52,17 +52,17 @@ test("payload x2 warns before the run that it is infeasible, naming the peak in 
   const warn = page.locator("#messages .message.warn");
   assert.equal(await warn.count(), 1, "one amplifier warning");
   const text = await warn.textContent();
-  assert.match(text, /Infeasible: the reference needs (\d+\.\d+) V at t = [\d.]+ s/, text);
-  const peak = Number(/needs (\d+\.\d+) V/.exec(text)[1]);
+  assert.match(text, /Infeasible: the reference needs (\d+\.\d+)\sV at t = [\d.]+ s/, text);
+  const peak = Number(/needs (\d+\.\d+)\sV/.exec(text)[1]);
   assert.ok(peak > 11 && peak < 12.5, `peak ${peak} V (about 11.7 V)`);
-  assert.match(text, /\d+ % beyond the 10 V amplifier/, text);
+  assert.match(text, /\d+\s% beyond the 10\sV amplifier/, text);
   assert.match(text, /u max/, "says what to change");
   await waitDone(page, run);
 
   // During the run: the control and error plots shade where the amplifier limited u.
   const bands = await page.evaluate(() => window.arclab.saturation());
   for (const b of bands) assert.ok(b.intervals.length > 0, `slot ${b.tag}: saturation marked`);
-  assert.match(await page.getByTestId("sat-note-control").textContent(), /amplifier at its limit \(A ≈ [\d.]+ s, B ≈ [\d.]+ s in view\)/);
+  assert.match(await page.getByTestId("sat-note-control").textContent(), /amplifier at its limit in slots A and B/);
   assert.ok(await page.getByTestId("sat-note-error").isVisible());
   const f = await figures(page);
   for (const slot of ["A", "B"]) {

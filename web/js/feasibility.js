@@ -32,5 +32,6 @@ export function checkFeasibility(api, configs) {
     texts.length === 1 && warned.length === SLOTS.length
       ? texts[0]
       : warned.map(({ c, tag }) => `Slot ${tag}: ${c.message}`).join(" ");
-  return { checks, notice: `${body} ${ADVICE}` };
+  // A number keeps its unit on its line ("17 %", "11.69 V").
+  return { checks, notice: `${body} ${ADVICE}`.replace(/(\d) (%|V\b|m\/s)/g, "$1\u00a0$2") };
 }

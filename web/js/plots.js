@@ -7,7 +7,7 @@
 import uPlot from "../vendor/uPlot.esm.js";
 import { fmtNum, isNum } from "./format.js";
 import { GRID, INK, font } from "./plotstyle.js";
-import { drawBands, intervals, span } from "./saturation.js";
+import { drawBands, intervals } from "./saturation.js";
 
 export const COLORS = {
   // Terms are lighter, translucent shades of their slot's colour.
@@ -580,7 +580,7 @@ export class Plots {
     const hit = this.saturation.filter((b) => b.intervals.length);
     node.hidden = hit.length === 0;
     node.textContent = hit.length
-      ? `shaded: the amplifier at its limit (${hit.map((b) => `${b.tag} ≈ ${span(b.intervals).toFixed(2)} s`).join(", ")} in view)`
+      ? `shaded: the amplifier at its limit in slot${hit.length > 1 ? "s" : ""} ${hit.map((b) => b.tag).join(" and ")} (for how long: the figures table)`
       : "";
   }
 

@@ -23,9 +23,6 @@ export function intervals(xs, ys, x0, x1, buckets) {
   return out;
 }
 
-// Total length of the intervals [s].
-export const span = (list) => list.reduce((s, [a, b]) => s + (b - a), 0);
-
 const STRIP_PX = 7; // a solid strip per slot along the top of the plot area
 
 /**
