@@ -211,5 +211,5 @@ fn the_run_length_cap_names_what_made_the_run_long_and_the_memory() {
     assert!(msg.contains("sensor.sample_rate_hz") && msg.contains("GB"), "{msg}");
     let msg = set_err(&["duration_s=3999"]);
     assert!(msg.contains("duration_s") && msg.contains("1 GB"), "{msg}");
-    assert!(arclab::sim::MAX_SAMPLES * arclab::sim::RECORD_BYTES_PER_SAMPLE <= 1_000_000_000);
+    const { assert!(arclab::sim::MAX_SAMPLES * arclab::sim::RECORD_BYTES_PER_SAMPLE <= 1_000_000_000) };
 }
