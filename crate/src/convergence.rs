@@ -14,7 +14,10 @@
 //!   where it started, right or wrong, whatever the run);
 //! - **converged** when it is excited and moved by less than 2 % of its projection
 //!   range over the last third of the run;
-//! - **settling** otherwise.
+//! - **settling** otherwise;
+//! - **frozen by saturation** when a tenth or more of its excitation came while the
+//!   amplifier clipped the command (adaptation stops then): it stopped moving because it
+//!   was not allowed to, not because it arrived.
 //!
 //! Computed from the record of the run: the regressor `phi_d = [-yd'', -yd', -Sf(yd'), 1]`
 //! of DCARC (and DRC, AC), `[1]` (D0 alone) of ARC-LuGre.
@@ -44,6 +47,9 @@ pub enum EstimateStatus {
     NotExcited,
     /// Its adaptation rate is zero (DRC), or the controller does not adapt it.
     NotAdapted,
+    /// Excited, but a tenth or more of its excitation came while the amplifier clipped
+    /// and adaptation was frozen: it stopped, it did not converge.
+    Frozen,
 }
 
 impl EstimateStatus {
@@ -54,6 +60,7 @@ impl EstimateStatus {
             EstimateStatus::Settling => "settling",
             EstimateStatus::NotExcited => "not excited",
             EstimateStatus::NotAdapted => "not adapted",
+            EstimateStatus::Frozen => "frozen by saturation",
         }
     }
 }
@@ -154,18 +161,33 @@ pub fn assess(trace: &Trace, config: &SimConfig) -> Vec<EstimateConvergence> {
         return Vec::new();
     }
     let mut r = DMatrix::<f64>::zeros(dim, dim);
+    // The excitation each regressor had while adaptation was frozen (see
+    // `LoopContext::saturates`): it counts for nothing in `r`.
+    let mut lost = vec![0.0; dim];
     for k in 0..n {
-        // No adaptation happens while the amplifier clips (see `LoopContext::saturates`).
+        let phi = (law.regressor)(trace, k, &config.controller);
         if trace.saturated.get(k).is_some_and(|s| *s > 0.5) {
+            for i in 0..dim {
+                lost[i] += phi[i] * phi[i];
+            }
             continue;
         }
-        let phi = (law.regressor)(trace, k, &config.controller);
         for i in 0..dim {
             for j in 0..dim {
                 r[(i, j)] += phi[i] * phi[j];
             }
         }
     }
+    let lost_share: Vec<f64> = (0..dim)
+        .map(|i| {
+            let total = r[(i, i)] + lost[i];
+            if total > 0.0 {
+                lost[i] / total
+            } else {
+                0.0
+            }
+        })
+        .collect();
     // A rate per second of the run: saturated samples add nothing.
     r /= n as f64;
     let shares = schur_shares(&r);
@@ -184,7 +206,9 @@ pub fn assess(trace: &Trace, config: &SimConfig) -> Vec<EstimateConvergence> {
             } else {
                 match tau {
                     Some(t) if duration >= EXCITED_TIME_CONSTANTS * t => {
-                        if drift.abs() <= CONVERGED_DRIFT_OF_RANGE * law.range[i] {
+                        if lost_share[i] >= 0.1 {
+                            EstimateStatus::Frozen
+                        } else if drift.abs() <= CONVERGED_DRIFT_OF_RANGE * law.range[i] {
                             EstimateStatus::Converged
                         } else {
                             EstimateStatus::Settling
@@ -195,6 +219,10 @@ pub fn assess(trace: &Trace, config: &SimConfig) -> Vec<EstimateConvergence> {
             };
             let message = match (status, tau) {
                 (EstimateStatus::NotAdapted, _) => format!("{name}: not adapted (its rate is 0)"),
+                (EstimateStatus::Frozen, _) => format!(
+                    "{name}: frozen by saturation at {final_value:.4}: {:.0} % of its excitation came while the amplifier clipped and adaptation was stopped; it did not converge",
+                    lost_share[i] * 100.0
+                ),
                 (EstimateStatus::NotExcited, Some(t)) => format!(
                     "{name}: not excited: this run gives it a time constant of {} against a {duration:.2} s run; it stays near its start ({final_value:.4})",
                     seconds(t)

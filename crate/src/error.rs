@@ -135,8 +135,19 @@ pub fn edit_distance(a: &str, b: &str) -> usize {
 }
 
 /// The valid name nearest to `given`, when it is near enough to be a likely typo (at
-/// most a third of its length, and at least 1, edits away).
+/// most a third of its length, and at least 1, edits away), or the one valid name that
+/// is `given` with a unit suffix.
 pub fn nearest<'a, I: IntoIterator<Item = &'a str>>(given: &str, valid: I) -> Option<&'a str> {
+    let valid: Vec<&'a str> = valid.into_iter().collect();
+    // A name given without its unit suffix: `sigma0` for `sigma0_v_per_m`.
+    let prefixed: Vec<&'a str> = valid
+        .iter()
+        .copied()
+        .filter(|v| v.strip_prefix(given).is_some_and(|rest| rest.starts_with('_')))
+        .collect();
+    if let [only] = prefixed.as_slice() {
+        return Some(only);
+    }
     let limit = (given.chars().count() / 3).max(1);
     valid
         .into_iter()

@@ -115,9 +115,17 @@ pub fn check(config: &SimConfig) -> Result<Feasibility> {
         let rest = HEADROOM_FRACTION * l - (friction + other).abs();
         (rest > 0.0 && mass > 0.0).then_some(rest / mass)
     });
-    let parts = format!(
-        "inertia {inertia:.2} V at {accel:.3} m/s², friction {friction:.2} V at {speed:.3} m/s, other forces {other:.2} V"
+    // Magnitudes: the signs only say the direction of the move.
+    let mut parts = format!(
+        "inertia {:.2} V at {:.3} m/s², friction {:.2} V at {:.3} m/s",
+        inertia.abs(),
+        accel.abs(),
+        friction.abs(),
+        speed.abs()
     );
+    if other.abs() >= 0.005 {
+        parts += &format!(", other forces {:.2} V", other.abs());
+    }
     let message = match (verdict, limit) {
         (FeasibilityVerdict::Infeasible, Some(l)) => format!(
             "Infeasible: the reference needs {peak:.2} V at t = {at:.3} s ({parts}), {:.0} % beyond the {l} V amplifier. No controller can follow it; the run will saturate.{}",

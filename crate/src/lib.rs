@@ -48,6 +48,7 @@ pub mod decimate;
 pub mod error;
 pub mod feasibility;
 pub mod identify;
+pub mod lessons;
 pub mod math;
 pub mod measurement;
 pub mod metrics;

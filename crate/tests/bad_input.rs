@@ -201,7 +201,7 @@ fn divergence_names_its_likely_cause() {
     assert!(msg.len() < 600, "a diverged position prints in scientific notation: {msg}");
     let msg = diverged(&["sensor.sample_rate_hz=1"]);
     assert!(msg.contains("likely cause: sensor.sample_rate_hz") && msg.contains("2500 Hz"), "{msg}");
-    let msg = diverged(&["controller.ks2_v_s_per_m=20000"]);
+    let msg = diverged(&["controller.ks2_v_s_per_m=20000", "rig.saturation_v=null"]);
     assert!(msg.contains("likely cause") && msg.contains("ks"), "{msg}");
 }
 

@@ -65,6 +65,9 @@ fn the_record_marks_saturation_and_adaptation_does_not_wind_up() {
     // Without the freeze m^ wound up to its projection bound 0.5 (true 0.24).
     let m_hat = trace.estimates[0].iter().copied().fold(0.0, f64::max);
     assert!(m_hat < 0.3, "m^ reached {m_hat}");
+    // The estimate stopped because it was frozen, and says so rather than "converged".
+    let st = arclab::convergence::assess(&trace, &cfg);
+    assert_eq!(st[0].status, arclab::convergence::EstimateStatus::Frozen, "{}", st[0].message);
 }
 
 #[test]

@@ -10,7 +10,7 @@ const FROZEN_NOTE_S = 0.01;
 const hat = (symbol) => `${symbol[0]}\u0302${symbol.slice(1)}`;
 
 const LEGEND =
-  "converged: excited (the run lasts ≥ 3 τ) and steady over its last third · settling: excited, still moving · not excited: the run is short against τ, so the estimate stays near its start, right or wrong · not adapted: Γ = 0. τ = ks/(Γ s), s the estimate's own share of the regressor's excitation.";
+  "converged: excited (the run lasts ≥ 3 τ) and steady over its last third · settling: excited, still moving · not excited: the run is short against τ, so the estimate stays near its start, right or wrong · not adapted: Γ = 0 · frozen by saturation: a tenth or more of its excitation came while the amplifier clipped u and adaptation was stopped, so it stopped, it did not converge. τ = ks/(Γ s), s the estimate's own share of the regressor's excitation.";
 
 export class ConvergenceView {
   constructor() {
@@ -40,7 +40,7 @@ export class ConvergenceView {
               "data-status": c.status,
             },
             el("span", { class: "conv-name", text: hat(symbol) }),
-            el("span", { class: "conv-status", text: c.status.replace(/-/g, " ") }),
+            el("span", { class: "conv-status", text: c.status === "frozen" ? "frozen by saturation" : c.status.replace(/-/g, " ") }),
             el("span", { class: "conv-tau", text: tau }),
           );
         }),
@@ -57,7 +57,7 @@ export class ConvergenceView {
           "data-testid": "conv-caveat",
           text: `Adaptation was frozen while the amplifier limited u (${frozen
             .map((s) => `${s.tag}: ${s.saturatedS.toFixed(3)} s`)
-            .join(", ")}): a "converged" estimate may have stopped short of the true value; compare it with the dashed line.`,
+            .join(", ")}): an estimate whose excitation came then is marked frozen; compare each with its dashed true value.`,
         })
       : null;
     this.el.replaceChildren(

@@ -21,6 +21,7 @@ use arclab::feasibility::check as check_feasibility;
 use arclab::identify::mystery::{experiment, hidden_effects, measure, mysteries, step_experiment};
 use arclab::identify::steps::analyse_steps;
 use arclab::identify::{diagnose, fit_effects, prepare_measurement, IdentifyConfig, ModelEffect};
+use arclab::lessons::{lesson, run as run_lesson, LESSONS};
 use arclab::measurement::{read_csv, write_csv};
 use arclab::metrics::Metrics;
 use arclab::presets::{preset, PRESET_NAMES};
@@ -50,6 +51,8 @@ const USAGE: &str = "usage:
   arclab steps DATA.csv [--json]      read a presliding step experiment (Fig. 2): the
                                       settled displacement of each input level, sigma0,
                                       break-away, and whether the rig has bristles
+  arclab lesson [ID] [--json]         list the lessons, or run one: both slots, the
+                                      question, and whether its claim held
   arclab mystery [NAME|drawn] [--seed N] [--experiment sweep|steps]
                  [--set key=value ...] [--out data.csv]
                                       list the mystery rigs, or run one and write its
@@ -474,6 +477,40 @@ fn mystery_cmd(rest: &[String]) -> Result<(), Error> {
     Ok(())
 }
 
+/// `arclab lesson [ID] [--json]`: list the lessons, or run one's two slots and judge its
+/// claim.
+fn lesson_cmd(rest: &[String]) -> Result<(), Error> {
+    let json = rest.iter().any(|a| a == "--json");
+    let ids: Vec<&String> = rest.iter().filter(|a| !a.starts_with("--")).collect();
+    if let Some(flag) = rest.iter().find(|a| a.starts_with("--") && *a != "--json") {
+        return Err(Error::unknown("option", flag, &["--json"]));
+    }
+    let Some(id) = ids.first() else {
+        for l in LESSONS {
+            println!("{:<26} {}", l.id, l.title);
+        }
+        return Ok(());
+    };
+    let l = lesson(id)?;
+    let (v, [ma, mb]) = run_lesson(l)?;
+    if json {
+        let out = json!({ "lesson": l, "verdict": v, "figures": [ma, mb] });
+        println!("{}", serde_json::to_string_pretty(&out).map_err(|e| Error::Io(e.to_string()))?);
+    } else {
+        println!("{}\n", l.title);
+        println!("Look at: {}", l.look_at);
+        println!("Question: {}\n", l.question);
+        println!("A: {}, B: {}", l.slots[0].label, l.slots[1].label);
+        println!("Claim: {}", v.claim);
+        println!("{}", v.explanation);
+    }
+    if v.held {
+        Ok(())
+    } else {
+        Err(Error::invalid(format!("lesson {}", l.id), "its claim did not hold on this run"))
+    }
+}
+
 fn run(args: &[String]) -> Result<(), Error> {
     let Some(cmd) = args.first() else {
         println!("{USAGE}");
@@ -503,6 +540,7 @@ fn run(args: &[String]) -> Result<(), Error> {
         "fit" => fit_cmd(&args[1..]),
         "steps" => steps_cmd(&args[1..]),
         "mystery" => mystery_cmd(&args[1..]),
+        "lesson" => lesson_cmd(&args[1..]),
         "help" | "--help" | "-h" => {
             println!("{USAGE}");
             Ok(())
@@ -510,7 +548,18 @@ fn run(args: &[String]) -> Result<(), Error> {
         other => Err(Error::unknown(
             "command",
             other,
-            &["presets", "controllers", "config", "simulate", "diagnose", "fit", "steps", "mystery", "help"],
+            &[
+                "presets",
+                "controllers",
+                "config",
+                "simulate",
+                "diagnose",
+                "fit",
+                "steps",
+                "mystery",
+                "lesson",
+                "help",
+            ],
         )),
     }
 }
