@@ -98,8 +98,11 @@ pub struct Slot {
     pub label: &'static str,
 }
 
-/// A plot the lesson shows (the page's plot ids).
+/// A plot the lesson shows (the page's plot ids, [`PLOT_IDS`]).
 pub type PlotId = &'static str;
+
+/// The lab page's plots, by id.
+pub const PLOT_IDS: &[PlotId] = &["error", "position", "control", "estimate", "friction"];
 
 /// A lesson.
 #[derive(Debug, Clone, Copy, Serialize)]
@@ -281,7 +284,7 @@ pub const LESSONS: &[Lesson] = &[
         preset: "paper-high-speed",
         shared: &[],
         slots: [DCARC, PID_FF],
-        plots: &["error", "estimates"],
+        plots: &["error", "estimate"],
         window_s: None,
         claim: Claim::Comparable { figure: Figure::MaxError, factor: 1.3 },
         why: "With the model right, the fixed feed-forward and the adaptive one are the same force; adaptation only pays when the model is wrong.",
@@ -294,7 +297,7 @@ pub const LESSONS: &[Lesson] = &[
         preset: "paper-high-speed",
         shared: PAYLOAD_RUN,
         slots: [DCARC, PID_FF],
-        plots: &["error", "estimates"],
+        plots: &["error", "estimate"],
         window_s: Some([5.5, 11.0]),
         claim: Claim::ASmallerBy { figure: Figure::RmsError, factor: 3.0 },
         why: "DCARC's m^ adapts on every acceleration (its regressor -yd'' excites it) and its feed-forward becomes right again; PID + FF keeps the old mass, so every acceleration leaves half the inertial force to the feedback.",
@@ -320,7 +323,7 @@ pub const LESSONS: &[Lesson] = &[
         preset: "paper-high-speed",
         shared: &["rig.disturbance.step_v=0", "rig.disturbance.sine_v=0.5", "rig.disturbance.sine_freq_hz=5"],
         slots: [DCARC, Slot { controller: "ac", sets: &[], label: "AC" }],
-        plots: &["error", "estimates", "control"],
+        plots: &["error", "estimate", "control"],
         window_s: None,
         claim: Claim::ASmallerBy { figure: Figure::MaxError, factor: 2.0 },
         why: "ARC's robust feedback us2 = -ks2 p attenuates what adaptation cannot learn; AC has only us1 (ks1 = 200 of DCARC's 600), and its unprojected estimates chase the disturbance.",
@@ -333,7 +336,7 @@ pub const LESSONS: &[Lesson] = &[
         preset: "paper-high-speed",
         shared: &["rig.disturbance.step_v=1.0"],
         slots: [DCARC, Slot { controller: "drc", sets: &[], label: "DRC" }],
-        plots: &["error", "estimates"],
+        plots: &["error", "estimate"],
         window_s: Some([1.5, 2.57]),
         claim: Claim::ASmallerBy { figure: Figure::SteadyStopError, factor: 3.0 },
         why: "D0^ integrates p and takes the constant push over with time constant ks / Gamma_4 = 0.3 s; DRC holds the error d / (ks k1) for as long as the push lasts.",

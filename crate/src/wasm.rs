@@ -31,6 +31,41 @@ pub fn start() {
     console_error_panic_hook::set_once();
 }
 
+/// The lessons as JSON: `[{id, title, look_at, question, plots, window_s, claim, slots,
+/// why, configs: [A, B]}]` ([`crate::lessons::LESSONS`]).
+///
+/// # Errors
+/// When a lesson's configuration does not build (a bug the native tests catch).
+#[wasm_bindgen(js_name = lessonsJson)]
+pub fn lessons_json() -> Result<String, JsError> {
+    let mut list = Vec::new();
+    for l in crate::lessons::LESSONS {
+        let mut v = serde_json::to_value(l).map_err(|e| JsError::new(&e.to_string()))?;
+        let configs = l.configs().map_err(js)?;
+        if let Some(obj) = v.as_object_mut() {
+            obj.insert(
+                "configs".into(),
+                serde_json::to_value(configs).map_err(|e| JsError::new(&e.to_string()))?,
+            );
+        }
+        list.push(v);
+    }
+    to_json(&list)
+}
+
+/// The verdict of lesson `id` on the runs of slots A and B (their figures over the
+/// lesson's window): `{held, claim, explanation}`.
+///
+/// # Errors
+/// An unknown lesson id.
+#[wasm_bindgen(js_name = lessonVerdictJson)]
+pub fn lesson_verdict_json(id: &str, a: &Lab, b: &Lab) -> Result<String, JsError> {
+    let l = crate::lessons::lesson(id).map_err(js)?;
+    let fa = l.figures(a.0.trace(), a.0.config());
+    let fb = l.figures(b.0.trace(), b.0.config());
+    to_json(&l.evaluate(&fa, &fb))
+}
+
 /// The presets as JSON: `[{name, description, reported}]`.
 #[wasm_bindgen(js_name = presetsJson)]
 pub fn presets_json() -> Result<String, JsError> {

@@ -24,6 +24,7 @@ fn the_slots_differ_only_in_the_controller() {
         assert_eq!(a.sensor, b.sensor, "{}", l.id);
         assert_eq!(a.trajectory, b.trajectory, "{}", l.id);
         assert_ne!(a.controller, b.controller, "{}", l.id);
+        assert!(l.plots.iter().all(|p| arclab::lessons::PLOT_IDS.contains(p)), "{}: {:?}", l.id, l.plots);
         let ids = LESSONS.iter().filter(|o| o.id == l.id).count();
         assert_eq!(ids, 1, "lesson ids are unique");
         if let Some([t0, t1]) = l.window_s {

@@ -9,6 +9,7 @@ import { ConvergenceView } from "./convergence.js";
 import { checkFeasibility } from "./feasibility.js";
 import { splitName } from "./format.js";
 import { CUSTOM_TRAJECTORIES, PRESETS, controllerLong, controllerShort } from "./labels.js";
+import { LessonsView } from "./lessons.js";
 import { clearMessage, clearMessages, initMessages, messageTexts, setMessage } from "./messages.js";
 import { MetricsTable } from "./metrics.js";
 import { Panels, hintFor } from "./panels.js";
@@ -92,11 +93,55 @@ class App extends Panels {
     this.buildTrajectoryPanel();
     SLOTS.forEach((_, i) => this.buildSlot(i));
     this.buildRigPanel();
+    this.lessons = new LessonsView($("lessons-panel"), $("lesson-card"), JSON.parse(api.lessonsJson()), (l) =>
+      this.applyLesson(l),
+    );
     this.bindKeys();
     this.exposeHooks();
     document.body.classList.add("ready");
     performance.mark("arclab:page-built");
-    this.restart();
+    // `?lesson=ID` opens a lesson (a lecturer's link); an unknown id says so.
+    const id = new URLSearchParams(location.search).get("lesson");
+    const lesson = id ? this.lessons.byId(id) : null;
+    if (id && !lesson) {
+      setMessage(
+        "lesson",
+        `There is no lesson “${id}” (the link may be from another version). The lessons: ${this.lessons.lessons.map((l) => l.id).join(", ")}.`,
+      );
+    }
+    if (lesson) this.applyLesson(lesson);
+    else this.restart();
+  }
+
+  // A lesson replaces the whole setup (trajectory, rig, sensor, both controllers), folds
+  // the plots it does not use, zooms on its window and runs; the verdict follows the run.
+  applyLesson(lesson) {
+    const [a, b] = lesson.configs;
+    const s = this.state;
+    const preset = JSON.parse(api.defaultConfigJson(lesson.preset, "pid"));
+    // Key order differs between serde's structs and its maps: compare sorted.
+    const canon = (o) => JSON.stringify(o, Object.keys(o).sort());
+    const same = canon(preset.trajectory) === canon(a.trajectory);
+    s.traj = same ? lesson.preset : `custom-${a.trajectory.type}`;
+    s.trajectory = clone(a.trajectory);
+    s.sensor = clone(a.sensor);
+    s.metrics = clone(a.metrics);
+    s.rig = clone(a.rig);
+    s.substeps = a.substeps;
+    s.ctrl = [clone(a.controller), clone(b.controller)];
+    $("trajectory").value = s.traj;
+    this.buildTrajectoryPanel();
+    SLOTS.forEach((_, i) => this.buildSlot(i));
+    this.buildRigPanel();
+    const url = new URL(location.href);
+    url.searchParams.set("lesson", lesson.id);
+    history.replaceState(null, "", url);
+    clearMessage("lesson");
+    this.lessons.show(lesson);
+    this.restart({ play: true });
+    this.plots.showOnly(lesson.plots);
+    if (lesson.window_s) this.plots.setView(lesson.window_s[0], lesson.window_s[1]);
+    this.persist();
   }
 
   // A link's state first, else the last session, else the paper's defaults. A bad link
@@ -254,10 +299,27 @@ class App extends Panels {
 
   onDone() {
     if (!this.runner.finished()) return;
+    this.judgeLesson();
     this.renderMetrics();
     this.updatePlayButton();
     this.updateStatus();
     document.body.dataset.done = "1";
+  }
+
+  // The lesson's claim, judged by the core on both finished runs.
+  judgeLesson() {
+    const lesson = this.lessons?.current;
+    const [a, b] = this.runner.labs;
+    if (!lesson) return;
+    if (!a || !b || this.runner.errors.some(Boolean)) {
+      this.lessons.verdict({ held: false, claim: "A slot did not run to the end, so the claim cannot be judged.", explanation: lesson.why });
+      return;
+    }
+    try {
+      this.lessons.verdict(JSON.parse(api.lessonVerdictJson(lesson.id, a, b)));
+    } catch (err) {
+      this.lessons.verdict({ held: false, claim: `The claim could not be judged: ${err.message}.`, explanation: lesson.why });
+    }
   }
 
   onFirstTrace() {
@@ -441,6 +503,7 @@ class App extends Panels {
       configs: () => app.runner.labs.map((l) => (l ? JSON.parse(l.configJson()) : null)),
       metrics: () => app.runner.labs.map((l) => (l ? JSON.parse(l.metricsJson()) : null)),
       feasibility: () => clone(app.feasibility),
+      lessons: () => app.lessons.lessons.map((l) => l.id),
       convergence: () => app.runner.labs.map((l) => (l ? JSON.parse(l.convergenceJson()) : null)),
       saturation: () => clone(app.plots.saturation),
       lengths: () => app.runner.labs.map((l) => (l ? l.len() : 0)),

@@ -304,7 +304,7 @@ export class Plots {
       if (extra) section.append(extra);
       head.append(fold);
       this.root.append(section);
-      const p = { def, series, section, host, satNote, u: null };
+      const p = { def, series, section, host, satNote, u: null, setFold: null };
       const setFold = () => {
         const c = this.collapsed.has(def.id);
         section.classList.toggle("collapsed", c);
@@ -319,6 +319,7 @@ export class Plots {
         this.update();
       });
       setFold();
+      p.setFold = setFold;
       p.u = new uPlot(this.options(def, series), [[]], host);
       this.plots.push(p);
       this.visibility.observe(section);
@@ -454,6 +455,14 @@ export class Plots {
       if (p.u.width !== width || p.u.height !== height) p.u.setSize({ width, height });
     }
     this.scheduleRedraw();
+  }
+
+  // A lesson shows its plots and folds the others (each can be unfolded again).
+  showOnly(ids) {
+    this.collapsed = new Set(DEFS.map((d) => d.id).filter((id) => !ids.includes(id)));
+    for (const p of this.plots) p.setFold?.();
+    this.resize();
+    this.update();
   }
 
   // --- the shared view -----------------------------------------------------------
