@@ -365,7 +365,7 @@ pub const LESSONS: &[Lesson] = &[
         plots: &["error", "friction"],
         window_s: None,
         claim: Claim::NoAdvantage { figure: Figure::MaxError, factor: 1.5 },
-        why: "The backward difference of a 0.5 µm encoder at 5 kHz moves in steps of 2.5 mm/s, ten times the speed itself, so the observer's z^ and the model's g(v) see noise; DCARC builds its model from the desired trajectory and does not care. With the 20 nm laser ARC-LuGre is many times better.",
+        why: "The backward difference of a 0.5 µm encoder at 5 kHz moves in steps of q / Ts = 2.5 mm/s, more than ten times the 0.2 mm/s of the run, so the observer's z^ and the model's g(v) see noise; DCARC builds its model from the desired trajectory and does not care. Set the sensor back to the 20 nm laser (sensor.resolution_m) and run both again to compare.",
     },
 ];
 
