@@ -1,4 +1,5 @@
 //! Bad input gives an error that names the problem, never a panic.
+#![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use arclab::control::{ArcGains, ArcLugreGains, ControllerConfig, PidGains};
 use arclab::presets::{config_for, preset};

@@ -1,5 +1,6 @@
 //! The `arclab` command line: presets, simulate --json with the paper's figures beside
 //! ours, CSV output, and clear errors for bad names and values.
+#![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use std::process::Command;
 

@@ -10,6 +10,7 @@
 //! - `arc-lugre`: at steady sliding the observer settles at the LuGre deflection and the
 //!   compensation equals the steady friction `g(v) sgn(v) + alpha2 v`; `z^` and `D0^`
 //!   stay within their bounds whatever the input.
+#![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use arclab::control::{
     ArcGains, ArcLugre, ArcLugreGains, ArcMode, Controller, Dcarc, LoopContext, Pid, PidFfGains, PidGains,

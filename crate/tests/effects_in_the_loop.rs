@@ -1,5 +1,6 @@
 //! Every effect of the catalogue can be put on the paper's rig and run in closed loop;
 //! the current-loop lag and the disturbance noise behave as documented.
+#![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use arclab::plant::{BristleDamping, Disturbance, Effect, LuGre, NoiseSource, Plant, Rig, EFFECT_NAMES};
 use arclab::presets::config_for;

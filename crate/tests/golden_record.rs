@@ -2,6 +2,7 @@
 //! suite (`tests/web.rs`) checks too: together they show native and wasm give the same
 //! record. Regenerate after an intended physics change with
 //! `ARCLAB_BLESS=1 cargo test --release --test golden_record`.
+#![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 mod common;
 

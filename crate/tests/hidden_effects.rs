@@ -4,6 +4,7 @@
 //! Af = 0.1). Adding the named effect lowers the held-out residual by at least 40 % or
 //! to within 1.2x the noise floor (the base model's residual on the same experiment
 //! without the hidden effect), and its fitted parameters match the truth.
+#![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use arclab::identify::mystery::{experiment, measure, mysteries, Mystery};
 use arclab::identify::{diagnose, fit_effects, ladder, prepare_measurement, IdentifyConfig, Signals};

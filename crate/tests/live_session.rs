@@ -1,6 +1,7 @@
 //! What the page relies on: the reference is known before the run, gains can be changed
 //! during a run (live tuning) and apply at once, estimates have true values to be drawn
 //! beside them, and a wrong retune is refused with a message.
+#![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use arclab::control::{ArcGains, ControllerConfig, PidGains};
 use arclab::presets::config_for;

@@ -2,6 +2,7 @@
 //! `g(v) sgn(v) + alpha2 v`; a small force at rest deflects the bristles by about
 //! `u/sigma0` without sliding; above break-away the stage slides; the exact bristle
 //! update never leaves `|z| <= (alpha0+alpha1)/sigma0`, whatever the step.
+#![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use arclab::plant::{BristleDamping, Effect, LuGre, Plant, Rig, StribeckForm};
 use proptest::prelude::*;

@@ -3,6 +3,7 @@
 //! simulator's full trace export), and reject every malformed file with a message that
 //! names the line and column a user has to fix, never a panic or a silently wrong
 //! measurement.
+#![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use arclab::data::write_trace_csv;
 use arclab::measurement::{parse_csv, read_csv, write_csv, Measurement, MIN_SAMPLES};

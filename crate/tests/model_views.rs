@@ -1,6 +1,7 @@
 //! The model page's views against properties they must have: a position spectrum peaks
 //! at one over the pitch, white noise stays inside its 99 % band, the true model's
 //! windowed simulation reproduces the measured motion, a perfect prediction fits 100 %.
+#![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use arclab::data::write_trace_csv;
 use arclab::identify::mystery::mystery_measurement;

@@ -1,5 +1,6 @@
 //! DCARC with the paper's gains on the paper's rig (velocity-dependent sigma1, 0.5 um
 //! encoder, 5 kHz) lands in the ranges the paper reports.
+#![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use arclab::presets::config_for;
 use arclab::sim::simulate;

@@ -2,6 +2,7 @@
 //! feed-forward from the nominal model cannot. With the same feedback gains
 //! (kp = ks k1, kd = ks, plus integral action), DCARC's RMS error over the last half of
 //! a 10-cycle back-and-forth run is at least 2x smaller.
+#![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use arclab::control::{ArcGains, ControllerConfig, PidFfGains, PidGains};
 use arclab::metrics::Metrics;

@@ -1,5 +1,6 @@
 //! Cogging and ripple are periodic in position with their pitch; ripple scales with the
 //! input; the offset is constant.
+#![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use arclab::plant::{Effect, EffectState, ForceInput, Harmonic};
 use proptest::prelude::*;

@@ -2,6 +2,7 @@
 //! a carriage at rest. With LuGre bristles each level settles at u/sigma0; without
 //! them (static friction, smoothed sign) the carriage creeps. The analysis recovers
 //! sigma0 from the record alone.
+#![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use arclab::control::{ControllerConfig, StepInput};
 use arclab::identify::mystery::{measure, mysteries, step_experiment};

@@ -1,5 +1,6 @@
 //! Projection keeps every estimate in [min, max] for arbitrary updates, both for the
 //! bare operator and for DCARC driven by arbitrary measurements and references.
+#![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use arclab::control::projection::{proj_rate, project_step};
 use arclab::control::{ArcGains, ArcMode, Controller, Dcarc, LoopContext};

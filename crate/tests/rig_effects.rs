@@ -3,6 +3,7 @@
 //! changes the acceleration a given force produces, a disturbance step and sine act as
 //! configured, and carriage vibration at rest moves the stage as the bristles' damped
 //! spring predicts (about 1 um for the typical setting, as the paper reports).
+#![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use arclab::math::SignShape;
 use arclab::plant::{Disturbance, Effect, EffectState, ForceInput, LuGre, Plant, Rig};

@@ -6,6 +6,7 @@
 //! is chaotic (any change, even of rounding, moves sub-count figures by up to a count,
 //! whatever the step). With the encoder the measured figures are checked to agree
 //! within one count.
+#![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use arclab::presets::config_for;
 use arclab::sim::{simulate, DEFAULT_SUBSTEPS};
