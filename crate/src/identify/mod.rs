@@ -14,6 +14,7 @@ pub mod model;
 pub mod mystery;
 pub mod search;
 pub mod signals;
+pub mod spectrum;
 pub mod steps;
 pub mod views;
 

@@ -12,6 +12,7 @@ use serde::Serialize;
 use super::diagnose::{diagnose, Diagnosis};
 use super::model::{bristle_path, design, ModelEffect, REST_SPEED_MPS, SIGN_EPS_MPS};
 use super::signals::Signals;
+use super::spectrum::amplitude_spectrum;
 use super::{fit_effects, IdentifyConfig};
 use crate::error::{Error, Result};
 use crate::math::{cos, exp_neg, sin, tanh};
@@ -316,70 +317,6 @@ pub struct Spectrum {
     pub amplitude_v: Vec<f64>,
     /// Frequency of the largest amplitude (0 when empty).
     pub peak_freq: f64,
-}
-
-/// In-place radix-2 FFT of `(re, im)`; the length must be a power of two.
-fn fft(re: &mut [f64], im: &mut [f64]) {
-    let n = re.len();
-    let mut j = 0;
-    for i in 1..n {
-        let mut bit = n >> 1;
-        while j & bit != 0 {
-            j ^= bit;
-            bit >>= 1;
-        }
-        j |= bit;
-        if i < j {
-            re.swap(i, j);
-            im.swap(i, j);
-        }
-    }
-    let mut len = 2;
-    while len <= n {
-        let ang = -std::f64::consts::TAU / len as f64;
-        let (wr, wi) = (cos(ang), sin(ang));
-        for start in (0..n).step_by(len) {
-            let (mut cr, mut ci) = (1.0, 0.0);
-            for k in 0..len / 2 {
-                let (a, b) = (start + k, start + k + len / 2);
-                let tr = re[b] * cr - im[b] * ci;
-                let ti = re[b] * ci + im[b] * cr;
-                re[b] = re[a] - tr;
-                im[b] = im[a] - ti;
-                re[a] += tr;
-                im[a] += ti;
-                let nr = cr * wr - ci * wi;
-                ci = cr * wi + ci * wr;
-                cr = nr;
-            }
-        }
-        len <<= 1;
-    }
-}
-
-/// Amplitude spectrum of `y` sampled every `step` (mean removed, Hann window,
-/// zero-padded `pad` times): frequencies up to `max_freq`.
-fn amplitude_spectrum(y: &[f64], step: f64, pad: usize, max_freq: f64) -> (Vec<f64>, Vec<f64>) {
-    let n = y.len();
-    if n < 4 {
-        return (Vec::new(), Vec::new());
-    }
-    let mean = y.iter().sum::<f64>() / n as f64;
-    let size = (n * pad.max(1)).next_power_of_two();
-    let mut re = vec![0.0; size];
-    let mut im = vec![0.0; size];
-    let mut wsum = 0.0;
-    for (k, v) in y.iter().enumerate() {
-        let w = 0.5 - 0.5 * cos(std::f64::consts::TAU * k as f64 / (n - 1) as f64);
-        re[k] = (v - mean) * w;
-        wsum += w;
-    }
-    fft(&mut re, &mut im);
-    let df = 1.0 / (size as f64 * step);
-    let top = ((max_freq / df).floor() as usize).min(size / 2);
-    let freq = (0..=top).map(|k| k as f64 * df).collect();
-    let amp = (0..=top).map(|k| 2.0 * re[k].hypot(im[k]) / wsum).collect();
-    (freq, amp)
 }
 
 fn with_peak(freq: Vec<f64>, amplitude_v: Vec<f64>) -> Spectrum {
