@@ -16,16 +16,74 @@
 //!
 //! ## Walkthrough
 //!
+//! The examples below run as doc tests (`cargo test --release --doc`); `cargo doc
+//! --open` shows them with the rest of the reference.
+//!
+//! ### Simulate a paper run
+//!
+//! A preset is one of the paper's runs (trajectory, sensor, the figures it reports);
+//! [`presets::config_for`] pairs it with a controller by name, with the paper's gains.
+//! [`sim::simulate`] runs the sampled-data loop and returns the record and the
+//! paper's figures ([`metrics::Metrics`]).
+//!
 //! ```
-//! use arclab::presets::config_for;
+//! use arclab::presets::{config_for, preset};
 //! use arclab::sim::simulate;
 //!
-//! // The paper's 2 m/s run under DCARC with the paper's gains.
+//! // The paper's 2 m/s run under DCARC (eq. 14-16), one move to keep the doc-test quick.
 //! let mut config = config_for("paper-high-speed", "dcarc")?;
-//! config.duration_s = Some(0.3); // one move, to keep the doc-test quick
+//! config.duration_s = Some(0.3);
 //! let (trace, metrics) = simulate(config)?;
-//! assert_eq!(trace.len(), 1501);
-//! assert!(metrics.max_error_m.unwrap() < 50e-6);
+//! assert_eq!(trace.len(), 1501); // 0.3 s at 5 kHz, both ends
+//! let max_error_m = metrics.max_error_m.expect("the run moves");
+//! assert!(max_error_m < preset("paper-high-speed")?.reported.max_error_m); // 20 um
+//!
+//! // The same run under PID with the same feedback (kp = ks k1, kd = ks) and no model.
+//! let mut pid = config_for("paper-high-speed", "pid")?;
+//! pid.duration_s = Some(0.3);
+//! let (_, pid_metrics) = simulate(pid)?;
+//! assert!(pid_metrics.max_error_m.expect("moves") > max_error_m);
+//! # Ok::<(), arclab::Error>(())
+//! ```
+//!
+//! ### Fit a measurement
+//!
+//! A measurement is CSV with columns `t` \[s\], `u` \[V\], `x` \[m\]
+//! ([`measurement::parse_csv`]; the CSV a run exports is one). The identification fits
+//! `u = m a + B v + Af Sf(v)` by least squares on filtered signals
+//! ([`identify::prepare_measurement`], [`identify::fit_effects`]) and
+//! [`identify::diagnose()`] tries every effect of the catalogue the model lacks, as
+//! `arclab diagnose` does. Here the measurement comes from a simulated rig with cogging
+//! added (period 30 mm, by its dotted path as `--set` does: [`settings::apply_set`]);
+//! its true mass is the paper's 0.12 V s^2/m.
+//!
+//! ```
+//! use arclab::identify::{diagnose, fit_effects, prepare_measurement, IdentifyConfig};
+//! use arclab::{data::write_trace_csv, measurement::parse_csv, presets::config_for};
+//!
+//! let mut config = config_for("paper-high-speed", "pid-ff")?;
+//! config.trajectory = arclab::trajectory::TrajectoryConfig::Sweep {
+//!     start_m: -0.05, amplitude_m: 0.05, f_start_hz: 0.15, f_end_hz: 3.0, sweep_s: 8.0, dwell_s: 0.5,
+//! };
+//! arclab::settings::apply_set(&mut config, "rig.cogging.pitch_m=0.03")?;
+//! let (trace, _) = arclab::sim::simulate(config)?;
+//! let mut csv = Vec::new();
+//! write_trace_csv(&trace, &[], &mut csv)?;
+//!
+//! // From here on only the CSV is known.
+//! let m = parse_csv(std::str::from_utf8(&csv).expect("utf-8"))?;
+//! let id = IdentifyConfig::default();
+//! let signals = prepare_measurement(&m, &id)?;
+//! let (model, fit) = fit_effects(&signals, &[], &id)?; // inertia + viscous + Coulomb
+//! let mass = fit.params["mass_v_s2_per_m"];
+//! assert!((mass - 0.12).abs() < 0.006, "mass {mass}");
+//!
+//! let diagnosis = diagnose(&signals, &model, id.folds)?;
+//! assert_eq!(diagnosis.verdict, "cogging");
+//! let cogging = &diagnosis.candidates[0];
+//! assert!(cogging.explained_fraction > 0.9); // of the held-out residual power
+//! assert!((cogging.params["pitch_m"] - 0.03).abs() < 0.5e-3);
+//! assert!((cogging.params["amplitude_v"] - 0.08).abs() < 0.008); // the typical instance
 //! # Ok::<(), arclab::Error>(())
 //! ```
 //!
@@ -37,7 +95,9 @@
 //! - [`control`]: the controllers behind one trait;
 //! - [`sim`]: the sampled-data loop and its record;
 //! - [`metrics`]: the paper's figures; [`presets`]: the paper's runs;
-//! - [`settings`]: `key=value` edits of a configuration.
+//! - [`settings`]: `key=value` edits of a configuration;
+//! - [`measurement`]: measurement CSV in; [`data`]: records out;
+//! - [`identify`]: model against measurement (fit, diagnose, the model page's views).
 
 #![warn(missing_docs)]
 
