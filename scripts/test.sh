@@ -3,7 +3,9 @@
 #   1. style: cargo fmt --check, clippy -D warnings (native and wasm32), rustdoc -D warnings;
 #   2. native: unit, integration and doc tests (release build: the physics tests run
 #      full paper trajectories);
-#   3. wasm: the wasm-bindgen tests of crate/tests/web.rs in headless Chromium;
+#   3. wasm: the wasm-bindgen tests of crate/tests/web.rs in headless Chromium, through
+#      `wasm-pack test` (and in headless Firefox too where firefox-esr and geckodriver
+#      are installed: `bash scripts/setup.sh --firefox`);
 #   4. page: build web/ (wasm-pack) and drive it end to end with playwright-core and
 #      Debian Chromium (tests/e2e); the screenshot lands in tests/artifacts/.
 # Fails when any suite fails OR runs zero tests (a skipped suite must not look green).
@@ -27,8 +29,9 @@ cargo fmt --all -- --check
 step "clippy (native, all targets)"
 cargo clippy --all-targets -- -D warnings
 
-step "clippy (wasm32)"
+step "clippy (wasm32: the library, and every test target as wasm-pack test builds them)"
 cargo clippy -p arclab --lib --target wasm32-unknown-unknown -- -D warnings
+cargo clippy -p arclab --tests --examples --target wasm32-unknown-unknown -- -D warnings
 
 step "rustdoc (warnings are errors: broken links, unit tags taken as links)"
 RUSTDOCFLAGS="-D warnings" cargo doc --no-deps -p arclab
@@ -37,12 +40,41 @@ step "native tests"
 cargo test --release --workspace 2>&1 | tee "$logs/native.txt"
 native=$(passed_in "$logs/native.txt")
 
-step "wasm tests in headless Chromium"
-# wasm-bindgen-test-runner drives Chromium through chromedriver; crate/webdriver.json
-# holds the browser flags (root, no sandbox, no background networking).
-( cd crate && CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner \
-    cargo test --release --target wasm32-unknown-unknown --test web ) 2>&1 | tee "$logs/wasm.txt"
+# The wasm suite is what a Rust + wasm developer types: wasm-pack builds the test for
+# wasm32 and runs it with wasm-bindgen-test-runner, which drives the browser through its
+# driver with the capabilities of crate/webdriver.json (root, no sandbox, no background
+# networking). A suite configured for the wrong host is skipped with exit 0, so the
+# count must come from the run: it must equal the tests in web.rs, in the named browser,
+# with webdriver.json found.
+wasm_expected=$(grep -c '^#\[wasm_bindgen_test\]' crate/tests/web.rs)
+wasm_suite() { # BROWSER_FLAG BROWSER_NAME LOG
+  wasm-pack test --headless "$1" --mode no-install crate --release --test web 2>&1 | tee "$3"
+  local n
+  n=$(passed_in "$3")
+  if ! grep -q "^Running headless tests in $2" "$3"; then
+    echo "error: the wasm suite did not run in headless $2" >&2
+    exit 1
+  fi
+  if ! grep -A1 '^Try find `webdriver.json`' "$3" | grep -qx 'Ok'; then
+    echo "error: wasm-bindgen-test-runner did not find crate/webdriver.json" >&2
+    exit 1
+  fi
+  if [ "$n" -ne "$wasm_expected" ]; then
+    echo "error: the wasm suite ran $n of the $wasm_expected tests of crate/tests/web.rs" >&2
+    exit 1
+  fi
+}
+
+step "wasm tests in headless Chromium (wasm-pack test --headless --chrome)"
+wasm_suite --chrome Chrome "$logs/wasm.txt"
 wasm=$(passed_in "$logs/wasm.txt")
+
+firefox=0
+if command -v geckodriver >/dev/null 2>&1 && command -v firefox-esr >/dev/null 2>&1; then
+  step "wasm tests in headless Firefox (wasm-pack test --headless --firefox)"
+  wasm_suite --firefox Firefox "$logs/wasm-firefox.txt"
+  firefox=$(passed_in "$logs/wasm-firefox.txt")
+fi
 
 step "build the page"
 bash scripts/build-web.sh
@@ -54,9 +86,14 @@ e2e=$(grep -Eo '^# pass [0-9]+' "$logs/e2e.txt" | awk '{s += $3} END {print s + 
 step "summary"
 echo "native tests passed: $native"
 echo "wasm tests passed (headless Chromium): $wasm"
+if [ "$firefox" -gt 0 ]; then
+  echo "wasm tests passed (headless Firefox): $firefox"
+else
+  echo "wasm tests in headless Firefox: not run (firefox-esr or geckodriver missing: bash scripts/setup.sh --firefox)"
+fi
 echo "page end-to-end tests passed: $e2e"
 if [ "$native" -eq 0 ] || [ "$wasm" -eq 0 ] || [ "$e2e" -eq 0 ]; then
   echo "error: a suite ran no test" >&2
   exit 1
 fi
-echo "$((native + wasm + e2e)) passed, 0 failed"
+echo "$((native + wasm + firefox + e2e)) passed, 0 failed"
