@@ -2,6 +2,7 @@
 //! trapezoid DCARC learns m and D0 but B and Af are not excited (with Gamma_3 = 1, Af^'s
 //! time constant is thousands of seconds); on the `excitation` preset all four converge,
 //! to the rig's values; DRC adapts nothing.
+#![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use arclab::convergence::{assess, EstimateStatus};
 use arclab::presets::config_for;

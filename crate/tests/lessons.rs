@@ -2,6 +2,7 @@
 //! from the physics: if a change to the plant or a controller breaks a claim, this
 //! fails. Also: both slots of a lesson share rig, sensor and trajectory (as the page
 //! requires), and a claim that does not hold says "failed".
+#![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use arclab::lessons::{lesson, run, Claim, LESSONS};
 use arclab::metrics::Metrics;

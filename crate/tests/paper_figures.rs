@@ -3,6 +3,7 @@
 //! where this file (and the README) documents why not. Each exception states by how much
 //! the figure misses, and the run that removes its physical cause, which must bring the
 //! figure within the paper's bound: an exception is a measured cause, not a shrug.
+#![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use arclab::metrics::Metrics;
 use arclab::presets::{config_for, preset, PRESET_NAMES};

@@ -2,6 +2,7 @@
 //! dynamics along the reference (checked against the closed form on a rig of mass and
 //! viscous friction), it flags the infeasible payload on the paper's 2 m/s run, the
 //! record marks the saturated samples, and adaptation does not wind up meanwhile.
+#![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use arclab::feasibility::{check, FeasibilityVerdict};
 use arclab::plant::{Effect, Rig};
