@@ -36,7 +36,8 @@
 //! let (trace, metrics) = simulate(config)?;
 //! assert_eq!(trace.len(), 1501); // 0.3 s at 5 kHz, both ends
 //! let max_error_m = metrics.max_error_m.expect("the run moves");
-//! assert!(max_error_m < preset("paper-high-speed")?.reported.max_error_m); // 20 um
+//! let paper = preset("paper-high-speed")?.reported.expect("one of the paper's runs");
+//! assert!(max_error_m < paper.max_error_m); // 20 um
 //!
 //! // The same run under PID with the same feedback (kp = ks k1, kd = ks) and no model.
 //! let mut pid = config_for("paper-high-speed", "pid")?;
