@@ -140,3 +140,53 @@ fn a_malformed_file_is_explained_with_its_line() {
     assert_eq!(code, 2);
     assert!(err.contains("line 123") && err.contains("\"u\""), "{err}");
 }
+
+fn temp(name: &str, text: &str) -> String {
+    let path = std::env::temp_dir().join(format!("arclab-cli-{}-{name}", std::process::id()));
+    std::fs::write(&path, text).expect("writes");
+    path.to_string_lossy().into_owned()
+}
+
+#[test]
+fn a_model_with_a_repeated_effect_answers_at_once_naming_it() {
+    let (code, _, err) = arclab(&["mystery", "bumpy-road", "--out", &temp("m.csv", "")]);
+    assert_eq!(code, 0, "{err}");
+    let data = std::env::temp_dir().join(format!("arclab-cli-{}-m.csv", std::process::id()));
+    let data = data.to_string_lossy().into_owned();
+    let fifty = format!("{{\"effects\": [{}]}}", vec!["\"cogging\""; 50].join(","));
+    let start = std::time::Instant::now();
+    let (code, _, err) = arclab(&["diagnose", &data, "--model", &temp("model50.json", &fifty)]);
+    assert_ne!(code, 0);
+    assert!(err.contains("\"cogging\" is named twice"), "{err}");
+    assert!(start.elapsed().as_secs_f64() < 5.0, "took {:?}", start.elapsed());
+    let (code, _, err) = arclab(&["fit", &data, "--effects", "cogging", "--effects", "cogging"]);
+    assert!(code != 0 && err.contains("named twice"), "repeated --effects add up: {err}");
+}
+
+#[test]
+fn model_files_take_a_plain_list_a_bom_and_refuse_params() {
+    let (code, _, err) = arclab(&["mystery", "bumpy-road", "--out", &temp("m2.csv", "")]);
+    assert_eq!(code, 0, "{err}");
+    let data = std::env::temp_dir().join(format!("arclab-cli-{}-m2.csv", std::process::id()));
+    let data = data.to_string_lossy().into_owned();
+    let (code, _, err) = arclab(&["diagnose", &data, "--model", &temp("list.json", "[\"cogging\"]")]);
+    assert_eq!(code, 0, "a plain list, as the README says: {err}");
+    let (code, _, err) =
+        arclab(&["diagnose", &data, "--model", &temp("bom.json", "\u{feff}{\"effects\": [\"cogging\"]}")]);
+    assert_eq!(code, 0, "a byte-order mark: {err}");
+    let params = r#"{"effects": [{"effect": "cogging", "params": {"pitch_m": 0.03}}]}"#;
+    let (code, _, err) = arclab(&["diagnose", &data, "--model", &temp("params.json", params)]);
+    assert!(code != 0 && err.contains("\"params\""), "{err}");
+    let (code, _, err) =
+        arclab(&["diagnose", &data, "--model", &temp("extra.json", r#"{"effects": [], "params": 1}"#)]);
+    assert!(code != 0 && err.contains("\"params\""), "{err}");
+    let cfg = temp(
+        "cfg.json",
+        &format!("\u{feff}{}", {
+            let (_, out, _) = arclab(&["config", "--preset", "paper-high-speed", "--controller", "dcarc"]);
+            out
+        }),
+    );
+    let (code, _, err) = arclab(&["simulate", "--config", &cfg, "--json"]);
+    assert_eq!(code, 0, "a --config file with a BOM: {err}");
+}

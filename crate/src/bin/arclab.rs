@@ -128,9 +128,7 @@ fn build_config(a: &Args) -> Result<SimConfig, Error> {
     let p = preset(&a.preset)?;
     let mut cfg = match &a.config_file {
         Some(path) => {
-            let text =
-                std::fs::read_to_string(path).map_err(|e| Error::Io(format!("reading {path}: {e}")))?;
-            serde_json::from_str(&text).map_err(|e| Error::parse(path.clone(), e.to_string()))?
+            serde_json::from_value(read_json(path)?).map_err(|e| Error::parse(path.clone(), e.to_string()))?
         }
         None => p.config(ControllerConfig::default_for(&a.controller)?),
     };
@@ -277,13 +275,10 @@ fn parse_id_args(rest: &[String], allow: &[&str]) -> Result<IdArgs, Error> {
             |n: &str| it.next().cloned().ok_or_else(|| Error::parse(n.to_string(), "missing value"));
         match flag.as_str() {
             "--model" if allow.contains(&"--model") => a.model = Some(value("--model")?),
-            "--effects" if allow.contains(&"--effects") => {
-                a.effects = value("--effects")?
-                    .split(',')
-                    .map(|s| s.trim().to_string())
-                    .filter(|s| !s.is_empty())
-                    .collect()
-            }
+            // Repeated --effects add up (`--effects a --effects b` is a,b).
+            "--effects" if allow.contains(&"--effects") => a.effects.extend(
+                value("--effects")?.split(',').map(|s| s.trim().to_string()).filter(|s| !s.is_empty()),
+            ),
             "--json" => a.json = true,
             other => return Err(Error::unknown("option", other, allow)),
         }
@@ -296,21 +291,78 @@ fn print_json<T: serde::Serialize>(v: &T) -> Result<(), Error> {
     Ok(())
 }
 
-fn model_names(path: &str) -> Result<Vec<String>, Error> {
+/// Reads a JSON file, a byte-order mark allowed (as CSV files allow it).
+fn read_json(path: &str) -> Result<serde_json::Value, Error> {
     let text = std::fs::read_to_string(path).map_err(|e| Error::Io(format!("reading {path}: {e}")))?;
-    let v: serde_json::Value =
-        serde_json::from_str(&text).map_err(|e| Error::parse(path.to_string(), e.to_string()))?;
-    let Some(list) = v.get("effects").and_then(|e| e.as_array()) else {
-        return Err(Error::parse(path.to_string(), "expected {\"effects\": [\"cogging\", ...]}"));
+    serde_json::from_str(text.strip_prefix('\u{feff}').unwrap_or(&text))
+        .map_err(|e| Error::parse(path.to_string(), e.to_string()))
+}
+
+/// Refuses an effect named twice: fitting it twice splits one force between two copies
+/// (wrong parameters) and the search grows with the square of the count.
+fn check_unique(names: &[String], place: &str) -> Result<(), Error> {
+    for (i, n) in names.iter().enumerate() {
+        if names[..i].contains(n) {
+            return Err(Error::parse(
+                place.to_string(),
+                format!("the effect \"{}\" is named twice; name each effect once", arclab::error::echo(n)),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The effect names of a `--model` file: `{"effects": ["cogging", {"effect": "offset"}]}`
+/// or the plain list `["cogging", "offset"]`. Fitted values are not read (the model is
+/// refitted to the data), so a `params` key is refused rather than ignored.
+fn model_names(path: &str) -> Result<Vec<String>, Error> {
+    let v = read_json(path)?;
+    let list = match &v {
+        serde_json::Value::Array(list) => list,
+        serde_json::Value::Object(map) => {
+            if let Some(k) = map.keys().find(|k| k.as_str() != "effects") {
+                return Err(Error::parse(
+                    path.to_string(),
+                    format!("unknown key \"{}\": a model file holds only \"effects\" (the effects are refitted to the data, so fitted values are not read)", arclab::error::echo(k)),
+                ));
+            }
+            match map.get("effects").and_then(|e| e.as_array()) {
+                Some(list) => list,
+                None => {
+                    return Err(Error::parse(
+                        path.to_string(),
+                        "expected {\"effects\": [\"cogging\", ...]} or [\"cogging\", ...]",
+                    ))
+                }
+            }
+        }
+        _ => {
+            return Err(Error::parse(
+                path.to_string(),
+                "expected {\"effects\": [\"cogging\", ...]} or [\"cogging\", ...]",
+            ))
+        }
     };
-    list.iter()
-        .map(|e| {
+    let names = list
+        .iter()
+        .enumerate()
+        .map(|(i, e)| {
+            if let Some(obj) = e.as_object() {
+                if let Some(k) = obj.keys().find(|k| k.as_str() != "effect") {
+                    return Err(Error::parse(
+                        format!("{path}: effects.{i}"),
+                        format!("unknown key \"{}\": an effect is a name or {{\"effect\": name}} (fitted values are not read)", arclab::error::echo(k)),
+                    ));
+                }
+            }
             e.as_str()
                 .or_else(|| e.get("effect").and_then(|x| x.as_str()))
                 .map(str::to_string)
-                .ok_or_else(|| Error::parse(path.to_string(), "each effect is a name or {\"effect\": name}"))
+                .ok_or_else(|| Error::parse(format!("{path}: effects.{i}"), "each effect is a name or {\"effect\": name}"))
         })
-        .collect()
+        .collect::<Result<Vec<_>, _>>()?;
+    check_unique(&names, path)?;
+    Ok(names)
 }
 
 fn diagnose_cmd(rest: &[String]) -> Result<(), Error> {
@@ -371,6 +423,7 @@ fn diagnose_cmd(rest: &[String]) -> Result<(), Error> {
 
 fn fit_cmd(rest: &[String]) -> Result<(), Error> {
     let a = parse_id_args(rest, &["--effects", "--json"])?;
+    check_unique(&a.effects, "--effects")?;
     let cfg = IdentifyConfig::default();
     let data = read_csv(std::path::Path::new(&a.data))?;
     let s = prepare_measurement(&data, &cfg)?;
