@@ -35,7 +35,7 @@ fn solve(name: &str, effect: &str) -> std::collections::BTreeMap<String, f64> {
     let cfg = IdentifyConfig::default();
     let s = signals(&mystery(name), 11);
     let d = diagnose(&s, &[], cfg.folds).expect("diagnoses");
-    assert_eq!(d.verdict, effect, "{name}: candidates {:#?}", d.candidates);
+    assert_eq!(d.verdict.as_deref(), Some(effect), "{name}: candidates {:#?}", d.candidates);
     let (_, after) = fit_effects(&s, &[effect], &cfg).expect("fits");
     let before = d.fit.heldout_rms;
     let floor = noise_floor(11);
@@ -104,7 +104,7 @@ fn an_honest_rig_gives_none() {
     let cfg = IdentifyConfig::default();
     for seed in [11, 12] {
         let d = diagnose(&signals(&mystery("honest-rig"), seed), &[], cfg.folds).expect("diagnoses");
-        assert_eq!(d.verdict, "none", "seed {seed}: {:#?}", d.candidates);
+        assert_eq!(d.verdict, None, "seed {seed}: {:#?}", d.candidates);
     }
 }
 

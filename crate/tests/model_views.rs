@@ -96,7 +96,7 @@ fn the_true_model_reproduces_the_motion_and_the_missing_effect_does_not() {
     let m = mystery_measurement("honest-rig", 1).expect("mystery");
     let s = prepare_measurement(&m, &cfg).expect("prepares");
     let a = analyse(&m, &s, &[], &cfg, DEFAULT_WINDOW_S).expect("analyses");
-    assert_eq!(a.diagnosis.verdict, "none");
+    assert_eq!(a.diagnosis.verdict, None);
     assert_eq!(a.prediction.diverged_windows, 0);
     assert!(a.summary.motion_fit_percent > 99.0, "motion fit {:.3} %", a.summary.motion_fit_percent);
     assert!(a.summary.motion_error_rms_m < 20e-6, "position error {:.2e} m", a.summary.motion_error_rms_m);
@@ -106,7 +106,7 @@ fn the_true_model_reproduces_the_motion_and_the_missing_effect_does_not() {
     let m = mystery_measurement("bumpy-road", 1).expect("mystery");
     let s = prepare_measurement(&m, &cfg).expect("prepares");
     let base = analyse(&m, &s, &[], &cfg, DEFAULT_WINDOW_S).expect("base");
-    assert_eq!(base.diagnosis.verdict, "cogging");
+    assert_eq!(base.diagnosis.verdict.as_deref(), Some("cogging"));
     let fixed = analyse(&m, &s, &["cogging"], &cfg, DEFAULT_WINDOW_S).expect("with cogging");
     assert!(fixed.summary.residual_rms_v < 0.2 * base.summary.residual_rms_v);
     assert!(fixed.summary.motion_error_rms_m < 0.5 * base.summary.motion_error_rms_m);

@@ -273,10 +273,31 @@ fn diagnose_cmd(rest: &[String]) -> Result<(), Error> {
             c.blocks_improved,
             params.join(", ")
         );
+        for v in &c.violations {
+            println!("{:<11} not physical here: {v}", "");
+        }
     }
-    println!("\nverdict: {}", d.verdict);
-    if let Some(c) = d.candidates.iter().find(|c| c.effect == d.verdict) {
-        println!("  {}", c.explanation);
+    for v in &d.fit.violations {
+        println!("model: {v}");
+    }
+    println!(
+        "noise floor: {:.4} V (position noise {:.3} um{}); held-out residual {:.2}x the floor",
+        d.floor.force_rms_v,
+        d.floor.position_noise_m * 1e6,
+        d.floor.quantum_m.map_or_else(String::new, |q| format!(", encoder quantum {:.3} um", q * 1e6)),
+        d.floor.ratio
+    );
+    match &d.verdict {
+        Some(v) => {
+            println!("\nverdict: {v}");
+            if let Some(c) = d.candidates.iter().find(|c| &c.effect == v) {
+                println!("  {}", c.explanation);
+            }
+        }
+        None => println!("\nverdict: none ({})", d.status.describe()),
+    }
+    for r in &d.unexplained {
+        println!("  left: {}", r.describe());
     }
     if let Some(amb) = &d.ambiguity {
         println!("note: {amb}");
@@ -303,6 +324,9 @@ fn fit_cmd(rest: &[String]) -> Result<(), Error> {
     );
     for (k, v) in &report.params {
         println!("  {k:<28} {v:>12.6}");
+    }
+    for v in &report.violations {
+        println!("not physical here: {v}");
     }
     Ok(())
 }

@@ -4,6 +4,8 @@
 
 use serde::Serialize;
 
+use super::floor::{noise_floor, NoiseFloor};
+use super::locate::{locate, Region};
 use super::model::{fit, fit_with, FitReport, ModelEffect, CATALOGUE};
 use super::search::candidate_given;
 use super::signals::Signals;
@@ -27,6 +29,11 @@ pub struct Candidate {
     pub params: std::collections::BTreeMap<String, f64>,
     /// The physics, in plain words.
     pub explanation: String,
+    /// False when its unconstrained best fit lies outside the physical range of its
+    /// parameters ("not physical here"): such a candidate is never the verdict.
+    pub physical: bool,
+    /// The parameters outside their range, with what they would mean.
+    pub violations: Vec<super::bounds::Violation>,
 }
 
 /// The diagnosis of a model against data.
@@ -36,9 +43,15 @@ pub struct Diagnosis {
     pub fit: FitReport,
     /// Candidates, best (lowest held-out residual) first.
     pub candidates: Vec<Candidate>,
-    /// The effect named (`none` when no candidate removes at least
+    /// The effect named (`None` when no physical candidate removes at least
     /// [`MIN_EXPLAINED`] of the residual power on most held-out blocks).
-    pub verdict: String,
+    pub verdict: Option<String>,
+    /// Why the diagnosis stops where it does.
+    pub status: Status,
+    /// The noise floor of the force residual, measured from the data.
+    pub floor: NoiseFloor,
+    /// Where the residual stands above the floor (speed, direction, travel, time).
+    pub unexplained: Vec<Region>,
     /// Where the residual concentrates, in words.
     pub regions: Vec<String>,
     /// When the two best candidates explain the same residual: which experiment tells
@@ -46,6 +59,32 @@ pub struct Diagnosis {
     pub ambiguity: Option<String>,
     /// Effects that could not be tested on this data, with the reason.
     pub untested: Vec<String>,
+}
+
+/// How a diagnosis ends.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Status {
+    /// A catalogue effect is named: add it and diagnose again.
+    Named,
+    /// No effect is named and the held-out residual is within the measured noise floor.
+    AtNoiseFloor,
+    /// No effect is named but the residual stands above the floor: something the
+    /// catalogue does not hold is left (see [`Diagnosis::unexplained`]).
+    Unexplained,
+}
+
+impl Status {
+    /// The status in words.
+    pub fn describe(&self) -> &'static str {
+        match self {
+            Status::Named => "a catalogue effect explains the residual",
+            Status::AtNoiseFloor => "none: explained down to the noise floor",
+            Status::Unexplained => {
+                "none of the catalogue explains it: something the catalogue does not hold is left"
+            }
+        }
+    }
 }
 
 /// Plain-language physics of each catalogue effect.
@@ -225,6 +264,14 @@ pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diag
                 && k != "k_per_m"
                 && k != "payload_mass_v_s2_per_m"
         });
+        // Only the candidate's own parameters count against it (a base model already
+        // outside its range is reported with the model's fit).
+        let own: Vec<_> = f
+            .violations
+            .iter()
+            .filter(|v| !base.violations.iter().any(|b| b.param == v.param))
+            .cloned()
+            .collect();
         cands.push(Candidate {
             effect: effect.to_string(),
             residual_rms_after: f.heldout_rms,
@@ -232,6 +279,8 @@ pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diag
             blocks_improved: format!("{improved}/{}", base.heldout_block_ms.len()),
             params,
             explanation: explanation(effect).to_string(),
+            physical: own.is_empty(),
+            violations: own,
         });
     }
     cands.sort_by(|a, b| a.residual_rms_after.total_cmp(&b.residual_rms_after));
@@ -245,12 +294,24 @@ pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diag
         }
     }
     let folds_n = base.heldout_block_ms.len();
-    let named = cands.first().filter(|c| {
+    // A candidate outside its physical range is evidence against it, never a verdict.
+    let named = cands.iter().find(|c| c.physical).filter(|c| {
         let improved: usize = c.blocks_improved.split('/').next().and_then(|x| x.parse().ok()).unwrap_or(0);
         c.explained_fraction >= MIN_EXPLAINED && improved * 5 >= folds_n * 4
     });
-    let verdict = named.map_or_else(|| "none".to_string(), |c| c.effect.clone());
-    let ambiguity = match (named, cands.get(1)) {
+    let verdict = named.map(|c| c.effect.clone());
+    let mass = base.params.get("mass_v_s2_per_m").copied().unwrap_or(0.0);
+    let viscous = base.params.get("viscous_v_s_per_m").copied().unwrap_or(0.0);
+    let floor = noise_floor(s, mass, viscous, base.heldout_rms, &base.heldout_block_ms);
+    let status = match (&verdict, floor.reached()) {
+        (Some(_), _) => Status::Named,
+        (None, true) => Status::AtNoiseFloor,
+        (None, false) => Status::Unexplained,
+    };
+    let unexplained =
+        if status != Status::Unexplained { Vec::new() } else { locate(s, &base.residual, floor.force_rms_v) };
+    let runner_up = named.and_then(|a| cands.iter().find(|c| c.physical && c.effect != a.effect));
+    let ambiguity = match (named, runner_up) {
         (Some(a), Some(b)) if b.explained_fraction >= 0.8 * a.explained_fraction => {
             distinguishing_experiment(&a.effect, &b.effect)
                 .map(|exp| format!("{} and {} explain much the same residual. {exp}", a.effect, b.effect))
@@ -258,7 +319,17 @@ pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diag
         _ => None,
     };
     let regions = regions(s, &base.residual, &cands);
-    Ok(Diagnosis { fit: base, candidates: cands, verdict, regions, ambiguity, untested })
+    Ok(Diagnosis {
+        fit: base,
+        candidates: cands,
+        verdict,
+        status,
+        floor,
+        unexplained,
+        regions,
+        ambiguity,
+        untested,
+    })
 }
 
 #[cfg(test)]

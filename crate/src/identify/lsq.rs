@@ -433,6 +433,17 @@ impl FixedGram {
     }
 }
 
+/// RMS of `col` over the samples where `keep` is true (zero when none are).
+pub fn column_rms(col: &[f64], keep: &[bool]) -> f64 {
+    let (ss, n) =
+        col.iter().zip(keep).filter(|(_, k)| **k).fold((0.0, 0usize), |(s, n), (c, _)| (s + c * c, n + 1));
+    if n == 0 {
+        0.0
+    } else {
+        (ss / n as f64).sqrt()
+    }
+}
+
 /// `y - sum coef_j col_j`.
 pub fn residual(cols: &[&[f64]], coef: &[f64], y: &[f64]) -> Vec<f64> {
     (0..y.len()).map(|k| y[k] - cols.iter().zip(coef).map(|(c, b)| c[k] * b).sum::<f64>()).collect()

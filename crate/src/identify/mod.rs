@@ -8,7 +8,10 @@
 //! linear ones by least squares. [`diagnose()`] ranks the missing effects by the residual
 //! they leave on held-out blocks.
 
+pub mod bounds;
 pub mod diagnose;
+pub mod floor;
+pub mod locate;
 pub mod lsq;
 pub mod model;
 pub mod mystery;
@@ -108,10 +111,8 @@ pub fn ladder(s: &Signals, max_steps: usize, cfg: &IdentifyConfig) -> Result<(Ve
             heldout_rms: d.fit.heldout_rms,
             fit_percent: d.fit.fit_percent,
         });
-        if d.verdict == "none" || step == max_steps {
-            break;
-        }
-        let Some(e) = search::candidate(s, &model, &d.verdict)? else { break };
+        let Some(verdict) = d.verdict.filter(|_| step < max_steps) else { break };
+        let Some(e) = search::candidate(s, &model, &verdict)? else { break };
         model.push(e);
         refine(s, &mut model)?;
     }

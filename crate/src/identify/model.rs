@@ -6,6 +6,7 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
+use super::bounds::{self, Violation};
 use super::lsq::{self, LinearFit};
 use super::signals::{phase_pair, Signals};
 use crate::error::{Error, Result};
@@ -70,6 +71,16 @@ pub struct FitReport {
     /// The residual, one value per sample \[V\].
     #[serde(skip)]
     pub residual: Vec<f64>,
+    /// Parameters whose unconstrained best fit lies outside their physical range
+    /// ([`bounds`]); sign-bounded ones are held at their bound in `params`.
+    pub violations: Vec<Violation>,
+}
+
+impl FitReport {
+    /// True when every parameter's unconstrained best fit is physical.
+    pub fn physical(&self) -> bool {
+        self.violations.is_empty()
+    }
 }
 
 /// Normalised bristle deflection `zeta` in [-1, 1] along the path of `x`:
@@ -315,19 +326,52 @@ pub(crate) fn fit_with(
     residual: bool,
 ) -> Result<FitReport> {
     let d = design(s, effects)?;
-    let refs: Vec<&[f64]> = d.cols.iter().map(Vec::as_slice).collect();
     let keep = &s.moving;
-    let f: LinearFit = lsq::fit_masked(&refs, &d.y, Some(keep), folds)?;
+    // Projection onto the sign bounds (an active set): the most violated bounded
+    // coefficient is held at its bound (zero: its column leaves the fit) and the rest
+    // refitted, until every coefficient is admissible.
+    let mut active: Vec<usize> = (0..d.cols.len()).collect();
+    let mut violations = Vec::new();
+    let (f, refs): (LinearFit, Vec<&[f64]>) = loop {
+        let refs: Vec<&[f64]> = active.iter().map(|&i| d.cols[i].as_slice()).collect();
+        let f = lsq::fit_masked(&refs, &d.y, Some(keep), folds)?;
+        let worst = active
+            .iter()
+            .zip(&f.coef)
+            .enumerate()
+            .filter_map(|(slot, (&i, &c))| {
+                let (lo, meaning) = bounds::lower_bound(&d.names[i])?;
+                (c < lo).then(|| (slot, i, c, meaning, (c - lo) * lsq::column_rms(&d.cols[i], keep)))
+            })
+            .min_by(|a, b| a.4.total_cmp(&b.4));
+        match worst {
+            Some((slot, i, c, meaning, _)) if active.len() > 1 => {
+                violations.push(Violation {
+                    param: d.names[i].clone(),
+                    value: c,
+                    range: ">= 0",
+                    meaning,
+                    projected: true,
+                });
+                active.remove(slot);
+            }
+            _ => break (f, refs),
+        }
+    };
     let residual = if residual { lsq::residual(&refs, &f.coef, &d.y) } else { Vec::new() };
     let kept = || d.y.iter().zip(keep).filter(|(_, k)| **k).map(|(u, _)| *u);
     let count = kept().count().max(1) as f64;
     let mean = kept().sum::<f64>() / count;
     let spread = (kept().map(|u| (u - mean).powi(2)).sum::<f64>() / count).sqrt();
     let mut params = BTreeMap::new();
-    for (n, c) in d.names.iter().zip(&f.coef) {
-        params.insert(n.clone(), *c);
+    for n in &d.names {
+        params.insert(n.clone(), 0.0);
+    }
+    for (&i, c) in active.iter().zip(&f.coef) {
+        params.insert(d.names[i].clone(), *c);
     }
     derived_params(&mut params, effects);
+    violations.extend(bounds::check(&params));
     Ok(FitReport {
         effects: effects.iter().map(|e| e.effect.clone()).collect(),
         params,
@@ -336,6 +380,7 @@ pub(crate) fn fit_with(
         heldout_block_ms: f.heldout_block_ms,
         fit_percent: if spread > 0.0 { 100.0 * (1.0 - f.rms / spread) } else { 0.0 },
         residual,
+        violations,
     })
 }
 

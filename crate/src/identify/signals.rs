@@ -35,6 +35,11 @@ pub struct Signals {
     pub dt_s: f64,
     /// Filter cut-off \[Hz\].
     pub cutoff_hz: f64,
+    /// Sums for the position-noise estimate ([`NoiseSums`]).
+    pub noise_sums: NoiseSums,
+    /// The encoder's quantum \[m\], when every position step is a whole multiple of
+    /// the smallest one (a quantised record); `None` for a continuous one.
+    pub quantum_m: Option<f64>,
 }
 
 impl Signals {
@@ -273,6 +278,8 @@ pub fn prepare(t_s: &[f64], u_v: &[f64], x_m: &[f64], cutoff_hz: f64) -> Result<
         moving: Vec::new(),
         dt_s: dt,
         cutoff_hz,
+        noise_sums: NoiseSums::of(&x_m[..n], &u_v[..n], dt),
+        quantum_m: quantum(&x_m[..n]),
     };
     let inv2 = 0.5 / dt;
     let vel: Vec<f64> = (lo - 1..hi + 1).map(|k| (xf[k + 1] - xf[k - 1]) * inv2).collect();
@@ -288,6 +295,90 @@ pub fn prepare(t_s: &[f64], u_v: &[f64], x_m: &[f64], cutoff_hz: f64) -> Result<
     let reach = (DILATE_TIME_CONSTANTS / (std::f64::consts::TAU * cutoff_hz * dt)).ceil() as usize;
     s.moving = dilate_false(&slow, reach);
     Ok(s)
+}
+
+/// Sums over a record for estimating the white noise of its position samples from
+/// fourth differences, `D4 = x[k+2] - 4 x[k+1] + 6 x[k] - 4 x[k-1] + x[k-2]`: for white
+/// noise of variance `s^2` their mean square is `70 s^2`, while a motion smooth at the
+/// scale of a sample adds almost nothing. Almost: in closed loop the input jumps from
+/// sample to sample and so does the acceleration. The input is known, so its part is
+/// taken out: over one sample under a zero-order hold the second difference of
+/// position is `dt^2 (u[k-1] + u[k]) / (2 m)` (plus smooth friction), and its second
+/// difference `G` is subtracted, `D4 - G / m`. Both alignments of the input (`u[k]`
+/// acting from sample `k` on, or from `k+1` on) are summed; the estimate takes the
+/// smallest mean square of the three (no correction, either alignment).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct NoiseSums {
+    /// Number of fourth differences summed.
+    pub count: usize,
+    /// `sum D4^2` \[m^2\].
+    pub dd: f64,
+    /// `sum D4 G` for the two alignments \[m^2 V s^2/m\].
+    pub dg: [f64; 2],
+    /// `sum G^2` for the two alignments.
+    pub gg: [f64; 2],
+}
+
+impl NoiseSums {
+    /// The sums of a raw record (`x_m` and `u_v` of equal length, period `dt_s`).
+    pub fn of(x_m: &[f64], u_v: &[f64], dt_s: f64) -> Self {
+        let n = x_m.len().min(u_v.len());
+        let mut out = NoiseSums::default();
+        if n < 7 {
+            return out;
+        }
+        let h = 0.5 * dt_s * dt_s;
+        // Second differences of x, and of the input's acceleration term per alignment.
+        let d2 = |k: usize| x_m[k + 1] - 2.0 * x_m[k] + x_m[k - 1];
+        let g = |k: usize, shift: usize| h * (u_v[k - 1 - shift] + u_v[k - shift]);
+        for k in 3..n - 3 {
+            let d4 = d2(k + 1) - 2.0 * d2(k) + d2(k - 1);
+            out.dd += d4 * d4;
+            for (a, shift) in [0usize, 1].into_iter().enumerate() {
+                let g4 = g(k + 1, shift) - 2.0 * g(k, shift) + g(k - 1, shift);
+                out.dg[a] += d4 * g4;
+                out.gg[a] += g4 * g4;
+            }
+            out.count += 1;
+        }
+        out
+    }
+
+    /// The white position noise (RMS) \[m\] for a moving mass `mass_v_s2_per_m`.
+    pub fn position_noise_m(&self, mass_v_s2_per_m: f64) -> f64 {
+        if self.count == 0 {
+            return 0.0;
+        }
+        let mut best = self.dd;
+        if mass_v_s2_per_m > 0.0 && mass_v_s2_per_m.is_finite() {
+            let im = 1.0 / mass_v_s2_per_m;
+            for a in 0..2 {
+                best = best.min(self.dd - 2.0 * self.dg[a] * im + self.gg[a] * im * im);
+            }
+        }
+        (best.max(0.0) / (70.0 * self.count as f64)).sqrt()
+    }
+}
+
+/// The quantum of a quantised position record: the smallest position step, when
+/// 99 % of the steps are whole multiples of it (to 1 % of it); `None` otherwise.
+pub fn quantum(x_m: &[f64]) -> Option<f64> {
+    let q = x_m.windows(2).map(|w| (w[1] - w[0]).abs()).filter(|d| *d > 0.0).fold(f64::INFINITY, f64::min);
+    if !q.is_finite() {
+        return None;
+    }
+    let (mut steps, mut whole) = (0usize, 0usize);
+    for w in x_m.windows(2) {
+        let d = (w[1] - w[0]).abs();
+        if d > 0.0 {
+            steps += 1;
+            let r = d / q;
+            if (r - r.round()).abs() < 0.01 {
+                whole += 1;
+            }
+        }
+    }
+    (steps >= 10 && whole * 100 >= steps * 99).then_some(q)
 }
 
 /// How many filter time constants around a slow sample are left out of the fits.

@@ -325,21 +325,38 @@ function drawDiagnosis() {
   const d = state.current.diagnosis;
   const box = $("verdict");
   box.replaceChildren();
-  box.dataset.verdict = d.verdict;
+  box.dataset.verdict = d.verdict ?? "none";
+  box.dataset.status = d.status;
   const h = document.createElement("div");
   h.className = "verdict-main";
-  const best = d.candidates[0];
-  if (d.verdict === "none") {
+  const best = d.candidates.find((c) => c.effect === d.verdict);
+  const floor = document.createElement("p");
+  floor.dataset.testid = "noise-floor";
+  const q = d.floor.quantum_m != null ? `, encoder quantum ${fmt(d.floor.quantum_m * 1e6, 3)} µm` : "";
+  floor.textContent = `Noise floor (measured from this record: position noise ${fmt(d.floor.position_noise_m * 1e6, 3)} µm${q}, carried through the same filtered derivatives): ${mV(d.floor.force_rms_v)}; the held-out residual ${mV(d.fit.heldout_rms)} is ${fmt(d.floor.ratio, 3)}× the floor, ${fmt(100 * d.floor.blocks_at_floor, 3)} % of the held-out blocks within it.`;
+  if (d.verdict == null) {
     h.innerHTML = `Verdict: <strong data-testid="verdict-name">none</strong>`;
     const p = document.createElement("p");
-    p.textContent = `No effect of the catalogue removes at least 10 % of the held-out residual power on most folds: ${modelName(state.effects)} explains this measurement down to its noise floor (${mV(d.fit.heldout_rms)}).`;
-    box.append(h, p);
+    p.textContent = d.status === "at-noise-floor"
+      ? `No physical effect of the catalogue removes at least 10 % of the held-out residual power on most folds, and ${modelName(state.effects)} explains this measurement down to the noise floor.`
+      : `No physical effect of the catalogue explains what is left, yet the residual stands well above the noise floor: something the catalogue does not hold is left.`;
+    box.append(h, p, floor);
+    if (d.unexplained.length) {
+      const ul = document.createElement("ul");
+      ul.dataset.testid = "unexplained";
+      for (const r of d.unexplained) {
+        const li = document.createElement("li");
+        li.textContent = regionText(r);
+        ul.append(li);
+      }
+      box.append(ul);
+    }
   } else {
     h.innerHTML = `Verdict: <strong data-testid="verdict-name"></strong> is missing`;
     h.querySelector("strong").textContent = d.verdict;
     const p = document.createElement("p");
     p.textContent = `${best.explanation} Adding it removes ${fmt(100 * best.explained_fraction, 3)} % of the held-out residual power (better on ${best.blocks_improved} folds).`;
-    box.append(h, p);
+    box.append(h, p, floor);
   }
   const amb = $("ambiguity");
   amb.hidden = !d.ambiguity;
@@ -359,7 +376,9 @@ function drawDiagnosis() {
     if (c.effect === d.verdict) tr.className = "is-verdict";
     // The candidate's own parameters: those of the effects already in the model left out.
     const own = Object.fromEntries(Object.entries(c.params).filter(([k]) => !(k in state.current.summary.params)));
-    const cells = [c.effect, mV(c.residual_rms_after), `${fmt(100 * c.explained_fraction, 3)} %`, c.blocks_improved, paramText(own), c.explanation];
+    if (!c.physical) tr.classList.add("not-physical");
+    const why = c.physical ? c.explanation : `Not physical here: ${c.violations.map(violationText).join("; ")}. ${c.explanation}`;
+    const cells = [c.effect, mV(c.residual_rms_after), `${fmt(100 * c.explained_fraction, 3)} %`, c.blocks_improved, paramText(own), why];
     cells.forEach((text, i) => {
       const td = document.createElement("td");
       td.textContent = text;
@@ -379,6 +398,20 @@ function drawDiagnosis() {
     t.append(tr);
   }
   $("untested").textContent = d.untested.length ? `Not tested: ${d.untested.join("; ")}.` : "";
+}
+
+function violationText(v) {
+  return `${v.param} = ${fmt(v.value, 4)} is outside ${v.range} (${v.meaning})${v.projected ? ", held at the bound" : ""}`;
+}
+
+function regionText(r) {
+  const share = `${fmt(100 * r.power_share, 3)} % of the residual power in ${fmt(100 * r.sample_share, 3)} % of the moving samples (${mV(r.rms_v)} RMS)`;
+  switch (r.axis) {
+    case "speed": return `speeds ${fmt(r.from * 1e3, 3)} to ${Number.isFinite(r.to) ? fmt(r.to * 1e3, 3) : "∞"} mm/s: ${share}`;
+    case "direction": return `moving in ${r.to <= 0 ? "-x" : "+x"}: ${share}`;
+    case "position": return `x from ${fmt(r.from * 1e3, 4)} to ${fmt(r.to * 1e3, 4)} mm: ${share}`;
+    default: return `t from ${fmt(r.from, 4)} to ${fmt(r.to, 4)} s: ${share}`;
+  }
 }
 
 function drawLadder() {

@@ -1,0 +1,126 @@
+//! The noise floor is measured from the data, and "explained down to the noise floor"
+//! is said only when the held-out residual is within it; a force outside the catalogue
+//! is reported as left, not explained. Seeds here were not used to build the estimate.
+
+use arclab::identify::diagnose::Status;
+use arclab::identify::mystery::{experiment, measure, mysteries};
+use arclab::identify::{diagnose, fit_effects, prepare_measurement, IdentifyConfig, Signals};
+use arclab::plant::{Disturbance, Effect};
+use arclab::sim::SimConfig;
+
+fn signals_of(cfg: SimConfig) -> Signals {
+    let data = measure(cfg).expect("experiment runs");
+    prepare_measurement(&data, &IdentifyConfig::default()).expect("prepares")
+}
+
+fn hidden(name: &str) -> Vec<Effect> {
+    mysteries().into_iter().find(|m| m.name == name).expect("mystery ships").hidden
+}
+
+#[test]
+fn an_honest_rig_is_explained_down_to_its_measured_floor() {
+    let cfg = IdentifyConfig::default();
+    for seed in [5, 8, 13] {
+        let s = signals_of(experiment(&[], seed));
+        let d = diagnose(&s, &[], cfg.folds).expect("diagnoses");
+        println!("seed {seed}: held-out {:.3e} V, floor {:?}", d.fit.heldout_rms, d.floor);
+        assert_eq!(d.verdict, None, "seed {seed}");
+        assert_eq!(d.status, Status::AtNoiseFloor, "seed {seed}: {:?}", d.floor);
+        // The floor is an estimate of the residual's own size: neither far above it
+        // (a floor that excuses anything) nor far below.
+        assert!((0.8..1.3).contains(&d.floor.ratio), "seed {seed}: ratio {}", d.floor.ratio);
+        // The encoder's quantum is read from the record.
+        let q = d.floor.quantum_m.expect("a quantised record");
+        assert!((q - 0.5e-6).abs() < 1e-12, "quantum {q}");
+    }
+}
+
+#[test]
+fn the_floor_grows_with_the_position_noise() {
+    let cfg = IdentifyConfig::default();
+    let floor = |noise_m: f64| {
+        let mut c = experiment(&[], 7);
+        c.sensor.noise_std_m = noise_m;
+        diagnose(&signals_of(c), &[], cfg.folds).expect("diagnoses").floor
+    };
+    // (Much more noise than this makes the PID loop's input jump by volts from sample
+    // to sample and reach the amplifier's limit: a real misfit, not noise.)
+    let (a, b) = (floor(0.1e-6), floor(0.3e-6));
+    // White noise plus the quantisation error (q^2/12 of a 0.5 um quantum).
+    let q2 = 0.5e-6f64.powi(2) / 12.0;
+    let (sa, sb) = ((0.1e-6f64.powi(2) + q2).sqrt(), (0.3e-6f64.powi(2) + q2).sqrt());
+    assert!((a.position_noise_m / sa - 1.0).abs() < 0.1, "{a:?} vs {sa:e}");
+    assert!((b.position_noise_m / sb - 1.0).abs() < 0.1, "{b:?} vs {sb:e}");
+    let want = sb / sa;
+    assert!((b.force_rms_v / a.force_rms_v / want - 1.0).abs() < 0.1, "{a:?} {b:?}");
+}
+
+#[test]
+fn once_the_true_effects_are_in_the_model_it_is_at_the_floor() {
+    let cfg = IdentifyConfig::default();
+    for (name, effects) in
+        [("bumpy-road", vec!["cogging"]), ("uphill", vec!["offset"]), ("sticky-slow", vec!["stribeck"])]
+    {
+        for seed in [4, 9] {
+            let s = signals_of(experiment(&hidden(name), seed));
+            let (model, _) = fit_effects(&s, &effects, &cfg).expect("fits");
+            let d = diagnose(&s, &model, cfg.folds).expect("diagnoses");
+            assert_eq!(d.verdict, None, "{name} seed {seed}: {:#?}", d.candidates);
+            assert_eq!(d.status, Status::AtNoiseFloor, "{name} seed {seed}: {:?}", d.floor);
+        }
+    }
+}
+
+#[test]
+fn a_force_the_catalogue_does_not_hold_is_reported_as_left() {
+    // A 7 Hz disturbance of 25 mV: periodic in time, not in position; no candidate.
+    let cfg = IdentifyConfig::default();
+    let dist = Disturbance { step_v: 0.0, sine_v: 0.025, sine_freq_hz: 7.0, ..Disturbance::default() };
+    let s = signals_of(experiment(&[Effect::Disturbance(dist)], 6));
+    let d = diagnose(&s, &[], cfg.folds).expect("diagnoses");
+    println!("{:?} {:?} {:#?}", d.floor, d.status, d.unexplained);
+    assert_eq!(d.verdict, None, "{:#?}", d.candidates);
+    assert_eq!(d.status, Status::Unexplained);
+    assert!(d.floor.ratio > 5.0, "{:?}", d.floor);
+}
+
+#[test]
+fn no_candidate_outside_its_physical_range_is_the_verdict() {
+    let cfg = IdentifyConfig::default();
+    let mut seen_unphysical = 0;
+    for (name, seed) in [("honest-rig", 2), ("uphill", 2), ("bumpy-road", 3), ("heavy-lunch", 10)] {
+        let s = signals_of(experiment(&hidden(name), seed));
+        let d = diagnose(&s, &[], cfg.folds).expect("diagnoses");
+        for c in &d.candidates {
+            assert_eq!(c.physical, c.violations.is_empty(), "{name}: {c:?}");
+            // A sign-bounded parameter is held at its bound in the fit.
+            for key in ["alpha1_v", "sigma1_v_s_per_m"] {
+                if let Some(v) = c.params.get(key) {
+                    assert!(*v >= 0.0, "{name}: {} {key} = {v}", c.effect);
+                }
+            }
+            seen_unphysical += usize::from(!c.physical);
+        }
+        if let Some(v) = &d.verdict {
+            let c = d.candidates.iter().find(|c| &c.effect == v).expect("the verdict is a candidate");
+            assert!(c.physical, "{name}: verdict {v} is not physical: {:?}", c.violations);
+        }
+    }
+    // Not a vacuous check: the unconstrained fits do leave the physical range here.
+    assert!(seen_unphysical > 0);
+}
+
+#[test]
+fn a_forced_stribeck_fit_on_a_rig_without_it_is_held_at_zero_and_flagged() {
+    let cfg = IdentifyConfig::default();
+    let s = signals_of(experiment(&[], 12));
+    let (_, f) = fit_effects(&s, &["stribeck"], &cfg).expect("fits");
+    let a1 = f.params["alpha1_v"];
+    assert!(a1 >= 0.0, "alpha1 {a1}");
+    if a1 == 0.0 {
+        let v = f.violations.iter().find(|v| v.param == "alpha1_v").expect("flagged");
+        assert!(v.value < 0.0 && v.projected, "{v:?}");
+    } else {
+        assert!(f.violations.is_empty());
+    }
+}
