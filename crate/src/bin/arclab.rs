@@ -276,6 +276,9 @@ fn diagnose_cmd(rest: &[String]) -> Result<(), Error> {
         for v in &c.violations {
             println!("{:<11} not physical here: {v}", "");
         }
+        for k in &c.collinear {
+            println!("{:<11} {k}", "");
+        }
     }
     for v in &d.fit.violations {
         println!("model: {v}");
@@ -327,6 +330,9 @@ fn fit_cmd(rest: &[String]) -> Result<(), Error> {
     }
     for v in &report.violations {
         println!("not physical here: {v}");
+    }
+    for k in &report.collinear {
+        println!("collinear: {k}");
     }
     Ok(())
 }

@@ -34,6 +34,9 @@ pub struct Candidate {
     pub physical: bool,
     /// The parameters outside their range, with what they would mean.
     pub violations: Vec<super::bounds::Violation>,
+    /// Its parameters that are the same force as the model's on this data (then held
+    /// at zero: the candidate adds nothing the model does not already have).
+    pub collinear: Vec<super::model::Collinearity>,
 }
 
 /// The diagnosis of a model against data.
@@ -109,7 +112,7 @@ fn distinguishing_experiment(a: &str, b: &str) -> Option<&'static str> {
     } else if pair("cogging", "ripple") {
         Some("Move slowly at constant velocity with two different loads or accelerations: cogging stays the same (it acts at zero current), ripple scales with the input.")
     } else if pair("offset", "asymmetry") {
-        Some("Compare slow moves in +x and -x: an offset shifts the force the same way in both directions, asymmetry changes the friction level with direction.")
+        Some("In sliding an offset and a direction-dependent Coulomb level are the same force (each adds one constant to the force in both directions), so no motion record tells them apart, and moves in +x and -x do not either. They differ at rest: an offset acts on a carriage that stands still, friction does not. Run the presliding step test at rest (`--experiment steps`): with an offset the staircase's displacement is centred on u = -offset, and at zero input the carriage drifts when the offset beats stiction; with asymmetric friction it is centred on u = 0. Only a viscous asymmetry (a slope that differs with direction) shows in motion: constant-speed moves at several speeds in each direction tell it from an offset.")
     } else if pair("payload", "delay") {
         Some("Repeat the same move before and after the suspected time: a payload changes the force from then on, a delay acts the same throughout.")
     } else {
@@ -272,6 +275,7 @@ pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diag
             .filter(|v| !base.violations.iter().any(|b| b.param == v.param))
             .cloned()
             .collect();
+        let collinear: Vec<_> = f.collinear.iter().filter(|c| !base.collinear.contains(c)).cloned().collect();
         cands.push(Candidate {
             effect: effect.to_string(),
             residual_rms_after: f.heldout_rms,
@@ -281,6 +285,7 @@ pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diag
             explanation: explanation(effect).to_string(),
             physical: own.is_empty(),
             violations: own,
+            collinear,
         });
     }
     cands.sort_by(|a, b| a.residual_rms_after.total_cmp(&b.residual_rms_after));

@@ -5,8 +5,9 @@
 //! folds, so every fold holds out pieces of the whole run (a frequency sweep is slow
 //! at its start and fast at its end: whole-run blocks would each miss a regime). The
 //! normal equations are accumulated per fold, so every fold's training set is a sum of
-//! the other folds' matrices; columns are scaled to unit RMS before solving,
-//! which keeps the small systems (a dozen columns) well conditioned.
+//! the other folds' matrices; columns are scaled to unit RMS and each small system is
+//! solved by a rank-revealing decomposition, which names the columns that are the
+//! same force on the data instead of giving them huge opposite coefficients.
 
 use nalgebra::{DMatrix, DVector};
 
@@ -45,6 +46,9 @@ pub struct LinearFit {
     pub heldout_rms: f64,
     /// Held-out mean square per block.
     pub heldout_block_ms: Vec<f64>,
+    /// Groups of columns (indices) that are the same force on this data: the fit
+    /// cannot tell them apart (see [`RANK_TOLERANCE`]).
+    pub collinear: Vec<Vec<usize>>,
 }
 
 /// Contiguous segments the data are cut into for cross-validation.
@@ -119,15 +123,57 @@ fn dot_many(operands: &[(&[f64], &[f64])], start: usize) -> Vec<f64> {
     acc
 }
 
+/// Eigenvalues of the column-scaled normal matrix below this share of the largest are
+/// treated as zero: a combination of columns that reproduces zero to within about
+/// `sqrt(RANK_TOLERANCE)` (3e-5) of their RMS is no information in the data.
+pub const RANK_TOLERANCE: f64 = 1e-9;
+
+/// The least-squares solution from the sums by a rank-revealing decomposition: the
+/// singular value decomposition of the (symmetric, column-scaled) normal matrix, with
+/// directions below [`RANK_TOLERANCE`] left out (the minimum-norm solution). A column
+/// that is zero on a training set, or two that are the same force, then give finite
+/// coefficients instead of huge opposite ones.
 fn solve(s: &Sums) -> Option<DVector<f64>> {
     let p = s.xty.len();
-    // A whisper of ridge keeps a column that is zero on a training set solvable.
-    let trace = (0..p).map(|i| s.xtx[(i, i)]).sum::<f64>().max(1e-300);
-    let mut a = s.xtx.clone();
-    for i in 0..p {
-        a[(i, i)] += 1e-12 * trace / p as f64;
+    if p == 0 {
+        return None;
     }
-    a.cholesky().map(|c| c.solve(&s.xty))
+    // Small systems (a dozen columns at most): the decomposition is cheap.
+    let eig = s.xtx.clone().try_symmetric_eigen(f64::EPSILON, 0)?;
+    let top = eig.eigenvalues.iter().fold(0.0f64, |a, v| a.max(*v));
+    if !(top > 0.0 && top.is_finite()) {
+        return None;
+    }
+    let v = &eig.eigenvectors;
+    let proj = v.transpose() * &s.xty;
+    let mut beta = DVector::zeros(p);
+    for (i, lam) in eig.eigenvalues.iter().enumerate() {
+        if *lam > RANK_TOLERANCE * top {
+            beta += v.column(i) * (proj[i] / lam);
+        }
+    }
+    Some(beta)
+}
+
+/// Groups of columns that are (nearly) linearly dependent on the sums: each null
+/// direction of the scaled normal matrix, as the columns that carry at least a tenth
+/// of it, largest share first.
+fn collinear_groups(s: &Sums) -> Vec<Vec<usize>> {
+    let Some(eig) = s.xtx.clone().try_symmetric_eigen(f64::EPSILON, 0) else { return Vec::new() };
+    let top = eig.eigenvalues.iter().fold(0.0f64, |a, v| a.max(*v));
+    let mut out = Vec::new();
+    for (i, lam) in eig.eigenvalues.iter().enumerate() {
+        if *lam <= RANK_TOLERANCE * top {
+            let col = eig.eigenvectors.column(i);
+            let mut members: Vec<(usize, f64)> =
+                col.iter().enumerate().filter(|(_, w)| w.abs() >= 0.1).map(|(j, w)| (j, w.abs())).collect();
+            members.sort_by(|a, b| b.1.total_cmp(&a.1));
+            if members.len() >= 2 {
+                out.push(members.into_iter().map(|(j, _)| j).collect());
+            }
+        }
+    }
+    out
 }
 
 fn sse(s: &Sums, beta: &DVector<f64>) -> f64 {
@@ -208,6 +254,7 @@ pub fn fit_masked(cols: &[&[f64]], y: &[f64], keep: Option<&[bool]>, folds: usiz
         rms,
         heldout_rms: (held_sse / used).sqrt(),
         heldout_block_ms: held,
+        collinear: collinear_groups(&total),
     })
 }
 

@@ -74,6 +74,29 @@ pub struct FitReport {
     /// Parameters whose unconstrained best fit lies outside their physical range
     /// ([`bounds`]); sign-bounded ones are held at their bound in `params`.
     pub violations: Vec<Violation>,
+    /// Parameters that are the same force on this data (their columns linearly
+    /// dependent): the one added last is held at zero.
+    pub collinear: Vec<Collinearity>,
+}
+
+/// Parameters the data cannot tell apart.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Collinearity {
+    /// The parameters whose columns are linearly dependent on this data.
+    pub params: Vec<String>,
+    /// The one left out of the fit (held at zero).
+    pub dropped: String,
+}
+
+impl std::fmt::Display for Collinearity {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{} are the same force on this data; {} is held at zero",
+            self.params.join(" and "),
+            self.dropped
+        )
+    }
 }
 
 impl FitReport {
@@ -332,9 +355,20 @@ pub(crate) fn fit_with(
     // refitted, until every coefficient is admissible.
     let mut active: Vec<usize> = (0..d.cols.len()).collect();
     let mut violations = Vec::new();
+    let mut collinear = Vec::new();
     let (f, refs): (LinearFit, Vec<&[f64]>) = loop {
         let refs: Vec<&[f64]> = active.iter().map(|&i| d.cols[i].as_slice()).collect();
         let f = lsq::fit_masked(&refs, &d.y, Some(keep), folds)?;
+        // Columns that are the same force on this data: the one added last leaves the
+        // fit (its effect adds nothing the others do not), and the pair is reported.
+        if let Some(group) = f.collinear.first().filter(|_| active.len() > 1) {
+            let Some(&last) = group.iter().max() else { break (f, refs) };
+            let mut params: Vec<String> = group.iter().map(|&j| d.names[active[j]].clone()).collect();
+            params.sort();
+            collinear.push(Collinearity { params, dropped: d.names[active[last]].clone() });
+            active.remove(last);
+            continue;
+        }
         let worst = active
             .iter()
             .zip(&f.coef)
@@ -381,6 +415,7 @@ pub(crate) fn fit_with(
         fit_percent: if spread > 0.0 { 100.0 * (1.0 - f.rms / spread) } else { 0.0 },
         residual,
         violations,
+        collinear,
     })
 }
 

@@ -358,6 +358,14 @@ function drawDiagnosis() {
     p.textContent = `${best.explanation} Adding it removes ${fmt(100 * best.explained_fraction, 3)} % of the held-out residual power (better on ${best.blocks_improved} folds).`;
     box.append(h, p, floor);
   }
+  const notes = [...d.fit.violations.map((v) => `Not physical here: ${violationText(v)}.`), ...d.fit.collinear.map((k) => `${collinearText(k)}.`)];
+  if (notes.length) {
+    const p = document.createElement("p");
+    p.className = "constraint-notes";
+    p.dataset.testid = "model-notes";
+    p.textContent = `The model ${modelName(state.effects)}: ${notes.join(" ")}`;
+    box.append(p);
+  }
   const amb = $("ambiguity");
   amb.hidden = !d.ambiguity;
   amb.textContent = d.ambiguity ? `Ambiguous: ${d.ambiguity}` : "";
@@ -377,7 +385,8 @@ function drawDiagnosis() {
     // The candidate's own parameters: those of the effects already in the model left out.
     const own = Object.fromEntries(Object.entries(c.params).filter(([k]) => !(k in state.current.summary.params)));
     if (!c.physical) tr.classList.add("not-physical");
-    const why = c.physical ? c.explanation : `Not physical here: ${c.violations.map(violationText).join("; ")}. ${c.explanation}`;
+    let why = c.physical ? c.explanation : `Not physical here: ${c.violations.map(violationText).join("; ")}. ${c.explanation}`;
+    if (c.collinear.length) why = `${c.collinear.map(collinearText).join("; ")}. ${why}`;
     const cells = [c.effect, mV(c.residual_rms_after), `${fmt(100 * c.explained_fraction, 3)} %`, c.blocks_improved, paramText(own), why];
     cells.forEach((text, i) => {
       const td = document.createElement("td");
@@ -402,6 +411,10 @@ function drawDiagnosis() {
 
 function violationText(v) {
   return `${v.param} = ${fmt(v.value, 4)} is outside ${v.range} (${v.meaning})${v.projected ? ", held at the bound" : ""}`;
+}
+
+function collinearText(k) {
+  return `${k.params.join(" and ")} are the same force on this data (${k.dropped} held at zero)`;
 }
 
 function regionText(r) {

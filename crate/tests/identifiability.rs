@@ -1,0 +1,50 @@
+//! Effects that are the same force on the data are reported as such (rank-revealing
+//! solve), not fitted as huge opposite values; the advice names an experiment that
+//! really separates an offset from a Coulomb asymmetry (one at rest).
+
+use arclab::identify::mystery::{experiment, measure, mysteries};
+use arclab::identify::{diagnose, fit_effects, prepare_measurement, IdentifyConfig, Signals};
+use arclab::plant::Effect;
+
+fn signals(name: &str, seed: u64) -> Signals {
+    let hidden: Vec<Effect> = mysteries().into_iter().find(|m| m.name == name).expect("ships").hidden;
+    let data = measure(experiment(&hidden, seed)).expect("runs");
+    prepare_measurement(&data, &IdentifyConfig::default()).expect("prepares")
+}
+
+#[test]
+fn offset_with_a_coulomb_asymmetry_is_reported_as_collinear() {
+    let cfg = IdentifyConfig::default();
+    for seed in [2, 17] {
+        let s = signals("one-way-street", seed);
+        let (_, f) = fit_effects(&s, &["offset", "asymmetry"], &cfg).expect("fits");
+        println!("{:?} {:?}", f.collinear, f.params);
+        let k = f.collinear.first().expect("the collinearity is reported");
+        assert_eq!(k.params, ["delta_v", "offset_v"]);
+        assert_eq!(k.dropped, "delta_v");
+        // The force they share is carried by one of them, at its true size (the rig's
+        // delta is 0.03 V: u = ... + delta |sgn v|, so offset_v = +0.03).
+        assert_eq!(f.params["delta_v"], 0.0);
+        assert!((f.params["offset_v"] - 0.03).abs() < 0.003, "{:?}", f.params);
+    }
+}
+
+#[test]
+fn a_candidate_that_is_the_same_force_as_the_model_is_flagged_and_explains_nothing() {
+    let cfg = IdentifyConfig::default();
+    let s = signals("uphill", 4);
+    let (model, _) = fit_effects(&s, &["offset"], &cfg).expect("fits");
+    let d = diagnose(&s, &model, cfg.folds).expect("diagnoses");
+    let a = d.candidates.iter().find(|c| c.effect == "asymmetry").expect("asymmetry is a candidate");
+    assert!(!a.collinear.is_empty(), "{a:?}");
+    assert!(a.explained_fraction.abs() < 0.01, "{a:?}");
+    assert_ne!(d.verdict.as_deref(), Some("asymmetry"));
+}
+
+#[test]
+fn the_advice_for_offset_against_asymmetry_is_an_experiment_at_rest() {
+    let cfg = IdentifyConfig::default();
+    let d = diagnose(&signals("one-way-street", 3), &[], cfg.folds).expect("diagnoses");
+    let amb = d.ambiguity.expect("ambiguity reported");
+    assert!(amb.contains("same force") && amb.contains("at rest") && amb.contains("steps"), "{amb}");
+}
