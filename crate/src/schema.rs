@@ -179,6 +179,18 @@ pub fn effect_schema(name: &str) -> Result<Vec<ParamSpec>> {
             ("alpha2_v_s_per_m", "α2", "V/(m/s)", 0.0, 1.0, false, "viscous friction"),
         ],
         "asymmetry" => &[("delta_v", "δ", "V", -0.1, 0.1, false, "half the +x/-x Coulomb difference")],
+        "viscous-asymmetry" => {
+            &[("delta_b_v_s_per_m", "δB", "V/(m/s)", -0.3, 0.3, false, "half the +x/-x viscous difference")]
+        }
+        "spring" => &[
+            ("stiffness_v_per_m", "k", "V/m", 0.0, 10.0, false, "stiffness of the pull"),
+            ("rest_m", "x rest", "m", -1.0, 1.0, false, "where the pull vanishes"),
+        ],
+        "position-friction" => &[
+            ("start_m", "x start", "m", -0.5, 0.5, false, "start of the stretch"),
+            ("end_m", "x end", "m", -0.5, 0.5, false, "end of the stretch"),
+            ("extra_v", "ΔFc", "V", -0.1, 0.3, false, "extra Coulomb level on the stretch"),
+        ],
         "cogging" => &[
             ("pitch_m", "pitch", "m", 0.005, 0.06, false, "magnet pitch"),
             ("harmonics.0.amplitude", "A1", "V", 0.0, 0.3, false, "first-harmonic amplitude"),

@@ -56,6 +56,7 @@ pub fn lower_bound(param: &str) -> Option<(f64, &'static str)> {
         "coulomb_v" => (0.0, "a Coulomb friction that pushes the carriage along"),
         "alpha1_v" => (0.0, "friction lower near zero speed than in sliding: the opposite of Stribeck"),
         "sigma1_v_s_per_m" => (0.0, "a bristle damping that feeds energy in"),
+        "stiffness_v_per_m" => (0.0, "a spring that pushes the carriage away from its rest position"),
         _ => return None,
     })
 }
@@ -101,6 +102,11 @@ pub fn check(params: &BTreeMap<String, f64>) -> Vec<Violation> {
                 "|delta_b| <= viscous",
                 "a viscous friction below zero in one direction",
             );
+        }
+    }
+    if let (Some(fc), Some(e)) = (get("coulomb_v"), get("extra_v")) {
+        if fc + e < 0.0 {
+            bad("extra_v", e, "extra_v >= -coulomb_v", "a Coulomb friction level below zero on the stretch");
         }
     }
     out

@@ -6,13 +6,17 @@ use serde::Serialize;
 
 use super::floor::{noise_floor, NoiseFloor};
 use super::locate::{locate, Region};
-use super::model::{fit, fit_with, FitReport, ModelEffect, CATALOGUE};
+use super::model::{fit, fit_with, parameter_count, FitReport, ModelEffect, CATALOGUE};
 use super::search::candidate_given;
 use super::signals::Signals;
 use crate::error::Result;
 
 /// Smallest share of the held-out residual power a candidate must remove to be named.
 pub const MIN_EXPLAINED: f64 = 0.10;
+
+/// A candidate with more parameters must remove at least this share of the residual
+/// power a simpler candidate leaves to be named before it.
+pub const OCCAM_MARGIN: f64 = 0.10;
 
 /// One candidate effect, fitted on top of the model.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -99,7 +103,9 @@ pub fn explanation(effect: &str) -> &'static str {
         "ripple" => "Force ripple: the motor's force per volt varies periodically with position, so the residual is periodic in position and grows with the input.",
         "payload" => "Payload change: the moving mass changed during the run, so after that time the inertial force no longer matches the model.",
         "offset" => "Constant offset force: gravity on an inclined axis or the pull of a cable carrier, the same in both directions.",
-        "asymmetry" => "Direction-dependent friction: the Coulomb level differs between +x and -x motion.",
+        "asymmetry" => "Direction-dependent friction: the Coulomb level and the viscous slope differ between +x and -x motion (Fc+, Fc-, B+, B-; a worn ball screw, a seal that drags one way). Its Coulomb part alone is the same force as an offset in sliding; its viscous part is not.",
+        "spring" => "Spring-like pull: a cable carrier, flexure or hanging cable pulls the carriage towards one position, a force smooth and nearly linear in x (stiffness and rest position).",
+        "position-friction" => "Friction raised on one stretch of the guide (wear, contamination, a damaged way): the Coulomb level is higher there than on the rest of the travel.",
         "delay" => "Input delay: the force lags the command (current-loop or communication delay), so the residual correlates with the rate of change of the input.",
         _ => "",
     }
@@ -113,6 +119,10 @@ fn distinguishing_experiment(a: &str, b: &str) -> Option<&'static str> {
         Some("Move slowly at constant velocity with two different loads or accelerations: cogging stays the same (it acts at zero current), ripple scales with the input.")
     } else if pair("offset", "asymmetry") {
         Some("In sliding an offset and a direction-dependent Coulomb level are the same force (each adds one constant to the force in both directions), so no motion record tells them apart, and moves in +x and -x do not either. They differ at rest: an offset acts on a carriage that stands still, friction does not. Run the presliding step test at rest (`--experiment steps`): with an offset the staircase's displacement is centred on u = -offset, and at zero input the carriage drifts when the offset beats stiction; with asymmetric friction it is centred on u = 0. Only a viscous asymmetry (a slope that differs with direction) shows in motion: constant-speed moves at several speeds in each direction tell it from an offset.")
+    } else if pair("spring", "cogging") || pair("spring", "offset") {
+        Some("Hold the carriage at several positions along the travel in closed loop and record the input needed to hold it: a spring's holding force changes linearly with position (its slope is the stiffness), cogging's repeats with the magnet pitch, an offset's is the same everywhere.")
+    } else if pair("position-friction", "cogging") || pair("position-friction", "spring") {
+        Some("Move slowly at constant speed in both directions over the suspected stretch: friction raised there opposes the motion (the force flips sign with direction), a position force (cogging, spring) keeps its sign.")
     } else if pair("payload", "delay") {
         Some("Repeat the same move before and after the suspected time: a payload changes the force from then on, a delay acts the same throughout.")
     } else {
@@ -153,6 +163,19 @@ fn regions(s: &Signals, r: &[f64], diag: &[Candidate]) -> Vec<String> {
                 }
             }
             "offset" => words.push("a constant bias, the same in both directions".into()),
+            "spring" => {
+                if let (Some(k), Some(x0)) = (c.params.get("stiffness_v_per_m"), c.params.get("rest_m")) {
+                    words.push(format!(
+                        "grows along the travel: a pull of {k:.3} V/m towards x = {:.1} mm",
+                        x0 * 1e3
+                    ));
+                }
+            }
+            "position-friction" => {
+                if let (Some(a), Some(b)) = (c.params.get("start_m"), c.params.get("end_m")) {
+                    words.push(format!("friction raised on x from {:.1} to {:.1} mm", a * 1e3, b * 1e3));
+                }
+            }
             "asymmetry" => words.push("depends on the direction of motion".into()),
             "delay" => words.push("follows changes of the input with a lag".into()),
             _ => {}
@@ -289,13 +312,23 @@ pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diag
         });
     }
     cands.sort_by(|a, b| a.residual_rms_after.total_cmp(&b.residual_rms_after));
-    // Occam: where two candidates leave the same residual (within 1 %), name the one
-    // with fewer assumptions first (the catalogue lists them in that order for the
-    // pairs that coincide in motion, offset before asymmetry).
-    if cands.len() >= 2 && cands[1].residual_rms_after <= 1.01 * cands[0].residual_rms_after {
+    // Occam: a candidate with fewer parameters is named before the best one when the
+    // best does not remove at least MIN_EXPLAINED of what the simpler one leaves (an
+    // offset before a spring or an asymmetry, which hold a constant too and so always
+    // fit at least as well); among equals, the one the catalogue lists first.
+    if let Some(best) = cands.iter().position(|c| c.physical) {
         let rank = |e: &str| CATALOGUE.iter().position(|c| *c == e).unwrap_or(usize::MAX);
-        if rank(&cands[1].effect) < rank(&cands[0].effect) {
-            cands.swap(0, 1);
+        let rb = cands[best].residual_rms_after;
+        let simpler = cands
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| c.physical && c.residual_rms_after > 0.0)
+            .filter(|(_, c)| 1.0 - (rb / c.residual_rms_after).powi(2) < OCCAM_MARGIN)
+            .min_by_key(|(_, c)| (parameter_count(&c.effect), rank(&c.effect)))
+            .map(|(i, _)| i);
+        if let Some(i) = simpler {
+            let c = cands.remove(i);
+            cands.insert(0, c);
         }
     }
     let folds_n = base.heldout_block_ms.len();

@@ -14,8 +14,18 @@ use crate::math::exp_neg;
 use crate::plant::StribeckForm;
 
 /// The effects the identification knows, in the order they are reported.
-pub const CATALOGUE: &[&str] =
-    &["stribeck", "presliding", "cogging", "ripple", "payload", "offset", "asymmetry", "delay"];
+pub const CATALOGUE: &[&str] = &[
+    "stribeck",
+    "presliding",
+    "cogging",
+    "ripple",
+    "payload",
+    "offset",
+    "asymmetry",
+    "spring",
+    "position-friction",
+    "delay",
+];
 
 /// Smoothing velocity of the sign function used in identification [m/s].
 pub const SIGN_EPS_MPS: f64 = 1e-4;
@@ -236,8 +246,28 @@ pub fn effect_columns_raw(
             false
         }
         "asymmetry" => {
+            // Coulomb and viscous parts: f = delta |Sf(v)| + delta_b |v|.
             names.push("delta_v".into());
             cols.push(sf.iter().map(|v| v.abs()).collect());
+            names.push("delta_b_v_s_per_m".into());
+            cols.push(s.v_mps.iter().map(|v| v.abs()).collect());
+            true
+        }
+        "spring" => {
+            // u = ... + k x + c with c = -k x_rest; linear in the (filtered) position,
+            // so its column needs no further filtering.
+            names.push("stiffness_v_per_m".into());
+            cols.push(s.x_m.clone());
+            names.push("spring_constant_v".into());
+            cols.push(vec![1.0; s.len()]);
+            false
+        }
+        "position-friction" => {
+            let (a, b) = (e.get("start_m")?, e.get("end_m")?);
+            names.push("extra_v".into());
+            cols.push(
+                s.x_m.iter().zip(sf).map(|(x, g)| if (a..=b).contains(x) { *g } else { 0.0 }).collect(),
+            );
             true
         }
         "stribeck" => {
@@ -281,9 +311,19 @@ pub fn effect_columns_raw(
 /// How many columns `effect` adds to the base model ([`effect_columns`]).
 pub fn added_columns(effect: &str) -> usize {
     match effect {
-        "cogging" | "ripple" => 2,
+        "cogging" | "ripple" | "asymmetry" | "spring" => 2,
         "presliding" | "delay" => 0,
         _ => 1,
+    }
+}
+
+/// How many parameters `effect` fits (linear and nonlinear): the measure of its
+/// assumptions when two candidates explain the same residual.
+pub fn parameter_count(effect: &str) -> usize {
+    match effect {
+        "offset" | "delay" => 1,
+        "cogging" | "ripple" | "position-friction" => 3,
+        _ => 2,
     }
 }
 
@@ -451,6 +491,20 @@ fn derived_params(p: &mut BTreeMap<String, f64>, effects: &[ModelEffect]) {
             "presliding" => {
                 let k = e.nonlinear.get("k_per_m").copied().unwrap_or(f64::NAN);
                 p.insert("sigma0_v_per_m".into(), k * fc);
+            }
+            "asymmetry" => {
+                let b = p.get("viscous_v_s_per_m").copied().unwrap_or(f64::NAN);
+                let d = p.get("delta_v").copied().unwrap_or(f64::NAN);
+                let db = p.get("delta_b_v_s_per_m").copied().unwrap_or(f64::NAN);
+                p.insert("coulomb_plus_v".into(), fc + d);
+                p.insert("coulomb_minus_v".into(), fc - d);
+                p.insert("viscous_plus_v_s_per_m".into(), b + db);
+                p.insert("viscous_minus_v_s_per_m".into(), b - db);
+            }
+            "spring" => {
+                let k = p.get("stiffness_v_per_m").copied().unwrap_or(f64::NAN);
+                let c = p.get("spring_constant_v").copied().unwrap_or(f64::NAN);
+                p.insert("rest_m".into(), if k != 0.0 { -c / k } else { f64::NAN });
             }
             _ => {}
         }

@@ -287,7 +287,18 @@ pub(crate) fn candidate_given(
     base_residual: Option<&[f64]>,
 ) -> Result<Option<ModelEffect>> {
     Ok(match effect {
-        "offset" | "asymmetry" => Some(ModelEffect::new(effect, "", 0.0)),
+        "offset" | "asymmetry" | "spring" => Some(ModelEffect::new(effect, "", 0.0)),
+        "position-friction" => {
+            let fitted;
+            let residual = match base_residual {
+                Some(r) if r.len() == s.len() => r,
+                _ => {
+                    fitted = super::model::fit(s, base, 2)?;
+                    fitted.residual.as_slice()
+                }
+            };
+            stretch(s, base, residual)
+        }
         "stribeck" => one(s, base, effect, "vs_mps", true, &log_grid(2e-4, 5e-2, 14)),
         "presliding" => one(s, base, effect, "k_per_m", true, &log_grid(1e2, 3e6, 16)),
         "delay" => {
@@ -335,6 +346,70 @@ pub(crate) fn candidate_given(
         }
         _ => None,
     })
+}
+
+/// A position-friction effect on the stretch `[a, b]`.
+pub fn stretch_effect(start_m: f64, end_m: f64) -> ModelEffect {
+    let mut e = ModelEffect::new("position-friction", "start_m", start_m);
+    e.nonlinear.insert("end_m".to_string(), end_m);
+    e
+}
+
+/// Bins of the friction profile along the travel.
+const STRETCH_BINS: usize = 50;
+
+/// The stretch of travel where friction differs: the residual's Coulomb-like part per
+/// position bin (`sum r Sf / sum Sf^2`, over the moving samples) about its median,
+/// the strongest bin grown over its neighbours of the same sign above half of it;
+/// then each edge by golden section on the least-squares residual, twice in turn.
+/// `None` when the stretch would cover most of the travel (that is the Coulomb level
+/// itself) or the travel is too short.
+fn stretch(s: &Signals, base: &[ModelEffect], r: &[f64]) -> Option<ModelEffect> {
+    let idx: Vec<usize> = (0..s.len()).filter(|&k| s.moving[k]).collect();
+    let (x0, x1) = idx.iter().fold((f64::MAX, f64::MIN), |(a, b), &k| (a.min(s.x_m[k]), b.max(s.x_m[k])));
+    if x1 <= x0 || !x1.is_finite() || !x0.is_finite() {
+        return None;
+    }
+    let w = (x1 - x0) / STRETCH_BINS as f64;
+    let (mut num, mut den) = (vec![0.0; STRETCH_BINS], vec![0.0; STRETCH_BINS]);
+    for &k in &idx {
+        let b = (((s.x_m[k] - x0) / w) as usize).min(STRETCH_BINS - 1);
+        num[b] += r[k] * s.sign[k];
+        den[b] += s.sign[k] * s.sign[k];
+    }
+    let prof: Vec<Option<f64>> = num.iter().zip(&den).map(|(n, d)| (*d > 0.0).then(|| n / d)).collect();
+    let mut vals: Vec<f64> = prof.iter().flatten().copied().collect();
+    if vals.len() < 5 {
+        return None;
+    }
+    vals.sort_by(f64::total_cmp);
+    let med = vals[vals.len() / 2];
+    let dev = |b: usize| prof[b].map_or(0.0, |p| p - med);
+    let peak = (0..STRETCH_BINS).max_by(|a, b| dev(*a).abs().total_cmp(&dev(*b).abs()))?;
+    let top = dev(peak);
+    let (mut a, mut b) = (peak, peak);
+    while a > 0 && dev(a - 1) * top.signum() >= 0.5 * top.abs() {
+        a -= 1;
+    }
+    while b + 1 < STRETCH_BINS && dev(b + 1) * top.signum() >= 0.5 * top.abs() {
+        b += 1;
+    }
+    if (b - a + 1) * 10 > STRETCH_BINS * 7 {
+        return None;
+    }
+    let obj = Objective::new(s, base, "position-friction");
+    let (mut lo, mut hi) = (x0 + a as f64 * w, x0 + (b + 1) as f64 * w);
+    for _ in 0..2 {
+        let (l, _) = golden(lo - 1.5 * w, (lo + 1.5 * w).min(hi - 0.5 * w), 14, &mut |g| {
+            obj.eval_many(&[stretch_effect(g, hi)]).first().copied().unwrap_or(f64::INFINITY)
+        });
+        lo = l;
+        let (h, _) = golden((hi - 1.5 * w).max(lo + 0.5 * w), hi + 1.5 * w, 14, &mut |g| {
+            obj.eval_many(&[stretch_effect(lo, g)]).first().copied().unwrap_or(f64::INFINITY)
+        });
+        hi = h;
+    }
+    Some(stretch_effect(lo, hi))
 }
 
 #[cfg(test)]

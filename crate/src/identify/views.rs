@@ -87,8 +87,14 @@ pub struct ForceModel {
     pub presliding_k_per_m: Option<f64>,
     /// Constant offset \[V\].
     pub offset_v: f64,
-    /// Direction-dependent friction `delta |Sf(v)|` \[V\].
+    /// Direction-dependent friction `delta |Sf(v)| + delta_b |v|`: \[V\] and [V s/m].
     pub delta_v: f64,
+    /// The viscous part of the direction-dependent friction [V s/m].
+    pub delta_b_v_s_per_m: f64,
+    /// Spring: stiffness [V/m] and constant \[V\] (`k x + c`).
+    pub spring: Option<(f64, f64)>,
+    /// Friction raised on a stretch: start \[m\], end \[m\], extra Coulomb level \[V\].
+    pub stretch: Option<(f64, f64, f64)>,
     /// Stribeck excess \[V\] and its velocity [m/s].
     pub stribeck: Option<(f64, f64)>,
     /// Cogging: pitch \[m\], sine and cosine amplitudes \[V\].
@@ -127,6 +133,9 @@ impl ForceModel {
             presliding_k_per_m: None,
             offset_v: 0.0,
             delta_v: 0.0,
+            delta_b_v_s_per_m: 0.0,
+            spring: None,
+            stretch: None,
             stribeck: None,
             cogging: None,
             ripple: None,
@@ -136,7 +145,14 @@ impl ForceModel {
             match e.effect.as_str() {
                 "presliding" => f.presliding_k_per_m = Some(nl(e, "k_per_m")?),
                 "offset" => f.offset_v = get("offset_v")?,
-                "asymmetry" => f.delta_v = get("delta_v")?,
+                "asymmetry" => {
+                    f.delta_v = get("delta_v")?;
+                    f.delta_b_v_s_per_m = get("delta_b_v_s_per_m")?;
+                }
+                "spring" => f.spring = Some((get("stiffness_v_per_m")?, get("spring_constant_v")?)),
+                "position-friction" => {
+                    f.stretch = Some((nl(e, "start_m")?, nl(e, "end_m")?, get("extra_v")?))
+                }
                 "stribeck" => f.stribeck = Some((get("alpha1_v")?, nl(e, "vs_mps")?)),
                 "cogging" => {
                     f.cogging = Some((nl(e, "pitch_m")?, get("cogging_sin_v")?, get("cogging_cos_v")?));
@@ -174,7 +190,18 @@ impl ForceModel {
     /// deflection `zeta` (used with presliding) and undelayed input `u_v` (ripple).
     pub fn force_v(&self, x_m: f64, v_mps: f64, zeta: f64, u_v: f64) -> f64 {
         let sf = tanh(v_mps / SIGN_EPS_MPS);
-        let mut f = self.viscous_v_s_per_m * v_mps + self.offset_v + self.delta_v * sf.abs();
+        let mut f = self.viscous_v_s_per_m * v_mps
+            + self.offset_v
+            + self.delta_v * sf.abs()
+            + self.delta_b_v_s_per_m * v_mps.abs();
+        if let Some((k, c)) = self.spring {
+            f += k * x_m + c;
+        }
+        if let Some((a, b, extra)) = self.stretch {
+            if (a..=b).contains(&x_m) {
+                f += extra * sf;
+            }
+        }
         f += self.coulomb_v * if self.presliding_k_per_m.is_some() { zeta } else { sf };
         if let Some((a1, vs)) = self.stribeck {
             f += a1 * StribeckForm::Exponential.decay(v_mps, vs) * sf;
@@ -194,8 +221,10 @@ impl ForceModel {
     /// against the stiffest term (the smoothed Coulomb slope, the bristles).
     fn substeps(&self, dt_s: f64) -> usize {
         let m = self.mass_v_s2_per_m.min(self.mass_v_s2_per_m + self.payload_mass_v_s2_per_m);
+        let extra = self.stretch.map_or(0.0, |(_, _, e)| e.abs());
         let mut slope = self.viscous_v_s_per_m.abs()
-            + (self.coulomb_v.abs() + self.delta_v.abs()) / SIGN_EPS_MPS
+            + self.delta_b_v_s_per_m.abs()
+            + (self.coulomb_v.abs() + self.delta_v.abs() + extra) / SIGN_EPS_MPS
             + self.stribeck.map_or(0.0, |(a, _)| a.abs() / SIGN_EPS_MPS);
         if self.presliding_k_per_m.is_some() {
             slope -= self.coulomb_v.abs() / SIGN_EPS_MPS;

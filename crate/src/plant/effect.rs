@@ -60,6 +60,34 @@ pub enum Effect {
         /// Smooth approximation of sign(v).
         shape: SignShape,
     },
+    /// Direction-dependent viscous friction: `f = delta_b |v|`, so the viscous slope is
+    /// `B + delta_b` moving in +x and `B - delta_b` in -x (a worn ball screw, a seal
+    /// that drags one way). With [`Effect::Asymmetry`] it gives the four levels
+    /// `Fc+, Fc-, B+, B-`.
+    ViscousAsymmetry {
+        /// Half the difference of the two directions' viscous slopes [V/(m/s)].
+        delta_b_v_s_per_m: f64,
+    },
+    /// A spring-like pull along the travel: a cable carrier, a flexure, a hanging
+    /// cable. `F = -k (x - x_rest)`, smooth in x.
+    Spring {
+        /// Stiffness `k` [V/m].
+        stiffness_v_per_m: f64,
+        /// Position where the pull vanishes \[m\] (it may lie outside the travel).
+        rest_m: f64,
+    },
+    /// Friction raised on one stretch of the guide (wear, contamination): an extra
+    /// Coulomb level `f = extra Sf(v)` while `start_m <= x <= end_m`.
+    PositionFriction {
+        /// Start of the stretch \[m\].
+        start_m: f64,
+        /// End of the stretch \[m\].
+        end_m: f64,
+        /// Extra Coulomb level on the stretch \[V\].
+        extra_v: f64,
+        /// Smooth approximation of sign(v).
+        shape: SignShape,
+    },
     /// Cogging: magnetic attraction of the iron core to the magnets, periodic in position
     /// and independent of the input: `F = sum_k A_k sin(2 pi k x / pitch + phi_k)` \[V\].
     Cogging {
@@ -112,6 +140,9 @@ pub const EFFECT_NAMES: &[&str] = &[
     "stribeck",
     "lugre",
     "asymmetry",
+    "viscous-asymmetry",
+    "spring",
+    "position-friction",
     "cogging",
     "ripple",
     "offset",
@@ -165,6 +196,9 @@ impl Effect {
             Effect::Stribeck { .. } => "stribeck",
             Effect::Lugre(_) => "lugre",
             Effect::Asymmetry { .. } => "asymmetry",
+            Effect::ViscousAsymmetry { .. } => "viscous-asymmetry",
+            Effect::Spring { .. } => "spring",
+            Effect::PositionFriction { .. } => "position-friction",
             Effect::Cogging { .. } => "cogging",
             Effect::Ripple { .. } => "ripple",
             Effect::Offset { .. } => "offset",
@@ -186,6 +220,11 @@ impl Effect {
             "stribeck" => Effect::Stribeck { alpha1_v: 0.0861, vs_mps: 0.0022, shape },
             "lugre" => Effect::Lugre(LuGre::paper()),
             "asymmetry" => Effect::Asymmetry { delta_v: 0.02, shape },
+            "viscous-asymmetry" => Effect::ViscousAsymmetry { delta_b_v_s_per_m: 0.04 },
+            "spring" => Effect::Spring { stiffness_v_per_m: 1.0, rest_m: -0.2 },
+            "position-friction" => {
+                Effect::PositionFriction { start_m: 0.0, end_m: 0.04, extra_v: 0.05, shape }
+            }
             "cogging" => Effect::Cogging {
                 pitch_m: 0.024,
                 harmonics: vec![Harmonic { amplitude: 0.08, phase_rad: 0.0 }],
@@ -211,6 +250,8 @@ impl Effect {
                 | Effect::Stribeck { .. }
                 | Effect::Lugre(_)
                 | Effect::Asymmetry { .. }
+                | Effect::ViscousAsymmetry { .. }
+                | Effect::PositionFriction { .. }
         )
     }
 
@@ -222,6 +263,9 @@ impl Effect {
             Effect::Stribeck { .. } => "Stribeck effect: friction is higher near zero velocity (stiction) and falls to the Coulomb level within a few mm/s.",
             Effect::Lugre(_) => "LuGre dynamic friction: the contact behaves like elastic bristles, so before sliding the stage moves a few micrometres like a spring (presliding), and friction lags velocity changes. It holds Coulomb, Stribeck and viscous friction in one model.",
             Effect::Asymmetry { .. } => "Direction-dependent friction: the Coulomb level differs between +x and -x motion (preload, cable carrier, seal orientation).",
+            Effect::ViscousAsymmetry { .. } => "Direction-dependent viscous friction: the viscous slope differs between +x and -x motion (a worn ball screw, a seal that drags one way).",
+            Effect::Spring { .. } => "Spring-like pull: a cable carrier, flexure or hanging cable pulls the carriage towards one position, a force smooth and nearly linear in x.",
+            Effect::PositionFriction { .. } => "Friction raised on one stretch of the guide (wear, contamination): the Coulomb level is higher there than elsewhere.",
             Effect::Cogging { .. } => "Cogging: the iron core is attracted to the permanent magnets, a force periodic in position with the magnet pitch, present even with zero current.",
             Effect::Ripple { .. } => "Force ripple: the motor's force per volt varies periodically with position, so the error is proportional to the input and periodic in position.",
             Effect::Offset { .. } => "Constant offset force: gravity on an inclined axis or the pull of a cable carrier.",
@@ -254,6 +298,25 @@ impl Effect {
             Effect::Lugre(l) => l.validate(field)?,
             Effect::Asymmetry { delta_v, shape } => {
                 check_finite(&f("delta_v"), *delta_v)?;
+                shape.validate(&f("shape"))?;
+            }
+            Effect::ViscousAsymmetry { delta_b_v_s_per_m } => {
+                check_finite(&f("delta_b_v_s_per_m"), *delta_b_v_s_per_m)?;
+            }
+            Effect::Spring { stiffness_v_per_m, rest_m } => {
+                check_finite(&f("stiffness_v_per_m"), *stiffness_v_per_m)?;
+                check_finite(&f("rest_m"), *rest_m)?;
+            }
+            Effect::PositionFriction { start_m, end_m, extra_v, shape } => {
+                check_finite(&f("start_m"), *start_m)?;
+                check_finite(&f("end_m"), *end_m)?;
+                if end_m <= start_m {
+                    return Err(Error::invalid(
+                        f("end_m"),
+                        format!("must be above start_m ({start_m} m), got {end_m} m"),
+                    ));
+                }
+                check_finite(&f("extra_v"), *extra_v)?;
                 shape.validate(&f("shape"))?;
             }
             Effect::Cogging { pitch_m, harmonics } | Effect::Ripple { pitch_m, harmonics } => {
@@ -317,6 +380,15 @@ impl Effect {
                 -f
             }
             Effect::Asymmetry { delta_v, shape } => -delta_v * shape.eval(v).abs(),
+            Effect::ViscousAsymmetry { delta_b_v_s_per_m } => -delta_b_v_s_per_m * v.abs(),
+            Effect::Spring { stiffness_v_per_m, rest_m } => -stiffness_v_per_m * (inp.x_m - rest_m),
+            Effect::PositionFriction { start_m, end_m, extra_v, shape } => {
+                if (*start_m..=*end_m).contains(&inp.x_m) {
+                    -extra_v * shape.eval(v)
+                } else {
+                    0.0
+                }
+            }
             Effect::Cogging { pitch_m, harmonics } => periodic(harmonics, *pitch_m, inp.x_m),
             Effect::Ripple { pitch_m, harmonics } => inp.u_v * periodic(harmonics, *pitch_m, inp.x_m),
             Effect::Offset { offset_v } => *offset_v,

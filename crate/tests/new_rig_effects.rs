@@ -1,0 +1,105 @@
+//! The effects real stages have, each hidden in a rig whose visible part is not the
+//! paper's (m = 0.2, B = 0.25, Af = 0.1), at three seeds and two amplitudes: the
+//! diagnosis names it, fits its parameters within the stated tolerance, and once it is
+//! in the model the next verdict is none. A viscous asymmetry is named asymmetry, not
+//! offset; a cable spring is named spring, not cogging; raised friction on a 40 mm
+//! stretch is located to within 5 mm.
+
+use arclab::identify::mystery::{experiment, measure};
+use arclab::identify::{diagnose, fit_effects, prepare_measurement, IdentifyConfig, Signals};
+use arclab::math::SignShape;
+use arclab::plant::Effect;
+use std::collections::BTreeMap;
+
+const SEEDS: [u64; 3] = [31, 47, 58];
+
+fn signals(hidden: &[Effect], viscous: Option<f64>, seed: u64) -> Signals {
+    let mut cfg = experiment(hidden, seed);
+    if let Some(b) = viscous {
+        for e in &mut cfg.rig.effects {
+            if let Effect::Viscous { b_v_s_per_m } = e {
+                *b_v_s_per_m = b;
+            }
+        }
+    }
+    let data = measure(cfg).expect("experiment runs");
+    prepare_measurement(&data, &IdentifyConfig::default()).expect("prepares")
+}
+
+/// Diagnoses, checks the first verdict is `effect`, adds it, checks the next verdict is
+/// none; returns the fitted parameters of the model with it.
+fn named_then_none(s: &Signals, effect: &str, what: &str) -> BTreeMap<String, f64> {
+    let cfg = IdentifyConfig::default();
+    let d = diagnose(s, &[], cfg.folds).expect("diagnoses");
+    let top: Vec<(String, f64)> =
+        d.candidates.iter().map(|c| (c.effect.clone(), c.explained_fraction)).collect();
+    assert_eq!(d.verdict.as_deref(), Some(effect), "{what}: {top:?}");
+    let (model, f) = fit_effects(s, &[effect], &cfg).expect("fits");
+    let next = diagnose(s, &model, cfg.folds).expect("diagnoses");
+    let top: Vec<(String, f64)> =
+        next.candidates.iter().map(|c| (c.effect.clone(), c.explained_fraction)).collect();
+    println!("{what}: {:?} -> floor ratio {:.2}", f.params, next.floor.ratio);
+    assert_eq!(next.verdict, None, "{what}, with {effect}: {top:?}");
+    f.params
+}
+
+fn within(what: &str, got: f64, truth: f64, tol: f64) {
+    assert!((got - truth).abs() <= tol, "{what}: fitted {got}, truth {truth} (tolerance {tol})");
+}
+
+#[test]
+fn a_viscous_asymmetry_is_named_asymmetry_with_its_four_levels() {
+    let shape = SignShape::Tanh { eps_mps: 1e-4 };
+    // B+ = r_plus B, B- = r_minus B with B = 0.25; a small Coulomb asymmetry besides.
+    for (r_plus, r_minus, delta_v) in [(1.25, 0.8, 0.0), (1.15, 0.9, 0.01)] {
+        let b = 0.25;
+        let (bp, bm) = (r_plus * b, r_minus * b);
+        let hidden = [
+            Effect::ViscousAsymmetry { delta_b_v_s_per_m: 0.5 * (bp - bm) },
+            Effect::Asymmetry { delta_v, shape },
+        ];
+        for seed in SEEDS {
+            let what = format!("B+ {bp} B- {bm} delta {delta_v} seed {seed}");
+            let s = signals(&hidden, Some(0.5 * (bp + bm)), seed);
+            let p = named_then_none(&s, "asymmetry", &what);
+            within(&format!("{what} B+"), p["viscous_plus_v_s_per_m"], bp, 0.03 * bp);
+            within(&format!("{what} B-"), p["viscous_minus_v_s_per_m"], bm, 0.03 * bm);
+            // In sliding the Coulomb part and an offset are one force: their sum is
+            // what the data fix.
+            within(&format!("{what} Fc+"), p["coulomb_plus_v"], 0.1 + delta_v, 0.005);
+            within(&format!("{what} Fc-"), p["coulomb_minus_v"], 0.1 - delta_v, 0.005);
+        }
+    }
+}
+
+#[test]
+fn a_cable_spring_is_named_spring_with_its_stiffness_and_rest_position() {
+    for (k, rest) in [(0.4, 0.1), (1.2, -0.25)] {
+        let hidden = [Effect::Spring { stiffness_v_per_m: k, rest_m: rest }];
+        for seed in SEEDS {
+            let what = format!("k {k} rest {rest} seed {seed}");
+            let s = signals(&hidden, None, seed);
+            let p = named_then_none(&s, "spring", &what);
+            within(&format!("{what} k"), p["stiffness_v_per_m"], k, 0.05 * k);
+            within(&format!("{what} rest"), p["rest_m"], rest, 0.01);
+        }
+    }
+}
+
+#[test]
+fn friction_raised_on_a_40_mm_stretch_is_located_to_5_mm() {
+    let shape = SignShape::Tanh { eps_mps: 1e-4 };
+    // The sweep travels from -50 to +50 mm; both stretches lie inside it.
+    for (start, extra) in [(-0.03, 0.03), (0.005, 0.06)] {
+        let end = start + 0.04;
+        let hidden = [Effect::PositionFriction { start_m: start, end_m: end, extra_v: extra, shape }];
+        for seed in SEEDS {
+            let what = format!("stretch {start}..{end} extra {extra} seed {seed}");
+            let s = signals(&hidden, None, seed);
+            let p = named_then_none(&s, "position-friction", &what);
+            within(&format!("{what} start"), p["start_m"], start, 0.005);
+            within(&format!("{what} end"), p["end_m"], end, 0.005);
+            within(&format!("{what} extra"), p["extra_v"], extra, 0.15 * extra);
+        }
+    }
+}
