@@ -69,6 +69,9 @@ fn ripple_is_found_with_its_pitch_and_fraction() {
 fn payload_is_found_with_its_time_and_mass_ratio() {
     let p = solve("heavy-lunch", "payload");
     assert!((p["time_s"] - 9.3).abs() <= 0.1, "time_s {}", p["time_s"]);
+    // The interval the data allow holds the truth and is short.
+    let (lo, hi) = (p["time_earliest_s"], p["time_latest_s"]);
+    assert!(lo <= 9.3 && 9.3 <= hi && hi - lo < 0.2, "payload between {lo} and {hi} s");
     within("mass_ratio", p["mass_ratio"], 1.6, 0.10);
 }
 

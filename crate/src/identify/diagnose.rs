@@ -158,8 +158,14 @@ fn regions(s: &Signals, r: &[f64], diag: &[Candidate]) -> Vec<String> {
                 }
             }
             "payload" => {
-                if let Some(t) = c.params.get("time_s") {
-                    words.push(format!("after t = {t:.2} s, proportional to acceleration"));
+                if let (Some(a), Some(b), Some(r)) = (
+                    c.params.get("time_earliest_s"),
+                    c.params.get("time_latest_s"),
+                    c.params.get("mass_ratio"),
+                ) {
+                    words.push(format!(
+                        "proportional to acceleration from a time between {a:.3} and {b:.3} s on (mass x {r:.2})"
+                    ));
                 }
             }
             "offset" => words.push("a constant bias, the same in both directions".into()),

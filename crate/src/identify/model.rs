@@ -445,6 +445,11 @@ pub(crate) fn fit_with(
         params.insert(d.names[i].clone(), *c);
     }
     derived_params(&mut params, effects);
+    if let Some(t0) = effects.iter().find(|e| e.effect == "payload").and_then(|e| e.nonlinear.get("time_s")) {
+        let (lo, hi) = payload_interval(s, *t0);
+        params.insert("time_earliest_s".into(), lo);
+        params.insert("time_latest_s".into(), hi);
+    }
     violations.extend(bounds::check(&params));
     Ok(FitReport {
         effects: effects.iter().map(|e| e.effect.clone()).collect(),
@@ -457,6 +462,22 @@ pub(crate) fn fit_with(
         violations,
         collinear,
     })
+}
+
+/// The times a payload change at `t0_s` may have happened at, as far as the data show:
+/// a mass shows only while the carriage accelerates, so the change lies between the
+/// last moving sample before `t0_s` and the first at or after it whose acceleration
+/// exceeds a tenth of the record's RMS acceleration, widened by the filter's time
+/// constant `1 / (2 pi fc)` (the filtered acceleration cannot place it closer).
+pub fn payload_interval(s: &Signals, t0_s: f64) -> (f64, f64) {
+    let tau = 1.0 / (std::f64::consts::TAU * s.cutoff_hz);
+    let n = s.len().max(1) as f64;
+    let a_rms = (s.a_mps2.iter().map(|a| a * a).sum::<f64>() / n).sqrt();
+    let strong = |k: &usize| s.moving[*k] && s.a_mps2[*k].abs() > 0.1 * a_rms;
+    let split = s.t_s.partition_point(|t| *t < t0_s);
+    let lo = (0..split).rev().find(strong).map_or(s.t_s[0], |k| s.t_s[k]);
+    let hi = (split..s.len()).find(strong).map_or(s.t_s[s.len() - 1], |k| s.t_s[k]);
+    (lo - tau, hi + tau)
 }
 
 /// Adds the physical parameters derived from the linear coefficients and nonlinear
