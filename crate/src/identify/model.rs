@@ -525,7 +525,10 @@ fn derived_params(p: &mut BTreeMap<String, f64>, effects: &[ModelEffect]) {
             "spring" => {
                 let k = p.get("stiffness_v_per_m").copied().unwrap_or(f64::NAN);
                 let c = p.get("spring_constant_v").copied().unwrap_or(f64::NAN);
-                p.insert("rest_m".into(), if k != 0.0 { -c / k } else { f64::NAN });
+                // (Held at zero stiffness the spring has no rest position.)
+                if k > 0.0 {
+                    p.insert("rest_m".into(), -c / k);
+                }
             }
             _ => {}
         }
