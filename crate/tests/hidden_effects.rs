@@ -36,7 +36,7 @@ fn solve(name: &str, effect: &str) -> std::collections::BTreeMap<String, f64> {
     let cfg = IdentifyConfig::default();
     let s = signals(&mystery(name), 11);
     let d = diagnose(&s, &[], cfg.folds).expect("diagnoses");
-    assert_eq!(d.verdict, effect, "{name}: candidates {:#?}", d.candidates);
+    assert_eq!(d.verdict.as_deref(), Some(effect), "{name}: candidates {:#?}", d.candidates);
     let (_, after) = fit_effects(&s, &[effect], &cfg).expect("fits");
     let before = d.fit.heldout_rms;
     let floor = noise_floor(11);
@@ -70,6 +70,9 @@ fn ripple_is_found_with_its_pitch_and_fraction() {
 fn payload_is_found_with_its_time_and_mass_ratio() {
     let p = solve("heavy-lunch", "payload");
     assert!((p["time_s"] - 9.3).abs() <= 0.1, "time_s {}", p["time_s"]);
+    // The interval the data allow holds the truth and is short.
+    let (lo, hi) = (p["time_earliest_s"], p["time_latest_s"]);
+    assert!(lo <= 9.3 && 9.3 <= hi && hi - lo < 0.2, "payload between {lo} and {hi} s");
     within("mass_ratio", p["mass_ratio"], 1.6, 0.10);
 }
 
@@ -105,7 +108,7 @@ fn an_honest_rig_gives_none() {
     let cfg = IdentifyConfig::default();
     for seed in [11, 12] {
         let d = diagnose(&signals(&mystery("honest-rig"), seed), &[], cfg.folds).expect("diagnoses");
-        assert_eq!(d.verdict, "none", "seed {seed}: {:#?}", d.candidates);
+        assert_eq!(d.verdict, None, "seed {seed}: {:#?}", d.candidates);
     }
 }
 

@@ -6,6 +6,7 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
+use super::bounds::{self, Violation};
 use super::lsq::{self, LinearFit};
 use super::signals::{phase_pair, Signals};
 use crate::error::{Error, Result};
@@ -13,8 +14,18 @@ use crate::math::exp_neg;
 use crate::plant::StribeckForm;
 
 /// The effects the identification knows, in the order they are reported.
-pub const CATALOGUE: &[&str] =
-    &["stribeck", "presliding", "cogging", "ripple", "payload", "offset", "asymmetry", "delay"];
+pub const CATALOGUE: &[&str] = &[
+    "stribeck",
+    "presliding",
+    "cogging",
+    "ripple",
+    "payload",
+    "offset",
+    "asymmetry",
+    "spring",
+    "position-friction",
+    "delay",
+];
 
 /// Smoothing velocity of the sign function used in identification [m/s].
 pub const SIGN_EPS_MPS: f64 = 1e-4;
@@ -70,6 +81,39 @@ pub struct FitReport {
     /// The residual, one value per sample \[V\].
     #[serde(skip)]
     pub residual: Vec<f64>,
+    /// Parameters whose unconstrained best fit lies outside their physical range
+    /// ([`bounds`]); sign-bounded ones are held at their bound in `params`.
+    pub violations: Vec<Violation>,
+    /// Parameters that are the same force on this data (their columns linearly
+    /// dependent): the one added last is held at zero.
+    pub collinear: Vec<Collinearity>,
+}
+
+/// Parameters the data cannot tell apart.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Collinearity {
+    /// The parameters whose columns are linearly dependent on this data.
+    pub params: Vec<String>,
+    /// The one left out of the fit (held at zero).
+    pub dropped: String,
+}
+
+impl std::fmt::Display for Collinearity {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{} are the same force on this data; {} is held at zero",
+            self.params.join(" and "),
+            self.dropped
+        )
+    }
+}
+
+impl FitReport {
+    /// True when every parameter's unconstrained best fit is physical.
+    pub fn physical(&self) -> bool {
+        self.violations.is_empty()
+    }
 }
 
 /// Normalised bristle deflection `zeta` in [-1, 1] along the path of `x`:
@@ -202,8 +246,28 @@ pub fn effect_columns_raw(
             false
         }
         "asymmetry" => {
+            // Coulomb and viscous parts: f = delta |Sf(v)| + delta_b |v|.
             names.push("delta_v".into());
             cols.push(sf.iter().map(|v| v.abs()).collect());
+            names.push("delta_b_v_s_per_m".into());
+            cols.push(s.v_mps.iter().map(|v| v.abs()).collect());
+            true
+        }
+        "spring" => {
+            // u = ... + k x + c with c = -k x_rest; linear in the (filtered) position,
+            // so its column needs no further filtering.
+            names.push("stiffness_v_per_m".into());
+            cols.push(s.x_m.clone());
+            names.push("spring_constant_v".into());
+            cols.push(vec![1.0; s.len()]);
+            false
+        }
+        "position-friction" => {
+            let (a, b) = (e.get("start_m")?, e.get("end_m")?);
+            names.push("extra_v".into());
+            cols.push(
+                s.x_m.iter().zip(sf).map(|(x, g)| if (a..=b).contains(x) { *g } else { 0.0 }).collect(),
+            );
             true
         }
         "stribeck" => {
@@ -247,9 +311,19 @@ pub fn effect_columns_raw(
 /// How many columns `effect` adds to the base model ([`effect_columns`]).
 pub fn added_columns(effect: &str) -> usize {
     match effect {
-        "cogging" | "ripple" => 2,
+        "cogging" | "ripple" | "asymmetry" | "spring" => 2,
         "presliding" | "delay" => 0,
         _ => 1,
+    }
+}
+
+/// How many parameters `effect` fits (linear and nonlinear): the measure of its
+/// assumptions when two candidates explain the same residual.
+pub fn parameter_count(effect: &str) -> usize {
+    match effect {
+        "offset" | "delay" => 1,
+        "cogging" | "ripple" | "position-friction" => 3,
+        _ => 2,
     }
 }
 
@@ -315,19 +389,68 @@ pub(crate) fn fit_with(
     residual: bool,
 ) -> Result<FitReport> {
     let d = design(s, effects)?;
-    let refs: Vec<&[f64]> = d.cols.iter().map(Vec::as_slice).collect();
     let keep = &s.moving;
-    let f: LinearFit = lsq::fit_masked(&refs, &d.y, Some(keep), folds)?;
+    // Projection onto the sign bounds (an active set): the most violated bounded
+    // coefficient is held at its bound (zero: its column leaves the fit) and the rest
+    // refitted, until every coefficient is admissible.
+    let mut active: Vec<usize> = (0..d.cols.len()).collect();
+    let mut violations = Vec::new();
+    let mut collinear = Vec::new();
+    let (f, refs): (LinearFit, Vec<&[f64]>) = loop {
+        let refs: Vec<&[f64]> = active.iter().map(|&i| d.cols[i].as_slice()).collect();
+        let f = lsq::fit_masked(&refs, &d.y, Some(keep), folds)?;
+        // Columns that are the same force on this data: the one added last leaves the
+        // fit (its effect adds nothing the others do not), and the pair is reported.
+        if let Some(group) = f.collinear.first().filter(|_| active.len() > 1) {
+            let Some(&last) = group.iter().max() else { break (f, refs) };
+            let mut params: Vec<String> = group.iter().map(|&j| d.names[active[j]].clone()).collect();
+            params.sort();
+            collinear.push(Collinearity { params, dropped: d.names[active[last]].clone() });
+            active.remove(last);
+            continue;
+        }
+        let worst = active
+            .iter()
+            .zip(&f.coef)
+            .enumerate()
+            .filter_map(|(slot, (&i, &c))| {
+                let (lo, meaning) = bounds::lower_bound(&d.names[i])?;
+                (c < lo).then(|| (slot, i, c, meaning, (c - lo) * lsq::column_rms(&d.cols[i], keep)))
+            })
+            .min_by(|a, b| a.4.total_cmp(&b.4));
+        match worst {
+            Some((slot, i, c, meaning, _)) if active.len() > 1 => {
+                violations.push(Violation {
+                    param: d.names[i].clone(),
+                    value: c,
+                    range: ">= 0",
+                    meaning,
+                    projected: true,
+                });
+                active.remove(slot);
+            }
+            _ => break (f, refs),
+        }
+    };
     let residual = if residual { lsq::residual(&refs, &f.coef, &d.y) } else { Vec::new() };
     let kept = || d.y.iter().zip(keep).filter(|(_, k)| **k).map(|(u, _)| *u);
     let count = kept().count().max(1) as f64;
     let mean = kept().sum::<f64>() / count;
     let spread = (kept().map(|u| (u - mean).powi(2)).sum::<f64>() / count).sqrt();
     let mut params = BTreeMap::new();
-    for (n, c) in d.names.iter().zip(&f.coef) {
-        params.insert(n.clone(), *c);
+    for n in &d.names {
+        params.insert(n.clone(), 0.0);
+    }
+    for (&i, c) in active.iter().zip(&f.coef) {
+        params.insert(d.names[i].clone(), *c);
     }
     derived_params(&mut params, effects);
+    if let Some(t0) = effects.iter().find(|e| e.effect == "payload").and_then(|e| e.nonlinear.get("time_s")) {
+        let (lo, hi) = payload_interval(s, *t0);
+        params.insert("time_earliest_s".into(), lo);
+        params.insert("time_latest_s".into(), hi);
+    }
+    violations.extend(bounds::check(&params));
     Ok(FitReport {
         effects: effects.iter().map(|e| e.effect.clone()).collect(),
         params,
@@ -336,7 +459,25 @@ pub(crate) fn fit_with(
         heldout_block_ms: f.heldout_block_ms,
         fit_percent: if spread > 0.0 { 100.0 * (1.0 - f.rms / spread) } else { 0.0 },
         residual,
+        violations,
+        collinear,
     })
+}
+
+/// The times a payload change at `t0_s` may have happened at, as far as the data show:
+/// a mass shows only while the carriage accelerates, so the change lies between the
+/// last moving sample before `t0_s` and the first at or after it whose acceleration
+/// exceeds a tenth of the record's RMS acceleration, widened by the filter's time
+/// constant `1 / (2 pi fc)` (the filtered acceleration cannot place it closer).
+pub fn payload_interval(s: &Signals, t0_s: f64) -> (f64, f64) {
+    let tau = 1.0 / (std::f64::consts::TAU * s.cutoff_hz);
+    let n = s.len().max(1) as f64;
+    let a_rms = (s.a_mps2.iter().map(|a| a * a).sum::<f64>() / n).sqrt();
+    let strong = |k: &usize| s.moving[*k] && s.a_mps2[*k].abs() > 0.1 * a_rms;
+    let split = s.t_s.partition_point(|t| *t < t0_s);
+    let lo = (0..split).rev().find(strong).map_or(s.t_s[0], |k| s.t_s[k]);
+    let hi = (split..s.len()).find(strong).map_or(s.t_s[s.len() - 1], |k| s.t_s[k]);
+    (lo - tau, hi + tau)
 }
 
 /// Adds the physical parameters derived from the linear coefficients and nonlinear
@@ -371,6 +512,23 @@ fn derived_params(p: &mut BTreeMap<String, f64>, effects: &[ModelEffect]) {
             "presliding" => {
                 let k = e.nonlinear.get("k_per_m").copied().unwrap_or(f64::NAN);
                 p.insert("sigma0_v_per_m".into(), k * fc);
+            }
+            "asymmetry" => {
+                let b = p.get("viscous_v_s_per_m").copied().unwrap_or(f64::NAN);
+                let d = p.get("delta_v").copied().unwrap_or(f64::NAN);
+                let db = p.get("delta_b_v_s_per_m").copied().unwrap_or(f64::NAN);
+                p.insert("coulomb_plus_v".into(), fc + d);
+                p.insert("coulomb_minus_v".into(), fc - d);
+                p.insert("viscous_plus_v_s_per_m".into(), b + db);
+                p.insert("viscous_minus_v_s_per_m".into(), b - db);
+            }
+            "spring" => {
+                let k = p.get("stiffness_v_per_m").copied().unwrap_or(f64::NAN);
+                let c = p.get("spring_constant_v").copied().unwrap_or(f64::NAN);
+                // (Held at zero stiffness the spring has no rest position.)
+                if k > 0.0 {
+                    p.insert("rest_m".into(), -c / k);
+                }
             }
             _ => {}
         }
