@@ -1,6 +1,7 @@
 //! Effects that are the same force on the data are reported as such (rank-revealing
 //! solve), not fitted as huge opposite values; the advice names an experiment that
 //! really separates an offset from a Coulomb asymmetry (one at rest).
+#![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use arclab::identify::mystery::{experiment, measure, mysteries};
 use arclab::identify::{diagnose, fit_effects, prepare_measurement, IdentifyConfig, Signals};

@@ -4,6 +4,7 @@
 //! in the model the next verdict is none. A viscous asymmetry is named asymmetry, not
 //! offset; a cable spring is named spring, not cogging; raised friction on a 40 mm
 //! stretch is located to within 5 mm.
+#![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use arclab::identify::mystery::{experiment, measure};
 use arclab::identify::{diagnose, fit_effects, prepare_measurement, IdentifyConfig, Signals};

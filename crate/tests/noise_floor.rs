@@ -1,6 +1,7 @@
 //! The noise floor is measured from the data, and "explained down to the noise floor"
 //! is said only when the held-out residual is within it; a force outside the catalogue
 //! is reported as left, not explained. Seeds here were not used to build the estimate.
+#![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use arclab::identify::diagnose::Status;
 use arclab::identify::mystery::{experiment, measure, mysteries};
