@@ -80,7 +80,7 @@
 //! assert!((mass - 0.12).abs() < 0.006, "mass {mass}");
 //!
 //! let diagnosis = diagnose(&signals, &model, id.folds)?;
-//! assert_eq!(diagnosis.verdict, "cogging");
+//! assert_eq!(diagnosis.verdict.as_deref(), Some("cogging"));
 //! let cogging = &diagnosis.candidates[0];
 //! assert!(cogging.explained_fraction > 0.9); // of the held-out residual power
 //! assert!((cogging.params["pitch_m"] - 0.03).abs() < 0.5e-3);

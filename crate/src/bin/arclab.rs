@@ -431,7 +431,7 @@ fn diagnose_cmd(rest: &[String]) -> Result<(), Error> {
                 println!("  {}", c.explanation);
             }
         }
-        None => println!("\nverdict: none ({})", d.status.describe()),
+        None => println!("\nverdict: {}", d.status.describe()),
     }
     for r in &d.unexplained {
         println!("  left: {}", r.describe());
