@@ -83,7 +83,9 @@ test("every effect of the rig runs, and so do the sine and a low-speed paper run
   const effects = await page.$$eval("[data-testid^='fx-']", (els) =>
     els.filter((e) => e.type === "checkbox" && !e.checked).map((e) => e.dataset.testid),
   );
-  assert.equal(effects.length, 10, "ten effects besides LuGre");
+  // Every effect of the core besides LuGre, the three of real stages among them.
+  assert.ok(effects.length >= 13, `${effects.length} effects besides LuGre`);
+  for (const fx of ["fx-viscous-asymmetry", "fx-spring", "fx-position-friction"]) assert.ok(effects.includes(fx), fx);
   for (const id of effects) {
     const run = await runId(page);
     await page.getByTestId(id).check();
@@ -91,7 +93,7 @@ test("every effect of the rig runs, and so do the sine and a low-speed paper run
     await clean(page, id);
   }
   const rig = (await page.evaluate(() => window.arclab.configs()))[0].rig;
-  assert.equal(rig.effects.length, 11, "all effects at once");
+  assert.equal(rig.effects.length, effects.length + 1, "all effects at once");
   for (const traj of ["custom-sine", "paper-low-speed-3-avg4"]) {
     const run = await runId(page);
     await page.selectOption("#trajectory", traj);
