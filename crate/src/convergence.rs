@@ -26,6 +26,7 @@ use nalgebra::{DMatrix, SVD};
 use serde::Serialize;
 
 use crate::control::ControllerConfig;
+use crate::math::SignShape;
 use crate::sim::{SimConfig, Trace};
 
 /// The run must last this many time constants for an estimate to count as excited.
@@ -82,45 +83,39 @@ pub struct EstimateConvergence {
     pub message: String,
 }
 
-/// What the controller adapts: rates, projection ranges, `ks`, and the regressor.
+/// What the controller adapts: rates, projection ranges, `ks`, and the regressor's sign
+/// shape (`None`: the regressor is `[1]`, D0 alone).
 struct Law {
     gamma: Vec<f64>,
     range: Vec<f64>,
     ks: f64,
-    regressor: fn(&Trace, usize, &ControllerConfig) -> Vec<f64>,
+    shape: Option<SignShape>,
 }
 
-fn dcarc_phi(t: &Trace, k: usize, c: &ControllerConfig) -> Vec<f64> {
-    let shape = match c {
-        ControllerConfig::Dcarc(g) | ControllerConfig::Drc(g) | ControllerConfig::Ac(g) => g.shape,
-        _ => crate::math::SignShape::default(),
-    };
-    vec![-t.ad_mps2[k], -t.vd_mps[k], -shape.eval(t.vd_mps[k]), 1.0]
-}
-
-fn constant_phi(_: &Trace, _: usize, _: &ControllerConfig) -> Vec<f64> {
-    vec![1.0]
+impl Law {
+    /// `phi_d = [-yd'', -yd', -Sf(yd'), 1]` of DCARC, or `[1]` of ARC-LuGre, at sample `k`.
+    fn regressor(&self, t: &Trace, k: usize) -> Vec<f64> {
+        match self.shape {
+            Some(sf) => vec![-t.ad_mps2[k], -t.vd_mps[k], -sf.eval(t.vd_mps[k]), 1.0],
+            None => vec![1.0],
+        }
+    }
 }
 
 fn law(c: &ControllerConfig) -> Option<Law> {
     match c {
-        ControllerConfig::Dcarc(g) | ControllerConfig::Ac(g) => Some(Law {
-            gamma: g.gamma.to_vec(),
+        ControllerConfig::Dcarc(g) | ControllerConfig::Ac(g) | ControllerConfig::Drc(g) => Some(Law {
+            // DRC keeps theta^(0): nothing adapts.
+            gamma: if matches!(c, ControllerConfig::Drc(_)) { vec![0.0; 4] } else { g.gamma.to_vec() },
             range: g.theta_max.iter().zip(g.theta_min).map(|(hi, lo)| hi - lo).collect(),
             ks: g.ks1_v_s_per_m + g.ks2_v_s_per_m,
-            regressor: dcarc_phi,
-        }),
-        ControllerConfig::Drc(g) => Some(Law {
-            gamma: vec![0.0; 4],
-            range: g.theta_max.iter().zip(g.theta_min).map(|(hi, lo)| hi - lo).collect(),
-            ks: g.ks1_v_s_per_m + g.ks2_v_s_per_m,
-            regressor: dcarc_phi,
+            shape: Some(g.shape),
         }),
         ControllerConfig::ArcLugre(g) => Some(Law {
             gamma: vec![g.gamma_d],
             range: vec![g.d0_max_v - g.d0_min_v],
             ks: g.ks1_v_s_per_m + g.ks2_v_s_per_m,
-            regressor: constant_phi,
+            shape: None,
         }),
         _ => None,
     }
@@ -165,7 +160,7 @@ pub fn assess(trace: &Trace, config: &SimConfig) -> Vec<EstimateConvergence> {
     // `LoopContext::saturates`): it counts for nothing in `r`.
     let mut lost = vec![0.0; dim];
     for k in 0..n {
-        let phi = (law.regressor)(trace, k, &config.controller);
+        let phi = law.regressor(trace, k);
         if trace.saturated.get(k).is_some_and(|s| *s > 0.5) {
             for i in 0..dim {
                 lost[i] += phi[i] * phi[i];

@@ -147,12 +147,17 @@ fn temp(name: &str, text: &str) -> String {
     path.to_string_lossy().into_owned()
 }
 
+/// The measurement of mystery `name`, written to a file of its own; returns its path.
+fn mystery_data(name: &str, file: &str) -> String {
+    let path = temp(file, "");
+    let (code, _, err) = arclab(&["mystery", name, "--out", &path]);
+    assert_eq!(code, 0, "{err}");
+    path
+}
+
 #[test]
 fn a_model_with_a_repeated_effect_answers_at_once_naming_it() {
-    let (code, _, err) = arclab(&["mystery", "bumpy-road", "--out", &temp("m.csv", "")]);
-    assert_eq!(code, 0, "{err}");
-    let data = std::env::temp_dir().join(format!("arclab-cli-{}-m.csv", std::process::id()));
-    let data = data.to_string_lossy().into_owned();
+    let data = mystery_data("bumpy-road", "m.csv");
     let fifty = format!("{{\"effects\": [{}]}}", vec!["\"cogging\""; 50].join(","));
     let start = std::time::Instant::now();
     let (code, _, err) = arclab(&["diagnose", &data, "--model", &temp("model50.json", &fifty)]);
@@ -165,10 +170,7 @@ fn a_model_with_a_repeated_effect_answers_at_once_naming_it() {
 
 #[test]
 fn model_files_take_a_plain_list_a_bom_and_refuse_params() {
-    let (code, _, err) = arclab(&["mystery", "bumpy-road", "--out", &temp("m2.csv", "")]);
-    assert_eq!(code, 0, "{err}");
-    let data = std::env::temp_dir().join(format!("arclab-cli-{}-m2.csv", std::process::id()));
-    let data = data.to_string_lossy().into_owned();
+    let data = mystery_data("bumpy-road", "m2.csv");
     let (code, _, err) = arclab(&["diagnose", &data, "--model", &temp("list.json", "[\"cogging\"]")]);
     assert_eq!(code, 0, "a plain list, as the README says: {err}");
     let (code, _, err) =

@@ -298,20 +298,6 @@ fn read_json(path: &str) -> Result<serde_json::Value, Error> {
         .map_err(|e| Error::parse(path.to_string(), e.to_string()))
 }
 
-/// Refuses an effect named twice: fitting it twice splits one force between two copies
-/// (wrong parameters) and the search grows with the square of the count.
-fn check_unique(names: &[String], place: &str) -> Result<(), Error> {
-    for (i, n) in names.iter().enumerate() {
-        if names[..i].contains(n) {
-            return Err(Error::parse(
-                place.to_string(),
-                format!("the effect \"{}\" is named twice; name each effect once", arclab::error::echo(n)),
-            ));
-        }
-    }
-    Ok(())
-}
-
 /// The effect names of a `--model` file: `{"effects": ["cogging", {"effect": "offset"}]}`
 /// or the plain list `["cogging", "offset"]`. Fitted values are not read (the model is
 /// refitted to the data), so a `params` key is refused rather than ignored.
@@ -343,8 +329,7 @@ fn model_names(path: &str) -> Result<Vec<String>, Error> {
             ))
         }
     };
-    let names = list
-        .iter()
+    list.iter()
         .enumerate()
         .map(|(i, e)| {
             if let Some(obj) = e.as_object() {
@@ -360,9 +345,7 @@ fn model_names(path: &str) -> Result<Vec<String>, Error> {
                 .map(str::to_string)
                 .ok_or_else(|| Error::parse(format!("{path}: effects.{i}"), "each effect is a name or {\"effect\": name}"))
         })
-        .collect::<Result<Vec<_>, _>>()?;
-    check_unique(&names, path)?;
-    Ok(names)
+        .collect()
 }
 
 fn diagnose_cmd(rest: &[String]) -> Result<(), Error> {
@@ -447,7 +430,6 @@ fn diagnose_cmd(rest: &[String]) -> Result<(), Error> {
 
 fn fit_cmd(rest: &[String]) -> Result<(), Error> {
     let a = parse_id_args(rest, &["--effects", "--json"])?;
-    check_unique(&a.effects, "--effects")?;
     let cfg = IdentifyConfig::default();
     let data = read_csv(std::path::Path::new(&a.data))?;
     let s = prepare_measurement(&data, &cfg)?;

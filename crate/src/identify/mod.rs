@@ -62,12 +62,22 @@ impl IdentifyConfig {
 /// parameter found by search in the order given. Returns the fitted model and its report.
 ///
 /// # Errors
-/// An unknown effect name, or data the model cannot be fitted to.
+/// An unknown effect name, an effect named twice, or data the model cannot be fitted to.
 pub fn fit_effects(
     s: &Signals,
     effects: &[&str],
     cfg: &IdentifyConfig,
 ) -> Result<(Vec<ModelEffect>, FitReport)> {
+    // An effect named twice would split one force between two copies (wrong parameters),
+    // and the search grows with the square of the count: refused before any fitting.
+    for (i, name) in effects.iter().enumerate() {
+        if effects[..i].contains(name) {
+            return Err(Error::invalid(
+                format!("effects.{i}"),
+                format!("the effect \"{}\" is named twice; name each effect once", crate::error::echo(name)),
+            ));
+        }
+    }
     let mut model: Vec<ModelEffect> = Vec::new();
     for &name in effects {
         if !CATALOGUE.contains(&name) {

@@ -289,15 +289,8 @@ pub(crate) fn candidate_given(
     Ok(match effect {
         "offset" | "asymmetry" | "spring" => Some(ModelEffect::new(effect, "", 0.0)),
         "position-friction" => {
-            let fitted;
-            let residual = match base_residual {
-                Some(r) if r.len() == s.len() => r,
-                _ => {
-                    fitted = super::model::fit(s, base, 2)?;
-                    fitted.residual.as_slice()
-                }
-            };
-            stretch(s, base, residual)
+            let residual = residual_or_fit(s, base, base_residual)?;
+            stretch(s, base, &residual)
         }
         "stribeck" => one(s, base, effect, "vs_mps", true, &log_grid(2e-4, 5e-2, 14)),
         "presliding" => one(s, base, effect, "k_per_m", true, &log_grid(1e2, 3e6, 16)),
@@ -320,16 +313,9 @@ pub(crate) fn candidate_given(
             if p_max <= p_min {
                 return Ok(None);
             }
-            let fitted;
-            let residual = match base_residual {
-                Some(r) if r.len() == s.len() => r,
-                _ => {
-                    fitted = super::model::fit(s, base, 2)?;
-                    fitted.residual.as_slice()
-                }
-            };
+            let residual = residual_or_fit(s, base, base_residual)?;
             let w = (effect == "ripple").then_some(s.u_raw_v.as_slice());
-            let Some(k) = position_peak(&s.x_m, residual, w, 1.0 / p_max, 1.0 / p_min, range) else {
+            let Some(k) = position_peak(&s.x_m, &residual, w, 1.0 / p_max, 1.0 / p_min, range) else {
                 return Ok(None);
             };
             let step = 0.2 / range;
@@ -345,6 +331,19 @@ pub(crate) fn candidate_given(
             Some(ModelEffect::new(effect, "pitch_m", 1.0 / kb))
         }
         _ => None,
+    })
+}
+
+/// The base model's residual: the one the caller already has (same length as the
+/// data), else fitted now.
+fn residual_or_fit<'a>(
+    s: &Signals,
+    base: &[ModelEffect],
+    given: Option<&'a [f64]>,
+) -> Result<std::borrow::Cow<'a, [f64]>> {
+    Ok(match given {
+        Some(r) if r.len() == s.len() => std::borrow::Cow::Borrowed(r),
+        _ => std::borrow::Cow::Owned(super::model::fit(s, base, 2)?.residual),
     })
 }
 
