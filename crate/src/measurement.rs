@@ -362,6 +362,26 @@ fn separator_name(sep: char) -> &'static str {
     }
 }
 
+/// The lines of a text file ended by `\n`, `\r\n` or a lone `\r` (old Mac files, some
+/// logger exports); the terminators are not part of the lines.
+fn file_lines(text: &str) -> impl Iterator<Item = &str> {
+    let mut rest = Some(text);
+    std::iter::from_fn(move || {
+        let t = rest?;
+        match t.find(['\n', '\r']) {
+            Some(i) => {
+                let skip = if t[i..].starts_with("\r\n") { 2 } else { 1 };
+                rest = Some(&t[i + skip..]).filter(|r| !r.is_empty());
+                Some(&t[..i])
+            }
+            None => {
+                rest = None;
+                Some(t).filter(|l| !l.is_empty())
+            }
+        }
+    })
+}
+
 /// Parses CSV text. Every error names the line (1-based, counting comment lines) and
 /// the column by name, e.g. `line 12, column "u"`: `"abc" is not a number`.
 ///
@@ -375,7 +395,7 @@ fn separator_name(sep: char) -> &'static str {
 pub fn parse_csv(text: &str) -> Result<Measurement> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut comments = Vec::new();
-    let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l));
+    let mut lines = file_lines(text).enumerate().map(|(i, l)| (i + 1, l));
 
     // The header: the first line that is neither blank nor a comment.
     let mut header = None;

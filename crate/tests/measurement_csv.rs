@@ -49,6 +49,13 @@ fn parse_err(lines: &[String]) -> String {
     }
 }
 
+fn parse_err_text(text: &str) -> String {
+    match parse_csv(text) {
+        Ok(m) => panic!("should be rejected, parsed {} samples", m.len()),
+        Err(e) => e.to_string(),
+    }
+}
+
 fn assert_has(msg: &str, parts: &[&str]) {
     for p in parts {
         assert!(msg.contains(p), "message lacks {p:?}: {msg}");
@@ -184,6 +191,26 @@ fn windows_line_endings_and_bom() {
     let m = parse_csv(&t).unwrap();
     assert_eq!(m.len(), 250);
     assert_eq!(m.comments, ["synthetic move"]);
+}
+
+#[test]
+fn old_mac_line_endings_count_lines_like_the_others() {
+    // CR-only files gave "0 samples"; the line numbers in errors must match a Unix file's.
+    let unix = lines(250).join("\n");
+    let cr = lines(250).join("\r");
+    let mixed = format!("{}\r\n{}", lines(250)[..100].join("\r"), lines(250)[100..].join("\n"));
+    for t in [&cr, &mixed] {
+        let m = parse_csv(t).unwrap();
+        assert_eq!(m.len(), parse_csv(&unix).unwrap().len());
+        assert_eq!(m.comments, ["synthetic move"]);
+    }
+    let mut l = lines(250);
+    let mut f: Vec<&str> = l[27].split(',').collect();
+    f[1] = "abc";
+    l[27] = f.join(",");
+    let (e_unix, e_cr) = (parse_err(&l), parse_err_text(&l.join("\r")));
+    assert!(e_unix.contains("line 28"), "{e_unix}");
+    assert_eq!(e_unix, e_cr);
 }
 
 #[test]
