@@ -192,3 +192,93 @@ fn model_files_take_a_plain_list_a_bom_and_refuse_params() {
     let (code, _, err) = arclab(&["simulate", "--config", &cfg, "--json"]);
     assert_eq!(code, 0, "a --config file with a BOM: {err}");
 }
+
+#[test]
+fn every_subcommand_has_help_and_misspelt_flags_get_the_nearest() {
+    for cmd in
+        ["presets", "controllers", "config", "simulate", "diagnose", "fit", "steps", "lesson", "mystery"]
+    {
+        let (code, out, err) = arclab(&[cmd, "--help"]);
+        assert_eq!(code, 0, "{cmd} --help: {err}");
+        assert!(out.contains("Usage: arclab"), "{cmd} --help:\n{out}");
+    }
+    let (code, out, _) = arclab(&["simulate", "--help"]);
+    assert!(code == 0 && out.contains("--window") && out.contains("--every"), "{out}");
+    // A misspelt flag or subcommand: exit 2 (usage), the nearest valid name suggested.
+    let (code, _, err) = arclab(&["simulate", "--preest", "paper-high-speed"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("'--preset'"), "{err}");
+    let (code, _, err) = arclab(&["simulat"]);
+    assert!(code == 2 && err.contains("'simulate'"), "{err}");
+    let (code, _, err) = arclab(&["diagnose", "data.csv", "--jsno"]);
+    assert!(code == 2 && err.contains("'--json'"), "{err}");
+    let (code, _, err) = arclab(&["simulate", "--window", "2,1"]);
+    assert!(code == 2 && err.contains("t0 < t1"), "{err}");
+    let (code, _, err) = arclab(&["mystery", "drawn", "--experiment", "step"]);
+    assert!(code == 2 && err.contains("steps"), "{err}");
+    let (code, _, err) = arclab(&["diagnose"]);
+    assert!(code == 2 && err.contains("DATA.csv"), "a missing data file is named: {err}");
+}
+
+#[test]
+fn the_cutoff_can_be_set_and_is_checked_against_the_data() {
+    let data = mystery_data("bumpy-road", "m3.csv");
+    let (code, out, err) = arclab(&["fit", &data, "--cutoff-hz", "80", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("fit_percent"), "{out}");
+    // The mystery is sampled at 5 kHz: 3 kHz is beyond 0.45 of it.
+    let (code, _, err) = arclab(&["fit", &data, "--cutoff-hz", "3000"]);
+    assert!(code == 2 && err.contains("3000"), "{err}");
+    let (code, _, err) = arclab(&["diagnose", &data, "--cutoff-hz", "-5"]);
+    assert!(code == 2 && err.contains("cutoff"), "{err}");
+}
+
+/// Data rows (not comments, not the header) of a CSV text.
+fn data_rows(text: &str) -> Vec<&str> {
+    text.lines().filter(|l| !l.starts_with('#')).skip(1).collect()
+}
+
+#[test]
+fn the_record_is_streamed_and_can_be_thinned() {
+    let full = temp("full.csv", "");
+    let thin = temp("thin.csv", "");
+    let base = ["simulate", "--controller", "pid", "--set", "duration_s=12", "--json"];
+    let (code, out_full, err) = arclab(&[&base[..], &["--out", &full]].concat());
+    assert_eq!(code, 0, "{err}");
+    let (code, out_thin, err) = arclab(&[&base[..], &["--out", &thin, "--every", "10"]].concat());
+    assert_eq!(code, 0, "{err}");
+    // The figures use every sample whatever is written.
+    assert_eq!(out_full, out_thin);
+    let (full_text, thin_text) =
+        (std::fs::read_to_string(&full).unwrap(), std::fs::read_to_string(&thin).unwrap());
+    let (f, t) = (data_rows(&full_text), data_rows(&thin_text));
+    // 12 s at 5 kHz, over several write chunks.
+    assert_eq!(f.len(), 60_001);
+    assert_eq!(t.len(), 6_001);
+    for (k, row) in t.iter().enumerate() {
+        assert_eq!(*row, f[10 * k], "row {k} of the thinned file is sample {}", 10 * k);
+    }
+    let (code, _, err) = arclab(&["simulate", "--out", &thin, "--every", "0"]);
+    assert!(code == 2 && err.contains("--every"), "{err}");
+}
+
+#[test]
+fn a_run_that_stops_keeps_its_rows_up_to_the_stop() {
+    // A velocity loop far beyond its sampled limit, without the amplifier's limit,
+    // leaves the travel within a few samples.
+    let out = temp("diverged.csv", "");
+    let (code, _, err) = arclab(&[
+        "simulate",
+        "--set",
+        "controller.ks2_v_s_per_m=20000",
+        "--set",
+        "rig.saturation_v=null",
+        "--out",
+        &out,
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("left the travel"), "{err}");
+    let text = std::fs::read_to_string(&out).unwrap();
+    let rows = data_rows(&text);
+    assert!(!rows.is_empty() && rows.len() < 10_000, "{} rows", rows.len());
+}

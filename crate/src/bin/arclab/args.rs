@@ -1,0 +1,219 @@
+//! The command line, declared with clap: every subcommand has `--help`, misspelt flags
+//! get a suggestion, and usage errors exit with status 2.
+
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+
+const SET_HELP: &str = "--set edits the configuration, at any depth: controller.k1_per_s=500, \
+rig.lugre.sigma0_v_per_m=8000, rig.cogging=on, sensor.resolution_m=2e-8, \
+controller.gamma=[10,10,1,2000]. `arclab config` prints every key; a misspelt key gets the \
+nearest valid one.
+
+Exit status: 0 done, 2 an error (bad input, a run that diverged, a claim that did not \
+hold), 141 the reader closed the pipe.";
+
+/// ARC Lab: a simulated iron-core linear-motor stage (friction, cogging, ripple, a 5 kHz
+/// quantised encoder) under PID and Bin Yao's adaptive robust controllers, and the
+/// identification of a real rig's log against the same physics.
+#[derive(Debug, Parser)]
+#[command(name = "arclab", version, after_help = SET_HELP, propagate_version = true)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// List the paper's runs (trajectory and sensor of each figure).
+    Presets,
+    /// List the controllers.
+    Controllers,
+    /// Print the full configuration of a run as JSON (every key --set can edit).
+    Config(RunArgs),
+    /// Run a simulation and print the paper's figures (over a window of time with
+    /// --window), whether the amplifier can drive the reference, and whether each
+    /// estimate converged.
+    #[command(after_help = SET_HELP)]
+    Simulate(SimulateArgs),
+    /// Fit the model (inertia + viscous + Coulomb, plus the effects of --model) to a
+    /// measurement and rank the effects it lacks.
+    Diagnose(DiagnoseArgs),
+    /// Fit the base model plus the effects given.
+    Fit(FitArgs),
+    /// Read a presliding step experiment (Fig. 2 of the paper): the settled displacement
+    /// of each input level, sigma0, break-away, and whether the rig has bristles.
+    Steps(StepsArgs),
+    /// List the lessons, or run one: both slots, the question, and whether its claim held.
+    Lesson(LessonArgs),
+    /// List the mystery rigs, or run one and write its measurement (t, u, x, yd) without
+    /// the answer.
+    Mystery(MysteryArgs),
+}
+
+/// Which run: a preset, a controller, an optional configuration file, and edits.
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    /// The paper's run (see `arclab presets`).
+    #[arg(long, default_value = "paper-high-speed", value_name = "NAME")]
+    pub preset: String,
+    /// The controller (see `arclab controllers`).
+    #[arg(long, default_value = "dcarc", value_name = "NAME")]
+    pub controller: String,
+    /// A full configuration as JSON (as `arclab config` prints it); replaces --preset's.
+    #[arg(long, value_name = "FILE.json")]
+    pub config: Option<PathBuf>,
+    /// Edit one key of the configuration (repeatable): key=value.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub sets: Vec<String>,
+}
+
+/// `arclab simulate`.
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    /// The run.
+    #[command(flatten)]
+    pub run: RunArgs,
+    /// Write the record as CSV, streamed while the run goes (t, u, x first: a simulated
+    /// run is also a measurement).
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<PathBuf>,
+    /// With --out: write every Nth sample only (the figures still use every sample).
+    #[arg(long, value_name = "N", default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..))]
+    pub every: u32,
+    /// Print the figures as JSON.
+    #[arg(long)]
+    pub json: bool,
+    /// The figures over this window of time only, in seconds: t0,t1.
+    #[arg(long, value_name = "T0,T1", value_parser = parse_window)]
+    pub window: Option<Window>,
+}
+
+/// A window of time [s].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Window {
+    /// Start [s].
+    pub t0_s: f64,
+    /// End [s].
+    pub t1_s: f64,
+}
+
+/// Parses `t0,t1` (seconds, t0 < t1, finite).
+fn parse_window(text: &str) -> Result<Window, String> {
+    let bad = || format!("expected t0,t1 in seconds with t0 < t1, got {:?}", arclab::error::echo(text));
+    let (a, b) = text.split_once(',').ok_or_else(bad)?;
+    let (Ok(t0_s), Ok(t1_s)) = (a.trim().parse::<f64>(), b.trim().parse::<f64>()) else {
+        return Err(bad());
+    };
+    if !(t0_s.is_finite() && t1_s.is_finite() && t0_s < t1_s) {
+        return Err(bad());
+    }
+    Ok(Window { t0_s, t1_s })
+}
+
+/// Options shared by the identification commands.
+#[derive(Debug, Args)]
+pub struct DataArgs {
+    /// The measurement: CSV with columns t [s], u [V], x [m] (see the README).
+    #[arg(value_name = "DATA.csv")]
+    pub data: PathBuf,
+    /// Low-pass cut-off of the filtered derivatives [Hz]; at most 0.45 of the sample
+    /// rate (default 50 Hz).
+    #[arg(long = "cutoff-hz", value_name = "HZ", allow_negative_numbers = true)]
+    pub cutoff_hz: Option<f64>,
+    /// Print the result as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `arclab diagnose`.
+#[derive(Debug, Args)]
+pub struct DiagnoseArgs {
+    /// The data and output options.
+    #[command(flatten)]
+    pub data: DataArgs,
+    /// The effects already in the model: {"effects": ["cogging", ...]} or ["cogging", ...].
+    #[arg(long, value_name = "MODEL.json")]
+    pub model: Option<PathBuf>,
+}
+
+/// `arclab fit`.
+#[derive(Debug, Args)]
+pub struct FitArgs {
+    /// The data and output options.
+    #[command(flatten)]
+    pub data: DataArgs,
+    /// Effects to fit beyond the base, comma-separated; repeated flags add up.
+    #[arg(long, value_name = "A,B,...", value_delimiter = ',')]
+    pub effects: Vec<String>,
+}
+
+/// `arclab steps`.
+#[derive(Debug, Args)]
+pub struct StepsArgs {
+    /// The step experiment: CSV with columns t [s], u [V], x [m].
+    #[arg(value_name = "DATA.csv")]
+    pub data: PathBuf,
+    /// Print the result as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `arclab lesson`.
+#[derive(Debug, Args)]
+pub struct LessonArgs {
+    /// The lesson to run; without it, the list.
+    pub id: Option<String>,
+    /// Print the lesson, its verdict and the figures as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// The experiment run on a mystery rig.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Experiment {
+    /// A sweep of speeds in both directions (for `diagnose`).
+    Sweep,
+    /// Presliding force steps (for `steps`).
+    Steps,
+}
+
+/// `arclab mystery`.
+#[derive(Debug, Args)]
+pub struct MysteryArgs {
+    /// The mystery rig; `drawn` picks one from the seed; without it, the list.
+    pub name: Option<String>,
+    /// Seed of the rig's noise and of `drawn`'s pick.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// The experiment.
+    #[arg(long, value_enum, default_value_t = Experiment::Sweep)]
+    pub experiment: Experiment,
+    /// Edit the experiment (repeatable): trajectory=..., sensor..., controller....
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub sets: Vec<String>,
+    /// Write the measurement here instead of standard output.
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<PathBuf>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::CommandFactory;
+
+    #[test]
+    fn the_declaration_is_consistent() {
+        Cli::command().debug_assert();
+    }
+
+    #[test]
+    fn windows() {
+        assert_eq!(parse_window("0.5, 2").map(|w| (w.t0_s, w.t1_s)), Ok((0.5, 2.0)));
+        for bad in ["1", "2,1", "a,b", "1,inf", "1,2,3"] {
+            assert!(parse_window(bad).is_err(), "{bad}");
+        }
+    }
+}
