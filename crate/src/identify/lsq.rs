@@ -181,6 +181,32 @@ fn sse(s: &Sums, beta: &DVector<f64>) -> f64 {
     (s.yty - 2.0 * beta.dot(&s.xty) + (&s.xtx * beta).dot(beta)).max(0.0)
 }
 
+/// The edges of `segments` contiguous segments over `n` samples holding equal numbers of
+/// kept samples (equal lengths without a mask): a long record that moves only at its start
+/// must still give every fold moving samples to hold out.
+fn segment_edges(n: usize, keep: Option<&[bool]>, segments: usize) -> Vec<usize> {
+    let by_time = || (0..=segments).map(|b| b * n / segments).collect();
+    let Some(mask) = keep else {
+        return by_time();
+    };
+    let total = mask.iter().filter(|k| **k).count();
+    if total < segments {
+        return by_time();
+    }
+    let mut edges = Vec::with_capacity(segments + 1);
+    edges.push(0);
+    let (mut count, mut b) = (0usize, 1usize);
+    for (i, &k) in mask.iter().enumerate() {
+        count += usize::from(k);
+        while b < segments && count * segments >= b * total {
+            edges.push(i + 1);
+            b += 1;
+        }
+    }
+    edges.push(n);
+    edges
+}
+
 /// Fits `y` on `cols` by least squares, and cross-validates on `folds` folds of
 /// contiguous segments (each fold held out in turn, the others used to fit).
 ///
@@ -214,7 +240,7 @@ pub fn fit_masked(cols: &[&[f64]], y: &[f64], keep: Option<&[bool]>, folds: usiz
         .collect();
     let folds = folds.clamp(2, 20);
     let segments = (SEGMENTS / folds).max(1) * folds;
-    let edges: Vec<usize> = (0..=segments).map(|b| b * n / segments).collect();
+    let edges = segment_edges(n, keep, segments);
     let blocks: Vec<Sums> = (0..folds)
         .map(|f| {
             let ranges: Vec<_> = (f..segments).step_by(folds).map(|b| edges[b]..edges[b + 1]).collect();
@@ -499,6 +525,26 @@ pub fn residual(cols: &[&[f64]], coef: &[f64], y: &[f64]) -> Vec<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn every_fold_holds_out_kept_samples_when_only_the_start_moves() {
+        // A 400 s log that moves for its first 15 s: time-cut folds gave the moving
+        // samples to one or two folds, and the others held out nothing.
+        let n = 40_000;
+        let keep: Vec<bool> = (0..n).map(|k| k < 1_500).collect();
+        let x: Vec<f64> = (0..n).map(|k| (k as f64 * 0.05).sin()).collect();
+        let mut rng = crate::math::Rng::new(5);
+        let y: Vec<f64> = x.iter().map(|v| 0.5 * v + 0.01 * rng.normal()).collect();
+        let f = fit_masked(&[&x], &y, Some(&keep), 5).expect("fits");
+        assert_eq!(f.heldout_block_ms.len(), 5);
+        for (b, ms) in f.heldout_block_ms.iter().enumerate() {
+            assert!(*ms > 0.5e-4 && *ms < 2e-4, "fold {b} held out {ms} (noise 1e-4)");
+        }
+        let edges = segment_edges(n, Some(&keep), 40);
+        assert_eq!((edges.len(), edges[0], edges[40]), (41, 0, n));
+        assert!(edges.windows(2).all(|w| w[0] <= w[1]));
+        assert!(edges[39] <= 1_500, "the kept samples are spread over all segments: {edges:?}");
+    }
 
     #[test]
     fn recovers_coefficients_and_cross_validates() {
