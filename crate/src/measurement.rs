@@ -46,6 +46,14 @@ use crate::error::{Error, Result};
 /// Fewest samples a measurement may have: identification needs a few hundred.
 pub const MIN_SAMPLES: usize = 200;
 
+/// Most samples a measurement may have: identification holds about 210 bytes per
+/// sample (signals, filtered derivatives, regressor columns), so 4 million samples (800 s
+/// at 5 kHz) stay within about 0.9 GB, what a laptop and a browser tab survive.
+pub const MAX_SAMPLES: usize = 4_000_000;
+
+/// Largest measurement file read [bytes]: 4 million rows of five numbers fit well within.
+pub const MAX_FILE_BYTES: u64 = 1_000_000_000;
+
 /// Largest plausible |x| and |yd| \[m\]; more suggests millimetres or encoder counts.
 const MAX_POSITION_M: f64 = 10.0;
 /// Largest plausible |u| \[V\]; more suggests millivolts or DAC counts.
@@ -362,6 +370,24 @@ fn separator_name(sep: char) -> &'static str {
     }
 }
 
+/// Refuses, before parsing, a text of more than [`MAX_SAMPLES`] lines plus a thousand (for
+/// comments and the header), with the figure.
+fn check_size(text: &str) -> Result<()> {
+    let lines =
+        text.bytes().filter(|&b| b == b'\n').count().max(text.bytes().filter(|&b| b == b'\r').count());
+    if lines > MAX_SAMPLES + 1000 {
+        return Err(Error::parse(
+            "measurement",
+            format!(
+                "{lines} lines ({:.0} MB): at most {MAX_SAMPLES} samples are read (about 0.9 GB of memory \
+                 to identify them); cut the log to the moves of interest or decimate it",
+                text.len() as f64 / 1e6
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// The lines of a text file ended by `\n`, `\r\n` or a lone `\r` (old Mac files, some
 /// logger exports); the terminators are not part of the lines.
 fn file_lines(text: &str) -> impl Iterator<Item = &str> {
@@ -394,6 +420,7 @@ fn file_lines(text: &str) -> impl Iterator<Item = &str> {
 /// and every failed check of [`Measurement::validate`], located at the file line.
 pub fn parse_csv(text: &str) -> Result<Measurement> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    check_size(text)?;
     let mut comments = Vec::new();
     let mut lines = file_lines(text).enumerate().map(|(i, l)| (i + 1, l));
 
@@ -599,6 +626,19 @@ fn comment(line: &str) -> Option<&str> {
 /// not UTF-8 text (naming the path and the line) or from [`parse_csv`] (naming the line
 /// and column, not the path).
 pub fn read_csv(path: &Path) -> Result<Measurement> {
+    if let Ok(meta) = std::fs::metadata(path) {
+        if meta.len() > MAX_FILE_BYTES {
+            return Err(Error::parse(
+                path.display().to_string(),
+                format!(
+                    "{:.1} GB: files above {:.0} GB are not read ({MAX_SAMPLES} samples at most); \
+                     cut the log to the moves of interest or decimate it",
+                    meta.len() as f64 / 1e9,
+                    MAX_FILE_BYTES as f64 / 1e9
+                ),
+            ));
+        }
+    }
     let bytes = std::fs::read(path).map_err(|e| Error::Io(format!("reading {}: {e}", path.display())))?;
     let text = String::from_utf8(bytes).map_err(|e| {
         let good = e.utf8_error().valid_up_to();

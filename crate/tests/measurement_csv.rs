@@ -194,6 +194,13 @@ fn windows_line_endings_and_bom() {
 }
 
 #[test]
+fn a_log_beyond_the_memory_limit_is_refused_before_parsing_with_the_figure() {
+    let text = format!("t,u,x\n{}", "\n".repeat(arclab::measurement::MAX_SAMPLES + 2000));
+    let err = parse_err_text(&text);
+    assert!(err.contains("at most 4000000 samples") && err.contains("lines"), "{err}");
+}
+
+#[test]
 fn old_mac_line_endings_count_lines_like_the_others() {
     // CR-only files gave "0 samples"; the line numbers in errors must match a Unix file's.
     let unix = lines(250).join("\n");
