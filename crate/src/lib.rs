@@ -113,6 +113,7 @@ pub mod lessons;
 pub mod math;
 pub mod measurement;
 pub mod metrics;
+pub mod model_file;
 pub mod plant;
 pub mod presets;
 pub mod schema;

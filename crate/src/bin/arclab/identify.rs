@@ -5,10 +5,11 @@ use std::path::Path;
 use arclab::identify::steps::analyse_steps;
 use arclab::identify::{diagnose, fit_effects, prepare_measurement, IdentifyConfig, ModelEffect, Signals};
 use arclab::measurement::read_csv;
+use arclab::model_file::parse_model_names;
 use arclab::Error;
 
 use crate::args::{DataArgs, DiagnoseArgs, FitArgs, StepsArgs};
-use crate::io::{print_json, read_json};
+use crate::io::print_json;
 
 /// The measurement read and prepared (filtered derivatives) with the options given.
 fn load(a: &DataArgs) -> Result<(IdentifyConfig, Signals), Error> {
@@ -22,56 +23,11 @@ fn load(a: &DataArgs) -> Result<(IdentifyConfig, Signals), Error> {
     Ok((cfg, s))
 }
 
-/// The effect names of a `--model` file: `{"effects": ["cogging", {"effect": "offset"}]}`
-/// or the plain list `["cogging", "offset"]`. Fitted values are not read (the model is
-/// refitted to the data), so a `params` key is refused rather than ignored.
+/// The effect names of a `--model` file (see [`arclab::model_file`]).
 fn model_names(path: &Path) -> Result<Vec<String>, Error> {
-    let v = read_json(path)?;
-    let path = path.display().to_string();
-    let path = path.as_str();
-    let list = match &v {
-        serde_json::Value::Array(list) => list,
-        serde_json::Value::Object(map) => {
-            if let Some(k) = map.keys().find(|k| k.as_str() != "effects") {
-                return Err(Error::parse(
-                    path.to_string(),
-                    format!("unknown key \"{}\": a model file holds only \"effects\" (the effects are refitted to the data, so fitted values are not read)", arclab::error::echo(k)),
-                ));
-            }
-            match map.get("effects").and_then(|e| e.as_array()) {
-                Some(list) => list,
-                None => {
-                    return Err(Error::parse(
-                        path.to_string(),
-                        "expected {\"effects\": [\"cogging\", ...]} or [\"cogging\", ...]",
-                    ))
-                }
-            }
-        }
-        _ => {
-            return Err(Error::parse(
-                path.to_string(),
-                "expected {\"effects\": [\"cogging\", ...]} or [\"cogging\", ...]",
-            ))
-        }
-    };
-    list.iter()
-        .enumerate()
-        .map(|(i, e)| {
-            if let Some(obj) = e.as_object() {
-                if let Some(k) = obj.keys().find(|k| k.as_str() != "effect") {
-                    return Err(Error::parse(
-                        format!("{path}: effects.{i}"),
-                        format!("unknown key \"{}\": an effect is a name or {{\"effect\": name}} (fitted values are not read)", arclab::error::echo(k)),
-                    ));
-                }
-            }
-            e.as_str()
-                .or_else(|| e.get("effect").and_then(|x| x.as_str()))
-                .map(str::to_string)
-                .ok_or_else(|| Error::parse(format!("{path}: effects.{i}"), "each effect is a name or {\"effect\": name}"))
-        })
-        .collect()
+    let text =
+        std::fs::read_to_string(path).map_err(|e| Error::Io(format!("reading {}: {e}", path.display())))?;
+    parse_model_names(&text, &path.display().to_string())
 }
 
 /// `arclab diagnose`.
