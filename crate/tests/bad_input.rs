@@ -214,3 +214,172 @@ fn the_run_length_cap_names_what_made_the_run_long_and_the_memory() {
     assert!(msg.contains("duration_s") && msg.contains("1 GB"), "{msg}");
     const { assert!(arclab::sim::MAX_SAMPLES * arclab::sim::RECORD_BYTES_PER_SAMPLE <= 1_000_000_000) };
 }
+
+// ---- Sanity checks on a measurement before fitting: each case used to give numbers
+// (and a verdict) with exit 0; now it stops and names the cause and the fix.
+
+use arclab::identify::mystery::{experiment, measure, mystery_measurement};
+use arclab::identify::{prepare_measurement, IdentifyConfig};
+use arclab::measurement::Measurement;
+use arclab::trajectory::TrajectoryConfig;
+
+/// The mystery sweep on the honest rig, over 8 mm of travel instead of 100 mm.
+fn short_sweep() -> Measurement {
+    let mut cfg = experiment(&[], 1);
+    cfg.trajectory = TrajectoryConfig::Sweep {
+        start_m: -0.004,
+        amplitude_m: 0.004,
+        f_start_hz: 0.15,
+        f_end_hz: 3.0,
+        sweep_s: 14.0,
+        dwell_s: 0.6,
+    };
+    measure(cfg).expect("runs")
+}
+
+fn refused(m: &Measurement) -> String {
+    match prepare_measurement(m, &IdentifyConfig::default()) {
+        Ok(_) => panic!("the measurement should be refused"),
+        Err(e) => e.to_string(),
+    }
+}
+
+#[test]
+fn a_record_the_model_can_read_passes_the_checks() {
+    // No false alarm on the sweeps the lab itself records: every mystery, two seeds,
+    // and the short sweep in metres.
+    for m in arclab::identify::mystery::mysteries() {
+        for seed in [1, 2] {
+            let data = mystery_measurement(m.name, seed).expect("runs");
+            if let Err(e) = prepare_measurement(&data, &IdentifyConfig::default()) {
+                panic!("{} seed {seed}: {e}", m.name);
+            }
+        }
+    }
+    prepare_measurement(&short_sweep(), &IdentifyConfig::default()).expect("8 mm in metres is fine");
+}
+
+#[test]
+fn an_input_that_does_not_move_is_refused() {
+    let mut m = short_sweep();
+    m.u_v.iter_mut().for_each(|u| *u = 0.0);
+    let msg = refused(&m);
+    assert!(msg.contains("data.u") && msg.contains("u does not move"), "{msg}");
+    m.u_v.iter_mut().for_each(|u| *u = 0.3);
+    assert!(refused(&m).contains("u does not move"));
+}
+
+#[test]
+fn a_position_that_does_not_move_is_refused() {
+    let mut m = short_sweep();
+    m.x_m.iter_mut().for_each(|x| *x = 0.0123);
+    let msg = refused(&m);
+    assert!(msg.contains("data.x") && msg.contains("x does not move"), "{msg}");
+}
+
+#[test]
+fn x_with_the_wrong_sign_is_not_what_the_model_reads() {
+    for mut m in [short_sweep(), mystery_measurement("bumpy-road", 1).expect("runs")] {
+        m.x_m.iter_mut().for_each(|x| *x = -*x);
+        let msg = refused(&m);
+        assert!(msg.contains("not what the model reads") && msg.contains("negative mass"), "{msg}");
+        assert!(msg.contains("sign of x flipped"), "names the likely cause: {msg}");
+    }
+}
+
+#[test]
+fn u_and_x_swapped_are_named() {
+    for m in [short_sweep(), mystery_measurement("honest-rig", 1).expect("runs")] {
+        let swapped = Measurement { u_v: m.x_m.clone(), x_m: m.u_v.clone(), ..m };
+        let msg = refused(&swapped);
+        assert!(msg.contains("u and x look swapped"), "{msg}");
+    }
+}
+
+#[test]
+fn x_in_millimetres_on_a_short_sweep_is_named() {
+    // 8 mm of travel read as 8 m: under the 10 m bound, but 75 "m/s" and a 0.5 "mm"
+    // encoder quantum are no linear-motor stage.
+    let mut m = short_sweep();
+    m.x_m.iter_mut().for_each(|x| *x *= 1e3);
+    let msg = refused(&m);
+    assert!(msg.contains("data.x") && msg.contains("x looks like millimetres"), "{msg}");
+    assert!(msg.contains("m/s") && msg.contains("`x [mm]`"), "names the figure and the fix: {msg}");
+}
+
+#[test]
+fn u_in_millivolts_is_named_unless_the_force_is_not_in_volts() {
+    use arclab::identify::sanity::{check_record, Finding};
+    // A gentle sweep logged in mV: |u| of a few hundred "V" is under the 1000 V bound
+    // of the CSV reader, far above any amplifier's command.
+    let mut m = short_sweep();
+    let peak = m.u_v.iter().fold(0.0_f64, |a, u| a.max(u.abs()));
+    m.u_v.iter_mut().for_each(|u| *u *= 200.0 / peak);
+    let msg = refused(&m);
+    assert!(msg.contains("data.u") && msg.contains("millivolts") && msg.contains("`u [mV]`"), "{msg}");
+    assert!(matches!(check_record(&m, true), Some(Finding::InputInMillivolts { .. })));
+    assert_eq!(check_record(&m, false), None, "200 N is a plausible force");
+}
+
+#[test]
+fn time_in_milliseconds_or_slow_data_names_the_time_base_and_the_cutoff_flag() {
+    let mut m = short_sweep();
+    m.t_s.iter_mut().for_each(|t| *t *= 1e3);
+    let msg = refused(&m);
+    assert!(msg.contains("data.t") && msg.contains("5 Hz") && msg.contains("milliseconds"), "{msg}");
+    assert!(msg.contains("--cutoff-hz") && !msg.contains("identify.cutoff_hz"), "{msg}");
+    // A 100 Hz logger: every 50th sample.
+    let m = short_sweep();
+    let keep = |v: &[f64]| v.iter().step_by(50).copied().collect::<Vec<f64>>();
+    let slow = Measurement { t_s: keep(&m.t_s), u_v: keep(&m.u_v), x_m: keep(&m.x_m), yd_m: None, ..m };
+    let msg = refused(&slow);
+    assert!(msg.contains("100 Hz") && msg.contains("below 45 Hz") && msg.contains("--cutoff-hz"), "{msg}");
+    // A cut-off of the user's own, too high for a fast record, is named as the setting.
+    let m = short_sweep();
+    let cfg = IdentifyConfig { cutoff_hz: 4000.0, ..IdentifyConfig::default() };
+    let msg = prepare_measurement(&m, &cfg).expect_err("above Nyquist").to_string();
+    assert!(msg.contains("--cutoff-hz") && msg.contains("below 2250 Hz"), "{msg}");
+}
+
+fn arclab_cli(args: &[&str]) -> (i32, String) {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_arclab")).args(args).output().expect("runs");
+    (out.status.code().unwrap_or(-1), String::from_utf8_lossy(&out.stderr).into_owned())
+}
+
+fn written(name: &str, m: &Measurement) -> String {
+    let path = std::env::temp_dir().join(format!("arclab-sanity-{}-{name}.csv", std::process::id()));
+    let file = std::fs::File::create(&path).expect("creates");
+    arclab::measurement::write_csv(m, std::io::BufWriter::new(file)).expect("writes");
+    path.to_string_lossy().into_owned()
+}
+
+#[test]
+fn the_cli_stops_on_data_the_model_cannot_read_and_says_why() {
+    let base = short_sweep();
+    let mut zero_u = base.clone();
+    zero_u.u_v.iter_mut().for_each(|u| *u = 0.0);
+    let mut flipped = base.clone();
+    flipped.x_m.iter_mut().for_each(|x| *x = -*x);
+    let mut mm = base.clone();
+    mm.x_m.iter_mut().for_each(|x| *x *= 1e3);
+    if let Some(yd) = mm.yd_m.as_mut() {
+        yd.iter_mut().for_each(|x| *x *= 1e3);
+    }
+    let mut ms = base.clone();
+    ms.t_s.iter_mut().for_each(|t| *t *= 1e3);
+    let cases = [
+        ("u0", zero_u, "u does not move"),
+        ("flip", flipped, "sign of x flipped"),
+        ("mm", mm, "x looks like millimetres"),
+        ("ms", ms, "milliseconds"),
+    ];
+    for (name, m, cause) in cases {
+        let path = written(name, &m);
+        for cmd in ["diagnose", "fit"] {
+            let (code, err) = arclab_cli(&[cmd, &path]);
+            assert_eq!(code, 2, "{cmd} {name}: {err}");
+            assert!(err.contains(cause), "{cmd} {name}: {err}");
+        }
+        let _ = std::fs::remove_file(&path);
+    }
+}

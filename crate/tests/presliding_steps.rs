@@ -87,3 +87,54 @@ fn the_motion_fits_refuse_a_record_at_rest_and_point_to_the_step_reading() {
     let msg = err.to_string();
     assert!(msg.contains("data.x") && msg.contains("arclab steps"), "{msg}");
 }
+
+/// The springy-start staircase cut to its first `rows` samples.
+fn cut(rows: usize) -> arclab::measurement::Measurement {
+    let m = measure(step_experiment(&hidden("springy-start"), 3)).expect("runs");
+    let take = |v: &[f64]| v[..rows].to_vec();
+    arclab::measurement::Measurement {
+        t_s: take(&m.t_s),
+        u_v: take(&m.u_v),
+        x_m: take(&m.x_m),
+        yd_m: m.yd_m.as_deref().map(take),
+        ..m
+    }
+}
+
+#[test]
+fn a_record_cut_short_is_not_called_stuck_beside_visible_displacements() {
+    // 1600-4500 rows: one or two levels, micrometres above a 20 nm noise floor, too
+    // few to fit a stiffness. It used to read "stuck: less than the noise".
+    for rows in [1600, 2500, 3500, 4500] {
+        let err = analyse_steps(&cut(rows)).expect_err("too short to read").to_string();
+        assert!(err.contains("above the noise") && err.contains("too short"), "{rows} rows: {err}");
+        assert!(err.contains(" um at 0.01 V"), "lists what it saw: {err}");
+        assert!(!err.contains("stuck"), "{err}");
+    }
+}
+
+#[test]
+fn x_with_the_wrong_sign_is_refused_not_called_stuck() {
+    let mut m = measure(step_experiment(&hidden("springy-start"), 3)).expect("runs");
+    m.x_m.iter_mut().for_each(|x| *x = -*x);
+    let err = analyse_steps(&m).expect_err("against the push").to_string();
+    assert!(err.contains("against the push") && err.contains("sign of x flipped"), "{err}");
+}
+
+#[test]
+fn x_in_millimetres_or_u_in_millivolts_is_named_instead_of_a_sigma0_off_by_1000() {
+    let m = measure(step_experiment(&hidden("springy-start"), 3)).expect("runs");
+    let mut mm = m.clone();
+    mm.x_m.iter_mut().for_each(|x| *x *= 1e3);
+    let err = analyse_steps(&mm).expect_err("millimetres").to_string();
+    assert!(err.contains("data.x") && err.contains("millimetres") && err.contains("`x [mm]`"), "{err}");
+    let mut mv = m.clone();
+    mv.u_v.iter_mut().for_each(|u| *u *= 1e3);
+    let err = analyse_steps(&mv).expect_err("millivolts").to_string();
+    assert!(err.contains("data.u") && err.contains("millivolts") && err.contains("`u [mV]`"), "{err}");
+    // With the force declared in newtons, 10-70 N is a plausible staircase: read,
+    // and its stiffness is the volts' one times 1000.
+    let r = arclab::identify::steps::analyse_steps_with(&mv, false).expect("newtons");
+    let s0 = r.sigma0_v_per_m.expect("a stiffness");
+    assert!((s0 / 5.0e6 - 1.0).abs() < 0.05, "{s0}");
+}

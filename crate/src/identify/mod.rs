@@ -15,6 +15,7 @@ pub mod locate;
 pub mod lsq;
 pub mod model;
 pub mod mystery;
+pub mod sanity;
 pub mod search;
 pub mod signals;
 pub mod spectrum;
@@ -164,6 +165,7 @@ pub const MIN_MOVING_SAMPLES: usize = 500;
 /// experiment is read by [`steps::analyse_steps`] instead).
 pub fn prepare_measurement(m: &crate::measurement::Measurement, cfg: &IdentifyConfig) -> Result<Signals> {
     let s = prepare_signals(m, cfg)?;
+    sanity::check_measurement(m, &s, true)?;
     check_motion(&s)?;
     Ok(s)
 }

@@ -250,9 +250,19 @@ pub fn prepare(t_s: &[f64], u_v: &[f64], x_m: &[f64], cutoff_hz: f64) -> Result<
     }
     let dt = (t_s[n - 1] - t_s[0]) / (n - 1) as f64;
     if !(cutoff_hz > 0.0 && cutoff_hz < 0.45 / dt) {
+        // A cut-off that is fine for a motion record but not for this one: the data's
+        // time base is the likelier cause (milliseconds, or a slow logger).
+        if cutoff_hz > 0.0 && cutoff_hz <= super::IdentifyConfig::default().cutoff_hz && 1.0 / dt < 1000.0 {
+            return Err(super::sanity::Finding::SampleRateTooLow { rate_hz: 1.0 / dt, cutoff_hz }.to_error());
+        }
         return Err(Error::invalid(
-            "identify.cutoff_hz",
-            format!("{cutoff_hz} Hz must be between 0 and 0.45 of the sample rate ({:.0} Hz)", 1.0 / dt),
+            "identify.cutoff_hz (--cutoff-hz)",
+            format!(
+                "{} Hz must be between 0 and 0.45 of the sample rate ({} Hz here, so below {} Hz)",
+                crate::error::num(cutoff_hz),
+                crate::error::num(1.0 / dt),
+                crate::error::num(0.45 / dt)
+            ),
         ));
     }
     let xf = filtfilt(&x_m[..n], cutoff_hz, dt);

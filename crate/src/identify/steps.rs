@@ -21,7 +21,8 @@
 
 use serde::Serialize;
 
-use crate::error::{Error, Result};
+use super::sanity::{self, LevelReading};
+use crate::error::{num, Error, Result};
 use crate::measurement::Measurement;
 
 /// Shortest level analysed \[samples\]: 20 ms at 5 kHz.
@@ -96,12 +97,25 @@ fn levels(u: &[f64]) -> Vec<(usize, usize)> {
     out
 }
 
-/// Reads a presliding staircase.
+/// Reads a presliding staircase, u being an amplifier command in volts
+/// ([`analyse_steps_with`] for u in other units).
+///
+/// # Errors
+/// As [`analyse_steps_with`].
+pub fn analyse_steps(m: &Measurement) -> Result<StepReport> {
+    analyse_steps_with(m, true)
+}
+
+/// Reads a presliding staircase; `force_in_volts`: u is an amplifier command in volts
+/// (false when the file declares newtons, which lifts the checks of its range).
 ///
 /// # Errors
 /// When the record holds no zero-input level followed by non-zero levels (not a step
-/// experiment), naming what is missing.
-pub fn analyse_steps(m: &Measurement) -> Result<StepReport> {
+/// experiment), naming what is missing; when the levels contradict a presliding
+/// reading ([`sanity::check_steps`]: x against u, displacements of millimetres, inputs
+/// beyond an amplifier's range); and when displacements show above the noise but too
+/// few levels settled to read a stiffness from them (a record cut short).
+pub fn analyse_steps_with(m: &Measurement, force_in_volts: bool) -> Result<StepReport> {
     let spans = levels(&m.u_v);
     if !spans.iter().any(|&(a, _)| m.u_v[a] == 0.0) || !spans.iter().any(|&(a, _)| m.u_v[a] != 0.0) {
         return Err(Error::invalid(
@@ -168,9 +182,29 @@ pub fn analyse_steps(m: &Measurement) -> Result<StepReport> {
             r2 = Some(fit.2);
         }
     }
-    let span = |v: f64| v.abs();
-    let top = moving.iter().map(|l| span(l.u_v)).fold(0.0, f64::max);
+    let top = moving.iter().map(|l| l.u_v.abs()).fold(0.0, f64::max);
+    // Motion at zero input before any step (later zero levels may still be relaxing
+    // from the last step): a constant force acts on the carriage.
+    let drift_at_rest = out.first().is_some_and(|l| l.u_v == 0.0 && l.late_motion_m.abs() > allowance + 1e-7);
+    if !drift_at_rest {
+        let readings: Vec<LevelReading> = moving
+            .iter()
+            .map(|l| LevelReading { u_v: l.u_v, displacement_m: l.displacement_m, settled: l.settled })
+            .collect();
+        if let Some(f) = sanity::check_steps(&readings, allowance, force_in_volts) {
+            return Err(f.to_error());
+        }
+    }
+    let shown: Vec<&StepLevel> =
+        moving.iter().copied().filter(|l| l.displacement_m.abs() > allowance).collect();
     let (verdict, summary) = match (sigma0, r2) {
+        _ if drift_at_rest => (
+            "drift",
+            "the carriage moved with zero input: a constant force acts on it (an inclined axis, a cable \
+             carrier: an offset) and no level is a rest, so the staircase cannot show presliding; cancel the \
+             force first (hold the carriage with a constant input equal to it)"
+                .to_string(),
+        ),
         (Some(s0), Some(r)) if r > 0.9 => (
             "presliding",
             format!(
@@ -189,7 +223,7 @@ pub fn analyse_steps(m: &Measurement) -> Result<StepReport> {
                  bristles would settle at u/sigma0."
             ),
         ),
-        _ => (
+        _ if shown.is_empty() => (
             "stuck",
             format!(
                 "no measurable presliding: inputs up to {top:.3} V moved the carriage by less than the noise \
@@ -197,20 +231,9 @@ pub fn analyse_steps(m: &Measurement) -> Result<StepReport> {
                 allowance * 1e9
             ),
         ),
-    };
-    // Motion at zero input before any step (later zero levels may still be relaxing
-    // from the last step): a constant force acts on the carriage.
-    let drift_at_rest = out.first().is_some_and(|l| l.u_v == 0.0 && l.late_motion_m.abs() > allowance + 1e-7);
-    let (verdict, summary) = if drift_at_rest {
-        (
-            "drift",
-            "the carriage moved with zero input: a constant force acts on it (an inclined axis, a cable \
-             carrier: an offset) and no level is a rest, so the staircase cannot show presliding; cancel the \
-             force first (hold the carriage with a constant input equal to it)"
-                .to_string(),
-        )
-    } else {
-        (verdict, summary)
+        // Displacements above the noise, but no stiffness read from them: say why
+        // rather than call it stuck.
+        _ => return Err(unreadable(&shown, visible, r2, allowance)),
     };
     Ok(StepReport {
         levels: out,
@@ -222,6 +245,46 @@ pub fn analyse_steps(m: &Measurement) -> Result<StepReport> {
         verdict: verdict.into(),
         summary,
     })
+}
+
+/// The error for a staircase whose displacements show above the noise but give no
+/// stiffness: too few settled levels (a record cut short), or settled levels off any
+/// presliding curve.
+fn unreadable(shown: &[&StepLevel], visible_settled: usize, r2: Option<f64>, allowance_m: f64) -> Error {
+    let list: Vec<String> = shown
+        .iter()
+        .take(6)
+        .map(|l| {
+            format!(
+                "{} um at {} V{}",
+                num(l.displacement_m * 1e6),
+                num(l.u_v),
+                if l.settled { "" } else { " (not settled)" }
+            )
+        })
+        .collect();
+    let more = if shown.len() > 6 { format!(" and {} more", shown.len() - 6) } else { String::new() };
+    let why = if visible_settled < MIN_SETTLED {
+        format!(
+            "a stiffness needs at least {MIN_SETTLED} levels that settle with a displacement above the noise and \
+             this record has {visible_settled}: it is too short to read (each level needs time to settle); \
+             record more levels, each held longer"
+        )
+    } else {
+        format!(
+            "the settled displacements do not follow one presliding curve (R^2 = {}), so no stiffness is read \
+             from them",
+            r2.map_or_else(|| "none".to_string(), |r| format!("{r:.2}"))
+        )
+    };
+    Error::invalid(
+        "data.x",
+        format!(
+            "the carriage moved by {}{more}, above the noise ({} nm), but {why}",
+            list.join(", "),
+            num(allowance_m * 1e9)
+        ),
+    )
 }
 
 /// Fits the virgin presliding curve `x = -(g/sigma0) ln(1 - |u|/g) sgn(u)` to settled

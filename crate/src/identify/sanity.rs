@@ -1,0 +1,460 @@
+//! Sanity checks on a measurement before anything is fitted to it: does the input
+//! move, does the carriage move, do the signs give a positive mass and friction, and
+//! do the units look like seconds, metres and volts.
+//!
+//! A fit always returns numbers. Fed a record whose input is all zero, whose position
+//! has the wrong sign or is in millimetres, it returns a NaN mass ratio, a negative mass
+//! or a mass 1000 times too small, and a verdict beside them. These checks stop first
+//! and say what the data looks like instead, and what to change: each [`Finding`] is one
+//! cause, with a message naming the column, the figure that gave it away and the fix.
+//!
+//! The unit checks are physical plausibility bounds of linear-motor stages, not exact
+//! tests; each names the figure it found so a user can judge it:
+//!
+//! - speed up to [`MAX_SPEED_MPS`] and acceleration up to [`MAX_ACCEL_MPS2`] (stages
+//!   run at a few m/s and 10-50 m/s^2, the fastest at about 10 m/s and 300 m/s^2);
+//! - an encoder quantum up to [`MAX_QUANTUM_M`];
+//! - with the force in volts (an amplifier command), |u| up to [`MAX_COMMAND_V`];
+//! - in a presliding staircase, settled displacements up to
+//!   [`MAX_PRESLIDING_M`] (bristles deflect by micrometres) and inputs up to
+//!   [`MAX_PRESLIDING_INPUT_V`] (a friction level above an amplifier's range would never
+//!   break away).
+
+use std::fmt;
+
+use crate::error::{num, Error, Result};
+use crate::measurement::Measurement;
+
+use super::signals::Signals;
+use super::{lsq, moving_samples, MIN_MOVING_SAMPLES};
+
+/// Fastest carriage speed read as metres per second [m/s]: faster suggests millimetres.
+pub const MAX_SPEED_MPS: f64 = 20.0;
+/// Largest carriage acceleration read as metres [m/s^2] (about 100 g): larger suggests
+/// millimetres.
+pub const MAX_ACCEL_MPS2: f64 = 1000.0;
+/// Coarsest position quantum read as metres \[m\] (0.1 mm; linear encoders resolve
+/// 0.01-5 um): coarser suggests millimetres.
+pub const MAX_QUANTUM_M: f64 = 1e-4;
+/// Largest command of an amplifier \[V\] when the force is in volts (they take +-10 V,
+/// some up to +-50 V): more suggests millivolts.
+pub const MAX_COMMAND_V: f64 = 50.0;
+/// Largest settled presliding displacement \[m\]: bristles deflect by micrometres
+/// (the paper's 0.2 V on 7000 V/m is 30 um), so more suggests millimetres.
+pub const MAX_PRESLIDING_M: f64 = 5e-4;
+/// Largest input of a presliding staircase that still settles, with the force in volts
+/// \[V\]: a friction above an amplifier's +-10 V could never be overcome.
+pub const MAX_PRESLIDING_INPUT_V: f64 = 10.0;
+/// Smallest input step a staircase is taken to apply \[V\] (0.1 mV): a smaller level is
+/// read as a position in the u column.
+const MIN_STEP_INPUT_V: f64 = 1e-4;
+/// The base model must explain at least this share of the input's spread [%]; less
+/// means u does not follow the motion as read.
+pub const MIN_BASE_FIT_PERCENT: f64 = 10.0;
+/// A fitted force counts as evidence of a sign when its RMS is at least this fraction
+/// of the input's RMS spread (a mass that a record without acceleration cannot pin down
+/// is not read as negative).
+const SIGNIFICANT_SHARE: f64 = 0.1;
+/// Smallest meaningful position range \[m\]: below, x is taken as constant.
+const STILL_POSITION_M: f64 = 1e-9;
+
+/// One reason a measurement cannot be read by the model as it stands.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Finding {
+    /// The input is constant: nothing for the model to explain.
+    InputStill {
+        /// The constant value (its first sample) \[V\] or \[N\].
+        value: f64,
+        /// Number of samples.
+        samples: usize,
+    },
+    /// The position is constant.
+    PositionStill {
+        /// The constant value \[m\].
+        value_m: f64,
+        /// Range of the input over the record \[V\] or \[N\].
+        input_range: f64,
+    },
+    /// The base model explains next to nothing of the input: u and x unrelated as read.
+    InputUnrelated {
+        /// Share of the input's spread the base model explains [%].
+        fit_percent: f64,
+    },
+    /// The record reads as the model expects once u and x trade places.
+    Swapped {
+        /// Share of the input's spread the base model explains with u and x swapped [%].
+        fit_percent: f64,
+    },
+    /// A negative mass or friction: x has the wrong sign relative to u, or the columns
+    /// are swapped.
+    AgainstTheModel {
+        /// Unconstrained least-squares mass [V s^2/m].
+        mass: f64,
+        /// Unconstrained viscous coefficient [V s/m].
+        viscous: f64,
+        /// Unconstrained Coulomb level \[V\].
+        coulomb: f64,
+    },
+    /// The motion is too fast for metres: x is likely in millimetres.
+    PositionInMillimetres {
+        /// Travelled range as read \[m\].
+        travel_m: f64,
+        /// Peak speed as read [m/s].
+        peak_speed_mps: f64,
+        /// Peak acceleration as read [m/s^2].
+        peak_accel_mps2: f64,
+        /// Encoder quantum as read \[m\], for a quantised record.
+        quantum_m: Option<f64>,
+    },
+    /// The input is too large for an amplifier command in volts: likely millivolts.
+    InputInMillivolts {
+        /// Largest |u| as read \[V\].
+        peak_v: f64,
+    },
+    /// The sample rate as read is too slow for the identification filter.
+    SampleRateTooLow {
+        /// Sample rate as read \[Hz\].
+        rate_hz: f64,
+        /// The filter's cut-off \[Hz\].
+        cutoff_hz: f64,
+    },
+    /// In a step record, the carriage settled against the push at most levels.
+    StepsAgainstInput {
+        /// Levels with a visible displacement.
+        visible: usize,
+        /// Of them, those displaced against the sign of their input.
+        against: usize,
+        /// A displacement against its input \[m\] and the input \[V\].
+        example: (f64, f64),
+    },
+    /// In a step record, a settled displacement too large for presliding.
+    StepsTooFar {
+        /// Largest settled displacement as read \[m\].
+        largest_m: f64,
+        /// The input of that level \[V\].
+        u_v: f64,
+    },
+    /// In a step record, levels that settle at inputs no amplifier gives.
+    StepsInputTooLarge {
+        /// Largest settled input as read \[V\].
+        top_v: f64,
+    },
+}
+
+impl Finding {
+    /// The column (or setting) the finding is about, as errors name places.
+    pub fn field(&self) -> &'static str {
+        match self {
+            Finding::InputStill { .. }
+            | Finding::InputInMillivolts { .. }
+            | Finding::StepsInputTooLarge { .. } => "data.u",
+            Finding::PositionStill { .. }
+            | Finding::PositionInMillimetres { .. }
+            | Finding::StepsTooFar { .. }
+            | Finding::StepsAgainstInput { .. } => "data.x",
+            Finding::InputUnrelated { .. } | Finding::AgainstTheModel { .. } | Finding::Swapped { .. } => {
+                "data (u and x)"
+            }
+            Finding::SampleRateTooLow { .. } => "data.t",
+        }
+    }
+
+    /// The message: what the data looks like, the figure that shows it, what to do.
+    pub fn message(&self) -> String {
+        match self {
+            Finding::InputStill { value, samples } => format!(
+                "u does not move: it is {} over all {samples} samples, so there is no force for the model to \
+                 explain (every effect would \"explain\" all of nothing); is u the motor command (the right \
+                 column, a channel that was recorded)?",
+                num(*value)
+            ),
+            Finding::PositionStill { value_m, input_range } => format!(
+                "x does not move: it is {} m over the whole record while u spans {}; is x the measured \
+                 position (the right column, an encoder that was read)?",
+                num(*value_m),
+                num(*input_range)
+            ),
+            Finding::InputUnrelated { fit_percent } => format!(
+                "the data is not what the model reads: mass, viscous and Coulomb friction explain only {:.1} % \
+                 of u (a stage the model fits gives 90 % and more), so u does not follow the motion of x as \
+                 read; are u and x swapped, or is one of them another signal?",
+                fit_percent.max(0.0)
+            ),
+            Finding::Swapped { fit_percent } => format!(
+                "the data is not what the model reads: u and x look swapped. As given, the motion does not \
+                 explain the input; with the two columns traded, mass, viscous and Coulomb friction explain \
+                 {:.1} % of it with a positive mass. Swap the u and x columns (or their header names)",
+                fit_percent
+            ),
+            Finding::AgainstTheModel { mass, viscous, coulomb } => {
+                let mut neg = Vec::new();
+                if *mass < 0.0 {
+                    neg.push(format!("mass {} V s^2/m", num(*mass)));
+                }
+                if *coulomb < 0.0 {
+                    neg.push(format!("Coulomb friction {} V", num(*coulomb)));
+                }
+                if *viscous < 0.0 {
+                    neg.push(format!("viscous friction {} V s/m", num(*viscous)));
+                }
+                format!(
+                    "the data is not what the model reads: u = m a + B v + Fc sgn(v) fitted to it gives a negative \
+                     {}: a force that pushes along the motion instead of resisting it. Is the sign of x flipped \
+                     (x counts the other way than u pushes: negate x, or u), or are u and x swapped?",
+                    neg.join(", a negative ")
+                )
+            }
+            Finding::PositionInMillimetres { travel_m, peak_speed_mps, peak_accel_mps2, quantum_m } => {
+                let mut seen = vec![format!("travel {} m", num(*travel_m))];
+                if *peak_speed_mps > MAX_SPEED_MPS {
+                    seen.push(format!("speed up to {} m/s (a linear-motor stage stays below {MAX_SPEED_MPS} m/s)", num(*peak_speed_mps)));
+                }
+                if *peak_accel_mps2 > MAX_ACCEL_MPS2 {
+                    seen.push(format!(
+                        "acceleration up to {} m/s^2 (a stage stays below {MAX_ACCEL_MPS2} m/s^2)",
+                        num(*peak_accel_mps2)
+                    ));
+                }
+                if let Some(q) = quantum_m.filter(|q| *q > MAX_QUANTUM_M) {
+                    seen.push(format!("an encoder quantum of {} m (linear encoders resolve micrometres)", num(q)));
+                }
+                format!(
+                    "x looks like millimetres, not metres: {}. In millimetres that is a travel of {} mm at up to {} \
+                     m/s. Give x in metres, or name the column `x [mm]`",
+                    seen.join(", "),
+                    num(*travel_m),
+                    num(peak_speed_mps * 1e-3)
+                )
+            }
+            Finding::InputInMillivolts { peak_v } => format!(
+                "u looks like millivolts, not volts: |u| reaches {} V, and an amplifier takes +-10 V (at most \
+                 +-{MAX_COMMAND_V} V). Give u in volts, or name the column `u [mV]` (or `u [N]` if it is a \
+                 force in newtons)",
+                num(*peak_v)
+            ),
+            Finding::SampleRateTooLow { rate_hz, cutoff_hz } => format!(
+                "the data is sampled at {} Hz as read (t steps by {} s): too slow for the identification filter's \
+                 {} Hz cut-off, which must stay below 0.45 of the sample rate ({} Hz here). If t is in \
+                 milliseconds (a {} kHz record), give it in seconds (or name the column `t [ms]`); if the rate \
+                 is right, set a lower cut-off with --cutoff-hz (below {} Hz)",
+                num(*rate_hz),
+                num(1.0 / rate_hz),
+                num(*cutoff_hz),
+                num(0.45 * rate_hz),
+                num(*rate_hz),
+                num(0.45 * rate_hz)
+            ),
+            Finding::StepsAgainstInput { visible, against, example } => format!(
+                "the data is not what the model reads: at {against} of {visible} input levels the carriage \
+                 settled against the push (x moved {} um under u = {} V); a presliding spring gives way in the \
+                 direction of the force. Is the sign of x flipped (negate x, or u), or are u and x swapped?",
+                num(example.0 * 1e6),
+                num(example.1)
+            ),
+            Finding::StepsTooFar { largest_m, u_v } if u_v.abs() < MIN_STEP_INPUT_V => format!(
+                "the data is not what the model reads: a level of u = {} V, smaller than any amplifier command, \
+                 held x {} m away: u holds positions and x the input staircase; are u and x swapped?",
+                num(*u_v),
+                num(*largest_m)
+            ),
+            Finding::StepsTooFar { largest_m, u_v } => format!(
+                "x looks like millimetres, not metres: a level (u = {} V) settled {} m away, and presliding \
+                 displacements are micrometres (at most about {} mm); read in millimetres it is {} um. Give x \
+                 in metres, or name the column `x [mm]`; if it really moved that far, the carriage slipped and \
+                 the record is not a presliding staircase",
+                num(*u_v),
+                num(*largest_m),
+                num(MAX_PRESLIDING_M * 1e3),
+                num(largest_m * 1e3)
+            ),
+            Finding::StepsInputTooLarge { top_v } => format!(
+                "u looks like millivolts, not volts: the carriage still settled at |u| = {} V, a friction above \
+                 an amplifier's +-{MAX_PRESLIDING_INPUT_V} V that it could never overcome; read in millivolts it \
+                 is {} V. Give u in volts, or name the column `u [mV]` (or `u [N]` if it is a force in newtons)",
+                num(*top_v),
+                num(top_v * 1e-3)
+            ),
+        }
+    }
+
+    /// The finding as the crate's error.
+    pub fn to_error(&self) -> Error {
+        Error::invalid(self.field(), self.message())
+    }
+}
+
+impl fmt::Display for Finding {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.field(), self.message())
+    }
+}
+
+/// Range `max - min` of a column (0 when empty).
+fn range(xs: &[f64]) -> f64 {
+    let (lo, hi) = xs.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(*x), b.max(*x)));
+    if hi >= lo {
+        hi - lo
+    } else {
+        0.0
+    }
+}
+
+/// Checks of the raw record alone: the input and the position move, and the input is
+/// within an amplifier's range when `force_in_volts`.
+pub fn check_record(m: &Measurement, force_in_volts: bool) -> Option<Finding> {
+    let u_range = range(&m.u_v);
+    let u0 = m.u_v.first().copied().unwrap_or(0.0);
+    if u_range <= 1e-12 * (1.0 + u0.abs()) {
+        return Some(Finding::InputStill { value: u0, samples: m.u_v.len() });
+    }
+    if range(&m.x_m) < STILL_POSITION_M {
+        return Some(Finding::PositionStill {
+            value_m: m.x_m.first().copied().unwrap_or(0.0),
+            input_range: u_range,
+        });
+    }
+    let peak = m.u_v.iter().fold(0.0_f64, |a, u| a.max(u.abs()));
+    if force_in_volts && peak > MAX_COMMAND_V {
+        return Some(Finding::InputInMillivolts { peak_v: peak });
+    }
+    None
+}
+
+/// Checks of the filtered signals of a record that moves: plausible speed,
+/// acceleration and quantum for metres, and a base fit whose mass and friction are
+/// positive (skipped when too few samples move: [`super::check_motion`] says so).
+pub fn check_signals(s: &Signals) -> Option<Finding> {
+    let moving: Vec<usize> = (0..s.len()).filter(|&k| s.moving[k]).collect();
+    let peak = |col: &[f64]| moving.iter().fold(0.0_f64, |a, &k| a.max(col[k].abs()));
+    let (v, a) = (peak(&s.v_mps), peak(&s.a_mps2));
+    let coarse = s.quantum_m.is_some_and(|q| q > MAX_QUANTUM_M);
+    if v > MAX_SPEED_MPS || a > MAX_ACCEL_MPS2 || coarse {
+        return Some(Finding::PositionInMillimetres {
+            travel_m: s.range_m(),
+            peak_speed_mps: v,
+            peak_accel_mps2: a,
+            quantum_m: s.quantum_m,
+        });
+    }
+    if moving_samples(s) < MIN_MOVING_SAMPLES {
+        return None;
+    }
+    let f = base_fit(s)?;
+    // A negative force that carries a real share of the input: the sign is no accident.
+    if f.share.iter().any(|sh| *sh < -SIGNIFICANT_SHARE) {
+        return Some(Finding::AgainstTheModel { mass: f.coef[0], viscous: f.coef[1], coulomb: f.coef[2] });
+    }
+    if f.fit_percent < MIN_BASE_FIT_PERCENT {
+        return Some(Finding::InputUnrelated { fit_percent: f.fit_percent });
+    }
+    None
+}
+
+/// Every check of a record about to be fitted, `s` being its filtered signals.
+/// `force_in_volts`: u is an amplifier command in volts (the default); false when the
+/// file declares another unit (newtons), which lifts the amplifier-range check.
+///
+/// # Errors
+/// The first [`Finding`], as an [`Error::InvalidValue`] naming the column.
+pub fn check_measurement(m: &Measurement, s: &Signals, force_in_volts: bool) -> Result<()> {
+    let Some(found) = check_record(m, force_in_volts).or_else(|| check_signals(s)) else { return Ok(()) };
+    // A finding about how u and x relate may have a simpler cause: the columns swapped.
+    let relational = matches!(
+        found,
+        Finding::PositionInMillimetres { .. }
+            | Finding::AgainstTheModel { .. }
+            | Finding::InputUnrelated { .. }
+    );
+    if relational {
+        if let Some(fit_percent) = swapped_fit_percent(m, s.cutoff_hz) {
+            return Err(Finding::Swapped { fit_percent }.to_error());
+        }
+    }
+    Err(found.to_error())
+}
+
+/// The base model's fit [%] with u and x traded, when that record passes every check
+/// of [`check_signals`] (`None` otherwise).
+fn swapped_fit_percent(m: &Measurement, cutoff_hz: f64) -> Option<f64> {
+    let s = super::signals::prepare(&m.t_s, &m.x_m, &m.u_v, cutoff_hz).ok()?;
+    if check_signals(&s).is_some() || moving_samples(&s) < MIN_MOVING_SAMPLES {
+        return None;
+    }
+    base_fit(&s).map(|f| f.fit_percent).filter(|p| *p >= 50.0)
+}
+
+/// The unconstrained base fit `u = m a + B v + Fc Sf(v)` on the moving samples.
+struct BaseFit {
+    /// Mass, viscous, Coulomb.
+    coef: [f64; 3],
+    /// Each force's RMS as a signed share of the input's RMS spread.
+    share: [f64; 3],
+    /// Share of the input's spread explained [%].
+    fit_percent: f64,
+}
+
+fn base_fit(s: &Signals) -> Option<BaseFit> {
+    let moving: Vec<usize> = (0..s.len()).filter(|&k| s.moving[k]).collect();
+    let cols: [&[f64]; 3] = [&s.a_mps2, &s.v_mps, &s.coulomb];
+    let fit = lsq::fit_masked(&cols, &s.u_v, Some(&s.moving), 2).ok()?;
+    let n = moving.len().max(1) as f64;
+    let mean = moving.iter().map(|&k| s.u_v[k]).sum::<f64>() / n;
+    let spread = (moving.iter().map(|&k| (s.u_v[k] - mean).powi(2)).sum::<f64>() / n).sqrt();
+    if !(spread > 0.0) || fit.coef.len() != 3 {
+        return None;
+    }
+    let share = std::array::from_fn(|i| {
+        let rms = (moving.iter().map(|&k| cols[i][k].powi(2)).sum::<f64>() / n).sqrt();
+        fit.coef[i] * rms / spread
+    });
+    Some(BaseFit {
+        coef: [fit.coef[0], fit.coef[1], fit.coef[2]],
+        share,
+        fit_percent: 100.0 * (1.0 - fit.rms / spread),
+    })
+}
+
+/// One level of a step record, as [`check_steps`] reads it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LevelReading {
+    /// Input \[V\].
+    pub u_v: f64,
+    /// Displacement from the preceding zero level \[m\].
+    pub displacement_m: f64,
+    /// Whether the carriage came to rest at this level.
+    pub settled: bool,
+}
+
+/// Checks the levels of a presliding staircase, a displacement counting when it is
+/// above the noise allowance `visible_m`: they give way along their input (every
+/// level), by micrometres, at inputs an amplifier gives when `force_in_volts` (the
+/// settled ones; past break-away the carriage may run far at any input).
+pub fn check_steps(levels: &[LevelReading], visible_m: f64, force_in_volts: bool) -> Option<Finding> {
+    let visible: Vec<&LevelReading> =
+        levels.iter().filter(|l| l.u_v != 0.0 && l.displacement_m.abs() > visible_m).collect();
+    let against: Vec<&&LevelReading> = visible.iter().filter(|l| l.u_v * l.displacement_m < 0.0).collect();
+    if !visible.is_empty() && 2 * against.len() > visible.len() {
+        let worst = against.iter().max_by(|p, q| p.displacement_m.abs().total_cmp(&q.displacement_m.abs()));
+        return worst.map(|w| Finding::StepsAgainstInput {
+            visible: visible.len(),
+            against: against.len(),
+            example: (w.displacement_m, w.u_v),
+        });
+    }
+    let settled: Vec<&&LevelReading> = visible.iter().filter(|l| l.settled).collect();
+    if let Some(far) = settled.iter().max_by(|p, q| p.displacement_m.abs().total_cmp(&q.displacement_m.abs()))
+    {
+        if far.displacement_m.abs() > MAX_PRESLIDING_M {
+            return Some(Finding::StepsTooFar { largest_m: far.displacement_m.abs(), u_v: far.u_v });
+        }
+    }
+    let top = settled.iter().fold(0.0_f64, |a, l| a.max(l.u_v.abs()));
+    if force_in_volts && top > MAX_PRESLIDING_INPUT_V {
+        return Some(Finding::StepsInputTooLarge { top_v: top });
+    }
+    let peak = levels.iter().fold(0.0_f64, |a, l| a.max(l.u_v.abs()));
+    if force_in_volts && peak > MAX_COMMAND_V {
+        return Some(Finding::InputInMillivolts { peak_v: peak });
+    }
+    None
+}
