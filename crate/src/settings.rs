@@ -45,7 +45,7 @@ pub fn apply_sets<S: AsRef<str>>(config: &mut SimConfig, assignments: &[S]) -> R
 /// One edit, checked only for keys and types.
 fn edit(config: &mut SimConfig, assignment: &str) -> Result<()> {
     let Some((key, raw)) = assignment.split_once('=') else {
-        return Err(Error::parse("--set", format!("expected key=value, got \"{assignment}\"")));
+        return Err(Error::parse("--set", format!("expected key=value, got \"{}\"", echo(assignment))));
     };
     let key = key.trim();
     let raw = raw.trim();
