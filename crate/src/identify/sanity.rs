@@ -400,7 +400,7 @@ fn base_fit(s: &Signals) -> Option<BaseFit> {
     let n = moving.len().max(1) as f64;
     let mean = moving.iter().map(|&k| s.u_v[k]).sum::<f64>() / n;
     let spread = (moving.iter().map(|&k| (s.u_v[k] - mean).powi(2)).sum::<f64>() / n).sqrt();
-    if !(spread > 0.0) || fit.coef.len() != 3 {
+    if spread.is_nan() || spread <= 0.0 || fit.coef.len() != 3 {
         return None;
     }
     let share = std::array::from_fn(|i| {
@@ -457,4 +457,104 @@ pub fn check_steps(levels: &[LevelReading], visible_m: f64, force_in_volts: bool
         return Some(Finding::InputInMillivolts { peak_v: peak });
     }
     None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn level(u_v: f64, displacement_m: f64) -> LevelReading {
+        LevelReading { u_v, displacement_m, settled: true }
+    }
+
+    /// A staircase that settles at `u / 5000 V/m` on each side.
+    fn springy(scale_x: f64, scale_u: f64) -> Vec<LevelReading> {
+        (1..=7)
+            .flat_map(|k| [k as f64 * 0.01, -(k as f64) * 0.01])
+            .map(|u| level(u * scale_u, u / 5000.0 * scale_x))
+            .collect()
+    }
+
+    #[test]
+    fn a_spring_that_gives_way_along_its_input_passes() {
+        assert_eq!(check_steps(&springy(1.0, 1.0), 20e-9, true), None);
+    }
+
+    #[test]
+    fn each_contradiction_of_a_staircase_is_its_own_finding() {
+        let against = check_steps(&springy(-1.0, 1.0), 20e-9, true);
+        assert!(
+            matches!(against, Some(Finding::StepsAgainstInput { visible: 14, against: 14, .. })),
+            "{against:?}"
+        );
+        let far = check_steps(&springy(1e3, 1.0), 20e-9, true);
+        assert!(matches!(far, Some(Finding::StepsTooFar { .. })), "{far:?}");
+        let mv = check_steps(&springy(1.0, 1e3), 20e-9, true);
+        assert!(matches!(mv, Some(Finding::StepsInputTooLarge { .. })), "{mv:?}");
+        assert_eq!(check_steps(&springy(1.0, 1e3), 20e-9, false), None, "70 N is a plausible force");
+        // Past break-away a level may run far: only settled levels are held to micrometres.
+        let mut runaway = springy(1.0, 1.0);
+        runaway.push(LevelReading { u_v: 0.08, displacement_m: 0.01, settled: false });
+        assert_eq!(check_steps(&runaway, 20e-9, true), None);
+    }
+
+    #[test]
+    fn a_staircase_of_positions_in_the_u_column_reads_as_swapped() {
+        let swapped: Vec<LevelReading> = (1..=5).map(|k| level(k as f64 * 1e-6, 0.05)).collect();
+        let f = check_steps(&swapped, 20e-9, true).expect("a finding");
+        assert!(f.message().contains("u and x swapped"), "{f}");
+    }
+
+    #[test]
+    fn every_finding_names_its_column_and_prints_finite_figures() {
+        let all = [
+            Finding::InputStill { value: 0.0, samples: 300 },
+            Finding::PositionStill { value_m: 0.01, input_range: 2.0 },
+            Finding::InputUnrelated { fit_percent: -3.0 },
+            Finding::Swapped { fit_percent: 99.0 },
+            Finding::AgainstTheModel { mass: -0.2, viscous: 0.1, coulomb: -0.1 },
+            Finding::PositionInMillimetres {
+                travel_m: 8.0,
+                peak_speed_mps: 75.0,
+                peak_accel_mps2: 1400.0,
+                quantum_m: Some(5e-4),
+            },
+            Finding::InputInMillivolts { peak_v: 300.0 },
+            Finding::SampleRateTooLow { rate_hz: 5.0, cutoff_hz: 50.0 },
+            Finding::StepsAgainstInput { visible: 4, against: 4, example: (-2e-6, 0.01) },
+            Finding::StepsTooFar { largest_m: 0.02, u_v: 0.07 },
+            Finding::StepsInputTooLarge { top_v: 70.0 },
+        ];
+        for f in &all {
+            let text = f.to_string();
+            assert!(text.starts_with("data"), "{text}");
+            assert!(!text.contains("NaN") && !text.contains(" inf"), "{text}");
+            assert!(text.len() < 600, "{} characters: {text}", text.len());
+        }
+    }
+
+    #[test]
+    fn the_base_fit_reads_the_signs_of_an_exact_model() {
+        // u = m a + B v + Fc Sf(v) on a two-tone motion: positive, and negative with x
+        // flipped.
+        let dt = 2e-4;
+        let t: Vec<f64> = (0..20_000).map(|k| k as f64 * dt).collect();
+        let w = std::f64::consts::TAU;
+        let x: Vec<f64> = t.iter().map(|t| 0.02 * (w * t).sin() + 0.005 * (3.3 * w * t).sin()).collect();
+        let v: Vec<f64> =
+            t.iter().map(|t| 0.02 * w * (w * t).cos() + 0.005 * 3.3 * w * (3.3 * w * t).cos()).collect();
+        let a: Vec<f64> = t
+            .iter()
+            .map(|t| -0.02 * w * w * (w * t).sin() - 0.005 * (3.3 * w).powi(2) * (3.3 * w * t).sin())
+            .collect();
+        let u: Vec<f64> =
+            (0..t.len()).map(|k| 0.2 * a[k] + 0.25 * v[k] + 0.1 * (v[k] / 1e-4).tanh()).collect();
+        let s = super::super::signals::prepare(&t, &u, &x, 50.0).expect("prepares");
+        assert_eq!(check_signals(&s), None);
+        let f = base_fit(&s).expect("fits");
+        assert!((f.coef[0] / 0.2 - 1.0).abs() < 0.02, "mass {:?}", f.coef);
+        let flipped: Vec<f64> = x.iter().map(|x| -x).collect();
+        let s = super::super::signals::prepare(&t, &u, &flipped, 50.0).expect("prepares");
+        assert!(matches!(check_signals(&s), Some(Finding::AgainstTheModel { mass, .. }) if mass < 0.0));
+    }
 }
