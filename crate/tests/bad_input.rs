@@ -383,3 +383,26 @@ fn the_cli_stops_on_data_the_model_cannot_read_and_says_why() {
         let _ = std::fs::remove_file(&path);
     }
 }
+
+#[test]
+fn the_cli_steps_reading_stops_on_a_record_it_cannot_read() {
+    use arclab::identify::mystery::{mysteries, step_experiment};
+    let hidden = mysteries().into_iter().find(|m| m.name == "springy-start").expect("a mystery").hidden;
+    let m = measure(step_experiment(&hidden, 3)).expect("runs");
+    let take = |v: &[f64]| v[..3500].to_vec();
+    let short =
+        Measurement { t_s: take(&m.t_s), u_v: take(&m.u_v), x_m: take(&m.x_m), yd_m: None, ..m.clone() };
+    let mut flipped = m.clone();
+    flipped.x_m.iter_mut().for_each(|x| *x = -*x);
+    let mut mv = m;
+    mv.u_v.iter_mut().for_each(|u| *u *= 1e3);
+    for (name, data, cause) in
+        [("short", short, "too short"), ("flipped", flipped, "against the push"), ("mv", mv, "millivolts")]
+    {
+        let path = written(&format!("steps-{name}"), &data);
+        let (code, err) = arclab_cli(&["steps", &path]);
+        let _ = std::fs::remove_file(&path);
+        assert_eq!(code, 2, "{name}: {err}");
+        assert!(err.contains(cause), "{name}: {err}");
+    }
+}
