@@ -257,6 +257,15 @@ fn a_record_the_model_can_read_passes_the_checks() {
         }
     }
     prepare_measurement(&short_sweep(), &IdentifyConfig::default()).expect("8 mm in metres is fine");
+    // The paper's slow runs in closed loop: so little acceleration that the loop's bias
+    // gives the base fit a negative mass, but the input's work is positive, as friction
+    // wants: not a flipped sign.
+    for controller in ["dcarc", "pid", "arc-lugre"] {
+        let data = measure(config_for("paper-low-speed-2", controller).expect("preset")).expect("runs");
+        if let Err(e) = prepare_measurement(&data, &IdentifyConfig::default()) {
+            panic!("paper-low-speed-2 / {controller}: {e}");
+        }
+    }
 }
 
 #[test]

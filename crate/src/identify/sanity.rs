@@ -8,6 +8,13 @@
 //! and say what the data looks like instead, and what to change: each [`Finding`] is one
 //! cause, with a message naming the column, the figure that gave it away and the fix.
 //!
+//! The sign check asks two things of a record read the right way round: the input's
+//! net work over it is positive (friction only takes energy out; inertia, springs,
+//! cogging and an offset over a return move give back what they take), and the base
+//! fit's mass and friction are not negative. Both fail when x is flipped; a negative
+//! mass alone is also what a closed loop's bias gives on a run with little
+//! acceleration (the paper's slow runs), which is not refused.
+//!
 //! The unit checks are physical plausibility bounds of linear-motor stages, not exact
 //! tests; each names the figure it found so a user can judge it:
 //!
@@ -55,6 +62,9 @@ pub const MIN_BASE_FIT_PERCENT: f64 = 10.0;
 /// of the input's RMS spread (a mass that a record without acceleration cannot pin down
 /// is not read as negative).
 const SIGNIFICANT_SHARE: f64 = 0.1;
+/// Net negative work of the input, as a share of its gross work, that reads as a
+/// flipped sign.
+const NEGATIVE_WORK_SHARE: f64 = 0.05;
 /// Smallest meaningful position range \[m\]: below, x is taken as constant.
 const STILL_POSITION_M: f64 = 1e-9;
 
@@ -85,9 +95,13 @@ pub enum Finding {
         /// Share of the input's spread the base model explains with u and x swapped [%].
         fit_percent: f64,
     },
-    /// A negative mass or friction: x has the wrong sign relative to u, or the columns
-    /// are swapped.
+    /// The input did net negative work on the carriage and the base fit gives a
+    /// negative mass or friction: x has the wrong sign relative to u.
     AgainstTheModel {
+        /// Net work of the input over the record as a share of its gross work,
+        /// `sum u v / sum |u v|` (friction only takes energy out: positive for a record
+        /// read the right way round).
+        work_share: f64,
         /// Unconstrained least-squares mass [V s^2/m].
         mass: f64,
         /// Unconstrained viscous coefficient [V s/m].
@@ -186,7 +200,7 @@ impl Finding {
                  {:.1} % of it with a positive mass. Swap the u and x columns (or their header names)",
                 fit_percent
             ),
-            Finding::AgainstTheModel { mass, viscous, coulomb } => {
+            Finding::AgainstTheModel { work_share, mass, viscous, coulomb } => {
                 let mut neg = Vec::new();
                 if *mass < 0.0 {
                     neg.push(format!("mass {} V s^2/m", num(*mass)));
@@ -198,9 +212,12 @@ impl Finding {
                     neg.push(format!("viscous friction {} V s/m", num(*viscous)));
                 }
                 format!(
-                    "the data is not what the model reads: u = m a + B v + Fc sgn(v) fitted to it gives a negative \
-                     {}: a force that pushes along the motion instead of resisting it. Is the sign of x flipped \
-                     (x counts the other way than u pushes: negate x, or u), or are u and x swapped?",
+                    "the data is not what the model reads: as read, the input did net negative work on the \
+                     carriage ({:.0} % of its gross work), while friction can only take energy out, and u = m a + \
+                     B v + Fc sgn(v) fitted to it gives a negative {}: a force that pushes along the motion instead \
+                     of resisting it. Is the sign of x flipped (x counts the other way than u pushes: negate x, or \
+                     u), or are u and x swapped?",
+                    100.0 * work_share,
                     neg.join(", a negative ")
                 )
             }
@@ -340,9 +357,20 @@ pub fn check_signals(s: &Signals) -> Option<Finding> {
         return None;
     }
     let f = base_fit(s)?;
-    // A negative force that carries a real share of the input: the sign is no accident.
-    if f.share.iter().any(|sh| *sh < -SIGNIFICANT_SHARE) {
-        return Some(Finding::AgainstTheModel { mass: f.coef[0], viscous: f.coef[1], coulomb: f.coef[2] });
+    // Net negative work by the input (friction dissipates, inertia and conservative
+    // forces give back what they take), and a negative force that carries a real share
+    // of the input: the sign is no accident. A negative mass alone can be a closed
+    // loop's bias on a run with little acceleration; the work tells the two apart.
+    let work: f64 = s.u_v.iter().zip(&s.v_mps).map(|(u, v)| u * v).sum();
+    let gross: f64 = s.u_v.iter().zip(&s.v_mps).map(|(u, v)| (u * v).abs()).sum();
+    let work_share = if gross > 0.0 { work / gross } else { 0.0 };
+    if work_share < -NEGATIVE_WORK_SHARE && f.share.iter().any(|sh| *sh < -SIGNIFICANT_SHARE) {
+        return Some(Finding::AgainstTheModel {
+            work_share,
+            mass: f.coef[0],
+            viscous: f.coef[1],
+            coulomb: f.coef[2],
+        });
     }
     if f.fit_percent < MIN_BASE_FIT_PERCENT {
         return Some(Finding::InputUnrelated { fit_percent: f.fit_percent });
@@ -512,7 +540,7 @@ mod tests {
             Finding::PositionStill { value_m: 0.01, input_range: 2.0 },
             Finding::InputUnrelated { fit_percent: -3.0 },
             Finding::Swapped { fit_percent: 99.0 },
-            Finding::AgainstTheModel { mass: -0.2, viscous: 0.1, coulomb: -0.1 },
+            Finding::AgainstTheModel { work_share: -0.4, mass: -0.2, viscous: 0.1, coulomb: -0.1 },
             Finding::PositionInMillimetres {
                 travel_m: 8.0,
                 peak_speed_mps: 75.0,
