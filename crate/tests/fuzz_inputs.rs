@@ -9,7 +9,7 @@
 //! `arclab diagnose DATA --model FILE --json` (a process per case); the other two are
 //! library calls.
 //!
-//! The suite runs 15,300 cases in all (about 20 s in release on 2 cores). For a longer
+//! The suite runs 15,300 cases in all (6-20 s in release on 2 shared cores). For a longer
 //! fuzz run, set the number of cases per property:
 //!
 //! ```text
