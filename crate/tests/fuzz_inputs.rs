@@ -5,11 +5,12 @@
 //! generous bound), and either give finite values or an error that names a place
 //! (a line and column, a key, the file).
 //!
-//! The `--model` reader lives in the binary, so it is driven through
-//! `arclab diagnose DATA --model FILE --json` (a process per case); the other two are
-//! library calls.
+//! The `--model` reader is tested twice: in process (`arclab::model_file`, thousands of
+//! cases) and through `arclab diagnose DATA --model FILE --json` (a process per case, so
+//! the names are also checked against the catalogue where they are fitted); the other
+//! two are library calls.
 //!
-//! The suite runs 15,300 cases in all (6-20 s in release on 2 shared cores). For a longer
+//! The suite runs 20,300 cases in all (6-20 s in release on 2 shared cores). For a longer
 //! fuzz run, set the number of cases per property:
 //!
 //! ```text
@@ -655,6 +656,32 @@ fn check_model(text: &[u8]) -> std::result::Result<(), TestCaseError> {
         other => prop_assert!(false, "exit {:?} (a panic is 101): {}", other, err),
     }
     Ok(())
+}
+
+static MODEL_FILE: Tally = Tally::new("--model, in process (model_file)");
+
+#[test]
+fn model_file_reader_names_the_file_and_the_entry() {
+    run(5000, &MODEL_FILE, model_text(), |bytes| {
+        let text = String::from_utf8_lossy(&bytes);
+        let start = Instant::now();
+        let got = arclab::model_file::parse_model_names(&text, "model.json");
+        let took = start.elapsed();
+        prop_assert!(took < CASE_BOUND, "took {:?}", took);
+        match got {
+            Ok(names) => {
+                prop_assert!(names.len() <= bytes.len(), "{} names from {} bytes", names.len(), bytes.len());
+                MODEL_FILE.count(false, took);
+            }
+            Err(e) => {
+                let msg = e.to_string();
+                prop_assert!(msg.contains("model.json"), "no place named: {}", msg);
+                prop_assert!(msg.len() <= MAX_MESSAGE_BYTES, "{} bytes", msg.len());
+                MODEL_FILE.count(true, took);
+            }
+        }
+        Ok(())
+    });
 }
 
 #[test]
