@@ -1,7 +1,7 @@
 // ARC Lab page: wires the wasm core (pkg/arclab.js) to the controls, the two
-// simulation slots, the plots and the figures table. The state object (state.js) is
-// the single source of truth: every control edits it, then either retunes a running
-// lab (gains: live tuning) or restarts both labs (anything else).
+// simulation slots, the plots and the figures table. The store (store.js) holds the
+// state, the single source of truth: every control edits it through the store, and the
+// App follows: a gain retunes a running lab (live tuning), anything else restarts.
 
 import init, * as api from "../pkg/arclab.js";
 import { el } from "./controls.js";
@@ -12,9 +12,10 @@ import { CUSTOM_TRAJECTORIES, PRESETS, controllerLong, controllerShort } from ".
 import { LessonsView } from "./lessons.js";
 import { clearMessage, clearMessages, initMessages, messageTexts, setMessage } from "./messages.js";
 import { MetricsTable } from "./metrics.js";
-import { Panels, hintFor } from "./panels.js";
+import { hintFor } from "./hints.js";
 import { Plots } from "./plots.js";
 import { Runner } from "./runner.js";
+import { Store } from "./store.js";
 import {
   SLOTS,
   SPEEDS,
@@ -25,15 +26,15 @@ import {
   hashToken,
   loadLocal,
   normalizeState,
-  saveLocal,
   slotConfig,
-  writeHash,
 } from "./state.js";
+import { RigPanel } from "./views/rig.js";
+import { SlotPanel } from "./views/slot.js";
+import { TrajectoryPanel } from "./views/trajectory.js";
 
 const $ = (id) => document.getElementById(id);
 const RESTART_DEBOUNCE_MS = 250;
 const METRICS_EVERY_MS = 120;
-const PERSIST_DEBOUNCE_MS = 150;
 
 // Inline icons: the fonts of a lecture-room PC may lack the media-control glyphs.
 const ICON = {
@@ -52,17 +53,22 @@ function download(blob, name) {
   setTimeout(() => URL.revokeObjectURL(a.href), 30_000);
 }
 
-class App extends Panels {
+// The page, composed: the store (state.js's state, validated and persisted in one
+// place), the runner (both wasm sessions), the plots, the figures and the panels
+// (views/). Panels edit the store; the App follows the store's changes: a gain retunes
+// the running slot, a controller rebuilds its slot, anything shared restarts both.
+class App {
   constructor() {
-    super();
     this.runId = 0;
     this.restartTimer = 0;
-    this.persistTimer = 0;
     this.lastMetrics = 0;
     this.metricsCost = 0;
-    this.fxMemory = {};
     this.firstTraceMs = null;
     this.holdPaused = false; // the lecturer paused: rebuilt runs wait at t = 0 for Play
+  }
+
+  get state() {
+    return this.store.state;
   }
 
   async start() {
@@ -73,7 +79,8 @@ class App extends Panels {
     for (const c of this.names.controllers) this.schemas.ctrl[c] = JSON.parse(api.controllerSchemaJson(c));
     for (const e of this.names.effects) this.schemas.fx[e] = JSON.parse(api.effectSchemaJson(e));
     this.paperRig = defaultState(api).rig;
-    this.state = await this.restoreState();
+    this.store = new Store(api, await this.restoreState());
+    this.store.subscribe((change) => this.onChange(change));
 
     this.metrics = new MetricsTable($("metrics"), $("metrics-note"));
     this.convergence = new ConvergenceView();
@@ -89,10 +96,21 @@ class App extends Panels {
       extras: { estimate: this.convergence.el },
     });
 
+    const ctx = {
+      api,
+      store: this.store,
+      names: this.names,
+      schemas: this.schemas,
+      presets: this.presets,
+      paperRig: this.paperRig,
+      onChoose: (choice) => this.setTrajectory(choice),
+    };
+    this.trajectoryPanel = new TrajectoryPanel(ctx);
+    this.slotPanels = SLOTS.map((_, i) => new SlotPanel(ctx, i));
+    this.rigPanel = new RigPanel(ctx);
+
     this.buildTopBar();
-    this.buildTrajectoryPanel();
-    SLOTS.forEach((_, i) => this.buildSlot(i));
-    this.buildRigPanel();
+    this.buildPanels();
     this.lessons = new LessonsView($("lessons-panel"), $("lesson-card"), JSON.parse(api.lessonsJson()), (l) =>
       this.applyLesson(l),
     );
@@ -113,26 +131,95 @@ class App extends Panels {
     else this.restart();
   }
 
+  buildPanels() {
+    this.trajectoryPanel.build();
+    for (const p of this.slotPanels) p.build();
+    this.rigPanel.build();
+  }
+
+  // What an accepted edit means for the run and the other panels.
+  onChange(change) {
+    switch (change.part) {
+      case "gains":
+        this.applyGains(change.slot);
+        // k1 or ks of one slot move the other slot's rule; its own gains may now follow it.
+        for (const p of this.slotPanels) p.refreshRule();
+        break;
+      case "controller":
+        this.slotPanels[change.slot].build();
+        this.slotPanels[1 - change.slot].refreshRule();
+        this.restart({ keepView: true });
+        break;
+      case "trajectory":
+      case "rig":
+      case "sensor":
+        this.scheduleRestart(false);
+        break;
+      case "preset":
+        this.trajectoryPanel.build();
+        this.rigPanel.build(); // a paper run brings its own sensor
+        break;
+      case "speed":
+        this.runner.setSpeed(this.state.speed);
+        this.updateStatus();
+        break;
+      case "all":
+        $("trajectory").value = this.state.traj;
+        $("speed").value = this.state.speed;
+        this.buildPanels();
+        break;
+      default:
+        break;
+    }
+  }
+
+  setTrajectory(choice) {
+    const notes = this.trajectoryPanel.choose(choice);
+    if (!notes) return;
+    // A preset may bring gains of its own (the excitation run's adaptation rates Γ).
+    for (const { i, text } of notes) {
+      this.slotPanels[i].build();
+      setMessage(`traj:gains:${i}`, `Slot ${SLOTS[i]} (${controllerShort(this.state.ctrl[i].type)}): ${text}`, "info");
+    }
+    this.restart();
+  }
+
+  // Live tuning while a run is in progress; after the end, a replay with the new gains.
+  applyGains(i) {
+    if (this.runner.finished()) {
+      this.scheduleRestart(true);
+      return;
+    }
+    try {
+      this.runner.retune(i, this.state.ctrl[i]);
+    } catch (err) {
+      setMessage(`gain:${i}:retune`, `Slot ${SLOTS[i]}: ${err.message}. ${hintFor(err.message, SLOTS[i])}`);
+    }
+  }
+
   // A lesson replaces the whole setup (trajectory, rig, sensor, both controllers), folds
   // the plots it does not use, zooms on its window and runs; the verdict follows the run.
   applyLesson(lesson) {
     const [a, b] = lesson.configs;
-    const s = this.state;
     const preset = JSON.parse(api.defaultConfigJson(lesson.preset, "pid"));
     // Key order differs between serde's structs and its maps: compare sorted.
     const canon = (o) => JSON.stringify(o, Object.keys(o).sort());
     const same = canon(preset.trajectory) === canon(a.trajectory);
-    s.traj = same ? lesson.preset : `custom-${a.trajectory.type}`;
-    s.trajectory = clone(a.trajectory);
-    s.sensor = clone(a.sensor);
-    s.metrics = clone(a.metrics);
-    s.rig = clone(a.rig);
-    s.substeps = a.substeps;
-    s.ctrl = [clone(a.controller), clone(b.controller)];
-    $("trajectory").value = s.traj;
-    this.buildTrajectoryPanel();
-    SLOTS.forEach((_, i) => this.buildSlot(i));
-    this.buildRigPanel();
+    const next = {
+      ...clone(this.state),
+      traj: same ? lesson.preset : `custom-${a.trajectory.type}`,
+      trajectory: clone(a.trajectory),
+      sensor: clone(a.sensor),
+      metrics: clone(a.metrics),
+      rig: clone(a.rig),
+      substeps: a.substeps,
+      ctrl: [clone(a.controller), clone(b.controller)],
+    };
+    const err = this.store.replace(next);
+    if (err) {
+      setMessage("lesson", `The lesson “${lesson.title}” could not be set up: ${err}.`);
+      return;
+    }
     const url = new URL(location.href);
     url.searchParams.set("lesson", lesson.id);
     history.replaceState(null, "", url);
@@ -141,7 +228,6 @@ class App extends Panels {
     this.restart({ play: true });
     this.plots.showOnly(lesson.plots);
     if (lesson.window_s) this.plots.setView(lesson.window_s[0], lesson.window_s[1]);
-    this.persist();
   }
 
   // A link's state first, else the last session, else the paper's defaults. A bad link
@@ -191,10 +277,9 @@ class App extends Panels {
     speed.replaceChildren(...Object.entries(SPEEDS).map(([v, t]) => el("option", { value: v, text: t })));
     speed.value = this.state.speed;
     speed.addEventListener("change", () => {
-      this.state.speed = speed.value;
-      this.runner.setSpeed(speed.value);
-      this.persist();
-      this.updateStatus();
+      this.store.edit({ part: "speed" }, (d) => {
+        d.speed = speed.value;
+      });
     });
 
     $("play").addEventListener("click", () => this.togglePlay());
@@ -422,19 +507,8 @@ class App extends Panels {
 
   // --- keep and share ------------------------------------------------------------
 
-  persist() {
-    clearTimeout(this.persistTimer);
-    this.persistTimer = setTimeout(() => this.persistNow(), PERSIST_DEBOUNCE_MS);
-  }
-
-  async persistNow() {
-    clearTimeout(this.persistTimer);
-    saveLocal(this.state);
-    return writeHash(this.state);
-  }
-
   async share() {
-    const url = await this.persistNow();
+    const url = await this.store.persistNow();
     const input = $("share-url");
     input.value = url;
     $("share-box").hidden = false;
@@ -453,13 +527,7 @@ class App extends Panels {
   resetAll() {
     clearLocal();
     clearMessages("");
-    this.state = defaultState(api);
-    $("trajectory").value = this.state.traj;
-    $("speed").value = this.state.speed;
-    this.persist();
-    this.buildTrajectoryPanel();
-    SLOTS.forEach((_, i) => this.buildSlot(i));
-    this.buildRigPanel();
+    this.store.replace(defaultState(api));
     this.restart();
   }
 
@@ -499,7 +567,7 @@ class App extends Panels {
         return app.plots.instances;
       },
       plot: (id) => app.plots.byId(id),
-      state: () => clone(app.state),
+      state: () => clone(app.store.state),
       configs: () => app.runner.labs.map((l) => (l ? JSON.parse(l.configJson()) : null)),
       metrics: () => app.runner.labs.map((l) => (l ? JSON.parse(l.metricsJson()) : null)),
       feasibility: () => clone(app.feasibility),
@@ -510,7 +578,7 @@ class App extends Panels {
       messages: () => messageTexts(),
       view: () => ({ ...app.plots.view }),
       setView: (a, b) => app.plots.setView(a, b),
-      shareUrl: () => app.persistNow(),
+      shareUrl: () => app.store.persistNow(),
       frames: () => app.runner.frames,
       frameStats: () => ({ ...app.runner.stats }),
       redrawFromScratch: () => {

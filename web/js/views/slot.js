@@ -1,0 +1,146 @@
+// One controller slot's panel: the controller, its gains (sliders from the wasm schema)
+// and, for PID, its tuning rule. Every edit goes through the store, checked by the core
+// for this slot; the run follows the store's change (live tuning, or a rebuild).
+
+import { el, paramList, selectRow } from "../controls.js";
+import { displayUnit, fmtNum } from "../format.js";
+import { CONTROLLERS, controllerLong, controllerShort, gainGroup, PROJECTION_GROUP } from "../labels.js";
+import { clearMessage, clearMessages, setMessage } from "../messages.js";
+import { PID_FAMILY, ruleBox } from "../pidrule.js";
+import { SLOTS, controllerFor, getPath, setPath } from "../state.js";
+
+const $ = (id) => document.getElementById(id);
+
+export const SHAPE_OPTIONS = [
+  ["tanh", "tanh(v/ε)"],
+  ["atan", "(2/π) atan(v/ε)"],
+];
+
+export class SlotPanel {
+  // ctx: {api, store, names, schemas}; i: the slot's index (0: A, 1: B).
+  constructor(ctx, i) {
+    this.ctx = ctx;
+    this.i = i;
+    this.tag = SLOTS[i];
+    this.rule = null;
+  }
+
+  get ctrl() {
+    return this.ctx.store.state.ctrl[this.i];
+  }
+
+  // A new controller type: its default gains (with what the run's preset sets).
+  setType(type) {
+    const { api, store } = this.ctx;
+    const i = this.i;
+    const err = store.edit({ part: "controller", slot: i }, (d) => {
+      d.ctrl[i] = controllerFor(d.traj, type, api);
+    });
+    if (err) setMessage(`gain:${i}:type`, `Slot ${this.tag}: ${controllerLong(type)} is refused: ${err}.`);
+    else clearMessages(`gain:${i}:`);
+  }
+
+  resetGains() {
+    const { api, store } = this.ctx;
+    const i = this.i;
+    store.edit({ part: "gains", slot: i }, (d) => {
+      d.ctrl[i] = controllerFor(d.traj, d.ctrl[i].type, api);
+    });
+    clearMessages(`gain:${i}:`);
+    this.build();
+  }
+
+  build() {
+    const { names, schemas, store, api } = this.ctx;
+    const { i, tag } = this;
+    const panel = $(`slot-${tag}`);
+    const ctrl = this.ctrl;
+    const select = el(
+      "select",
+      { id: `ctrl-${tag}`, "data-testid": `ctrl-${tag}`, "aria-label": `Slot ${tag} controller` },
+      names.controllers.map((c) => el("option", { value: c, text: controllerLong(c) })),
+    );
+    select.value = ctrl.type;
+    select.addEventListener("change", () => this.setType(select.value));
+    const resetAll = el("button", {
+      type: "button",
+      class: "small",
+      id: `reset-gains-${tag}`,
+      text: "↺ all",
+      title: `Reset every gain of slot ${tag} to the paper's defaults`,
+      onclick: () => this.resetGains(),
+    });
+    const list = paramList({
+      idPrefix: `gain-${tag}`,
+      specs: schemas.ctrl[ctrl.type],
+      get: (key) => getPath(store.state.ctrl[i], key),
+      groupOf: gainGroup,
+      foldedGroups: [PROJECTION_GROUP],
+      commit: (spec, v) => this.commitGain(spec.key, v, spec),
+      report: (spec, text) => setMessage(`gain:${i}:${spec.key}`, text ? `Slot ${tag} (${controllerShort(ctrl.type)}), ${text}` : null),
+    });
+    const extras = [];
+    this.rule = PID_FAMILY.has(ctrl.type) ? ruleBox({ api, getState: () => store.state, i, onApply: (gains) => this.applyRule(gains) }) : null;
+    if (ctrl.shape) {
+      extras.push(
+        selectRow({
+          id: `gain-${tag}-shape-type`,
+          label: "Sf shape",
+          options: SHAPE_OPTIONS,
+          value: ctrl.shape.type,
+          help: "the smooth sign function of the friction compensation",
+          onChange: (v) => this.commitGain("shape.type", v, { label: "Sf shape", unit: "" }),
+        }).el,
+      );
+    }
+    panel.replaceChildren(
+      el(
+        "div",
+        { class: "slot-head" },
+        el("h2", {}, el("span", { class: "slot-tag", text: tag }), el("span", { class: "sr", text: `Slot ${tag}` })),
+        select,
+        resetAll,
+      ),
+      el("p", { class: "help", text: CONTROLLERS[ctrl.type]?.help ?? "" }),
+      ...(this.rule ? [this.rule.el] : []),
+      list.el,
+      ...extras,
+    );
+  }
+
+  // The rule box (if this slot runs PID) re-reads the other slot's k1 and ks.
+  refreshRule() {
+    this.rule?.refresh();
+  }
+
+  // "Auto-tune to the same bandwidth": the rule's kp, ki, kd, checked like typed gains.
+  applyRule(gains) {
+    const i = this.i;
+    const err = this.ctx.store.edit({ part: "gains", slot: i }, (d) => {
+      d.ctrl[i] = { ...d.ctrl[i], ...gains };
+    });
+    if (err) {
+      setMessage(`gain:${i}:rule`, `Slot ${this.tag}: the rule's gains are refused: ${err}.`);
+      return;
+    }
+    clearMessages(`gain:${i}:`);
+    this.build();
+  }
+
+  commitGain(key, value, spec) {
+    const { i, tag } = this;
+    const msgKey = `gain:${i}:${key}`;
+    const err = this.ctx.store.edit({ part: "gains", slot: i }, (d) => setPath(d.ctrl[i], key, value));
+    if (err) {
+      const unit = spec.unit ? displayUnit(spec.unit, spec.max ?? 1).unit : "";
+      const def = spec.default !== undefined ? ` (the paper's default is ${fmtNum(spec.default)} ${spec.unit ?? ""})` : "";
+      setMessage(
+        msgKey,
+        `Slot ${tag} (${controllerShort(this.ctrl.type)}), gain ${spec.label}${unit ? ` [${unit}]` : ""}: ${err}. Type a valid value or press ↺${def}; the run keeps the previous value.`,
+      );
+      return err;
+    }
+    clearMessage(msgKey);
+    return null;
+  }
+}
