@@ -356,6 +356,27 @@ impl Lab {
         to_json(&self.0.metrics())
     }
 
+    /// The figures over the samples with `t0_s <= t <= t1_s` (the plots' zoomed window,
+    /// or a lesson's), as JSON: [`crate::metrics::Metrics::compute_window`], the same
+    /// computation as `arclab simulate --window t0,t1`.
+    ///
+    /// # Errors
+    /// A window that is not two finite times with `t0_s < t1_s`.
+    #[wasm_bindgen(js_name = metricsWindowJson)]
+    pub fn metrics_window_json(&self, t0_s: f64, t1_s: f64) -> Result<String, JsError> {
+        if !(t0_s.is_finite() && t1_s.is_finite() && t0_s < t1_s) {
+            return Err(JsError::new(&format!(
+                "figures window: expected two finite times t0 < t1 in seconds, got {t0_s} and {t1_s}"
+            )));
+        }
+        to_json(&crate::metrics::Metrics::compute_window(
+            self.0.trace(),
+            &self.0.config().metrics,
+            t0_s,
+            t1_s,
+        ))
+    }
+
     /// Whether each parameter estimate converged on the record so far
     /// ([`crate::convergence::assess`]: status, time constant, final value, drift,
     /// message), as a JSON list; empty for a controller that estimates nothing.

@@ -293,3 +293,35 @@ fn saturated_column_marks_the_infeasible_payload_run() {
     let dec = lab.decimated("saturated", 0.0, 2.6, 200).map_err(JsValue::from).expect("decimated");
     assert!(dec[dec.len() / 2..].iter().any(|&v| v > 0.5), "the decimation keeps the marks");
 }
+
+#[wasm_bindgen_test]
+fn windowed_figures_binding_matches_the_core_window_and_refuses_a_bad_window() {
+    use arclab::metrics::Metrics;
+    use arclab::sim::Simulation;
+    let cfg = config_for("paper-high-speed", "pid").expect("preset");
+    let json = serde_json::to_string(&cfg).expect("serialise");
+    let mut lab = Lab::new(&json).map_err(JsValue::from).expect("valid config");
+    while !lab.finished() {
+        lab.advance(5000).map_err(JsValue::from).expect("runs");
+    }
+    let mut sim = Simulation::new(cfg.clone()).expect("valid");
+    sim.advance(usize::MAX).expect("runs");
+    let core = Metrics::compute_window(sim.trace(), &cfg.metrics, 1.0, 1.6);
+    let page: Metrics =
+        serde_json::from_str(&lab.metrics_window_json(1.0, 1.6).map_err(JsValue::from).expect("window"))
+            .expect("metrics");
+    assert_eq!(page, core, "the binding's window is the core's");
+    let whole: Metrics =
+        serde_json::from_str(&lab.metrics_json().map_err(JsValue::from).expect("metrics")).expect("metrics");
+    assert!(page.samples < whole.samples / 4, "{} of {} samples", page.samples, whole.samples);
+    assert!(page.rms_error_m.expect("rms") != whole.rms_error_m.expect("rms"));
+    let all: Metrics =
+        serde_json::from_str(&lab.metrics_window_json(-1.0, 1e9).map_err(JsValue::from).expect("window"))
+            .expect("metrics");
+    assert_eq!(all, whole, "a window over the whole run gives the whole run's figures");
+    for (t0, t1) in [(2.0, 1.0), (f64::NAN, 1.0), (0.0, f64::INFINITY), (1.0, 1.0)] {
+        let err = lab.metrics_window_json(t0, t1).map(|_| ()).map_err(JsValue::from).expect_err("refused");
+        let text = format!("{err:?}");
+        assert!(text.contains("figures window"), "{text}");
+    }
+}

@@ -93,6 +93,7 @@ class App {
     this.plots = new Plots($("plots"), {
       getLabs: () => this.runner.labs,
       onFirstTrace: () => this.onFirstTrace(),
+      onView: () => this.scheduleMetrics(),
       extras: { estimate: this.convergence.el },
     });
 
@@ -423,14 +424,32 @@ class App {
     );
   }
 
+  // The window the figures cover: the plots' zoom (a lesson's window is a zoom), or null
+  // for the whole run.
+  figureWindow() {
+    if (!this.plots?.zoomed) return null;
+    return [this.plots.view.x0, this.plots.view.x1];
+  }
+
+  // Zoom and pan move the figures with them, once per frame.
+  scheduleMetrics() {
+    if (this.metricsPending || !this.runner) return;
+    this.metricsPending = true;
+    requestAnimationFrame(() => {
+      this.metricsPending = false;
+      this.renderMetrics();
+    });
+  }
+
   renderMetrics() {
     const preset = this.presets.find((p) => p.name === this.state.traj);
+    const window = this.figureWindow();
     const slots = SLOTS.map((tag, i) => {
       const lab = this.runner.labs[i];
       let metrics = null;
       let status = "";
       if (lab) {
-        metrics = lab.len() > 0 ? JSON.parse(lab.metricsJson()) : null;
+        metrics = lab.len() > 0 ? JSON.parse(window ? lab.metricsWindowJson(window[0], window[1]) : lab.metricsJson()) : null;
         if (this.runner.errors[i]) status = "(stopped)";
         else if (!lab.finished()) status = "(running)";
       } else {
@@ -439,7 +458,7 @@ class App {
       const type = this.state.ctrl[i].type;
       return { tag, name: controllerShort(type), metrics, status, openLoop: type === "steps" };
     });
-    this.metrics.render(slots, preset ? preset.reported : null);
+    this.metrics.render(slots, preset ? preset.reported : null, window);
     this.renderConvergence(slots.map((s) => s.metrics));
   }
 
@@ -570,6 +589,11 @@ class App {
       state: () => clone(app.store.state),
       configs: () => app.runner.labs.map((l) => (l ? JSON.parse(l.configJson()) : null)),
       metrics: () => app.runner.labs.map((l) => (l ? JSON.parse(l.metricsJson()) : null)),
+      // The figures the table shows (over its window) and that window ([t0, t1] or null).
+      shownMetrics: () => {
+        const w = app.figureWindow();
+        return { window: w, metrics: app.runner.labs.map((l) => (l ? JSON.parse(w ? l.metricsWindowJson(w[0], w[1]) : l.metricsJson()) : null)) };
+      },
       feasibility: () => clone(app.feasibility),
       lessons: () => app.lessons.lessons.map((l) => l.id),
       convergence: () => app.runner.labs.map((l) => (l ? JSON.parse(l.convergenceJson()) : null)),

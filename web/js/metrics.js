@@ -1,5 +1,7 @@
-// The figures table: the paper's figures of merit for each slot, beside what the paper
-// reports for the preset (its numbers are bounds read from its figures: "≤ 20 µm").
+// The figures table: the paper's figures of merit for each slot over the plots' window
+// (the whole run, the zoomed window or a lesson's), how many times smaller one slot's
+// figure is than the other's, and what the paper reports for the preset (its numbers
+// are bounds read from its figures: "≤ 20 µm"); a figure above that bound is marked.
 
 import { DASH, fmtFigure, isNum } from "./format.js";
 import { el } from "./controls.js";
@@ -12,11 +14,11 @@ const ROWS = [
   { key: "constant_velocity_error_m", label: "max |e| at constant speed", unit: "µm", k: 1e6, paper: "constant_velocity_error_m" },
   { key: "steady_stop_error_m", label: "max |e| at a stop (steady state)", unit: "µm", k: 1e6, paper: "settled_error_m" },
   { key: "settled_error_m", label: "max |e| once settled after a stop", unit: "µm", k: 1e6 },
-  { key: "rms_error_m", label: "RMS e over the run", unit: "µm", k: 1e6 },
+  { key: "rms_error_m", label: "RMS e", unit: "µm", k: 1e6 },
   { key: "rms_control_v", label: "control effort, RMS u", unit: "V", k: 1 },
   { key: "max_control_v", label: "max |u| commanded", unit: "V", k: 1 },
   { key: "max_applied_control_v", label: "max |u| applied (after the amplifier)", unit: "V", k: 1 },
-  { key: "saturated_s", label: "time the amplifier limits u", unit: "s", k: 1, alert: true },
+  { key: "saturated_s", label: "time the amplifier limits u", unit: "s", k: 1, alert: true, noRatio: true },
 ];
 
 const SLOT_TAGS = ["A", "B"];
@@ -36,6 +38,7 @@ export class MetricsTable {
         this.heads.push(th);
         return th;
       }),
+      el("th", { scope: "col", class: "ratio", text: "A against B" }),
       el("th", { scope: "col", class: "paper", text: "paper reports" }),
     );
     const body = ROWS.map((row) =>
@@ -49,19 +52,30 @@ export class MetricsTable {
           return td;
         }),
         (() => {
+          const td = el("td", { class: "ratio", "data-testid": `ratio-${row.key}`, text: DASH });
+          this.cells.set(`ratio:${row.key}`, td);
+          return td;
+        })(),
+        (() => {
           const td = el("td", { class: "num paper", "data-testid": `metric-paper-${row.key}`, text: DASH });
           this.cells.set(`paper:${row.key}`, td);
           return td;
         })(),
       ),
     );
-    table.replaceChildren(el("thead", {}, head), el("tbody", {}, body));
+    this.caption = el("caption", { "data-testid": "metrics-window", text: "over the whole run" });
+    table.replaceChildren(this.caption, el("thead", {}, head), el("tbody", {}, body));
   }
 
   // slots: [{tag, name, metrics | null, status, openLoop}]; reported: the preset's
-  // figures or null. An open-loop slot (input steps) tracks nothing: its e is the
-  // carriage's displacement from the held reference, and the note says so.
-  render(slots, reported) {
+  // figures or null; window: [t0, t1] the figures cover, or null for the whole run.
+  // An open-loop slot (input steps) tracks nothing: its e is the carriage's
+  // displacement from the held reference, and the note says so.
+  render(slots, reported, window = null) {
+    this.caption.textContent = window
+      ? `over the window t = ${window[0].toFixed(3)} s to ${window[1].toFixed(3)} s (the plots' zoom; Full run for all of it)`
+      : "over the whole run";
+    this.caption.classList.toggle("windowed", Boolean(window));
     slots.forEach((s, i) => {
       this.heads[i].replaceChildren(
         el("span", { class: "swatch", "aria-hidden": "true" }),
@@ -80,8 +94,19 @@ export class MetricsTable {
         // Time at the limit is never a merit: any of it is flagged, in both slots.
         if (row.alert) td.classList.toggle("alert", isNum(values[i]) && values[i] > 0);
       });
-      const paper = reported && row.paper && isNum(reported[row.paper]) ? `≤ ${+(reported[row.paper] * row.k).toPrecision(3)}` : DASH;
+      const bound = reported && row.paper && isNum(reported[row.paper]) ? reported[row.paper] * row.k : null;
+      const paper = bound !== null ? `≤ ${+bound.toPrecision(3)}` : DASH;
       this.cells.get(`paper:${row.key}`).textContent = paper;
+      // A figure above the paper's bound is marked (the bound holds over any window).
+      slots.forEach((s, i) => {
+        const td = this.cells.get(`${s.tag}:${row.key}`);
+        const miss = bound !== null && isNum(values[i]) && values[i] > bound * (1 + 1e-9); // as `arclab simulate` marks MISSED
+        td.classList.toggle("miss", miss);
+        if (miss) td.dataset.miss = "1";
+        else delete td.dataset.miss;
+        td.title = miss ? `above the paper's bound, ${paper} ${row.unit}` : "";
+      });
+      this.cells.get(`ratio:${row.key}`).textContent = row.noRatio ? DASH : ratioText(values[0], values[1], slots);
     }
     const open = slots.filter((s) => s.openLoop).map((s) => s.tag);
     const openNote = open.length
@@ -89,9 +114,20 @@ export class MetricsTable {
       : "";
     this.note.textContent =
       (reported
-        ? `Paper (DCARC on the real rig): ${reported.note}. Bold: the smaller of A and B.`
+        ? `Paper (DCARC on the real rig): ${reported.note}. Bold: the smaller of A and B; ✗: above the paper's bound.`
         : "The paper reports no figures for this run. Bold: the smaller of A and B.") + saturatedNote(slots) + openNote;
   }
+}
+
+// "A 9.1× smaller", "B 2.0× smaller" or "about equal" (within 5 %).
+export function ratioText(a, b, slots) {
+  if (!isNum(a) || !isNum(b) || a < 0 || b < 0) return DASH;
+  if (a === 0 && b === 0) return "both 0";
+  const [small, big, tag] = a <= b ? [a, b, slots[0].tag] : [b, a, slots[1].tag];
+  if (small === 0) return `${tag} is 0`;
+  const r = big / small;
+  if (r < 1.05) return "about equal";
+  return `${tag} ${r < 100 ? r.toPrecision(2) : r.toFixed(0)}× smaller`;
 }
 
 // While the amplifier limits u, the error figures measure the amplifier, not the

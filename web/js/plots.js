@@ -126,8 +126,10 @@ function tick(v) {
 export class Plots {
   // extras: {plotId: element} shown under that plot, kept across rebuilds (the
   // estimates' convergence under the estimate plot).
-  constructor(root, { getLabs, onFirstTrace, extras = {} }) {
+  // onView(view): the shared time window changed (zoom, pan, reset, a new run).
+  constructor(root, { getLabs, onFirstTrace, onView = () => {}, extras = {} }) {
     this.root = root;
+    this.onView = onView;
     this.extras = extras;
     this.getLabs = getLabs;
     this.onFirstTrace = onFirstTrace;
@@ -169,7 +171,10 @@ export class Plots {
     if (!choices.some((c) => c.symbol === this.estimate)) this.estimate = choices[0]?.symbol ?? null;
     const changedEnd = Math.abs(this.full[1] - endTime) > 1e-12;
     this.full = [0, endTime];
-    if (!keepView || changedEnd) this.view = { x0: 0, x1: endTime };
+    if (!keepView || changedEnd) {
+      this.view = { x0: 0, x1: endTime };
+      this.onView(this.view);
+    }
     this.reference = reference;
     this.cache.clear();
     this.firstTraceSeen = false;
@@ -492,6 +497,7 @@ export class Plots {
     if (Math.abs(a - this.view.x0) < 1e-12 && Math.abs(b - this.view.x1) < 1e-12) return;
     this.view = { x0: a, x1: b };
     this.scheduleRedraw();
+    this.onView(this.view);
   }
 
   resetView() {
