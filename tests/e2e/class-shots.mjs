@@ -51,8 +51,10 @@ for (const [w, h] of [
     await done(page, 0);
     await page.evaluate(() => window.scrollTo(0, 0));
     await shot(page, `projector-${w}`);
-    await page.locator("#plot-estimate").scrollIntoViewIfNeeded();
+    await page.locator("#plot-estimate-0").scrollIntoViewIfNeeded();
     await shot(page, `projector-estimates-${w}`);
+    await page.evaluate(() => window.scrollTo(0, 0));
+    await page.getByTestId("lesson-real-stage").count();
     await page.context().close();
   }
   if (!only || only === "slots") {

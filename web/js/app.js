@@ -45,6 +45,18 @@ const ICON = {
     '<svg viewBox="0 0 16 16" aria-hidden="true"><path d="M8 2.5a5.5 5.5 0 1 1-5.3 4H1l2.6-3 2.6 3H4.3A4 4 0 1 0 8 4z"/></svg>',
 };
 
+// The projection's bounds [min, max] of each estimate of a controller config (in the
+// order of its estimates), or null when it adapts nothing.
+function projectionBounds(ctrl) {
+  if (Array.isArray(ctrl.theta_min) && Array.isArray(ctrl.theta_max) && ctrl.type !== "drc") {
+    return ctrl.theta_min.map((lo, k) => [lo, ctrl.theta_max[k]]);
+  }
+  if (ctrl.type === "arc-lugre") return [[ctrl.d0_min_v, ctrl.d0_max_v]];
+  return null;
+}
+
+const PROJECTOR_KEY = "arclab.projector";
+
 function download(blob, name) {
   const a = el("a", { href: URL.createObjectURL(blob), download: name });
   document.body.append(a);
@@ -112,6 +124,7 @@ class App {
 
     this.buildTopBar();
     this.buildPanels();
+    this.setProjector(this.projectorWanted());
     this.lessons = new LessonsView($("lessons-panel"), $("lesson-card"), JSON.parse(api.lessonsJson()), (l) =>
       this.applyLesson(l),
     );
@@ -130,6 +143,53 @@ class App {
     }
     if (lesson) this.applyLesson(lesson);
     else this.restart();
+  }
+
+  // Projector mode: `?projector=1` (or 0) in the link, else the lecturer's last choice.
+  projectorWanted() {
+    const flag = new URLSearchParams(location.search).get("projector");
+    if (flag !== null) return flag === "1" || flag === "true";
+    try {
+      return localStorage.getItem(PROJECTOR_KEY) === "1";
+    } catch {
+      return false;
+    }
+  }
+
+  // At a projector (1280x720): a compact header that scrolls away, the figures beside
+  // the error plot, thicker lines and larger type, the controller's terms folded, every
+  // estimate in its own plot with the projection's bounds, the controls put away.
+  setProjector(on) {
+    const root = document.documentElement;
+    const was = root.classList.contains("projector");
+    root.classList.toggle("projector", on);
+    const button = $("projector");
+    button.setAttribute("aria-pressed", String(on));
+    button.textContent = on ? "Projector: on" : "Projector";
+    try {
+      localStorage.setItem(PROJECTOR_KEY, on ? "1" : "0");
+    } catch {
+      // not kept: storage disabled
+    }
+    if (on !== was) this.setControlsHidden(on);
+    const figures = $("figures");
+    if (on) this.plots.extras.error = figures;
+    else {
+      delete this.plots.extras.error;
+      $("plots").after(figures);
+    }
+    this.plots.setProjector(on);
+    const url = new URL(location.href);
+    if (on) url.searchParams.set("projector", "1");
+    else url.searchParams.delete("projector");
+    history.replaceState(null, "", url);
+  }
+
+  setControlsHidden(hidden) {
+    document.body.classList.toggle("controls-hidden", hidden);
+    $("toggle-controls").setAttribute("aria-pressed", String(hidden));
+    $("toggle-controls").textContent = hidden ? "Show controls" : "Hide controls";
+    this.plots?.resize();
   }
 
   buildPanels() {
@@ -292,11 +352,8 @@ class App {
     SLOTS.forEach((tag, i) => $(`csv-${tag}`).addEventListener("click", () => this.exportCsv(i)));
     $("png").addEventListener("click", () => this.exportPng());
     $("reset-all").addEventListener("click", () => this.resetAll());
-    $("toggle-controls").addEventListener("click", () => {
-      const hidden = document.body.classList.toggle("controls-hidden");
-      $("toggle-controls").setAttribute("aria-pressed", String(hidden));
-      $("toggle-controls").textContent = hidden ? "Show controls" : "Hide controls";
-    });
+    $("toggle-controls").addEventListener("click", () => this.setControlsHidden(!document.body.classList.contains("controls-hidden")));
+    $("projector").addEventListener("click", () => this.setProjector(!document.documentElement.classList.contains("projector")));
     $("zoom-reset").addEventListener("click", () => this.plots.resetView());
     $("zoom-out").addEventListener("click", () => this.plots.zoomBy(2));
     $("zoom-in").addEventListener("click", () => this.plots.zoomBy(0.5));
@@ -356,6 +413,7 @@ class App {
         terms: names.terms.map((n, index) => ({ index, ...splitName(n) })),
         estimates: names.estimates.map((n, index) => ({ index, ...splitName(n) })),
         observer: this.state.ctrl[i].type === "arc-lugre",
+        bounds: projectionBounds(this.state.ctrl[i]),
       });
     });
     const first = this.runner.labs.find(Boolean);
@@ -602,6 +660,7 @@ class App {
       messages: () => messageTexts(),
       view: () => ({ ...app.plots.view }),
       setView: (a, b) => app.plots.setView(a, b),
+      projector: (on) => app.setProjector(Boolean(on)),
       shareUrl: () => app.store.persistNow(),
       frames: () => app.runner.frames,
       frameStats: () => ({ ...app.runner.stats }),

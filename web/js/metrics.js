@@ -10,15 +10,15 @@ import { el } from "./controls.js";
 // paper's "at a stop" is the steady state, the end of each stop (steady_stop_error_m);
 // the error from the settling time on (settled_error_m) still holds the settling tail.
 const ROWS = [
-  { key: "max_error_m", label: "max |e| over the motion", unit: "µm", k: 1e6, paper: "max_error_m" },
-  { key: "constant_velocity_error_m", label: "max |e| at constant speed", unit: "µm", k: 1e6, paper: "constant_velocity_error_m" },
-  { key: "steady_stop_error_m", label: "max |e| at a stop (steady state)", unit: "µm", k: 1e6, paper: "settled_error_m" },
-  { key: "settled_error_m", label: "max |e| once settled after a stop", unit: "µm", k: 1e6 },
-  { key: "rms_error_m", label: "RMS e", unit: "µm", k: 1e6 },
-  { key: "rms_control_v", label: "control effort, RMS u", unit: "V", k: 1 },
-  { key: "max_control_v", label: "max |u| commanded", unit: "V", k: 1 },
-  { key: "max_applied_control_v", label: "max |u| applied (after the amplifier)", unit: "V", k: 1 },
-  { key: "saturated_s", label: "time the amplifier limits u", unit: "s", k: 1, alert: true, noRatio: true },
+  { key: "max_error_m", short: "max |e|, motion", label: "max |e| over the motion", unit: "µm", k: 1e6, paper: "max_error_m" },
+  { key: "constant_velocity_error_m", short: "max |e|, cruise", label: "max |e| at constant speed", unit: "µm", k: 1e6, paper: "constant_velocity_error_m" },
+  { key: "steady_stop_error_m", short: "|e| at a stop", label: "max |e| at a stop (steady state)", unit: "µm", k: 1e6, paper: "settled_error_m" },
+  { key: "settled_error_m", short: "|e| settled", label: "max |e| once settled after a stop", unit: "µm", k: 1e6 },
+  { key: "rms_error_m", short: "RMS e", label: "RMS e", unit: "µm", k: 1e6 },
+  { key: "rms_control_v", short: "RMS u", label: "control effort, RMS u", unit: "V", k: 1 },
+  { key: "max_control_v", short: "max |u|", label: "max |u| commanded", unit: "V", k: 1 },
+  { key: "max_applied_control_v", short: "max |u| applied", label: "max |u| applied (after the amplifier)", unit: "V", k: 1 },
+  { key: "saturated_s", short: "u at its limit", label: "time the amplifier limits u", unit: "s", k: 1, alert: true, noRatio: true },
 ];
 
 const SLOT_TAGS = ["A", "B"];
@@ -45,7 +45,13 @@ export class MetricsTable {
       el(
         "tr",
         { "data-row": row.key },
-        el("th", { scope: "row" }, `${row.label} `, el("span", { class: "unit", text: `[${row.unit}]` })),
+        el(
+          "th",
+          { scope: "row", title: row.label },
+          el("span", { class: "long", text: `${row.label} ` }),
+          el("span", { class: "short", text: `${row.short} ` }),
+          el("span", { class: "unit", text: `[${row.unit}]` }),
+        ),
         SLOT_TAGS.map((tag) => {
           const td = el("td", { class: `num slot-${tag}`, "data-testid": `metric-${tag}-${row.key}`, text: DASH });
           this.cells.set(`${tag}:${row.key}`, td);

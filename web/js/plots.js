@@ -33,6 +33,23 @@ const DEFS = [
 
 const hat = (symbol) => `${symbol[0]}\u0302${symbol.slice(1)}`;
 
+// What each controller term is, for the legends (the core names them ua, us1, ...).
+const TERM_WORDS = {
+  ua: "model compensation",
+  us1: "linear feedback",
+  us2: "robust term",
+  P: "proportional",
+  I: "integral",
+  D: "derivative",
+  FF: "feed-forward",
+};
+const termLabel = (tag, symbol) => `${tag} ${symbol}${TERM_WORDS[symbol] ? ` (${TERM_WORDS[symbol]})` : ""}`;
+
+// Projector mode: thicker lines and larger type.
+const PROJECTOR_WIDTH = 1.7;
+// The plot ids a lesson or a fold names: the projector's estimate-k plots are "estimate".
+const group = (id) => (id.startsWith("estimate") ? "estimate" : id);
+
 // The Rust decimator mirrored for data the labs do not hold as columns (the whole
 // reference, the truth of an estimate): per bucket keep the min and the max in time order.
 export function minMax(t, y, t0, t1, buckets) {
@@ -130,6 +147,7 @@ export class Plots {
   constructor(root, { getLabs, onFirstTrace, onView = () => {}, extras = {} }) {
     this.root = root;
     this.onView = onView;
+    this.projector = false;
     this.extras = extras;
     this.getLabs = getLabs;
     this.onFirstTrace = onFirstTrace;
@@ -178,14 +196,48 @@ export class Plots {
     this.reference = reference;
     this.cache.clear();
     this.firstTraceSeen = false;
-    const specs = DEFS.map((def) => ({ def, series: this.seriesFor(def.id) }));
-    const signature = JSON.stringify(specs.map((s) => [s.def.id, s.series.map((x) => x.label), this.estimate]));
+    const thick = (list) => (this.projector ? list.map((x) => ({ ...x, width: x.width * PROJECTOR_WIDTH })) : list);
+    const specs = this.defs().map((def) => ({ def, series: thick(this.seriesFor(def.id, def)) }));
+    const signature = JSON.stringify([this.projector, specs.map((s) => [s.def.id, s.series.map((x) => x.label), this.estimate])]);
     if (signature !== this.signature) this.build(specs);
     this.signature = signature;
     this.update();
   }
 
-  seriesFor(id) {
+  // The plots: in projector mode every estimate has a plot of its own (all at once,
+  // with the projection's bounds), else one estimate plot with a picker.
+  defs() {
+    if (!this.projector || !this.estimateChoices.length) return DEFS;
+    const out = [];
+    for (const d of DEFS) {
+      if (d.id !== "estimate") out.push(d);
+      else {
+        this.estimateChoices.forEach((c, k) =>
+          out.push({
+            id: `estimate-${k}`,
+            symbol: c.symbol,
+            mini: true,
+            last: k === this.estimateChoices.length - 1,
+            title: `Estimate ${hat(c.symbol)}`,
+            sub: "dashed: true value; dotted: projection bounds",
+            unit: c.unit,
+            minSpan: 1e-3,
+          }),
+        );
+      }
+    }
+    return out;
+  }
+
+  // Turns projector mode on or off: the plots are rebuilt with its widths and fonts.
+  setProjector(on) {
+    if (this.projector === on) return;
+    this.projector = on;
+    this.signature = "";
+    if (this.slots) this.configure({ slots: this.slots, endTime: this.full[1], reference: this.reference, keepView: true });
+  }
+
+  seriesFor(id, def = null) {
     const out = [];
     const slots = this.slots;
     const lab = (s, col, k, extra = {}) => ({ src: { slot: s.i, col, k }, color: COLORS[s.tag].main, width: 2, ...extra });
@@ -202,7 +254,8 @@ export class Plots {
           .forEach((t, j) =>
             out.push(
               lab(s, `term${t.index}`, 1, {
-                label: `${s.tag} ${t.symbol}`,
+                label: termLabel(s.tag, t.symbol),
+                term: true,
                 unit: "V",
                 color: COLORS[s.tag].terms[j % 4],
                 width: 1.3,
@@ -230,6 +283,25 @@ export class Plots {
           dash: [10, 6],
         });
       }
+    } else if (def?.mini) {
+      // One estimate of both slots, its true value and the projection's bounds.
+      let truthFrom = null;
+      let bounds = null;
+      for (const s of slots) {
+        const e = s.estimates.find((x) => x.symbol === def.symbol);
+        if (!e) continue;
+        out.push(lab(s, `est${e.index}`, 1, { label: `${s.tag} ${s.short} ${hat(e.symbol)}`, unit: e.unit }));
+        truthFrom ??= { slot: s.i, index: e.index, unit: e.unit };
+        bounds ??= s.bounds?.[e.index] ?? null;
+      }
+      if (truthFrom) {
+        out.push({ label: `true ${def.symbol}`, unit: truthFrom.unit, src: { truth: truthFrom.slot, index: truthFrom.index, k: 1 }, color: COLORS.truth, width: 2, dash: [10, 6] });
+      }
+      if (bounds) {
+        for (const [word, v] of [["min", bounds[0]], ["max", bounds[1]]]) {
+          out.push({ label: `${def.symbol} ${word} (projection)`, unit: truthFrom.unit, src: { constant: v }, color: "#6b7684", width: 1.5, dash: [2, 4] });
+        }
+      }
     } else if (id === "friction") {
       for (const s of slots) out.push(lab(s, "z", 1e6, { label: `${s.tag} ${s.short} z`, unit: "µm" }));
       for (const s of slots) {
@@ -240,6 +312,7 @@ export class Plots {
   }
 
   yLabel(def) {
+    if (def.mini) return `${def.symbol} [${def.unit}]`;
     if (def.id === "estimate") {
       const e = this.estimateChoices.find((c) => c.symbol === this.estimate);
       return e ? `${this.estimate} [${e.unit}]` : "θ̂ (none)";
@@ -292,7 +365,10 @@ export class Plots {
         satNote.hidden = true;
         head.append(satNote);
       }
-      const extra = this.extras[def.id] ?? null;
+      // In projector mode the estimates' convergence goes under the last estimate plot.
+      const extra = this.extras[def.mini ? (def.last ? "estimate" : "") : def.id] ?? null;
+      if (def.mini) section.classList.add("mini");
+      if (extra && def.id === "error" && this.projector) section.classList.add("with-side");
       if (def.id === "friction" && !this.slots.some((s) => s.observer)) {
         const note = document.createElement("span");
         note.className = "note";
@@ -311,15 +387,16 @@ export class Plots {
       this.root.append(section);
       const p = { def, series, section, host, satNote, u: null, setFold: null };
       const setFold = () => {
-        const c = this.collapsed.has(def.id);
+        const c = this.collapsed.has(group(def.id));
         section.classList.toggle("collapsed", c);
         fold.textContent = c ? "Show ▸" : "Hide ▾";
         fold.setAttribute("aria-expanded", String(!c));
       };
       fold.addEventListener("click", () => {
-        if (this.collapsed.has(def.id)) this.collapsed.delete(def.id);
-        else this.collapsed.add(def.id);
-        setFold();
+        const g = group(def.id);
+        if (this.collapsed.has(g)) this.collapsed.delete(g);
+        else this.collapsed.add(g);
+        for (const q of this.plots) q.setFold?.();
         this.resize();
         this.update();
       });
@@ -361,8 +438,9 @@ export class Plots {
   }
 
   options(def, series) {
-    const height = this.plotHeight();
-    const axisCommon = { stroke: INK, font: FONT, grid: { stroke: GRID, width: 1 }, ticks: { stroke: GRID, width: 1 } };
+    const height = this.plotHeight(def);
+    const axisFont = this.projector ? font(19) : FONT;
+    const axisCommon = { stroke: INK, font: axisFont, grid: { stroke: GRID, width: 1 }, ticks: { stroke: GRID, width: 1 } };
     return {
       width: Math.max(300, this.root.clientWidth - 2),
       height,
@@ -405,12 +483,12 @@ export class Plots {
         },
       },
       axes: [
-        { ...axisCommon, size: 34, values: (u, splits) => splits.map((v) => `${tick(v)} s`) },
+        { ...axisCommon, size: this.projector ? 40 : 34, space: this.projector ? 110 : 50, values: (u, splits) => splits.map((v) => `${tick(v)} s`) },
         {
           ...axisCommon,
           label: this.yLabel(def),
-          labelFont: LABEL_FONT,
-          labelSize: 24,
+          labelFont: this.projector ? font(19, 600) : LABEL_FONT,
+          labelSize: this.projector ? 28 : 24,
           labelGap: 0,
           size: Y_AXIS_SIZE,
           values: (u, splits) => splits.map(tick),
@@ -424,7 +502,8 @@ export class Plots {
           width: s.width,
           dash: s.dash?.length ? s.dash : undefined,
           spanGaps: true,
-          show: !this.hidden.get(s.label),
+          // Projector mode folds the controller's terms away (a legend click shows them).
+          show: !(this.hidden.get(s.label) ?? (this.projector && s.term)),
           points: { show: false },
           value: (u, v) => (isNum(v) ? `${fmtNum(v, 4)} ${s.unit}` : "–"),
         })),
@@ -448,15 +527,28 @@ export class Plots {
     };
   }
 
-  plotHeight() {
+  plotHeight(def) {
+    if (this.projector) {
+      if (def?.id === "error") return Math.round(Math.min(420, Math.max(220, window.innerHeight - 330)));
+      return def?.mini ? 190 : 240;
+    }
     return Math.round(Math.min(250, Math.max(170, (window.innerHeight - 240) / 3.4)));
   }
 
+  // A plot's width: the column's; half of it for the projector's estimate plots; beside
+  // the figures table (projector mode), the error plot's share of the row.
+  plotWidth(p) {
+    const full = this.root.clientWidth - 2;
+    if (p.def.mini) return Math.max(280, Math.floor(full / 2) - 8);
+    if (p.section.classList.contains("with-side")) return Math.max(300, Math.floor(full * 0.56) - 14);
+    return Math.max(300, full);
+  }
+
   resize() {
-    const width = Math.max(300, this.root.clientWidth - 2);
-    const height = this.plotHeight();
     for (const p of this.plots) {
-      if (this.collapsed.has(p.def.id)) continue;
+      if (this.collapsed.has(group(p.def.id))) continue;
+      const width = this.plotWidth(p);
+      const height = this.plotHeight(p.def);
       if (p.u.width !== width || p.u.height !== height) p.u.setSize({ width, height });
     }
     this.scheduleRedraw();
@@ -556,7 +648,7 @@ export class Plots {
     let drew = false;
     let marked = false;
     for (const p of this.plots) {
-      if (this.collapsed.has(p.def.id)) continue;
+      if (this.collapsed.has(group(p.def.id))) continue;
       p.stale = onscreenOnly && this.offscreen.has(p.def.id);
       if (p.stale) continue;
       const buckets = Math.max(64, Math.round(p.u.bbox.width || p.host.clientWidth));
@@ -631,6 +723,7 @@ export class Plots {
 
   fetch(s, labs, x0, x1, buckets, refreshTruth) {
     const { src } = s;
+    if (src.constant !== undefined) return [[x0, x1], [src.constant, src.constant]];
     const sig = `${x0}:${x1}:${buckets}`;
     if (src.ref) {
       if (!this.reference) return [[], []];
@@ -750,7 +843,7 @@ export class Plots {
       await Promise.resolve();
     }
     const dpr = uPlot.pxRatio || 1;
-    const shown = this.plots.filter((p) => !this.collapsed.has(p.def.id));
+    const shown = this.plots.filter((p) => !this.collapsed.has(group(p.def.id)));
     const canvases = shown.map((p) => p.u.root.querySelector("canvas"));
     const pad = 16 * dpr;
     const width = Math.max(...canvases.map((c) => c.width), 600 * dpr) + 2 * pad;
