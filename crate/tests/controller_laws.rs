@@ -248,3 +248,39 @@ fn pid_defaults_follow_the_stated_rule() {
     assert_eq!(faster.ki_v_per_m_s, 4.0 * rule.ki_v_per_m_s);
     assert!(PID_RULE.contains("kp = ks k1") && PID_RULE.contains("k1/4"));
 }
+
+/// The run of `controller` on the paper's 2 m/s stage: (e, u) at every sample.
+fn run_record(controller: arclab::control::ControllerConfig) -> (Vec<f64>, Vec<f64>) {
+    let mut cfg = arclab::presets::config_for("paper-high-speed", "dcarc").expect("preset");
+    cfg.controller = controller;
+    let mut sim = arclab::sim::Simulation::new(cfg).expect("valid");
+    sim.run().expect("runs");
+    (sim.trace().e_m.clone(), sim.trace().u_v.clone())
+}
+
+/// The lab page hides, per controller, the gains it does not use (web/js/naming.js):
+/// AC's ks2 and projection bounds, DRC's adaptation rates and bounds. They must change
+/// nothing, and the gains it shows must change something.
+#[test]
+fn the_gains_the_page_hides_change_nothing() {
+    use arclab::control::ControllerConfig;
+    let g = ArcGains::default();
+    let wide = |mut h: ArcGains| {
+        h.theta_min = [0.01, -1.0, -1.0, -5.0];
+        h.theta_max = [2.0, 2.0, 2.0, 5.0];
+        h
+    };
+    let ac = run_record(ControllerConfig::Ac(g));
+    let ac_hidden =
+        run_record(ControllerConfig::Ac(wide(ArcGains { ks2_v_s_per_m: 3.0 * g.ks2_v_s_per_m, ..g })));
+    assert_eq!(ac, ac_hidden, "ac: ks2 and the bounds change nothing");
+    let ac_shown = run_record(ControllerConfig::Ac(ArcGains { ks1_v_s_per_m: 3.0 * g.ks1_v_s_per_m, ..g }));
+    assert_ne!(ac, ac_shown, "ac: ks1 acts");
+
+    let drc = run_record(ControllerConfig::Drc(g));
+    let drc_hidden =
+        run_record(ControllerConfig::Drc(wide(ArcGains { gamma: g.gamma.map(|x| 10.0 * x), ..g })));
+    assert_eq!(drc, drc_hidden, "drc: Gamma and the bounds change nothing");
+    let drc_shown = run_record(ControllerConfig::Drc(ArcGains { ks2_v_s_per_m: 3.0 * g.ks2_v_s_per_m, ..g }));
+    assert_ne!(drc, drc_shown, "drc: ks2 acts");
+}

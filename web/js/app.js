@@ -8,7 +8,8 @@ import { el } from "./controls.js";
 import { ConvergenceView } from "./convergence.js";
 import { checkFeasibility } from "./feasibility.js";
 import { splitName } from "./format.js";
-import { CUSTOM_TRAJECTORIES, PRESETS, controllerLong, controllerShort } from "./labels.js";
+import { CUSTOM_TRAJECTORIES, PRESETS, controllerLong } from "./labels.js";
+import { applyExercise, exerciseBuilder, readExercise } from "./exercise.js";
 import { LessonsView } from "./lessons.js";
 import { clearMessage, clearMessages, initMessages, messageTexts, setMessage } from "./messages.js";
 import { MetricsTable } from "./metrics.js";
@@ -48,7 +49,9 @@ const ICON = {
 // The projection's bounds [min, max] of each estimate of a controller config (in the
 // order of its estimates), or null when it adapts nothing.
 function projectionBounds(ctrl) {
-  if (Array.isArray(ctrl.theta_min) && Array.isArray(ctrl.theta_max) && ctrl.type !== "drc") {
+  // DRC adapts nothing, AC has no projection; a switched-off projection has no bounds.
+  if (ctrl.projection === false) return null;
+  if (Array.isArray(ctrl.theta_min) && Array.isArray(ctrl.theta_max) && ctrl.type !== "drc" && ctrl.type !== "ac") {
     return ctrl.theta_min.map((lo, k) => [lo, ctrl.theta_max[k]]);
   }
   if (ctrl.type === "arc-lugre") return [[ctrl.d0_min_v, ctrl.d0_max_v]];
@@ -128,6 +131,11 @@ class App {
     this.lessons = new LessonsView($("lessons-panel"), $("lesson-card"), JSON.parse(api.lessonsJson()), (l) =>
       this.applyLesson(l),
     );
+    exerciseBuilder($("exercise-panel"), {
+      getLesson: () => this.lessons.current?.id ?? null,
+      getStateUrl: () => this.store.persistNow(),
+    });
+    await this.openExercise();
     this.bindKeys();
     this.exposeHooks();
     document.body.classList.add("ready");
@@ -203,6 +211,8 @@ class App {
     switch (change.part) {
       case "gains":
         this.applyGains(change.slot);
+        this.slotPanels[change.slot].refreshName();
+        this.scheduleRelabel();
         // k1 or ks of one slot move the other slot's rule; its own gains may now follow it.
         for (const p of this.slotPanels) p.refreshRule();
         break;
@@ -219,6 +229,9 @@ class App {
       case "preset":
         this.trajectoryPanel.build();
         this.rigPanel.build(); // a paper run brings its own sensor
+        break;
+      case "name":
+        this.relabel();
         break;
       case "speed":
         this.runner.setSpeed(this.state.speed);
@@ -240,7 +253,7 @@ class App {
     // A preset may bring gains of its own (the excitation run's adaptation rates Γ).
     for (const { i, text } of notes) {
       this.slotPanels[i].build();
-      setMessage(`traj:gains:${i}`, `Slot ${SLOTS[i]} (${controllerShort(this.state.ctrl[i].type)}): ${text}`, "info");
+      setMessage(`traj:gains:${i}`, `Slot ${SLOTS[i]} (${this.slotPanels[i].name}): ${text}`, "info");
     }
     this.restart();
   }
@@ -275,6 +288,7 @@ class App {
       rig: clone(a.rig),
       substeps: a.substeps,
       ctrl: [clone(a.controller), clone(b.controller)],
+      slotNames: ["", ""],
     };
     const err = this.store.replace(next);
     if (err) {
@@ -289,6 +303,27 @@ class App {
     this.restart({ play: true });
     this.plots.showOnly(lesson.plots);
     if (lesson.window_s) this.plots.setView(lesson.window_s[0], lesson.window_s[1]);
+  }
+
+  // `?x=TOKEN`: an exercise handed out (exercise.js); a link that cannot be read says so
+  // and the page runs without it.
+  async openExercise() {
+    const token = new URLSearchParams(location.search).get("x");
+    if (!token) return;
+    try {
+      this.exercise = await readExercise(token);
+    } catch (err) {
+      setMessage(
+        "exercise",
+        `This exercise link could not be read (${String(err?.message ?? err).slice(0, 200)}); it may be cut short or from another version. The page runs without the exercise: ask for the link again.`,
+      );
+      return;
+    }
+    applyExercise(this.exercise, $("exercise-card"));
+    if (this.exercise.hide.length || this.exercise.lock.length) {
+      $("reset-all").disabled = true;
+      $("reset-all").title = "Not during an exercise: open the page without the exercise link to reset";
+    }
   }
 
   // A link's state first, else the last session, else the paper's defaults. A bad link
@@ -402,23 +437,9 @@ class App {
     this.feasibility = checks;
     if (notice) setMessage("run:feasibility", notice, "warn");
     this.runner.load(configs);
-    const slots = [];
-    this.runner.labs.forEach((lab, i) => {
-      if (!lab) return;
-      const names = JSON.parse(lab.seriesNamesJson());
-      slots.push({
-        i,
-        tag: SLOTS[i],
-        short: controllerShort(this.state.ctrl[i].type),
-        terms: names.terms.map((n, index) => ({ index, ...splitName(n) })),
-        estimates: names.estimates.map((n, index) => ({ index, ...splitName(n) })),
-        observer: this.state.ctrl[i].type === "arc-lugre",
-        bounds: projectionBounds(this.state.ctrl[i]),
-      });
-    });
     const first = this.runner.labs.find(Boolean);
     const reference = first ? { t: first.referenceColumn("t"), yd: first.referenceColumn("yd") } : null;
-    this.plots.configure({ slots, endTime: this.runner.endTime, reference, keepView });
+    this.plots.configure({ slots: this.plotSlots(), endTime: this.runner.endTime, reference, keepView });
     this.lastMetrics = 0;
     this.renderMetrics();
     this.runner.setSpeed(this.state.speed);
@@ -426,6 +447,40 @@ class App {
     else if (play) this.runner.play();
     this.updatePlayButton();
     this.updateStatus();
+  }
+
+  // What the plots draw of each slot that runs: its name, terms, estimates and bounds.
+  plotSlots() {
+    const slots = [];
+    this.runner.labs.forEach((lab, i) => {
+      if (!lab) return;
+      const names = JSON.parse(lab.seriesNamesJson());
+      slots.push({
+        i,
+        tag: SLOTS[i],
+        short: this.slotPanels[i].name,
+        terms: names.terms.map((n, index) => ({ index, ...splitName(n) })),
+        estimates: names.estimates.map((n, index) => ({ index, ...splitName(n) })),
+        observer: this.state.ctrl[i].type === "arc-lugre",
+        bounds: projectionBounds(this.state.ctrl[i]),
+      });
+    });
+    return slots;
+  }
+
+  // A slot's name changed (typed, or its gains): the legends and the table follow,
+  // without restarting the run.
+  relabel() {
+    clearTimeout(this.relabelTimer);
+    if (!this.runner.labs.some(Boolean)) return;
+    this.plots.configure({ slots: this.plotSlots(), endTime: this.runner.endTime, reference: this.plots.reference, keepView: true });
+    this.renderMetrics();
+  }
+
+  // Gains move under a slider: relabel once the hand stops.
+  scheduleRelabel() {
+    clearTimeout(this.relabelTimer);
+    this.relabelTimer = setTimeout(() => this.relabel(), 400);
   }
 
   onFrame(done) {
@@ -514,7 +569,7 @@ class App {
         status = "(not run)";
       }
       const type = this.state.ctrl[i].type;
-      return { tag, name: controllerShort(type), metrics, status, openLoop: type === "steps" };
+      return { tag, name: this.slotPanels[i].name, metrics, status, openLoop: type === "steps" };
     });
     this.metrics.render(slots, preset ? preset.reported : null, window);
     this.renderConvergence(slots.map((s) => s.metrics));
@@ -529,7 +584,7 @@ class App {
         const items = lab && lab.len() > 0 ? JSON.parse(lab.convergenceJson()) : null;
         return {
           tag,
-          short: controllerShort(this.state.ctrl[i].type),
+          short: this.slotPanels[i].name,
           items,
           running: Boolean(lab && !lab.finished()),
           saturatedS: metrics[i]?.saturated_s ?? 0,
@@ -624,9 +679,9 @@ class App {
   }
 
   async exportPng() {
-    const heading = `ARC Lab · ${PRESETS[this.state.traj] ?? CUSTOM_TRAJECTORIES[this.state.traj]?.label} · A ${controllerShort(
-      this.state.ctrl[0].type,
-    )} vs B ${controllerShort(this.state.ctrl[1].type)} · t = ${this.runner.time.toFixed(3)} s`;
+    const heading = `ARC Lab · ${PRESETS[this.state.traj] ?? CUSTOM_TRAJECTORIES[this.state.traj]?.label} · A ${this.slotPanels[0].name} vs B ${
+      this.slotPanels[1].name
+    } · t = ${this.runner.time.toFixed(3)} s`;
     try {
       const blob = await this.plots.exportPng(heading);
       download(blob, `arclab-${this.fileStem()}-plots.png`);

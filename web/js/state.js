@@ -45,6 +45,7 @@ export function defaultState(wasm) {
     rig: cfg.rig,
     substeps: cfg.substeps,
     ctrl: [cfg.controller, JSON.parse(wasm.defaultControllerJson("pid"))],
+    slotNames: ["", ""], // a name typed for a slot's variant ("" : named from its gains)
     speed: "realtime",
   };
 }
@@ -178,6 +179,9 @@ export function normalizeState(raw, wasm) {
     });
   }
   if (typeof raw.speed === "string" && raw.speed in SPEEDS) s.speed = raw.speed;
+  if (Array.isArray(raw.slotNames)) {
+    s.slotNames = [0, 1].map((i) => (typeof raw.slotNames[i] === "string" ? raw.slotNames[i].replace(/\s+/g, " ").trim().slice(0, 40) : ""));
+  }
   for (let i = 0; i < 2; i++) wasm.validateConfig(JSON.stringify(slotConfig(s, i)));
   return s;
 }

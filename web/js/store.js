@@ -5,7 +5,7 @@
 //
 // A change is {part, slot?}: part "gains" (a slot's gains: live tuning), "controller"
 // (a slot's controller type: rebuilt), "trajectory", "rig", "sensor" (shared: both slots
-// restart), "speed", or "all" (a lesson, a reset, a preset: everything is rebuilt).
+// restart), "speed", "name" (a slot's typed name), or "all" (a lesson, a reset, a preset: everything is rebuilt).
 
 import { clone, saveLocal, slotConfig, writeHash } from "./state.js";
 
@@ -51,7 +51,8 @@ export class Store {
     const draft = clone(this.current);
     fn(draft);
     const slots = change.part === "gains" || change.part === "controller" ? [change.slot] : [0, 1];
-    const err = change.part === "speed" ? null : this.check(draft, slots);
+    // The speed and a slot's name are not part of any simulation: nothing to check.
+    const err = change.part === "speed" || change.part === "name" ? null : this.check(draft, slots);
     if (err) return err;
     this.current = draft;
     this.persist();

@@ -4,8 +4,9 @@
 
 import { el, paramList, selectRow } from "../controls.js";
 import { displayUnit, fmtNum } from "../format.js";
-import { CONTROLLERS, controllerLong, controllerShort, gainGroup, PROJECTION_GROUP } from "../labels.js";
+import { CONTROLLERS, controllerLong, gainGroup, PROJECTION_GROUP } from "../labels.js";
 import { clearMessage, clearMessages, setMessage } from "../messages.js";
+import { cleanName, slotName, usedSpecs } from "../naming.js";
 import { PID_FAMILY, ruleBox } from "../pidrule.js";
 import { SLOTS, controllerFor, getPath, setPath } from "../state.js";
 
@@ -27,6 +28,20 @@ export class SlotPanel {
 
   get ctrl() {
     return this.ctx.store.state.ctrl[this.i];
+  }
+
+  // The name this slot goes by: typed, or from its controller and gains.
+  get name() {
+    const { store, schemas, api } = this.ctx;
+    return slotName(store.state, this.i, schemas.ctrl[this.ctrl.type], api);
+  }
+
+  // The name field's placeholder follows the gains (the typed name, if any, stays).
+  refreshName() {
+    const input = document.getElementById(`name-${this.tag}`);
+    if (!input) return;
+    const { store, schemas, api } = this.ctx;
+    input.placeholder = slotName({ ...store.state, slotNames: ["", ""] }, this.i, schemas.ctrl[this.ctrl.type], api);
   }
 
   // A new controller type: its default gains (with what the run's preset sets).
@@ -72,12 +87,13 @@ export class SlotPanel {
     });
     const list = paramList({
       idPrefix: `gain-${tag}`,
-      specs: schemas.ctrl[ctrl.type],
+      // Only the gains this controller uses (AC has no us2, DRC does not adapt).
+      specs: usedSpecs(ctrl.type, schemas.ctrl[ctrl.type]),
       get: (key) => getPath(store.state.ctrl[i], key),
       groupOf: gainGroup,
       foldedGroups: [PROJECTION_GROUP],
       commit: (spec, v) => this.commitGain(spec.key, v, spec),
-      report: (spec, text) => setMessage(`gain:${i}:${spec.key}`, text ? `Slot ${tag} (${controllerShort(ctrl.type)}), ${text}` : null),
+      report: (spec, text) => setMessage(`gain:${i}:${spec.key}`, text ? `Slot ${tag} (${this.name}), ${text}` : null),
     });
     const extras = [];
     this.rule = PID_FAMILY.has(ctrl.type) ? ruleBox({ api, getState: () => store.state, i, onApply: (gains) => this.applyRule(gains) }) : null;
@@ -102,10 +118,37 @@ export class SlotPanel {
         resetAll,
       ),
       el("p", { class: "help", text: CONTROLLERS[ctrl.type]?.help ?? "" }),
+      this.nameRow(),
       ...(this.rule ? [this.rule.el] : []),
       list.el,
       ...extras,
     );
+  }
+
+  // "Name": what the legends and the table call this slot; empty, the gains name it.
+  nameRow() {
+    const { tag, i } = this;
+    const input = el("input", {
+      id: `name-${tag}`,
+      "data-testid": `name-${tag}`,
+      class: "slot-name",
+      maxlength: 40,
+      autocomplete: "off",
+      "aria-label": `Slot ${tag}'s name in the legends and the table`,
+      title: "What the legends and the figures table call this slot (empty: named from its gains)",
+    });
+    input.value = cleanName(this.ctx.store.state.slotNames?.[i]);
+    input.addEventListener("change", () => {
+      const text = cleanName(input.value);
+      input.value = text;
+      this.ctx.store.edit({ part: "name", slot: i }, (d) => {
+        d.slotNames = [...(d.slotNames ?? ["", ""])];
+        d.slotNames[i] = text;
+      });
+    });
+    const row = el("label", { class: "param name-row" }, el("span", { text: "name" }), input);
+    queueMicrotask(() => this.refreshName());
+    return row;
   }
 
   // The rule box (if this slot runs PID) re-reads the other slot's k1 and ks.
@@ -136,7 +179,7 @@ export class SlotPanel {
       const def = spec.default !== undefined ? ` (the paper's default is ${fmtNum(spec.default)} ${spec.unit ?? ""})` : "";
       setMessage(
         msgKey,
-        `Slot ${tag} (${controllerShort(this.ctrl.type)}), gain ${spec.label}${unit ? ` [${unit}]` : ""}: ${err}. Type a valid value or press ↺${def}; the run keeps the previous value.`,
+        `Slot ${tag} (${this.name}), gain ${spec.label}${unit ? ` [${unit}]` : ""}: ${err}. Type a valid value or press ↺${def}; the run keeps the previous value.`,
       );
       return err;
     }

@@ -1,0 +1,150 @@
+// Exercises to hand out. A lecturer sets the page up (or opens a lesson), then builds a
+// link in "Make an exercise": which panels the students do not see (the rig panel
+// hidden while they tune gains, so a payload change in the rig is theirs to detect)
+// and which they see but cannot change, a question and its answer. The link opens the
+// same setup (the state in the hash, as Copy link does; the lesson in ?lesson=) with
+// the exercise in ?x=, a compressed JSON token; the students read the question and
+// reveal the answer when they are ready.
+
+import { el } from "./controls.js";
+import { decodeState, encodeState } from "./state.js";
+
+// The parts an exercise can hide or lock: [key, what the lecturer reads, element id].
+export const PARTS = [
+  ["trajectory", "Trajectory", "trajectory-panel"],
+  ["slot-A", "Slot A", "slot-A"],
+  ["slot-B", "Slot B", "slot-B"],
+  ["rig", "Rig and sensor", "rig-panel"],
+  ["lessons", "Lessons list", "lessons-panel"],
+  ["figures", "Figures table", "figures"],
+];
+const KEYS = new Set(PARTS.map(([k]) => k));
+const MAX_TEXT = 2000;
+const VERSION = 1;
+
+const text = (v) => (typeof v === "string" ? v.slice(0, MAX_TEXT) : "");
+
+// Checks what a link carried: an object with known parts and strings, else throws
+// naming what is wrong (a hand-edited or truncated link).
+export function normalizeExercise(raw) {
+  if (raw === null || typeof raw !== "object" || Array.isArray(raw)) throw new Error("the exercise is not an object");
+  if (raw.v !== VERSION) throw new Error(`the exercise is version ${JSON.stringify(raw.v)}, this page reads version ${VERSION}`);
+  const parts = (name) => {
+    const list = raw[name] ?? [];
+    if (!Array.isArray(list)) throw new Error(`“${name}” is not a list`);
+    const bad = list.filter((k) => !KEYS.has(k));
+    if (bad.length) throw new Error(`unknown part${bad.length > 1 ? "s" : ""} in “${name}”: ${bad.map(String).join(", ")} (known: ${[...KEYS].join(", ")})`);
+    return [...new Set(list)];
+  };
+  const out = { v: VERSION, hide: parts("hide"), lock: parts("lock"), question: text(raw.question), answer: text(raw.answer) };
+  if (!out.question.trim()) throw new Error("the exercise has no question");
+  return out;
+}
+
+export async function readExercise(token) {
+  return normalizeExercise(await decodeState(token));
+}
+
+// The students' side: the card with the question and the answer to reveal, the hidden
+// and locked parts.
+export function applyExercise(ex, card) {
+  for (const [key, , id] of PARTS) {
+    const node = document.getElementById(id);
+    if (!node) continue;
+    const hidden = ex.hide.includes(key);
+    node.hidden = hidden;
+    node.dataset.exerciseHidden = hidden ? "1" : "";
+    const locked = !hidden && ex.lock.includes(key);
+    node.inert = locked;
+    node.classList.toggle("locked", locked);
+  }
+  document.body.dataset.exercise = "1";
+  const hiddenWords = PARTS.filter(([k]) => ex.hide.includes(k)).map(([, w]) => w.toLowerCase());
+  const lockedWords = PARTS.filter(([k]) => ex.lock.includes(k) && !ex.hide.includes(k)).map(([, w]) => w.toLowerCase());
+  const notes = [];
+  if (hiddenWords.length) notes.push(`hidden: ${hiddenWords.join(", ")}`);
+  if (lockedWords.length) notes.push(`locked: ${lockedWords.join(", ")}`);
+  card.hidden = false;
+  card.replaceChildren(
+    el("div", { class: "lesson-head" }, el("h2", { text: "Exercise" }), notes.length ? el("span", { class: "lesson-slots", text: `(${notes.join("; ")})` }) : null),
+    el("p", { class: "lesson-question", "data-testid": "exercise-question-text" }, el("strong", { text: "Question: " }), ex.question),
+    ex.answer.trim()
+      ? el(
+          "details",
+          { class: "exercise-answer" },
+          el("summary", { "data-testid": "exercise-reveal", text: "Show the answer" }),
+          el("p", { "data-testid": "exercise-answer-text", text: ex.answer }),
+        )
+      : null,
+  );
+}
+
+// The lecturer's side: the builder panel. getLesson() gives the open lesson's id or null;
+// getStateUrl() resolves to the page's link with its state (Copy link's).
+export function exerciseBuilder(panel, { getLesson, getStateUrl }) {
+  const checks = {};
+  const grid = el(
+    "div",
+    { class: "exercise-grid" },
+    el("span", { class: "head", text: "" }),
+    el("span", { class: "head", text: "hide" }),
+    el("span", { class: "head", text: "lock" }),
+    PARTS.flatMap(([key, words]) => {
+      const hide = el("input", { type: "checkbox", "data-testid": `exercise-hide-${key}`, "aria-label": `hide ${words}` });
+      const lock = el("input", { type: "checkbox", "data-testid": `exercise-lock-${key}`, "aria-label": `lock ${words}` });
+      checks[key] = { hide, lock };
+      return [el("span", { text: words }), hide, lock];
+    }),
+  );
+  const question = el("textarea", { rows: 3, maxlength: MAX_TEXT, "data-testid": "exercise-question", placeholder: "What should the students find out?" });
+  const answer = el("textarea", { rows: 3, maxlength: MAX_TEXT, "data-testid": "exercise-answer", placeholder: "The answer they reveal after trying" });
+  const withLesson = el("input", { type: "checkbox", "data-testid": "exercise-with-lesson", checked: true });
+  const out = el("input", { readonly: true, "data-testid": "exercise-url", class: "exercise-url", "aria-label": "the exercise link" });
+  const note = el("p", { class: "note", "aria-live": "polite" });
+  const make = el("button", {
+    type: "button",
+    "data-testid": "exercise-make",
+    text: "Make the link",
+    onclick: async () => {
+      const ex = {
+        v: VERSION,
+        hide: PARTS.map(([k]) => k).filter((k) => checks[k].hide.checked),
+        lock: PARTS.map(([k]) => k).filter((k) => checks[k].lock.checked),
+        question: question.value.trim(),
+        answer: answer.value.trim(),
+      };
+      try {
+        normalizeExercise(ex);
+      } catch (err) {
+        note.textContent = `No link yet: ${err.message}. Type the question first.`;
+        return;
+      }
+      const url = new URL(await getStateUrl());
+      const lesson = getLesson();
+      if (lesson && withLesson.checked) url.searchParams.set("lesson", lesson);
+      else url.searchParams.delete("lesson");
+      url.searchParams.delete("projector");
+      url.searchParams.set("x", await encodeState(ex));
+      out.value = url.href;
+      out.hidden = false;
+      out.select();
+      note.textContent = `The link opens this setup${lesson && withLesson.checked ? ` through the lesson “${lesson}”` : ""} with the question; select it and copy (Ctrl+C).`;
+    },
+  });
+  out.hidden = true;
+  panel.replaceChildren(
+    el(
+      "details",
+      { class: "exercise-builder" },
+      el("summary", { "data-testid": "exercise-builder", text: "Make an exercise (a link to hand out)" }),
+      el("p", { class: "note", text: "Set the page up first (or open a lesson): the link carries this setup. Hidden parts are not shown; locked ones are shown but cannot be changed." }),
+      grid,
+      el("label", { class: "exercise-field" }, "Question", question),
+      el("label", { class: "exercise-field" }, "Answer (revealed on request)", answer),
+      el("label", { class: "exercise-check" }, withLesson, " open through the current lesson, if one is open"),
+      make,
+      out,
+      note,
+    ),
+  );
+}
