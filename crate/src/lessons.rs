@@ -261,6 +261,13 @@ const PAYLOAD_RUN: &[&str] = &[
     "rig.payload.mass_ratio=2",
 ];
 
+/// The drift run: a 0.1 m sine at 2 Hz for 8 s with a 0.5 ms current-loop lag that the
+/// controllers' model does not hold.
+const PROJECTION_RUN: &[&str] = &[
+    r#"trajectory={"type":"sine","center_m":0.0,"amplitude_m":0.1,"freq_hz":2.0,"cycles":16}"#,
+    "rig.current_lag_s=0.0005",
+];
+
 /// Every lesson, in teaching order.
 pub const LESSONS: &[Lesson] = &[
     Lesson {
@@ -327,6 +334,26 @@ pub const LESSONS: &[Lesson] = &[
         window_s: None,
         claim: Claim::ASmallerBy { figure: Figure::MaxError, factor: 2.0 },
         why: "ARC's robust feedback us2 = -ks2 p attenuates what adaptation cannot learn; AC has only us1 (ks1 = 200 of DCARC's 600), and its unprojected estimates chase the disturbance.",
+    },
+    Lesson {
+        id: "projection-drift",
+        title: "The projection keeps the estimates physical",
+        look_at: "m^ of both slots against its projection bounds (0.05 to 0.5), and the error, with a 0.5 ms current-loop lag the model does not hold.",
+        question: "Both slots run DCARC with Gamma_m raised to 100; B's projection is switched off. The amplifier's current loop lags 0.5 ms, which no term of the model holds. Where does each m^ go, and what does it cost?",
+        preset: "paper-high-speed",
+        shared: PROJECTION_RUN,
+        slots: [
+            Slot { controller: "dcarc", sets: &["controller.gamma=[100,10,1,2000]"], label: "DCARC" },
+            Slot {
+                controller: "dcarc",
+                sets: &["controller.gamma=[100,10,1,2000]", "controller.projection=false"],
+                label: "DCARC, no projection",
+            },
+        ],
+        plots: &["error", "estimate"],
+        window_s: None,
+        claim: Claim::ASmallerBy { figure: Figure::RmsError, factor: 1.3 },
+        why: "The lag delays the force behind u, which the adaptation reads as a lighter carriage: unprojected, m^ is driven through its lower bound to a negative mass and the model compensation then pushes the wrong way during each acceleration; the projection stops m^ at its bound (eq. 16) and leaves the rest to the robust feedback.",
     },
     Lesson {
         id: "disturbance-rejection",

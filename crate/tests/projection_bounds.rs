@@ -61,3 +61,44 @@ proptest! {
         }
     }
 }
+
+/// The projection switch (`projection: false`) on the drift case of the lesson
+/// `projection-drift`: a 0.5 ms current-loop lag the model does not hold, on a 2 Hz sine
+/// with Gamma_m = 100. Without projection m^ is driven through its lower bound to a
+/// negative mass; with it every estimate stays in its bounds at every sample, and the
+/// error is smaller. The default (`projection` absent from the JSON) is `true`.
+#[test]
+fn without_projection_the_drift_case_leaves_the_bounds_and_with_it_stays_bounded() {
+    use arclab::control::ControllerConfig;
+    use arclab::lessons::lesson;
+    let l = lesson("projection-drift").expect("lesson");
+    let [with, without] = l.configs().expect("configs");
+    let (ControllerConfig::Dcarc(gw), ControllerConfig::Dcarc(go)) =
+        (with.controller.clone(), without.controller.clone())
+    else {
+        panic!("both slots run DCARC");
+    };
+    assert!(gw.projection && !go.projection, "A projects, B does not");
+    assert_eq!(ArcGains { projection: true, ..go }, gw, "the slots differ by the switch only");
+    let run = |cfg: arclab::sim::SimConfig| arclab::sim::simulate(cfg).expect("runs");
+    let (tw, mw) = run(with);
+    let (to, mo) = run(without);
+    for (k, col) in tw.estimates.iter().enumerate() {
+        let (lo, hi) = (gw.theta_min[k], gw.theta_max[k]);
+        assert!(col.iter().all(|v| (lo..=hi).contains(v)), "projected estimate {k} left [{lo}, {hi}]");
+    }
+    let m_free = to.estimates[0].iter().copied().fold(f64::INFINITY, f64::min);
+    assert!(
+        m_free < 0.0,
+        "without projection m^ reaches {m_free}: it should be driven below 0 (a negative mass)"
+    );
+    let below = to.estimates[0].iter().filter(|v| **v < go.theta_min[0]).count();
+    assert!(below > to.len() / 2, "m^ is below its bound for most of the run ({below} of {})", to.len());
+    let (rw, ro) = (mw.rms_error_m.expect("rms"), mo.rms_error_m.expect("rms"));
+    assert!(rw * 1.3 < ro, "RMS error with projection {rw}, without {ro}");
+
+    // The default is on: a config without the key projects.
+    let json = r#"{"type":"dcarc","k1_per_s":400.0,"ks1_v_s_per_m":200.0,"ks2_v_s_per_m":400.0,"gamma":[10.0,10.0,1.0,2000.0],"theta0":[0.12,0.16,0.15,0.0],"theta_min":[0.05,0.0,0.0,-1.0],"theta_max":[0.5,0.5,0.5,1.0],"shape":{"type":"tanh","eps_mps":0.00001}}"#;
+    let c: ControllerConfig = serde_json::from_str(json).expect("parses");
+    assert_eq!(c, ControllerConfig::Dcarc(ArcGains::default()), "no key: projection on");
+}

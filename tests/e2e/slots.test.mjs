@@ -28,6 +28,8 @@ test("each controller shows the gains it uses, and only those", async () => {
   assert.ok(!drc.some((k) => k.startsWith("gamma.")), "DRC does not adapt");
   assert.ok(!drc.some((k) => k.startsWith("theta_min.")), "DRC has no projection");
   assert.ok(drc.includes("ks2_v_s_per_m") && drc.includes("theta0.0"), drc.join(" "));
+  assert.equal(await page.getByTestId("gain-B-projection").count(), 0, "DRC has no projection switch");
+  assert.equal(await page.getByTestId("gain-A-projection").isChecked(), true, "DCARC projects by default");
   const pid = await pick("pid");
   assert.ok(!pid.some((k) => /^(k1|ks|gamma|theta)/.test(k)), `PID shows no ARC gain: ${pid.join(" ")}`);
   assert.deepEqual(page.problems, []);
@@ -60,4 +62,15 @@ test("two DCARC slots are told apart: Γ ×10 names itself, and a typed name win
   assert.equal(await again.getByTestId("name-B").inputValue(), "fast adaptation");
   assert.deepEqual(page.problems, []);
   assert.deepEqual(again.problems, []);
+});
+
+test("the projection switch turns DCARC's projection off, and the slot says so", async () => {
+  const page = await open(ctx);
+  await waitDone(page);
+  await page.getByTestId("gain-A-projection").uncheck();
+  await page.waitForFunction(() => window.arclab.state().ctrl[0].projection === false);
+  await page.waitForFunction(() => window.arclab.plot("error").series.some((s) => s.label === "A DCARC, no projection e"), null, { timeout: LONG });
+  // The run in progress or the replay uses it (the lab's own configuration).
+  await page.waitForFunction(() => window.arclab.configs()[0].controller.projection === false, null, { timeout: LONG });
+  assert.deepEqual(page.problems, []);
 });

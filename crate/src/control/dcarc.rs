@@ -12,7 +12,8 @@
 //! Because the regressor uses the desired trajectory, the adaptation is not driven by
 //! the noisy measured velocity, and `ua` is known in advance.
 //!
-//! - `dcarc`: the above, with projection.
+//! - `dcarc`: the above, with projection (`projection: false` switches it off, to show
+//!   the parameter drift it prevents).
 //! - `drc`: no adaptation (`theta^ = theta^(0)` fixed), robust feedback `us1 + us2`.
 //! - `ac`: adaptation without projection and without the robust term `us2`.
 //!
@@ -52,6 +53,16 @@ pub struct ArcGains {
     pub theta_max: [f64; 4],
     /// Sign shape `Sf` applied to `yd'` in the regressor.
     pub shape: SignShape,
+    /// Whether DCARC's adaptation is projected into `[theta_min, theta_max]` (eq. 16;
+    /// the default, `true`). `false` lets the estimates leave their bounds, to show what
+    /// the projection prevents (parameter drift); DRC and AC ignore it (DRC does not
+    /// adapt, AC never projects).
+    #[serde(default = "projection_on")]
+    pub projection: bool,
+}
+
+fn projection_on() -> bool {
+    true
 }
 
 impl Default for ArcGains {
@@ -70,6 +81,7 @@ impl Default for ArcGains {
             theta_min: [0.05, 0.0, 0.0, -1.0],
             theta_max: [0.5, 0.5, 0.5, 1.0],
             shape: SignShape::Tanh { eps_mps: 1e-5 },
+            projection: true,
         }
     }
 }
@@ -168,11 +180,11 @@ impl Controller for Dcarc {
         let tau = Vector4::from(g.gamma).component_mul(&phi) * p;
         let mode = if self.ctx.saturates(u) { ArcMode::Drc } else { self.mode };
         match mode {
-            ArcMode::Dcarc => {
+            ArcMode::Dcarc if g.projection => {
                 let (lo, hi) = (Vector4::from(g.theta_min), Vector4::from(g.theta_max));
                 project_step(&mut self.theta, &tau, self.ctx.sample_period_s, &lo, &hi);
             }
-            ArcMode::Ac => {
+            ArcMode::Dcarc | ArcMode::Ac => {
                 let next = self.theta + tau * self.ctx.sample_period_s;
                 if next.iter().all(|x| x.is_finite()) {
                     self.theta = next;
@@ -193,7 +205,7 @@ impl Controller for Dcarc {
             (other, _) => return Err(wrong_kind(self.name(), other)),
         };
         self.gains = g;
-        if self.mode == ArcMode::Dcarc {
+        if self.mode == ArcMode::Dcarc && g.projection {
             // Keep the estimates, but inside the new bounds.
             for i in 0..4 {
                 self.theta[i] = self.theta[i].clamp(g.theta_min[i], g.theta_max[i]);

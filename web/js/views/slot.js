@@ -97,6 +97,23 @@ export class SlotPanel {
     });
     const extras = [];
     this.rule = PID_FAMILY.has(ctrl.type) ? ruleBox({ api, getState: () => store.state, i, onApply: (gains) => this.applyRule(gains) }) : null;
+    if (typeof ctrl.projection === "boolean" && !["ac", "drc"].includes(ctrl.type)) {
+      // The projection switch (eq. 16): off, the estimates may leave their bounds.
+      const box = el("input", { type: "checkbox", id: `gain-${tag}-projection`, "data-testid": `gain-${tag}-projection` });
+      box.checked = ctrl.projection;
+      box.addEventListener("change", () => {
+        const err = this.commitGain("projection", box.checked, { label: "projection", unit: "" });
+        if (err) box.checked = !box.checked;
+      });
+      extras.push(
+        el(
+          "div",
+          { class: "param check-row", title: "Off: the adaptation is not projected, the estimates may leave their bounds (parameter drift)" },
+          box,
+          el("label", { for: `gain-${tag}-projection`, text: "projection: keep θ̂ within its bounds (eq. 16)" }),
+        ),
+      );
+    }
     if (ctrl.shape) {
       extras.push(
         selectRow({
