@@ -16,6 +16,7 @@ import { MetricsTable } from "./metrics.js";
 import { hintFor } from "./hints.js";
 import { Plots } from "./plots.js";
 import { Runner } from "./runner.js";
+import { StageView } from "./stage.js";
 import { Store } from "./store.js";
 import {
   SLOTS,
@@ -99,6 +100,8 @@ class App {
 
     this.metrics = new MetricsTable($("metrics"), $("metrics-note"));
     this.convergence = new ConvergenceView();
+    this.stage = new StageView();
+    this.stageErrorM = 0;
     this.feasibility = [null, null];
     this.runner = new Runner(api, {
       onFrame: (done) => this.onFrame(done),
@@ -109,7 +112,7 @@ class App {
       getLabs: () => this.runner.labs,
       onFirstTrace: () => this.onFirstTrace(),
       onView: () => this.scheduleMetrics(),
-      extras: { estimate: this.convergence.el },
+      extras: { estimate: this.convergence.el, position: this.stage.el },
     });
 
     const ctx = {
@@ -440,6 +443,8 @@ class App {
     const first = this.runner.labs.find(Boolean);
     const reference = first ? { t: first.referenceColumn("t"), yd: first.referenceColumn("yd") } : null;
     this.plots.configure({ slots: this.plotSlots(), endTime: this.runner.endTime, reference, keepView });
+    this.stageErrorM = 0;
+    this.stage.reset(this.plotSlots());
     this.lastMetrics = 0;
     this.renderMetrics();
     this.runner.setSpeed(this.state.speed);
@@ -474,6 +479,7 @@ class App {
     clearTimeout(this.relabelTimer);
     if (!this.runner.labs.some(Boolean)) return;
     this.plots.configure({ slots: this.plotSlots(), endTime: this.runner.endTime, reference: this.plots.reference, keepView: true });
+    this.stage.slots = this.plotSlots();
     this.renderMetrics();
   }
 
@@ -485,6 +491,7 @@ class App {
 
   onFrame(done) {
     this.plots.update({ refreshTruth: done, onscreenOnly: !done });
+    this.stage.draw(this.runner.labs, null, this.stageErrorM);
     // The figures are computed over the whole record (O(n)): refreshed a few times a
     // second, less often when a long record makes them costly.
     const now = performance.now();
@@ -500,6 +507,7 @@ class App {
     if (!this.runner.finished()) return;
     this.judgeLesson();
     this.renderMetrics();
+    this.stage.draw(this.runner.labs, null, this.stageErrorM);
     this.updatePlayButton();
     this.updateStatus();
     document.body.dataset.done = "1";
@@ -572,6 +580,7 @@ class App {
       return { tag, name: this.slotPanels[i].name, metrics, status, openLoop: type === "steps" };
     });
     this.metrics.render(slots, preset ? preset.reported : null, window);
+    for (const s of slots) if (s.metrics && Number.isFinite(s.metrics.max_error_m)) this.stageErrorM = Math.max(this.stageErrorM, s.metrics.max_error_m);
     this.renderConvergence(slots.map((s) => s.metrics));
   }
 
@@ -620,7 +629,25 @@ class App {
     this.updatePlayButton();
   }
 
+  // A finished run's stage follows the plots' cursor (they share it); off the plots,
+  // the end of the run.
+  stageAtCursor(leave = false) {
+    if (!this.runner.finished()) return;
+    let t = null;
+    if (!leave) {
+      for (const u of this.plots.instances) {
+        if (u.cursor.left >= 0) {
+          t = u.posToVal(u.cursor.left, "x");
+          break;
+        }
+      }
+    }
+    this.stage.draw(this.runner.labs, Number.isFinite(t) ? t : null, this.stageErrorM);
+  }
+
   bindKeys() {
+    $("plots").addEventListener("mousemove", () => this.stageAtCursor());
+    $("plots").addEventListener("mouseleave", () => this.stageAtCursor(true));
     // Another shared link pasted into this tab: load its configuration. (The page's own
     // hash updates use history.replaceState, which fires no hashchange.)
     window.addEventListener("hashchange", () => location.reload());
@@ -716,6 +743,7 @@ class App {
       view: () => ({ ...app.plots.view }),
       setView: (a, b) => app.plots.setView(a, b),
       projector: (on) => app.setProjector(Boolean(on)),
+      stage: () => (app.stage.last ? clone(app.stage.last) : null),
       shareUrl: () => app.store.persistNow(),
       frames: () => app.runner.frames,
       frameStats: () => ({ ...app.runner.stats }),

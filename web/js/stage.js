@@ -1,0 +1,144 @@
+// The stage, drawn: the carriage of each slot on the magnet track (travel ±255 mm), the
+// reference y_d as a dashed outline and the carriage at y_d + K (x − y_d), the tracking
+// error magnified by a stated factor K (1-2-5 steps, chosen so the largest error of the
+// run so far spans at most MAX_OFFSET_PX). During a run it shows the newest sample; a
+// finished run follows the plots' cursor. The numbers come from the labs' records
+// (lab.decimated over one sample), nothing is computed here but the drawing.
+
+import { COLORS } from "./plots.js";
+import { font } from "./plotstyle.js";
+
+const TRAVEL_M = 0.255; // half the travel of the paper's stage
+const MAGNET_PITCH_M = 0.03; // drawing only: the track's magnets, schematic
+const MAX_OFFSET_PX = 36;
+const HEIGHT_PX = 132;
+const CARRIAGE_PX = 46;
+const STEPS = [1, 2, 5];
+
+// The largest 1-2-5 factor K with K * err_m * px_per_m <= MAX_OFFSET_PX (null while
+// there is no error to scale by).
+export function magnification(errM, pxPerM) {
+  if (!(errM > 0) || !(pxPerM > 0)) return null;
+  let best = 1;
+  for (let p = 0; p <= 7; p++) {
+    for (const s of STEPS) {
+      const k = s * 10 ** p;
+      if (k * errM * pxPerM <= MAX_OFFSET_PX) best = k;
+    }
+  }
+  return best;
+}
+
+// The value of a lab's column at time t (the last recorded sample at or before t).
+function at(lab, col, t, ts) {
+  const d = lab.decimated(col, t - 2 * ts, t, 1);
+  const n = d.length >> 1;
+  let v = null;
+  for (let i = 0; i < n; i++) if (d[i] <= t + 1e-12) v = d[n + i];
+  return Number.isFinite(v) ? v : null;
+}
+
+export class StageView {
+  constructor() {
+    this.el = document.createElement("div");
+    this.el.className = "stage";
+    this.el.dataset.testid = "stage";
+    this.caption = document.createElement("p");
+    this.caption.className = "stage-caption";
+    this.caption.dataset.testid = "stage-caption";
+    this.canvas = document.createElement("canvas");
+    this.canvas.setAttribute("role", "img");
+    this.el.append(this.caption, this.canvas);
+    this.k = 1;
+    this.last = null; // {t, slots: [{tag, x, yd, drawn}]} for the tests
+    this.slots = [];
+  }
+
+  // A new run: its slots ({i, tag, short}); the factor starts over.
+  reset(slots) {
+    this.slots = slots;
+    this.k = 0;
+  }
+
+  // Draws the slots' carriages at time t (the newest sample when t is null).
+  draw(labs, t = null, maxErrorM = 0) {
+    const width = Math.max(300, Math.round(this.el.clientWidth || 600));
+    const dpr = window.devicePixelRatio || 1;
+    if (this.canvas.width !== Math.round(width * dpr) || this.canvas.height !== Math.round(HEIGHT_PX * dpr)) {
+      this.canvas.width = Math.round(width * dpr);
+      this.canvas.height = Math.round(HEIGHT_PX * dpr);
+      this.canvas.style.width = `${width}px`;
+      this.canvas.style.height = `${HEIGHT_PX}px`;
+    }
+    const pad = 24;
+    const pxPerM = (width - 2 * pad - CARRIAGE_PX) / (2 * TRAVEL_M);
+    const k = magnification(maxErrorM, pxPerM);
+    // The factor only shrinks during a run (a growing error), so it does not flicker.
+    if (k !== null) this.k = this.k === 0 ? k : Math.min(this.k, k);
+    const K = this.k || 1;
+    const X = (m) => pad + CARRIAGE_PX / 2 + (m + TRAVEL_M) * pxPerM;
+    const ctx = this.canvas.getContext("2d");
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.clearRect(0, 0, width, HEIGHT_PX);
+    // The track: base, magnets, the travel's ends and a scale.
+    const lanes = [34, 86];
+    ctx.fillStyle = "#d9dee5";
+    ctx.fillRect(X(-TRAVEL_M) - CARRIAGE_PX / 2, 22, 2 * TRAVEL_M * pxPerM + CARRIAGE_PX, HEIGHT_PX - 44);
+    for (let m = -TRAVEL_M, j = 0; m < TRAVEL_M; m += MAGNET_PITCH_M, j++) {
+      ctx.fillStyle = j % 2 ? "#b7c0cc" : "#c9d0d9";
+      ctx.fillRect(X(m), 22, MAGNET_PITCH_M * pxPerM, HEIGHT_PX - 44);
+    }
+    ctx.fillStyle = "#4d5a6a";
+    ctx.font = font(12);
+    ctx.textAlign = "center";
+    for (const mm of [-200, -100, 0, 100, 200]) {
+      ctx.fillRect(X(mm / 1000) - 0.5, HEIGHT_PX - 22, 1, 5);
+      ctx.fillText(`${mm} mm`, X(mm / 1000), HEIGHT_PX - 5);
+    }
+    const shown = [];
+    let time = t;
+    this.slots.forEach((s, row) => {
+      const lab = labs[s.i];
+      if (!lab || lab.len() === 0) return;
+      const ts = lab.samplePeriodS();
+      const tt = time ?? (lab.len() - 1) * ts;
+      time ??= tt;
+      const x = at(lab, "x", tt, ts);
+      const yd = at(lab, "yd", tt, ts);
+      if (x === null || yd === null) return;
+      const drawn = yd + K * (x - yd);
+      const y = lanes[row % 2];
+      const color = COLORS[s.tag]?.main ?? "#333";
+      // The reference: where the carriage should be.
+      ctx.setLineDash([5, 4]);
+      ctx.strokeStyle = "#16202c";
+      ctx.lineWidth = 1.5;
+      ctx.strokeRect(X(yd) - CARRIAGE_PX / 2, y - 11, CARRIAGE_PX, 22);
+      ctx.setLineDash([]);
+      // The carriage, its error magnified K times.
+      ctx.fillStyle = color;
+      ctx.globalAlpha = 0.85;
+      ctx.fillRect(X(drawn) - CARRIAGE_PX / 2, y - 9, CARRIAGE_PX, 18);
+      ctx.globalAlpha = 1;
+      ctx.fillStyle = "#fff";
+      ctx.font = font(12, 700);
+      ctx.fillText(s.tag, X(drawn), y + 4);
+      ctx.fillStyle = color;
+      ctx.textAlign = "left";
+      ctx.font = font(12, 600);
+      const label = `${s.tag} ${s.short}: e = ${((x - yd) * 1e6).toFixed(2)} µm`;
+      const lx = Math.min(width - pad - ctx.measureText(label).width, Math.max(pad, X(drawn) + CARRIAGE_PX / 2 + 6));
+      ctx.fillText(label, lx, y - 13);
+      ctx.textAlign = "center";
+      shown.push({ tag: s.tag, x, yd, drawn });
+    });
+    this.last = time === null ? null : { t: time, k: K, slots: shown };
+    this.caption.textContent =
+      time === null
+        ? "The stage: press Play."
+        : `The stage at t = ${time.toFixed(3)} s: each carriage at y_d + ${K.toLocaleString("en")} × e (the error drawn ${K.toLocaleString(
+            "en",
+          )} times larger); dashed: where the reference is. ${t === null ? "" : "(At the plots' cursor.)"}`;
+    this.canvas.setAttribute("aria-label", this.caption.textContent);
+  }
+}
