@@ -157,6 +157,19 @@ pub fn sensor_schema_json() -> Result<String, JsError> {
     to_json(&sensor_schema().map_err(js)?)
 }
 
+/// The number of samples a configuration's run records (per slot), after validating it,
+/// so the page can refuse a run too long for a browser tab before allocating it.
+///
+/// # Errors
+/// Invalid JSON or an invalid configuration, with the offending field named.
+#[wasm_bindgen(js_name = sampleCount)]
+pub fn sample_count(config_json: &str) -> Result<usize, JsError> {
+    let cfg: SimConfig =
+        serde_json::from_str(config_json).map_err(|e| JsError::new(&format!("configuration: {e}")))?;
+    cfg.validate().map_err(js)?;
+    Ok(cfg.sample_count())
+}
+
 /// Checks a whole configuration without running it; the error names the first bad value.
 ///
 /// # Errors

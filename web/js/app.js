@@ -26,6 +26,7 @@ import {
   decodeState,
   defaultState,
   hashToken,
+  keepUnreadableLocal,
   loadLocal,
   normalizeState,
   slotConfig,
@@ -329,30 +330,47 @@ class App {
     }
   }
 
-  // A link's state first, else the last session, else the paper's defaults. A bad link
-  // says so and falls back; it never leaves a blank page.
+  // A link's state first, else the last session, else the paper's defaults. A link that
+  // cannot be used (cut short, edited by hand, from another version, too long a run)
+  // says why and the page carries on with the last session, which stays in local
+  // storage: a bad link never costs work. An unreadable saved session is kept aside.
   async restoreState() {
     const token = hashToken();
     if (token) {
       try {
         return normalizeState(await decodeState(token), api);
       } catch (err) {
+        const why = String(err?.message ?? err).slice(0, 400);
+        const fallback = this.lastSession();
         setMessage(
           "link",
-          `This link's configuration could not be used (${err.message}). The page starts from the paper's defaults instead.`,
+          `This link's configuration could not be used: ${why}. ${
+            fallback ? "The page carries on with your last session instead" : "The page starts from the paper's defaults instead"
+          }; ask for the link again if you need it.`,
         );
-        return defaultState(api);
+        return fallback ?? defaultState(api);
       }
     }
+    return this.lastSession() ?? defaultState(api);
+  }
+
+  // The last session from local storage, or null (none, or unusable: then kept aside
+  // under another key and said so).
+  lastSession() {
     const saved = loadLocal();
-    if (saved) {
-      try {
-        return normalizeState(saved, api);
-      } catch {
-        clearLocal();
-      }
+    if (saved === null) return null;
+    try {
+      if (saved === undefined) throw new Error("it is not JSON");
+      return normalizeState(saved, api);
+    } catch (err) {
+      const kept = keepUnreadableLocal();
+      setMessage(
+        "session",
+        `Your last session could not be restored (${String(err?.message ?? err).slice(0, 300)})${kept ? "; it is kept in local storage as arclab.session.v1.unreadable" : ""}. The page starts from the paper's defaults.`,
+        "warn",
+      );
+      return null;
     }
-    return defaultState(api);
   }
 
   // --- top bar -------------------------------------------------------------------

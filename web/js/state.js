@@ -8,6 +8,30 @@ import { CUSTOM_TRAJECTORIES } from "./labels.js";
 export const SPEEDS = { realtime: "Real time", "10x": "10× real time", max: "As fast as possible" };
 export const SLOTS = ["A", "B"];
 const STORAGE_KEY = "arclab.session.v1";
+const BAD_STORAGE_KEY = "arclab.session.v1.unreadable";
+
+// The longest run the page starts, per slot: 1.2 million samples (240 s at 5 kHz), a
+// record of 250 MB per slot (26 columns of f64), 500 MB for both: a browser tab stays
+// responsive. The core's own limit (1 GB, crate::sim::MAX_SAMPLES) is for the CLI.
+export const PAGE_MAX_SAMPLES = 1_200_000;
+const RECORD_BYTES_PER_SAMPLE = 26 * 8;
+// A link's state: at most this many characters of token, and of JSON once inflated.
+const MAX_TOKEN_CHARS = 100_000;
+const MAX_STATE_BYTES = 1_000_000;
+
+// Checks one slot's SimConfig with the core, and against the page's run length; throws
+// an Error whose message names the value to change.
+export function checkConfig(wasm, cfg) {
+  const n = wasm.sampleCount(JSON.stringify(cfg));
+  if (n > PAGE_MAX_SAMPLES) {
+    const rate = cfg.sensor?.sample_rate_hz ?? 5000;
+    const seconds = n / rate;
+    throw new Error(
+      `this run is ${seconds.toPrecision(4)} s at ${rate} Hz, ${n.toLocaleString("en")} samples per slot (${((n * RECORD_BYTES_PER_SAMPLE) / 1e6).toFixed(0)} MB each); the page runs at most ${PAGE_MAX_SAMPLES.toLocaleString("en")} samples (${(PAGE_MAX_SAMPLES / rate).toPrecision(3)} s at ${rate} Hz) so the tab stays responsive: shorten the trajectory (fewer cycles, a higher v max) or lower sensor.sample_rate_hz; \`arclab simulate\` runs longer ones`,
+    );
+  }
+  return n;
+}
 const VERSION = 1;
 
 export const clone = (v) => JSON.parse(JSON.stringify(v));
@@ -182,7 +206,7 @@ export function normalizeState(raw, wasm) {
   if (Array.isArray(raw.slotNames)) {
     s.slotNames = [0, 1].map((i) => (typeof raw.slotNames[i] === "string" ? raw.slotNames[i].replace(/\s+/g, " ").trim().slice(0, 40) : ""));
   }
-  for (let i = 0; i < 2; i++) wasm.validateConfig(JSON.stringify(slotConfig(s, i)));
+  for (let i = 0; i < 2; i++) checkConfig(wasm, slotConfig(s, i));
   return s;
 }
 
@@ -213,12 +237,59 @@ export async function encodeState(state) {
   return `j.${toB64url(bytes)}`;
 }
 
+// Inflates at most `limit` bytes; a longer result (a link crafted to inflate to
+// gigabytes) is refused before it is held.
+async function inflate(bytes, limit) {
+  const reader = new Blob([bytes]).stream().pipeThrough(new DecompressionStream("deflate-raw")).getReader();
+  const parts = [];
+  let size = 0;
+  for (;;) {
+    let chunk;
+    try {
+      chunk = await reader.read();
+    } catch {
+      throw new Error("the compressed data is cut short or damaged (was the link copied whole?)");
+    }
+    if (chunk.done) break;
+    size += chunk.value.length;
+    if (size > limit) {
+      await reader.cancel();
+      throw new Error(`it inflates to more than ${limit / 1e6} MB, far more than a configuration`);
+    }
+    parts.push(chunk.value);
+  }
+  const out = new Uint8Array(size);
+  let at = 0;
+  for (const p of parts) {
+    out.set(p, at);
+    at += p.length;
+  }
+  return out;
+}
+
 export async function decodeState(token) {
+  if (token.length > MAX_TOKEN_CHARS) throw new Error(`it is ${token.length.toLocaleString("en")} characters long, more than the ${MAX_TOKEN_CHARS.toLocaleString("en")} a configuration takes`);
   const [kind, body] = [token.slice(0, 2), token.slice(2)];
-  let bytes = fromB64url(body);
-  if (kind === "z.") bytes = await pipe(bytes, new DecompressionStream("deflate-raw"));
-  else if (kind !== "j.") throw new Error("unknown link format");
-  return JSON.parse(new TextDecoder().decode(bytes));
+  if (kind !== "z." && kind !== "j.") throw new Error(`unknown link format “${token.slice(0, 8)}”: a link made by this page starts #s=z. or #s=j.`);
+  let bytes;
+  try {
+    bytes = fromB64url(body);
+  } catch {
+    throw new Error("it holds characters a link made by this page never has (edited by hand?)");
+  }
+  if (kind === "z.") bytes = await inflate(bytes, MAX_STATE_BYTES);
+  else if (bytes.length > MAX_STATE_BYTES) throw new Error(`it holds more than ${MAX_STATE_BYTES / 1e6} MB, far more than a configuration`);
+  let text;
+  try {
+    text = new TextDecoder("utf-8", { fatal: true }).decode(bytes);
+  } catch {
+    throw new Error("its content is not text (cut short or edited by hand?)");
+  }
+  try {
+    return JSON.parse(text);
+  } catch (err) {
+    throw new Error(`its content is not valid JSON (${String(err.message).slice(0, 120)})`);
+  }
 }
 
 export function hashToken(hash = location.hash) {
@@ -245,7 +316,19 @@ export function loadLocal() {
     const text = localStorage.getItem(STORAGE_KEY);
     return text ? JSON.parse(text) : null;
   } catch {
-    return null;
+    return undefined; // there is a session, but it is not JSON
+  }
+}
+
+// A saved session that cannot be used is kept aside (not deleted): the next save would
+// overwrite it otherwise. Returns true when it was kept.
+export function keepUnreadableLocal() {
+  try {
+    const text = localStorage.getItem(STORAGE_KEY);
+    if (text) localStorage.setItem(BAD_STORAGE_KEY, text);
+    return Boolean(text);
+  } catch {
+    return false;
   }
 }
 

@@ -7,7 +7,7 @@
 // (a slot's controller type: rebuilt), "trajectory", "rig", "sensor" (shared: both slots
 // restart), "speed", "name" (a slot's typed name), or "all" (a lesson, a reset, a preset: everything is rebuilt).
 
-import { clone, saveLocal, slotConfig, writeHash } from "./state.js";
+import { checkConfig, clone, saveLocal, slotConfig, writeHash } from "./state.js";
 
 const PERSIST_DEBOUNCE_MS = 150;
 
@@ -18,7 +18,6 @@ export class Store {
     this.current = state;
     this.listeners = [];
     this.persistTimer = 0;
-    this.locked = false; // an exercise may forbid edits: `edit` then refuses them
   }
 
   get state() {
@@ -36,7 +35,7 @@ export class Store {
   // The core's message for a candidate state (both slots, or the given ones), or null.
   check(candidate, slots = [0, 1]) {
     try {
-      for (const i of slots) this.api.validateConfig(JSON.stringify(slotConfig(candidate, i)));
+      for (const i of slots) checkConfig(this.api, slotConfig(candidate, i));
       return null;
     } catch (err) {
       return String(err?.message ?? err);
