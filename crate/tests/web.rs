@@ -347,3 +347,19 @@ fn windowed_figures_binding_matches_the_core_window_and_refuses_a_bad_window() {
         assert!(text.contains("figures window"), "{text}");
     }
 }
+
+#[wasm_bindgen_test]
+fn sample_count_binding_counts_the_run_and_names_a_bad_value() {
+    use arclab::wasm::sample_count;
+    let cfg = config_for("paper-high-speed", "dcarc").expect("preset");
+    let json = serde_json::to_string(&cfg).expect("serialise");
+    assert_eq!(sample_count(&json).map_err(JsValue::from).expect("valid"), cfg.sample_count());
+    let lab = Lab::new(&json).map_err(JsValue::from).expect("valid config");
+    assert_eq!(sample_count(&json).map_err(JsValue::from).expect("valid"), lab.total_samples());
+    let mut bad = cfg.clone();
+    bad.sensor.sample_rate_hz = 1e9;
+    let err =
+        sample_count(&serde_json::to_string(&bad).expect("serialise")).map(|_| ()).map_err(JsValue::from);
+    let text = format!("{:?}", err.expect_err("refused"));
+    assert!(text.contains("sensor.sample_rate_hz"), "{text}");
+}

@@ -509,7 +509,7 @@ class App {
 
   onFrame(done) {
     this.plots.update({ refreshTruth: done, onscreenOnly: !done });
-    this.stage.draw(this.runner.labs, null, this.stageErrorM);
+    if (done || this.stage.visible) this.stage.draw(this.runner.labs, null, this.stageErrorM);
     // The figures are computed over the whole record (O(n)): refreshed a few times a
     // second, less often when a long record makes them costly.
     const now = performance.now();

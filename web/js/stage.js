@@ -52,6 +52,11 @@ export class StageView {
     this.k = 1;
     this.last = null; // {t, slots: [{tag, x, yd, drawn}]} for the tests
     this.slots = [];
+    // Scrolled out of sight, the stage is not redrawn while a run grows.
+    this.visible = true;
+    new IntersectionObserver((entries) => {
+      for (const e of entries) this.visible = e.isIntersecting;
+    }).observe(this.el);
   }
 
   // A new run: its slots ({i, tag, short}); the factor starts over.

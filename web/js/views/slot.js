@@ -30,10 +30,15 @@ export class SlotPanel {
     return this.ctx.store.state.ctrl[this.i];
   }
 
-  // The name this slot goes by: typed, or from its controller and gains.
+  // The name this slot goes by: typed, or from its controller and gains. Worked out once
+  // per state (the store replaces the state object on every accepted edit).
   get name() {
     const { store, schemas, api } = this.ctx;
-    return slotName(store.state, this.i, schemas.ctrl[this.ctrl.type], api);
+    if (this.nameFor !== store.state) {
+      this.nameFor = store.state;
+      this.nameText = slotName(store.state, this.i, schemas.ctrl[this.ctrl.type], api);
+    }
+    return this.nameText;
   }
 
   // The name field's placeholder follows the gains (the typed name, if any, stays).
