@@ -53,8 +53,29 @@ for (const [w, h] of [
     await shot(page, `projector-${w}`);
     await page.locator("#plot-estimate-0").scrollIntoViewIfNeeded();
     await shot(page, `projector-estimates-${w}`);
-    await page.evaluate(() => window.scrollTo(0, 0));
-    await page.getByTestId("lesson-real-stage").count();
+    await page.context().close();
+  }
+  if (!only || only === "exercise") {
+    const page = await fast(w, h);
+    await done(page, 0);
+    const n = await run(page);
+    await page.getByTestId("fx-payload").check();
+    await done(page, n);
+    await page.getByTestId("exercise-builder").click();
+    await page.getByTestId("exercise-hide-rig").check();
+    await page.getByTestId("exercise-lock-slot-A").check();
+    await page.getByTestId("exercise-question").fill("Something changes on the rig during the run. What, and when?");
+    await page.getByTestId("exercise-answer").fill("The moving mass doubles at t = 1 s.");
+    await page.getByTestId("exercise-make").click();
+    await page.locator("#exercise-panel").scrollIntoViewIfNeeded();
+    await shot(page, `exercise-builder-${w}`);
+    const url = await page.getByTestId("exercise-url").inputValue();
+    const student = await fast(w, h, url.slice(server.url.length));
+    await done(student, 0);
+    await student.getByTestId("exercise-reveal").click();
+    await student.evaluate(() => window.scrollTo(0, 0));
+    await shot(student, `exercise-student-${w}`);
+    await student.context().close();
     await page.context().close();
   }
   if (!only || only === "slots") {

@@ -59,8 +59,8 @@ export function applyExercise(ex, card) {
     node.classList.toggle("locked", locked);
   }
   document.body.dataset.exercise = "1";
-  const hiddenWords = PARTS.filter(([k]) => ex.hide.includes(k)).map(([, w]) => w.toLowerCase());
-  const lockedWords = PARTS.filter(([k]) => ex.lock.includes(k) && !ex.hide.includes(k)).map(([, w]) => w.toLowerCase());
+  const hiddenWords = PARTS.filter(([k]) => ex.hide.includes(k)).map(([, w]) => w);
+  const lockedWords = PARTS.filter(([k]) => ex.lock.includes(k) && !ex.hide.includes(k)).map(([, w]) => w);
   const notes = [];
   if (hiddenWords.length) notes.push(`hidden: ${hiddenWords.join(", ")}`);
   if (lockedWords.length) notes.push(`locked: ${lockedWords.join(", ")}`);
