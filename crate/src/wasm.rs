@@ -157,6 +157,19 @@ pub fn sensor_schema_json() -> Result<String, JsError> {
     to_json(&sensor_schema().map_err(js)?)
 }
 
+/// The number of samples a configuration's run records (per slot), after validating it,
+/// so the page can refuse a run too long for a browser tab before allocating it.
+///
+/// # Errors
+/// Invalid JSON or an invalid configuration, with the offending field named.
+#[wasm_bindgen(js_name = sampleCount)]
+pub fn sample_count(config_json: &str) -> Result<usize, JsError> {
+    let cfg: SimConfig =
+        serde_json::from_str(config_json).map_err(|e| JsError::new(&format!("configuration: {e}")))?;
+    cfg.validate().map_err(js)?;
+    Ok(cfg.sample_count())
+}
+
 /// Checks a whole configuration without running it; the error names the first bad value.
 ///
 /// # Errors
@@ -354,6 +367,27 @@ impl Lab {
     #[wasm_bindgen(js_name = metricsJson)]
     pub fn metrics_json(&self) -> Result<String, JsError> {
         to_json(&self.0.metrics())
+    }
+
+    /// The figures over the samples with `t0_s <= t <= t1_s` (the plots' zoomed window,
+    /// or a lesson's), as JSON: [`crate::metrics::Metrics::compute_window`], the same
+    /// computation as `arclab simulate --window t0,t1`.
+    ///
+    /// # Errors
+    /// A window that is not two finite times with `t0_s < t1_s`.
+    #[wasm_bindgen(js_name = metricsWindowJson)]
+    pub fn metrics_window_json(&self, t0_s: f64, t1_s: f64) -> Result<String, JsError> {
+        if !(t0_s.is_finite() && t1_s.is_finite() && t0_s < t1_s) {
+            return Err(JsError::new(&format!(
+                "figures window: expected two finite times t0 < t1 in seconds, got {t0_s} and {t1_s}"
+            )));
+        }
+        to_json(&crate::metrics::Metrics::compute_window(
+            self.0.trace(),
+            &self.0.config().metrics,
+            t0_s,
+            t1_s,
+        ))
     }
 
     /// Whether each parameter estimate converged on the record so far

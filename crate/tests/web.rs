@@ -293,3 +293,73 @@ fn saturated_column_marks_the_infeasible_payload_run() {
     let dec = lab.decimated("saturated", 0.0, 2.6, 200).map_err(JsValue::from).expect("decimated");
     assert!(dec[dec.len() / 2..].iter().any(|&v| v > 0.5), "the decimation keeps the marks");
 }
+
+#[wasm_bindgen_test]
+fn windowed_figures_binding_matches_the_core_window_and_refuses_a_bad_window() {
+    use arclab::metrics::Metrics;
+    use arclab::sim::Simulation;
+    let cfg = config_for("paper-high-speed", "pid").expect("preset");
+    let json = serde_json::to_string(&cfg).expect("serialise");
+    let mut lab = Lab::new(&json).map_err(JsValue::from).expect("valid config");
+    while !lab.finished() {
+        lab.advance(5000).map_err(JsValue::from).expect("runs");
+    }
+    let mut sim = Simulation::new(cfg.clone()).expect("valid");
+    sim.advance(usize::MAX).expect("runs");
+    let core = Metrics::compute_window(sim.trace(), &cfg.metrics, 1.0, 1.6);
+    let page: Metrics =
+        serde_json::from_str(&lab.metrics_window_json(1.0, 1.6).map_err(JsValue::from).expect("window"))
+            .expect("metrics");
+    // Through JSON: serde_json's float parsing may miss the last bit (no float_roundtrip).
+    let same = |a: Option<f64>, b: Option<f64>| match (a, b) {
+        (Some(x), Some(y)) => (x - y).abs() <= 1e-14 * y.abs().max(1e-300),
+        (x, y) => x == y,
+    };
+    let pairs = [
+        (page.max_error_m, core.max_error_m),
+        (page.constant_velocity_error_m, core.constant_velocity_error_m),
+        (page.steady_stop_error_m, core.steady_stop_error_m),
+        (page.settled_error_m, core.settled_error_m),
+        (page.rms_error_m, core.rms_error_m),
+        (page.rms_control_v, core.rms_control_v),
+        (page.max_control_v, core.max_control_v),
+        (page.max_applied_control_v, core.max_applied_control_v),
+        (Some(page.saturated_s), Some(core.saturated_s)),
+        (page.first_saturation_s, core.first_saturation_s),
+    ];
+    for (k, (a, b)) in pairs.iter().enumerate() {
+        assert!(same(*a, *b), "figure {k}: binding {a:?}, core {b:?}");
+    }
+    assert_eq!(page.samples, core.samples, "the binding's window is the core's");
+    let whole: Metrics =
+        serde_json::from_str(&lab.metrics_json().map_err(JsValue::from).expect("metrics")).expect("metrics");
+    assert!(page.samples < whole.samples / 4, "{} of {} samples", page.samples, whole.samples);
+    assert!(page.rms_error_m.expect("rms") != whole.rms_error_m.expect("rms"));
+    let all: Metrics =
+        serde_json::from_str(&lab.metrics_window_json(-1.0, 1e9).map_err(JsValue::from).expect("window"))
+            .expect("metrics");
+    assert_eq!(all.samples, whole.samples, "a window over the whole run gives the whole run's figures");
+    assert_eq!(all.max_error_m, whole.max_error_m);
+    assert_eq!(all.rms_error_m, whole.rms_error_m);
+    for (t0, t1) in [(2.0, 1.0), (f64::NAN, 1.0), (0.0, f64::INFINITY), (1.0, 1.0)] {
+        let err = lab.metrics_window_json(t0, t1).map(|_| ()).map_err(JsValue::from).expect_err("refused");
+        let text = format!("{err:?}");
+        assert!(text.contains("figures window"), "{text}");
+    }
+}
+
+#[wasm_bindgen_test]
+fn sample_count_binding_counts_the_run_and_names_a_bad_value() {
+    use arclab::wasm::sample_count;
+    let cfg = config_for("paper-high-speed", "dcarc").expect("preset");
+    let json = serde_json::to_string(&cfg).expect("serialise");
+    assert_eq!(sample_count(&json).map_err(JsValue::from).expect("valid"), cfg.sample_count());
+    let lab = Lab::new(&json).map_err(JsValue::from).expect("valid config");
+    assert_eq!(sample_count(&json).map_err(JsValue::from).expect("valid"), lab.total_samples());
+    let mut bad = cfg.clone();
+    bad.sensor.sample_rate_hz = 1e9;
+    let err =
+        sample_count(&serde_json::to_string(&bad).expect("serialise")).map(|_| ()).map_err(JsValue::from);
+    let text = format!("{:?}", err.expect_err("refused"));
+    assert!(text.contains("sensor.sample_rate_hz"), "{text}");
+}
