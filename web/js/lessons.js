@@ -82,12 +82,11 @@ export class LessonsView {
     document.body.dataset.lessonClaim = v.held ? "held" : "failed";
     const node = this.card.querySelector(".lesson-verdict");
     node.className = `lesson-verdict ${v.held ? "held" : "failed"}`;
-    node.replaceChildren(
-      el("strong", { text: v.held ? "Claim held. " : "Claim failed. " }),
-      v.claim,
-      el("br"),
-      v.explanation,
-    );
+    // The why folds away on a projector (the error plot and the figures need the
+    // screen); the class opens it when the question has been answered.
+    const why = el("details", { class: "lesson-why" }, el("summary", { text: "Why" }), v.explanation);
+    why.open = !document.documentElement.classList.contains("projector");
+    node.replaceChildren(el("strong", { text: v.held ? "Claim held. " : "Claim failed. " }), v.claim, why);
   }
 
   close() {
