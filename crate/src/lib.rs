@@ -76,15 +76,15 @@
 //! let id = IdentifyConfig::default();
 //! let signals = prepare_measurement(&m, &id)?;
 //! let (model, fit) = fit_effects(&signals, &[], &id)?; // inertia + viscous + Coulomb
-//! let mass = fit.params["mass_v_s2_per_m"];
+//! let mass = fit.params[&arclab::identify::Param::Mass];
 //! assert!((mass - 0.12).abs() < 0.006, "mass {mass}");
 //!
 //! let diagnosis = diagnose(&signals, &model, id.folds)?;
-//! assert_eq!(diagnosis.verdict.as_deref(), Some("cogging"));
+//! assert_eq!(diagnosis.verdict, Some(arclab::identify::EffectKind::Cogging));
 //! let cogging = &diagnosis.candidates[0];
 //! assert!(cogging.explained_fraction > 0.9); // of the held-out residual power
-//! assert!((cogging.params["pitch_m"] - 0.03).abs() < 0.5e-3);
-//! assert!((cogging.params["amplitude_v"] - 0.08).abs() < 0.008); // the typical instance
+//! assert!((cogging.params[&arclab::identify::Param::Pitch] - 0.03).abs() < 0.5e-3);
+//! assert!((cogging.params[&arclab::identify::Param::CoggingAmplitude] - 0.08).abs() < 0.008); // the typical instance
 //! # Ok::<(), arclab::Error>(())
 //! ```
 //!

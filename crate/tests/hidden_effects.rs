@@ -7,7 +7,9 @@
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use arclab::identify::mystery::{experiment, measure, mysteries, Mystery};
-use arclab::identify::{diagnose, fit_effects, ladder, prepare_measurement, IdentifyConfig, Signals};
+use arclab::identify::{
+    diagnose, fit_effects, ladder, prepare_measurement, IdentifyConfig, Param, Params, Signals,
+};
 
 fn mystery(name: &str) -> Mystery {
     mysteries().into_iter().find(|m| m.name == name).expect("mystery ships")
@@ -32,11 +34,11 @@ fn within(name: &str, got: f64, truth: f64, rel: f64) {
 
 /// Diagnoses the named mystery, checks the verdict and the residual drop, returns the
 /// fitted parameters of the named effect.
-fn solve(name: &str, effect: &str) -> std::collections::BTreeMap<String, f64> {
+fn solve(name: &str, effect: &str) -> Params {
     let cfg = IdentifyConfig::default();
     let s = signals(&mystery(name), 11);
     let d = diagnose(&s, &[], cfg.folds).expect("diagnoses");
-    assert_eq!(d.verdict.as_deref(), Some(effect), "{name}: candidates {:#?}", d.candidates);
+    assert_eq!(d.verdict.map(|v| v.name()), Some(effect), "{name}: candidates {:#?}", d.candidates);
     let (_, after) = fit_effects(&s, &[effect], &cfg).expect("fits");
     let before = d.fit.heldout_rms;
     let floor = noise_floor(11);
@@ -55,25 +57,25 @@ fn solve(name: &str, effect: &str) -> std::collections::BTreeMap<String, f64> {
 #[test]
 fn cogging_is_found_with_its_pitch_and_amplitude() {
     let p = solve("bumpy-road", "cogging");
-    within("pitch_m", p["pitch_m"], 0.02, 0.02);
-    within("amplitude_v", p["amplitude_v"], 0.06, 0.10);
+    within("pitch_m", p[&Param::Pitch], 0.02, 0.02);
+    within("amplitude_v", p[&Param::CoggingAmplitude], 0.06, 0.10);
 }
 
 #[test]
 fn ripple_is_found_with_its_pitch_and_fraction() {
     let p = solve("uneven-push", "ripple");
-    within("pitch_m", p["pitch_m"], 0.02, 0.02);
-    within("fraction", p["fraction"], 0.05, 0.10);
+    within("pitch_m", p[&Param::Pitch], 0.02, 0.02);
+    within("fraction", p[&Param::RippleFraction], 0.05, 0.10);
 }
 
 #[test]
 fn payload_is_found_with_its_time_and_mass_ratio() {
     let p = solve("heavy-lunch", "payload");
-    assert!((p["time_s"] - 9.3).abs() <= 0.1, "time_s {}", p["time_s"]);
+    assert!((p[&Param::PayloadTime] - 9.3).abs() <= 0.1, "time_s {}", p[&Param::PayloadTime]);
     // The interval the data allow holds the truth and is short.
-    let (lo, hi) = (p["time_earliest_s"], p["time_latest_s"]);
+    let (lo, hi) = (p[&Param::PayloadEarliest], p[&Param::PayloadLatest]);
     assert!(lo <= 9.3 && 9.3 <= hi && hi - lo < 0.2, "payload between {lo} and {hi} s");
-    within("mass_ratio", p["mass_ratio"], 1.6, 0.10);
+    within("mass_ratio", p[&Param::MassRatio], 1.6, 0.10);
 }
 
 #[test]
@@ -81,26 +83,26 @@ fn offset_is_found_with_its_force() {
     let p = solve("uphill", "offset");
     // The offset pushes along +x; the model's term is a force to be supplied, so its
     // sign is opposite: u = ... - offset.
-    within("offset_v", -p["offset_v"], 0.07, 0.10);
+    within("offset_v", -p[&Param::Offset], 0.07, 0.10);
 }
 
 #[test]
 fn stribeck_is_found_with_its_level_and_velocity() {
     let p = solve("sticky-slow", "stribeck");
-    within("alpha1_v", p["alpha1_v"], 0.08, 0.10);
-    within("vs_mps", p["vs_mps"], 0.004, 0.10);
+    within("alpha1_v", p[&Param::Alpha1], 0.08, 0.10);
+    within("vs_mps", p[&Param::StribeckVelocity], 0.004, 0.10);
 }
 
 #[test]
 fn presliding_is_found_with_its_stiffness() {
     let p = solve("springy-start", "presliding");
-    within("coulomb_v", p["coulomb_v"], 0.1, 0.10);
+    within("coulomb_v", p[&Param::Coulomb], 0.1, 0.10);
     // The candidate carries the LuGre bristle damping sigma1(v) dz/dt (with the
     // paper's vd); without it the damping force, which adds to the spring force while
     // the bristles deflect, made them look about 11 % stiffer. sigma0 comes out
     // about 5120 (+2.5 %). sigma1 itself (truth 50) is only loosely determined.
-    within("sigma0_v_per_m", p["sigma0_v_per_m"], 5000.0, 0.10);
-    assert!(p["sigma1_v_s_per_m"] > 0.0, "sigma1 {}", p["sigma1_v_s_per_m"]);
+    within("sigma0_v_per_m", p[&Param::Sigma0], 5000.0, 0.10);
+    assert!(p[&Param::Sigma1] > 0.0, "sigma1 {}", p[&Param::Sigma1]);
 }
 
 #[test]
@@ -117,7 +119,7 @@ fn two_hidden_effects_take_two_ladder_steps_larger_first() {
     let cfg = IdentifyConfig::default();
     let s = signals(&mystery("bumpy-uphill"), 11);
     let (rungs, model) = ladder(&s, 4, &cfg).expect("climbs");
-    let added: Vec<&str> = rungs.iter().map(|r| r.added.as_str()).collect();
+    let added: Vec<&str> = rungs.iter().map(|r| r.added.map_or("base", |k| k.name())).collect();
     println!("{rungs:#?}");
     assert_eq!(added, ["base", "cogging", "offset"], "{rungs:#?}");
     assert!(rungs.windows(2).all(|w| w[1].heldout_rms < w[0].heldout_rms), "the error falls at every rung");

@@ -4,7 +4,9 @@
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use arclab::identify::mystery::{experiment, measure, mysteries};
-use arclab::identify::{diagnose, fit_effects, prepare_measurement, IdentifyConfig, Signals};
+use arclab::identify::{
+    diagnose, fit_effects, prepare_measurement, EffectKind, IdentifyConfig, Param, Signals,
+};
 use arclab::plant::Effect;
 
 fn signals(name: &str, seed: u64) -> Signals {
@@ -21,12 +23,12 @@ fn offset_with_a_coulomb_asymmetry_is_reported_as_collinear() {
         let (_, f) = fit_effects(&s, &["offset", "asymmetry"], &cfg).expect("fits");
         println!("{:?} {:?}", f.collinear, f.params);
         let k = f.collinear.first().expect("the collinearity is reported");
-        assert_eq!(k.params, ["delta_v", "offset_v"]);
-        assert_eq!(k.dropped, "delta_v");
+        assert_eq!(k.params, [Param::DeltaCoulomb, Param::Offset]);
+        assert_eq!(k.dropped, Param::DeltaCoulomb);
         // The force they share is carried by one of them, at its true size (the rig's
         // delta is 0.03 V: u = ... + delta |sgn v|, so offset_v = +0.03).
-        assert_eq!(f.params["delta_v"], 0.0);
-        assert!((f.params["offset_v"] - 0.03).abs() < 0.003, "{:?}", f.params);
+        assert_eq!(f.params[&Param::DeltaCoulomb], 0.0);
+        assert!((f.params[&Param::Offset] - 0.03).abs() < 0.003, "{:?}", f.params);
     }
 }
 
@@ -36,10 +38,11 @@ fn a_candidate_that_is_the_same_force_as_the_model_is_flagged_and_explains_nothi
     let s = signals("uphill", 4);
     let (model, _) = fit_effects(&s, &["offset"], &cfg).expect("fits");
     let d = diagnose(&s, &model, cfg.folds).expect("diagnoses");
-    let a = d.candidates.iter().find(|c| c.effect == "asymmetry").expect("asymmetry is a candidate");
+    let a =
+        d.candidates.iter().find(|c| c.effect == EffectKind::Asymmetry).expect("asymmetry is a candidate");
     assert!(!a.collinear.is_empty(), "{a:?}");
     assert!(a.explained_fraction.abs() < 0.01, "{a:?}");
-    assert_ne!(d.verdict.as_deref(), Some("asymmetry"));
+    assert_ne!(d.verdict, Some(EffectKind::Asymmetry));
 }
 
 #[test]

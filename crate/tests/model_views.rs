@@ -9,7 +9,7 @@ use arclab::identify::views::{
     analyse, autocorrelation, band_99, cross_correlation, envelope, fit_percent, page_views,
     position_spectrum, time_spectrum, Direction, DEFAULT_WINDOW_S,
 };
-use arclab::identify::{prepare_measurement, IdentifyConfig};
+use arclab::identify::{prepare_measurement, EffectKind, IdentifyConfig};
 use arclab::math::Rng;
 use arclab::measurement::parse_csv;
 
@@ -107,7 +107,7 @@ fn the_true_model_reproduces_the_motion_and_the_missing_effect_does_not() {
     let m = mystery_measurement("bumpy-road", 1).expect("mystery");
     let s = prepare_measurement(&m, &cfg).expect("prepares");
     let base = analyse(&m, &s, &[], &cfg, DEFAULT_WINDOW_S).expect("base");
-    assert_eq!(base.diagnosis.verdict.as_deref(), Some("cogging"));
+    assert_eq!(base.diagnosis.verdict, Some(EffectKind::Cogging));
     let fixed = analyse(&m, &s, &["cogging"], &cfg, DEFAULT_WINDOW_S).expect("with cogging");
     assert!(fixed.summary.residual_rms_v < 0.2 * base.summary.residual_rms_v);
     assert!(fixed.summary.motion_error_rms_m < 0.5 * base.summary.motion_error_rms_m);
@@ -143,4 +143,35 @@ fn a_run_exported_by_the_lab_loads_as_a_measurement() {
     let s = prepare_measurement(&m, &cfg).expect("prepares");
     let a = analyse(&m, &s, &[], &cfg, DEFAULT_WINDOW_S).expect("analyses");
     assert!(a.summary.force_fit_percent.is_finite());
+}
+
+/// The motion windows run the real plant: the fitted model is converted to a
+/// `plant::Rig` (`identify::rig::to_rig`) and simulated by `plant::Plant`. Before, the
+/// page had a force law and an integrator of its own (`ForceModel`, symplectic Euler,
+/// deleted). Its figures, measured on these mysteries (seed 1, 0.1 s windows) at commit
+/// 3115481 before the deletion: the plant must give a motion fit within 0.05
+/// percentage points of them and a position error no more than 10 % above theirs.
+/// (Presliding is left out: the old law had no bristle damping, the plant's LuGre
+/// does, and its error fell from 32.0 to 5.9 um.)
+#[test]
+fn the_plant_driven_motion_windows_match_the_old_force_law() {
+    let cfg = IdentifyConfig::default();
+    let old: [(&str, &[&str], f64, f64); 6] = [
+        ("honest-rig", &[], 99.9553, 9.3130e-6),
+        ("bumpy-road", &["cogging"], 99.9496, 1.0502e-5),
+        ("uneven-push", &["ripple"], 99.9513, 1.0142e-5),
+        ("heavy-lunch", &["payload"], 99.0643, 1.9487e-4),
+        ("one-way-street", &["asymmetry"], 99.9612, 8.0762e-6),
+        ("bumpy-uphill", &["cogging", "offset"], 99.9462, 1.1199e-5),
+    ];
+    for (name, effects, fit_old, err_old) in old {
+        let m = mystery_measurement(name, 1).expect("mystery");
+        let s = prepare_measurement(&m, &cfg).expect("prepares");
+        let a = analyse(&m, &s, effects, &cfg, DEFAULT_WINDOW_S).expect("analyses");
+        let (fit, err) = (a.summary.motion_fit_percent, a.summary.motion_error_rms_m);
+        println!("{name} {effects:?}: fit {fit:.4} % (old {fit_old}), error {err:.4e} m (old {err_old:e})");
+        assert_eq!(a.summary.diverged_windows, 0, "{name}");
+        assert!((fit - fit_old).abs() <= 0.05, "{name}: motion fit {fit} %, old {fit_old} %");
+        assert!(err <= 1.1 * err_old, "{name}: error {err:e} m, old {err_old:e} m");
+    }
 }

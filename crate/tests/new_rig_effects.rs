@@ -7,10 +7,11 @@
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use arclab::identify::mystery::{experiment, measure};
-use arclab::identify::{diagnose, fit_effects, prepare_measurement, IdentifyConfig, Signals};
+use arclab::identify::{
+    diagnose, fit_effects, prepare_measurement, EffectKind, IdentifyConfig, Param, Params, Signals,
+};
 use arclab::math::SignShape;
 use arclab::plant::Effect;
-use std::collections::BTreeMap;
 
 const SEEDS: [u64; 3] = [31, 47, 58];
 
@@ -29,16 +30,15 @@ fn signals(hidden: &[Effect], viscous: Option<f64>, seed: u64) -> Signals {
 
 /// Diagnoses, checks the first verdict is `effect`, adds it, checks the next verdict is
 /// none; returns the fitted parameters of the model with it.
-fn named_then_none(s: &Signals, effect: &str, what: &str) -> BTreeMap<String, f64> {
+fn named_then_none(s: &Signals, effect: &str, what: &str) -> Params {
     let cfg = IdentifyConfig::default();
     let d = diagnose(s, &[], cfg.folds).expect("diagnoses");
-    let top: Vec<(String, f64)> =
-        d.candidates.iter().map(|c| (c.effect.clone(), c.explained_fraction)).collect();
-    assert_eq!(d.verdict.as_deref(), Some(effect), "{what}: {top:?}");
+    let top: Vec<(EffectKind, f64)> = d.candidates.iter().map(|c| (c.effect, c.explained_fraction)).collect();
+    assert_eq!(d.verdict.map(|v| v.name()), Some(effect), "{what}: {top:?}");
     let (model, f) = fit_effects(s, &[effect], &cfg).expect("fits");
     let next = diagnose(s, &model, cfg.folds).expect("diagnoses");
-    let top: Vec<(String, f64)> =
-        next.candidates.iter().map(|c| (c.effect.clone(), c.explained_fraction)).collect();
+    let top: Vec<(EffectKind, f64)> =
+        next.candidates.iter().map(|c| (c.effect, c.explained_fraction)).collect();
     println!("{what}: {:?} -> floor ratio {:.2}", f.params, next.floor.ratio);
     assert_eq!(next.verdict, None, "{what}, with {effect}: {top:?}");
     f.params
@@ -63,12 +63,12 @@ fn a_viscous_asymmetry_is_named_asymmetry_with_its_four_levels() {
             let what = format!("B+ {bp} B- {bm} delta {delta_v} seed {seed}");
             let s = signals(&hidden, Some(0.5 * (bp + bm)), seed);
             let p = named_then_none(&s, "asymmetry", &what);
-            within(&format!("{what} B+"), p["viscous_plus_v_s_per_m"], bp, 0.03 * bp);
-            within(&format!("{what} B-"), p["viscous_minus_v_s_per_m"], bm, 0.03 * bm);
+            within(&format!("{what} B+"), p[&Param::ViscousPlus], bp, 0.03 * bp);
+            within(&format!("{what} B-"), p[&Param::ViscousMinus], bm, 0.03 * bm);
             // In sliding the Coulomb part and an offset are one force: their sum is
             // what the data fix.
-            within(&format!("{what} Fc+"), p["coulomb_plus_v"], 0.1 + delta_v, 0.005);
-            within(&format!("{what} Fc-"), p["coulomb_minus_v"], 0.1 - delta_v, 0.005);
+            within(&format!("{what} Fc+"), p[&Param::CoulombPlus], 0.1 + delta_v, 0.005);
+            within(&format!("{what} Fc-"), p[&Param::CoulombMinus], 0.1 - delta_v, 0.005);
         }
     }
 }
@@ -81,8 +81,8 @@ fn a_cable_spring_is_named_spring_with_its_stiffness_and_rest_position() {
             let what = format!("k {k} rest {rest} seed {seed}");
             let s = signals(&hidden, None, seed);
             let p = named_then_none(&s, "spring", &what);
-            within(&format!("{what} k"), p["stiffness_v_per_m"], k, 0.05 * k);
-            within(&format!("{what} rest"), p["rest_m"], rest, 0.01);
+            within(&format!("{what} k"), p[&Param::Stiffness], k, 0.05 * k);
+            within(&format!("{what} rest"), p[&Param::Rest], rest, 0.01);
         }
     }
 }
@@ -98,9 +98,9 @@ fn friction_raised_on_a_40_mm_stretch_is_located_to_5_mm() {
             let what = format!("stretch {start}..{end} extra {extra} seed {seed}");
             let s = signals(&hidden, None, seed);
             let p = named_then_none(&s, "position-friction", &what);
-            within(&format!("{what} start"), p["start_m"], start, 0.005);
-            within(&format!("{what} end"), p["end_m"], end, 0.005);
-            within(&format!("{what} extra"), p["extra_v"], extra, 0.15 * extra);
+            within(&format!("{what} start"), p[&Param::StretchStart], start, 0.005);
+            within(&format!("{what} end"), p[&Param::StretchEnd], end, 0.005);
+            within(&format!("{what} extra"), p[&Param::StretchExtra], extra, 0.15 * extra);
         }
     }
 }

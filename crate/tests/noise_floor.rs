@@ -5,7 +5,7 @@
 
 use arclab::identify::diagnose::Status;
 use arclab::identify::mystery::{experiment, measure, mysteries};
-use arclab::identify::{diagnose, fit_effects, prepare_measurement, IdentifyConfig, Signals};
+use arclab::identify::{diagnose, fit_effects, prepare_measurement, IdentifyConfig, Param, Signals};
 use arclab::plant::{Disturbance, Effect};
 use arclab::sim::SimConfig;
 
@@ -95,8 +95,8 @@ fn no_candidate_outside_its_physical_range_is_the_verdict() {
         for c in &d.candidates {
             assert_eq!(c.physical, c.violations.is_empty(), "{name}: {c:?}");
             // A sign-bounded parameter is held at its bound in the fit.
-            for key in ["alpha1_v", "sigma1_v_s_per_m"] {
-                if let Some(v) = c.params.get(key) {
+            for key in [Param::Alpha1, Param::Sigma1] {
+                if let Some(v) = c.params.get(&key) {
                     assert!(*v >= 0.0, "{name}: {} {key} = {v}", c.effect);
                 }
             }
@@ -116,10 +116,10 @@ fn a_forced_stribeck_fit_on_a_rig_without_it_is_held_at_zero_and_flagged() {
     let cfg = IdentifyConfig::default();
     let s = signals_of(experiment(&[], 12));
     let (_, f) = fit_effects(&s, &["stribeck"], &cfg).expect("fits");
-    let a1 = f.params["alpha1_v"];
+    let a1 = f.params[&Param::Alpha1];
     assert!(a1 >= 0.0, "alpha1 {a1}");
     if a1 == 0.0 {
-        let v = f.violations.iter().find(|v| v.param == "alpha1_v").expect("flagged");
+        let v = f.violations.iter().find(|v| v.param == Param::Alpha1).expect("flagged");
         assert!(v.value < 0.0 && v.projected, "{v:?}");
     } else {
         assert!(f.violations.is_empty());

@@ -4,9 +4,10 @@
 
 use serde::Serialize;
 
+use super::catalogue::{EffectKind, Param, Params, CANDIDATES};
 use super::floor::{noise_floor, NoiseFloor};
 use super::locate::{locate, Region};
-use super::model::{fit, fit_with, parameter_count, FitReport, ModelEffect, CATALOGUE};
+use super::model::{fit, fit_with, FitReport, ModelEffect};
 use super::search::candidate_given;
 use super::signals::Signals;
 use crate::error::Result;
@@ -21,18 +22,18 @@ pub const OCCAM_MARGIN: f64 = 0.10;
 /// One candidate effect, fitted on top of the model.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Candidate {
-    /// Catalogue name.
-    pub effect: String,
+    /// The effect.
+    pub effect: EffectKind,
     /// Held-out residual RMS with the effect added \[V\].
     pub residual_rms_after: f64,
     /// Share of the model's held-out residual power the effect removes.
     pub explained_fraction: f64,
     /// Held-out blocks on which it lowers the residual, of all blocks.
-    pub blocks_improved: String,
-    /// Its fitted parameters (units in the names).
-    pub params: std::collections::BTreeMap<String, f64>,
-    /// The physics, in plain words.
-    pub explanation: String,
+    pub blocks_improved: Blocks,
+    /// Its own fitted parameters ([`EffectKind::shown_params`]; units in the names).
+    pub params: Params,
+    /// How it shows in the residual, in plain words ([`EffectKind::signature`]).
+    pub explanation: &'static str,
     /// False when its unconstrained best fit lies outside the physical range of its
     /// parameters ("not physical here"): such a candidate is never the verdict.
     pub physical: bool,
@@ -52,7 +53,7 @@ pub struct Diagnosis {
     pub candidates: Vec<Candidate>,
     /// The effect named (`None` when no physical candidate removes at least
     /// [`MIN_EXPLAINED`] of the residual power on most held-out blocks).
-    pub verdict: Option<String>,
+    pub verdict: Option<EffectKind>,
     /// Why the diagnosis stops where it does.
     pub status: Status,
     /// The noise floor of the force residual, measured from the data.
@@ -66,6 +67,28 @@ pub struct Diagnosis {
     pub ambiguity: Option<String>,
     /// Effects that could not be tested on this data, with the reason.
     pub untested: Vec<String>,
+}
+
+/// Held-out blocks on which a candidate lowers the residual.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct Blocks {
+    /// Blocks where the residual is lower with the candidate.
+    pub improved: usize,
+    /// All held-out blocks.
+    pub of: usize,
+}
+
+impl Blocks {
+    /// True when the candidate is better on at least 4 in 5 of the blocks.
+    pub fn most(&self) -> bool {
+        self.improved * 5 >= self.of * 4
+    }
+}
+
+impl std::fmt::Display for Blocks {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.pad(&format!("{}/{}", self.improved, self.of))
+    }
 }
 
 /// How a diagnosis ends.
@@ -94,42 +117,6 @@ impl Status {
     }
 }
 
-/// Plain-language physics of each catalogue effect.
-pub fn explanation(effect: &str) -> &'static str {
-    match effect {
-        "stribeck" => "Stribeck effect: friction rises above the Coulomb level as the velocity approaches zero (stiction); the residual sits at low speed on both sides of every reversal.",
-        "presliding" => "Presliding (LuGre bristles): before gross sliding the contact behaves like a stiff spring, so after every reversal the friction builds up over micrometres of travel instead of jumping.",
-        "cogging" => "Cogging: the iron core is attracted to the magnets, a force periodic in position with the magnet pitch that acts even at zero current.",
-        "ripple" => "Force ripple: the motor's force per volt varies periodically with position, so the residual is periodic in position and grows with the input.",
-        "payload" => "Payload change: the moving mass changed during the run, so after that time the inertial force no longer matches the model.",
-        "offset" => "Constant offset force: gravity on an inclined axis or the pull of a cable carrier, the same in both directions.",
-        "asymmetry" => "Direction-dependent friction: the Coulomb level and the viscous slope differ between +x and -x motion (Fc+, Fc-, B+, B-; a worn ball screw, a seal that drags one way). Its Coulomb part alone is the same force as an offset in sliding; its viscous part is not.",
-        "spring" => "Spring-like pull: a cable carrier, flexure or hanging cable pulls the carriage towards one position, a force smooth and nearly linear in x (stiffness and rest position).",
-        "position-friction" => "Friction raised on one stretch of the guide (wear, contamination, a damaged way): the Coulomb level is higher there than on the rest of the travel.",
-        "delay" => "Input delay: the force lags the command (current-loop or communication delay), so the residual correlates with the rate of change of the input.",
-        _ => "",
-    }
-}
-
-fn distinguishing_experiment(a: &str, b: &str) -> Option<&'static str> {
-    let pair = |x: &str, y: &str| (a == x && b == y) || (a == y && b == x);
-    if pair("stribeck", "presliding") {
-        Some("Run the presliding step test (Fig. 2: small input steps at rest): presliding gives displacements of about u/sigma0 before break-away; then a slow constant-velocity sweep traces the Stribeck curve.")
-    } else if pair("cogging", "ripple") {
-        Some("Move slowly at constant velocity with two different loads or accelerations: cogging stays the same (it acts at zero current), ripple scales with the input.")
-    } else if pair("offset", "asymmetry") {
-        Some("In sliding an offset and a direction-dependent Coulomb level are the same force (each adds one constant to the force in both directions), so no motion record tells them apart, and moves in +x and -x do not either. They differ at rest: an offset acts on a carriage that stands still, friction does not. Run the presliding step test at rest (`--experiment steps`): with an offset the staircase's displacement is centred on u = -offset, and at zero input the carriage drifts when the offset beats stiction; with asymmetric friction it is centred on u = 0. Only a viscous asymmetry (a slope that differs with direction) shows in motion: constant-speed moves at several speeds in each direction tell it from an offset.")
-    } else if pair("spring", "cogging") || pair("spring", "offset") {
-        Some("Hold the carriage at several positions along the travel in closed loop and record the input needed to hold it: a spring's holding force changes linearly with position (its slope is the stiffness), cogging's repeats with the magnet pitch, an offset's is the same everywhere.")
-    } else if pair("position-friction", "cogging") || pair("position-friction", "spring") {
-        Some("Move slowly at constant speed in both directions over the suspected stretch: friction raised there opposes the motion (the force flips sign with direction), a position force (cogging, spring) keeps its sign.")
-    } else if pair("payload", "delay") {
-        Some("Repeat the same move before and after the suspected time: a payload changes the force from then on, a delay acts the same throughout.")
-    } else {
-        None
-    }
-}
-
 fn regions(s: &Signals, r: &[f64], diag: &[Candidate]) -> Vec<String> {
     let n = r.len() as f64;
     let total: f64 = r.iter().map(|x| x * x).sum::<f64>().max(1e-300);
@@ -151,40 +138,46 @@ fn regions(s: &Signals, r: &[f64], diag: &[Candidate]) -> Vec<String> {
     }
     let best = diag.iter().map(|c| c.explained_fraction).fold(0.0, f64::max);
     for c in diag.iter().filter(|c| c.explained_fraction >= MIN_EXPLAINED.max(0.8 * best)) {
-        match c.effect.as_str() {
-            "cogging" | "ripple" => {
-                if let Some(p) = c.params.get("pitch_m") {
+        let get = |p: Param| c.params.get(&p).copied();
+        match c.effect {
+            EffectKind::Cogging | EffectKind::Ripple => {
+                if let Some(p) = get(Param::Pitch) {
                     words.push(format!("periodic in position, {:.1} mm ({})", p * 1e3, c.effect));
                 }
             }
-            "payload" => {
-                if let (Some(a), Some(b), Some(r)) = (
-                    c.params.get("time_earliest_s"),
-                    c.params.get("time_latest_s"),
-                    c.params.get("mass_ratio"),
-                ) {
+            EffectKind::Payload => {
+                if let (Some(a), Some(b), Some(r)) =
+                    (get(Param::PayloadEarliest), get(Param::PayloadLatest), get(Param::MassRatio))
+                {
                     words.push(format!(
                         "proportional to acceleration from a time between {a:.3} and {b:.3} s on (mass x {r:.2})"
                     ));
                 }
             }
-            "offset" => words.push("a constant bias, the same in both directions".into()),
-            "spring" => {
-                if let (Some(k), Some(x0)) = (c.params.get("stiffness_v_per_m"), c.params.get("rest_m")) {
+            EffectKind::Offset => words.push("a constant bias, the same in both directions".into()),
+            EffectKind::Spring => {
+                if let (Some(k), Some(x0)) = (get(Param::Stiffness), get(Param::Rest)) {
                     words.push(format!(
                         "grows along the travel: a pull of {k:.3} V/m towards x = {:.1} mm",
                         x0 * 1e3
                     ));
                 }
             }
-            "position-friction" => {
-                if let (Some(a), Some(b)) = (c.params.get("start_m"), c.params.get("end_m")) {
+            EffectKind::PositionFriction => {
+                if let (Some(a), Some(b)) = (get(Param::StretchStart), get(Param::StretchEnd)) {
                     words.push(format!("friction raised on x from {:.1} to {:.1} mm", a * 1e3, b * 1e3));
                 }
             }
-            "asymmetry" => words.push("depends on the direction of motion".into()),
-            "delay" => words.push("follows changes of the input with a lag".into()),
-            _ => {}
+            EffectKind::Asymmetry => words.push("depends on the direction of motion".into()),
+            EffectKind::Delay => words.push("follows changes of the input with a lag".into()),
+            EffectKind::Stribeck
+            | EffectKind::Presliding
+            | EffectKind::Viscous
+            | EffectKind::Coulomb
+            | EffectKind::Lugre
+            | EffectKind::ViscousAsymmetry
+            | EffectKind::Disturbance
+            | EffectKind::Vibration => {}
         }
     }
     let corr = |a: &[f64]| {
@@ -251,8 +244,8 @@ pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diag
     let base_ms = base.heldout_rms * base.heldout_rms;
     let mut cands = Vec::new();
     let mut untested = Vec::new();
-    let missing: Vec<&str> =
-        CATALOGUE.iter().copied().filter(|&effect| !model.iter().any(|e| e.effect == effect)).collect();
+    let missing: Vec<EffectKind> =
+        CANDIDATES.iter().copied().filter(|&k| !model.iter().any(|e| e.kind() == k)).collect();
     // Each candidate is searched and fitted on its own: natively they share the cores
     // (results are gathered in catalogue order, so the diagnosis is the same).
     let outcomes = par_map(&missing, |&effect| -> Result<Outcome> {
@@ -280,22 +273,8 @@ pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diag
             }
         };
         let improved = f.heldout_block_ms.iter().zip(&base.heldout_block_ms).filter(|(a, b)| a < b).count();
-        let mut params = f.params.clone();
-        for key in ["mass_v_s2_per_m", "viscous_v_s_per_m", "coulomb_v"] {
-            if effect != "presliding" || key != "coulomb_v" {
-                params.remove(key);
-            }
-        }
-        params.retain(|k, _| {
-            !k.ends_with("_sin")
-                && !k.ends_with("_cos")
-                && !k.ends_with("_sin_v")
-                && !k.ends_with("_cos_v")
-                && !k.starts_with("cogging_pitch")
-                && !k.starts_with("ripple_pitch")
-                && k != "k_per_m"
-                && k != "payload_mass_v_s2_per_m"
-        });
+        let params: Params =
+            effect.shown_params().iter().filter_map(|p| f.params.get(p).map(|v| (*p, *v))).collect();
         // Only the candidate's own parameters count against it (a base model already
         // outside its range is reported with the model's fit).
         let own: Vec<_> = f
@@ -306,12 +285,12 @@ pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diag
             .collect();
         let collinear: Vec<_> = f.collinear.iter().filter(|c| !base.collinear.contains(c)).cloned().collect();
         cands.push(Candidate {
-            effect: effect.to_string(),
+            effect,
             residual_rms_after: f.heldout_rms,
             explained_fraction: 1.0 - f.heldout_rms * f.heldout_rms / base_ms.max(1e-300),
-            blocks_improved: format!("{improved}/{}", base.heldout_block_ms.len()),
+            blocks_improved: Blocks { improved, of: base.heldout_block_ms.len() },
             params,
-            explanation: explanation(effect).to_string(),
+            explanation: effect.signature(),
             physical: own.is_empty(),
             violations: own,
             collinear,
@@ -323,29 +302,28 @@ pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diag
     // offset before a spring or an asymmetry, which hold a constant too and so always
     // fit at least as well); among equals, the one the catalogue lists first.
     if let Some(best) = cands.iter().position(|c| c.physical) {
-        let rank = |e: &str| CATALOGUE.iter().position(|c| *c == e).unwrap_or(usize::MAX);
+        let rank = |e: EffectKind| CANDIDATES.iter().position(|c| *c == e).unwrap_or(usize::MAX);
         let rb = cands[best].residual_rms_after;
         let simpler = cands
             .iter()
             .enumerate()
             .filter(|(_, c)| c.physical && c.residual_rms_after > 0.0)
             .filter(|(_, c)| 1.0 - (rb / c.residual_rms_after).powi(2) < OCCAM_MARGIN)
-            .min_by_key(|(_, c)| (parameter_count(&c.effect), rank(&c.effect)))
+            .min_by_key(|(_, c)| (c.effect.parameter_count(), rank(c.effect)))
             .map(|(i, _)| i);
         if let Some(i) = simpler {
             let c = cands.remove(i);
             cands.insert(0, c);
         }
     }
-    let folds_n = base.heldout_block_ms.len();
     // A candidate outside its physical range is evidence against it, never a verdict.
-    let named = cands.iter().find(|c| c.physical).filter(|c| {
-        let improved: usize = c.blocks_improved.split('/').next().and_then(|x| x.parse().ok()).unwrap_or(0);
-        c.explained_fraction >= MIN_EXPLAINED && improved * 5 >= folds_n * 4
-    });
-    let verdict = named.map(|c| c.effect.clone());
-    let mass = base.params.get("mass_v_s2_per_m").copied().unwrap_or(0.0);
-    let viscous = base.params.get("viscous_v_s_per_m").copied().unwrap_or(0.0);
+    let named = cands
+        .iter()
+        .find(|c| c.physical)
+        .filter(|c| c.explained_fraction >= MIN_EXPLAINED && c.blocks_improved.most());
+    let verdict = named.map(|c| c.effect);
+    let mass = base.params.get(&Param::Mass).copied().unwrap_or(0.0);
+    let viscous = base.params.get(&Param::Viscous).copied().unwrap_or(0.0);
     let floor = noise_floor(s, mass, viscous, base.heldout_rms, &base.heldout_block_ms);
     let status = match (&verdict, floor.reached()) {
         (Some(_), _) => Status::Named,
@@ -356,10 +334,10 @@ pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diag
         if status != Status::Unexplained { Vec::new() } else { locate(s, &base.residual, floor.force_rms_v) };
     let runner_up = named.and_then(|a| cands.iter().find(|c| c.physical && c.effect != a.effect));
     let ambiguity = match (named, runner_up) {
-        (Some(a), Some(b)) if b.explained_fraction >= 0.8 * a.explained_fraction => {
-            distinguishing_experiment(&a.effect, &b.effect)
-                .map(|exp| format!("{} and {} explain much the same residual. {exp}", a.effect, b.effect))
-        }
+        (Some(a), Some(b)) if b.explained_fraction >= 0.8 * a.explained_fraction => a
+            .effect
+            .separating_experiment(b.effect)
+            .map(|exp| format!("{} and {} explain much the same residual. {exp}", a.effect, b.effect)),
         _ => None,
     };
     let regions = regions(s, &base.residual, &cands);

@@ -2,27 +2,31 @@
 //! the missing physical effect, add it and watch the error fall.
 //!
 //! The base model is inertia + viscous + Coulomb, `u = m a + B v + Af Sf(v)`, fitted by
-//! least squares on filtered signals ([`signals`]); the catalogue ([`CATALOGUE`]) adds
+//! least squares on filtered signals ([`signals`]); the catalogue ([`CANDIDATES`],
+//! typed in [`catalogue`] and shared with the plant as [`EffectKind`]) adds
 //! Stribeck, presliding (LuGre bristles), cogging, ripple, payload, offset, asymmetry
 //! and delay, each with its nonlinear parameter found by search ([`search`]) and its
 //! linear ones by least squares. [`diagnose()`] ranks the missing effects by the residual
 //! they leave on held-out blocks.
 
 pub mod bounds;
+pub mod catalogue;
 pub mod diagnose;
 pub mod floor;
 pub mod locate;
 pub mod lsq;
 pub mod model;
 pub mod mystery;
+pub mod rig;
 pub mod search;
 pub mod signals;
 pub mod spectrum;
 pub mod steps;
 pub mod views;
 
+pub use catalogue::{candidates_named, EffectKind, ModelEffect, Param, Params, CANDIDATES};
 pub use diagnose::{diagnose, Candidate, Diagnosis};
-pub use model::{fit, FitReport, ModelEffect, CATALOGUE};
+pub use model::{fit, FitReport};
 pub use signals::{prepare, Signals};
 
 use serde::{Deserialize, Serialize};
@@ -58,34 +62,44 @@ impl IdentifyConfig {
     }
 }
 
-/// Fits the base model plus `effects` (catalogue names), each effect's nonlinear
-/// parameter found by search in the order given. Returns the fitted model and its report.
+/// Fits the base model plus `effects` (catalogue names, as the CLI and the page give
+/// them): [`candidates_named`], then [`fit_kinds`].
 ///
 /// # Errors
-/// An unknown effect name, an effect named twice, or data the model cannot be fitted to.
+/// An unknown effect name, or as [`fit_kinds`].
 pub fn fit_effects(
     s: &Signals,
     effects: &[&str],
     cfg: &IdentifyConfig,
 ) -> Result<(Vec<ModelEffect>, FitReport)> {
+    fit_kinds(s, &candidates_named(effects)?, cfg)
+}
+
+/// Fits the base model plus `effects`, each effect's nonlinear parameter found by
+/// search in the order given. Returns the fitted model and its report.
+///
+/// # Errors
+/// An effect named twice, or data the model cannot be fitted to.
+pub fn fit_kinds(
+    s: &Signals,
+    effects: &[EffectKind],
+    cfg: &IdentifyConfig,
+) -> Result<(Vec<ModelEffect>, FitReport)> {
     // An effect named twice would split one force between two copies (wrong parameters),
     // and the search grows with the square of the count: refused before any fitting.
-    for (i, name) in effects.iter().enumerate() {
-        if effects[..i].contains(name) {
+    for (i, kind) in effects.iter().enumerate() {
+        if effects[..i].contains(kind) {
             return Err(Error::invalid(
                 format!("effects.{i}"),
-                format!("the effect \"{}\" is named twice; name each effect once", crate::error::echo(name)),
+                format!("the effect \"{kind}\" is named twice; name each effect once"),
             ));
         }
     }
     let mut model: Vec<ModelEffect> = Vec::new();
-    for &name in effects {
-        if !CATALOGUE.contains(&name) {
-            return Err(Error::unknown("effect", name, CATALOGUE));
-        }
-        let Some(e) = search::candidate(s, &model, name)? else {
+    for &kind in effects {
+        let Some(e) = search::candidate(s, &model, kind)? else {
             return Err(Error::invalid(
-                format!("effects.{name}"),
+                format!("effects.{kind}"),
                 "cannot be fitted on this data (too few periods in the travelled range, or no room)",
             ));
         };
@@ -99,8 +113,8 @@ pub fn fit_effects(
 /// One rung of the ladder: the model after adding `added`, and its error.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Rung {
-    /// Effect added at this rung (`base` for the first).
-    pub added: String,
+    /// Effect added at this rung (`None` for the base model).
+    pub added: Option<EffectKind>,
     /// Held-out residual RMS of the model with it \[V\].
     pub heldout_rms: f64,
     /// Fit of the force prediction [%].
@@ -108,7 +122,7 @@ pub struct Rung {
 }
 
 /// Adds the diagnosed effect, refits, and diagnoses again, until the verdict is
-/// `none` or `max_steps` effects were added: the error against each model version.
+/// `None` or `max_steps` effects were added: the error against each model version.
 ///
 /// # Errors
 /// When a model cannot be fitted.
@@ -118,12 +132,12 @@ pub fn ladder(s: &Signals, max_steps: usize, cfg: &IdentifyConfig) -> Result<(Ve
     for step in 0..=max_steps {
         let d = diagnose(s, &model, cfg.folds)?;
         rungs.push(Rung {
-            added: model.last().map_or_else(|| "base".to_string(), |e| e.effect.clone()),
+            added: model.last().map(ModelEffect::kind),
             heldout_rms: d.fit.heldout_rms,
             fit_percent: d.fit.fit_percent,
         });
         let Some(verdict) = d.verdict.filter(|_| step < max_steps) else { break };
-        let Some(e) = search::candidate(s, &model, &verdict)? else { break };
+        let Some(e) = search::candidate(s, &model, verdict)? else { break };
         model.push(e);
         refine(s, &mut model)?;
     }
@@ -141,12 +155,12 @@ pub fn refine(s: &Signals, model: &mut [ModelEffect]) -> Result<()> {
         return Ok(());
     }
     for i in 0..model.len() {
-        if model[i].nonlinear.is_empty() {
+        if model[i].nonlinear().is_empty() {
             continue;
         }
         let others: Vec<ModelEffect> =
-            model.iter().enumerate().filter(|(j, _)| *j != i).map(|(_, e)| e.clone()).collect();
-        if let Some(e) = search::candidate(s, &others, &model[i].effect)? {
+            model.iter().enumerate().filter(|(j, _)| *j != i).map(|(_, e)| *e).collect();
+        if let Some(e) = search::candidate(s, &others, model[i].kind())? {
             model[i] = e;
         }
     }

@@ -2,30 +2,15 @@
 //! catalogue, each with its nonlinear parameters fixed; everything else enters
 //! linearly and is fitted by least squares.
 
-use std::collections::BTreeMap;
-
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use super::bounds::{self, Violation};
+pub use super::catalogue::{EffectKind, ModelEffect, Param, Params, CANDIDATES};
 use super::lsq::{self, LinearFit};
 use super::signals::{phase_pair, Signals};
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::math::exp_neg;
 use crate::plant::StribeckForm;
-
-/// The effects the identification knows, in the order they are reported.
-pub const CATALOGUE: &[&str] = &[
-    "stribeck",
-    "presliding",
-    "cogging",
-    "ripple",
-    "payload",
-    "offset",
-    "asymmetry",
-    "spring",
-    "position-friction",
-    "delay",
-];
 
 /// Smoothing velocity of the sign function used in identification [m/s].
 pub const SIGN_EPS_MPS: f64 = 1e-4;
@@ -35,40 +20,13 @@ pub const SIGN_EPS_MPS: f64 = 1e-4;
 /// the encoder's chatter there is pure artefact. Reported residuals still cover them.
 pub const REST_SPEED_MPS: f64 = 1e-3;
 
-/// An effect of the model with its nonlinear parameters (`vs_mps`, `k_per_m`,
-/// `pitch_m`, `time_s`, `delay_s`; none for linear effects).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct ModelEffect {
-    /// Catalogue name.
-    pub effect: String,
-    /// Nonlinear parameters by name.
-    pub nonlinear: BTreeMap<String, f64>,
-}
-
-impl ModelEffect {
-    /// An effect with one nonlinear parameter (or none when `name` is empty).
-    pub fn new(effect: &str, name: &str, value: f64) -> Self {
-        let mut nonlinear = BTreeMap::new();
-        if !name.is_empty() {
-            nonlinear.insert(name.to_string(), value);
-        }
-        ModelEffect { effect: effect.to_string(), nonlinear }
-    }
-
-    fn get(&self, name: &str) -> Result<f64> {
-        self.nonlinear.get(name).copied().ok_or_else(|| {
-            Error::invalid(format!("model.{}.{name}", self.effect), "missing nonlinear parameter")
-        })
-    }
-}
-
 /// The result of fitting a model.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FitReport {
     /// Effects of the model, in order.
-    pub effects: Vec<String>,
-    /// Every parameter by name (units in the names).
-    pub params: BTreeMap<String, f64>,
+    pub effects: Vec<EffectKind>,
+    /// Every parameter (units in the names).
+    pub params: Params,
     /// RMS of the force residual `u - f_model` \[V\].
     pub residual_rms: f64,
     /// RMS of the residual on held-out blocks \[V\].
@@ -93,19 +51,15 @@ pub struct FitReport {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Collinearity {
     /// The parameters whose columns are linearly dependent on this data.
-    pub params: Vec<String>,
+    pub params: Vec<Param>,
     /// The one left out of the fit (held at zero).
-    pub dropped: String,
+    pub dropped: Param,
 }
 
 impl std::fmt::Display for Collinearity {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(
-            f,
-            "{} are the same force on this data; {} is held at zero",
-            self.params.join(" and "),
-            self.dropped
-        )
+        let names: Vec<&str> = self.params.iter().map(|p| p.key()).collect();
+        write!(f, "{} are the same force on this data; {} is held at zero", names.join(" and "), self.dropped)
     }
 }
 
@@ -206,131 +160,115 @@ pub fn presliding_columns(s: &Signals, k_per_m: f64) -> [Vec<f64>; 2] {
     [zeta, rate]
 }
 
-/// Appends the columns (and their parameter names) that effect `e` adds to the base
+/// Appends the columns (and their parameters) that effect `e` adds to the base
 /// model; none for `presliding` (it replaces the Coulomb column, see
 /// [`presliding_columns`]) and `delay` (it shifts the output, see [`input_delayed`]).
-///
-/// # Errors
-/// An unknown effect or a missing nonlinear parameter.
-pub fn effect_columns(
-    s: &Signals,
-    e: &ModelEffect,
-    names: &mut Vec<String>,
-    cols: &mut Vec<Vec<f64>>,
-) -> Result<()> {
+pub fn effect_columns(s: &Signals, e: &ModelEffect, names: &mut Vec<Param>, cols: &mut Vec<Vec<f64>>) {
     let from = cols.len();
-    if effect_columns_raw(s, e, names, cols)? {
+    if effect_columns_raw(s, e, names, cols) {
         let mut refs: Vec<&mut [f64]> = cols[from..].iter_mut().map(Vec::as_mut_slice).collect();
         s.filter_in_place(&mut refs);
     }
-    Ok(())
 }
 
 /// As [`effect_columns`], before the identification filter: returns whether the
-/// appended columns still need it ([`Signals::filter_in_place`]).
-///
-/// # Errors
-/// As [`effect_columns`].
+/// appended columns still need it ([`Signals::filter_in_place`]). Each column is the
+/// derivative of the effect's force (on the input side, `u = m a + f`) with respect to
+/// its linear parameter: the plant's force law of [`crate::plant::Effect`] with the
+/// sign of friction (see `identify::rig`'s tests, which check the two agree).
 pub fn effect_columns_raw(
     s: &Signals,
     e: &ModelEffect,
-    names: &mut Vec<String>,
+    names: &mut Vec<Param>,
     cols: &mut Vec<Vec<f64>>,
-) -> Result<bool> {
+) -> bool {
     let sf = &s.sign;
-    Ok(match e.effect.as_str() {
-        "presliding" | "delay" => false,
-        "offset" => {
-            names.push("offset_v".into());
+    match *e {
+        ModelEffect::Presliding { .. } | ModelEffect::Delay { .. } => false,
+        ModelEffect::Offset => {
+            names.push(Param::Offset);
             cols.push(vec![1.0; s.len()]);
             false
         }
-        "asymmetry" => {
+        ModelEffect::Asymmetry => {
             // Coulomb and viscous parts: f = delta |Sf(v)| + delta_b |v|.
-            names.push("delta_v".into());
+            names.push(Param::DeltaCoulomb);
             cols.push(sf.iter().map(|v| v.abs()).collect());
-            names.push("delta_b_v_s_per_m".into());
+            names.push(Param::DeltaViscous);
             cols.push(s.v_mps.iter().map(|v| v.abs()).collect());
             true
         }
-        "spring" => {
+        ModelEffect::Spring => {
             // u = ... + k x + c with c = -k x_rest; linear in the (filtered) position,
             // so its column needs no further filtering.
-            names.push("stiffness_v_per_m".into());
+            names.push(Param::Stiffness);
             cols.push(s.x_m.clone());
-            names.push("spring_constant_v".into());
+            names.push(Param::SpringConstant);
             cols.push(vec![1.0; s.len()]);
             false
         }
-        "position-friction" => {
-            let (a, b) = (e.get("start_m")?, e.get("end_m")?);
-            names.push("extra_v".into());
+        ModelEffect::PositionFriction { start_m: a, end_m: b } => {
+            names.push(Param::StretchExtra);
             cols.push(
                 s.x_m.iter().zip(sf).map(|(x, g)| if (a..=b).contains(x) { *g } else { 0.0 }).collect(),
             );
             true
         }
-        "stribeck" => {
-            let vs = e.get("vs_mps")?;
-            names.push("alpha1_v".into());
+        ModelEffect::Stribeck { vs_mps: vs } => {
+            names.push(Param::Alpha1);
             cols.push(
                 s.v_mps.iter().zip(sf).map(|(v, g)| StribeckForm::Exponential.decay(*v, vs) * g).collect(),
             );
             true
         }
-        "cogging" => {
-            let (sn, cs) = phase_pair(&s.x_m, e.get("pitch_m")?);
-            names.push("cogging_sin_v".into());
+        ModelEffect::Cogging { pitch_m } => {
+            let (sn, cs) = phase_pair(&s.x_m, pitch_m);
+            names.push(Param::CoggingSin);
             cols.push(sn);
-            names.push("cogging_cos_v".into());
+            names.push(Param::CoggingCos);
             cols.push(cs);
             true
         }
-        "ripple" => {
-            let (mut sn, mut cs) = phase_pair(&s.x_m, e.get("pitch_m")?);
+        ModelEffect::Ripple { pitch_m } => {
+            let (mut sn, mut cs) = phase_pair(&s.x_m, pitch_m);
             for ((u, a), b) in s.u_raw_v.iter().zip(&mut sn).zip(&mut cs) {
                 *a *= u;
                 *b *= u;
             }
-            names.push("ripple_sin".into());
+            names.push(Param::RippleSin);
             cols.push(sn);
-            names.push("ripple_cos".into());
+            names.push(Param::RippleCos);
             cols.push(cs);
             true
         }
-        "payload" => {
-            let t0 = e.get("time_s")?;
-            names.push("payload_mass_v_s2_per_m".into());
+        ModelEffect::Payload { time_s: t0 } => {
+            names.push(Param::PayloadMass);
             cols.push(s.t_s.iter().zip(&s.a_mps2).map(|(t, a)| if *t >= t0 { *a } else { 0.0 }).collect());
             false
         }
-        other => return Err(Error::unknown("effect", other, CATALOGUE)),
-    })
-}
-
-/// How many columns `effect` adds to the base model ([`effect_columns`]).
-pub fn added_columns(effect: &str) -> usize {
-    match effect {
-        "cogging" | "ripple" | "asymmetry" | "spring" => 2,
-        "presliding" | "delay" => 0,
-        _ => 1,
     }
 }
 
-/// How many parameters `effect` fits (linear and nonlinear): the measure of its
-/// assumptions when two candidates explain the same residual.
-pub fn parameter_count(effect: &str) -> usize {
-    match effect {
-        "offset" | "delay" => 1,
-        "cogging" | "ripple" | "position-friction" => 3,
-        _ => 2,
+/// How many columns a candidate of `kind` adds to the base model ([`effect_columns`]).
+pub const fn added_columns(kind: EffectKind) -> usize {
+    match kind {
+        EffectKind::Cogging | EffectKind::Ripple | EffectKind::Asymmetry | EffectKind::Spring => 2,
+        EffectKind::Presliding | EffectKind::Delay => 0,
+        EffectKind::Stribeck | EffectKind::Payload | EffectKind::Offset | EffectKind::PositionFriction => 1,
+        // Not candidates: no columns of their own.
+        EffectKind::Viscous
+        | EffectKind::Coulomb
+        | EffectKind::Lugre
+        | EffectKind::ViscousAsymmetry
+        | EffectKind::Disturbance
+        | EffectKind::Vibration => 0,
     }
 }
 
 /// Regressor columns of a model, their parameter names, and the fitted output.
 pub struct Design {
-    /// Parameter name of each column.
-    pub names: Vec<String>,
+    /// Parameter of each column.
+    pub names: Vec<Param>,
     /// Columns.
     pub cols: Vec<Vec<f64>>,
     /// The output regressed on (filtered input, delayed by a `delay` effect).
@@ -338,45 +276,45 @@ pub struct Design {
 }
 
 /// Builds the regressors of the base plus `effects`.
-///
-/// # Errors
-/// An unknown effect or a missing nonlinear parameter.
-pub fn design(s: &Signals, effects: &[ModelEffect]) -> Result<Design> {
-    let mut names = vec!["mass_v_s2_per_m".to_string(), "viscous_v_s_per_m".to_string()];
+pub fn design(s: &Signals, effects: &[ModelEffect]) -> Design {
+    let mut names = vec![Param::Mass, Param::Viscous];
     let mut cols = vec![s.a_mps2.clone(), s.v_mps.clone()];
-    let presliding = effects.iter().position(|e| e.effect == "presliding");
+    let presliding = effects.iter().find_map(|e| match e {
+        ModelEffect::Presliding { k_per_m } => Some(*k_per_m),
+        _ => None,
+    });
     let mut damping = None;
     match presliding {
-        Some(i) => {
-            let [bristle, damp] = presliding_columns(s, effects[i].get("k_per_m")?);
+        Some(k) => {
+            let [bristle, damp] = presliding_columns(s, k);
             cols.push(bristle);
             damping = Some(damp);
         }
         None => cols.push(s.coulomb.clone()),
     }
-    names.push("coulomb_v".into());
+    names.push(Param::Coulomb);
     // The input is held over each sample (zero-order hold), so on average it acts half
     // a sample late; the base model includes that, a `delay` effect adds to it.
     let mut y = input_delayed(s, 0.0);
-    for (i, e) in effects.iter().enumerate() {
-        match e.effect.as_str() {
-            "presliding" => {
-                if let (Some(col), true) = (damping.take(), presliding == Some(i)) {
-                    names.push("sigma1_v_s_per_m".into());
+    for e in effects {
+        match *e {
+            ModelEffect::Presliding { .. } => {
+                if let Some(col) = damping.take() {
+                    names.push(Param::Sigma1);
                     cols.push(col);
                 }
             }
-            "delay" => y = input_delayed(s, e.get("delay_s")?),
-            _ => effect_columns(s, e, &mut names, &mut cols)?,
+            ModelEffect::Delay { delay_s } => y = input_delayed(s, delay_s),
+            _ => effect_columns(s, e, &mut names, &mut cols),
         }
     }
-    Ok(Design { names, cols, y })
+    Design { names, cols, y }
 }
 
 /// Fits the model's linear parameters, with cross-validation on `folds` blocks.
 ///
 /// # Errors
-/// As [`design`], or a singular system.
+/// A system that cannot be solved (too few samples).
 pub fn fit(s: &Signals, effects: &[ModelEffect], folds: usize) -> Result<FitReport> {
     fit_with(s, effects, folds, true)
 }
@@ -388,7 +326,7 @@ pub(crate) fn fit_with(
     folds: usize,
     residual: bool,
 ) -> Result<FitReport> {
-    let d = design(s, effects)?;
+    let d = design(s, effects);
     let keep = &s.moving;
     // Projection onto the sign bounds (an active set): the most violated bounded
     // coefficient is held at its bound (zero: its column leaves the fit) and the rest
@@ -403,9 +341,9 @@ pub(crate) fn fit_with(
         // fit (its effect adds nothing the others do not), and the pair is reported.
         if let Some(group) = f.collinear.first().filter(|_| active.len() > 1) {
             let Some(&last) = group.iter().max() else { break (f, refs) };
-            let mut params: Vec<String> = group.iter().map(|&j| d.names[active[j]].clone()).collect();
-            params.sort();
-            collinear.push(Collinearity { params, dropped: d.names[active[last]].clone() });
+            let mut params: Vec<Param> = group.iter().map(|&j| d.names[active[j]]).collect();
+            params.sort_by_key(|p| p.key());
+            collinear.push(Collinearity { params, dropped: d.names[active[last]] });
             active.remove(last);
             continue;
         }
@@ -414,14 +352,14 @@ pub(crate) fn fit_with(
             .zip(&f.coef)
             .enumerate()
             .filter_map(|(slot, (&i, &c))| {
-                let (lo, meaning) = bounds::lower_bound(&d.names[i])?;
+                let (lo, meaning) = d.names[i].lower_bound()?;
                 (c < lo).then(|| (slot, i, c, meaning, (c - lo) * lsq::column_rms(&d.cols[i], keep)))
             })
             .min_by(|a, b| a.4.total_cmp(&b.4));
         match worst {
             Some((slot, i, c, meaning, _)) if active.len() > 1 => {
                 violations.push(Violation {
-                    param: d.names[i].clone(),
+                    param: d.names[i],
                     value: c,
                     range: ">= 0",
                     meaning,
@@ -437,22 +375,17 @@ pub(crate) fn fit_with(
     let count = kept().count().max(1) as f64;
     let mean = kept().sum::<f64>() / count;
     let spread = (kept().map(|u| (u - mean).powi(2)).sum::<f64>() / count).sqrt();
-    let mut params = BTreeMap::new();
+    let mut params = Params::new();
     for n in &d.names {
-        params.insert(n.clone(), 0.0);
+        params.insert(*n, 0.0);
     }
     for (&i, c) in active.iter().zip(&f.coef) {
-        params.insert(d.names[i].clone(), *c);
+        params.insert(d.names[i], *c);
     }
-    derived_params(&mut params, effects);
-    if let Some(t0) = effects.iter().find(|e| e.effect == "payload").and_then(|e| e.nonlinear.get("time_s")) {
-        let (lo, hi) = payload_interval(s, *t0);
-        params.insert("time_earliest_s".into(), lo);
-        params.insert("time_latest_s".into(), hi);
-    }
+    derived_params(s, &mut params, effects);
     violations.extend(bounds::check(&params));
     Ok(FitReport {
-        effects: effects.iter().map(|e| e.effect.clone()).collect(),
+        effects: effects.iter().map(ModelEffect::kind).collect(),
         params,
         residual_rms: f.rms,
         heldout_rms: f.heldout_rms,
@@ -480,57 +413,55 @@ pub fn payload_interval(s: &Signals, t0_s: f64) -> (f64, f64) {
     (lo - tau, hi + tau)
 }
 
-/// Adds the physical parameters derived from the linear coefficients and nonlinear
-/// values (amplitudes and phases of periodic terms, mass ratio, sigma0).
-fn derived_params(p: &mut BTreeMap<String, f64>, effects: &[ModelEffect]) {
-    let m = p.get("mass_v_s2_per_m").copied().unwrap_or(f64::NAN);
-    let fc = p.get("coulomb_v").copied().unwrap_or(f64::NAN);
+/// Adds the nonlinear values and the physical parameters derived from the linear
+/// coefficients (amplitudes of periodic terms, mass ratio, sigma0, the four
+/// direction levels, a spring's rest position, a payload's interval of times).
+fn derived_params(s: &Signals, p: &mut Params, effects: &[ModelEffect]) {
+    let get = |p: &Params, k: Param| p.get(&k).copied().unwrap_or(f64::NAN);
+    let m = get(p, Param::Mass);
+    let fc = get(p, Param::Coulomb);
     for e in effects {
-        for (k, v) in &e.nonlinear {
-            let key = match (e.effect.as_str(), k.as_str()) {
-                ("cogging", "pitch_m") => "cogging_pitch_m".to_string(),
-                ("ripple", "pitch_m") => "ripple_pitch_m".to_string(),
-                _ => k.clone(),
-            };
-            p.insert(key, *v);
+        for (k, v) in e.nonlinear() {
+            p.insert(k, v);
         }
-        match e.effect.as_str() {
-            "cogging" => {
-                let (a, b) = (p["cogging_sin_v"], p["cogging_cos_v"]);
-                p.insert("amplitude_v".into(), a.hypot(b));
-                p.insert("pitch_m".into(), e.nonlinear.get("pitch_m").copied().unwrap_or(f64::NAN));
+        match *e {
+            ModelEffect::Cogging { .. } => {
+                let a = get(p, Param::CoggingSin).hypot(get(p, Param::CoggingCos));
+                p.insert(Param::CoggingAmplitude, a);
             }
-            "ripple" => {
-                let (a, b) = (p["ripple_sin"], p["ripple_cos"]);
-                p.insert("fraction".into(), a.hypot(b));
-                p.insert("pitch_m".into(), e.nonlinear.get("pitch_m").copied().unwrap_or(f64::NAN));
+            ModelEffect::Ripple { .. } => {
+                let a = get(p, Param::RippleSin).hypot(get(p, Param::RippleCos));
+                p.insert(Param::RippleFraction, a);
             }
-            "payload" => {
-                let dm = p["payload_mass_v_s2_per_m"];
-                p.insert("mass_ratio".into(), (m + dm) / m);
+            ModelEffect::Payload { time_s } => {
+                let dm = get(p, Param::PayloadMass);
+                p.insert(Param::MassRatio, (m + dm) / m);
+                let (lo, hi) = payload_interval(s, time_s);
+                p.insert(Param::PayloadEarliest, lo);
+                p.insert(Param::PayloadLatest, hi);
             }
-            "presliding" => {
-                let k = e.nonlinear.get("k_per_m").copied().unwrap_or(f64::NAN);
-                p.insert("sigma0_v_per_m".into(), k * fc);
+            ModelEffect::Presliding { k_per_m } => {
+                p.insert(Param::Sigma0, k_per_m * fc);
             }
-            "asymmetry" => {
-                let b = p.get("viscous_v_s_per_m").copied().unwrap_or(f64::NAN);
-                let d = p.get("delta_v").copied().unwrap_or(f64::NAN);
-                let db = p.get("delta_b_v_s_per_m").copied().unwrap_or(f64::NAN);
-                p.insert("coulomb_plus_v".into(), fc + d);
-                p.insert("coulomb_minus_v".into(), fc - d);
-                p.insert("viscous_plus_v_s_per_m".into(), b + db);
-                p.insert("viscous_minus_v_s_per_m".into(), b - db);
+            ModelEffect::Asymmetry => {
+                let b = get(p, Param::Viscous);
+                let (d, db) = (get(p, Param::DeltaCoulomb), get(p, Param::DeltaViscous));
+                p.insert(Param::CoulombPlus, fc + d);
+                p.insert(Param::CoulombMinus, fc - d);
+                p.insert(Param::ViscousPlus, b + db);
+                p.insert(Param::ViscousMinus, b - db);
             }
-            "spring" => {
-                let k = p.get("stiffness_v_per_m").copied().unwrap_or(f64::NAN);
-                let c = p.get("spring_constant_v").copied().unwrap_or(f64::NAN);
+            ModelEffect::Spring => {
+                let (k, c) = (get(p, Param::Stiffness), get(p, Param::SpringConstant));
                 // (Held at zero stiffness the spring has no rest position.)
                 if k > 0.0 {
-                    p.insert("rest_m".into(), -c / k);
+                    p.insert(Param::Rest, -c / k);
                 }
             }
-            _ => {}
+            ModelEffect::Stribeck { .. }
+            | ModelEffect::Offset
+            | ModelEffect::PositionFriction { .. }
+            | ModelEffect::Delay { .. } => {}
         }
     }
 }

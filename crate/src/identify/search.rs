@@ -3,7 +3,7 @@
 //! peak of the residual's spectrum over position.
 
 use super::lsq;
-use super::model::{self, design, ModelEffect};
+use super::model::{self, design, EffectKind, ModelEffect};
 use super::signals::Signals;
 use crate::error::Result;
 use crate::math::{cos, sin};
@@ -17,8 +17,8 @@ pub const SEARCH_STRIDE: usize = 4;
 /// In-sample RMS of the model `base + cand`, every column built anew.
 fn objective_full(s: &Signals, base: &[ModelEffect], cand: &ModelEffect) -> f64 {
     let mut effects = base.to_vec();
-    effects.push(cand.clone());
-    let Ok(d) = design(s, &effects) else { return f64::INFINITY };
+    effects.push(*cand);
+    let d = design(s, &effects);
     let refs: Vec<&[f64]> = d.cols.iter().map(Vec::as_slice).collect();
     lsq::rms_only(&refs, &d.y, &s.moving, SEARCH_STRIDE)
 }
@@ -35,20 +35,23 @@ struct Objective<'a> {
 }
 
 impl<'a> Objective<'a> {
-    fn new(s: &'a Signals, base: &'a [ModelEffect], effect: &str) -> Self {
-        let fast =
-            if base.iter().any(|e| e.effect == effect) { None } else { Self::prepare(s, base, effect) };
+    fn new(s: &'a Signals, base: &'a [ModelEffect], kind: EffectKind) -> Self {
+        let fast = if base.iter().any(|e| e.kind() == kind) { None } else { Self::prepare(s, base, kind) };
         Objective { s, base, fast }
     }
 
-    fn prepare(s: &Signals, base: &[ModelEffect], effect: &str) -> Option<(lsq::FixedGram, Vec<lsq::Slot>)> {
+    fn prepare(
+        s: &Signals,
+        base: &[ModelEffect],
+        kind: EffectKind,
+    ) -> Option<(lsq::FixedGram, Vec<lsq::Slot>)> {
         use lsq::Slot::{Fixed, Trial};
-        let d = design(s, base).ok()?;
+        let d = design(s, base);
         let pb = d.cols.len();
-        let (fixed, order): (Vec<&[f64]>, Vec<lsq::Slot>) = match effect {
+        let (fixed, order): (Vec<&[f64]>, Vec<lsq::Slot>) = match kind {
             // The bristle column takes the Coulomb column's place (index 2), the
             // damping column comes last.
-            "presliding" => {
+            EffectKind::Presliding => {
                 let fixed = d.cols.iter().enumerate().filter(|(i, _)| *i != 2).map(|(_, c)| c.as_slice());
                 let order = (0..pb)
                     .map(|i| match i {
@@ -59,13 +62,13 @@ impl<'a> Objective<'a> {
                     .chain([Trial(1)]);
                 (fixed.collect(), order.collect())
             }
-            "delay" => (d.cols.iter().map(Vec::as_slice).collect(), (0..pb).map(Fixed).collect()),
+            EffectKind::Delay => (d.cols.iter().map(Vec::as_slice).collect(), (0..pb).map(Fixed).collect()),
             _ => {
-                let order = (0..pb).map(Fixed).chain((0..model::added_columns(effect)).map(Trial)).collect();
+                let order = (0..pb).map(Fixed).chain((0..model::added_columns(kind)).map(Trial)).collect();
                 (d.cols.iter().map(Vec::as_slice).collect(), order)
             }
         };
-        let y = (effect != "delay").then_some(d.y.as_slice());
+        let y = (kind != EffectKind::Delay).then_some(d.y.as_slice());
         let gram = lsq::FixedGram::new(&fixed, y, &s.moving, SEARCH_STRIDE)?;
         Some((gram, order))
     }
@@ -102,7 +105,7 @@ impl<'a> Objective<'a> {
     }
 
     /// Appends `cand`'s raw columns to `cols` (and to `filtered` whether each still
-    /// needs the filter); `None` when the candidate lacks its parameter.
+    /// needs the filter).
     fn trial_columns(
         &self,
         gram: &lsq::FixedGram,
@@ -112,32 +115,27 @@ impl<'a> Objective<'a> {
     ) -> Option<TrialColumns> {
         let s = self.s;
         let from = cols.len();
-        let value = |name: &str| cand.nonlinear.get(name).copied();
-        let y = match cand.effect.as_str() {
-            "presliding" => {
-                cols.extend(model::presliding_columns_raw(s, value("k_per_m")?));
+        let y = match *cand {
+            ModelEffect::Presliding { k_per_m } => {
+                cols.extend(model::presliding_columns_raw(s, k_per_m));
                 filtered.extend([true, true]);
                 None
             }
             // Not filtered: needed at the strided samples only.
-            "payload" => {
-                let t0 = value("time_s")?;
+            ModelEffect::Payload { time_s: t0 } => {
                 let col =
                     gram.strided_samples().iter().map(|&k| if s.t_s[k] >= t0 { s.a_mps2[k] } else { 0.0 });
                 cols.push(col.collect());
                 filtered.push(false);
                 None
             }
-            "delay" => {
+            ModelEffect::Delay { delay_s } => {
                 let idx: Vec<usize> = gram.samples().collect();
-                Some(model::input_delayed_at(s, value("delay_s")?, &idx))
+                Some(model::input_delayed_at(s, delay_s, &idx))
             }
             _ => {
                 let mut names = Vec::new();
-                let Ok(f) = model::effect_columns_raw(s, cand, &mut names, cols) else {
-                    cols.truncate(from);
-                    return None;
-                };
+                let f = model::effect_columns_raw(s, cand, &mut names, cols);
                 filtered.resize(cols.len(), f);
                 None
             }
@@ -199,22 +197,24 @@ fn log_grid(lo: f64, hi: f64, n: usize) -> Vec<f64> {
     (0..n).map(|k| lo.ln() + (hi.ln() - lo.ln()) * k as f64 / (n - 1) as f64).collect()
 }
 
+/// The candidate `make(p)` with its one nonlinear parameter `p` searched over `grid`
+/// (of `ln p` when `log`).
 fn one(
     s: &Signals,
     base: &[ModelEffect],
-    effect: &str,
-    name: &str,
+    make: fn(f64) -> ModelEffect,
     log: bool,
     grid: &[f64],
 ) -> Option<ModelEffect> {
-    let obj = Objective::new(s, base, effect);
+    let kind = make(1.0).kind();
+    let obj = Objective::new(s, base, kind);
+    let param = |g: f64| if log { g.exp() } else { g };
     let mut f = |gs: &[f64]| {
-        let cands: Vec<ModelEffect> =
-            gs.iter().map(|g| ModelEffect::new(effect, name, if log { g.exp() } else { *g })).collect();
+        let cands: Vec<ModelEffect> = gs.iter().map(|g| make(param(*g))).collect();
         obj.eval_many(&cands)
     };
     let (g, _) = grid_then_golden(grid, &mut f)?;
-    Some(ModelEffect::new(effect, name, if log { g.exp() } else { g }))
+    Some(make(param(g)))
 }
 
 /// Spectrum of `r` (or of the ratio `r / w` when `w` is given, for ripple) over
@@ -265,14 +265,15 @@ fn position_peak(x: &[f64], r: &[f64], w: Option<&[f64]>, k_lo: f64, k_hi: f64, 
     Some(best.1)
 }
 
-/// The candidate `effect` with its nonlinear parameter fitted on top of `base`, or
+/// The candidate of `kind` with its nonlinear parameter fitted on top of `base`, or
 /// `None` when it cannot be tested on this data (a periodic effect with fewer than
-/// [`MIN_PERIODS`] periods in the travelled range, a payload without room around it).
+/// [`MIN_PERIODS`] periods in the travelled range, a payload without room around it)
+/// or `kind` is not a candidate of the identification.
 ///
 /// # Errors
 /// When the base model cannot be fitted.
-pub fn candidate(s: &Signals, base: &[ModelEffect], effect: &str) -> Result<Option<ModelEffect>> {
-    candidate_given(s, base, effect, None)
+pub fn candidate(s: &Signals, base: &[ModelEffect], kind: EffectKind) -> Result<Option<ModelEffect>> {
+    candidate_given(s, base, kind, None)
 }
 
 /// As [`candidate`], given the base model's residual when it is at hand (the
@@ -283,29 +284,39 @@ pub fn candidate(s: &Signals, base: &[ModelEffect], effect: &str) -> Result<Opti
 pub(crate) fn candidate_given(
     s: &Signals,
     base: &[ModelEffect],
-    effect: &str,
+    kind: EffectKind,
     base_residual: Option<&[f64]>,
 ) -> Result<Option<ModelEffect>> {
-    Ok(match effect {
-        "offset" | "asymmetry" | "spring" => Some(ModelEffect::new(effect, "", 0.0)),
-        "position-friction" => {
+    Ok(match kind {
+        EffectKind::Offset => Some(ModelEffect::Offset),
+        EffectKind::Asymmetry => Some(ModelEffect::Asymmetry),
+        EffectKind::Spring => Some(ModelEffect::Spring),
+        EffectKind::PositionFriction => {
             let residual = residual_or_fit(s, base, base_residual)?;
             stretch(s, base, &residual)
         }
-        "stribeck" => one(s, base, effect, "vs_mps", true, &log_grid(2e-4, 5e-2, 14)),
-        "presliding" => one(s, base, effect, "k_per_m", true, &log_grid(1e2, 3e6, 16)),
-        "delay" => {
-            let grid: Vec<f64> = (0..=20).map(|k| k as f64 * 1e-3).collect();
-            one(s, base, effect, "delay_s", false, &grid)
+        EffectKind::Stribeck => {
+            one(s, base, |vs_mps| ModelEffect::Stribeck { vs_mps }, true, &log_grid(2e-4, 5e-2, 14))
         }
-        "payload" => {
+        EffectKind::Presliding => {
+            one(s, base, |k_per_m| ModelEffect::Presliding { k_per_m }, true, &log_grid(1e2, 3e6, 16))
+        }
+        EffectKind::Delay => {
+            let grid: Vec<f64> = (0..=20).map(|k| k as f64 * 1e-3).collect();
+            one(s, base, |delay_s| ModelEffect::Delay { delay_s }, false, &grid)
+        }
+        EffectKind::Payload => {
             let (t0, t1) = (s.t_s[0], s.t_s[s.len() - 1]);
             let margin = 0.05 * (t1 - t0);
             let grid: Vec<f64> =
                 (0..=100).map(|k| t0 + margin + (t1 - t0 - 2.0 * margin) * k as f64 / 100.0).collect();
-            one(s, base, effect, "time_s", false, &grid)
+            one(s, base, |time_s| ModelEffect::Payload { time_s }, false, &grid)
         }
-        "cogging" | "ripple" => {
+        EffectKind::Cogging | EffectKind::Ripple => {
+            let make = |pitch_m| match kind {
+                EffectKind::Ripple => ModelEffect::Ripple { pitch_m },
+                _ => ModelEffect::Cogging { pitch_m },
+            };
             let range = s.range_m();
             let v_rms = (s.v_mps.iter().map(|v| v * v).sum::<f64>() / s.len() as f64).sqrt();
             let p_min = (2.0 * v_rms / s.cutoff_hz).max(1e-3);
@@ -314,23 +325,24 @@ pub(crate) fn candidate_given(
                 return Ok(None);
             }
             let residual = residual_or_fit(s, base, base_residual)?;
-            let w = (effect == "ripple").then_some(s.u_raw_v.as_slice());
+            let w = (kind == EffectKind::Ripple).then_some(s.u_raw_v.as_slice());
             let Some(k) = position_peak(&s.x_m, &residual, w, 1.0 / p_max, 1.0 / p_min, range) else {
                 return Ok(None);
             };
             let step = 0.2 / range;
             let (lo, hi) = ((k - step).max(1.0 / p_max), (k + step).min(1.0 / p_min));
-            let obj = Objective::new(s, base, effect);
-            let mut f = |kk: f64| {
-                obj.eval_many(&[ModelEffect::new(effect, "pitch_m", 1.0 / kk)])
-                    .first()
-                    .copied()
-                    .unwrap_or(f64::INFINITY)
-            };
+            let obj = Objective::new(s, base, kind);
+            let mut f = |kk: f64| obj.eval_many(&[make(1.0 / kk)]).first().copied().unwrap_or(f64::INFINITY);
             let (kb, _) = golden(lo, hi, 20, &mut f);
-            Some(ModelEffect::new(effect, "pitch_m", 1.0 / kb))
+            Some(make(1.0 / kb))
         }
-        _ => None,
+        // Not candidates: the base model's, or the simulator's only.
+        EffectKind::Viscous
+        | EffectKind::Coulomb
+        | EffectKind::Lugre
+        | EffectKind::ViscousAsymmetry
+        | EffectKind::Disturbance
+        | EffectKind::Vibration => None,
     })
 }
 
@@ -349,9 +361,7 @@ fn residual_or_fit<'a>(
 
 /// A position-friction effect on the stretch `[a, b]`.
 pub fn stretch_effect(start_m: f64, end_m: f64) -> ModelEffect {
-    let mut e = ModelEffect::new("position-friction", "start_m", start_m);
-    e.nonlinear.insert("end_m".to_string(), end_m);
-    e
+    ModelEffect::PositionFriction { start_m, end_m }
 }
 
 /// Bins of the friction profile along the travel.
@@ -396,7 +406,7 @@ fn stretch(s: &Signals, base: &[ModelEffect], r: &[f64]) -> Option<ModelEffect> 
     if (b - a + 1) * 10 > STRETCH_BINS * 7 {
         return None;
     }
-    let obj = Objective::new(s, base, "position-friction");
+    let obj = Objective::new(s, base, EffectKind::PositionFriction);
     let (mut lo, mut hi) = (x0 + a as f64 * w, x0 + (b + 1) as f64 * w);
     for _ in 0..2 {
         let (l, _) = golden(lo - 1.5 * w, (lo + 1.5 * w).min(hi - 0.5 * w), 14, &mut |g| {
@@ -436,21 +446,21 @@ mod tests {
         let s = signals();
         let bases: Vec<Vec<ModelEffect>> = vec![
             vec![],
-            vec![ModelEffect::new("presliding", "k_per_m", 3e4)],
-            vec![ModelEffect::new("delay", "delay_s", 1e-3), ModelEffect::new("offset", "", 0.0)],
-            vec![ModelEffect::new("cogging", "pitch_m", 0.01)],
+            vec![ModelEffect::Presliding { k_per_m: 3e4 }],
+            vec![ModelEffect::Delay { delay_s: 1e-3 }, ModelEffect::Offset],
+            vec![ModelEffect::Cogging { pitch_m: 0.01 }],
         ];
         let trials = [
-            ModelEffect::new("stribeck", "vs_mps", 3e-3),
-            ModelEffect::new("presliding", "k_per_m", 5e4),
-            ModelEffect::new("cogging", "pitch_m", 0.011),
-            ModelEffect::new("ripple", "pitch_m", 0.013),
-            ModelEffect::new("payload", "time_s", 1.1),
-            ModelEffect::new("delay", "delay_s", 2.5e-3),
+            ModelEffect::Stribeck { vs_mps: 3e-3 },
+            ModelEffect::Presliding { k_per_m: 5e4 },
+            ModelEffect::Cogging { pitch_m: 0.011 },
+            ModelEffect::Ripple { pitch_m: 0.013 },
+            ModelEffect::Payload { time_s: 1.1 },
+            ModelEffect::Delay { delay_s: 2.5e-3 },
         ];
         for base in &bases {
             for cand in &trials {
-                let obj = Objective::new(&s, base, &cand.effect);
+                let obj = Objective::new(&s, base, cand.kind());
                 let fast = obj.eval_many(std::slice::from_ref(cand))[0];
                 let full = objective_full(&s, base, cand);
                 assert!(fast.is_finite(), "{base:?} + {cand:?}");
@@ -464,9 +474,9 @@ mod tests {
         let s = signals();
         let cands: Vec<ModelEffect> = [1e-3, 2e-3, 4e-3, 8e-3, 1.6e-2, 3.2e-2]
             .iter()
-            .map(|v| ModelEffect::new("stribeck", "vs_mps", *v))
+            .map(|v| ModelEffect::Stribeck { vs_mps: *v })
             .collect();
-        let obj = Objective::new(&s, &[], "stribeck");
+        let obj = Objective::new(&s, &[], EffectKind::Stribeck);
         let batch = obj.eval_many(&cands);
         // One column alone is filtered in pieces, four side by side as a whole: the
         // two agree to within the filter's rounding noise.

@@ -5,19 +5,23 @@
 //!
 //! Everything here reads the fitted model ([`FitReport`](super::FitReport) and its [`ModelEffect`]s);
 //! nothing is fitted again except in [`analyse`], which runs the same fit and
-//! diagnosis as `arclab diagnose`.
+//! diagnosis as `arclab diagnose`. The motion is the real plant's: the fitted model is
+//! converted to a [`crate::plant::Rig`] ([`super::rig::to_rig`]) and simulated by
+//! [`crate::plant::Plant`].
 
 use serde::Serialize;
 
+use super::catalogue::{EffectKind, ModelEffect, Params};
 use super::diagnose::{diagnose, Diagnosis};
-use super::model::{bristle_path, design, ModelEffect, REST_SPEED_MPS, SIGN_EPS_MPS};
+use super::model::{bristle_path, design, REST_SPEED_MPS};
+use super::rig::{to_rig, FittedRig};
 use super::signals::Signals;
 use super::spectrum::amplitude_spectrum;
 use super::{fit_effects, IdentifyConfig};
 use crate::error::{Error, Result};
-use crate::math::{cos, exp_neg, sin, tanh};
+use crate::math::SignShape;
 use crate::measurement::Measurement;
-use crate::plant::StribeckForm;
+use crate::plant::{Effect, Plant, Rig};
 
 /// Two-sided 99 % quantile of the standard normal distribution.
 pub const Z_99: f64 = 2.576;
@@ -70,171 +74,47 @@ pub fn rms(x: &[f64]) -> f64 {
     }
 }
 
-/// The model's force law with its fitted parameters, evaluated on unfiltered states:
-/// `u(t - delay) = (m + dm [t >= t_payload]) a + f(x, v, zeta, u)`.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ForceModel {
-    /// Mass [V s^2/m].
-    pub mass_v_s2_per_m: f64,
-    /// Mass added by a payload from `payload_time_s` on [V s^2/m].
-    pub payload_mass_v_s2_per_m: f64,
-    /// Time of the payload change \[s\] (infinite without one).
-    pub payload_time_s: f64,
-    /// Viscous coefficient [V s/m].
-    pub viscous_v_s_per_m: f64,
-    /// Coulomb level \[V\].
-    pub coulomb_v: f64,
-    /// Bristle stiffness per metre of the presliding effect [1/m], if present.
-    pub presliding_k_per_m: Option<f64>,
-    /// Constant offset \[V\].
-    pub offset_v: f64,
-    /// Direction-dependent friction `delta |Sf(v)| + delta_b |v|`: \[V\] and [V s/m].
-    pub delta_v: f64,
-    /// The viscous part of the direction-dependent friction [V s/m].
-    pub delta_b_v_s_per_m: f64,
-    /// Spring: stiffness [V/m] and constant \[V\] (`k x + c`).
-    pub spring: Option<(f64, f64)>,
-    /// Friction raised on a stretch: start \[m\], end \[m\], extra Coulomb level \[V\].
-    pub stretch: Option<(f64, f64, f64)>,
-    /// Stribeck excess \[V\] and its velocity [m/s].
-    pub stribeck: Option<(f64, f64)>,
-    /// Cogging: pitch \[m\], sine and cosine amplitudes \[V\].
-    pub cogging: Option<(f64, f64, f64)>,
-    /// Force ripple: pitch \[m\], sine and cosine fractions of the input.
-    pub ripple: Option<(f64, f64, f64)>,
-    /// Input delay beyond the zero-order hold \[s\].
-    pub delay_s: f64,
+fn shape_eps(shape: &SignShape) -> f64 {
+    match *shape {
+        SignShape::Tanh { eps_mps } | SignShape::Atan { eps_mps } => eps_mps,
+    }
 }
 
-impl ForceModel {
-    /// The force law of `effects` with the parameters of a fit (`FitReport::params`).
-    ///
-    /// # Errors
-    /// A parameter the fit should have given is missing, or the mass is not positive
-    /// (the motion cannot be simulated).
-    pub fn new(effects: &[ModelEffect], params: &std::collections::BTreeMap<String, f64>) -> Result<Self> {
-        let get = |name: &str| {
-            params
-                .get(name)
-                .copied()
-                .ok_or_else(|| Error::invalid(format!("model.{name}"), "missing from the fit"))
-        };
-        let nl = |e: &ModelEffect, name: &str| {
-            e.nonlinear
-                .get(name)
-                .copied()
-                .ok_or_else(|| Error::invalid(format!("model.{}.{name}", e.effect), "missing from the fit"))
-        };
-        let mut f = ForceModel {
-            mass_v_s2_per_m: get("mass_v_s2_per_m")?,
-            payload_mass_v_s2_per_m: 0.0,
-            payload_time_s: f64::INFINITY,
-            viscous_v_s_per_m: get("viscous_v_s_per_m")?,
-            coulomb_v: get("coulomb_v")?,
-            presliding_k_per_m: None,
-            offset_v: 0.0,
-            delta_v: 0.0,
-            delta_b_v_s_per_m: 0.0,
-            spring: None,
-            stretch: None,
-            stribeck: None,
-            cogging: None,
-            ripple: None,
-            delay_s: 0.0,
-        };
-        for e in effects {
-            match e.effect.as_str() {
-                "presliding" => f.presliding_k_per_m = Some(nl(e, "k_per_m")?),
-                "offset" => f.offset_v = get("offset_v")?,
-                "asymmetry" => {
-                    f.delta_v = get("delta_v")?;
-                    f.delta_b_v_s_per_m = get("delta_b_v_s_per_m")?;
-                }
-                "spring" => f.spring = Some((get("stiffness_v_per_m")?, get("spring_constant_v")?)),
-                "position-friction" => {
-                    f.stretch = Some((nl(e, "start_m")?, nl(e, "end_m")?, get("extra_v")?))
-                }
-                "stribeck" => f.stribeck = Some((get("alpha1_v")?, nl(e, "vs_mps")?)),
-                "cogging" => {
-                    f.cogging = Some((nl(e, "pitch_m")?, get("cogging_sin_v")?, get("cogging_cos_v")?));
-                }
-                "ripple" => f.ripple = Some((nl(e, "pitch_m")?, get("ripple_sin")?, get("ripple_cos")?)),
-                "payload" => {
-                    f.payload_time_s = nl(e, "time_s")?;
-                    f.payload_mass_v_s2_per_m = get("payload_mass_v_s2_per_m")?;
-                }
-                "delay" => f.delay_s = nl(e, "delay_s")?,
-                other => return Err(Error::unknown("effect", other, super::CATALOGUE)),
+/// Sub-steps per sample period `dt_s` that keep the plant's explicit velocity update
+/// stable against the rig's stiffest term: the slope of a smoothed sign (Coulomb-like
+/// levels over their smoothing velocity), viscous and bristle damping, and the
+/// stiffness of the bristles and of a spring.
+pub fn stable_substeps(rig: &Rig, dt_s: f64) -> usize {
+    let m0 = rig.mass_v_s2_per_m;
+    let (mut slope, mut stiffness, mut m) = (0.0, 0.0, m0);
+    for e in &rig.effects {
+        match e {
+            Effect::Viscous { b_v_s_per_m } => slope += b_v_s_per_m.abs(),
+            Effect::ViscousAsymmetry { delta_b_v_s_per_m } => slope += delta_b_v_s_per_m.abs(),
+            Effect::Coulomb { af_v: level, shape }
+            | Effect::Stribeck { alpha1_v: level, shape, .. }
+            | Effect::Asymmetry { delta_v: level, shape }
+            | Effect::PositionFriction { extra_v: level, shape, .. } => {
+                slope += level.abs() / shape_eps(shape)
             }
-        }
-        let m = f.mass_v_s2_per_m;
-        let m2 = m + f.payload_mass_v_s2_per_m;
-        if !(m > 0.0 && m2 > 0.0 && m.is_finite() && m2.is_finite()) {
-            return Err(Error::invalid(
-                "model.mass_v_s2_per_m",
-                format!("fitted mass {m:.4} V s^2/m (with payload {m2:.4}) is not positive: the motion cannot be simulated"),
-            ));
-        }
-        Ok(f)
-    }
-
-    /// Mass at time `t_s` [V s^2/m].
-    pub fn mass_at(&self, t_s: f64) -> f64 {
-        if t_s >= self.payload_time_s {
-            self.mass_v_s2_per_m + self.payload_mass_v_s2_per_m
-        } else {
-            self.mass_v_s2_per_m
-        }
-    }
-
-    /// Every force but inertia \[V\] at position `x_m`, velocity `v_mps`, bristle
-    /// deflection `zeta` (used with presliding) and undelayed input `u_v` (ripple).
-    pub fn force_v(&self, x_m: f64, v_mps: f64, zeta: f64, u_v: f64) -> f64 {
-        let sf = tanh(v_mps / SIGN_EPS_MPS);
-        let mut f = self.viscous_v_s_per_m * v_mps
-            + self.offset_v
-            + self.delta_v * sf.abs()
-            + self.delta_b_v_s_per_m * v_mps.abs();
-        if let Some((k, c)) = self.spring {
-            f += k * x_m + c;
-        }
-        if let Some((a, b, extra)) = self.stretch {
-            if (a..=b).contains(&x_m) {
-                f += extra * sf;
+            Effect::Lugre(l) => {
+                slope += l.sigma1_v_s_per_m.abs() + l.alpha2_v_s_per_m.abs();
+                stiffness += l.sigma0_v_per_m.abs();
             }
+            Effect::Spring { stiffness_v_per_m, .. } => stiffness += stiffness_v_per_m.abs(),
+            Effect::Payload { mass_ratio, .. } => m = m.min(m0 * mass_ratio),
+            // Forces that do not depend on the velocity (a pitch-periodic force is
+            // soft next to the friction slopes).
+            Effect::Cogging { .. }
+            | Effect::Ripple { .. }
+            | Effect::Offset { .. }
+            | Effect::Disturbance(_)
+            | Effect::Vibration { .. } => {}
         }
-        f += self.coulomb_v * if self.presliding_k_per_m.is_some() { zeta } else { sf };
-        if let Some((a1, vs)) = self.stribeck {
-            f += a1 * StribeckForm::Exponential.decay(v_mps, vs) * sf;
-        }
-        if let Some((p, cs, cc)) = self.cogging {
-            let w = std::f64::consts::TAU * x_m / p;
-            f += cs * sin(w) + cc * cos(w);
-        }
-        if let Some((p, rs, rc)) = self.ripple {
-            let w = std::f64::consts::TAU * x_m / p;
-            f += u_v * (rs * sin(w) + rc * cos(w));
-        }
-        f
     }
-
-    /// Substeps per sample period `dt_s` that keep the explicit integration stable
-    /// against the stiffest term (the smoothed Coulomb slope, the bristles).
-    fn substeps(&self, dt_s: f64) -> usize {
-        let m = self.mass_v_s2_per_m.min(self.mass_v_s2_per_m + self.payload_mass_v_s2_per_m);
-        let extra = self.stretch.map_or(0.0, |(_, _, e)| e.abs());
-        let mut slope = self.viscous_v_s_per_m.abs()
-            + self.delta_b_v_s_per_m.abs()
-            + (self.coulomb_v.abs() + self.delta_v.abs() + extra) / SIGN_EPS_MPS
-            + self.stribeck.map_or(0.0, |(a, _)| a.abs() / SIGN_EPS_MPS);
-        if self.presliding_k_per_m.is_some() {
-            slope -= self.coulomb_v.abs() / SIGN_EPS_MPS;
-        }
-        let by_damping = dt_s * slope / (0.3 * m);
-        let by_spring =
-            self.presliding_k_per_m.map_or(0.0, |k| dt_s * (self.coulomb_v.abs() * k / m).sqrt() / 0.3);
-        (by_damping.max(by_spring).ceil() as usize).clamp(1, 256)
-    }
+    let by_damping = dt_s * slope / (0.3 * m);
+    let by_spring = dt_s * (stiffness / m).sqrt() / 0.3;
+    (by_damping.max(by_spring).ceil() as usize).clamp(1, 256)
 }
 
 /// The model's motion under the measured input, re-initialised from the measured
@@ -250,9 +130,10 @@ pub struct WindowSim {
     pub diverged: usize,
 }
 
-/// Simulates `model` over windows of `window_s` on the signals' grid: each window starts
-/// at the filtered `x`, `v` (and bristle state along the filtered path), and integrates
-/// `m a = u(t - delay) - f(x, v, zeta, u)` with the input held over each sample.
+/// Simulates the fitted rig over windows of `window_s` on the signals' grid with the
+/// real plant ([`Plant::advance`], input held over each sample): each window starts
+/// at the filtered `x`, `v` (and bristle state along the filtered path), under the
+/// input delayed by the model's input delay.
 ///
 /// The input is the filtered one, like the state it starts from: a closed loop's input
 /// jitters from sample to sample (the controller answers the encoder's steps), and so
@@ -263,7 +144,7 @@ pub struct WindowSim {
 ///
 /// # Errors
 /// A window shorter than one sample.
-pub fn simulate_windows(s: &Signals, model: &ForceModel, window_s: f64) -> Result<WindowSim> {
+pub fn simulate_windows(s: &Signals, model: &FittedRig, window_s: f64) -> Result<WindowSim> {
     let n = s.len();
     let dt = s.dt_s;
     if !(window_s.is_finite() && window_s >= dt) {
@@ -273,10 +154,9 @@ pub fn simulate_windows(s: &Signals, model: &ForceModel, window_s: f64) -> Resul
         ));
     }
     let per_window = ((window_s / dt).round() as usize).max(1);
-    let zeta_path = model.presliding_k_per_m.map(|k| bristle_path(&s.x_m, k));
-    let sub = model.substeps(dt);
-    let h = dt / sub as f64;
-    let delay_samples = model.delay_s / dt;
+    let zeta_path = model.bristle_k_per_m.map(|k| (bristle_path(&s.x_m, k), k));
+    let sub = stable_substeps(&model.rig, dt);
+    let delay_samples = model.input_delay_s / dt;
     let u_in = |k: usize| {
         let d = k as f64 - delay_samples;
         if d <= 0.0 {
@@ -293,36 +173,30 @@ pub fn simulate_windows(s: &Signals, model: &ForceModel, window_s: f64) -> Resul
     while k0 < n {
         let k1 = (k0 + per_window).min(n);
         out.starts.push(k0);
-        let (mut x, mut v) = (s.x_m[k0], s.v_mps[k0]);
-        let mut zeta = zeta_path.as_ref().map_or(0.0, |z| z[k0]);
-        let mut finite = true;
-        for k in k0..k1 {
-            out.x_sim_m[k] = x;
-            let (u, u_now, m) = (u_in(k), s.u_v[k], model.mass_at(s.t_s[k]));
-            for _ in 0..sub {
-                let a = (u - model.force_v(x, v, zeta, u_now)) / m;
-                v += h * a;
-                let dx = h * v;
-                x += dx;
-                if let Some(kp) = model.presliding_k_per_m {
-                    if dx != 0.0 {
-                        let sgn = dx.signum();
-                        zeta = sgn + (zeta - sgn) * exp_neg(kp * dx.abs());
-                    }
-                }
+        let z0 = zeta_path.as_ref().map_or(0.0, |(z, k)| z[k0] / k);
+        let ok = Plant::new(model.rig.clone(), s.x_m[k0], dt).and_then(|mut plant| {
+            plant.set_state(s.x_m[k0], s.v_mps[k0], z0);
+            for k in k0..k1 {
+                out.x_sim_m[k] = plant.state().x_m;
+                plant.advance(u_in(k), s.t_s[k], dt, sub)?;
             }
-            if !(x.is_finite() && v.is_finite()) {
-                finite = false;
-                break;
-            }
-        }
-        if !finite {
+            Ok(())
+        });
+        if ok.is_err() {
             out.diverged += 1;
             out.x_sim_m[k0..k1].copy_from_slice(&s.x_m[k0..k1]);
         }
         k0 = k1;
     }
     Ok(out)
+}
+
+/// The travel a fitted rig is given for the motion windows: the data's range with a
+/// margin of the range on each side (leaving it counts as a diverged window).
+fn travel_of(s: &Signals) -> [f64; 2] {
+    let (lo, hi) = s.x_m.iter().fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(*x), b.max(*x)));
+    let margin = (hi - lo).max(1e-3);
+    [lo - margin, hi + margin]
 }
 
 /// Direction of motion a position spectrum is taken over.
@@ -570,7 +444,7 @@ pub struct Prediction {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Summary {
     /// Effects of the model on top of the base, in order.
-    pub effects: Vec<String>,
+    pub effects: Vec<EffectKind>,
     /// Fit of the force prediction (moving samples) [%].
     pub force_fit_percent: f64,
     /// RMS of the force residual (moving samples) \[V\].
@@ -586,7 +460,7 @@ pub struct Summary {
     /// Windows where the simulation diverged.
     pub diverged_windows: usize,
     /// Fitted parameters (units in the names).
-    pub params: std::collections::BTreeMap<String, f64>,
+    pub params: Params,
 }
 
 /// One model fitted and diagnosed, with its prediction.
@@ -630,10 +504,10 @@ pub fn analyse(
     let (model, _) = fit_effects(s, effects, cfg)?;
     let diagnosis = diagnose(s, &model, cfg.folds)?;
     let fit = &diagnosis.fit;
-    let d = design(s, &model)?;
+    let d = design(s, &model);
     let u_pred_v: Vec<f64> = d.y.iter().zip(&fit.residual).map(|(y, r)| y - r).collect();
-    let force = ForceModel::new(&model, &fit.params)?;
-    let sim = simulate_windows(s, &force, window_s)?;
+    let rig = to_rig(&model, &fit.params, travel_of(s))?;
+    let sim = simulate_windows(s, &rig, window_s)?;
     let lo = offset_in(m, s)?;
     let x_meas_m = m.x_m[lo..lo + s.len()].to_vec();
     let start_of: Vec<f64> = {
@@ -650,7 +524,7 @@ pub fn analyse(
         v
     };
     let summary = Summary {
-        effects: model.iter().map(|e| e.effect.clone()).collect(),
+        effects: model.iter().map(ModelEffect::kind).collect(),
         force_fit_percent: fit.fit_percent,
         residual_rms_v: fit.residual_rms,
         heldout_rms_v: fit.heldout_rms,

@@ -133,7 +133,8 @@ pub enum Effect {
     },
 }
 
-/// Names of all effects, as used in configs and on the command line.
+/// Names of the effects the simulator holds, as used in configs and on the command
+/// line (the [`EffectKind`]s for which [`EffectKind::simulated`] is true).
 pub const EFFECT_NAMES: &[&str] = &[
     "viscous",
     "coulomb",
@@ -150,6 +151,204 @@ pub const EFFECT_NAMES: &[&str] = &[
     "payload",
     "vibration",
 ];
+
+/// The kind of a force effect: the one closed set the simulator ([`Effect`]) and the
+/// identification (`crate::identify`, whose catalogue is the kinds with a candidate
+/// search) share. Serialised in kebab-case, the names configs, the CLI and JSON use.
+///
+/// Every property of a kind is an exhaustive `match` on it: its name and physics
+/// here, its regressors, search, bounds, signature and separating experiments in
+/// `crate::identify::catalogue`, its plant form in `crate::identify::rig`. Adding a
+/// kind is one edit the compiler then asks for everywhere.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum EffectKind {
+    /// Viscous friction.
+    Viscous,
+    /// Coulomb friction.
+    Coulomb,
+    /// Stribeck excess over Coulomb.
+    Stribeck,
+    /// LuGre dynamic friction (the simulator's full model).
+    Lugre,
+    /// LuGre bristles on top of a Coulomb level: the identification's presliding
+    /// candidate (simulated as a [`Effect::Lugre`] without Stribeck or viscous part).
+    Presliding,
+    /// Direction-dependent friction (Coulomb part; with the identification also the
+    /// viscous part).
+    Asymmetry,
+    /// Direction-dependent viscous friction.
+    ViscousAsymmetry,
+    /// A spring-like pull along the travel.
+    Spring,
+    /// Friction raised on one stretch of the guide.
+    PositionFriction,
+    /// Cogging, periodic in position.
+    Cogging,
+    /// Force ripple, periodic in position and proportional to the input.
+    Ripple,
+    /// A constant force.
+    Offset,
+    /// An external disturbance.
+    Disturbance,
+    /// A payload change.
+    Payload,
+    /// Carriage vibration from current noise.
+    Vibration,
+    /// An input delay (the identification's; the simulator's drive has a current lag
+    /// instead, and a fitted delay shifts the input the plant is given).
+    Delay,
+}
+
+impl EffectKind {
+    /// Every kind, in declaration order.
+    pub const ALL: [EffectKind; 16] = [
+        EffectKind::Viscous,
+        EffectKind::Coulomb,
+        EffectKind::Stribeck,
+        EffectKind::Lugre,
+        EffectKind::Presliding,
+        EffectKind::Asymmetry,
+        EffectKind::ViscousAsymmetry,
+        EffectKind::Spring,
+        EffectKind::PositionFriction,
+        EffectKind::Cogging,
+        EffectKind::Ripple,
+        EffectKind::Offset,
+        EffectKind::Disturbance,
+        EffectKind::Payload,
+        EffectKind::Vibration,
+        EffectKind::Delay,
+    ];
+
+    /// The kind's name, as configs, the CLI and JSON spell it (`"position-friction"`).
+    pub const fn name(self) -> &'static str {
+        match self {
+            EffectKind::Viscous => "viscous",
+            EffectKind::Coulomb => "coulomb",
+            EffectKind::Stribeck => "stribeck",
+            EffectKind::Lugre => "lugre",
+            EffectKind::Presliding => "presliding",
+            EffectKind::Asymmetry => "asymmetry",
+            EffectKind::ViscousAsymmetry => "viscous-asymmetry",
+            EffectKind::Spring => "spring",
+            EffectKind::PositionFriction => "position-friction",
+            EffectKind::Cogging => "cogging",
+            EffectKind::Ripple => "ripple",
+            EffectKind::Offset => "offset",
+            EffectKind::Disturbance => "disturbance",
+            EffectKind::Payload => "payload",
+            EffectKind::Vibration => "vibration",
+            EffectKind::Delay => "delay",
+        }
+    }
+
+    /// Position in [`EffectKind::ALL`] (a `match`, so a new kind must be placed).
+    pub const fn index(self) -> usize {
+        match self {
+            EffectKind::Viscous => 0,
+            EffectKind::Coulomb => 1,
+            EffectKind::Stribeck => 2,
+            EffectKind::Lugre => 3,
+            EffectKind::Presliding => 4,
+            EffectKind::Asymmetry => 5,
+            EffectKind::ViscousAsymmetry => 6,
+            EffectKind::Spring => 7,
+            EffectKind::PositionFriction => 8,
+            EffectKind::Cogging => 9,
+            EffectKind::Ripple => 10,
+            EffectKind::Offset => 11,
+            EffectKind::Disturbance => 12,
+            EffectKind::Payload => 13,
+            EffectKind::Vibration => 14,
+            EffectKind::Delay => 15,
+        }
+    }
+
+    /// True when the simulator holds an [`Effect`] of this kind (its name is in
+    /// [`EFFECT_NAMES`]); `presliding` and `delay` are identification forms only.
+    pub const fn simulated(self) -> bool {
+        !matches!(self, EffectKind::Presliding | EffectKind::Delay)
+    }
+
+    /// The kind of the given name.
+    ///
+    /// # Errors
+    /// An unknown name (the message lists the known ones).
+    pub fn parse(name: &str) -> Result<EffectKind> {
+        EffectKind::ALL
+            .iter()
+            .copied()
+            .find(|k| k.name() == name)
+            .ok_or_else(|| Error::unknown("effect", name, &EffectKind::ALL.map(EffectKind::name)))
+    }
+
+    /// Plain-language description of the physics, for the rig panel and the diagnosis.
+    pub const fn physics(self) -> &'static str {
+        match self {
+            EffectKind::Viscous => "Viscous friction: a force proportional to velocity (lubricant shear, eddy currents).",
+            EffectKind::Coulomb => "Coulomb friction: a constant force opposing the direction of motion.",
+            EffectKind::Stribeck => "Stribeck effect: friction is higher near zero velocity (stiction) and falls to the Coulomb level within a few mm/s.",
+            EffectKind::Lugre => "LuGre dynamic friction: the contact behaves like elastic bristles, so before sliding the stage moves a few micrometres like a spring (presliding), and friction lags velocity changes. It holds Coulomb, Stribeck and viscous friction in one model.",
+            EffectKind::Presliding => "Presliding (LuGre bristles): before gross sliding the contact behaves like a stiff spring, so after every reversal the friction builds up over micrometres of travel instead of jumping.",
+            EffectKind::Asymmetry => "Direction-dependent friction: the Coulomb level differs between +x and -x motion (preload, cable carrier, seal orientation).",
+            EffectKind::ViscousAsymmetry => "Direction-dependent viscous friction: the viscous slope differs between +x and -x motion (a worn ball screw, a seal that drags one way).",
+            EffectKind::Spring => "Spring-like pull: a cable carrier, flexure or hanging cable pulls the carriage towards one position, a force smooth and nearly linear in x.",
+            EffectKind::PositionFriction => "Friction raised on one stretch of the guide (wear, contamination): the Coulomb level is higher there than elsewhere.",
+            EffectKind::Cogging => "Cogging: the iron core is attracted to the permanent magnets, a force periodic in position with the magnet pitch, present even with zero current.",
+            EffectKind::Ripple => "Force ripple: the motor's force per volt varies periodically with position, so the error is proportional to the input and periodic in position.",
+            EffectKind::Offset => "Constant offset force: gravity on an inclined axis or the pull of a cable carrier.",
+            EffectKind::Disturbance => "External disturbance force: steps, vibration, or noise from the environment.",
+            EffectKind::Payload => "Payload change: the moving mass changes at a given time, so the inertial force m a no longer matches the model.",
+            EffectKind::Vibration => "Carriage vibration: with the amplifier on, current noise shakes the carriage by about a micrometre even at zero input.",
+            EffectKind::Delay => "Input delay: the force lags the command (current-loop or communication delay).",
+        }
+    }
+
+    /// A typical instance, as the page and `--set` insert it; `None` for the kinds the
+    /// simulator does not hold ([`EffectKind::simulated`]).
+    pub fn typical(self) -> Option<Effect> {
+        let shape = SignShape::default();
+        Some(match self {
+            EffectKind::Viscous => Effect::Viscous { b_v_s_per_m: 0.166 },
+            EffectKind::Coulomb => Effect::Coulomb { af_v: 0.15, shape },
+            EffectKind::Stribeck => Effect::Stribeck { alpha1_v: 0.0861, vs_mps: 0.0022, shape },
+            EffectKind::Lugre => Effect::Lugre(LuGre::paper()),
+            EffectKind::Asymmetry => Effect::Asymmetry { delta_v: 0.02, shape },
+            EffectKind::ViscousAsymmetry => Effect::ViscousAsymmetry { delta_b_v_s_per_m: 0.04 },
+            EffectKind::Spring => Effect::Spring { stiffness_v_per_m: 1.0, rest_m: -0.2 },
+            EffectKind::PositionFriction => {
+                Effect::PositionFriction { start_m: 0.0, end_m: 0.04, extra_v: 0.05, shape }
+            }
+            EffectKind::Cogging => Effect::Cogging {
+                pitch_m: 0.024,
+                harmonics: vec![Harmonic { amplitude: 0.08, phase_rad: 0.0 }],
+            },
+            EffectKind::Ripple => Effect::Ripple {
+                pitch_m: 0.024,
+                harmonics: vec![Harmonic { amplitude: 0.03, phase_rad: 0.0 }],
+            },
+            EffectKind::Offset => Effect::Offset { offset_v: 0.05 },
+            EffectKind::Disturbance => Effect::Disturbance(Disturbance::default()),
+            EffectKind::Payload => Effect::Payload { time_s: 1.0, mass_ratio: 1.3 },
+            EffectKind::Vibration => Effect::Vibration { amplitude_v: 0.15, freq_hz: 20.0 },
+            EffectKind::Presliding | EffectKind::Delay => return None,
+        })
+    }
+}
+
+impl std::fmt::Display for EffectKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.pad(self.name())
+    }
+}
+
+impl std::str::FromStr for EffectKind {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        EffectKind::parse(s)
+    }
+}
 
 /// Internal state of an effect during a simulation.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -188,24 +387,29 @@ fn periodic(harmonics: &[Harmonic], pitch_m: f64, x_m: f64) -> f64 {
 }
 
 impl Effect {
-    /// The effect's name (the serde tag), for example `"lugre"`.
-    pub fn name(&self) -> &'static str {
+    /// The effect's kind.
+    pub const fn kind(&self) -> EffectKind {
         match self {
-            Effect::Viscous { .. } => "viscous",
-            Effect::Coulomb { .. } => "coulomb",
-            Effect::Stribeck { .. } => "stribeck",
-            Effect::Lugre(_) => "lugre",
-            Effect::Asymmetry { .. } => "asymmetry",
-            Effect::ViscousAsymmetry { .. } => "viscous-asymmetry",
-            Effect::Spring { .. } => "spring",
-            Effect::PositionFriction { .. } => "position-friction",
-            Effect::Cogging { .. } => "cogging",
-            Effect::Ripple { .. } => "ripple",
-            Effect::Offset { .. } => "offset",
-            Effect::Disturbance(_) => "disturbance",
-            Effect::Payload { .. } => "payload",
-            Effect::Vibration { .. } => "vibration",
+            Effect::Viscous { .. } => EffectKind::Viscous,
+            Effect::Coulomb { .. } => EffectKind::Coulomb,
+            Effect::Stribeck { .. } => EffectKind::Stribeck,
+            Effect::Lugre(_) => EffectKind::Lugre,
+            Effect::Asymmetry { .. } => EffectKind::Asymmetry,
+            Effect::ViscousAsymmetry { .. } => EffectKind::ViscousAsymmetry,
+            Effect::Spring { .. } => EffectKind::Spring,
+            Effect::PositionFriction { .. } => EffectKind::PositionFriction,
+            Effect::Cogging { .. } => EffectKind::Cogging,
+            Effect::Ripple { .. } => EffectKind::Ripple,
+            Effect::Offset { .. } => EffectKind::Offset,
+            Effect::Disturbance(_) => EffectKind::Disturbance,
+            Effect::Payload { .. } => EffectKind::Payload,
+            Effect::Vibration { .. } => EffectKind::Vibration,
         }
+    }
+
+    /// The effect's name (the serde tag), for example `"lugre"`.
+    pub const fn name(&self) -> &'static str {
+        self.kind().name()
     }
 
     /// A typical instance of the named effect, as the page and `--set` insert it.
@@ -213,32 +417,10 @@ impl Effect {
     /// # Errors
     /// When `name` is not one of [`EFFECT_NAMES`].
     pub fn typical(name: &str) -> Result<Effect> {
-        let shape = SignShape::default();
-        Ok(match name {
-            "viscous" => Effect::Viscous { b_v_s_per_m: 0.166 },
-            "coulomb" => Effect::Coulomb { af_v: 0.15, shape },
-            "stribeck" => Effect::Stribeck { alpha1_v: 0.0861, vs_mps: 0.0022, shape },
-            "lugre" => Effect::Lugre(LuGre::paper()),
-            "asymmetry" => Effect::Asymmetry { delta_v: 0.02, shape },
-            "viscous-asymmetry" => Effect::ViscousAsymmetry { delta_b_v_s_per_m: 0.04 },
-            "spring" => Effect::Spring { stiffness_v_per_m: 1.0, rest_m: -0.2 },
-            "position-friction" => {
-                Effect::PositionFriction { start_m: 0.0, end_m: 0.04, extra_v: 0.05, shape }
-            }
-            "cogging" => Effect::Cogging {
-                pitch_m: 0.024,
-                harmonics: vec![Harmonic { amplitude: 0.08, phase_rad: 0.0 }],
-            },
-            "ripple" => Effect::Ripple {
-                pitch_m: 0.024,
-                harmonics: vec![Harmonic { amplitude: 0.03, phase_rad: 0.0 }],
-            },
-            "offset" => Effect::Offset { offset_v: 0.05 },
-            "disturbance" => Effect::Disturbance(Disturbance::default()),
-            "payload" => Effect::Payload { time_s: 1.0, mass_ratio: 1.3 },
-            "vibration" => Effect::Vibration { amplitude_v: 0.15, freq_hz: 20.0 },
-            other => return Err(Error::unknown("effect", other, EFFECT_NAMES)),
-        })
+        EffectKind::parse(name)
+            .ok()
+            .and_then(EffectKind::typical)
+            .ok_or_else(|| Error::unknown("effect", name, EFFECT_NAMES))
     }
 
     /// True for friction effects (they make up `f` in `m x'' = u - f + D`).
@@ -256,23 +438,8 @@ impl Effect {
     }
 
     /// Plain-language description of the physics, for the page and the diagnosis.
-    pub fn explanation(&self) -> &'static str {
-        match self {
-            Effect::Viscous { .. } => "Viscous friction: a force proportional to velocity (lubricant shear, eddy currents).",
-            Effect::Coulomb { .. } => "Coulomb friction: a constant force opposing the direction of motion.",
-            Effect::Stribeck { .. } => "Stribeck effect: friction is higher near zero velocity (stiction) and falls to the Coulomb level within a few mm/s.",
-            Effect::Lugre(_) => "LuGre dynamic friction: the contact behaves like elastic bristles, so before sliding the stage moves a few micrometres like a spring (presliding), and friction lags velocity changes. It holds Coulomb, Stribeck and viscous friction in one model.",
-            Effect::Asymmetry { .. } => "Direction-dependent friction: the Coulomb level differs between +x and -x motion (preload, cable carrier, seal orientation).",
-            Effect::ViscousAsymmetry { .. } => "Direction-dependent viscous friction: the viscous slope differs between +x and -x motion (a worn ball screw, a seal that drags one way).",
-            Effect::Spring { .. } => "Spring-like pull: a cable carrier, flexure or hanging cable pulls the carriage towards one position, a force smooth and nearly linear in x.",
-            Effect::PositionFriction { .. } => "Friction raised on one stretch of the guide (wear, contamination): the Coulomb level is higher there than elsewhere.",
-            Effect::Cogging { .. } => "Cogging: the iron core is attracted to the permanent magnets, a force periodic in position with the magnet pitch, present even with zero current.",
-            Effect::Ripple { .. } => "Force ripple: the motor's force per volt varies periodically with position, so the error is proportional to the input and periodic in position.",
-            Effect::Offset { .. } => "Constant offset force: gravity on an inclined axis or the pull of a cable carrier.",
-            Effect::Disturbance(_) => "External disturbance force: steps, vibration, or noise from the environment.",
-            Effect::Payload { .. } => "Payload change: the moving mass changes at a given time, so the inertial force m a no longer matches the model.",
-            Effect::Vibration { .. } => "Carriage vibration: with the amplifier on, current noise shakes the carriage by about a micrometre even at zero input.",
-        }
+    pub const fn explanation(&self) -> &'static str {
+        self.kind().physics()
     }
 
     /// Checks every parameter.
@@ -396,6 +563,34 @@ impl Effect {
             Effect::Payload { .. } => 0.0,
             Effect::Vibration { amplitude_v, freq_hz } => {
                 amplitude_v * sin(std::f64::consts::TAU * freq_hz * inp.t_s)
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod kind_tests {
+    use super::*;
+
+    #[test]
+    fn every_kind_is_listed_once_in_its_place() {
+        for (i, k) in EffectKind::ALL.iter().enumerate() {
+            assert_eq!(k.index(), i, "{k}");
+            assert_eq!(EffectKind::parse(k.name()).ok(), Some(*k));
+            let json = serde_json::to_string(k).expect("serialises");
+            assert_eq!(json, format!("\"{}\"", k.name()));
+        }
+    }
+
+    #[test]
+    fn the_simulated_kinds_are_the_effect_names_and_round_trip() {
+        let simulated: Vec<&str> =
+            EffectKind::ALL.iter().filter(|k| k.simulated()).map(|k| k.name()).collect();
+        assert_eq!(simulated, EFFECT_NAMES);
+        for k in EffectKind::ALL {
+            match k.typical() {
+                Some(e) => assert_eq!(e.kind(), k),
+                None => assert!(!k.simulated(), "{k}"),
             }
         }
     }

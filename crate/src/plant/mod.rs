@@ -12,7 +12,7 @@ mod effect;
 mod lugre;
 
 pub use disturbance::{Disturbance, NoiseSource};
-pub use effect::{Effect, EffectState, ForceInput, Harmonic, EFFECT_NAMES};
+pub use effect::{Effect, EffectKind, EffectState, ForceInput, Harmonic, EFFECT_NAMES};
 pub use lugre::{BristleDamping, LuGre, LuGreInverse, StribeckForm};
 
 use serde::{Deserialize, Serialize};
@@ -218,6 +218,19 @@ impl Plant {
                 EffectState::None => None,
             })
             .unwrap_or(0.0)
+    }
+
+    /// Puts the carriage at `x_m` moving at `v_mps`, with every LuGre bristle
+    /// deflected by `bristle_m` (time, acceleration and the other effects' states
+    /// kept): to start a simulation from a measured state.
+    pub fn set_state(&mut self, x_m: f64, v_mps: f64, bristle_m: f64) {
+        self.state.x_m = x_m;
+        self.state.v_mps = v_mps;
+        for s in &mut self.states {
+            if let EffectState::Bristle { z_m, .. } = s {
+                *z_m = bristle_m;
+            }
+        }
     }
 
     /// Saturates a command to the amplifier's limit.

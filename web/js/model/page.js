@@ -10,6 +10,7 @@ import { C, Chart, sortedBy } from "./charts.js";
 const $ = (id) => document.getElementById(id);
 const fmt = (v, d = 3) => (Number.isFinite(v) ? Number(v.toPrecision(d)).toString() : "–");
 const mV = (v) => `${fmt(v * 1e3)} mV`;
+const blocks = (b) => `${b.improved}/${b.of}`;
 
 // ---------------------------------------------------------------- messages and busy
 // The lab's message area (messages.js), with one entry: what cannot be used, and why.
@@ -366,7 +367,7 @@ function drawDiagnosis() {
     h.innerHTML = `Verdict: <strong data-testid="verdict-name"></strong> is missing`;
     h.querySelector("strong").textContent = d.verdict;
     const p = document.createElement("p");
-    p.textContent = `${best.explanation} Adding it removes ${fmt(100 * best.explained_fraction, 3)} % of the held-out residual power (better on ${best.blocks_improved} folds).`;
+    p.textContent = `${best.explanation} Adding it removes ${fmt(100 * best.explained_fraction, 3)} % of the held-out residual power (better on ${blocks(best.blocks_improved)} folds).`;
     box.append(h, p, floor);
   }
   const notes = [...d.fit.violations.map((v) => `Not physical here: ${violationText(v)}.`), ...d.fit.collinear.map((k) => `${collinearText(k)}.`)];
@@ -398,7 +399,7 @@ function drawDiagnosis() {
     if (!c.physical) tr.classList.add("not-physical");
     let why = c.physical ? c.explanation : `Not physical here: ${c.violations.map(violationText).join("; ")}. ${c.explanation}`;
     if (c.collinear.length) why = `${c.collinear.map(collinearText).join("; ")}. ${why}`;
-    const cells = [c.effect, mV(c.residual_rms_after), `${fmt(100 * c.explained_fraction, 3)} %`, c.blocks_improved, paramText(own), why];
+    const cells = [c.effect, mV(c.residual_rms_after), `${fmt(100 * c.explained_fraction, 3)} %`, blocks(c.blocks_improved), paramText(own), why];
     cells.forEach((text, i) => {
       const td = document.createElement("td");
       td.textContent = text;
