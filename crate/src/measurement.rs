@@ -15,7 +15,13 @@
 //!   (velocity) and `yd` \[m\] (reference). Any other column is ignored, so the CSV the
 //!   simulator exports ([`crate::data::write_trace_csv`]) reads back as a measurement.
 //! - Header names are trimmed and case-insensitive; `t_s`, `u_v`, `x_m`, `v_mps` and
-//!   `yd_m` are accepted as aliases. Naming one column twice (`t` and `t_s`) is an error;
+//!   `yd_m` are accepted as aliases. A name may carry its unit in brackets:
+//!   `t [s]`/`[ms]`; `u [V]`/`[mV]`/`[N]`/`[A]` (the force unit, kept for labels: a
+//!   force in newtons is reported in newtons, mass in kg = N s^2/m); `x [m]`/`[mm]`/
+//!   `[um]`/`[nm]`/`[counts]` (and the same for `yd`; counts need their size in a
+//!   comment line `count_m = 5e-7`); `v [m/s]`/`[mm/s]`. Times and positions are
+//!   converted to seconds and metres, millivolts to volts. Without units a column is
+//!   in s, V, m as before (or as [`ParseOptions`] say). Naming one column twice (`t` and `t_s`) is an error;
 //!   repeated names among the ignored columns are not.
 //! - The separator is `,`, or `;` or a tab when the header uses that instead (chosen from
 //!   the header: `,` if it has one, else `;` if it has one, else tab).
@@ -42,6 +48,63 @@ use std::path::Path;
 use std::str::FromStr;
 
 use crate::error::{Error, Result};
+
+/// The unit of the input column `u`: the unit every force of the identification is
+/// reported in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+pub enum ForceUnit {
+    /// Volts of motor command (force over the force gain), as in the paper.
+    #[default]
+    #[serde(rename = "V")]
+    Volt,
+    /// Newtons.
+    #[serde(rename = "N")]
+    Newton,
+    /// Amperes of motor current.
+    #[serde(rename = "A")]
+    Ampere,
+}
+
+impl ForceUnit {
+    /// The unit's symbol (`"N"`).
+    pub const fn symbol(self) -> &'static str {
+        match self {
+            ForceUnit::Volt => "V",
+            ForceUnit::Newton => "N",
+            ForceUnit::Ampere => "A",
+        }
+    }
+}
+
+impl ForceUnit {
+    /// The unit's name in the plural (`"newtons"`).
+    pub const fn plural(self) -> &'static str {
+        match self {
+            ForceUnit::Volt => "volts",
+            ForceUnit::Newton => "newtons",
+            ForceUnit::Ampere => "amperes",
+        }
+    }
+}
+
+impl std::fmt::Display for ForceUnit {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.pad(self.symbol())
+    }
+}
+
+/// Units for the columns of a file whose header does not name them (the CLI's and the
+/// page's unit selector); a unit in the header wins.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ParseOptions {
+    /// Unit of `u` (`"V"`, `"mV"`, `"N"`, `"A"`); `None`: volts.
+    pub u_unit: Option<String>,
+    /// Unit of `x` and `yd` (`"m"`, `"mm"`, `"um"`, `"nm"`, `"counts"`); `None`: metres.
+    pub x_unit: Option<String>,
+    /// Size of one encoder count \[m\] for `counts` (else read from a comment line
+    /// `count_m = ...`).
+    pub count_m: Option<f64>,
+}
 
 /// Fewest samples a measurement may have: identification needs a few hundred.
 pub const MIN_SAMPLES: usize = 200;
@@ -77,6 +140,8 @@ pub struct Measurement {
     pub yd_m: Option<Vec<f64>>,
     /// The `#` comment lines in file order, without the `#` and one following space.
     pub comments: Vec<String>,
+    /// The unit `u` (and so every force) is in.
+    pub force_unit: ForceUnit,
 }
 
 /// The signals of a measurement, in the order they are checked and written.
@@ -129,6 +194,18 @@ impl Col {
 
     fn required(self) -> bool {
         matches!(self, Col::T | Col::U | Col::X)
+    }
+
+    /// The column a header name stands for, and the unit in brackets after it
+    /// (`"u [N]"`), if any.
+    fn from_header_with_unit(name: &str) -> (Option<Col>, Option<&str>) {
+        match name.split_once('[') {
+            Some((base, rest)) if rest.trim_end().ends_with(']') => {
+                let unit = rest.trim_end().trim_end_matches(']').trim();
+                (Col::from_header(base.trim()), Some(unit))
+            }
+            _ => (Col::from_header(name), None),
+        }
     }
 
     /// The column a trimmed header name stands for, if any.
@@ -326,9 +403,9 @@ impl Measurement {
                         c.name(),
                         short(col[k].abs()),
                         short(max),
-                        if c == Col::U { "volts" } else { "metres" },
+                        if c == Col::U { self.force_unit.plural() } else { "metres" },
                         c.name(),
-                        c.unit()
+                        if c == Col::U { self.force_unit.symbol() } else { c.unit() }
                     ),
                 ));
             }
@@ -393,6 +470,65 @@ fn file_lines(text: &str) -> impl Iterator<Item = &str> {
 /// with another number of fields than the header; a field that is not a finite number;
 /// and every failed check of [`Measurement::validate`], located at the file line.
 pub fn parse_csv(text: &str) -> Result<Measurement> {
+    parse_csv_with(text, &ParseOptions::default())
+}
+
+/// How a column's numbers are converted, from the unit the file gives.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Scale {
+    /// Multiply by this.
+    By(f64),
+    /// Encoder counts, of a size still to be found.
+    Counts,
+}
+
+/// The scale to SI (volts for `u`) and the force unit of `unit` in column `c`.
+fn unit_scale(c: Col, unit: &str, at: &str) -> Result<(Scale, Option<ForceUnit>)> {
+    let u = unit.trim();
+    let known: &[&str] = match c {
+        Col::T => &["s", "ms"],
+        Col::U => &["V", "mV", "N", "A"],
+        Col::X | Col::Yd => &["m", "mm", "um", "µm", "nm", "counts"],
+        Col::V => &["m/s", "mm/s"],
+    };
+    Ok(match (c, u) {
+        (Col::T, "s") | (Col::X | Col::Yd, "m") | (Col::V, "m/s") => (Scale::By(1.0), None),
+        (Col::T, "ms") | (Col::X | Col::Yd, "mm") | (Col::V, "mm/s") => (Scale::By(1e-3), None),
+        (Col::X | Col::Yd, "um" | "µm") => (Scale::By(1e-6), None),
+        (Col::X | Col::Yd, "nm") => (Scale::By(1e-9), None),
+        (Col::X | Col::Yd, "counts") => (Scale::Counts, None),
+        (Col::U, "V") => (Scale::By(1.0), Some(ForceUnit::Volt)),
+        (Col::U, "mV") => (Scale::By(1e-3), Some(ForceUnit::Volt)),
+        (Col::U, "N") => (Scale::By(1.0), Some(ForceUnit::Newton)),
+        (Col::U, "A") => (Scale::By(1.0), Some(ForceUnit::Ampere)),
+        _ => {
+            return Err(Error::parse(
+                at,
+                format!(
+                    "unknown unit \"{}\" for {}; known: {}",
+                    crate::error::echo(u),
+                    c.name(),
+                    known.join(", ")
+                ),
+            ))
+        }
+    })
+}
+
+/// The count size of a comment line `count_m = 5e-7` (or `count_m: 5e-7`).
+fn count_from_comments(comments: &[String]) -> Option<f64> {
+    comments.iter().find_map(|c| {
+        let rest = c.trim().strip_prefix("count_m")?.trim_start();
+        let rest = rest.strip_prefix('=').or_else(|| rest.strip_prefix(':'))?;
+        f64::from_str(rest.trim()).ok().filter(|v| v.is_finite() && *v > 0.0)
+    })
+}
+
+/// As [`parse_csv`], with units for the columns whose header names none.
+///
+/// # Errors
+/// As [`parse_csv`]; an unknown unit, or counts without a count size.
+pub fn parse_csv_with(text: &str, opts: &ParseOptions) -> Result<Measurement> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut comments = Vec::new();
     let mut lines = file_lines(text).enumerate().map(|(i, l)| (i + 1, l));
@@ -432,12 +568,26 @@ pub fn parse_csv(text: &str) -> Result<Measurement> {
     let mut position: [Option<usize>; 5] = [None; 5];
     let mut col_of: Vec<Option<Col>> = Vec::new();
     let mut found: Vec<&str> = Vec::new();
+    let mut scales = [Scale::By(1.0); 5];
+    let mut force_unit = ForceUnit::Volt;
     for (i, raw) in header.split(sep).enumerate() {
         let name = raw.trim();
         let name = name.strip_prefix('"').and_then(|n| n.strip_suffix('"')).unwrap_or(name).trim();
         found.push(name);
-        let col = Col::from_header(name);
+        let (col, unit) = Col::from_header_with_unit(name);
         if let Some(c) = col {
+            let given = match c {
+                Col::U => opts.u_unit.as_deref(),
+                Col::X | Col::Yd => opts.x_unit.as_deref(),
+                Col::T | Col::V => None,
+            };
+            if let Some(unit) = unit.or(given) {
+                let (scale, force) = unit_scale(c, unit, &format!("line {header_no}, column \"{name}\""))?;
+                scales[c.index()] = scale;
+                if let Some(f) = force {
+                    force_unit = f;
+                }
+            }
             if let Some(j) = position[c.index()] {
                 return Err(Error::parse(
                     format!("line {header_no}, column \"{name}\""),
@@ -567,6 +717,21 @@ pub fn parse_csv(text: &str) -> Result<Measurement> {
         n += 1;
     }
 
+    for c in Col::ALL {
+        let factor = match scales[c.index()] {
+            Scale::By(f) => f,
+            Scale::Counts => opts.count_m.or_else(|| count_from_comments(&comments)).ok_or_else(|| {
+                Error::parse(
+                    format!("line {header_no}, column \"{}\"", names[c.index()]),
+                    "positions in counts need the size of one count: a comment line `count_m = 5e-7` \
+                     (metres per count) or the unit option",
+                )
+            })?,
+        };
+        if factor != 1.0 {
+            cols[c.index()].iter_mut().for_each(|v| *v *= factor);
+        }
+    }
     let [t_s, u_v, x_m, v_mps, yd_m] = cols;
     let m = Measurement {
         t_s,
@@ -575,6 +740,7 @@ pub fn parse_csv(text: &str) -> Result<Measurement> {
         v_mps: position[Col::V.index()].map(|_| v_mps),
         yd_m: position[Col::Yd.index()].map(|_| yd_m),
         comments,
+        force_unit,
     };
     for c in Col::ALL {
         if names[c.index()].is_empty() {
@@ -637,7 +803,14 @@ pub fn write_csv<W: Write>(m: &Measurement, mut out: W) -> Result<()> {
     }
     let present: Vec<(Col, &[f64])> =
         Col::ALL.into_iter().filter_map(|c| m.column(c).map(|v| (c, v))).collect();
-    let header: Vec<&str> = present.iter().map(|(c, _)| c.name()).collect();
+    // The force unit travels with the file (`u [N]`); volts stay a plain `u`.
+    let header: Vec<String> = present
+        .iter()
+        .map(|(c, _)| match (c, m.force_unit) {
+            (Col::U, ForceUnit::Newton | ForceUnit::Ampere) => format!("u [{}]", m.force_unit),
+            _ => c.name().to_string(),
+        })
+        .collect();
     let _ = writeln!(buf, "{}", header.join(","));
     for k in 0..m.len() {
         for (i, (_, col)) in present.iter().enumerate() {

@@ -36,6 +36,7 @@ fn measurement_info(m: &Measurement) -> serde_json::Value {
         "has_v": m.v_mps.is_some(),
         "has_yd": m.yd_m.is_some(),
         "comments": m.comments,
+        "force_unit": m.force_unit,
     })
 }
 

@@ -6,7 +6,9 @@
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use arclab::data::write_trace_csv;
-use arclab::measurement::{parse_csv, read_csv, write_csv, Measurement, MIN_SAMPLES};
+use arclab::measurement::{
+    parse_csv, parse_csv_with, read_csv, write_csv, ForceUnit, Measurement, ParseOptions, MIN_SAMPLES,
+};
 use arclab::presets::config_for;
 use arclab::sim::simulate;
 use arclab::Error;
@@ -441,6 +443,7 @@ fn validate_in_memory_names_the_sample() {
         v_mps: None,
         yd_m: Some(vec![0.0; n]),
         comments: Vec::new(),
+        force_unit: ForceUnit::Volt,
     };
     assert_eq!(good.validate(), Ok(()));
 
@@ -463,8 +466,15 @@ fn validate_in_memory_names_the_sample() {
     m.yd_m = Some(vec![0.0; n - 1]);
     assert_has(&m.validate().unwrap_err().to_string(), &["column \"yd\"", "299 samples"]);
 
-    let empty =
-        Measurement { t_s: vec![], u_v: vec![], x_m: vec![], v_mps: None, yd_m: None, comments: vec![] };
+    let empty = Measurement {
+        t_s: vec![],
+        u_v: vec![],
+        x_m: vec![],
+        v_mps: None,
+        yd_m: None,
+        comments: vec![],
+        force_unit: ForceUnit::Volt,
+    };
     assert!(empty.is_empty());
     assert!(empty.sample_period_s().is_nan());
     assert_has(&empty.validate().unwrap_err().to_string(), &["0 samples", "at least 200"]);
@@ -498,4 +508,52 @@ fn a_million_rows_parse() {
     let m = parse_csv(&s).unwrap();
     assert_eq!(m.len(), n);
     assert_eq!(m.v_mps.as_ref().map(Vec::len), Some(n));
+}
+
+/// `n` samples of a slow move as CSV lines `t,u,x` in the given scales.
+fn scaled_lines(n: usize, t_scale: f64, u_scale: f64, x_scale: f64) -> String {
+    (0..n)
+        .map(|k| {
+            let t = k as f64 * DT;
+            format!("{},{},{}\n", t * t_scale, 0.1 * (3.0 * t).sin() * u_scale, 0.01 * t * x_scale)
+        })
+        .collect()
+}
+
+#[test]
+fn header_units_convert_positions_and_times_and_keep_the_force_unit() {
+    let plain = parse_csv(&format!("t,u,x\n{}", scaled_lines(300, 1.0, 1.0, 1.0))).expect("plain");
+    assert_eq!(plain.force_unit, ForceUnit::Volt);
+    let n = parse_csv(&format!("t [ms],u [N],x [mm]\n{}", scaled_lines(300, 1e3, 1.0, 1e3))).expect("units");
+    assert_eq!(n.force_unit, ForceUnit::Newton);
+    for k in [0, 150, 299] {
+        assert!((n.t_s[k] - plain.t_s[k]).abs() < 1e-12, "t at {k}");
+        assert!((n.x_m[k] - plain.x_m[k]).abs() < 1e-12, "x at {k}");
+        assert!((n.u_v[k] - plain.u_v[k]).abs() < 1e-12, "u at {k}");
+    }
+    let mv = parse_csv(&format!("t,u [mV],x [um]\n{}", scaled_lines(300, 1.0, 1e3, 1e6))).expect("mV");
+    assert_eq!(mv.force_unit, ForceUnit::Volt);
+    assert!((mv.u_v[200] - plain.u_v[200]).abs() < 1e-12 && (mv.x_m[200] - plain.x_m[200]).abs() < 1e-12);
+    // Counts with their size in a comment, or given by the options.
+    let counts = format!("# count_m = 1e-6\nt,u,x [counts]\n{}", scaled_lines(300, 1.0, 1.0, 1e6));
+    let c = parse_csv(&counts).expect("counts");
+    assert!((c.x_m[250] - plain.x_m[250]).abs() < 1e-12);
+    let bare = format!("t,u,x [counts]\n{}", scaled_lines(300, 1.0, 1.0, 1e6));
+    let e = parse_csv(&bare).unwrap_err().to_string();
+    assert!(e.contains("line 1") && e.contains("count_m"), "{e}");
+    let opts = ParseOptions { count_m: Some(1e-6), ..ParseOptions::default() };
+    assert!((parse_csv_with(&bare, &opts).expect("given").x_m[250] - plain.x_m[250]).abs() < 1e-12);
+    // Options set the units of a header without them.
+    let opts = ParseOptions { u_unit: Some("A".into()), x_unit: Some("mm".into()), count_m: None };
+    let a = parse_csv_with(&format!("t,u,x\n{}", scaled_lines(300, 1.0, 1.0, 1e3)), &opts).expect("A");
+    assert_eq!(a.force_unit, ForceUnit::Ampere);
+    assert!((a.x_m[100] - plain.x_m[100]).abs() < 1e-12);
+    // An unknown unit is named with its column.
+    let e = parse_csv(&format!("t,u [lbf],x\n{}", scaled_lines(300, 1.0, 1.0, 1.0))).unwrap_err().to_string();
+    assert!(e.contains("column \"u [lbf]\"") && e.contains("unknown unit \"lbf\""), "{e}");
+    // The force unit is written back.
+    let mut out = Vec::new();
+    write_csv(&n, &mut out).expect("writes");
+    let back = parse_csv(std::str::from_utf8(&out).expect("utf8")).expect("reads back");
+    assert_eq!(back.force_unit, ForceUnit::Newton);
 }

@@ -138,3 +138,37 @@ test("a presliding step experiment is read as the paper's Fig. 2, with the CLI's
   assert.deepEqual(page.problems, [], "no console errors");
   await page.context().close();
 });
+
+test("a file whose header says u [N] shows forces in newtons in the CLI text, its JSON and the page", async () => {
+  const volts = join(tmp, "mystery-n-volts.csv");
+  cli("mystery", "uphill", "--seed", "3", "--out", volts);
+  // The same numbers, the input labelled as a force in newtons.
+  const text = readFileSync(volts, "utf8").replace(/^t,u,x/m, "t,u [N],x");
+  assert.ok(text.includes("t,u [N],x"), "the header was relabelled");
+  const file = join(tmp, "mystery-n.csv");
+  writeFileSync(file, text);
+  const words = cli("diagnose", file);
+  assert.match(words, /forces in newtons/);
+  assert.match(words, /mass_v_s2_per_m\s+\S+ N s\^2\/m/, words);
+  assert.match(words, /noise floor: [-0-9.]+ m?N /, words);
+  assert.doesNotMatch(words, /\d mV|\d V\b/, "no volts anywhere");
+  const native = JSON.parse(cli("diagnose", file, "--json"));
+  assert.equal(native.force_unit, "N");
+  assert.equal(native.param_units.mass_v_s2_per_m, "N s^2/m");
+  assert.equal(native.fit.force_unit, "N");
+
+  const page = await open(ctx, "model.html", { viewport: { width: 1500, height: 1000 } });
+  await page.waitForFunction(() => document.body.dataset.started === "1", null, { timeout: LONG });
+  await page.setInputFiles("[data-testid='csv-file']", file);
+  await ready(page, 1);
+  assert.match(await page.textContent("[data-testid='fig-heldout']"), /\d m?N\b/, "held-out RMS in (m)N");
+  const ylabel = await page.evaluate(() => window.modelPage.charts.resid.u.axes[1].label);
+  assert.equal(ylabel, "residual [mN]");
+  const units = await page.$$eval("#params td", (tds) => tds.map((t) => t.dataset.unit));
+  assert.ok(units.includes("N s^2/m"), `the mass in N s^2/m: ${units}`);
+  const body = await page.textContent("main");
+  assert.doesNotMatch(body, /\d mV\b/, "no millivolts on the page");
+  await page.screenshot({ path: join(artifacts, "model-newtons.png"), fullPage: true });
+  assert.deepEqual(page.problems, [], "no console errors");
+  await page.context().close();
+});

@@ -359,72 +359,12 @@ fn diagnose_cmd(rest: &[String]) -> Result<(), Error> {
     };
     let refs: Vec<&str> = names.iter().map(String::as_str).collect();
     let (model, _) = fit_effects(&s, &refs, &cfg)?;
-    let d = diagnose(&s, &model, cfg.folds)?;
+    let mut d = diagnose(&s, &model, cfg.folds)?;
+    d.set_force_unit(data.force_unit);
     if a.json {
         return print_json(&d);
     }
-    let with = if names.is_empty() { String::new() } else { format!(" + {}", names.join(" + ")) };
-    println!("model: inertia + viscous + Coulomb{with}");
-    println!(
-        "fit {:.2} %, residual RMS {:.4} V (held-out {:.4} V), {} samples",
-        d.fit.fit_percent,
-        d.fit.residual_rms,
-        d.fit.heldout_rms,
-        s.len()
-    );
-    for (k, v) in &d.fit.params {
-        println!("  {k:<28} {v:>12.6}");
-    }
-    println!(
-        "where it fails: {}",
-        if d.regions.is_empty() { "nowhere in particular".into() } else { d.regions.join("; ") }
-    );
-    println!("\n{:<11} {:>14} {:>10} {:>7}  parameters", "candidate", "residual V", "explains", "blocks");
-    for c in &d.candidates {
-        let params: Vec<String> = c.params.iter().map(|(k, v)| format!("{k} = {v:.5}")).collect();
-        println!(
-            "{:<11} {:>14.5} {:>9.1}% {:>7}  {}",
-            c.effect,
-            c.residual_rms_after,
-            100.0 * c.explained_fraction,
-            c.blocks_improved,
-            params.join(", ")
-        );
-        for v in &c.violations {
-            println!("{:<11} not physical here: {v}", "");
-        }
-        for k in &c.collinear {
-            println!("{:<11} {k}", "");
-        }
-    }
-    for v in &d.fit.violations {
-        println!("model: {v}");
-    }
-    println!(
-        "noise floor: {:.4} V (position noise {:.3} um{}); held-out residual {:.2}x the floor",
-        d.floor.force_rms_v,
-        d.floor.position_noise_m * 1e6,
-        d.floor.quantum_m.map_or_else(String::new, |q| format!(", encoder quantum {:.3} um", q * 1e6)),
-        d.floor.ratio
-    );
-    match &d.verdict {
-        Some(v) => {
-            println!("\nverdict: {v}");
-            if let Some(c) = d.candidates.iter().find(|c| &c.effect == v) {
-                println!("  {}", c.explanation);
-            }
-        }
-        None => println!("\nverdict: {}", d.status.describe()),
-    }
-    for r in &d.unexplained {
-        println!("  left: {}", r.describe());
-    }
-    if let Some(amb) = &d.ambiguity {
-        println!("note: {amb}");
-    }
-    for u in &d.untested {
-        println!("not tested: {u}");
-    }
+    print!("{}", arclab::identify::report::diagnosis_text(&d, &refs, s.len()));
     Ok(())
 }
 
@@ -434,23 +374,12 @@ fn fit_cmd(rest: &[String]) -> Result<(), Error> {
     let data = read_csv(std::path::Path::new(&a.data))?;
     let s = prepare_measurement(&data, &cfg)?;
     let refs: Vec<&str> = a.effects.iter().map(String::as_str).collect();
-    let (model, report): (Vec<ModelEffect>, _) = fit_effects(&s, &refs, &cfg)?;
+    let (model, mut report): (Vec<ModelEffect>, _) = fit_effects(&s, &refs, &cfg)?;
+    report.set_force_unit(data.force_unit);
     if a.json {
         return print_json(&serde_json::json!({ "model": model, "fit": report }));
     }
-    println!(
-        "fit {:.2} %, residual RMS {:.4} V (held-out {:.4} V)",
-        report.fit_percent, report.residual_rms, report.heldout_rms
-    );
-    for (k, v) in &report.params {
-        println!("  {k:<28} {v:>12.6}");
-    }
-    for v in &report.violations {
-        println!("not physical here: {v}");
-    }
-    for k in &report.collinear {
-        println!("collinear: {k}");
-    }
+    print!("{}", arclab::identify::report::fit_text(&report));
     Ok(())
 }
 

@@ -11,6 +11,7 @@ use super::model::{fit, fit_with, FitReport, ModelEffect};
 use super::search::candidate_given;
 use super::signals::Signals;
 use crate::error::Result;
+use crate::measurement::ForceUnit;
 
 /// Smallest share of the held-out residual power a candidate must remove to be named.
 pub const MIN_EXPLAINED: f64 = 0.10;
@@ -67,6 +68,20 @@ pub struct Diagnosis {
     pub ambiguity: Option<String>,
     /// Effects that could not be tested on this data, with the reason.
     pub untested: Vec<String>,
+    /// The unit forces are in (the data's `u`).
+    pub force_unit: ForceUnit,
+    /// The unit of every parameter of the fit and the candidates, in that unit.
+    pub param_units: std::collections::BTreeMap<Param, String>,
+}
+
+impl Diagnosis {
+    /// Reports forces in `unit` (the data's: the numbers are as fitted).
+    pub fn set_force_unit(&mut self, unit: ForceUnit) {
+        self.force_unit = unit;
+        self.fit.set_force_unit(unit);
+        let keys = self.fit.params.keys().chain(self.candidates.iter().flat_map(|c| c.params.keys()));
+        self.param_units = keys.map(|p| (*p, p.unit(unit.symbol()))).collect();
+    }
 }
 
 /// Held-out blocks on which a candidate lowers the residual.
@@ -156,9 +171,9 @@ fn regions(s: &Signals, r: &[f64], diag: &[Candidate]) -> Vec<String> {
             }
             EffectKind::Offset => words.push("a constant bias, the same in both directions".into()),
             EffectKind::Spring => {
-                if let (Some(k), Some(x0)) = (get(Param::Stiffness), get(Param::Rest)) {
+                if let (Some(_), Some(x0)) = (get(Param::Stiffness), get(Param::Rest)) {
                     words.push(format!(
-                        "grows along the travel: a pull of {k:.3} V/m towards x = {:.1} mm",
+                        "grows along the travel: a spring-like pull towards x = {:.1} mm",
                         x0 * 1e3
                     ));
                 }
@@ -341,7 +356,7 @@ pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diag
         _ => None,
     };
     let regions = regions(s, &base.residual, &cands);
-    Ok(Diagnosis {
+    let mut d = Diagnosis {
         fit: base,
         candidates: cands,
         verdict,
@@ -351,7 +366,11 @@ pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diag
         regions,
         ambiguity,
         untested,
-    })
+        force_unit: ForceUnit::Volt,
+        param_units: Default::default(),
+    };
+    d.set_force_unit(ForceUnit::Volt);
+    Ok(d)
 }
 
 #[cfg(test)]

@@ -10,6 +10,7 @@ use serde::Serialize;
 
 use super::floor::FLOOR_TOLERANCE;
 use super::signals::Signals;
+use crate::measurement::ForceUnit;
 
 /// An axis of the data a residual can concentrate on.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -117,13 +118,18 @@ pub fn locate(s: &Signals, residual: &[f64], floor_v: f64) -> Vec<Region> {
 }
 
 impl Region {
-    /// The region in words, in SI units.
+    /// The region in words, forces in volts.
     pub fn describe(&self) -> String {
+        self.describe_in(ForceUnit::Volt)
+    }
+
+    /// The region in words, SI units and forces in `unit`.
+    pub fn describe_in(&self, unit: ForceUnit) -> String {
         let share = format!(
-            "{:.0} % of the residual power in {:.0} % of the moving samples, RMS {:.3} mV",
+            "{:.0} % of the residual power in {:.0} % of the moving samples, RMS {}",
             100.0 * self.power_share,
             100.0 * self.sample_share,
-            1e3 * self.rms_v
+            super::report::force(self.rms_v, unit)
         );
         match self.axis {
             Axis::Speed => {

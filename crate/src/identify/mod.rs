@@ -17,6 +17,7 @@ pub mod locate;
 pub mod lsq;
 pub mod model;
 pub mod mystery;
+pub mod report;
 pub mod rig;
 pub mod search;
 pub mod signals;

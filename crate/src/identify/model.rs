@@ -10,6 +10,7 @@ use super::lsq::{self, LinearFit};
 use super::signals::{phase_pair, Signals};
 use crate::error::Result;
 use crate::math::exp_neg;
+use crate::measurement::ForceUnit;
 use crate::plant::StribeckForm;
 
 /// Smoothing velocity of the sign function used in identification [m/s].
@@ -45,6 +46,11 @@ pub struct FitReport {
     /// Parameters that are the same force on this data (their columns linearly
     /// dependent): the one added last is held at zero.
     pub collinear: Vec<Collinearity>,
+    /// The unit forces are in (the data's `u`; the keys of `params` keep the volt
+    /// spelling of the paper, `param_units` gives each one's unit in this one).
+    pub force_unit: ForceUnit,
+    /// The unit of every parameter, in the data's force unit (`"N s^2/m"`).
+    pub param_units: std::collections::BTreeMap<Param, String>,
 }
 
 /// Parameters the data cannot tell apart.
@@ -64,6 +70,12 @@ impl std::fmt::Display for Collinearity {
 }
 
 impl FitReport {
+    /// Reports forces in `unit` (the data's: the numbers are as fitted).
+    pub fn set_force_unit(&mut self, unit: ForceUnit) {
+        self.force_unit = unit;
+        self.param_units = self.params.keys().map(|p| (*p, p.unit(unit.symbol()))).collect();
+    }
+
     /// True when every parameter's unconstrained best fit is physical.
     pub fn physical(&self) -> bool {
         self.violations.is_empty()
@@ -384,7 +396,10 @@ pub(crate) fn fit_with(
     }
     derived_params(s, &mut params, effects);
     violations.extend(bounds::check(&params));
+    let param_units = params.keys().map(|p| (*p, p.unit(ForceUnit::Volt.symbol()))).collect();
     Ok(FitReport {
+        force_unit: ForceUnit::Volt,
+        param_units,
         effects: effects.iter().map(ModelEffect::kind).collect(),
         params,
         residual_rms: f.rms,

@@ -160,6 +160,7 @@ pub fn measure(cfg: SimConfig) -> Result<Measurement> {
         v_mps: None,
         yd_m: Some(trace.yd_m),
         comments: vec![format!("arclab mystery rig: {what}")],
+        force_unit: crate::measurement::ForceUnit::Volt,
     })
 }
 

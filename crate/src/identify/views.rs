@@ -461,6 +461,8 @@ pub struct Summary {
     pub diverged_windows: usize,
     /// Fitted parameters (units in the names).
     pub params: Params,
+    /// The unit forces are in (the measurement's `u`).
+    pub force_unit: crate::measurement::ForceUnit,
 }
 
 /// One model fitted and diagnosed, with its prediction.
@@ -502,7 +504,8 @@ pub fn analyse(
     window_s: f64,
 ) -> Result<Analysis> {
     let (model, _) = fit_effects(s, effects, cfg)?;
-    let diagnosis = diagnose(s, &model, cfg.folds)?;
+    let mut diagnosis = diagnose(s, &model, cfg.folds)?;
+    diagnosis.set_force_unit(m.force_unit);
     let fit = &diagnosis.fit;
     let d = design(s, &model);
     let u_pred_v: Vec<f64> = d.y.iter().zip(&fit.residual).map(|(y, r)| y - r).collect();
@@ -533,6 +536,7 @@ pub fn analyse(
         window_s,
         diverged_windows: sim.diverged,
         params: fit.params.clone(),
+        force_unit: m.force_unit,
     };
     let prediction = Prediction {
         t_s: s.t_s.clone(),

@@ -9,7 +9,9 @@ import { C, Chart, sortedBy } from "./charts.js";
 
 const $ = (id) => document.getElementById(id);
 const fmt = (v, d = 3) => (Number.isFinite(v) ? Number(v.toPrecision(d)).toString() : "–");
-const mV = (v) => `${fmt(v * 1e3)} mV`;
+// The unit forces are in: the measurement's u (V for a plain file, N for `u [N]`).
+let F = "V";
+const mV = (v) => (Math.abs(v) >= 1 ? `${fmt(v)} ${F}` : `${fmt(v * 1e3)} m${F}`);
 const blocks = (b) => `${b.improved}/${b.of}`;
 
 // ---------------------------------------------------------------- messages and busy
@@ -90,21 +92,22 @@ const modelName = (effects) => (effects.length ? `base + ${effects.join(" + ")}`
 // ---------------------------------------------------------------- charts
 const charts = {};
 function makeCharts() {
+  for (const id of ["charts-fit", "charts-motion", "charts-scatter", "charts-spectra", "charts-steps", "charts-corr"]) $(id).replaceChildren();
   const fit = $("charts-fit");
-  charts.force = new Chart(fit, { id: "force", title: "Force: measured input and the model's prediction", x: "time [s]", y: "u [V]", height: 230 });
-  charts.resid = new Chart(fit, { id: "residual", title: "Force residual u − f_model(x, v, a)", x: "time [s]", y: "residual [mV]", height: 210 });
+  charts.force = new Chart(fit, { id: "force", title: "Force: measured input and the model's prediction", x: "time [s]", y: `u [${F}]`, height: 230 });
+  charts.resid = new Chart(fit, { id: "residual", title: "Force residual u − f_model(x, v, a)", x: "time [s]", y: `residual [m${F}]`, height: 210 });
   const mo = $("charts-motion");
   charts.motion = new Chart(mo, { id: "motion", title: "Motion: measured x and the model's x under the measured input", x: "time [s]", y: "x [mm]", height: 230 });
   charts.merr = new Chart(mo, { id: "motion-error", title: "Position error x − x_model", x: "time [s]", y: "error [µm]", height: 200 });
   const sc = $("charts-scatter");
-  const sdef = (id, title, x) => new Chart(sc, { id, title, x, y: "residual [mV]", scatter: true, height: 220 });
+  const sdef = (id, title, x) => new Chart(sc, { id, title, x, y: `residual [m${F}]`, scatter: true, height: 220 });
   charts.st = sdef("res-t", "Residual against time", "time [s]");
   charts.sx = sdef("res-x", "Residual against position", "x [mm]");
   charts.sv = sdef("res-v", "Residual against velocity", "v [m/s]");
   charts.sa = sdef("res-a", "Residual against acceleration", "a [m/s²]");
   const sp = $("charts-spectra");
-  charts.px = new Chart(sp, { id: "spec-x", title: "Residual spectrum over position", x: "spatial frequency [cycles/m]", y: "amplitude [mV]", logY: true, height: 230 });
-  charts.pt = new Chart(sp, { id: "spec-t", title: "Residual spectrum over time", x: "frequency [Hz]", y: "amplitude [mV]", logY: true, height: 230 });
+  charts.px = new Chart(sp, { id: "spec-x", title: "Residual spectrum over position", x: "spatial frequency [cycles/m]", y: `amplitude [m${F}]`, logY: true, height: 230 });
+  charts.pt = new Chart(sp, { id: "spec-t", title: "Residual spectrum over time", x: "frequency [Hz]", y: `amplitude [m${F}]`, logY: true, height: 230 });
   const stp = $("charts-steps");
   charts.stepsTime = new Chart(stp, { id: "steps-time", title: "The staircase: input and position over time", x: "time [s]", y: "u [mV], x − x(0) [µm]", height: 240 });
   charts.stepsCurve = new Chart(stp, { id: "steps-curve", title: "Settled displacement against input", x: "u [V]", y: "x − x₀ [µm]", height: 240 });
@@ -190,6 +193,7 @@ function drawWhere() {
   charts.sx.set(pts, sortedBy(scale(s.x_m, 1e3), rm, rr), yRange);
   charts.sv.set(pts, sortedBy(s.v_mps, rm, rr), yRange);
   charts.sa.set(pts, sortedBy(s.a_mps2, rm, rr), yRange);
+  drawBands(state.current.diagnosis);
   const sp = v.spectra;
   const pos = [sp.position_both, sp.position_positive, sp.position_negative];
   const base = pos.find(Boolean);
@@ -233,40 +237,60 @@ function drawWhere() {
   }
 }
 
+// The stretches the diagnosis located, shaded on the residual plot of their axis:
+// what is left above the noise floor (speed, direction, travel, time), and the
+// stretch of raised friction when that is the verdict.
+function drawBands(d) {
+  const on = { st: [], sx: [], sv: [] };
+  const far = 1e9;
+  for (const r of d.unexplained ?? []) {
+    if (r.axis === "time") on.st.push([r.from, r.to]);
+    else if (r.axis === "position") on.sx.push([r.from * 1e3, r.to * 1e3]);
+    else if (r.axis === "speed") on.sv.push([r.from, r.to], [-r.to, -r.from]);
+    else if (r.axis === "direction") on.sv.push(r.to <= 0 ? [-far, 0] : [0, far]);
+  }
+  if (d.verdict === "position-friction") {
+    const c = d.candidates.find((c) => c.effect === d.verdict);
+    if (c?.params.start_m != null) on.sx.push([c.params.start_m * 1e3, c.params.end_m * 1e3]);
+  }
+  for (const [k, bands] of Object.entries(on)) charts[k].setBands(bands);
+}
+
 // ---------------------------------------------------------------- figures, candidates, ladder
 const PARAM = {
-  mass_v_s2_per_m: ["mass m", "V s²/m", 1],
-  viscous_v_s_per_m: ["viscous B", "V s/m", 1],
-  coulomb_v: ["Coulomb F_c", "V", 1],
-  amplitude_v: ["amplitude", "mV", 1e3],
+  mass_v_s2_per_m: ["mass m", "F s²/m", 1],
+  viscous_v_s_per_m: ["viscous B", "F s/m", 1],
+  coulomb_v: ["Coulomb F_c", "F", 1],
+  amplitude_v: ["amplitude", "mF", 1e3],
   pitch_m: ["pitch", "mm", 1e3],
   fraction: ["ripple", "%", 100],
   mass_ratio: ["mass ratio", "", 1],
   time_s: ["at t", "s", 1],
   vs_mps: ["Stribeck v_s", "mm/s", 1e3],
-  alpha1_v: ["Stribeck excess", "mV", 1e3],
-  offset_v: ["offset", "mV", 1e3],
-  delta_v: ["asymmetry", "mV", 1e3],
-  coulomb_plus_v: ["F_c+", "mV", 1e3],
-  coulomb_minus_v: ["F_c−", "mV", 1e3],
-  viscous_plus_v_s_per_m: ["B+", "V s/m", 1],
-  viscous_minus_v_s_per_m: ["B−", "V s/m", 1],
-  stiffness_v_per_m: ["stiffness", "V/m", 1],
+  alpha1_v: ["Stribeck excess", "mF", 1e3],
+  offset_v: ["offset", "mF", 1e3],
+  delta_v: ["asymmetry", "mF", 1e3],
+  coulomb_plus_v: ["F_c+", "mF", 1e3],
+  coulomb_minus_v: ["F_c−", "mF", 1e3],
+  viscous_plus_v_s_per_m: ["B+", "F s/m", 1],
+  viscous_minus_v_s_per_m: ["B−", "F s/m", 1],
+  stiffness_v_per_m: ["stiffness", "F/m", 1],
   rest_m: ["rest at x", "mm", 1e3],
   start_m: ["stretch from x", "mm", 1e3],
   end_m: ["to", "mm", 1e3],
-  extra_v: ["extra friction", "mV", 1e3],
+  extra_v: ["extra friction", "mF", 1e3],
   time_earliest_s: ["between t", "s", 1],
   time_latest_s: ["and", "s", 1],
   delay_s: ["delay", "ms", 1e3],
-  sigma0_v_per_m: ["σ0", "V/m", 1],
-  sigma1_v_s_per_m: ["σ1", "V/(m/s)", 1],
+  sigma0_v_per_m: ["σ0", "F/m", 1],
+  sigma1_v_s_per_m: ["σ1", "F/(m/s)", 1],
 };
 function paramText(params) {
   return Object.entries(params)
     .filter(([k]) => PARAM[k])
     .map(([k, val]) => {
-      const [label, unit, f] = PARAM[k];
+      const [label, u, f] = PARAM[k];
+      const unit = u.replace("F", F);
       return `${label} ${fmt(val * f)}${unit ? " " + unit : ""}`;
     })
     .join(", ");
@@ -327,7 +351,9 @@ function drawFigures() {
     const a = document.createElement("th");
     a.textContent = k;
     const b = document.createElement("td");
-    b.textContent = fmt(val, 5);
+    const unit = state.current.diagnosis.param_units?.[k] ?? "";
+    b.textContent = `${fmt(val, 5)}${unit ? " " + unit : ""}`;
+    b.dataset.unit = unit;
     tr.append(a, b);
     t.append(tr);
   }
@@ -471,7 +497,7 @@ function drawLadder() {
   });
   const axis = document.createElement("div");
   axis.className = "rung-axis note";
-  axis.textContent = "held-out residual RMS [mV] of each model version (bars to scale), and its force fit";
+  axis.textContent = `held-out residual RMS [m${F}] of each model version (bars to scale), and its force fit`;
   host.append(axis);
 }
 
@@ -555,6 +581,11 @@ async function render(views) {
 }
 
 function showInfo(info) {
+  const unit = info.force_unit ?? "V";
+  if (unit !== F) {
+    F = unit;
+    makeCharts();
+  }
   const el = $("info");
   el.replaceChildren();
   const h = document.createElement("strong");
