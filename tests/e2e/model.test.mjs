@@ -172,3 +172,22 @@ test("a file whose header says u [N] shows forces in newtons in the CLI text, it
   assert.deepEqual(page.problems, [], "no console errors");
   await page.context().close();
 });
+
+test("the located stretch of raised friction is shaded on the residual against position", async () => {
+  const file = join(tmp, "stretch.csv");
+  cli("mystery", "honest-rig", "--seed", "3", "--set", "rig.position-friction.extra_v=0.06", "--out", file);
+  const native = JSON.parse(cli("diagnose", file, "--json"));
+  assert.equal(native.verdict, "position-friction");
+  const c = native.candidates.find((c) => c.effect === native.verdict);
+  const page = await open(ctx, "model.html", { viewport: { width: 1500, height: 1000 } });
+  await page.waitForFunction(() => document.body.dataset.started === "1", null, { timeout: LONG });
+  await page.setInputFiles("[data-testid='csv-file']", file);
+  await ready(page, 1);
+  const bands = JSON.parse(await page.evaluate(() => window.modelPage.charts.sx.card.dataset.bands));
+  assert.equal(bands.length, 1, `one band: ${JSON.stringify(bands)}`);
+  assert.ok(Math.abs(bands[0][0] - c.params.start_m * 1e3) < 1e-9 && Math.abs(bands[0][1] - c.params.end_m * 1e3) < 1e-9, JSON.stringify(bands));
+  assert.ok(bands[0][0] > -5 && bands[0][1] < 45, "the typical 0..40 mm stretch, in mm on the plot");
+  await page.locator("[data-testid='chart-res-x']").screenshot({ path: join(artifacts, "model-band.png") });
+  assert.deepEqual(page.problems, [], "no console errors");
+  await page.context().close();
+});

@@ -96,7 +96,7 @@ export class Chart {
         }),
       ],
       series,
-      hooks: d.hooks ?? {},
+      hooks: { ...(d.hooks ?? {}), draw: [...(d.hooks?.draw ?? []), (u) => this.drawBands(u)] },
     };
     this.u?.destroy();
     this.u = new uPlot(opts, [[], ...seriesDefs.map(() => [])], this.plotHost);
@@ -110,6 +110,33 @@ export class Chart {
     if (!this.u || key !== this.key) this.build(seriesDefs);
     this.yRange = yRange;
     this.u.setData(data, true);
+  }
+
+  // Shaded stretches of the x axis ([from, to] in data units): where the diagnosis
+  // located what is left. Kept across data updates; card[data-bands] for tests.
+  setBands(bands) {
+    this.bands = bands;
+    this.card.dataset.bands = JSON.stringify(bands);
+    this.u?.redraw(false, false);
+  }
+
+  drawBands(u) {
+    if (!this.bands?.length) return;
+    const { left, top, width, height } = u.bbox;
+    const ctx = u.ctx;
+    ctx.save();
+    ctx.beginPath();
+    ctx.rect(left, top, width, height);
+    ctx.clip();
+    ctx.fillStyle = "rgba(214, 120, 0, 0.16)";
+    ctx.strokeStyle = "rgba(214, 120, 0, 0.7)";
+    for (const [a, b] of this.bands) {
+      const x0 = u.valToPos(a, "x", true);
+      const x1 = u.valToPos(b, "x", true);
+      ctx.fillRect(Math.min(x0, x1), top, Math.abs(x1 - x0), height);
+      ctx.strokeRect(Math.min(x0, x1), top, Math.abs(x1 - x0), height);
+    }
+    ctx.restore();
   }
 
   resize() {
