@@ -134,3 +134,173 @@ fn offset_and_asymmetry_are_flagged_as_the_same_residual() {
     let amb = d.ambiguity.expect("ambiguity reported");
     assert!(amb.contains("asymmetry") && amb.contains("offset") && amb.contains("+x"), "{amb}");
 }
+
+/// The grid: every candidate of the catalogue hidden in the mystery base rig (m = 0.2,
+/// B = 0.25, Af = 0.1, not the paper's), at two amplitudes and three seeds. Each cell:
+/// the first verdict names it, its key parameter is within the stated tolerance, and
+/// with it in the model the next verdict is none. All cells run before the assertion,
+/// so a failure lists every failing cell with its numbers. (The three effects of real
+/// stages, asymmetry, spring and position-friction, have the same grid in
+/// `new_rig_effects.rs`.)
+mod grid {
+    use super::*;
+    use arclab::identify::mystery::presliding;
+    use arclab::identify::EffectKind;
+    use arclab::math::SignShape;
+    use arclab::plant::{Effect, Harmonic};
+
+    const SEEDS: [u64; 3] = [5, 23, 71];
+
+    /// One cell's effect: the rig's hidden effects (or a current lag), the key
+    /// parameter, its truth and the tolerance (absolute).
+    struct Cell {
+        hidden: Vec<Effect>,
+        lag_s: Option<f64>,
+        key: Param,
+        truth: f64,
+        tol: f64,
+    }
+
+    fn run(kind: EffectKind, cells: &[Cell]) {
+        let cfg = IdentifyConfig::default();
+        let mut failures = Vec::new();
+        for c in cells {
+            for seed in SEEDS {
+                let mut sim = experiment(&c.hidden, seed);
+                sim.rig.current_lag_s = c.lag_s;
+                let data = measure(sim).expect("experiment runs");
+                let s = prepare_measurement(&data, &cfg).expect("prepares");
+                let d = diagnose(&s, &[], cfg.folds).expect("diagnoses");
+                let what = format!("{kind} {} = {} seed {seed}", c.key, c.truth);
+                if d.verdict != Some(kind) {
+                    let top: Vec<_> =
+                        d.candidates.iter().take(3).map(|c| (c.effect, c.explained_fraction)).collect();
+                    failures.push(format!("{what}: verdict {:?}, top {top:?}", d.verdict));
+                    continue;
+                }
+                let (model, f) = fit_effects(&s, &[kind.name()], &cfg).expect("fits");
+                let got = f.params.get(&c.key).copied().unwrap_or(f64::NAN);
+                if !((got - c.truth).abs() <= c.tol) {
+                    failures.push(format!("{what}: fitted {got} (tolerance {})", c.tol));
+                }
+                let next = diagnose(&s, &model, cfg.folds).expect("diagnoses");
+                if next.verdict.is_some() {
+                    failures.push(format!("{what}: next verdict {:?}", next.verdict));
+                }
+                println!(
+                    "{what}: fitted {got}, next {:?}, floor ratio {:.2}",
+                    next.verdict, next.floor.ratio
+                );
+            }
+        }
+        assert!(failures.is_empty(), "{} failing cells:\n{}", failures.len(), failures.join("\n"));
+    }
+
+    fn shape() -> SignShape {
+        SignShape::Tanh { eps_mps: 1e-4 }
+    }
+
+    #[test]
+    fn stribeck() {
+        let cells = [0.05, 0.1].map(|a1| Cell {
+            hidden: vec![Effect::Stribeck { alpha1_v: a1, vs_mps: 0.004, shape: shape() }],
+            lag_s: None,
+            key: Param::Alpha1,
+            truth: a1,
+            tol: 0.15 * a1,
+        });
+        run(EffectKind::Stribeck, &cells);
+    }
+
+    #[test]
+    fn presliding_bristles() {
+        let cells = [4000.0, 12000.0].map(|s0| Cell {
+            hidden: vec![presliding(s0)],
+            lag_s: None,
+            key: Param::Sigma0,
+            truth: s0,
+            tol: 0.25 * s0,
+        });
+        run(EffectKind::Presliding, &cells);
+    }
+
+    #[test]
+    fn cogging() {
+        let cells = [0.03, 0.08].map(|a| Cell {
+            hidden: vec![Effect::Cogging {
+                pitch_m: 0.016,
+                harmonics: vec![Harmonic { amplitude: a, phase_rad: 0.4 }],
+            }],
+            lag_s: None,
+            key: Param::CoggingAmplitude,
+            truth: a,
+            tol: 0.1 * a,
+        });
+        run(EffectKind::Cogging, &cells);
+    }
+
+    #[test]
+    fn ripple() {
+        let cells = [0.03, 0.06].map(|r| Cell {
+            hidden: vec![Effect::Ripple {
+                pitch_m: 0.024,
+                harmonics: vec![Harmonic { amplitude: r, phase_rad: 1.0 }],
+            }],
+            lag_s: None,
+            key: Param::RippleFraction,
+            truth: r,
+            tol: 0.15 * r,
+        });
+        run(EffectKind::Ripple, &cells);
+    }
+
+    #[test]
+    fn payload() {
+        let cells = [1.3, 1.8].map(|r| Cell {
+            hidden: vec![Effect::Payload { time_s: 7.1, mass_ratio: r }],
+            lag_s: None,
+            key: Param::MassRatio,
+            truth: r,
+            tol: 0.1,
+        });
+        run(EffectKind::Payload, &cells);
+    }
+
+    #[test]
+    fn offset() {
+        // On the input side: u = ... + offset_v, so a force +F on the carriage is -F.
+        let cells = [0.03, 0.08].map(|o| Cell {
+            hidden: vec![Effect::Offset { offset_v: o }],
+            lag_s: None,
+            key: Param::Offset,
+            truth: -o,
+            tol: 0.1 * o,
+        });
+        run(EffectKind::Offset, &cells);
+    }
+
+    #[test]
+    fn delay_of_a_slow_current_loop() {
+        // A first-order lag tau acts, at the sweep's frequencies, as a delay of tau
+        // (0.2 and 0.5 ms: a lag of 1 ms makes the experiment's PID-FF loop unstable).
+        let cells = [2e-4, 5e-4].map(|tau| Cell {
+            hidden: vec![],
+            lag_s: Some(tau),
+            key: Param::Delay,
+            truth: tau,
+            tol: 0.3 * tau,
+        });
+        run(EffectKind::Delay, &cells);
+    }
+
+    #[test]
+    fn nothing_hidden_gives_none_at_every_seed() {
+        let cfg = IdentifyConfig::default();
+        for seed in SEEDS.into_iter().chain([2, 9, 40]) {
+            let data = measure(experiment(&[], seed)).expect("experiment runs");
+            let s = prepare_measurement(&data, &cfg).expect("prepares");
+            let d = diagnose(&s, &[], cfg.folds).expect("diagnoses");
+            assert_eq!(d.verdict, None, "seed {seed}: {:#?}", d.candidates.first());
+        }
+    }
+}

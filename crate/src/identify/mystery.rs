@@ -77,7 +77,7 @@ pub fn mysteries() -> Vec<Mystery> {
 
 /// The LuGre presliding of the mysteries: bristles of stiffness `sigma0` on the
 /// Coulomb level of the base rig, no Stribeck excess.
-fn presliding(sigma0_v_per_m: f64) -> Effect {
+pub fn presliding(sigma0_v_per_m: f64) -> Effect {
     Effect::Lugre(LuGre {
         alpha0_v: MYSTERY_COULOMB_V,
         alpha1_v: 0.0,
