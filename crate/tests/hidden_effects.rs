@@ -180,7 +180,7 @@ mod grid {
                 }
                 let (model, f) = fit_effects(&s, &[kind.name()], &cfg).expect("fits");
                 let got = f.params.get(&c.key).copied().unwrap_or(f64::NAN);
-                if !((got - c.truth).abs() <= c.tol) {
+                if (got - c.truth).abs() > c.tol || got.is_nan() {
                     failures.push(format!("{what}: fitted {got} (tolerance {})", c.tol));
                 }
                 let next = diagnose(&s, &model, cfg.folds).expect("diagnoses");
