@@ -77,7 +77,7 @@ pub fn mysteries() -> Vec<Mystery> {
 
 /// The LuGre presliding of the mysteries: bristles of stiffness `sigma0` on the
 /// Coulomb level of the base rig, no Stribeck excess.
-fn presliding(sigma0_v_per_m: f64) -> Effect {
+pub fn presliding(sigma0_v_per_m: f64) -> Effect {
     Effect::Lugre(LuGre {
         alpha0_v: MYSTERY_COULOMB_V,
         alpha1_v: 0.0,
@@ -160,6 +160,7 @@ pub fn measure(cfg: SimConfig) -> Result<Measurement> {
         v_mps: None,
         yd_m: Some(trace.yd_m),
         comments: vec![format!("arclab mystery rig: {what}")],
+        force_unit: crate::measurement::ForceUnit::Volt,
     })
 }
 

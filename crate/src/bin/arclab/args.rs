@@ -113,12 +113,103 @@ fn parse_window(text: &str) -> Result<Window, String> {
     Ok(Window { t0_s, t1_s })
 }
 
+/// Unit of the input column `u` when its header names none.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum UUnit {
+    /// Volts of motor command (the paper's unit).
+    #[value(name = "V")]
+    Volt,
+    /// Millivolts (read as volts / 1000).
+    #[value(name = "mV")]
+    Millivolt,
+    /// Newtons: every force and the mass (kg) are then reported in N.
+    #[value(name = "N")]
+    Newton,
+    /// Amperes of motor current.
+    #[value(name = "A")]
+    Ampere,
+}
+
+impl UUnit {
+    /// The unit as the measurement reader spells it.
+    pub fn symbol(self) -> &'static str {
+        match self {
+            UUnit::Volt => "V",
+            UUnit::Millivolt => "mV",
+            UUnit::Newton => "N",
+            UUnit::Ampere => "A",
+        }
+    }
+}
+
+/// Unit of the position columns `x` and `yd` when their header names none.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum XUnit {
+    /// Metres.
+    #[value(name = "m")]
+    Metre,
+    /// Millimetres.
+    #[value(name = "mm")]
+    Millimetre,
+    /// Micrometres.
+    #[value(name = "um")]
+    Micrometre,
+    /// Nanometres.
+    #[value(name = "nm")]
+    Nanometre,
+    /// Encoder counts (their size from --count-m or a `# count_m = ...` comment).
+    #[value(name = "counts")]
+    Counts,
+}
+
+impl XUnit {
+    /// The unit as the measurement reader spells it.
+    pub fn symbol(self) -> &'static str {
+        match self {
+            XUnit::Metre => "m",
+            XUnit::Millimetre => "mm",
+            XUnit::Micrometre => "um",
+            XUnit::Nanometre => "nm",
+            XUnit::Counts => "counts",
+        }
+    }
+}
+
+/// Units of a measurement file whose header names none (a unit in the header wins).
+#[derive(Debug, Args)]
+pub struct UnitArgs {
+    /// Unit of u when the header says none (`u [N]` in the header does the same).
+    #[arg(long = "u-unit", value_enum, value_name = "UNIT")]
+    pub u_unit: Option<UUnit>,
+    /// Unit of x and yd when the header says none (`x [mm]` in the header does the same).
+    #[arg(long = "x-unit", value_enum, value_name = "UNIT")]
+    pub x_unit: Option<XUnit>,
+    /// Size of one encoder count [m], for x in counts.
+    #[arg(long = "count-m", value_name = "M")]
+    pub count_m: Option<f64>,
+}
+
+impl UnitArgs {
+    /// The reader's options.
+    pub fn options(&self) -> arclab::measurement::ParseOptions {
+        arclab::measurement::ParseOptions {
+            u_unit: self.u_unit.map(|u| u.symbol().to_string()),
+            x_unit: self.x_unit.map(|x| x.symbol().to_string()),
+            count_m: self.count_m,
+        }
+    }
+}
+
 /// Options shared by the identification commands.
 #[derive(Debug, Args)]
 pub struct DataArgs {
-    /// The measurement: CSV with columns t [s], u [V], x [m] (see the README).
+    /// The measurement: CSV with columns t [s], u [V], x [m]; a header may name other
+    /// units (`t [ms]`, `u [N]`, `x [mm]`, ...; see the README).
     #[arg(value_name = "DATA.csv")]
     pub data: PathBuf,
+    /// Units for a header without them.
+    #[command(flatten)]
+    pub units: UnitArgs,
     /// Low-pass cut-off of the filtered derivatives [Hz]; at most 0.45 of the sample
     /// rate (default 50 Hz).
     #[arg(long = "cutoff-hz", value_name = "HZ", allow_negative_numbers = true)]
@@ -156,6 +247,9 @@ pub struct StepsArgs {
     /// The step experiment: CSV with columns t [s], u [V], x [m].
     #[arg(value_name = "DATA.csv")]
     pub data: PathBuf,
+    /// Units for a header without them.
+    #[command(flatten)]
+    pub units: UnitArgs,
     /// Print the result as JSON.
     #[arg(long)]
     pub json: bool,
