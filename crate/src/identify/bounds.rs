@@ -41,7 +41,7 @@ pub struct Violation {
 
 impl fmt::Display for Violation {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{} = {:.4} is outside {} ({})", self.param, self.value, self.range, self.meaning)?;
+        write!(f, "{} = {:.4} is outside {} ({})", self.param.label(), self.value, self.range, self.meaning)?;
         if self.projected {
             write!(f, "; held at the bound")?;
         }

@@ -134,6 +134,49 @@ impl Param {
         }
     }
 
+    /// Its name without a unit (`"mass"`), for text that prints the unit beside the
+    /// value: the data's unit, which the key's volt spelling may not be.
+    pub const fn label(self) -> &'static str {
+        match self {
+            Param::Mass => "mass",
+            Param::Viscous => "viscous",
+            Param::Coulomb => "coulomb",
+            Param::Sigma1 => "sigma1 (bristle damping)",
+            Param::BristleK => "bristle k",
+            Param::Sigma0 => "sigma0 (bristle stiffness)",
+            Param::Alpha1 => "Stribeck excess",
+            Param::StribeckVelocity => "Stribeck velocity",
+            Param::CoggingSin => "cogging sin",
+            Param::CoggingCos => "cogging cos",
+            Param::CoggingPitch => "cogging pitch",
+            Param::CoggingAmplitude => "cogging amplitude",
+            Param::RippleSin => "ripple sin",
+            Param::RippleCos => "ripple cos",
+            Param::RipplePitch => "ripple pitch",
+            Param::RippleFraction => "ripple fraction",
+            Param::Pitch => "pitch",
+            Param::PayloadMass => "payload mass",
+            Param::PayloadTime => "payload time",
+            Param::PayloadEarliest => "payload time, earliest",
+            Param::PayloadLatest => "payload time, latest",
+            Param::MassRatio => "mass ratio",
+            Param::Offset => "offset",
+            Param::DeltaCoulomb => "Coulomb asymmetry",
+            Param::DeltaViscous => "viscous asymmetry",
+            Param::CoulombPlus => "coulomb plus",
+            Param::CoulombMinus => "coulomb minus",
+            Param::ViscousPlus => "viscous plus",
+            Param::ViscousMinus => "viscous minus",
+            Param::Stiffness => "stiffness",
+            Param::SpringConstant => "spring constant",
+            Param::Rest => "spring rest position",
+            Param::StretchStart => "stretch start",
+            Param::StretchEnd => "stretch end",
+            Param::StretchExtra => "stretch extra friction",
+            Param::Delay => "input delay",
+        }
+    }
+
     /// Its unit, as a power of the force unit times the rest.
     pub const fn dimension(self) -> Dimension {
         match self {

@@ -30,7 +30,7 @@ fn sig4(v: f64) -> String {
 
 /// One parameter line: key, value, unit in the data's force unit.
 fn param_line(out: &mut String, p: Param, v: f64, unit: ForceUnit) {
-    let _ = writeln!(out, "  {:<28} {v:>14.6} {}", p.key(), p.unit(unit.symbol()));
+    let _ = writeln!(out, "  {:<28} {v:>14.6} {}", p.label(), p.unit(unit.symbol()));
 }
 
 /// The fit in words (`arclab fit`).
@@ -94,7 +94,7 @@ pub fn diagnosis_text(d: &Diagnosis, model_names: &[&str], samples: usize) -> St
             .iter()
             .map(|(k, v)| {
                 let unit = k.unit(u.symbol());
-                format!("{k} = {v:.5}{}{unit}", if unit.is_empty() { "" } else { " " })
+                format!("{} = {v:.5}{}{unit}", k.label(), if unit.is_empty() { "" } else { " " })
             })
             .collect();
         let _ = writeln!(
