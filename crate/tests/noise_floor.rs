@@ -125,3 +125,43 @@ fn a_forced_stribeck_fit_on_a_rig_without_it_is_held_at_zero_and_flagged() {
         assert!(f.violations.is_empty());
     }
 }
+
+#[test]
+fn a_bristle_travel_finer_than_the_encoder_is_not_a_verdict() {
+    // Found by a held-out ladder (not a rig the identification was built on): Stribeck
+    // hidden and added, the next diagnosis named presliding with sigma0 = 3e5 V/m, a
+    // travel Fc/sigma0 = 0.33 um under the 0.5 um encoder quantum, for 36 % of a residual
+    // already within 1.8x the floor. Such a travel cannot show in the record.
+    let mut cfg = experiment(&[], 12);
+    arclab::settings::apply_sets(
+        &mut cfg,
+        &[
+            "rig.mass_v_s2_per_m=0.16",
+            "rig.viscous.b_v_s_per_m=0.35",
+            "trajectory.amplitude_m=0.07",
+            "trajectory.f_end_hz=2.6",
+            "rig.stribeck.alpha1_v=0.05",
+            "rig.stribeck.vs_mps=0.004",
+        ],
+    )
+    .expect("valid edits");
+    let s = signals_of(cfg);
+    let id = IdentifyConfig::default();
+    let (model, _) = fit_effects(&s, &["stribeck"], &id).expect("fits");
+    let d = diagnose(&s, &model, id.folds).expect("diagnoses");
+    assert_eq!(d.verdict, None, "{:?}", d.candidates.first());
+    let p = d
+        .candidates
+        .iter()
+        .find(|c| c.effect == arclab::plant::EffectKind::Presliding)
+        .expect("presliding tried");
+    let travel = p.params[&Param::Coulomb] / p.params[&Param::Sigma0];
+    if travel < 0.5e-6 {
+        assert!(!p.physical, "a travel of {travel:e} m is reported as not physical here");
+        assert!(p.violations.iter().any(|v| v.to_string().contains("encoder quantum")), "{:?}", p.violations);
+    }
+    // The springy rig's bristles (travel about 14 um) are still seen.
+    let s = signals_of(experiment(&hidden("springy-start"), 12));
+    let d = diagnose(&s, &[], id.folds).expect("diagnoses");
+    assert_eq!(d.verdict, Some(arclab::plant::EffectKind::Presliding));
+}

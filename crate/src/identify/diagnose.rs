@@ -4,6 +4,7 @@
 
 use serde::Serialize;
 
+use super::bounds::Violation;
 use super::catalogue::{EffectKind, Param, Params, CANDIDATES};
 use super::floor::{noise_floor, NoiseFloor};
 use super::locate::{locate, Region};
@@ -250,6 +251,25 @@ fn par_map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> 
     items.iter().map(f).collect()
 }
 
+/// A presliding fit whose bristle travel `Fc / sigma0` is finer than the data's position
+/// resolution (the encoder quantum or the noise, whichever is larger): such a travel
+/// cannot be seen in the record, so what the candidate explains is something else (the
+/// sign's smoothing at reversals, the velocity estimate there), not bristles.
+fn unresolved_travel(effect: EffectKind, params: &Params, floor: &NoiseFloor) -> Option<Violation> {
+    if effect != EffectKind::Presliding {
+        return None;
+    }
+    let (fc, sigma0) = (*params.get(&Param::Coulomb)?, *params.get(&Param::Sigma0)?);
+    let resolution_m = floor.quantum_m.unwrap_or(0.0).max(floor.position_noise_m);
+    (sigma0 > 0.0 && fc > 0.0 && fc / sigma0 < resolution_m).then_some(Violation {
+        param: Param::Sigma0,
+        value: sigma0,
+        range: "<= Fc / (position resolution)",
+        meaning: "a presliding travel Fc/sigma0 finer than the encoder quantum or the noise: the record cannot show it",
+        projected: false,
+    })
+}
+
 /// Diagnoses `model` against the signals: fits it, then every catalogue effect it lacks.
 ///
 /// # Errors
@@ -257,6 +277,9 @@ fn par_map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> 
 pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diagnosis> {
     let base = fit(s, model, folds)?;
     let base_ms = base.heldout_rms * base.heldout_rms;
+    let mass = base.params.get(&Param::Mass).copied().unwrap_or(0.0);
+    let viscous = base.params.get(&Param::Viscous).copied().unwrap_or(0.0);
+    let floor = noise_floor(s, mass, viscous, base.heldout_rms, &base.heldout_block_ms);
     let mut cands = Vec::new();
     let mut untested = Vec::new();
     let missing: Vec<EffectKind> =
@@ -292,12 +315,13 @@ pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diag
             effect.shown_params().iter().filter_map(|p| f.params.get(p).map(|v| (*p, *v))).collect();
         // Only the candidate's own parameters count against it (a base model already
         // outside its range is reported with the model's fit).
-        let own: Vec<_> = f
+        let mut own: Vec<_> = f
             .violations
             .iter()
             .filter(|v| !base.violations.iter().any(|b| b.param == v.param))
             .cloned()
             .collect();
+        own.extend(unresolved_travel(effect, &f.params, &floor));
         let collinear: Vec<_> = f.collinear.iter().filter(|c| !base.collinear.contains(c)).cloned().collect();
         cands.push(Candidate {
             effect,
@@ -337,9 +361,6 @@ pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diag
         .find(|c| c.physical)
         .filter(|c| c.explained_fraction >= MIN_EXPLAINED && c.blocks_improved.most());
     let verdict = named.map(|c| c.effect);
-    let mass = base.params.get(&Param::Mass).copied().unwrap_or(0.0);
-    let viscous = base.params.get(&Param::Viscous).copied().unwrap_or(0.0);
-    let floor = noise_floor(s, mass, viscous, base.heldout_rms, &base.heldout_block_ms);
     let status = match (&verdict, floor.reached()) {
         (Some(_), _) => Status::Named,
         (None, true) => Status::AtNoiseFloor,
