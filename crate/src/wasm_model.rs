@@ -70,7 +70,32 @@ impl ModelSession {
     /// A malformed file: the message names the line and the column.
     #[wasm_bindgen(constructor)]
     pub fn new(csv: &str) -> Result<ModelSession, JsError> {
-        let m = parse_csv(csv).map_err(js)?;
+        Self::from_measurement(parse_csv(csv).map_err(js)?)
+    }
+
+    /// As [`ModelSession::new`], with units for columns whose header names none (the
+    /// page's unit selectors): `u_unit` one of `V`, `mV`, `N`, `A`; `x_unit` one of `m`,
+    /// `mm`, `um`, `nm`, `counts` (the count size from `count_m` or a `# count_m = ...`
+    /// comment). Empty or absent means the default (V, m); a unit in the header wins.
+    ///
+    /// # Errors
+    /// As [`ModelSession::new`], and an unknown unit.
+    #[wasm_bindgen(js_name = withUnits)]
+    pub fn with_units(
+        csv: &str,
+        u_unit: Option<String>,
+        x_unit: Option<String>,
+        count_m: Option<f64>,
+    ) -> Result<ModelSession, JsError> {
+        let opts = crate::measurement::ParseOptions {
+            u_unit: u_unit.filter(|u| !u.is_empty()),
+            x_unit: x_unit.filter(|x| !x.is_empty()),
+            count_m,
+        };
+        Self::from_measurement(crate::measurement::parse_csv_with(csv, &opts).map_err(js)?)
+    }
+
+    fn from_measurement(m: Measurement) -> Result<ModelSession, JsError> {
         let cfg = IdentifyConfig::default();
         let s = prepare_signals(&m, &cfg).map_err(js)?;
         Ok(ModelSession { m, s, cfg, cache: Vec::new() })
@@ -93,7 +118,7 @@ impl ModelSession {
     #[wasm_bindgen(js_name = stepsJson)]
     pub fn steps_json(&self) -> Result<String, JsError> {
         let m = &self.m;
-        let report = crate::identify::steps::analyse_steps(m).map_err(js)?;
+        let report = crate::identify::steps::analyse_steps_with(m, self.volts()).map_err(js)?;
         let t0 = m.t_s.first().copied().unwrap_or(0.0);
         let trace = envelope(&m.t_s, &[&m.u_v, &m.x_m], t0, t0 + m.duration_s(), 1500);
         let mut out = measurement_info(m);
@@ -105,7 +130,15 @@ impl ModelSession {
     /// The signals the motion fits use, or the reason this record has none to offer.
     fn motion(&self) -> Result<&Signals, JsError> {
         check_motion(&self.s).map_err(js)?;
+        // The checks `arclab diagnose` makes before fitting: a still or flipped signal,
+        // units that do not look like the header's.
+        crate::identify::sanity::check_measurement(&self.m, &self.s, self.volts()).map_err(js)?;
         Ok(&self.s)
+    }
+
+    /// True when the record's force column is in volts (the unit checks depend on it).
+    fn volts(&self) -> bool {
+        self.m.force_unit == crate::measurement::ForceUnit::Volt
     }
 
     /// What was loaded, as JSON: samples, duration, sample rate, travelled range, which

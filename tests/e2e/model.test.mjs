@@ -149,7 +149,7 @@ test("a file whose header says u [N] shows forces in newtons in the CLI text, it
   writeFileSync(file, text);
   const words = cli("diagnose", file);
   assert.match(words, /forces in newtons/);
-  assert.match(words, /mass_v_s2_per_m\s+\S+ N s\^2\/m/, words);
+  assert.match(words, /\n  mass\s+\S+ N s\^2\/m/, words);
   assert.match(words, /noise floor: [-0-9.]+ m?N /, words);
   assert.doesNotMatch(words, /\d mV|\d V\b/, "no volts anywhere");
   const native = JSON.parse(cli("diagnose", file, "--json"));
@@ -169,6 +169,37 @@ test("a file whose header says u [N] shows forces in newtons in the CLI text, it
   const body = await page.textContent("main");
   assert.doesNotMatch(body, /\d mV\b/, "no millivolts on the page");
   await page.screenshot({ path: join(artifacts, "model-newtons.png"), fullPage: true });
+  assert.deepEqual(page.problems, [], "no console errors");
+  await page.context().close();
+});
+
+test("a header without units takes the page's unit selectors, as the CLI's --u-unit and --x-unit", async () => {
+  const volts = join(tmp, "mystery-plain.csv");
+  cli("mystery", "uphill", "--seed", "4", "--out", volts);
+  // x and yd written in millimetres under a plain header: the selector says so.
+  const lines = readFileSync(volts, "utf8").split("\n");
+  const mm = lines
+    .map((l) => {
+      if (l.startsWith("#") || l.startsWith("t,") || !l.trim()) return l;
+      const f = l.split(",");
+      return [f[0], f[1], ...f.slice(2).map((v) => String(Number(v) * 1000))].join(",");
+    })
+    .join("\n");
+  const file = join(tmp, "mystery-plain-mm.csv");
+  writeFileSync(file, mm);
+  const words = cli("diagnose", file, "--u-unit", "N", "--x-unit", "mm");
+  assert.match(words, /forces in newtons/);
+  const page = await open(ctx, "model.html", { viewport: { width: 1500, height: 1000 } });
+  await page.waitForFunction(() => document.body.dataset.started === "1", null, { timeout: LONG });
+  // Read as metres first: the page says what the data looks like.
+  await page.setInputFiles("[data-testid='csv-file']", file);
+  await page.waitForFunction(() => /millimetres/.test(document.querySelector("#messages").textContent), null, { timeout: LONG });
+  await page.selectOption("[data-testid='u-unit']", "N");
+  await page.selectOption("[data-testid='x-unit']", "mm");
+  await ready(page, 1);
+  assert.match(await page.textContent("[data-testid='fig-heldout']"), /\d m?N\b/, "held-out RMS in (m)N");
+  const units = await page.$$eval("#params td", (tds) => tds.map((t) => t.dataset.unit));
+  assert.ok(units.includes("N s^2/m"), `the mass in N s^2/m: ${units}`);
   assert.deepEqual(page.problems, [], "no console errors");
   await page.context().close();
 });

@@ -693,11 +693,31 @@ async function loaded(info) {
   await render(views);
 }
 
+// The last file loaded: a change of the unit selectors reads it again, once the load
+// under way (if any) is done, so the page always ends with the units the selectors show.
+let lastFile = null;
+let reloadPending = false;
+
+function reloadWithUnits() {
+  if (!lastFile) return;
+  if (working) {
+    reloadPending = true;
+    return;
+  }
+  loadFile(lastFile).then(() => {
+    if (reloadPending) {
+      reloadPending = false;
+      reloadWithUnits();
+    }
+  });
+}
+
 function loadFile(file) {
+  lastFile = file;
   return run(async () => {
     showMessage("");
     busy(`reading ${file.name}`);
-    const info = await ask("load", { file });
+    const info = await ask("load", { file, units: { u: $("u-unit").value, x: $("x-unit").value } });
     await loaded(info);
   });
 }
@@ -730,6 +750,7 @@ function download(text, name) {
 
 async function start() {
   makeCharts();
+  for (const id of ["u-unit", "x-unit"]) $(id).addEventListener("change", reloadWithUnits);
   $("file").addEventListener("change", (e) => {
     const f = e.target.files?.[0];
     if (f) loadFile(f);

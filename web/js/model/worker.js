@@ -20,10 +20,14 @@ const ready = init();
 
 const progress = (id, phase) => postMessage({ id, progress: phase });
 
-function load(id, text, name) {
+// The core reads at most 4 million samples; a file above 1 GB is refused before it is
+// read into the tab (measurement::MAX_FILE_BYTES).
+const MAX_FILE_BYTES = 1e9;
+
+function load(id, text, name, units = {}) {
   progress(id, `parsing ${name} (${(text.length / 1e6).toFixed(1)} MB) and filtering`);
   const t = performance.now();
-  const next = new ModelSession(text);
+  const next = ModelSession.withUnits(text, units.u || undefined, units.x || undefined, undefined);
   if (next.isSteps()) {
     // A carriage at rest under input steps is the presliding experiment: read it as
     // one (the motion fits have nothing to fit). A failure keeps the loaded session.
@@ -53,10 +57,15 @@ async function handle(msg) {
     case "load": {
       let text = msg.csv;
       if (msg.file) {
+        if (msg.file.size > MAX_FILE_BYTES) {
+          throw new Error(
+            `${msg.file.name}: ${(msg.file.size / 1e9).toFixed(1)} GB; files above 1 GB are not read (4 million samples at most): cut the log to the moves of interest or decimate it`,
+          );
+        }
         progress(id, `reading ${msg.file.name} (${(msg.file.size / 1e6).toFixed(1)} MB)`);
         text = await msg.file.text();
       }
-      return load(id, text, msg.name ?? msg.file?.name ?? "data");
+      return load(id, text, msg.name ?? msg.file?.name ?? "data", msg.units);
     }
     case "mystery": {
       progress(id, "running the mystery rig's experiment");
