@@ -36,7 +36,7 @@ fn io_err(e: std::io::Error) -> Error {
     Error::Io(format!("writing CSV: {e}"))
 }
 
-/// Approximate size of one CSV row of `trace`'s columns [bytes], for a file-size estimate
+/// Approximate size of one CSV row of `trace`'s columns \[bytes\], for a file-size estimate
 /// before a long run (about 13 characters per number in `{:e}` form).
 pub fn csv_row_bytes(trace: &Trace) -> usize {
     (17 + trace.term_names.len() + trace.estimate_names.len()) * 13

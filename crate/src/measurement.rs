@@ -114,7 +114,7 @@ pub const MIN_SAMPLES: usize = 200;
 /// at 5 kHz) stay within about 0.9 GB, what a laptop and a browser tab survive.
 pub const MAX_SAMPLES: usize = 4_000_000;
 
-/// Largest measurement file read [bytes]: 4 million rows of five numbers fit well within.
+/// Largest measurement file read \[bytes\]: 4 million rows of five numbers fit well within.
 pub const MAX_FILE_BYTES: u64 = 1_000_000_000;
 
 /// Largest plausible |x| and |yd| \[m\]; more suggests millimetres or encoder counts.
