@@ -222,3 +222,25 @@ test("the located stretch of raised friction is shaded on the residual against p
   assert.deepEqual(page.problems, [], "no console errors");
   await page.context().close();
 });
+
+test("the model page's lesson: a hidden mystery rig found, its verdict added, the claim judged on the core's floor", async () => {
+  const page = await open(ctx, "model.html?lesson=mystery-found", { viewport: { width: 1280, height: 720 } });
+  await ready(page, 1);
+  assert.equal(await page.evaluate(() => document.body.dataset.lesson), "mystery-found");
+  assert.equal(await page.evaluate(() => document.body.dataset.lessonClaim), undefined, "nothing judged before the student acts");
+  const pending = await page.getByTestId("lesson-verdict").textContent();
+  assert.match(pending, /× the noise floor/, pending);
+  const verdict = await page.textContent("[data-testid='verdict-name']");
+  assert.notEqual(verdict, "none", "the mystery hides an effect");
+  await page.click(`[data-testid='add-${verdict}']`);
+  await page.waitForFunction(() => document.body.dataset.lessonClaim, null, { timeout: LONG });
+  const text = await page.getByTestId("lesson-verdict").textContent();
+  assert.equal(await page.evaluate(() => document.body.dataset.lessonClaim), "held", text);
+  assert.match(text, /Claim held\..*× the floor/, text);
+  // The claim is the core's: the diagnosis box says the same.
+  assert.equal(await page.getAttribute("#verdict", "data-status"), "at-noise-floor");
+  await page.evaluate(() => scrollTo(0, 0));
+  await page.screenshot({ path: join(artifacts, "lesson-mystery-found-1280.png") });
+  assert.deepEqual(page.problems, [], "no console errors");
+  await page.context().close();
+});

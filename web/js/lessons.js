@@ -40,7 +40,7 @@ export class LessonsView {
       el("h2", { text: "Lessons" }),
       el("p", { class: "note", text: "Each sets up both slots, the rig and the zoom, asks a question, and after the run checks its claim on the figures." }),
       el("ol", { class: "lesson-list" }, items),
-      el("a", { href: "model.html", class: "lesson-model-link", text: "Then: model against measurement, a mystery rig found and fixed →" }),
+      el("a", { href: "model.html?lesson=mystery-found", class: "lesson-model-link", "data-testid": "lesson-mystery-found", text: "Then: model against measurement, a mystery rig found and fixed →" }),
     );
   }
 

@@ -6,6 +6,7 @@
 
 import { initMessages, setMessage } from "../messages.js";
 import { C, Chart, sortedBy } from "./charts.js";
+import { ModelLesson } from "./lesson.js";
 
 const $ = (id) => document.getElementById(id);
 const fmt = (v, d = 3) => (Number.isFinite(v) ? Number(v.toPrecision(d)).toString() : "–");
@@ -77,6 +78,9 @@ function fatal(text) {
 }
 
 // ---------------------------------------------------------------- state
+// The lesson of ?lesson=ID, if any (lesson.js).
+let lesson = null;
+
 const state = {
   info: null,
   effects: [],
@@ -576,6 +580,8 @@ async function render(views) {
   await loadDetail();
   showMessage("");
   $("status").textContent = `${modelName(state.effects)}: analysed in ${fmt(views.analyse_ms / 1000, 2)} s in the worker`;
+  const base = state.rungs.get(keyOf([]));
+  lesson?.update(state.effects, views.diagnosis, base?.heldout_rms_v ?? views.diagnosis.fit.heldout_rms, mV);
   document.body.dataset.analyseMs = String(views.analyse_ms);
   document.body.dataset.ready = String(Number(document.body.dataset.ready) + 1);
 }
@@ -804,6 +810,13 @@ async function start() {
   $("status").textContent = "ready: load a CSV or pick a mystery rig";
   document.body.dataset.started = "1";
   window.modelPage = { state, ask, charts };
+  lesson = ModelLesson.fromUrl($("model-lesson"));
+  if (lesson?.mystery) {
+    sel.value = "drawn";
+    $("seed").value = String(lesson.mystery.seed);
+    $("experiment").value = "sweep";
+    $("mystery-load").click();
+  }
 }
 
 start().catch((err) => fatal(String(err?.message ?? err)));
