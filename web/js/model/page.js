@@ -1,15 +1,18 @@
 // The model page: load a measurement (file or mystery rig), fit the base model, show
 // prediction against measurement and where it fails, rank the missing effects, add them
 // one by one and watch the error fall. All the work runs in a module worker
-// (worker.js); this module only draws. Hooks for tests: body[data-ready] counts the
+// (worker.js, reached through client.js); this module holds the state and draws the
+// motion views, the diagnosis and the ladder; steps.js draws the presliding experiment,
+// lesson.js the lesson card. Hooks for tests: body[data-ready] counts the
 // analyses drawn, body[data-busy] is "1" while the worker works, window.modelPage.
 
 import { initMessages, setMessage } from "../messages.js";
 import { C, Chart, sortedBy } from "./charts.js";
+import { connect } from "./client.js";
+import { $, fig, fmt, scale } from "./dom.js";
 import { ModelLesson } from "./lesson.js";
+import { renderSteps as drawSteps } from "./steps.js";
 
-const $ = (id) => document.getElementById(id);
-const fmt = (v, d = 3) => (Number.isFinite(v) ? Number(v.toPrecision(d)).toString() : "–");
 // The unit forces are in: the measurement's u (V for a plain file, N for `u [N]`).
 let F = "V";
 const mV = (v) => (Math.abs(v) >= 1 ? `${fmt(v)} ${F}` : `${fmt(v * 1e3)} m${F}`);
@@ -42,39 +45,15 @@ function busy(text) {
   document.body.dataset.busy = "1";
 }
 
-// ---------------------------------------------------------------- worker
-const worker = new Worker(new URL("./worker.js", import.meta.url), { type: "module" });
-const pending = new Map();
-let nextId = 1;
-worker.onmessage = (e) => {
-  const m = e.data;
-  const p = pending.get(m.id);
-  if (!p) return;
-  if (m.progress) {
-    busy(m.progress);
-    return;
-  }
-  pending.delete(m.id);
-  m.ok ? p.ok(m.result) : p.fail(new Error(m.error));
-};
-worker.onerror = (e) => {
-  e.preventDefault();
-  fatal(`the worker failed: ${e.message || "could not load js/model/worker.js or the wasm package"}`);
-};
-function ask(op, args = {}) {
-  const id = nextId++;
-  return new Promise((ok, fail) => {
-    pending.set(id, { ok, fail });
-    worker.postMessage({ id, op, ...args });
-  });
-}
+// ---------------------------------------------------------------- worker (client.js)
+const client = connect({ progress: busy, fatal: (text) => fatal(text) });
+const ask = client.ask;
 function fatal(text) {
   busy("");
   showMessage(`${text}. Build the page with \`bash scripts/build-web.sh\` (it writes web/pkg), serve web/ over http and reload.`);
   $("status").textContent = "stopped: the identification core is not available";
   document.body.dataset.failed = "1";
-  for (const p of pending.values()) p.fail(new Error(text));
-  pending.clear();
+  client.failAll(text);
 }
 
 // ---------------------------------------------------------------- state
@@ -121,7 +100,6 @@ function makeCharts() {
 }
 
 const before = (label) => ({ label, color: C.before, dash: [7, 4], width: 1.4 });
-const scale = (a, k) => a.map((v) => v * k);
 
 function drawFit() {
   const v = state.current;
@@ -298,26 +276,6 @@ function paramText(params) {
       return `${label} ${fmt(val * f)}${unit ? " " + unit : ""}`;
     })
     .join(", ");
-}
-
-function fig(label, value, note, testid) {
-  const d = document.createElement("div");
-  d.className = "fig";
-  d.dataset.testid = testid;
-  const l = document.createElement("span");
-  l.className = "fig-label";
-  l.textContent = label;
-  const v = document.createElement("span");
-  v.className = "fig-value";
-  v.textContent = value;
-  d.append(l, v);
-  if (note) {
-    const n = document.createElement("span");
-    n.className = "fig-note";
-    n.textContent = note;
-    d.append(n);
-  }
-  return d;
 }
 
 function drawFigures() {
@@ -603,88 +561,13 @@ function showInfo(info) {
   document.body.dataset.loadMs = String(info.load_ms);
 }
 
-// The presliding step experiment: no motion to fit, a staircase to read.
-function renderSteps(info) {
-  for (const id of ["fit-panel", "diag-panel", "where-panel"]) $(id).hidden = true;
-  $("steps-panel").hidden = false;
-  const { report: r, trace } = info.steps;
-  const box = $("steps-verdict");
-  box.replaceChildren();
-  box.dataset.verdict = r.verdict;
-  const h = document.createElement("div");
-  h.className = "verdict-main";
-  h.innerHTML = `Reading: <strong data-testid="steps-verdict-name"></strong>`;
-  h.querySelector("strong").textContent = r.verdict;
-  const p = document.createElement("p");
-  // The core writes plain ASCII (for the terminal); the page sets the symbols.
-  const text = r.summary.replace(/sigma0/g, "σ0").replace(/ um\b/g, " µm").replace(/R\^2/g, "R²");
-  p.textContent = text.charAt(0).toUpperCase() + text.slice(1);
-  box.append(h, p);
-  const brk = (b) => (b == null ? "none in range" : `${fmt(b, 3)} V`);
-  $("steps-figs").replaceChildren(
-    fig("bristle stiffness σ0", r.sigma0_v_per_m == null ? "–" : `${fmt(r.sigma0_v_per_m, 4)} V/m`, "initial slope of the curve", "fig-sigma0"),
-    fig("friction level g", r.friction_level_v == null ? "–" : `${fmt(r.friction_level_v, 3)} V`, "where the curve bends to", "fig-friction-level"),
-    fig("noise at rest", `${fmt(r.noise_m * 1e9, 2)} nm`, "per sample", "fig-noise"),
-    fig("break-away +x / −x", `${brk(r.breakaway_v[0])} / ${brk(r.breakaway_v[1])}`, "first level that did not settle", "fig-breakaway"),
-  );
-  // Over time: u in mV and x in µm share one axis (both are small numbers).
-  const x0 = trace.series[1][0] ?? 0;
-  charts.stepsTime.set(
-    [
-      { label: "u [mV]", color: C.before },
-      { label: "x − x(0) [µm]", color: C.meas },
-    ],
-    [trace.t_s, scale(trace.series[0], 1e3), trace.series[1].map((x) => (x - x0) * 1e6)],
-  );
-  // Settled levels against the fitted virgin curve x = -(g/σ0) ln(1 - |u|/g) sgn u.
-  const lv = r.levels.filter((l) => l.u_v !== 0);
-  const us = lv.map((l) => l.u_v);
-  const umax = Math.max(...us.map(Math.abs), 1e-6);
-  const grid = Array.from({ length: 121 }, (_, i) => -umax + (2 * umax * i) / 120);
-  const curve = (u) => {
-    if (r.sigma0_v_per_m == null) return null;
-    const g = r.friction_level_v;
-    const x = g == null ? u / r.sigma0_v_per_m : (-(g / r.sigma0_v_per_m) * Math.log1p(-Math.abs(u) / g)) * Math.sign(u);
-    return x * 1e6;
-  };
-  const pts = [...us, ...grid].map((u, i) => [u, i < us.length ? i : -1]).sort((a, b) => a[0] - b[0]);
-  const settledY = pts.map(([, i]) => (i >= 0 && lv[i].settled ? lv[i].displacement_m * 1e6 : null));
-  const movingY = pts.map(([, i]) => (i >= 0 && !lv[i].settled ? lv[i].displacement_m * 1e6 : null));
-  const curveY = pts.map(([u, i]) => (i < 0 ? curve(u) : null));
-  charts.stepsCurve.set(
-    [
-      { label: "settled level", color: C.model, scatter: true, size: 9 },
-      { label: "did not settle", color: C.resid, scatter: true, size: 9 },
-      { label: r.sigma0_v_per_m == null ? "no curve fitted" : "fitted presliding curve", color: C.meas, width: 1.6, spanGaps: true },
-    ],
-    [pts.map(([u]) => u), settledY, movingY, curveY],
-  );
-  const t = $("steps-levels");
-  t.replaceChildren();
-  const row = (cells, tag = "td") => {
-    const tr = document.createElement("tr");
-    for (const c of cells) {
-      const td = document.createElement(tag);
-      td.textContent = c;
-      tr.append(td);
-    }
-    return tr;
-  };
-  t.append(row(["from t [s]", "u [V]", "x − x₀ [µm]", "still moving over the last half [µm]", "settled"], "th"));
-  for (const l of r.levels) {
-    t.append(row([fmt(l.t0_s, 4), fmt(l.u_v, 3), fmt(l.displacement_m * 1e6, 4), fmt(l.late_motion_m * 1e6, 3), l.settled ? "yes" : "no"]));
-  }
-  $("status").textContent = `presliding step experiment read: ${r.verdict}`;
-  document.body.dataset.ready = String(Number(document.body.dataset.ready) + 1);
-}
-
 async function loaded(info) {
   if (info.kind === "steps") {
     const { samples, duration_s, sample_rate_hz, range_m, comments } = info.steps;
     showInfo({ ...info, samples, duration_s, sample_rate_hz, range_m, comments });
     state.info = info;
     state.current = null;
-    renderSteps(info);
+    drawSteps(info, charts);
     return;
   }
   $("steps-panel").hidden = true;
