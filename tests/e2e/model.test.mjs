@@ -239,6 +239,9 @@ test("the model page's lesson: a hidden mystery rig found, its verdict added, th
   assert.match(text, /Claim held\..*× the floor/, text);
   // The claim is the core's: the diagnosis box says the same.
   assert.equal(await page.getAttribute("#verdict", "data-status"), "at-noise-floor");
+  // Parameters are named in words on the page, not by their JSON keys.
+  const main = await page.textContent("main");
+  assert.doesNotMatch(main, /\b[a-z0-9]+_(v|v_per_m|v_s_per_m|v_s2_per_m|mps)\b/, "a JSON key on the page");
   await page.evaluate(() => scrollTo(0, 0));
   await page.screenshot({ path: join(artifacts, "lesson-mystery-found-1280.png") });
   assert.deepEqual(page.problems, [], "no console errors");

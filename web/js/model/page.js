@@ -409,12 +409,23 @@ function drawDiagnosis() {
   $("untested").textContent = d.untested.length ? `Not tested: ${d.untested.join("; ")}.` : "";
 }
 
+// A parameter's name for the text (the JSON key when the page has no label for it).
+const paramName = (key) => PARAM[key]?.[0] ?? key;
+
+// A value with the page's scale and unit for its parameter (the data's force unit).
+function paramValue(key, val) {
+  const p = PARAM[key];
+  if (!p) return fmt(val, 4);
+  const unit = p[1].replace("F", F);
+  return `${fmt(val * p[2], 4)}${unit ? " " + unit : ""}`;
+}
+
 function violationText(v) {
-  return `${v.param} = ${fmt(v.value, 4)} is outside ${v.range} (${v.meaning})${v.projected ? ", held at the bound" : ""}`;
+  return `${paramName(v.param)} = ${paramValue(v.param, v.value)} is outside ${v.range} (${v.meaning})${v.projected ? ", held at the bound" : ""}`;
 }
 
 function collinearText(k) {
-  return `${k.params.join(" and ")} are the same force on this data (${k.dropped} held at zero)`;
+  return `${k.params.map(paramName).join(" and ")} are the same force on this data (${paramName(k.dropped)} held at zero)`;
 }
 
 function regionText(r) {
