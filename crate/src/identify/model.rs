@@ -64,8 +64,13 @@ pub struct Collinearity {
 
 impl std::fmt::Display for Collinearity {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        let names: Vec<&str> = self.params.iter().map(|p| p.key()).collect();
-        write!(f, "{} are the same force on this data; {} is held at zero", names.join(" and "), self.dropped)
+        let names: Vec<&str> = self.params.iter().map(|p| p.label()).collect();
+        write!(
+            f,
+            "{} are the same force on this data; {} is held at zero",
+            names.join(" and "),
+            self.dropped.label()
+        )
     }
 }
 
