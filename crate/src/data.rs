@@ -67,7 +67,7 @@ impl<W: Write> TraceCsvWriter<W> {
         )
         .map_err(io_err)?;
         if every > 1 {
-            writeln!(out, "# every {every}th sample").map_err(io_err)?;
+            writeln!(out, "# one sample in {every} (arclab simulate --every {every})").map_err(io_err)?;
         }
         writeln!(out, "{header}").map_err(io_err)?;
         Ok(TraceCsvWriter { out, done: 0, every: every.max(1), line: String::with_capacity(512) })
