@@ -11,9 +11,8 @@ use arclab::control::ControllerConfig;
 use arclab::feasibility::{check, FeasibilityVerdict};
 use arclab::metrics::Metrics;
 use arclab::plant::Effect;
-use arclab::presets::{config_for, PRESET_NAMES};
+use arclab::presets::{config_for, payload_run_trajectory, PRESET_NAMES};
 use arclab::sim::{SimConfig, Simulation};
-use arclab::trajectory::TrajectoryConfig;
 
 const CONTROLLERS: [&str; 4] = ["dcarc", "arc-lugre", "pid", "pid-ff"];
 
@@ -55,17 +54,7 @@ fn main() -> Result<(), arclab::Error> {
     println!("\nPayload doubled halfway through the run: feasibility, then RMS |e| after the change / max |e| after it [µm]\n");
     println!("| run | feasibility | {} |", CONTROLLERS.join(" | "));
     println!("|---|---|{}", "---|".repeat(CONTROLLERS.len()));
-    let payload_run = SimConfig {
-        trajectory: TrajectoryConfig::Trapezoid {
-            start_m: -0.15,
-            distance_m: 0.3,
-            vmax_mps: 1.0,
-            amax_mps2: 20.0,
-            dwell_s: 0.2,
-            cycles: 10,
-        },
-        ..SimConfig::default()
-    };
+    let payload_run = SimConfig { trajectory: payload_run_trajectory(), ..SimConfig::default() };
     let mut runs: Vec<(String, SimConfig)> = PRESET_NAMES
         .iter()
         .filter(|p| p.starts_with("paper"))

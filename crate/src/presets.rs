@@ -175,6 +175,20 @@ impl Preset {
     }
 }
 
+/// The payload-change run of the comparisons, the tests and the lesson
+/// `payload-adaptation`: 0.3 m back and forth at 1 m/s and 20 m/s^2, 0.2 s dwell, 10
+/// cycles (11 s), slow enough that the amplifier still drives it with the mass doubled.
+pub fn payload_run_trajectory() -> TrajectoryConfig {
+    TrajectoryConfig::Trapezoid {
+        start_m: -0.15,
+        distance_m: 0.3,
+        vmax_mps: 1.0,
+        amax_mps2: 20.0,
+        dwell_s: 0.2,
+        cycles: 10,
+    }
+}
+
 /// The named preset run with the named controller at its default gains.
 ///
 /// # Errors

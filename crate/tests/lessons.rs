@@ -58,3 +58,11 @@ fn a_claim_that_does_not_hold_says_failed_and_quotes_the_figures() {
     assert!(matches!(l.claim, Claim::ASmallerBy { .. }));
     assert!(lesson("nope").is_err());
 }
+
+#[test]
+fn the_payload_lesson_runs_the_comparisons_payload_run() {
+    // The README's payload comparison (examples/comparison.rs) and tests/payload_change.rs
+    // use presets::payload_run_trajectory; the lesson writes it as --set text.
+    let [a, _] = lesson("payload-adaptation").and_then(|l| l.configs()).expect("the lesson's configs");
+    assert_eq!(a.trajectory, arclab::presets::payload_run_trajectory());
+}

@@ -7,22 +7,11 @@
 use arclab::control::{ArcGains, ControllerConfig, PidFfGains, PidGains};
 use arclab::metrics::Metrics;
 use arclab::plant::Effect;
+use arclab::presets::payload_run_trajectory;
 use arclab::sim::{SimConfig, Simulation};
-use arclab::trajectory::TrajectoryConfig;
 
 fn run(controller: ControllerConfig) -> (f64, f64) {
-    let mut cfg = SimConfig {
-        trajectory: TrajectoryConfig::Trapezoid {
-            start_m: -0.15,
-            distance_m: 0.3,
-            vmax_mps: 1.0,
-            amax_mps2: 20.0,
-            dwell_s: 0.2,
-            cycles: 10,
-        },
-        controller,
-        ..SimConfig::default()
-    };
+    let mut cfg = SimConfig { trajectory: payload_run_trajectory(), controller, ..SimConfig::default() };
     let duration = cfg.duration();
     cfg.rig.effects.push(Effect::Payload { time_s: duration / 4.0, mass_ratio: 2.0 });
     let mut sim = Simulation::new(cfg).expect("valid");
