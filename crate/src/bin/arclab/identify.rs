@@ -10,7 +10,7 @@ use arclab::model_file::parse_model_names;
 use arclab::Error;
 
 use crate::args::{DataArgs, DiagnoseArgs, FitArgs, StepsArgs};
-use crate::io::print_json;
+use crate::io::{print_json, read_text};
 
 /// The measurement read and prepared (filtered derivatives) with the options given.
 fn load(a: &DataArgs) -> Result<(IdentifyConfig, ForceUnit, Signals), Error> {
@@ -26,9 +26,7 @@ fn load(a: &DataArgs) -> Result<(IdentifyConfig, ForceUnit, Signals), Error> {
 
 /// The effect names of a `--model` file (see [`arclab::model_file`]).
 fn model_names(path: &Path) -> Result<Vec<String>, Error> {
-    let text =
-        std::fs::read_to_string(path).map_err(|e| Error::Io(format!("reading {}: {e}", path.display())))?;
-    parse_model_names(&text, &path.display().to_string())
+    parse_model_names(&read_text(path)?, &path.display().to_string())
 }
 
 /// `arclab diagnose`.
