@@ -324,6 +324,39 @@ impl Lab {
         Ok(xs)
     }
 
+    /// Per-pixel min/max decimation, laid out as [`Lab::decimated`] returns a column, of
+    /// a series the record does not hold as a column: `truth<k>`, the rig's true value of
+    /// estimate `k` at every recorded sample, or a reference column (`yd`, `vd`, `ad`,
+    /// `phase`) over the whole run, drawn before the run reaches it.
+    ///
+    /// # Errors
+    /// No such estimate, or an unknown reference column.
+    #[wasm_bindgen(js_name = decimatedSeries)]
+    pub fn decimated_series(
+        &self,
+        name: &str,
+        t0: f64,
+        t1: f64,
+        buckets: usize,
+    ) -> Result<Vec<f64>, JsError> {
+        let (mut xs, ys) = match name.strip_prefix("truth") {
+            Some(k) => {
+                let index = k.parse().map_err(|_| {
+                    JsError::new(&format!("series {name}: expected truth<k>, k an estimate's index"))
+                })?;
+                let y = self.0.estimate_truth(index).map_err(js)?;
+                crate::decimate::min_max(&self.0.trace().t_s, &y, t0, t1, buckets)
+            }
+            None => {
+                let t = self.0.reference_column("t").map_err(js)?;
+                let y = self.0.reference_column(name).map_err(js)?;
+                crate::decimate::min_max(&t, &y, t0, t1, buckets)
+            }
+        };
+        xs.extend(ys);
+        Ok(xs)
+    }
+
     /// The record so far as CSV (the measurement format `t,u,x` first).
     ///
     /// # Errors
