@@ -1,3 +1,4 @@
+// @ts-check
 // The stage, drawn: the carriage of each slot on the magnet track (travel ±255 mm), the
 // reference y_d as a dashed outline and the carriage at y_d + K (x − y_d), the tracking
 // error magnified by a stated factor K (1-2-5 steps, chosen so the largest error of the
@@ -5,7 +6,7 @@
 // finished run follows the plots' cursor. The numbers come from the labs' records
 // (lab.decimated over one sample), nothing is computed here but the drawing.
 
-import { COLORS } from "./plots.js";
+import { COLORS } from "./plots/series.js";
 import { font } from "./plotstyle.js";
 
 const TRAVEL_M = 0.255; // half the travel of the paper's stage

@@ -1,0 +1,211 @@
+// @ts-check
+// What the lab's plots draw: the five plots (or, at a projector, one per estimate) and
+// the series of each, named and coloured per slot, each with the source it is read
+// from (a record column, the reference, an estimate's true value, a constant).
+
+/** @typedef {import("../types.js").PlotSlot} PlotSlot */
+/** @typedef {import("../types.js").SeriesName} SeriesName */
+
+/**
+ * A plot: id, titles, the unit of its y axis and the least span it shows.
+ * @typedef {object} PlotDef
+ * @property {string} id
+ * @property {string} title
+ * @property {string} sub
+ * @property {string} unit
+ * @property {number} minSpan
+ * @property {boolean} [marks] the amplifier's saturation shaded on it
+ * @property {boolean} [mini] one estimate of the projector's
+ * @property {boolean} [last] the last of the projector's estimate plots
+ * @property {string} [symbol] the estimate a mini plot shows
+ */
+
+/**
+ * Where a series' values come from (record columns scaled by k into display units).
+ * @typedef {{slot: number, col: string, k: number}
+ *   | {ref: true, k: number}
+ *   | {truth: number, index: number, k: number}
+ *   | {constant: number}} Source
+ */
+
+/**
+ * One drawn series.
+ * @typedef {object} Series
+ * @property {string} label
+ * @property {string} unit
+ * @property {Source} src
+ * @property {string} color
+ * @property {number} width
+ * @property {number[]} [dash]
+ * @property {boolean} [term] a controller term (folded at a projector)
+ */
+
+export const COLORS = {
+  // Terms are lighter, translucent shades of their slot's colour.
+  A: { main: "#1f5fc4", terms: ["#7fb2f2b0", "#1596bcb0", "#5a4fd0b0", "#5c7cfab0"] },
+  B: { main: "#d35400", terms: ["#f2a93bb0", "#a5480fb0", "#e0507fb0", "#c98a00b0"] },
+  ref: "#a7b0bb",
+  truth: "#1b2430",
+};
+/** @param {string} tag */
+export const slotColors = (tag) => (tag === "B" ? COLORS.B : COLORS.A);
+const TERM_DASH = [[], [9, 4], [2, 3], [12, 3, 2, 3]];
+
+/** @type {PlotDef[]} */
+export const DEFS = [
+  { id: "error", title: "Tracking error", sub: "e = x_meas − y_d (measured)", unit: "µm", minSpan: 0.5, marks: true },
+  { id: "position", title: "Position and reference", sub: "true x against y_d", unit: "mm", minSpan: 0.01 },
+  { id: "control", title: "Control input and its terms", sub: "u as commanded and the controller's voltage terms", unit: "V", minSpan: 0.1, marks: true },
+  { id: "estimate", title: "Parameter estimate", sub: "θ̂ of each slot; dashed: the rig's true value", unit: "", minSpan: 0.01 },
+  { id: "friction", title: "Friction state", sub: "bristle deflection z of each rig; dashed: observer ẑ", unit: "µm", minSpan: 0.5 },
+];
+
+/** @param {string} symbol */
+export const hat = (symbol) => `${symbol[0]}\u0302${symbol.slice(1)}`;
+
+// What each controller term is, for the legends (the core names them ua, us1, ...).
+/** @type {Record<string, string>} */
+const TERM_WORDS = {
+  ua: "model compensation",
+  us1: "linear feedback",
+  us2: "robust term",
+  P: "proportional",
+  I: "integral",
+  D: "derivative",
+  FF: "feed-forward",
+};
+/** @param {string} tag @param {string} symbol */
+const termLabel = (tag, symbol) => `${tag} ${symbol}${TERM_WORDS[symbol] ? ` (${TERM_WORDS[symbol]})` : ""}`;
+
+// The plot ids a lesson or a fold names: the projector's estimate-k plots are "estimate".
+/** @param {string} id */
+export const group = (id) => (id.startsWith("estimate") ? "estimate" : id);
+
+// The estimates the slots have, each symbol once (in slot order).
+/** @param {PlotSlot[]} slots */
+export function estimateChoices(slots) {
+  /** @type {SeriesName[]} */
+  const choices = [];
+  for (const s of slots) for (const e of s.estimates) if (!choices.some((c) => c.symbol === e.symbol)) choices.push(e);
+  return choices;
+}
+
+// The plots: in projector mode every estimate has a plot of its own (all at once,
+// with the projection's bounds), else one estimate plot with a picker.
+/** @param {boolean} projector @param {SeriesName[]} choices @returns {PlotDef[]} */
+export function plotDefs(projector, choices) {
+  if (!projector || !choices.length) return DEFS;
+  /** @type {PlotDef[]} */
+  const out = [];
+  for (const d of DEFS) {
+    if (d.id !== "estimate") out.push(d);
+    else {
+      choices.forEach((c, k) =>
+        out.push({
+          id: `estimate-${k}`,
+          symbol: c.symbol,
+          mini: true,
+          last: k === choices.length - 1,
+          title: `Estimate ${hat(c.symbol)}`,
+          sub: "dashed: true value; dotted: projection bounds",
+          unit: c.unit,
+          minSpan: 1e-3,
+        }),
+      );
+    }
+  }
+  return out;
+}
+
+/**
+ * The series of plot `def` for the slots; `estimate` is the symbol the estimate plot shows.
+ * @param {PlotSlot[]} slots @param {PlotDef} def @param {string | null} estimate
+ * @returns {Series[]}
+ */
+export function seriesFor(slots, def, estimate) {
+  const id = def.id;
+  /** @type {Series[]} */
+  const out = [];
+  /** @param {PlotSlot} s @param {string} col @param {number} k @param {Partial<Series> & {label: string, unit: string}} extra @returns {Series} */
+  const lab = (s, col, k, extra) => ({ src: { slot: s.i, col, k }, color: slotColors(s.tag).main, width: 2, ...extra });
+  // One estimate of every slot that has it, and the rig's true value (from the first).
+  /** @param {string | null} symbol */
+  const estimates = (symbol) => {
+    /** @type {{slot: number, index: number, unit: string} | null} */
+    let truthFrom = null;
+    /** @type {[number, number] | null} */
+    let bounds = null;
+    for (const s of slots) {
+      const e = s.estimates.find((x) => x.symbol === symbol);
+      if (!e) continue;
+      out.push(lab(s, `est${e.index}`, 1, { label: `${s.tag} ${s.short} ${hat(e.symbol)}`, unit: e.unit }));
+      truthFrom ??= { slot: s.i, index: e.index, unit: e.unit };
+      bounds ??= s.bounds?.[e.index] ?? null;
+    }
+    if (truthFrom) {
+      out.push({
+        label: `true ${symbol}`,
+        unit: truthFrom.unit,
+        src: { truth: truthFrom.slot, index: truthFrom.index, k: 1 },
+        color: COLORS.truth,
+        width: 2,
+        dash: [10, 6],
+      });
+    }
+    return { truthFrom, bounds };
+  };
+  if (id === "error") {
+    for (const s of slots) out.push(lab(s, "e", 1e6, { label: `${s.tag} ${s.short} e`, unit: "µm" }));
+  } else if (id === "position") {
+    out.push({ label: "y_d reference", unit: "mm", src: { ref: true, k: 1e3 }, color: COLORS.ref, width: 7 });
+    for (const s of slots) out.push(lab(s, "x", 1e3, { label: `${s.tag} ${s.short} x`, unit: "mm", width: 1.75 }));
+  } else if (id === "control") {
+    // The terms first, so both inputs u are drawn on top of them.
+    for (const s of slots) {
+      s.terms
+        .filter((t) => t.unit === "V")
+        .forEach((t, j) =>
+          out.push(
+            lab(s, `term${t.index}`, 1, {
+              label: termLabel(s.tag, t.symbol),
+              term: true,
+              unit: "V",
+              color: slotColors(s.tag).terms[j % 4],
+              width: 1.3,
+              dash: TERM_DASH[j % 4],
+            }),
+          ),
+        );
+    }
+    for (const s of slots) out.push(lab(s, "u", 1, { label: `${s.tag} ${s.short} u`, unit: "V", width: 2.25 }));
+  } else if (id === "estimate") {
+    estimates(estimate);
+  } else if (def.mini) {
+    // One estimate of both slots, its true value and the projection's bounds.
+    const symbol = def.symbol ?? "";
+    const { truthFrom, bounds } = estimates(symbol);
+    if (bounds && truthFrom) {
+      for (const [word, v] of /** @type {[string, number][]} */ ([["min", bounds[0]], ["max", bounds[1]]])) {
+        out.push({ label: `${symbol} ${word} (projection)`, unit: truthFrom.unit, src: { constant: v }, color: "#6b7684", width: 1.5, dash: [2, 4] });
+      }
+    }
+  } else if (id === "friction") {
+    for (const s of slots) out.push(lab(s, "z", 1e6, { label: `${s.tag} ${s.short} z`, unit: "µm" }));
+    for (const s of slots) {
+      if (s.observer) out.push(lab(s, "z_hat", 1e6, { label: `${s.tag} ẑ`, unit: "µm", dash: [8, 5], width: 2.25 }));
+    }
+  }
+  return out;
+}
+
+/** The y axis label of a plot. @param {PlotDef} def @param {SeriesName[]} choices @param {string | null} estimate */
+export function yLabel(def, choices, estimate) {
+  if (def.mini) return `${def.symbol} [${def.unit}]`;
+  if (def.id === "estimate") {
+    const e = choices.find((c) => c.symbol === estimate);
+    return e ? `${estimate} [${e.unit}]` : "θ̂ (none)";
+  }
+  /** @type {Record<string, string>} */
+  const sym = { error: "e", position: "x, y_d", control: "u", friction: "z" };
+  return `${sym[def.id]} [${def.unit}]`;
+}

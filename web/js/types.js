@@ -1,0 +1,90 @@
+// @ts-check
+// The shapes of the data that crosses from the wasm core as JSON (serde's output of the
+// Rust types named beside each), and of the lab page's own state. Types only: nothing
+// here runs. The functions' and classes' signatures are pkg/arclab.d.ts, which
+// wasm-bindgen writes.
+
+/**
+ * A controller's configuration, `crate::control::ControllerConfig` (serde tag `type`):
+ * gains in SI keys (`k1_per_s`, `gamma`, ...), the projection's bounds where it has them.
+ * @typedef {{
+ *   type: string,
+ *   projection?: boolean,
+ *   theta_min?: number[],
+ *   theta_max?: number[],
+ *   d0_min_v?: number,
+ *   d0_max_v?: number,
+ *   shape?: {type: string},
+ *   [gain: string]: unknown,
+ * }} ControllerConfig
+ */
+
+/** A trajectory, `crate::trajectory::TrajectoryConfig` (serde tag `type`). @typedef {{type: string, [key: string]: any}} TrajectoryConfig */
+/** A rig: mass, effects, limits (`crate::plant::RigConfig`). @typedef {{effects: {type: string, [key: string]: any}[], [key: string]: any}} RigConfig */
+
+/**
+ * One slot's run, `crate::sim::SimConfig`.
+ * @typedef {object} SimConfig
+ * @property {RigConfig} rig
+ * @property {{sample_rate_hz?: number, [key: string]: any}} sensor
+ * @property {TrajectoryConfig} trajectory
+ * @property {ControllerConfig} controller
+ * @property {number} substeps
+ * @property {number | null} [duration_s]
+ * @property {object} metrics
+ */
+
+/**
+ * The lab page's whole configuration (state.js): both slots share all but the controller.
+ * @typedef {object} State
+ * @property {number} v
+ * @property {string} traj the trajectory's choice: a preset's name or `custom-<type>`
+ * @property {TrajectoryConfig} trajectory
+ * @property {SimConfig["sensor"]} sensor
+ * @property {object} metrics
+ * @property {RigConfig} rig
+ * @property {number} substeps
+ * @property {ControllerConfig[]} ctrl slot A's and slot B's controllers
+ * @property {string[]} slotNames typed names ("": named from the gains)
+ * @property {string} speed
+ */
+
+/** `namesJson`: what the core knows by name. @typedef {{controllers: string[], effects: string[], presets: string[]}} Names */
+/** `presetsJson`: a paper or lab run and what the paper reports for it (null: nothing). @typedef {{name: string, reported: Record<string, number> | null, [key: string]: unknown}} Preset */
+
+/**
+ * `lessonsJson`: a lesson (crate::lessons).
+ * @typedef {object} Lesson
+ * @property {string} id
+ * @property {string} title
+ * @property {string} preset
+ * @property {SimConfig[]} configs slot A's and slot B's
+ * @property {string[]} plots the plots it shows
+ * @property {[number, number] | null} window_s the zoom it opens on
+ * @property {string} why
+ */
+
+/** `lessonVerdictJson`: whether a lesson's claim held. @typedef {{held: boolean, claim: string, explanation: string}} Verdict */
+
+/**
+ * `metricsJson` / `metricsWindowJson`: the figures of merit (crate::metrics::Metrics), in SI.
+ * @typedef {{max_error_m: number, saturated_s: number, [key: string]: number | null}} Metrics
+ */
+
+/** `convergenceJson`: one estimate's convergence (crate::convergence). @typedef {{name: string, status: string, time_constant_s: number | null, message: string}} Convergence */
+
+/** A series the core names with its unit, "m [V s^2/m]", split (format.js splitName). @typedef {{index: number, symbol: string, unit: string}} SeriesName */
+
+/**
+ * What the plots draw of one running slot.
+ * @typedef {object} PlotSlot
+ * @property {number} i the slot's index
+ * @property {string} tag "A" or "B"
+ * @property {string} short its name in the legends
+ * @property {SeriesName[]} terms the controller's terms
+ * @property {SeriesName[]} estimates its parameter estimates
+ * @property {boolean} observer it estimates the friction state (ARC-LuGre)
+ * @property {[number, number][] | null} bounds the projection's bounds of each estimate
+ */
+
+export {};
