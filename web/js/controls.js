@@ -1,3 +1,4 @@
+// @ts-check
 // Form controls built from the wasm schemas: one row per value with a slider, a
 // number field, its unit and a reset-to-default button showing the paper's value.
 // The rows know nothing of the simulation: they call `commit(value)`, which returns
@@ -7,6 +8,13 @@ import { displayUnit, fmtNum, parseNumber } from "./format.js";
 
 const STEPS = 1000;
 
+/**
+ * An element with attributes (`class`, `text`, `on<event>` handlers, the rest as
+ * attributes; false, null and undefined left out) and children.
+ * @template {keyof HTMLElementTagNameMap} K
+ * @param {K} tag @param {Record<string, any>} [attrs] @param {...(Node | string | null | undefined | (Node | string | null | undefined)[])} children
+ * @returns {HTMLElementTagNameMap[K]}
+ */
 export function el(tag, attrs = {}, ...children) {
   const node = document.createElement(tag);
   for (const [k, v] of Object.entries(attrs)) {
@@ -31,10 +39,18 @@ function nice(v) {
 }
 
 /**
+ * A value's description, from the wasm schemas (`controllerSchemaJson`, ...): its SI unit,
+ * default and range; `display` overrides the unit shown.
+ * @typedef {{key: string, label: string, unit: string, default: number, min: number, max: number,
+ *   log?: boolean, help?: string, integer?: boolean, display?: {unit: string, factor: number}}} ParamSpec
+ */
+
+/**
  * One editable value.
- * spec: {key, label, unit, default, min, max, log, help, integer?}
  * commit(valueSI, {live}) -> error text or null (the caller also reports it).
  * report(text | null): a rejected text (not a number) for the page's message area.
+ * @param {{id: string, spec: ParamSpec, value: number, commit: (v: number, opts: {live: boolean}) => string | null,
+ *   report?: (text: string | null) => void}} row
  */
 export function paramRow({ id, spec, value, commit, report }) {
   const shown = spec.display ?? displayUnit(spec.unit, spec.max);
@@ -94,7 +110,7 @@ export function paramRow({ id, spec, value, commit, report }) {
   const show = (v) => {
     current = v;
     num.value = fmtNum(v * f, 6);
-    range.value = toPos(v * f);
+    range.value = String(toPos(v * f));
     row.classList.toggle("modified", Math.abs(v - spec.default) > 1e-12 * Math.max(1, Math.abs(spec.default)));
   };
   const tryCommit = (v, live) => {
@@ -146,6 +162,9 @@ export function paramRow({ id, spec, value, commit, report }) {
 }
 
 // A labelled select; options are [value, text] pairs.
+/**
+ * @param {{id: string, label: string, options: string[][], value: string, onChange: (value: string) => unknown, help?: string}} row
+ */
 export function selectRow({ id, label, options, value, onChange, help }) {
   const select = el(
     "select",
@@ -160,6 +179,9 @@ export function selectRow({ id, label, options, value, onChange, help }) {
 /**
  * Rows for a list of specs over one object; grouped under headings by `groupOf`.
  * get(key) -> SI value; commit(spec, value, opts) -> error or null; report(spec, text).
+ * @param {{idPrefix: string, specs: ParamSpec[], get: (key: string) => any,
+ *   commit: (spec: ParamSpec, v: number, opts: {live: boolean}) => string | null,
+ *   report?: (spec: ParamSpec, text: string | null) => void, groupOf?: (key: string) => string, foldedGroups?: string[]}} list
  */
 export function paramList({ idPrefix, specs, get, commit, report, groupOf, foldedGroups = [] }) {
   const box = el("div", { class: "params" });

@@ -1,23 +1,39 @@
-// The page's state store: one place that holds the configuration, validates every edit
-// with the wasm core before it is taken, persists it (local storage and the URL hash)
-// and tells the panels and the run what changed. The panels never write the state
-// themselves: they call `edit`, which answers null (taken) or the core's message.
-//
-// A change is {part, slot?}: part "gains" (a slot's gains: live tuning), "controller"
-// (a slot's controller type: rebuilt), "trajectory", "rig", "sensor" (shared: both slots
-// restart), "speed", "name" (a slot's typed name), or "all" (a lesson, a reset, a preset: everything is rebuilt).
+// @ts-check
+// A page's state store: one place that holds the state, checks every edit before it is
+// taken, persists it and tells the views what changed. The views never write the state
+// themselves: they call `edit`, which answers null (taken) or the reason it was refused.
+// Both pages use it: the lab (labstore.js: checked by the wasm core, kept in local
+// storage and the URL hash) and the model page (model/store.js: the measurement and the
+// analyses, kept in memory). A change is {part, slot?}: what changed, named by the page.
 
-import { checkConfig, clone, saveLocal, slotConfig, writeHash } from "./state.js";
+/** @typedef {{part: string, slot?: number}} Change */
+
+/** A deep copy of plain JSON data. @template T @param {T} v @returns {T} */
+const clone = (v) => JSON.parse(JSON.stringify(v));
 
 const PERSIST_DEBOUNCE_MS = 150;
 
+/**
+ * @template S
+ * @typedef {object} StoreOptions
+ * @property {(state: S, change: Change) => S} [draft] a copy of the state an edit may change
+ *   (default: a deep copy)
+ * @property {(candidate: S, change: Change) => string | null} [check] why a candidate is refused, or null
+ * @property {(state: S) => Promise<string> | void} [persist] keeps the state (debounced after each edit)
+ */
+
+/** @template S */
 export class Store {
-  // api: the wasm module; state: a valid state (normalizeState's output).
-  constructor(api, state) {
-    this.api = api;
+  /** @param {S} state a valid state @param {StoreOptions<S>} [options] */
+  constructor(state, { draft = clone, check = () => null, persist } = {}) {
     this.current = state;
+    this.draft = draft;
+    this.checker = check;
+    this.persister = persist;
+    /** @type {((change: Change, state: S) => void)[]} */
     this.listeners = [];
-    this.persistTimer = 0;
+    /** @type {ReturnType<typeof setTimeout> | undefined} */
+    this.persistTimer = undefined;
   }
 
   get state() {
@@ -25,6 +41,7 @@ export class Store {
   }
 
   // fn(change, state): called after every accepted edit.
+  /** @param {(change: Change, state: S) => void} fn */
   subscribe(fn) {
     this.listeners.push(fn);
     return () => {
@@ -32,26 +49,14 @@ export class Store {
     };
   }
 
-  // The core's message for a candidate state (both slots, or the given ones), or null.
-  check(candidate, slots = [0, 1]) {
-    try {
-      for (const i of slots) checkConfig(this.api, slotConfig(candidate, i));
-      return null;
-    } catch (err) {
-      return String(err?.message ?? err);
-    }
-  }
-
-  // Applies `fn(draft)` to a copy of the state; when the core accepts the result, it
+  // Applies `fn(draft)` to a copy of the state; when the check accepts the result, it
   // becomes the state, is persisted and announced as `change`. Returns null or the
-  // core's message (the state is then unchanged). A gain edit is checked for its slot
-  // only (the other slot's configuration did not change).
+  // reason it was refused (the state is then unchanged).
+  /** @param {Change} change @param {(draft: S) => void} fn */
   edit(change, fn) {
-    const draft = clone(this.current);
+    const draft = this.draft(this.current, change);
     fn(draft);
-    const slots = change.part === "gains" || change.part === "controller" ? [change.slot] : [0, 1];
-    // The speed and a slot's name are not part of any simulation: nothing to check.
-    const err = change.part === "speed" || change.part === "name" ? null : this.check(draft, slots);
+    const err = this.checker(draft, change);
     if (err) return err;
     this.current = draft;
     this.persist();
@@ -59,9 +64,10 @@ export class Store {
     return null;
   }
 
-  // Replaces the whole state (already valid: a lesson, a reset) and announces "all".
+  // Replaces the whole state (a lesson, a reset) and announces `change`.
+  /** @param {S} state @param {Change} [change] */
   replace(state, change = { part: "all" }) {
-    const err = this.check(state);
+    const err = this.checker(state, change);
     if (err) return err;
     this.current = clone(state);
     this.persist();
@@ -69,19 +75,22 @@ export class Store {
     return null;
   }
 
+  /** @param {Change} change */
   emit(change) {
     for (const fn of this.listeners) fn(change, this.current);
   }
 
   persist() {
+    if (!this.persister) return;
     clearTimeout(this.persistTimer);
     this.persistTimer = setTimeout(() => this.persistNow(), PERSIST_DEBOUNCE_MS);
   }
 
-  // Writes local storage and the URL hash now; resolves to the page's link.
+  // Keeps the state now; resolves to what the persister answers (the lab: the page's link).
+  /** @returns {Promise<string>} */
   async persistNow() {
     clearTimeout(this.persistTimer);
-    saveLocal(this.current);
-    return writeHash(this.current);
+    const answer = await this.persister?.(this.current);
+    return typeof answer === "string" ? answer : "";
   }
 }

@@ -1,3 +1,4 @@
+// @ts-check
 // One controller slot's panel: the controller, its gains (sliders from the wasm schema)
 // and, for PID, its tuning rule. Every edit goes through the store, checked by the core
 // for this slot; the run follows the store's change (live tuning, or a rebuild).
@@ -10,7 +11,8 @@ import { cleanName, slotName, usedSpecs } from "../naming.js";
 import { PID_FAMILY, ruleBox } from "../pidrule.js";
 import { SLOTS, controllerFor, getPath, setPath } from "../state.js";
 
-const $ = (id) => document.getElementById(id);
+/** @param {string} id */
+const $ = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
 
 export const SHAPE_OPTIONS = [
   ["tanh", "tanh(v/ε)"],
@@ -43,7 +45,7 @@ export class SlotPanel {
 
   // The name field's placeholder follows the gains (the typed name, if any, stays).
   refreshName() {
-    const input = document.getElementById(`name-${this.tag}`);
+    const input = /** @type {HTMLInputElement | null} */ (document.getElementById(`name-${this.tag}`));
     if (!input) return;
     const { store, schemas, api } = this.ctx;
     input.placeholder = slotName({ ...store.state, slotNames: ["", ""] }, this.i, schemas.ctrl[this.ctrl.type], api);

@@ -1,3 +1,4 @@
+// @ts-check
 // The trajectory panel: a paper run's description, or the fields of a custom one.
 // Edits go through the store (validated by the core for both slots).
 
@@ -6,7 +7,8 @@ import { hintFor } from "../hints.js";
 import { clearMessage, clearMessages, setMessage } from "../messages.js";
 import { chooseTrajectory, getPath, setPath } from "../state.js";
 
-const $ = (id) => document.getElementById(id);
+/** @param {string} id */
+const $ = (id) => /** @type {HTMLElement & HTMLSelectElement} */ (document.getElementById(id));
 
 // Specs of the custom trajectories' fields, in the schema format of the wasm side.
 const MM = { unit: "mm", factor: 1e3 };
@@ -41,6 +43,7 @@ export class TrajectoryPanel {
   // notes say which slots' gains the preset set.
   choose(choice) {
     const { api, store } = this.ctx;
+    /** @type {{i: number, text: string}[]} */
     let notes = [];
     const err = store.edit({ part: "preset" }, (draft) => {
       notes = chooseTrajectory(draft, choice, api);
@@ -58,6 +61,7 @@ export class TrajectoryPanel {
     const { store, presets } = this.ctx;
     const s = store.state;
     const preset = presets.find((p) => p.name === s.traj);
+    /** @type {HTMLElement[]} */
     const body = [el("h2", { text: "Trajectory" })];
     if (preset) {
       const custom = s.trajectory.type === "sine" ? ["custom-sine", "Edit as a custom sine"] : ["custom-trapezoid", "Edit as a custom trapezoid"];

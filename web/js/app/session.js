@@ -1,0 +1,53 @@
+// @ts-check
+// Where the page's state starts from: a link's state first, else the last session, else
+// the paper's defaults. A link that cannot be used (cut short, edited by hand, from
+// another version, too long a run) says why and the page carries on with the last
+// session, which stays in local storage: a bad link never costs work. An unreadable
+// saved session is kept aside and said so.
+
+import { setMessage } from "../messages.js";
+import { decodeState, defaultState, hashToken, keepUnreadableLocal, loadLocal, normalizeState } from "../state.js";
+
+/** @typedef {typeof import("../../pkg/arclab.js")} Api */
+/** @typedef {import("../types.js").State} State */
+
+/** @param {Api} api @returns {Promise<State>} */
+export async function restoreState(api) {
+  const token = hashToken();
+  if (token) {
+    try {
+      return normalizeState(await decodeState(token), api);
+    } catch (err) {
+      const why = String(err?.message ?? err).slice(0, 400);
+      const fallback = lastSession(api);
+      setMessage(
+        "link",
+        `This link's configuration could not be used: ${why}. ${
+          fallback ? "The page carries on with your last session instead" : "The page starts from the paper's defaults instead"
+        }; ask for the link again if you need it.`,
+      );
+      return fallback ?? defaultState(api);
+    }
+  }
+  return lastSession(api) ?? defaultState(api);
+}
+
+// The last session from local storage, or null (none, or unusable: then kept aside
+// under another key and said so).
+/** @param {Api} api @returns {State | null} */
+function lastSession(api) {
+  const saved = loadLocal();
+  if (saved === null) return null;
+  try {
+    if (saved === undefined) throw new Error("it is not JSON");
+    return normalizeState(saved, api);
+  } catch (err) {
+    const kept = keepUnreadableLocal();
+    setMessage(
+      "session",
+      `Your last session could not be restored (${String(err?.message ?? err).slice(0, 300)})${kept ? "; it is kept in local storage as arclab.session.v1.unreadable" : ""}. The page starts from the paper's defaults.`,
+      "warn",
+    );
+    return null;
+  }
+}
