@@ -1,3 +1,4 @@
+// @ts-check
 // uPlot charts of the model page, styled like the lab's plots: a card with a title, a
 // subtitle saying what is drawn, axes labelled with their units, legible fonts.
 

@@ -1,3 +1,4 @@
+// @ts-check
 // Messaging with the model page's worker (worker.js): every request carries an id and
 // resolves with the worker's answer; progress messages name the phase; a worker that
 // cannot load fails every request at once with one message.

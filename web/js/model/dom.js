@@ -1,10 +1,15 @@
+// @ts-check
 // Small DOM and number helpers shared by the model page's views.
 
-export const $ = (id) => document.getElementById(id);
+/** The page's element `id` (typed for the inputs the page reads). @param {string} id */
+export const $ = (id) => /** @type {HTMLElement & HTMLInputElement & HTMLSelectElement} */ (document.getElementById(id));
+/** @param {number} v @param {number} [d] significant digits */
 export const fmt = (v, d = 3) => (Number.isFinite(v) ? Number(v.toPrecision(d)).toString() : "–");
+/** @param {number[]} a @param {number} k */
 export const scale = (a, k) => a.map((v) => v * k);
 
 // One figure of merit: label, value and an optional note (the value before the last change).
+/** @param {string} label @param {string} value @param {string} note @param {string} testid */
 export function fig(label, value, note, testid) {
   const d = document.createElement("div");
   d.className = "fig";
@@ -24,4 +29,3 @@ export function fig(label, value, note, testid) {
   }
   return d;
 }
-

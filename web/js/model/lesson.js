@@ -1,3 +1,4 @@
+// @ts-check
 // The model page's lesson (model.html?lesson=mystery-found): a mystery rig, its name
 // hidden, loaded at once; the class reads the residual plots and says which effect is
 // missing; the student adds the diagnosis's verdict; the claim "adding it explains the

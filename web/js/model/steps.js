@@ -1,3 +1,4 @@
+// @ts-check
 // The presliding step experiment (Fig. 2 of the paper) on the model page: no motion to
 // fit, a staircase to read. The report is the core's (steps_json, as `arclab steps`).
 

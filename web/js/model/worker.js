@@ -1,3 +1,4 @@
+// @ts-check
 // The model page's worker: parsing, filtering, fitting and diagnosing run here, so a
 // file of a million rows never freezes the page. One request at a time; every answer
 // carries the request's id; progress messages name the phase.

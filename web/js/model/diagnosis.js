@@ -1,0 +1,186 @@
+// @ts-check
+// Which effect is missing: the figures of the current model (beside the previous one's),
+// the chips of its effects, its fitted parameters, the diagnosis's verdict against the
+// noise floor measured from the record, the candidates ranked, and the ladder of the
+// held-out error against each model version.
+
+import { $, fig, fmt } from "./dom.js";
+import { collinearText, paramText, regionText, violationText } from "./params.js";
+import { blocks, keyOf, mV, modelName, store } from "./store.js";
+
+/** @typedef {(effects: string[]) => unknown} SetModel a new model, fitted and shown */
+
+/** @param {SetModel} setModel */
+export function drawFigures(setModel) {
+  const { current, previous, effects } = store.state;
+  if (!current) return;
+  const s = current.summary;
+  const p = previous?.views?.summary;
+  /** @param {(q: typeof s) => string} f */
+  const was = (f) => (p ? `before ${f(p)}` : "");
+  $("figs").replaceChildren(
+    fig("force fit (NRMSE)", `${fmt(s.force_fit_percent, 4)} %`, was((q) => `${fmt(q.force_fit_percent, 4)} %`), "fig-force-fit"),
+    fig("residual RMS", mV(s.residual_rms_v), was((q) => mV(q.residual_rms_v)), "fig-residual"),
+    fig("held-out residual RMS", mV(s.heldout_rms_v), was((q) => mV(q.heldout_rms_v)), "fig-heldout"),
+    fig(`motion fit (${s.window_s * 1e3} ms windows)`, `${fmt(s.motion_fit_percent, 4)} %`, was((q) => `${fmt(q.motion_fit_percent, 4)} %`), "fig-motion-fit"),
+    fig("position error RMS", `${fmt(s.motion_error_rms_m * 1e6)} µm`, was((q) => `${fmt(q.motion_error_rms_m * 1e6)} µm`), "fig-motion-error"),
+  );
+  const chips = $("chips");
+  chips.replaceChildren();
+  for (const e of effects) {
+    const c = document.createElement("span");
+    c.className = "chip";
+    c.dataset.testid = `chip-${e}`;
+    c.textContent = `+ ${e}`;
+    const x = document.createElement("button");
+    x.type = "button";
+    x.className = "chip-x";
+    x.textContent = "×";
+    x.title = `remove ${e} and refit`;
+    x.dataset.testid = `remove-${e}`;
+    x.addEventListener("click", () => setModel(store.state.effects.filter((f) => f !== e)));
+    c.append(x);
+    chips.append(c);
+  }
+  const t = $("params");
+  t.replaceChildren();
+  for (const [k, val] of Object.entries(s.params)) {
+    const tr = document.createElement("tr");
+    const a = document.createElement("th");
+    a.textContent = k;
+    const b = document.createElement("td");
+    const unit = current.diagnosis.param_units?.[k] ?? "";
+    b.textContent = `${fmt(val, 5)}${unit ? " " + unit : ""}`;
+    b.dataset.unit = unit;
+    tr.append(a, b);
+    t.append(tr);
+  }
+}
+
+/** @param {SetModel} setModel */
+export function drawDiagnosis(setModel) {
+  const { current, effects } = store.state;
+  if (!current) return;
+  const d = current.diagnosis;
+  const box = $("verdict");
+  box.replaceChildren();
+  box.dataset.verdict = d.verdict ?? "none";
+  box.dataset.status = d.status;
+  const h = document.createElement("div");
+  h.className = "verdict-main";
+  const best = d.candidates.find((c) => c.effect === d.verdict);
+  const floor = document.createElement("p");
+  floor.dataset.testid = "noise-floor";
+  const q = d.floor.quantum_m != null ? `, encoder quantum ${fmt(d.floor.quantum_m * 1e6, 3)} µm` : "";
+  floor.textContent = `Noise floor (measured from this record: position noise ${fmt(d.floor.position_noise_m * 1e6, 3)} µm${q}, carried through the same filtered derivatives): ${mV(d.floor.force_rms_v)}; the held-out residual ${mV(d.fit.heldout_rms)} is ${fmt(d.floor.ratio, 3)}× the floor, ${fmt(100 * d.floor.blocks_at_floor, 3)} % of the held-out blocks within it.`;
+  if (d.verdict == null || !best) {
+    h.innerHTML = `Verdict: <strong data-testid="verdict-name">none</strong>`;
+    const p = document.createElement("p");
+    p.textContent = d.status === "at-noise-floor"
+      ? `No physical effect of the catalogue removes at least 10 % of the held-out residual power on most folds, and ${modelName(effects)} explains this measurement down to the noise floor.`
+      : `No physical effect of the catalogue explains what is left, yet the residual stands well above the noise floor: something the catalogue does not hold is left.`;
+    box.append(h, p, floor);
+    if (d.unexplained.length) {
+      const ul = document.createElement("ul");
+      ul.dataset.testid = "unexplained";
+      for (const r of d.unexplained) {
+        const li = document.createElement("li");
+        li.textContent = regionText(r);
+        ul.append(li);
+      }
+      box.append(ul);
+    }
+  } else {
+    h.innerHTML = `Verdict: <strong data-testid="verdict-name"></strong> is missing`;
+    /** @type {HTMLElement} */ (h.querySelector("strong")).textContent = d.verdict;
+    const p = document.createElement("p");
+    p.textContent = `${best.explanation} Adding it removes ${fmt(100 * best.explained_fraction, 3)} % of the held-out residual power (better on ${blocks(best.blocks_improved)} folds).`;
+    box.append(h, p, floor);
+  }
+  const notes = [...d.fit.violations.map((v) => `Not physical here: ${violationText(v)}.`), ...d.fit.collinear.map((k) => `${collinearText(k)}.`)];
+  if (notes.length) {
+    const p = document.createElement("p");
+    p.className = "constraint-notes";
+    p.dataset.testid = "model-notes";
+    p.textContent = `The model ${modelName(effects)}: ${notes.join(" ")}`;
+    box.append(p);
+  }
+  const amb = $("ambiguity");
+  amb.hidden = !d.ambiguity;
+  amb.textContent = d.ambiguity ? `Ambiguous: ${d.ambiguity}` : "";
+  const t = $("cands");
+  t.replaceChildren();
+  const head = document.createElement("tr");
+  for (const c of ["effect", "residual after", "explained", "held-out folds", "parameters", "why", ""]) {
+    const th = document.createElement("th");
+    th.textContent = c;
+    head.append(th);
+  }
+  t.append(head);
+  for (const c of d.candidates) {
+    const tr = document.createElement("tr");
+    tr.dataset.testid = `cand-${c.effect}`;
+    if (c.effect === d.verdict) tr.className = "is-verdict";
+    // The candidate's own parameters: those of the effects already in the model left out.
+    const own = Object.fromEntries(Object.entries(c.params).filter(([k]) => !(k in current.summary.params)));
+    if (!c.physical) tr.classList.add("not-physical");
+    let why = c.physical ? c.explanation : `Not physical here: ${c.violations.map(violationText).join("; ")}. ${c.explanation}`;
+    if (c.collinear.length) why = `${c.collinear.map(collinearText).join("; ")}. ${why}`;
+    const cells = [c.effect, mV(c.residual_rms_after), `${fmt(100 * c.explained_fraction, 3)} %`, blocks(c.blocks_improved), paramText(own), why];
+    cells.forEach((text, i) => {
+      const td = document.createElement("td");
+      td.textContent = text;
+      if (i === 5) td.className = "why";
+      if (i === 0) td.className = "eff";
+      tr.append(td);
+    });
+    const td = document.createElement("td");
+    const b = document.createElement("button");
+    b.type = "button";
+    b.textContent = `Add ${c.effect}`;
+    b.dataset.testid = `add-${c.effect}`;
+    if (c.effect === d.verdict) b.className = "primary";
+    b.addEventListener("click", () => setModel([...store.state.effects, c.effect]));
+    td.append(b);
+    tr.append(td);
+    t.append(tr);
+  }
+  $("untested").textContent = d.untested.length ? `Not tested: ${d.untested.join("; ")}.` : "";
+}
+
+export function drawLadder() {
+  const { effects, rungs, unit } = store.state;
+  const host = $("ladder");
+  host.replaceChildren();
+  const rows = [];
+  for (let i = 0; i <= effects.length; i++) {
+    const eff = effects.slice(0, i);
+    rows.push({ label: i === 0 ? "base" : `+ ${effects[i - 1]}`, full: modelName(eff), r: rungs.get(keyOf(eff)) });
+  }
+  const max = Math.max(...rows.map((r) => r.r?.heldout_rms_v ?? 0), 1e-12);
+  rows.forEach((row, i) => {
+    const d = document.createElement("div");
+    d.className = "rung";
+    d.dataset.testid = `rung-${i}`;
+    d.dataset.rms = String(row.r?.heldout_rms_v ?? "");
+    const l = document.createElement("span");
+    l.className = "rung-label";
+    l.textContent = row.label;
+    l.title = row.full;
+    const track = document.createElement("span");
+    track.className = "rung-track";
+    const bar = document.createElement("span");
+    bar.className = "rung-bar";
+    bar.style.width = `${(100 * (row.r?.heldout_rms_v ?? 0)) / max}%`;
+    track.append(bar);
+    const v = document.createElement("span");
+    v.className = "rung-value";
+    v.textContent = row.r ? `${mV(row.r.heldout_rms_v)} · fit ${fmt(row.r.fit_percent, 4)} %` : "–";
+    d.append(l, track, v);
+    host.append(d);
+  });
+  const axis = document.createElement("div");
+  axis.className = "rung-axis note";
+  axis.textContent = `held-out residual RMS [m${unit}] of each model version (bars to scale), and its force fit`;
+  host.append(axis);
+}

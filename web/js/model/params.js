@@ -1,0 +1,89 @@
+// @ts-check
+// Parameters in words: each fitted parameter's name, scale and unit (forces in the data's
+// unit), and the sentences built from them (not physical here, the same force, where
+// the residual is left).
+
+import { fmt } from "./dom.js";
+import { mV, store } from "./store.js";
+
+/** @typedef {import("./types.js").Violation} Violation */
+/** @typedef {import("./types.js").Collinear} Collinear */
+/** @typedef {import("./types.js").Region} Region */
+
+// key -> [label, unit ("F": the data's force unit), scale from SI]
+/** @type {Record<string, [string, string, number]>} */
+const PARAM = {
+  mass_v_s2_per_m: ["mass m", "F s²/m", 1],
+  viscous_v_s_per_m: ["viscous B", "F s/m", 1],
+  coulomb_v: ["Coulomb F_c", "F", 1],
+  amplitude_v: ["amplitude", "mF", 1e3],
+  pitch_m: ["pitch", "mm", 1e3],
+  fraction: ["ripple", "%", 100],
+  mass_ratio: ["mass ratio", "", 1],
+  time_s: ["at t", "s", 1],
+  vs_mps: ["Stribeck v_s", "mm/s", 1e3],
+  alpha1_v: ["Stribeck excess", "mF", 1e3],
+  offset_v: ["offset", "mF", 1e3],
+  delta_v: ["asymmetry", "mF", 1e3],
+  coulomb_plus_v: ["F_c+", "mF", 1e3],
+  coulomb_minus_v: ["F_c−", "mF", 1e3],
+  viscous_plus_v_s_per_m: ["B+", "F s/m", 1],
+  viscous_minus_v_s_per_m: ["B−", "F s/m", 1],
+  stiffness_v_per_m: ["stiffness", "F/m", 1],
+  rest_m: ["rest at x", "mm", 1e3],
+  start_m: ["stretch from x", "mm", 1e3],
+  end_m: ["to", "mm", 1e3],
+  extra_v: ["extra friction", "mF", 1e3],
+  time_earliest_s: ["between t", "s", 1],
+  time_latest_s: ["and", "s", 1],
+  delay_s: ["delay", "ms", 1e3],
+  sigma0_v_per_m: ["σ0", "F/m", 1],
+  sigma1_v_s_per_m: ["σ1", "F/(m/s)", 1],
+};
+
+/** The parameters the page has labels for, in words. @param {Record<string, number>} params */
+export function paramText(params) {
+  const F = store.state.unit;
+  return Object.entries(params)
+    .filter(([k]) => PARAM[k])
+    .map(([k, val]) => {
+      const [label, u, f] = PARAM[k];
+      const unit = u.replace("F", F);
+      return `${label} ${fmt(val * f)}${unit ? " " + unit : ""}`;
+    })
+    .join(", ");
+}
+
+// A parameter's name for the text (the JSON key when the page has no label for it).
+/** @param {string} key */
+const paramName = (key) => PARAM[key]?.[0] ?? key;
+
+// A value with the page's scale and unit for its parameter (the data's force unit).
+/** @param {string} key @param {number} val */
+function paramValue(key, val) {
+  const p = PARAM[key];
+  if (!p) return fmt(val, 4);
+  const unit = p[1].replace("F", store.state.unit);
+  return `${fmt(val * p[2], 4)}${unit ? " " + unit : ""}`;
+}
+
+/** @param {Violation} v */
+export function violationText(v) {
+  return `${paramName(v.param)} = ${paramValue(v.param, v.value)} is outside ${v.range} (${v.meaning})${v.projected ? ", held at the bound" : ""}`;
+}
+
+/** @param {Collinear} k */
+export function collinearText(k) {
+  return `${k.params.map(paramName).join(" and ")} are the same force on this data (${paramName(k.dropped)} held at zero)`;
+}
+
+/** @param {Region} r */
+export function regionText(r) {
+  const share = `${fmt(100 * r.power_share, 3)} % of the residual power in ${fmt(100 * r.sample_share, 3)} % of the moving samples (${mV(r.rms_v)} RMS)`;
+  switch (r.axis) {
+    case "speed": return `speeds ${fmt(r.from * 1e3, 3)} to ${Number.isFinite(r.to) ? fmt(r.to * 1e3, 3) : "∞"} mm/s: ${share}`;
+    case "direction": return `moving in ${r.to <= 0 ? "-x" : "+x"}: ${share}`;
+    case "position": return `x from ${fmt(r.from * 1e3, 4)} to ${fmt(r.to * 1e3, 4)} mm: ${share}`;
+    default: return `t from ${fmt(r.from, 4)} to ${fmt(r.to, 4)} s: ${share}`;
+  }
+}
