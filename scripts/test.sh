@@ -6,7 +6,7 @@
 #   3. wasm: the wasm-bindgen tests of crate/tests/web.rs in headless Chromium, through
 #      `wasm-pack test` (and in headless Firefox too where firefox-esr and geckodriver
 #      are installed: `bash scripts/setup.sh --firefox`);
-#   4. page: build web/ (wasm-pack) and drive it end to end with playwright-core and
+#   4. page: build web/ (wasm-pack), type-check its modules (tsc), and drive it end to end with playwright-core and
 #      Debian Chromium (tests/e2e); the screenshot lands in tests/artifacts/.
 # Fails when any suite fails OR runs zero tests (a skipped suite must not look green).
 set -euo pipefail
@@ -78,6 +78,9 @@ fi
 
 step "build the page"
 bash scripts/build-web.sh
+
+step "type-check the page (tsc --noEmit -p web: every module against pkg/arclab.d.ts and uPlot's types)"
+web/node_modules/.bin/tsc --noEmit -p web
 
 step "page end to end (headless Chromium)"
 ( cd tests && node --test e2e/ ) 2>&1 | tee "$logs/e2e.txt"

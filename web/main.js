@@ -1,9 +1,11 @@
+// @ts-check
 // Bootstrap: loads the page's modules and the wasm core dynamically, so that a missing
 // build (web/pkg, web/vendor) or a wasm load failure shows a message in the page
 // instead of a blank one.
 
+/** @param {string} title @param {string} detail */
 function fatal(title, detail) {
-  const box = document.getElementById("messages");
+  const box = /** @type {HTMLElement} */ (document.getElementById("messages"));
   const item = document.createElement("div");
   item.className = "message error fatal";
   item.setAttribute("role", "alert");
@@ -15,7 +17,7 @@ function fatal(title, detail) {
   item.append(strong, p);
   box.append(item);
   box.hidden = false;
-  document.getElementById("status").textContent = "stopped: the simulator is not available";
+  /** @type {HTMLElement} */ (document.getElementById("status")).textContent = "stopped: the simulator is not available";
   document.body.dataset.failed = "1";
 }
 
@@ -40,3 +42,5 @@ try {
     `${err?.message ?? err}. Build the page with \`bash scripts/build-web.sh\` (it writes web/pkg and web/vendor), serve web/ over http and reload.`,
   );
 }
+
+export {};

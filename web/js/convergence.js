@@ -1,3 +1,4 @@
+// @ts-check
 // Under the parameter estimate plot: for each slot that adapts, whether each estimate
 // converged on the run so far, and its adaptation time constant. The verdicts come from
 // the core (Lab.convergenceJson: persistent excitation decides); this only shows them.

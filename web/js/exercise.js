@@ -1,3 +1,4 @@
+// @ts-check
 // Exercises to hand out. A lecturer sets the page up (or opens a lesson), then builds a
 // link in "Make an exercise": which panels the students do not see (the rig panel
 // hidden while they tune gains, so a payload change in the rig is theirs to detect)

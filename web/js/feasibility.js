@@ -1,3 +1,4 @@
+// @ts-check
 // Saturation told before a run: the core's inverse-dynamics check (feasibilityJson)
 // on each slot's configuration. An infeasible or marginal reference gets a warning that
 // names the peak input and how far it is from the amplifier's limit; a feasible one

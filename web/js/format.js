@@ -1,3 +1,4 @@
+// @ts-check
 // Number formatting and display units. Every number the page shows goes through
 // here, so a missing or non-finite value prints "–" instead of NaN.
 

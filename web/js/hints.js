@@ -1,3 +1,4 @@
+// @ts-check
 // Where to go on the page to fix what a Rust message names.
 
 export function hintFor(message, slot) {

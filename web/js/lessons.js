@@ -1,3 +1,4 @@
+// @ts-check
 // Lessons: a list of buttons in the controls, and the card of the lesson in use above
 // the plots (what to look at, the question for the class before Play, and after the
 // run the claim with its verdict and the explanation). The lessons, their setups and

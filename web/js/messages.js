@@ -1,3 +1,4 @@
+// @ts-check
 // The page's message area: one entry per source (a gain, a slot's run, the link),
 // so fixing a value removes exactly its message. Errors are never only in the console.
 

@@ -1,3 +1,4 @@
+// @ts-check
 // The figures table: the paper's figures of merit for each slot over the plots' window
 // (the whole run, the zoomed window or a lesson's), how many times smaller one slot's
 // figure is than the other's, and what the paper reports for the preset (its numbers

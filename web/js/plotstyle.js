@@ -1,3 +1,4 @@
+// @ts-check
 // Ink, grid and type shared by every chart of the lab (plots.js) and of the model page
 // (model/charts.js), so both pages draw with one look.
 

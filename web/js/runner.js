@@ -1,3 +1,4 @@
+// @ts-check
 // The two simulation sessions (slots A and B) and the transport: both labs advance by
 // the same number of samples in each animation frame, so they stay on one time axis.
 // Real time: the samples of the elapsed wall time; 10x: ten times that; as fast as

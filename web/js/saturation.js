@@ -1,3 +1,4 @@
+// @ts-check
 // Where the amplifier limited u, drawn on the error and control plots: the record's
 // `saturated` column (1 where the command exceeded the limit), decimated per pixel like
 // every trace, turned into time intervals and shaded in the slot's colour. Pure

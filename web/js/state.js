@@ -1,3 +1,4 @@
+// @ts-check
 // The page's whole configuration as one plain object (trajectory, rig, sensor, both
 // controllers, speed) and how it travels: into a SimConfig per slot, into the URL
 // hash (so a copied link reproduces the run) and into localStorage (so a reload
