@@ -80,7 +80,7 @@ export class App {
     this.slotPanels = [];
     /** @type {LessonsView} */
     this.lessons = /** @type {any} */ (null);
-    /** @type {{hide: string[], lock: string[]} | null} */
+    /** @type {import("./exercise.js").Exercise | null} */
     this.exercise = null;
   }
 
@@ -257,7 +257,7 @@ export class App {
       );
       return;
     }
-    const exercise = /** @type {{hide: string[], lock: string[]}} */ (this.exercise);
+    const exercise = this.exercise;
     applyExercise(exercise, $("exercise-card"));
     if (exercise.hide.length || exercise.lock.length) {
       const reset = /** @type {HTMLButtonElement} */ ($("reset-all"));

@@ -29,9 +29,11 @@ export function el(tag, attrs = {}, ...children) {
 }
 
 // Ids and test hooks from dotted keys: "gamma.3" -> "gamma-3".
+/** @param {string} key */
 export const keyId = (key) => key.replace(/[^A-Za-z0-9_-]/g, "-");
 
 // Rounds a slider value to 3 significant digits, so dragging gives 412, not 412.3377.
+/** @param {number} v */
 function nice(v) {
   if (v === 0 || !Number.isFinite(v)) return v;
   const p = 10 ** (Math.floor(Math.log10(Math.abs(v))) - 2);
@@ -58,10 +60,12 @@ export function paramRow({ id, spec, value, commit, report }) {
   const lo = spec.min * f;
   const hi = spec.max * f;
   const log = spec.log && lo > 0;
+  /** @param {number} v */
   const toPos = (v) => {
     const x = log ? Math.log(v / lo) / Math.log(hi / lo) : (v - lo) / (hi - lo || 1);
     return Math.round(Math.min(1, Math.max(0, Number.isFinite(x) ? x : 0)) * STEPS);
   };
+  /** @param {number} p */
   const fromPos = (p) => {
     const x = p / STEPS;
     const v = log ? lo * (hi / lo) ** x : lo + x * (hi - lo);
@@ -101,18 +105,21 @@ export function paramRow({ id, spec, value, commit, report }) {
   const row = el("div", { class: "param", "data-key": spec.key, id }, label, range, num, unit, reset, msg);
 
   let current = value;
+  /** @param {string | null} text */
   const showError = (text) => {
     msg.textContent = text ?? "";
     msg.hidden = !text;
     num.classList.toggle("invalid", Boolean(text));
     num.setAttribute("aria-invalid", text ? "true" : "false");
   };
+  /** @param {number} v */
   const show = (v) => {
     current = v;
     num.value = fmtNum(v * f, 6);
     range.value = String(toPos(v * f));
     row.classList.toggle("modified", Math.abs(v - spec.default) > 1e-12 * Math.max(1, Math.abs(spec.default)));
   };
+  /** @param {number} v @param {boolean} live */
   const tryCommit = (v, live) => {
     const err = commit(v, { live });
     showError(err);
@@ -122,6 +129,7 @@ export function paramRow({ id, spec, value, commit, report }) {
 
   // Text that is not a number never reaches the simulation; the row and the page's
   // message area both say what to type instead.
+  /** @param {string} text */
   const reject = (text) => {
     showError(text);
     report?.(text);
@@ -152,6 +160,7 @@ export function paramRow({ id, spec, value, commit, report }) {
   show(value);
   return {
     el: row,
+    /** @param {number} v */
     set: (v) => {
       show(v);
       showError(null);
@@ -199,6 +208,7 @@ export function paramList({ idPrefix, specs, get, commit, report, groupOf, folde
       if (g !== group) {
         group = g;
         if (foldedGroups.includes(g)) {
+          /** @type {HTMLElement[]} */
           const rowsOf = [];
           const head = el("button", { type: "button", class: "group fold-group", "aria-expanded": "false", text: `${g} ▸` });
           head.addEventListener("click", () => {

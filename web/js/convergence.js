@@ -8,6 +8,9 @@ import { fmtNum, isNum, splitName } from "./format.js";
 
 const FROZEN_NOTE_S = 0.01;
 
+/** @typedef {import("./types.js").Convergence} Convergence */
+
+/** @param {string} symbol */
 const hat = (symbol) => `${symbol[0]}\u0302${symbol.slice(1)}`;
 
 const LEGEND =
@@ -18,8 +21,10 @@ export class ConvergenceView {
     this.el = el("div", { class: "convergence", "data-testid": "convergence", hidden: true });
   }
 
-  // slots: [{tag, short, items: [{name, status, time_constant_s, message}] | null,
-//          running, saturatedS}]
+  /**
+   * Each slot's estimates, as the core judged them (null: nothing recorded yet).
+   * @param {{tag: string, short: string, items: Convergence[] | null, running: boolean, saturatedS: number}[]} slots
+   */
   render(slots) {
     const shown = slots.filter((s) => s.items?.length);
     this.el.hidden = shown.length === 0;
@@ -29,7 +34,7 @@ export class ConvergenceView {
         "div",
         { class: `conv-row slot-${s.tag}` },
         el("span", { class: "conv-slot", text: `${s.tag} · ${s.short}${s.running ? " (so far)" : ""}` }),
-        s.items.map((c, k) => {
+        (s.items ?? []).map((c, k) => {
           const { symbol } = splitName(c.name);
           const tau = isNum(c.time_constant_s) ? `τ ${fmtNum(c.time_constant_s, 3)} s` : "τ –";
           return el(

@@ -23,14 +23,20 @@ const KEYS = new Set(PARTS.map(([k]) => k));
 const MAX_TEXT = 2000;
 const VERSION = 1;
 
+/** An exercise: the parts hidden and locked, the question and its answer. @typedef {{v: number, hide: string[], lock: string[], question: string, answer: string}} Exercise */
+
+/** @param {unknown} v */
 const text = (v) => (typeof v === "string" ? v.slice(0, MAX_TEXT) : "");
 
 // Checks what a link carried: an object with known parts and strings, else throws
 // naming what is wrong (a hand-edited or truncated link).
+/** @param {any} raw what a link carried @returns {Exercise} */
 export function normalizeExercise(raw) {
   if (raw === null || typeof raw !== "object" || Array.isArray(raw)) throw new Error("the exercise is not an object");
   if (raw.v !== VERSION) throw new Error(`the exercise is version ${JSON.stringify(raw.v)}, this page reads version ${VERSION}`);
+  /** @param {string} name @returns {string[]} */
   const parts = (name) => {
+    /** @type {unknown} */
     const list = raw[name] ?? [];
     if (!Array.isArray(list)) throw new Error(`“${name}” is not a list`);
     const bad = list.filter((k) => !KEYS.has(k));
@@ -42,12 +48,14 @@ export function normalizeExercise(raw) {
   return out;
 }
 
+/** @param {string} token */
 export async function readExercise(token) {
   return normalizeExercise(await decodeState(token));
 }
 
 // The students' side: the card with the question and the answer to reveal, the hidden
 // and locked parts.
+/** @param {Exercise} ex @param {HTMLElement} card */
 export function applyExercise(ex, card) {
   for (const [key, , id] of PARTS) {
     const node = document.getElementById(id);
@@ -82,7 +90,12 @@ export function applyExercise(ex, card) {
 
 // The lecturer's side: the builder panel. getLesson() gives the open lesson's id or null;
 // getStateUrl() resolves to the page's link with its state (Copy link's).
+/**
+ * @param {HTMLElement} panel
+ * @param {{getLesson: () => string | null, getStateUrl: () => Promise<string>}} hooks
+ */
 export function exerciseBuilder(panel, { getLesson, getStateUrl }) {
+  /** @type {Record<string, {hide: HTMLInputElement, lock: HTMLInputElement}>} */
   const checks = {};
   const grid = el(
     "div",

@@ -6,6 +6,10 @@
 
 import { SLOTS } from "./state.js";
 
+/** @typedef {typeof import("../pkg/arclab.js")} Api */
+/** @typedef {import("./types.js").SimConfig} SimConfig */
+/** `feasibilityJson` (crate::feasibility::check): the verdict, the peak input and its parts, in words. @typedef {{verdict: string, message: string, [key: string]: unknown}} Feasibility */
+
 const WARN = new Set(["infeasible", "marginal"]);
 
 // What to change, for a person at the page.
@@ -15,16 +19,17 @@ const ADVICE = "To fit: lower a max or v max (Edit as a custom trapezoid), the p
  * Checks every slot's configuration; returns {checks, notice}: `checks[i]` the core's
  * verdict for slot i (null when its configuration is rejected), `notice` the warning
  * text, or null when every slot is feasible.
+ * @param {Api} api @param {SimConfig[]} configs @returns {{checks: (Feasibility | null)[], notice: string | null}}
  */
 export function checkFeasibility(api, configs) {
   const checks = configs.map((cfg) => {
     try {
-      return JSON.parse(api.feasibilityJson(JSON.stringify(cfg)));
+      return /** @type {Feasibility} */ (JSON.parse(api.feasibilityJson(JSON.stringify(cfg))));
     } catch {
       return null; // the run itself reports a bad configuration
     }
   });
-  const warned = checks.map((c, i) => ({ c, tag: SLOTS[i] })).filter(({ c }) => c && WARN.has(c.verdict));
+  const warned = checks.map((c, i) => ({ c, tag: SLOTS[i] })).filter((w) => w.c && WARN.has(w.c.verdict));
   if (!warned.length) return { checks, notice: null };
   // Both slots share rig and reference, so their checks agree: one sentence for both
   // (the slot is named only when they differ).

@@ -4,10 +4,12 @@
 
 export const DASH = "–";
 
+/** @param {unknown} v @returns {v is number} */
 export const isNum = (v) => typeof v === "number" && Number.isFinite(v);
 
 // Compact, readable numbers for inputs and legends: 4 significant digits, exponent
 // only for very large or very small magnitudes (2.4e5, 1e-7).
+/** @param {unknown} v @param {number} [digits] */
 export function fmtNum(v, digits = 4) {
   if (!isNum(v)) return DASH;
   if (v === 0) return "0";
@@ -21,11 +23,13 @@ export function fmtNum(v, digits = 4) {
   return trimZeros(v.toFixed(decimals));
 }
 
+/** @param {string} s */
 function trimZeros(s) {
   return s.includes(".") ? s.replace(/\.?0+$/, "") : s;
 }
 
 // Fixed decimals chosen by magnitude, for the metrics table (µm and V).
+/** @param {unknown} v */
 export function fmtFigure(v) {
   if (!isNum(v)) return DASH;
   const a = Math.abs(v);
@@ -36,6 +40,7 @@ export function fmtFigure(v) {
 }
 
 // Parses what a person typed: accepts "2.4e5", "0,5" and surrounding spaces.
+/** @param {unknown} text @returns {number | null} */
 export function parseNumber(text) {
   const t = String(text).trim().replace(",", ".");
   if (t === "" || !/^[-+]?(\d+\.?\d*|\.\d+)(e[-+]?\d+)?$/i.test(t)) return null;
@@ -45,6 +50,7 @@ export function parseNumber(text) {
 
 // The schemas give SI units; tiny lengths and speeds read better in µm, mm or mm/s.
 // Returns the unit shown and the factor from SI to it.
+/** @param {string} unit @param {number} max @returns {{unit: string, factor: number}} */
 export function displayUnit(unit, max) {
   const m = Math.abs(max);
   if (unit === "m" && m > 0 && m <= 1e-5) return { unit: "µm", factor: 1e6 };
@@ -54,12 +60,14 @@ export function displayUnit(unit, max) {
 }
 
 // "V s^2/m" -> "V s²/m"; "-" (dimensionless) -> "–".
+/** @param {string} unit */
 export function prettyUnit(unit) {
   if (unit === "-" || unit === "") return "–";
   return unit.replace(/\^2/g, "²").replace(/\^3/g, "³").replace(/\^-1/g, "⁻¹");
 }
 
 // Splits a series name with its unit, "m [V s^2/m]" -> {symbol: "m", unit: "V s²/m"}.
+/** @param {string} name @returns {{symbol: string, unit: string}} */
 export function splitName(name) {
   const m = /^(.*?)\s*\[(.*)\]\s*$/.exec(name);
   return m ? { symbol: m[1], unit: prettyUnit(m[2]) } : { symbol: name, unit: "" };

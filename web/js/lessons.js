@@ -9,6 +9,11 @@ import { el } from "./controls.js";
 
 export class LessonsView {
   // panel: the list's container; card: the lesson card; onPick(lesson): apply and run.
+  /**
+   * @param {HTMLElement} panel @param {HTMLElement} card
+   * @param {import("./types.js").Lesson[]} lessons the core's (lessonsJson)
+   * @param {(lesson: import("./types.js").Lesson) => void} onPick
+   */
   constructor(panel, card, lessons, onPick) {
     this.panel = panel;
     this.card = card;
@@ -18,6 +23,7 @@ export class LessonsView {
     this.renderList();
   }
 
+  /** @param {string} id */
   byId(id) {
     return this.lessons.find((l) => l.id === id) ?? null;
   }
@@ -46,9 +52,10 @@ export class LessonsView {
   }
 
   // A lesson was applied: show its card with the question; the verdict comes later.
+  /** @param {import("./types.js").Lesson} lesson */
   show(lesson) {
     this.current = lesson;
-    for (const b of this.panel.querySelectorAll(".lesson-btn")) {
+    for (const b of /** @type {NodeListOf<HTMLElement>} */ (this.panel.querySelectorAll(".lesson-btn"))) {
       b.classList.toggle("active", b.dataset.testid === `lesson-${lesson.id}`);
     }
     delete document.body.dataset.lessonClaim;
@@ -78,6 +85,7 @@ export class LessonsView {
   }
 
   // The run finished: the claim with its verdict and the explanation, from the core.
+  /** @param {import("./types.js").Verdict} v */
   verdict(v) {
     if (!this.current) return;
     document.body.dataset.lessonClaim = v.held ? "held" : "failed";

@@ -24,11 +24,16 @@ const ROWS = [
 
 const SLOT_TAGS = ["A", "B"];
 
+/** @typedef {import("./types.js").Metrics} Metrics */
+/** One slot's column: its tag, name, figures (null: none yet), status and whether it runs open loop. @typedef {{tag: string, name: string, metrics: Metrics | null, status: string, openLoop: boolean}} SlotFigures */
+
 export class MetricsTable {
+  /** @param {HTMLElement} table @param {HTMLElement | null} note */
   constructor(table, note) {
     this.table = table;
     this.note = note;
     this.cells = new Map();
+    /** @type {HTMLElement[]} */
     this.heads = [];
     const head = el(
       "tr",
@@ -78,6 +83,7 @@ export class MetricsTable {
   // figures or null; window: [t0, t1] the figures cover, or null for the whole run.
   // An open-loop slot (input steps) tracks nothing: its e is the carriage's
   // displacement from the held reference, and the note says so.
+  /** @param {SlotFigures[]} slots @param {Record<string, number> | null} reported @param {number[] | null} [window] */
   render(slots, reported, window = null) {
     this.caption.textContent = window
       ? `over the window t = ${window[0].toFixed(3)} s to ${window[1].toFixed(3)} s (the plots' zoom; Full run for all of it)`
@@ -127,6 +133,7 @@ export class MetricsTable {
 }
 
 // "A 9.1× smaller", "B 2.0× smaller" or "about equal" (within 5 %).
+/** @param {unknown} a @param {unknown} b @param {{tag: string}[]} slots */
 export function ratioText(a, b, slots) {
   if (!isNum(a) || !isNum(b) || a < 0 || b < 0) return DASH;
   if (a === 0 && b === 0) return "both 0";
@@ -139,6 +146,7 @@ export function ratioText(a, b, slots) {
 
 // While the amplifier limits u, the error figures measure the amplifier, not the
 // controller: the note says so whenever a slot saturated.
+/** @param {SlotFigures[]} slots */
 function saturatedNote(slots) {
   const hit = slots.filter((s) => s.metrics && isNum(s.metrics.saturated_s) && s.metrics.saturated_s > 0);
   if (!hit.length) return "";

@@ -12,17 +12,34 @@ const MAX_BUDGET_MS = 12;
 const MAX_CHUNK = 500; // samples per advance call in "max" mode: keeps the budget check fine-grained
 const MAX_WALL_STEP_S = 0.1; // a hidden tab's long pause does not become one giant step
 
+/** @typedef {typeof import("../pkg/arclab.js")} Api */
+/** @typedef {import("../pkg/arclab.js").Lab} Lab */
+/** @typedef {import("./types.js").SimConfig} SimConfig */
+/** @typedef {import("./types.js").ControllerConfig} ControllerConfig */
+
+/**
+ * What the runner tells the page.
+ * @typedef {object} RunnerEvents
+ * @property {(done: boolean) => void} onFrame samples ran: redraw (done: the run ended)
+ * @property {(i: number, message: string, t: number | null) => void} onSlotError slot i stopped (t null: it could not start)
+ * @property {() => void} onDone every slot finished
+ */
+
 export class Runner {
+  /** @param {Api} wasm @param {RunnerEvents} events */
   constructor(wasm, { onFrame, onSlotError, onDone }) {
     this.wasm = wasm;
     this.onFrame = onFrame;
     this.onSlotError = onSlotError;
     this.onDone = onDone;
+    /** @type {(Lab | null)[]} */
     this.labs = [null, null];
+    /** @type {(string | null)[]} */
     this.errors = [null, null];
     this.playing = false;
     this.speed = "realtime";
     this.acc = 0;
+    /** @type {number | null} */
     this.last = null;
     this.raf = 0;
     this.frames = 0;
@@ -33,6 +50,7 @@ export class Runner {
 
   // Builds both sessions from their SimConfigs; a slot whose config is rejected stays
   // empty and reports why, the other still runs.
+  /** @param {SimConfig[]} configs */
   load(configs) {
     this.stop();
     this.free();
@@ -80,6 +98,7 @@ export class Runner {
 
   // Runs `n` more samples on every unfinished lab; a diverging lab keeps its record
   // up to the failure and reports the Rust message (it says when and why).
+  /** @param {number} n */
   advance(n) {
     if (n <= 0) return;
     this.labs.forEach((lab, i) => {
@@ -93,6 +112,7 @@ export class Runner {
     });
   }
 
+  /** @param {string} speed */
   setSpeed(speed) {
     this.speed = speed;
     this.acc = 0;
@@ -115,6 +135,7 @@ export class Runner {
     this.pause();
   }
 
+  /** @param {number} n */
   step(n) {
     this.pause();
     this.advance(n);
@@ -123,12 +144,14 @@ export class Runner {
   }
 
   // Live tuning: new gains for one slot's running session, keeping its state.
+  /** @param {number} i @param {ControllerConfig} controller */
   retune(i, controller) {
     const lab = this.labs[i];
     if (!lab) return;
     lab.retune(JSON.stringify(controller));
   }
 
+  /** @param {number} now */
   tick(now) {
     if (!this.playing) return;
     const frameMs = this.last === null ? null : now - this.last;

@@ -6,6 +6,7 @@
 
 // Intervals [[t0, t1], ...] where a decimated 0/1 column is 1: one bucket of the view
 // per pixel, so a single saturated sample still shows as a pixel-wide mark.
+/** @param {number[]} xs @param {(number | null)[]} ys @param {number} x0 @param {number} x1 @param {number} buckets @returns {number[][]} */
 export function intervals(xs, ys, x0, x1, buckets) {
   const width = (x1 - x0) / buckets;
   if (!(width > 0)) return [];
@@ -30,6 +31,7 @@ const STRIP_PX = 7; // a solid strip per slot along the top of the plot area
  * Draws the bands on a uPlot canvas (its draw hook): a light full-height shade per
  * interval and a solid strip per slot along the top, A above B.
  * bands: [{tag, color, intervals}]
+ * @param {import("../vendor/uPlot.esm.js")} u @param {{tag: string, color: string, intervals: number[][]}[]} bands
  */
 export function drawBands(u, bands) {
   if (!bands?.some((b) => b.intervals.length)) return;

@@ -18,6 +18,9 @@ const STEPS = [1, 2, 5];
 
 // The largest 1-2-5 factor K with K * err_m * px_per_m <= MAX_OFFSET_PX (null while
 // there is no error to scale by).
+/** @typedef {import("../pkg/arclab.js").Lab} Lab */
+
+/** @param {number} errM @param {number} pxPerM */
 export function magnification(errM, pxPerM) {
   if (!(errM > 0) || !(pxPerM > 0)) return null;
   let best = 1;
@@ -31,6 +34,7 @@ export function magnification(errM, pxPerM) {
 }
 
 // The value of a lab's column at time t (the last recorded sample at or before t).
+/** @param {Lab} lab @param {string} col @param {number} t @param {number} ts @returns {number | null} */
 function at(lab, col, t, ts) {
   const d = lab.decimated(col, t - 2 * ts, t, 1);
   const n = d.length >> 1;
@@ -51,7 +55,9 @@ export class StageView {
     this.canvas.setAttribute("role", "img");
     this.el.append(this.caption, this.canvas);
     this.k = 1;
-    this.last = null; // {t, slots: [{tag, x, yd, drawn}]} for the tests
+    /** @type {{t: number | null, k: number, slots: {tag: string, x: number, yd: number, drawn: number}[]} | null} for the tests */
+    this.last = null;
+    /** @type {{i: number, tag: string, short: string}[]} */
     this.slots = [];
     // Scrolled out of sight, the stage is not redrawn while a run grows.
     this.visible = true;
@@ -61,12 +67,14 @@ export class StageView {
   }
 
   // A new run: its slots ({i, tag, short}); the factor starts over.
+  /** @param {{i: number, tag: string, short: string}[]} slots */
   reset(slots) {
     this.slots = slots;
     this.k = 0;
   }
 
   // Draws the slots' carriages at time t (the newest sample when t is null).
+  /** @param {(Lab | null)[]} labs @param {number | null} [t] @param {number} [maxErrorM] */
   draw(labs, t = null, maxErrorM = 0) {
     const width = Math.max(300, Math.round(this.el.clientWidth || 600));
     const dpr = window.devicePixelRatio || 1;
@@ -82,6 +90,7 @@ export class StageView {
     // The factor only shrinks during a run (a growing error), so it does not flicker.
     if (k !== null) this.k = this.k === 0 ? k : Math.min(this.k, k);
     const K = this.k || 1;
+    /** @param {number} m */
     const X = (m) => pad + CARRIAGE_PX / 2 + (m + TRAVEL_M) * pxPerM;
     const ctx = this.canvas.getContext("2d");
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
@@ -101,6 +110,7 @@ export class StageView {
       ctx.fillRect(X(mm / 1000) - 0.5, HEIGHT_PX - 22, 1, 5);
       ctx.fillText(`${mm} mm`, X(mm / 1000), HEIGHT_PX - 5);
     }
+    /** @type {{tag: string, x: number, yd: number, drawn: number}[]} */
     const shown = [];
     let time = t;
     this.slots.forEach((s, row) => {
@@ -114,7 +124,7 @@ export class StageView {
       if (x === null || yd === null) return;
       const drawn = yd + K * (x - yd);
       const y = lanes[row % 2];
-      const color = COLORS[s.tag]?.main ?? "#333";
+      const color = /** @type {Record<string, {main: string} | undefined>} */ (/** @type {unknown} */ (COLORS))[s.tag]?.main ?? "#333";
       // The reference: where the carriage should be.
       ctx.setLineDash([5, 4]);
       ctx.strokeStyle = "#16202c";

@@ -4,7 +4,16 @@
 // hash (so a copied link reproduces the run) and into localStorage (so a reload
 // resumes the last session).
 
-import { CUSTOM_TRAJECTORIES } from "./labels.js";
+import { CUSTOM_TRAJECTORIES as CUSTOM } from "./labels.js";
+
+/** @typedef {typeof import("../pkg/arclab.js")} Api */
+/** @typedef {import("./types.js").State} State */
+/** @typedef {import("./types.js").SimConfig} SimConfig */
+/** @typedef {import("./types.js").ControllerConfig} ControllerConfig */
+/** @typedef {import("./types.js").Names} Names */
+
+/** The custom trajectories by choice (labels.js). @type {Record<string, {type: string, label: string} | undefined>} */
+const CUSTOM_TRAJECTORIES = CUSTOM;
 
 export const SPEEDS = { realtime: "Real time", "10x": "10× real time", max: "As fast as possible" };
 export const SLOTS = ["A", "B"];
@@ -22,6 +31,7 @@ const MAX_STATE_BYTES = 1_000_000;
 
 // Checks one slot's SimConfig with the core, and against the page's run length; throws
 // an Error whose message names the value to change.
+/** @param {Api} wasm @param {SimConfig} cfg @returns {number} the run's samples */
 export function checkConfig(wasm, cfg) {
   const n = wasm.sampleCount(JSON.stringify(cfg));
   if (n > PAGE_MAX_SAMPLES) {
@@ -35,14 +45,18 @@ export function checkConfig(wasm, cfg) {
 }
 const VERSION = 1;
 
+/** A deep copy of plain JSON data. @template T @param {T} v @returns {T} */
 export const clone = (v) => JSON.parse(JSON.stringify(v));
+/** @param {unknown} v @returns {v is Record<string, any>} */
 const isObj = (v) => v !== null && typeof v === "object" && !Array.isArray(v);
 
 // Dotted paths as the schemas give them: "gamma.3", "harmonics.0.amplitude".
+/** @param {any} obj @param {string} key @returns {any} */
 export function getPath(obj, key) {
-  return key.split(".").reduce((node, seg) => (node == null ? undefined : node[seg]), obj);
+  return key.split(".").reduce((/** @type {any} */ node, seg) => (node == null ? undefined : node[seg]), obj);
 }
 
+/** @param {any} obj @param {string} key @param {unknown} value */
 export function setPath(obj, key, value) {
   const segs = key.split(".");
   let node = obj;
@@ -52,6 +66,7 @@ export function setPath(obj, key, value) {
 
 // Values of `over` replace those of `base`, recursively for objects; arrays of
 // numbers are replaced whole. Keeps fields a shared link from an older page lacks.
+/** @param {any} base @param {any} over @returns {any} */
 function deepMerge(base, over) {
   if (!isObj(base) || !isObj(over)) return over === undefined ? base : over;
   const out = { ...base };
@@ -59,7 +74,9 @@ function deepMerge(base, over) {
   return out;
 }
 
+/** The paper's defaults. @param {Api} wasm @returns {State} */
 export function defaultState(wasm) {
+  /** @type {SimConfig} */
   const cfg = JSON.parse(wasm.defaultConfigJson("paper-high-speed", "dcarc"));
   return {
     v: VERSION,
@@ -76,6 +93,7 @@ export function defaultState(wasm) {
 }
 
 // The SimConfig of slot i: both slots share everything but the controller.
+/** @param {State} state @param {number} i @param {ControllerConfig} [controller] @returns {SimConfig} */
 export function slotConfig(state, i, controller = state.ctrl[i]) {
   return {
     rig: state.rig,
@@ -90,11 +108,13 @@ export function slotConfig(state, i, controller = state.ctrl[i]) {
 
 // The gains a preset sets for a controller type beyond its defaults, {key: value}
 // (the excitation run's adaptation rates Γ); {} for a custom trajectory.
+/** @param {string} choice @param {string} type @param {Api} wasm @returns {Record<string, unknown>} */
 export function presetGains(choice, type, wasm) {
   if (CUSTOM_TRAJECTORIES[choice]) return {};
   try {
     const preset = JSON.parse(wasm.defaultConfigJson(choice, type)).controller;
     const plain = JSON.parse(wasm.defaultControllerJson(type));
+    /** @type {Record<string, unknown>} */
     const out = {};
     for (const [k, v] of Object.entries(preset)) if (JSON.stringify(v) !== JSON.stringify(plain[k])) out[k] = v;
     return out;
@@ -104,11 +124,14 @@ export function presetGains(choice, type, wasm) {
 }
 
 // A controller's default gains on the run `choice`: the paper's, plus what the preset sets.
+/** @param {string} choice @param {string} type @param {Api} wasm @returns {ControllerConfig} */
 export function controllerFor(choice, type, wasm) {
   return { ...JSON.parse(wasm.defaultControllerJson(type)), ...clone(presetGains(choice, type, wasm)) };
 }
 
+/** @param {string} k */
 const gainName = (k) => (k === "gamma" ? "the adaptation rates Γ" : k);
+/** @param {unknown} v */
 const showValue = (v) => (Array.isArray(v) ? `[${v.join(", ")}]` : String(v));
 
 // Picking a paper run brings its trajectory, sensor and figure settings (the rig and
@@ -116,7 +139,9 @@ const showValue = (v) => (Array.isArray(v) ? `[${v.join(", ")}]` : String(v));
 // excitation run's Γ; leaving that preset restores the defaults of those gains unless
 // they were edited); a custom one starts from the current motion. Returns
 // [{i, text}]: the slots whose gains the choice changed, in words.
+/** @param {State} state @param {string} choice @param {Api} wasm @returns {{i: number, text: string}[]} */
 export function chooseTrajectory(state, choice, wasm) {
+  /** @type {{i: number, text: string}[]} */
   const notes = [];
   const prev = state.traj;
   state.ctrl.forEach((ctrl, i) => {
@@ -173,14 +198,16 @@ export function chooseTrajectory(state, choice, wasm) {
 
 // Turns whatever a link or storage held into a complete, valid state, or throws
 // with the Rust message naming the offending field.
+/** @param {unknown} raw @param {Api} wasm @returns {State} */
 export function normalizeState(raw, wasm) {
   if (!isObj(raw)) throw new Error("the saved settings are not an object");
+  /** @type {Names} */
   const names = JSON.parse(wasm.namesJson());
   const d = defaultState(wasm);
   const s = clone(d);
   const known = [...names.presets, ...Object.keys(CUSTOM_TRAJECTORIES)];
   if (typeof raw.traj === "string" && known.includes(raw.traj)) s.traj = raw.traj;
-  if (isObj(raw.trajectory)) s.trajectory = raw.trajectory;
+  if (isObj(raw.trajectory)) s.trajectory = /** @type {import("./types.js").TrajectoryConfig} */ (raw.trajectory);
   if (isObj(raw.sensor)) s.sensor = deepMerge(d.sensor, raw.sensor);
   if (isObj(raw.metrics)) s.metrics = deepMerge(d.metrics, raw.metrics);
   if (Number.isInteger(raw.substeps)) s.substeps = raw.substeps;
@@ -214,22 +241,26 @@ export function normalizeState(raw, wasm) {
 // --- URL hash: "#s=z.<base64url of deflate-raw JSON>" (or "j." for plain JSON where
 // CompressionStream is missing). Compressed, a full state is about 600 characters.
 
+/** @param {Uint8Array} bytes */
 function toB64url(bytes) {
   let bin = "";
   for (let i = 0; i < bytes.length; i += 0x8000) bin += String.fromCharCode(...bytes.subarray(i, i + 0x8000));
   return btoa(bin).replace(/\+/g, "-").replace(/\//g, "_").replace(/=+$/, "");
 }
 
+/** @param {string} text */
 function fromB64url(text) {
   const bin = atob(text.replace(/-/g, "+").replace(/_/g, "/"));
   return Uint8Array.from(bin, (c) => c.charCodeAt(0));
 }
 
+/** @param {BlobPart} bytes @param {CompressionStream | DecompressionStream} stream */
 async function pipe(bytes, stream) {
   const out = new Response(new Blob([bytes]).stream().pipeThrough(stream));
   return new Uint8Array(await out.arrayBuffer());
 }
 
+/** A state (or an exercise) as a link's token. @param {unknown} state */
 export async function encodeState(state) {
   const bytes = new TextEncoder().encode(JSON.stringify(state));
   if (typeof CompressionStream === "function") {
@@ -240,6 +271,7 @@ export async function encodeState(state) {
 
 // Inflates at most `limit` bytes; a longer result (a link crafted to inflate to
 // gigabytes) is refused before it is held.
+/** @param {BlobPart} bytes @param {number} limit */
 async function inflate(bytes, limit) {
   const reader = new Blob([bytes]).stream().pipeThrough(new DecompressionStream("deflate-raw")).getReader();
   const parts = [];
@@ -268,6 +300,7 @@ async function inflate(bytes, limit) {
   return out;
 }
 
+/** A link's state, as it was written (not yet normalized). @param {string} token @returns {Promise<unknown>} */
 export async function decodeState(token) {
   if (token.length > MAX_TOKEN_CHARS) throw new Error(`it is ${token.length.toLocaleString("en")} characters long, more than the ${MAX_TOKEN_CHARS.toLocaleString("en")} a configuration takes`);
   const [kind, body] = [token.slice(0, 2), token.slice(2)];
@@ -293,10 +326,12 @@ export async function decodeState(token) {
   }
 }
 
+/** @param {string} [hash] */
 export function hashToken(hash = location.hash) {
   return new URLSearchParams(hash.replace(/^#/, "")).get("s");
 }
 
+/** @param {State} state @returns {Promise<string>} the page's link */
 export async function writeHash(state) {
   const url = new URL(location.href);
   url.hash = `s=${await encodeState(state)}`;
@@ -304,6 +339,7 @@ export async function writeHash(state) {
   return url.href;
 }
 
+/** @param {State} state */
 export function saveLocal(state) {
   try {
     localStorage.setItem(STORAGE_KEY, JSON.stringify(state));
@@ -312,6 +348,7 @@ export function saveLocal(state) {
   }
 }
 
+/** @returns {unknown} the saved session, null (none) or undefined (not JSON) */
 export function loadLocal() {
   try {
     const text = localStorage.getItem(STORAGE_KEY);

@@ -57,7 +57,10 @@
  * @typedef {object} Lesson
  * @property {string} id
  * @property {string} title
+ * @property {string} look_at what to look at, for the class
+ * @property {string} question the question before Play
  * @property {string} preset
+ * @property {{controller: string, sets: string[], label: string}[]} slots how each slot is set up and named
  * @property {SimConfig[]} configs slot A's and slot B's
  * @property {string[]} plots the plots it shows
  * @property {[number, number] | null} window_s the zoom it opens on
@@ -85,6 +88,24 @@
  * @property {SeriesName[]} estimates its parameter estimates
  * @property {boolean} observer it estimates the friction state (ARC-LuGre)
  * @property {[number, number][] | null} bounds the projection's bounds of each estimate
+ */
+
+/**
+ * The schemas of the editable values (`controllerSchemaJson`, `effectSchemaJson`,
+ * `sensorSchemaJson`): one ParamSpec (controls.js) per value.
+ * @typedef {{ctrl: Record<string, any>, fx: Record<string, any>, sensor: any}} Schemas
+ */
+
+/**
+ * What the lab's panels (views/) are given.
+ * @typedef {object} PanelContext
+ * @property {typeof import("../pkg/arclab.js")} api
+ * @property {import("./store.js").Store<State>} store
+ * @property {Names} names
+ * @property {Schemas} schemas
+ * @property {Preset[]} presets
+ * @property {RigConfig} paperRig
+ * @property {(choice: string) => void} onChoose a trajectory picked in the panel
  */
 
 export {};

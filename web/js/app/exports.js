@@ -43,7 +43,7 @@ export class Exports {
 
   async png() {
     const { state, slotPanels, runner, plots } = this.app;
-    const label = PRESETS[state.traj] ?? CUSTOM_TRAJECTORIES[state.traj]?.label;
+    const label = /** @type {Record<string, string>} */ (PRESETS)[state.traj] ?? /** @type {Record<string, {label: string}>} */ (CUSTOM_TRAJECTORIES)[state.traj]?.label;
     const heading = `ARC Lab · ${label} · A ${slotPanels[0].name} vs B ${slotPanels[1].name} · t = ${runner.time.toFixed(3)} s`;
     try {
       const blob = await plots.exportPng(heading);

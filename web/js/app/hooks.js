@@ -26,7 +26,7 @@ export function exposeHooks(app) {
       return { window: w, metrics: labs().map((l) => (l ? labMetrics(l, w) : null)) };
     },
     feasibility: () => clone(app.runs.feasibility),
-    lessons: () => app.lessons.lessons.map((l) => l.id),
+    lessons: () => app.lessons.lessons.map((/** @type {import("../types.js").Lesson} */ l) => l.id),
     convergence: () => labs().map((l) => (l ? labConvergence(l) : null)),
     saturation: () => clone(app.plots.saturation),
     lengths: () => labs().map((l) => (l ? l.len() : 0)),

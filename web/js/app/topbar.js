@@ -36,7 +36,7 @@ export class TopBar {
     const app = this.app;
     const traj = /** @type {HTMLSelectElement} */ ($("trajectory"));
     /** @param {Preset} p */
-    const option = (p) => el("option", { value: p.name, text: PRESETS[p.name] ?? p.name });
+    const option = (p) => el("option", { value: p.name, text: /** @type {Record<string, string>} */ (PRESETS)[p.name] ?? p.name });
     traj.replaceChildren(
       el("optgroup", { label: "Paper runs (sec. 5)" }, app.presets.filter((p) => p.reported).map(option)),
       el("optgroup", { label: "Lab runs" }, app.presets.filter((p) => !p.reported).map(option)),

@@ -17,6 +17,7 @@ export const C = {
 const FONT = font(14);
 const LABEL_FONT = font(14, 600);
 
+/** @param {string} label @param {Partial<uPlot.Axis>} [extra] @returns {uPlot.Axis} */
 function axis(label, extra = {}) {
   return {
     label,
@@ -30,9 +31,19 @@ function axis(label, extra = {}) {
   };
 }
 
-// A chart card in `host`: {id, title, sub, x: "label [unit]", y: "label [unit]",
-// series: [{label, color, dash, width, points}], scatter, logY, height}.
+/**
+ * A chart: its id, titles, the axes' labels with their units, dots or lines, a log y axis.
+ * @typedef {{id: string, title: string, sub?: string, x: string, y: string, scatter?: boolean, logY?: boolean,
+ *   height?: number, hooks?: uPlot.Hooks.Arrays}} ChartDef
+ */
+/**
+ * One series of a chart (dots when `scatter`, else a line).
+ * @typedef {{label: string, color: string, dash?: number[], width?: number, scatter?: boolean, size?: number, spanGaps?: boolean}} SeriesDef
+ */
+
+// A chart card in `host`.
 export class Chart {
+  /** @param {HTMLElement} host @param {ChartDef} def */
   constructor(host, def) {
     this.def = def;
     const card = document.createElement("figure");
@@ -51,9 +62,16 @@ export class Chart {
     card.append(head, this.plotHost);
     host.append(card);
     this.card = card;
+    /** @type {uPlot | null} */
     this.u = null;
+    /** @type {number[] | undefined} a fixed vertical scale */
+    this.yRange = undefined;
+    /** @type {number[][]} */
+    this.bands = [];
+    this.key = "";
   }
 
+  /** @param {string} text */
   setSub(text) {
     this.subEl.textContent = text;
   }
@@ -62,6 +80,7 @@ export class Chart {
     return Math.max(320, this.plotHost.clientWidth || this.card.clientWidth - 20);
   }
 
+  /** @param {SeriesDef[]} seriesDefs */
   build(seriesDefs) {
     const d = this.def;
     const series = [
@@ -73,7 +92,7 @@ export class Chart {
           stroke: s.color,
           width: s.width ?? (dots ? 1 : 1.6),
           dash: s.dash,
-          paths: dots ? () => null : undefined,
+          paths: dots ? () => /** @type {null} */ (null) : undefined,
           points: dots ? { show: true, size: s.size ?? 3, stroke: s.color, fill: s.color, width: 0 } : { show: false },
           spanGaps: s.spanGaps ?? false,
         };
@@ -87,40 +106,45 @@ export class Chart {
       cursor: { drag: { x: !d.scatter, y: false }, points: { show: false } },
       scales: {
         x: { time: false },
-        y: d.logY ? { distr: 3 } : { auto: true, range: (u, lo, hi) => (this.yRange ? this.yRange : uPlot.rangeNum(lo, hi, 0.1, true)) },
+        y: d.logY ? { distr: 3 } : { auto: true, range: (/** @type {uPlot} */ u, /** @type {number} */ lo, /** @type {number} */ hi) => /** @type {uPlot.Range.MinMax} */ (this.yRange ? this.yRange : uPlot.rangeNum(lo, hi, 0.1, true)) },
       },
       axes: [
         axis(d.x),
         axis(d.y, {
           size: 70,
-          values: d.logY ? (u, splits) => splits.map((v) => (v == null ? "" : v >= 1 ? String(v) : Number(v.toPrecision(1)).toString())) : undefined,
+          values: d.logY ? (/** @type {uPlot} */ u, /** @type {number[]} */ splits) => splits.map((v) => (v == null ? "" : v >= 1 ? String(v) : Number(v.toPrecision(1)).toString())) : undefined,
         }),
       ],
       series,
-      hooks: { ...(d.hooks ?? {}), draw: [...(d.hooks?.draw ?? []), (u) => this.drawBands(u)] },
+      hooks: { ...(d.hooks ?? {}), draw: [...(d.hooks?.draw ?? []), (/** @type {uPlot} */ u) => this.drawBands(u)] },
     };
     this.u?.destroy();
-    this.u = new uPlot(opts, [[], ...seriesDefs.map(() => [])], this.plotHost);
+    /** @type {uPlot.AlignedData} */
+    const empty = [[], ...seriesDefs.map(() => /** @type {number[]} */ ([]))];
+    this.u = new uPlot(/** @type {uPlot.Options} */ (opts), empty, this.plotHost);
     this.key = seriesDefs.map((s) => s.label).join("|");
   }
 
   // data: [x, y1, y2, ...] with seriesDefs matching.
   // yRange: [min, max] to fix the vertical scale, or nothing for auto.
+  /** @param {SeriesDef[]} seriesDefs @param {(number | null | undefined)[][]} data @param {number[]} [yRange] */
   set(seriesDefs, data, yRange) {
     const key = seriesDefs.map((s) => s.label).join("|");
     if (!this.u || key !== this.key) this.build(seriesDefs);
     this.yRange = yRange;
-    this.u.setData(data, true);
+    this.u?.setData(/** @type {uPlot.AlignedData} */ (data), true);
   }
 
   // Shaded stretches of the x axis ([from, to] in data units): where the diagnosis
   // located what is left. Kept across data updates; card[data-bands] for tests.
+  /** @param {number[][]} bands */
   setBands(bands) {
     this.bands = bands;
     this.card.dataset.bands = JSON.stringify(bands);
     this.u?.redraw(false, false);
   }
 
+  /** @param {uPlot} u */
   drawBands(u) {
     if (!this.bands?.length) return;
     const { left, top, width, height } = u.bbox;
@@ -146,6 +170,7 @@ export class Chart {
 }
 
 // Sorts the pairs (x[i], ys[j][i]) by x, as uPlot wants its x ascending.
+/** @param {number[]} x @param {...(number | null)[]} ys @returns {(number | null)[][]} */
 export function sortedBy(x, ...ys) {
   const idx = x.map((_, i) => i).sort((a, b) => x[a] - x[b]);
   return [idx.map((i) => x[i]), ...ys.map((y) => idx.map((i) => y[i]))];

@@ -3,8 +3,12 @@
 // resolves with the worker's answer; progress messages name the phase; a worker that
 // cannot load fails every request at once with one message.
 
+/**
+ * @param {{progress: (phase: string) => void, fatal: (text: string) => void}} handlers
+ */
 export function connect({ progress, fatal }) {
   const worker = new Worker(new URL("./worker.js", import.meta.url), { type: "module" });
+  /** @type {Map<number, {ok: (result: any) => void, fail: (err: Error) => void}>} */
   const pending = new Map();
   let nextId = 1;
   worker.onmessage = (e) => {
@@ -24,6 +28,7 @@ export function connect({ progress, fatal }) {
   };
   return {
     // One request: `op` and its arguments; resolves with the worker's result.
+    /** @param {string} op @param {object} [args] @returns {Promise<any>} the worker's answer (its shape: model/types.js) */
     ask(op, args = {}) {
       const id = nextId++;
       return new Promise((ok, fail) => {
@@ -32,6 +37,7 @@ export function connect({ progress, fatal }) {
       });
     },
     // Fails every request still waiting (the worker is gone).
+    /** @param {string} text */
     failAll(text) {
       for (const p of pending.values()) p.fail(new Error(text));
       pending.clear();

@@ -16,6 +16,7 @@ export const MODEL_LESSON = {
   lookAt: "The residual against position, velocity and time, and its spectrum over position.",
 };
 
+/** @param {string} tag @param {Record<string, string>} [attrs] @param {...(Node | string)} kids */
 const el = (tag, attrs = {}, ...kids) => {
   const n = document.createElement(tag);
   for (const [k, v] of Object.entries(attrs)) {
@@ -28,12 +29,14 @@ const el = (tag, attrs = {}, ...kids) => {
 
 export class ModelLesson {
   // The lesson named in the URL, or null (an unknown id is said on the card).
+  /** @param {HTMLElement} card */
   static fromUrl(card) {
     const id = new URLSearchParams(location.search).get("lesson");
     if (id == null) return null;
     return new ModelLesson(card, id);
   }
 
+  /** @param {HTMLElement} card @param {string} id */
   constructor(card, id) {
     this.card = card;
     this.known = id === MODEL_LESSON.id;
@@ -68,6 +71,10 @@ export class ModelLesson {
 
   // After each analysis: `effects` in the model, `d` the core's diagnosis, `baseRms`
   // the base model's held-out RMS, `force` formats a force in the data's unit.
+  /**
+   * @param {string[]} effects @param {import("./types.js").Diagnosis} d @param {number} baseRms
+   * @param {(v: number) => string} force
+   */
   update(effects, d, baseRms, force) {
     if (!this.known) return;
     if (!effects.length) {

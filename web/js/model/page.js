@@ -22,7 +22,7 @@ import { store } from "./store.js";
 // The lab's message area (messages.js), with one entry: what cannot be used, and why.
 initMessages($("messages"));
 
-const client = connect({ progress: busy, fatal: (text) => fatal(text) });
+const client = connect({ progress: busy, fatal: (/** @type {string} */ text) => fatal(text) });
 /** @param {string} text */
 function fatal(text) {
   busy("");

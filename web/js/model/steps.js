@@ -5,10 +5,11 @@
 import { C } from "./charts.js";
 import { $, fig, fmt, scale } from "./dom.js";
 
+/** @param {import("./types.js").Info} info @param {import("./chartset.js").ChartSet} charts */
 export function renderSteps(info, charts) {
   for (const id of ["fit-panel", "diag-panel", "where-panel"]) $(id).hidden = true;
   $("steps-panel").hidden = false;
-  const { report: r, trace } = info.steps;
+  const { report: r, trace } = /** @type {import("./types.js").StepsRead} */ (info.steps);
   const box = $("steps-verdict");
   box.replaceChildren();
   box.dataset.verdict = r.verdict;
@@ -21,6 +22,7 @@ export function renderSteps(info, charts) {
   const text = r.summary.replace(/sigma0/g, "σ0").replace(/ um\b/g, " µm").replace(/R\^2/g, "R²");
   p.textContent = text.charAt(0).toUpperCase() + text.slice(1);
   box.append(h, p);
+  /** @param {number | null} b */
   const brk = (b) => (b == null ? "none in range" : `${fmt(b, 3)} V`);
   $("steps-figs").replaceChildren(
     fig("bristle stiffness σ0", r.sigma0_v_per_m == null ? "–" : `${fmt(r.sigma0_v_per_m, 4)} V/m`, "initial slope of the curve", "fig-sigma0"),
@@ -42,6 +44,7 @@ export function renderSteps(info, charts) {
   const us = lv.map((l) => l.u_v);
   const umax = Math.max(...us.map(Math.abs), 1e-6);
   const grid = Array.from({ length: 121 }, (_, i) => -umax + (2 * umax * i) / 120);
+  /** @param {number} u */
   const curve = (u) => {
     if (r.sigma0_v_per_m == null) return null;
     const g = r.friction_level_v;
@@ -62,6 +65,7 @@ export function renderSteps(info, charts) {
   );
   const t = $("steps-levels");
   t.replaceChildren();
+  /** @param {string[]} cells @param {string} [tag] */
   const row = (cells, tag = "td") => {
     const tr = document.createElement("tr");
     for (const c of cells) {

@@ -16,15 +16,30 @@ import init, {
   mysteryStepsCsv,
 } from "../../pkg/arclab.js";
 
+/**
+ * A request (see the header).
+ * @typedef {{id: number, op: string, file?: File, csv?: string, name?: string, units?: {u?: string, x?: string},
+ *   seed?: number, experiment?: string, load?: boolean, label?: string, effects?: string[], window_s?: number,
+ *   t0?: number, t1?: number, buckets?: number}} Request
+ */
+
+/** The worker's side of the channel (the page is type-checked against the DOM's types). */
+const scope = /** @type {{postMessage(message: unknown): void, onmessage: ((e: MessageEvent<Request>) => void) | null}} */ (
+  /** @type {unknown} */ (self)
+);
+
+/** @type {ModelSession | null} */
 let session = null;
 const ready = init();
 
-const progress = (id, phase) => postMessage({ id, progress: phase });
+/** @param {number} id @param {string} phase */
+const progress = (id, phase) => scope.postMessage({ id, progress: phase });
 
 // The core reads at most 4 million samples; a file above 1 GB is refused before it is
 // read into the tab (measurement::MAX_FILE_BYTES).
 const MAX_FILE_BYTES = 1e9;
 
+/** @param {number} id @param {string} text @param {string} name @param {{u?: string, x?: string}} [units] */
 function load(id, text, name, units = {}) {
   progress(id, `parsing ${name} (${(text.length / 1e6).toFixed(1)} MB) and filtering`);
   const t = performance.now();
@@ -49,6 +64,7 @@ function load(id, text, name, units = {}) {
   return { kind: "motion", ...info, name, load_ms: performance.now() - t };
 }
 
+/** @param {Request} msg */
 async function handle(msg) {
   const { id, op } = msg;
   await ready;
@@ -77,8 +93,9 @@ async function handle(msg) {
           : msg.name
             ? mysteryCsv(msg.name, seed)
             : drawnMysteryCsv(seed);
+      /** @type {{csv: string, info?: ReturnType<typeof load>}} */
       const out = { csv };
-      if (msg.load) out.info = load(id, csv, msg.label);
+      if (msg.load) out.info = load(id, csv, /** @type {string} */ (msg.label));
       return out;
     }
     case "analyse": {
@@ -105,14 +122,14 @@ async function handle(msg) {
 }
 
 let queue = Promise.resolve();
-onmessage = (e) => {
+scope.onmessage = (/** @type {MessageEvent<Request>} */ e) => {
   const msg = e.data;
   queue = queue.then(async () => {
     try {
       const result = await handle(msg);
-      postMessage({ id: msg.id, ok: true, result });
+      scope.postMessage({ id: msg.id, ok: true, result });
     } catch (err) {
-      postMessage({ id: msg.id, ok: false, error: String(err?.message ?? err) });
+      scope.postMessage({ id: msg.id, ok: false, error: String(err?.message ?? err) });
     }
   });
 };

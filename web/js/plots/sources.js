@@ -51,7 +51,7 @@ export function mergeJoin(tables) {
   /** @type {number[]} */
   const X = [];
   /** @type {(number | null | undefined)[][]} */
-  const Ys = tables.map(() => []);
+  const Ys = tables.map(() => /** @type {(number | null | undefined)[]} */ ([]));
   for (;;) {
     let x = Infinity;
     for (let j = 0; j < k; j++) {

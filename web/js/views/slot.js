@@ -19,13 +19,23 @@ export const SHAPE_OPTIONS = [
   ["atan", "(2/π) atan(v/ε)"],
 ];
 
+/** @typedef {import("../types.js").PanelContext} PanelContext */
+/** @typedef {import("../controls.js").ParamSpec} ParamSpec */
+
+/** @type {Record<string, {short: string, long: string, help: string} | undefined>} */
+const CONTROLLER_WORDS = CONTROLLERS;
+
 export class SlotPanel {
-  // ctx: {api, store, names, schemas}; i: the slot's index (0: A, 1: B).
+  /** @param {PanelContext} ctx @param {number} i the slot's index (0: A, 1: B) */
   constructor(ctx, i) {
     this.ctx = ctx;
     this.i = i;
     this.tag = SLOTS[i];
+    /** @type {{el: HTMLElement, refresh: () => void} | null} the PID rule box, for a PID slot */
     this.rule = null;
+    /** @type {import("../types.js").State | null} the state the name was worked out for */
+    this.nameFor = null;
+    this.nameText = "";
   }
 
   get ctrl() {
@@ -52,6 +62,7 @@ export class SlotPanel {
   }
 
   // A new controller type: its default gains (with what the run's preset sets).
+  /** @param {string} type */
   setType(type) {
     const { api, store } = this.ctx;
     const i = this.i;
@@ -103,7 +114,7 @@ export class SlotPanel {
       report: (spec, text) => setMessage(`gain:${i}:${spec.key}`, text ? `Slot ${tag} (${this.name}), ${text}` : null),
     });
     const extras = [];
-    this.rule = PID_FAMILY.has(ctrl.type) ? ruleBox({ api, getState: () => store.state, i, onApply: (gains) => this.applyRule(gains) }) : null;
+    this.rule = PID_FAMILY.has(ctrl.type) ? ruleBox({ api, getState: () => store.state, i, onApply: (/** @type {Record<string, number>} */ gains) => this.applyRule(gains) }) : null;
     if (typeof ctrl.projection === "boolean" && !["ac", "drc"].includes(ctrl.type)) {
       // The projection switch (eq. 16): off, the estimates may leave their bounds.
       const box = el("input", { type: "checkbox", id: `gain-${tag}-projection`, "data-testid": `gain-${tag}-projection` });
@@ -141,7 +152,7 @@ export class SlotPanel {
         select,
         resetAll,
       ),
-      el("p", { class: "help", text: CONTROLLERS[ctrl.type]?.help ?? "" }),
+      el("p", { class: "help", text: CONTROLLER_WORDS[ctrl.type]?.help ?? "" }),
       this.nameRow(),
       ...(this.rule ? [this.rule.el] : []),
       list.el,
@@ -181,6 +192,7 @@ export class SlotPanel {
   }
 
   // "Auto-tune to the same bandwidth": the rule's kp, ki, kd, checked like typed gains.
+  /** @param {Record<string, number>} gains */
   applyRule(gains) {
     const i = this.i;
     const err = this.ctx.store.edit({ part: "gains", slot: i }, (d) => {
@@ -194,6 +206,7 @@ export class SlotPanel {
     this.build();
   }
 
+  /** @param {string} key @param {unknown} value @param {{label: string, unit?: string, max?: number, default?: number}} spec */
   commitGain(key, value, spec) {
     const { i, tag } = this;
     const msgKey = `gain:${i}:${key}`;

@@ -34,6 +34,7 @@ const HOLD_SPECS = [
 
 export class TrajectoryPanel {
   // ctx: {api, store, presets}
+  /** @param {import("../types.js").PanelContext} ctx */
   constructor(ctx) {
     this.ctx = ctx;
     this.panel = $("trajectory-panel");
@@ -41,6 +42,7 @@ export class TrajectoryPanel {
 
   // Picking a run from the top bar's list: the store takes it (or says why not); the
   // notes say which slots' gains the preset set.
+  /** @param {string} choice */
   choose(choice) {
     const { api, store } = this.ctx;
     /** @type {{i: number, text: string}[]} */
