@@ -106,6 +106,7 @@ pub mod control;
 pub mod convergence;
 pub mod data;
 pub mod decimate;
+pub mod describe;
 pub mod error;
 pub mod feasibility;
 pub mod identify;

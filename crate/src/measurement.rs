@@ -93,14 +93,151 @@ impl std::fmt::Display for ForceUnit {
     }
 }
 
+/// The unit the input column `u` is given in, when the file's header names none.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum InputUnit {
+    /// Volts of motor command (the paper's unit).
+    #[default]
+    Volt,
+    /// Millivolts (read as volts / 1000).
+    Millivolt,
+    /// Newtons: every force and the mass (kg) are then reported in N.
+    Newton,
+    /// Amperes of motor current.
+    Ampere,
+}
+
+impl InputUnit {
+    /// Every input unit.
+    pub const ALL: [InputUnit; 4] =
+        [InputUnit::Volt, InputUnit::Millivolt, InputUnit::Newton, InputUnit::Ampere];
+
+    /// The symbol, as in a header `u [mV]`.
+    pub const fn symbol(self) -> &'static str {
+        match self {
+            InputUnit::Volt => "V",
+            InputUnit::Millivolt => "mV",
+            InputUnit::Newton => "N",
+            InputUnit::Ampere => "A",
+        }
+    }
+
+    /// The factor to the force unit, and that unit.
+    const fn scale(self) -> (f64, ForceUnit) {
+        match self {
+            InputUnit::Volt => (1.0, ForceUnit::Volt),
+            InputUnit::Millivolt => (1e-3, ForceUnit::Volt),
+            InputUnit::Newton => (1.0, ForceUnit::Newton),
+            InputUnit::Ampere => (1.0, ForceUnit::Ampere),
+        }
+    }
+
+    /// The unit of a symbol (`"mV"`).
+    ///
+    /// # Errors
+    /// An unknown symbol: the message names the valid ones.
+    pub fn parse(symbol: &str) -> Result<Self> {
+        let s = symbol.trim();
+        Self::ALL
+            .into_iter()
+            .find(|u| u.symbol() == s)
+            .ok_or_else(|| unknown_unit(s, "u", &Self::ALL.map(Self::symbol)))
+    }
+}
+
+/// The unit the position columns `x` and `yd` are given in, when the header names none.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum PositionUnit {
+    /// Metres.
+    #[default]
+    Metre,
+    /// Millimetres.
+    Millimetre,
+    /// Micrometres (`um` or `µm`).
+    Micrometre,
+    /// Nanometres.
+    Nanometre,
+    /// Encoder counts (their size from [`ParseOptions::count_m`] or a `# count_m = ...`
+    /// comment).
+    Counts,
+}
+
+impl PositionUnit {
+    /// Every position unit.
+    pub const ALL: [PositionUnit; 5] = [
+        PositionUnit::Metre,
+        PositionUnit::Millimetre,
+        PositionUnit::Micrometre,
+        PositionUnit::Nanometre,
+        PositionUnit::Counts,
+    ];
+
+    /// The symbol, as in a header `x [mm]`.
+    pub const fn symbol(self) -> &'static str {
+        match self {
+            PositionUnit::Metre => "m",
+            PositionUnit::Millimetre => "mm",
+            PositionUnit::Micrometre => "um",
+            PositionUnit::Nanometre => "nm",
+            PositionUnit::Counts => "counts",
+        }
+    }
+
+    const fn scale(self) -> Scale {
+        match self {
+            PositionUnit::Metre => Scale::By(1.0),
+            PositionUnit::Millimetre => Scale::By(1e-3),
+            PositionUnit::Micrometre => Scale::By(1e-6),
+            PositionUnit::Nanometre => Scale::By(1e-9),
+            PositionUnit::Counts => Scale::Counts,
+        }
+    }
+
+    /// The unit of a symbol (`"mm"`; `"µm"` is read as `"um"`).
+    ///
+    /// # Errors
+    /// An unknown symbol: the message names the valid ones.
+    pub fn parse(symbol: &str) -> Result<Self> {
+        let s = symbol.trim();
+        if s == "µm" {
+            return Ok(PositionUnit::Micrometre);
+        }
+        Self::ALL
+            .into_iter()
+            .find(|u| u.symbol() == s)
+            .ok_or_else(|| unknown_unit(s, "x", &["m", "mm", "um", "µm", "nm", "counts"]))
+    }
+}
+
+impl std::str::FromStr for InputUnit {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        Self::parse(s)
+    }
+}
+
+impl std::str::FromStr for PositionUnit {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        Self::parse(s)
+    }
+}
+
+fn unknown_unit(given: &str, column: &str, known: &[&str]) -> Error {
+    Error::invalid(
+        format!("{column} unit"),
+        format!("unknown unit \"{}\" for {column}; known: {}", crate::error::echo(given), known.join(", ")),
+    )
+}
+
 /// Units for the columns of a file whose header does not name them (the CLI's and the
 /// page's unit selector); a unit in the header wins.
-#[derive(Debug, Clone, Default, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct ParseOptions {
-    /// Unit of `u` (`"V"`, `"mV"`, `"N"`, `"A"`); `None`: volts.
-    pub u_unit: Option<String>,
-    /// Unit of `x` and `yd` (`"m"`, `"mm"`, `"um"`, `"nm"`, `"counts"`); `None`: metres.
-    pub x_unit: Option<String>,
+    /// Unit of `u`; `None`: volts.
+    pub u_unit: Option<InputUnit>,
+    /// Unit of `x` and `yd`; `None`: metres.
+    pub x_unit: Option<PositionUnit>,
     /// Size of one encoder count \[m\] for `counts` (else read from a comment line
     /// `count_m = ...`).
     pub count_m: Option<f64>,
@@ -511,34 +648,53 @@ enum Scale {
 /// The scale to SI (volts for `u`) and the force unit of `unit` in column `c`.
 fn unit_scale(c: Col, unit: &str, at: &str) -> Result<(Scale, Option<ForceUnit>)> {
     let u = unit.trim();
-    let known: &[&str] = match c {
-        Col::T => &["s", "ms"],
-        Col::U => &["V", "mV", "N", "A"],
-        Col::X | Col::Yd => &["m", "mm", "um", "µm", "nm", "counts"],
-        Col::V => &["m/s", "mm/s"],
+    let bad = |known: &[&str]| {
+        Error::parse(
+            at,
+            format!(
+                "unknown unit \"{}\" for {}; known: {}",
+                crate::error::echo(u),
+                c.name(),
+                known.join(", ")
+            ),
+        )
     };
-    Ok(match (c, u) {
-        (Col::T, "s") | (Col::X | Col::Yd, "m") | (Col::V, "m/s") => (Scale::By(1.0), None),
-        (Col::T, "ms") | (Col::X | Col::Yd, "mm") | (Col::V, "mm/s") => (Scale::By(1e-3), None),
-        (Col::X | Col::Yd, "um" | "µm") => (Scale::By(1e-6), None),
-        (Col::X | Col::Yd, "nm") => (Scale::By(1e-9), None),
-        (Col::X | Col::Yd, "counts") => (Scale::Counts, None),
-        (Col::U, "V") => (Scale::By(1.0), Some(ForceUnit::Volt)),
-        (Col::U, "mV") => (Scale::By(1e-3), Some(ForceUnit::Volt)),
-        (Col::U, "N") => (Scale::By(1.0), Some(ForceUnit::Newton)),
-        (Col::U, "A") => (Scale::By(1.0), Some(ForceUnit::Ampere)),
-        _ => {
-            return Err(Error::parse(
-                at,
-                format!(
-                    "unknown unit \"{}\" for {}; known: {}",
-                    crate::error::echo(u),
-                    c.name(),
-                    known.join(", ")
-                ),
-            ))
-        }
+    Ok(match c {
+        Col::U => given_scale(Given::Input(
+            InputUnit::parse(u).map_err(|_| bad(&InputUnit::ALL.map(InputUnit::symbol)))?,
+        )),
+        Col::X | Col::Yd => given_scale(Given::Position(
+            PositionUnit::parse(u).map_err(|_| bad(&["m", "mm", "um", "µm", "nm", "counts"]))?,
+        )),
+        Col::T => match u {
+            "s" => (Scale::By(1.0), None),
+            "ms" => (Scale::By(1e-3), None),
+            _ => return Err(bad(&["s", "ms"])),
+        },
+        Col::V => match u {
+            "m/s" => (Scale::By(1.0), None),
+            "mm/s" => (Scale::By(1e-3), None),
+            _ => return Err(bad(&["m/s", "mm/s"])),
+        },
     })
+}
+
+/// A unit given for a column, by the header or by the options.
+#[derive(Debug, Clone, Copy)]
+enum Given {
+    Input(InputUnit),
+    Position(PositionUnit),
+}
+
+/// The scale (and the force unit, for `u`) of a given unit.
+fn given_scale(given: Given) -> (Scale, Option<ForceUnit>) {
+    match given {
+        Given::Input(u) => {
+            let (k, f) = u.scale();
+            (Scale::By(k), Some(f))
+        }
+        Given::Position(p) => (p.scale(), None),
+    }
 }
 
 /// The count size of a comment line `count_m = 5e-7` (or `count_m: 5e-7`).
@@ -604,12 +760,19 @@ pub fn parse_csv_with(text: &str, opts: &ParseOptions) -> Result<Measurement> {
         let (col, unit) = Col::from_header_with_unit(name);
         if let Some(c) = col {
             let given = match c {
-                Col::U => opts.u_unit.as_deref(),
-                Col::X | Col::Yd => opts.x_unit.as_deref(),
+                Col::U => opts.u_unit.map(Given::Input),
+                Col::X | Col::Yd => opts.x_unit.map(Given::Position),
                 Col::T | Col::V => None,
             };
-            if let Some(unit) = unit.or(given) {
-                let (scale, force) = unit_scale(c, unit, &format!("line {header_no}, column \"{name}\""))?;
+            // A unit in the header wins over the options'.
+            let scaled = match (unit, given) {
+                (Some(unit), _) => {
+                    Some(unit_scale(c, unit, &format!("line {header_no}, column \"{name}\""))?)
+                }
+                (None, Some(g)) => Some(given_scale(g)),
+                (None, None) => None,
+            };
+            if let Some((scale, force)) = scaled {
                 scales[c.index()] = scale;
                 if let Some(f) = force {
                     force_unit = f;

@@ -44,6 +44,8 @@ pub struct Reported {
 pub struct Preset {
     /// Name, as on the command line.
     pub name: &'static str,
+    /// Its title in the page's menu (`"Paper · high speed (0.4 m at 2 m/s)"`).
+    pub label: &'static str,
     /// One line for humans.
     pub description: &'static str,
     /// The reference.
@@ -92,6 +94,7 @@ pub fn preset(name: &str) -> Result<Preset> {
     let p = match name {
         "paper-high-speed" => Preset {
             name: "paper-high-speed",
+            label: "Paper · high speed (0.4 m at 2 m/s)",
             description: "0.4 m back and forth at 2 m/s, 45 m/s²; 0.5 µm encoder",
             trajectory: TrajectoryConfig::Trapezoid {
                 start_m: -0.2,
@@ -108,6 +111,7 @@ pub fn preset(name: &str) -> Result<Preset> {
         },
         "paper-low-speed-1" => Preset {
             name: "paper-low-speed-1",
+            label: "Paper · low speed 1 (0.1 m at 20 mm/s)",
             description: "0.1 m back and forth at 0.02 m/s, 0.5 m/s²; 20 nm laser",
             trajectory: low_speed(0.02, 0.5, 0.1),
             sensor: SensorConfig::laser(),
@@ -117,6 +121,7 @@ pub fn preset(name: &str) -> Result<Preset> {
         },
         "paper-low-speed-2" => Preset {
             name: "paper-low-speed-2",
+            label: "Paper · low speed 2 (10 mm at 2 mm/s)",
             description: "10 mm back and forth at 2 mm/s, 50 mm/s²; 20 nm laser",
             trajectory: low_speed(0.002, 0.05, 0.01),
             sensor: SensorConfig::laser(),
@@ -126,6 +131,7 @@ pub fn preset(name: &str) -> Result<Preset> {
         },
         "paper-low-speed-3" => Preset {
             name: "paper-low-speed-3",
+            label: "Paper · low speed 3 (1 mm at 0.2 mm/s)",
             description: "1 mm back and forth at 0.2 mm/s, 5 mm/s²; 20 nm laser",
             trajectory: low_speed(0.0002, 0.005, 0.001),
             sensor: SensorConfig::laser(),
@@ -135,6 +141,7 @@ pub fn preset(name: &str) -> Result<Preset> {
         },
         "paper-low-speed-3-avg4" => Preset {
             name: "paper-low-speed-3-avg4",
+            label: "Paper · low speed 3, 4-point velocity",
             description:
                 "1 mm back and forth at 0.2 mm/s, 5 mm/s²; 20 nm laser, velocity averaged over 4 differences",
             trajectory: low_speed(0.0002, 0.005, 0.001),
@@ -145,6 +152,7 @@ pub fn preset(name: &str) -> Result<Preset> {
         },
         "excitation" => Preset {
             name: "excitation",
+            label: "Persistent excitation (sine 0.2 m at 1.5 Hz, raised Γ)",
             description: "persistent excitation: sine 0.2 m at 1.5 Hz, 15 cycles, Gamma = diag(20, 2000, 2000, 2000); every DCARC estimate converges to the rig's values",
             trajectory: TrajectoryConfig::Sine { center_m: 0.0, amplitude_m: 0.2, freq_hz: 1.5, cycles: 15 },
             sensor: SensorConfig::encoder(),
@@ -195,5 +203,5 @@ pub fn payload_run_trajectory() -> TrajectoryConfig {
 /// When either name is unknown.
 pub fn config_for(preset_name: &str, controller_name: &str) -> Result<SimConfig> {
     let p = preset(preset_name)?;
-    Ok(p.config(ControllerConfig::default_for(controller_name)?))
+    Ok(p.config(ControllerConfig::default_named(controller_name)?))
 }

@@ -7,7 +7,7 @@
 use serde::Serialize;
 use serde_json::Value;
 
-use crate::control::{ControllerConfig, CONTROLLER_NAMES};
+use crate::control::{ControllerConfig, ControllerKind};
 use crate::error::{Error, Result};
 use crate::plant::{Effect, EFFECT_NAMES};
 use crate::sensor::SensorConfig;
@@ -33,6 +33,46 @@ pub struct ParamSpec {
     pub integer: bool,
     /// One sentence of explanation.
     pub help: String,
+    /// The heading the value is listed under (controller gains: "Feedback",
+    /// "Projection bounds", ...; `None` for values shown in one list).
+    pub group: Option<String>,
+}
+
+/// The headings of a controller's gains, so a long list reads as the paper's structure.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum GainGroup {
+    /// The loop's feedback gains (`k1`, `ks1`, `ks2`, PID's gains).
+    Feedback,
+    /// Adaptation rates and the friction-state observer.
+    Adaptation,
+    /// Initial estimates `theta^(0)`.
+    InitialEstimates,
+    /// The projection's bounds (rarely changed in class: the page folds them).
+    Projection,
+    /// The plant model the controller assumes.
+    AssumedModel,
+    /// The smooth sign function `Sf`.
+    SignShape,
+    /// PID + FF's nominal model.
+    FeedForward,
+    /// The open-loop steps' staircase.
+    InputStaircase,
+}
+
+impl GainGroup {
+    /// The heading, as the page shows it.
+    pub const fn title(self) -> &'static str {
+        match self {
+            GainGroup::Feedback => "Feedback",
+            GainGroup::Adaptation => "Adaptation and observer",
+            GainGroup::InitialEstimates => "Initial estimates θ̂(0)",
+            GainGroup::Projection => "Projection bounds",
+            GainGroup::AssumedModel => "Model the controller assumes",
+            GainGroup::SignShape => "Sign shape Sf",
+            GainGroup::FeedForward => "Feed-forward",
+            GainGroup::InputStaircase => "Input staircase",
+        }
+    }
 }
 
 type Row = (&'static str, &'static str, &'static str, f64, f64, bool, &'static str);
@@ -62,6 +102,7 @@ fn specs(defaults: &Value, rows: &[Row]) -> Result<Vec<ParamSpec>> {
                 log,
                 integer,
                 help: help.into(),
+                group: None,
             })
         })
         .collect()
@@ -71,88 +112,193 @@ fn to_value<T: Serialize>(v: &T) -> Result<Value> {
     serde_json::to_value(v).map_err(|e| Error::parse("schema", e.to_string()))
 }
 
-const ARC_ROWS: &[Row] = &[
-    ("k1_per_s", "k1", "1/s", 10.0, 4000.0, true, "bandwidth of p = e' + k1 e"),
-    ("ks1_v_s_per_m", "ks1", "V/(m/s)", 0.0, 3000.0, false, "stabilising feedback us1 = -ks1 p"),
-    ("ks2_v_s_per_m", "ks2", "V/(m/s)", 0.0, 3000.0, false, "robust feedback us2 = -ks2 p"),
-    ("gamma.0", "Γ m", "-", 0.0, 1000.0, false, "adaptation rate of the mass"),
-    ("gamma.1", "Γ B", "-", 0.0, 1000.0, false, "adaptation rate of viscous friction"),
-    ("gamma.2", "Γ Af", "-", 0.0, 100.0, false, "adaptation rate of Coulomb friction"),
-    ("gamma.3", "Γ D0", "-", 0.0, 20000.0, false, "adaptation rate of the constant disturbance"),
-    ("theta0.0", "m̂(0)", "V s²/m", 0.05, 0.5, false, "initial mass estimate"),
-    ("theta0.1", "B̂(0)", "V s/m", 0.0, 0.5, false, "initial viscous estimate"),
-    ("theta0.2", "Âf(0)", "V", 0.0, 0.5, false, "initial Coulomb estimate"),
-    ("theta0.3", "D̂0(0)", "V", -1.0, 1.0, false, "initial disturbance estimate"),
-    ("shape.eps_mps", "ε Sf", "m/s", 1e-7, 1e-2, true, "smoothing of sign(yd') in the regressor"),
-    ("theta_min.0", "m min", "V s²/m", 0.0, 0.5, false, "projection: lower bound of m̂"),
-    ("theta_max.0", "m max", "V s²/m", 0.05, 2.0, false, "projection: upper bound of m̂"),
-    ("theta_min.1", "B min", "V s/m", 0.0, 0.5, false, "projection: lower bound of B̂"),
-    ("theta_max.1", "B max", "V s/m", 0.0, 2.0, false, "projection: upper bound of B̂"),
-    ("theta_min.2", "Af min", "V", 0.0, 0.5, false, "projection: lower bound of Âf"),
-    ("theta_max.2", "Af max", "V", 0.0, 2.0, false, "projection: upper bound of Âf"),
-    ("theta_min.3", "D0 min", "V", -5.0, 0.0, false, "projection: lower bound of D̂0"),
-    ("theta_max.3", "D0 max", "V", 0.0, 5.0, false, "projection: upper bound of D̂0"),
+/// A controller gain's row: its heading, then as [`Row`].
+type GainRow = (GainGroup, &'static str, &'static str, &'static str, f64, f64, bool, &'static str);
+
+/// The specs of controller gains, each under its heading.
+fn gain_specs(defaults: &Value, rows: &[GainRow]) -> Result<Vec<ParamSpec>> {
+    let plain: Vec<Row> =
+        rows.iter().map(|&(_, k, l, u, lo, hi, log, h)| (k, l, u, lo, hi, log, h)).collect();
+    let mut out = specs(defaults, &plain)?;
+    for (spec, row) in out.iter_mut().zip(rows) {
+        spec.group = Some(row.0.title().to_string());
+    }
+    Ok(out)
+}
+
+use GainGroup as G;
+
+const ARC_ROWS: &[GainRow] = &[
+    (G::Feedback, "k1_per_s", "k1", "1/s", 10.0, 4000.0, true, "bandwidth of p = e' + k1 e"),
+    (G::Feedback, "ks1_v_s_per_m", "ks1", "V/(m/s)", 0.0, 3000.0, false, "stabilising feedback us1 = -ks1 p"),
+    (G::Feedback, "ks2_v_s_per_m", "ks2", "V/(m/s)", 0.0, 3000.0, false, "robust feedback us2 = -ks2 p"),
+    (G::Adaptation, "gamma.0", "Γ m", "-", 0.0, 1000.0, false, "adaptation rate of the mass"),
+    (G::Adaptation, "gamma.1", "Γ B", "-", 0.0, 1000.0, false, "adaptation rate of viscous friction"),
+    (G::Adaptation, "gamma.2", "Γ Af", "-", 0.0, 100.0, false, "adaptation rate of Coulomb friction"),
+    (
+        G::Adaptation,
+        "gamma.3",
+        "Γ D0",
+        "-",
+        0.0,
+        20000.0,
+        false,
+        "adaptation rate of the constant disturbance",
+    ),
+    (G::InitialEstimates, "theta0.0", "m̂(0)", "V s²/m", 0.05, 0.5, false, "initial mass estimate"),
+    (G::InitialEstimates, "theta0.1", "B̂(0)", "V s/m", 0.0, 0.5, false, "initial viscous estimate"),
+    (G::InitialEstimates, "theta0.2", "Âf(0)", "V", 0.0, 0.5, false, "initial Coulomb estimate"),
+    (G::InitialEstimates, "theta0.3", "D̂0(0)", "V", -1.0, 1.0, false, "initial disturbance estimate"),
+    (
+        G::SignShape,
+        "shape.eps_mps",
+        "ε Sf",
+        "m/s",
+        1e-7,
+        1e-2,
+        true,
+        "smoothing of sign(yd') in the regressor",
+    ),
+    (G::Projection, "theta_min.0", "m min", "V s²/m", 0.0, 0.5, false, "projection: lower bound of m̂"),
+    (G::Projection, "theta_max.0", "m max", "V s²/m", 0.05, 2.0, false, "projection: upper bound of m̂"),
+    (G::Projection, "theta_min.1", "B min", "V s/m", 0.0, 0.5, false, "projection: lower bound of B̂"),
+    (G::Projection, "theta_max.1", "B max", "V s/m", 0.0, 2.0, false, "projection: upper bound of B̂"),
+    (G::Projection, "theta_min.2", "Af min", "V", 0.0, 0.5, false, "projection: lower bound of Âf"),
+    (G::Projection, "theta_max.2", "Af max", "V", 0.0, 2.0, false, "projection: upper bound of Âf"),
+    (G::Projection, "theta_min.3", "D0 min", "V", -5.0, 0.0, false, "projection: lower bound of D̂0"),
+    (G::Projection, "theta_max.3", "D0 max", "V", 0.0, 5.0, false, "projection: upper bound of D̂0"),
 ];
 
-const PID_ROWS: &[Row] = &[
-    ("kp_v_per_m", "kp", "V/m", 0.0, 2e6, false, "proportional gain"),
-    ("ki_v_per_m_s", "ki", "V/(m s)", 0.0, 1e8, false, "integral gain"),
-    ("kd_v_s_per_m", "kd", "V/(m/s)", 0.0, 3000.0, false, "derivative gain"),
-    ("derivative_cutoff_hz", "f_d", "Hz", 0.0, 2500.0, false, "derivative low-pass cut-off (0: none)"),
-    ("integral_limit_v", "I max", "V", 0.0, 10.0, false, "anti-windup clamp of the integral term"),
+const PID_ROWS: &[GainRow] = &[
+    (G::Feedback, "kp_v_per_m", "kp", "V/m", 0.0, 2e6, false, "proportional gain"),
+    (G::Feedback, "ki_v_per_m_s", "ki", "V/(m s)", 0.0, 1e8, false, "integral gain"),
+    (G::Feedback, "kd_v_s_per_m", "kd", "V/(m/s)", 0.0, 3000.0, false, "derivative gain"),
+    (
+        G::Feedback,
+        "derivative_cutoff_hz",
+        "f_d",
+        "Hz",
+        0.0,
+        2500.0,
+        false,
+        "derivative low-pass cut-off (0: none)",
+    ),
+    (
+        G::Feedback,
+        "integral_limit_v",
+        "I max",
+        "V",
+        0.0,
+        10.0,
+        false,
+        "anti-windup clamp of the integral term",
+    ),
 ];
 
-const PID_FF_ROWS: &[Row] = &[
-    ("ff_mass_v_s2_per_m", "m0", "V s²/m", 0.0, 0.5, false, "nominal mass of the feed-forward"),
-    ("ff_viscous_v_s_per_m", "B0", "V s/m", 0.0, 0.5, false, "nominal viscous friction"),
-    ("ff_coulomb_v", "Af0", "V", 0.0, 0.5, false, "nominal Coulomb friction"),
+const PID_FF_ROWS: &[GainRow] = &[
+    (
+        G::FeedForward,
+        "ff_mass_v_s2_per_m",
+        "m0",
+        "V s²/m",
+        0.0,
+        0.5,
+        false,
+        "nominal mass of the feed-forward",
+    ),
+    (G::FeedForward, "ff_viscous_v_s_per_m", "B0", "V s/m", 0.0, 0.5, false, "nominal viscous friction"),
+    (G::FeedForward, "ff_coulomb_v", "Af0", "V", 0.0, 0.5, false, "nominal Coulomb friction"),
 ];
 
-const ARC_LUGRE_ROWS: &[Row] = &[
-    ("k1_per_s", "k1", "1/s", 10.0, 4000.0, true, "bandwidth of p = e' + k1 e"),
-    ("ks1_v_s_per_m", "ks1", "V/(m/s)", 0.0, 3000.0, false, "stabilising feedback us1 = -ks1 p"),
-    ("ks2_v_s_per_m", "ks2", "V/(m/s)", 0.0, 3000.0, false, "robust feedback us2 = -ks2 p"),
-    ("mass_v_s2_per_m", "m", "V s²/m", 0.05, 0.5, false, "mass the controller assumes"),
-    ("gamma_d", "γD", "-", 0.0, 20000.0, false, "adaptation rate of D0"),
-    ("gamma_z", "γz", "-", 0.0, 1.0, false, "friction-state observer gain"),
-    ("velocity_cutoff_hz", "f_v", "Hz", 0.0, 2500.0, false, "velocity low-pass for the observer (0: raw)"),
-    ("lugre.sigma0_v_per_m", "σ0", "V/m", 1e3, 5e4, true, "bristle stiffness the controller assumes"),
-    ("lugre.sigma1_v_s_per_m", "σ1", "V/(m/s)", 0.0, 3000.0, false, "bristle damping the controller assumes"),
-    ("lugre.alpha0_v", "α0", "V", 0.0, 0.5, false, "Coulomb level the controller assumes"),
-    ("lugre.alpha1_v", "α1", "V", 0.0, 0.5, false, "stiction excess the controller assumes"),
-    ("lugre.vs_mps", "vs", "m/s", 1e-4, 0.05, true, "Stribeck velocity the controller assumes"),
-    ("lugre.alpha2_v_s_per_m", "α2", "V/(m/s)", 0.0, 1.0, false, "viscous friction the controller assumes"),
-    ("d0_initial_v", "D̂0(0)", "V", -1.0, 1.0, false, "initial disturbance estimate"),
-    ("d0_min_v", "D0 min", "V", -5.0, 0.0, false, "projection: lower bound of D̂0"),
-    ("d0_max_v", "D0 max", "V", 0.0, 5.0, false, "projection: upper bound of D̂0"),
+const ARC_LUGRE_ROWS: &[GainRow] = &[
+    (G::Feedback, "k1_per_s", "k1", "1/s", 10.0, 4000.0, true, "bandwidth of p = e' + k1 e"),
+    (G::Feedback, "ks1_v_s_per_m", "ks1", "V/(m/s)", 0.0, 3000.0, false, "stabilising feedback us1 = -ks1 p"),
+    (G::Feedback, "ks2_v_s_per_m", "ks2", "V/(m/s)", 0.0, 3000.0, false, "robust feedback us2 = -ks2 p"),
+    (G::AssumedModel, "mass_v_s2_per_m", "m", "V s²/m", 0.05, 0.5, false, "mass the controller assumes"),
+    (G::Adaptation, "gamma_d", "γD", "-", 0.0, 20000.0, false, "adaptation rate of D0"),
+    (G::Adaptation, "gamma_z", "γz", "-", 0.0, 1.0, false, "friction-state observer gain"),
+    (
+        G::Adaptation,
+        "velocity_cutoff_hz",
+        "f_v",
+        "Hz",
+        0.0,
+        2500.0,
+        false,
+        "velocity low-pass for the observer (0: raw)",
+    ),
+    (
+        G::AssumedModel,
+        "lugre.sigma0_v_per_m",
+        "σ0",
+        "V/m",
+        1e3,
+        5e4,
+        true,
+        "bristle stiffness the controller assumes",
+    ),
+    (
+        G::AssumedModel,
+        "lugre.sigma1_v_s_per_m",
+        "σ1",
+        "V/(m/s)",
+        0.0,
+        3000.0,
+        false,
+        "bristle damping the controller assumes",
+    ),
+    (G::AssumedModel, "lugre.alpha0_v", "α0", "V", 0.0, 0.5, false, "Coulomb level the controller assumes"),
+    (G::AssumedModel, "lugre.alpha1_v", "α1", "V", 0.0, 0.5, false, "stiction excess the controller assumes"),
+    (
+        G::AssumedModel,
+        "lugre.vs_mps",
+        "vs",
+        "m/s",
+        1e-4,
+        0.05,
+        true,
+        "Stribeck velocity the controller assumes",
+    ),
+    (
+        G::AssumedModel,
+        "lugre.alpha2_v_s_per_m",
+        "α2",
+        "V/(m/s)",
+        0.0,
+        1.0,
+        false,
+        "viscous friction the controller assumes",
+    ),
+    (G::InitialEstimates, "d0_initial_v", "D̂0(0)", "V", -1.0, 1.0, false, "initial disturbance estimate"),
+    (G::Projection, "d0_min_v", "D0 min", "V", -5.0, 0.0, false, "projection: lower bound of D̂0"),
+    (G::Projection, "d0_max_v", "D0 max", "V", 0.0, 5.0, false, "projection: upper bound of D̂0"),
 ];
 
-const STEPS_ROWS: &[Row] = &[
-    ("step_v", "Δu", "V", 1e-3, 0.1, true, "height of each input step"),
-    ("steps", "n", "-", 1.0, 30.0, false, "levels in each direction"),
-    ("hold_s", "hold", "s", 0.01, 2.0, true, "how long each level is held"),
-    ("delay_s", "rest", "s", 0.0, 2.0, false, "rest at zero input before the first step"),
+const STEPS_ROWS: &[GainRow] = &[
+    (G::InputStaircase, "step_v", "Δu", "V", 1e-3, 0.1, true, "height of each input step"),
+    (G::InputStaircase, "steps", "n", "-", 1.0, 30.0, false, "levels in each direction"),
+    (G::InputStaircase, "hold_s", "hold", "s", 0.01, 2.0, true, "how long each level is held"),
+    (G::InputStaircase, "delay_s", "rest", "s", 0.0, 2.0, false, "rest at zero input before the first step"),
 ];
 
 /// The editable gains of a controller, with defaults from
-/// [`ControllerConfig::default_for`].
+/// [`ControllerConfig::default_for`] and their headings. DRC and AC list DCARC's gains,
+/// including those their law does not use ([`ControllerKind::unused_gains`]).
 ///
 /// # Errors
-/// An unknown controller name.
-pub fn controller_schema(name: &str) -> Result<Vec<ParamSpec>> {
-    let cfg = ControllerConfig::default_for(name)?;
-    let v = to_value(&cfg)?;
-    match name {
-        "pid" => specs(&v, PID_ROWS),
-        "pid-ff" => {
-            let mut s = specs(&v, PID_ROWS)?;
-            s.extend(specs(&v, PID_FF_ROWS)?);
+/// Never in practice: a row whose key has no numeric default (a bug the tests catch).
+pub fn controller_schema(kind: ControllerKind) -> Result<Vec<ParamSpec>> {
+    let v = to_value(&ControllerConfig::default_for(kind))?;
+    match kind {
+        ControllerKind::Pid => gain_specs(&v, PID_ROWS),
+        ControllerKind::PidFf => {
+            let mut s = gain_specs(&v, PID_ROWS)?;
+            s.extend(gain_specs(&v, PID_FF_ROWS)?);
             Ok(s)
         }
-        "dcarc" | "drc" | "ac" => specs(&v, ARC_ROWS),
-        "arc-lugre" => specs(&v, ARC_LUGRE_ROWS),
-        "steps" => specs(&v, STEPS_ROWS),
-        other => Err(Error::unknown("controller", other, CONTROLLER_NAMES)),
+        ControllerKind::Dcarc | ControllerKind::Drc | ControllerKind::Ac => gain_specs(&v, ARC_ROWS),
+        ControllerKind::ArcLugre => gain_specs(&v, ARC_LUGRE_ROWS),
+        ControllerKind::Steps => gain_specs(&v, STEPS_ROWS),
     }
 }
 
@@ -254,7 +400,7 @@ mod tests {
     #[test]
     fn every_controller_and_effect_has_a_schema_with_defaults_in_range() {
         let mut all = Vec::new();
-        for c in CONTROLLER_NAMES {
+        for c in ControllerKind::ALL {
             all.extend(controller_schema(c).expect("controller schema"));
         }
         for e in EFFECT_NAMES {
@@ -272,7 +418,10 @@ mod tests {
             );
             assert!(!s.log || s.min > 0.0, "{}: a log slider needs min > 0", s.key);
         }
-        let k1 = controller_schema("dcarc").expect("dcarc").into_iter().find(|s| s.key == "k1_per_s");
+        let k1 = controller_schema(ControllerKind::Dcarc)
+            .expect("dcarc")
+            .into_iter()
+            .find(|s| s.key == "k1_per_s");
         assert_eq!(k1.as_ref().map(|s| s.default), Some(400.0), "the paper's k1");
         assert_eq!(k1.map(|s| s.integer), Some(false), "a gain is a real number");
         let sensor = sensor_schema().expect("sensor schema");
@@ -283,16 +432,46 @@ mod tests {
 
     #[test]
     fn projection_bounds_and_observer_model_are_editable() {
-        let dcarc = controller_schema("dcarc").expect("dcarc");
+        let dcarc = controller_schema(ControllerKind::Dcarc).expect("dcarc");
         for i in 0..4 {
             for side in ["theta_min", "theta_max"] {
                 let key = format!("{side}.{i}");
                 assert!(dcarc.iter().any(|s| s.key == key), "{key} in the dcarc schema");
             }
         }
-        let lugre = controller_schema("arc-lugre").expect("arc-lugre");
+        let lugre = controller_schema(ControllerKind::ArcLugre).expect("arc-lugre");
         for key in ["d0_min_v", "d0_max_v", "d0_initial_v", "lugre.vs_mps", "lugre.alpha2_v_s_per_m"] {
             assert!(lugre.iter().any(|s| s.key == key), "{key} in the arc-lugre schema");
+        }
+    }
+
+    #[test]
+    fn every_gain_has_a_heading_and_every_unused_gain_is_a_gain() {
+        for kind in ControllerKind::ALL {
+            let specs = controller_schema(kind).expect("schema");
+            assert!(specs.iter().all(|s| s.group.is_some()), "{kind}: a gain without a heading");
+            for key in kind.unused_gains() {
+                assert!(
+                    *key == "projection" || specs.iter().any(|s| s.key == *key),
+                    "{kind}: unused {key} is not one of its gains"
+                );
+            }
+        }
+        let dcarc = controller_schema(ControllerKind::Dcarc).expect("dcarc");
+        let group = |key: &str| dcarc.iter().find(|s| s.key == key).and_then(|s| s.group.clone());
+        assert_eq!(group("theta_max.2").as_deref(), Some("Projection bounds"));
+        assert_eq!(group("k1_per_s").as_deref(), Some("Feedback"));
+    }
+
+    #[test]
+    fn the_velocity_gain_rule_is_the_law() {
+        for kind in ControllerKind::ALL {
+            let cfg = ControllerConfig::default_for(kind);
+            let v = to_value(&cfg).expect("json");
+            let from_keys = kind
+                .velocity_gain()
+                .map(|g| g.keys.iter().filter_map(|k| lookup(&v, k).and_then(Value::as_f64)).sum::<f64>());
+            assert_eq!(from_keys, cfg.velocity_gain_v_s_per_m(), "{kind}");
         }
     }
 }

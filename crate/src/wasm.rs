@@ -9,7 +9,7 @@
 
 use wasm_bindgen::prelude::*;
 
-use crate::control::{ControllerConfig, PidGains, CONTROLLER_NAMES, PID_RULE};
+use crate::control::{ControllerConfig, ControllerKind, PidGains, CONTROLLER_NAMES, PID_RULE};
 use crate::data::write_trace_csv;
 use crate::plant::{Effect, EFFECT_NAMES};
 use crate::presets::{preset, PRESET_NAMES};
@@ -29,6 +29,22 @@ fn to_json<T: serde::Serialize>(v: &T) -> Result<String, JsError> {
 #[wasm_bindgen(start)]
 pub fn start() {
     console_error_panic_hook::set_once();
+}
+
+/// Everything the page renders about the core's choices, as one object
+/// ([`crate::describe::Description`]): `{controllers: [{kind, short, long, help, family,
+/// gains: [{key, label, unit, default, min, max, log, integer, help, group, used}],
+/// unused, velocity_gain: {symbol, keys, text} | null, tuning_rule}], presets: [{name,
+/// label, description, reported}], sensor: [spec], effects: [{name, physics, params}]}`.
+/// Called once when the page starts.
+///
+/// # Errors
+/// Never in practice (the native tests build the same description).
+#[wasm_bindgen(js_name = describe)]
+pub fn describe() -> Result<JsValue, JsError> {
+    let d = crate::describe::describe().map_err(js)?;
+    let ser = serde_wasm_bindgen::Serializer::json_compatible();
+    serde::Serialize::serialize(&d, &ser).map_err(|e| JsError::new(&e.to_string()))
 }
 
 /// The lessons as JSON: `[{id, title, look_at, question, plots, window_s, claim, slots,
@@ -88,7 +104,7 @@ pub fn presets_json() -> Result<String, JsError> {
 #[wasm_bindgen(js_name = defaultConfigJson)]
 pub fn default_config_json(preset_name: &str, controller: &str) -> Result<String, JsError> {
     let p = preset(preset_name).map_err(js)?;
-    let c = ControllerConfig::default_for(controller).map_err(js)?;
+    let c = ControllerConfig::default_named(controller).map_err(js)?;
     to_json(&p.config(c))
 }
 
@@ -98,7 +114,7 @@ pub fn default_config_json(preset_name: &str, controller: &str) -> Result<String
 /// An unknown controller name (the message lists the valid ones).
 #[wasm_bindgen(js_name = defaultControllerJson)]
 pub fn default_controller_json(name: &str) -> Result<String, JsError> {
-    to_json(&ControllerConfig::default_for(name).map_err(js)?)
+    to_json(&ControllerConfig::default_named(name).map_err(js)?)
 }
 
 /// The typical instance of an effect, as JSON (`{"type": "cogging", ...}`).
@@ -136,7 +152,7 @@ pub fn names_json() -> Result<String, JsError> {
 /// An unknown controller name.
 #[wasm_bindgen(js_name = controllerSchemaJson)]
 pub fn controller_schema_json(name: &str) -> Result<String, JsError> {
-    to_json(&controller_schema(name).map_err(js)?)
+    to_json(&controller_schema(ControllerKind::parse(name).map_err(js)?).map_err(js)?)
 }
 
 /// The editable parameters of an effect, as JSON.

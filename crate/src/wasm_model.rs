@@ -87,9 +87,12 @@ impl ModelSession {
         x_unit: Option<String>,
         count_m: Option<f64>,
     ) -> Result<ModelSession, JsError> {
+        use crate::measurement::{InputUnit, PositionUnit};
+        // The page's strings become the core's units at once; a bad one names the valid.
+        let given = |s: &Option<String>| s.as_deref().map(str::trim).filter(|s| !s.is_empty());
         let opts = crate::measurement::ParseOptions {
-            u_unit: u_unit.filter(|u| !u.is_empty()),
-            x_unit: x_unit.filter(|x| !x.is_empty()),
+            u_unit: given(&u_unit).map(InputUnit::parse).transpose().map_err(js)?,
+            x_unit: given(&x_unit).map(PositionUnit::parse).transpose().map_err(js)?,
             count_m,
         };
         Self::from_measurement(crate::measurement::parse_csv_with(csv, &opts).map_err(js)?)

@@ -258,29 +258,55 @@ fn run_record(controller: arclab::control::ControllerConfig) -> (Vec<f64>, Vec<f
     (sim.trace().e_m.clone(), sim.trace().u_v.clone())
 }
 
-/// The lab page hides, per controller, the gains it does not use (web/js/naming.js):
-/// AC's ks2 and projection bounds, DRC's adaptation rates and bounds. They must change
-/// nothing, and the gains it shows must change something.
+/// The value at dotted `key` of a JSON object (`gamma.3`), for editing.
+fn at<'a>(v: &'a mut serde_json::Value, key: &str) -> &'a mut serde_json::Value {
+    key.split('.').fold(v, |node, seg| match seg.parse::<usize>() {
+        Ok(i) => &mut node[i],
+        Err(_) => &mut node[seg],
+    })
+}
+
+/// Every gain a controller's law does not use, by the core's own list
+/// ([`ControllerKind::unused_gains`], the gains the lab page hides): changed all at once
+/// (rates and gains tripled, bounds widened, projection switched), they change nothing,
+/// and each gain the law uses (its velocity gain) changes something.
 #[test]
 fn the_gains_the_page_hides_change_nothing() {
-    use arclab::control::ControllerConfig;
-    let g = ArcGains::default();
-    let wide = |mut h: ArcGains| {
-        h.theta_min = [0.01, -1.0, -1.0, -5.0];
-        h.theta_max = [2.0, 2.0, 2.0, 5.0];
-        h
-    };
-    let ac = run_record(ControllerConfig::Ac(g));
-    let ac_hidden =
-        run_record(ControllerConfig::Ac(wide(ArcGains { ks2_v_s_per_m: 3.0 * g.ks2_v_s_per_m, ..g })));
-    assert_eq!(ac, ac_hidden, "ac: ks2 and the bounds change nothing");
-    let ac_shown = run_record(ControllerConfig::Ac(ArcGains { ks1_v_s_per_m: 3.0 * g.ks1_v_s_per_m, ..g }));
-    assert_ne!(ac, ac_shown, "ac: ks1 acts");
+    use arclab::control::{ControllerConfig, ControllerKind};
+    let mut checked = 0;
+    for kind in ControllerKind::ALL {
+        let unused = kind.unused_gains();
+        if unused.is_empty() {
+            continue;
+        }
+        let base = ControllerConfig::default_for(kind);
+        let mut v = serde_json::to_value(&base).expect("json");
+        for key in unused {
+            let x = at(&mut v, key);
+            *x = match (key.split('.').next(), x.clone()) {
+                (_, serde_json::Value::Bool(b)) => serde_json::Value::Bool(!b),
+                (Some("theta_min"), serde_json::Value::Number(n)) => {
+                    let lo = n.as_f64().expect("number");
+                    serde_json::json!(if lo > 0.0 { lo / 10.0 } else { lo - 1.0 })
+                }
+                (Some("theta_max"), serde_json::Value::Number(n)) => {
+                    serde_json::json!(n.as_f64().expect("number") * 3.0 + 1.0)
+                }
+                (_, serde_json::Value::Number(n)) => serde_json::json!(n.as_f64().expect("number") * 3.0),
+                (_, other) => panic!("{kind}: unused {key} is {other}, not a number or a switch"),
+            };
+        }
+        let hidden: ControllerConfig = serde_json::from_value(v).expect("a valid configuration");
+        assert_ne!(hidden, base, "{kind}: the unused gains were changed");
+        assert_eq!(run_record(base.clone()), run_record(hidden), "{kind}: {unused:?} change nothing");
 
-    let drc = run_record(ControllerConfig::Drc(g));
-    let drc_hidden =
-        run_record(ControllerConfig::Drc(wide(ArcGains { gamma: g.gamma.map(|x| 10.0 * x), ..g })));
-    assert_eq!(drc, drc_hidden, "drc: Gamma and the bounds change nothing");
-    let drc_shown = run_record(ControllerConfig::Drc(ArcGains { ks2_v_s_per_m: 3.0 * g.ks2_v_s_per_m, ..g }));
-    assert_ne!(drc, drc_shown, "drc: ks2 acts");
+        let gain = kind.velocity_gain().expect("a feedback controller");
+        let mut v = serde_json::to_value(&base).expect("json");
+        let x = at(&mut v, gain.keys[0]);
+        *x = serde_json::json!(x.as_f64().expect("number") * 3.0);
+        let shown: ControllerConfig = serde_json::from_value(v).expect("valid");
+        assert_ne!(run_record(base.clone()), run_record(shown), "{kind}: {} acts", gain.keys[0]);
+        checked += 1;
+    }
+    assert_eq!(checked, 2, "AC and DRC each leave part of DCARC's gains unused");
 }

@@ -7,7 +7,8 @@
 
 use arclab::data::write_trace_csv;
 use arclab::measurement::{
-    parse_csv, parse_csv_with, read_csv, write_csv, ForceUnit, Measurement, ParseOptions, MIN_SAMPLES,
+    parse_csv, parse_csv_with, read_csv, write_csv, ForceUnit, InputUnit, Measurement, ParseOptions,
+    PositionUnit, MIN_SAMPLES,
 };
 use arclab::presets::config_for;
 use arclab::sim::simulate;
@@ -551,7 +552,11 @@ fn header_units_convert_positions_and_times_and_keep_the_force_unit() {
     let opts = ParseOptions { count_m: Some(1e-6), ..ParseOptions::default() };
     assert!((parse_csv_with(&bare, &opts).expect("given").x_m[250] - plain.x_m[250]).abs() < 1e-12);
     // Options set the units of a header without them.
-    let opts = ParseOptions { u_unit: Some("A".into()), x_unit: Some("mm".into()), count_m: None };
+    let opts = ParseOptions {
+        u_unit: Some(InputUnit::Ampere),
+        x_unit: Some(PositionUnit::Millimetre),
+        count_m: None,
+    };
     let a = parse_csv_with(&format!("t,u,x\n{}", scaled_lines(300, 1.0, 1.0, 1e3)), &opts).expect("A");
     assert_eq!(a.force_unit, ForceUnit::Ampere);
     assert!((a.x_m[100] - plain.x_m[100]).abs() < 1e-12);

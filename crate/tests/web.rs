@@ -363,3 +363,19 @@ fn sample_count_binding_counts_the_run_and_names_a_bad_value() {
     let text = format!("{:?}", err.expect_err("refused"));
     assert!(text.contains("sensor.sample_rate_hz"), "{text}");
 }
+
+/// The describe call hands the page a plain object (not a Map) with the core's own
+/// names, words and unused gains, equal to the native description.
+#[wasm_bindgen_test]
+fn describe_returns_the_core_description_as_an_object() {
+    let v = arclab::wasm::describe().map_err(JsValue::from).expect("describe");
+    let text: String = js_sys::JSON::stringify(&v).expect("plain JSON object").into();
+    let native = serde_json::to_string(&arclab::describe::describe().expect("describe")).expect("json");
+    // Both through the browser's JSON, so numbers print alike (1 and 1.0).
+    let native: String =
+        js_sys::JSON::stringify(&js_sys::JSON::parse(&native).expect("parses")).expect("prints").into();
+    assert_eq!(text, native, "the wasm object is the native description");
+    let from_js: serde_json::Value = serde_json::from_str(&text).expect("JSON");
+    assert_eq!(from_js["controllers"][4]["kind"], "drc");
+    assert!(from_js["controllers"][4]["unused"].as_array().is_some_and(|u| u.iter().any(|k| k == "gamma.0")));
+}

@@ -776,6 +776,7 @@ class App {
 // Loads the wasm core, then builds the page; main.js shows any failure in the page.
 export async function start() {
   await init();
+  (await import("./labels.js")).initLabels(api); // the core describes its controllers and presets
   performance.mark("arclab:wasm-ready");
   await new App().start();
 }

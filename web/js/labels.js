@@ -1,37 +1,150 @@
-// Human names for what the bindings identify by key. The physics' own numbers
-// (defaults, ranges, units) come from the wasm schemas; only wording lives here.
+// @ts-check
+// Human names for what the bindings identify by key. Controllers and presets describe
+// themselves: their names, helps, families, gains and rules come from the core's one
+// `describe()` call, read once at start by initLabels(api) before anything renders. Only
+// the effects' titles and the custom trajectories still live here (the effects are being
+// redesigned to describe themselves too).
 
-export const CONTROLLERS = {
-  pid: { short: "PID", long: "PID", help: "Classical PID on the tracking error, as industry uses." },
-  "pid-ff": {
-    short: "PID+FF",
-    long: "PID + feed-forward",
-    help: "PID plus a fixed feed-forward from the nominal model: m0, B0, Af0 are DCARC's initial estimates θ̂(0), not the rig's true values (Feed-forward gains below).",
-  },
-  dcarc: {
-    short: "DCARC",
-    long: "DCARC (adaptive robust)",
-    help: "Desired-compensation ARC (eq. 14-16): model compensation from the desired trajectory, adapted by projection, plus robust feedback on p = e' + k1 e.",
-  },
-  "arc-lugre": {
-    short: "ARC-LuGre",
-    long: "ARC + LuGre observer",
-    help: "ARC with LuGre friction compensation and a projection-type friction-state observer ẑ (eq. 20-24).",
-  },
-  drc: { short: "DRC", long: "DRC (robust only)", help: "The robust feedback of DCARC with adaptation off." },
-  ac: { short: "AC", long: "AC (adaptive only)", help: "Adaptation without the robust term: fragile to disturbances." },
-  steps: {
-    short: "Steps",
-    long: "Open-loop input steps (Fig. 2)",
-    help: "No feedback: the input rises in small held steps, then falls (the paper's Fig. 2). Below break-away each step settles at about u/σ0 (presliding). Pick the trajectory “Hold at rest” and the 20 nm laser to watch it.",
-  },
-};
+/**
+ * One editable value (crate/src/schema.rs ParamSpec).
+ * @typedef {object} ParamSpec
+ * @property {string} key dotted path in the object (`gamma.3`)
+ * @property {string} label
+ * @property {string} unit
+ * @property {number} default
+ * @property {number} min
+ * @property {number} max
+ * @property {boolean} log
+ * @property {boolean} integer
+ * @property {string} help
+ * @property {string | null} group the heading it is listed under (controller gains)
+ */
 
+/** @typedef {ParamSpec & { used: boolean }} GainSpec a controller gain, used or not by its law */
+
+/**
+ * The gain on the velocity error: the keys that add up to it and the law in words.
+ * @typedef {object} VelocityGain
+ * @property {string} symbol
+ * @property {string[]} keys
+ * @property {string} text
+ */
+
+/** @typedef {"pid-family" | "arc-family" | "open-loop"} Family */
+
+/**
+ * One controller kind (crate/src/describe.rs ControllerDescription).
+ * @typedef {object} ControllerInfo
+ * @property {string} kind
+ * @property {string} short
+ * @property {string} long
+ * @property {string} help
+ * @property {Family} family
+ * @property {GainSpec[]} gains
+ * @property {string[]} unused keys of its configuration its law ignores
+ * @property {VelocityGain | null} velocity_gain
+ * @property {string | null} tuning_rule
+ */
+
+/**
+ * @typedef {object} Reported
+ * @property {number} max_error_m
+ * @property {number} constant_velocity_error_m
+ * @property {number} settled_error_m
+ * @property {string} note
+ */
+
+/**
+ * @typedef {object} PresetInfo
+ * @property {string} name
+ * @property {string} label
+ * @property {string} description
+ * @property {Reported | null} reported
+ */
+
+/**
+ * @typedef {object} EffectInfo
+ * @property {string} name
+ * @property {string} physics
+ * @property {ParamSpec[]} params
+ */
+
+/**
+ * What `describe()` returns (crate/src/describe.rs Description).
+ * @typedef {object} Description
+ * @property {ControllerInfo[]} controllers
+ * @property {PresetInfo[]} presets
+ * @property {ParamSpec[]} sensor
+ * @property {EffectInfo[]} effects
+ */
+
+/** The controllers by kind, filled by initLabels. @type {Record<string, ControllerInfo>} */
+export const CONTROLLERS = {};
+
+/** The presets' menu titles by name, filled by initLabels. @type {Record<string, string>} */
+export const PRESETS = {};
+
+/** The heading of each controller gain by key, filled by initLabels. @type {Map<string, string>} */
+const GROUPS = new Map();
+
+/** @type {Description | null} */
+let described = null;
+
+/**
+ * Reads the core's description once; call it after the wasm module is initialised and
+ * before anything renders.
+ * @param {{ describe(): Description }} api the wasm bindings
+ * @returns {Description}
+ */
+export function initLabels(api) {
+  const d = api.describe();
+  for (const c of d.controllers) {
+    CONTROLLERS[c.kind] = c;
+    for (const g of c.gains) if (g.group) GROUPS.set(g.key, g.group);
+  }
+  for (const p of d.presets) PRESETS[p.name] = p.label;
+  if (![...GROUPS.values()].includes(PROJECTION_GROUP)) throw new Error(`labels: the core has no gain group "${PROJECTION_GROUP}"`);
+  described = d;
+  return d;
+}
+
+/**
+ * The core's description (after initLabels).
+ * @returns {Description}
+ */
+export function description() {
+  if (!described) throw new Error("labels: initLabels(api) has not run");
+  return described;
+}
+
+/** @param {string} type @returns {string} */
 export const controllerShort = (type) => CONTROLLERS[type]?.short ?? type;
+/** @param {string} type @returns {string} */
 export const controllerLong = (type) => CONTROLLERS[type]?.long ?? type;
 
+/**
+ * The core's default of an effect's parameter (`effectDefault("lugre", "damping.vd_mps")`).
+ * @param {string} effect
+ * @param {string} key
+ * @returns {number | undefined}
+ */
+export function effectDefault(effect, key) {
+  return described?.effects.find((e) => e.name === effect)?.params.find((p) => p.key === key)?.default;
+}
+
+/**
+ * The core's physics of an effect in words (`undefined` before initLabels or for an
+ * unknown name).
+ * @param {string} effect
+ * @returns {string | undefined}
+ */
+export function effectPhysics(effect) {
+  return described?.effects.find((e) => e.name === effect)?.physics;
+}
+
 // The effects' names; their physics (the help under each name) comes from the core,
-// `effectExplanation`, the same sentences the identification uses.
+// the same sentences the identification uses.
+/** @type {Record<string, { name: string }>} */
 export const EFFECTS = {
   lugre: { name: "LuGre dynamic friction" },
   viscous: { name: "Viscous friction" },
@@ -50,6 +163,7 @@ export const EFFECTS = {
 };
 
 // Order of the rig panel: the paper's rig first, then the effects one adds in class.
+/** @type {string[]} */
 export const EFFECT_ORDER = [
   "lugre",
   "stribeck",
@@ -67,15 +181,7 @@ export const EFFECT_ORDER = [
   "vibration",
 ];
 
-export const PRESETS = {
-  "paper-high-speed": "Paper · high speed (0.4 m at 2 m/s)",
-  "paper-low-speed-1": "Paper · low speed 1 (0.1 m at 20 mm/s)",
-  "paper-low-speed-2": "Paper · low speed 2 (10 mm at 2 mm/s)",
-  "paper-low-speed-3": "Paper · low speed 3 (1 mm at 0.2 mm/s)",
-  "paper-low-speed-3-avg4": "Paper · low speed 3, 4-point velocity",
-  excitation: "Persistent excitation (sine 0.2 m at 1.5 Hz, raised Γ)",
-};
-
+/** @type {Record<string, { type: string, label: string }>} */
 export const CUSTOM_TRAJECTORIES = {
   "custom-trapezoid": { type: "trapezoid", label: "Custom trapezoid" },
   "custom-s-curve": { type: "s-curve", label: "Custom S-curve (jerk-limited)" },
@@ -83,18 +189,15 @@ export const CUSTOM_TRAJECTORIES = {
   "custom-hold": { type: "hold", label: "Hold at rest (for open-loop steps)" },
 };
 
-// The projection's bounds are rarely changed in class: shown folded.
+// The projection's bounds are rarely changed in class: shown folded (the core's heading
+// of them; initLabels checks that it has it).
 export const PROJECTION_GROUP = "Projection bounds";
 
-// Groups of gains by key prefix, so long gain lists read as the paper's structure.
+/**
+ * The heading a controller gain is listed under, from the core's schema.
+ * @param {string} key
+ * @returns {string}
+ */
 export function gainGroup(key) {
-  if (key.startsWith("gamma.") || ["gamma_d", "gamma_z", "velocity_cutoff_hz"].includes(key))
-    return "Adaptation and observer";
-  if (key.startsWith("theta0.") || key === "d0_initial_v") return "Initial estimates θ̂(0)";
-  if (key.startsWith("theta_m") || key === "d0_min_v" || key === "d0_max_v") return PROJECTION_GROUP;
-  if (key.startsWith("lugre.") || key === "mass_v_s2_per_m") return "Model the controller assumes";
-  if (key.startsWith("shape.")) return "Sign shape Sf";
-  if (key.startsWith("ff_")) return "Feed-forward";
-  if (["step_v", "steps", "hold_s", "delay_s"].includes(key)) return "Input staircase";
-  return "Feedback";
+  return GROUPS.get(key) ?? "Feedback";
 }

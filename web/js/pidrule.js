@@ -1,49 +1,83 @@
+// @ts-check
 // PID's stated tuning rule beside its gains: the rule in the core's words
-// (pidRuleJson), the ARC loop it is matched to (the other slot's k1 and ks = ks1 + ks2,
-// or the paper's DCARC gains when that slot is not an ARC controller), the gains the
-// rule gives, whether the slot's gains follow it, and a button that applies it.
+// (pidRuleJson), the ARC loop it is matched to (the other slot's k1 and its velocity
+// gain by the core's law, ks = ks1 + ks2, or ks1 alone for AC; the paper's DCARC gains
+// when that slot is not an ARC controller), the gains the rule gives, whether the slot's
+// gains follow it, and a button that applies it. Families and laws come from the core
+// (describe(), read by labels.js).
 
 import { el } from "./controls.js";
 import { fmtNum } from "./format.js";
-import { controllerShort } from "./labels.js";
-import { SLOTS } from "./state.js";
+import { CONTROLLERS, controllerShort } from "./labels.js";
+import { SLOTS, getPath } from "./state.js";
 
-// Controllers with the ARC loop p = e' + k1 e, us = -(ks1 + ks2) p.
-const ARC_FAMILY = new Set(["dcarc", "arc-lugre", "drc", "ac"]);
-export const PID_FAMILY = new Set(["pid", "pid-ff"]);
+/** @typedef {import("./labels.js").Family} Family */
+
+/**
+ * The kinds of one family, as a set-like lookup over the core's description.
+ * @param {Family} family
+ * @returns {{ has(type: string): boolean }}
+ */
+const familyOf = (family) => ({ has: (type) => CONTROLLERS[type]?.family === family });
+
+// Controllers with the ARC loop p = e' + k1 e, us = -ks p.
+const ARC_FAMILY = familyOf("arc-family");
+export const PID_FAMILY = familyOf("pid-family");
 const RULE_KEYS = ["kp_v_per_m", "ki_v_per_m_s", "kd_v_s_per_m"];
 
-// The ARC loop slot i's PID is matched to.
+/**
+ * The ARC loop of a controller configuration: k1, its velocity gain by the core's law, and the law's words.
+ * @param {any} ctrl an ARC-family controller configuration
+ * @returns {{ k1: number, ks: number, ksText: string }}
+ */
+function arcLoop(ctrl) {
+  const gain = CONTROLLERS[ctrl.type]?.velocity_gain;
+  if (!gain) throw new Error(`${controllerShort(ctrl.type)} has no velocity gain`);
+  const ks = gain.keys.reduce((sum, key) => sum + Number(getPath(ctrl, key)), 0);
+  return { k1: ctrl.k1_per_s, ks, ksText: gain.text };
+}
+
+/**
+ * The ARC loop slot i's PID is matched to.
+ * @param {any} api the wasm bindings
+ * @param {any} state the page state
+ * @param {number} i
+ * @returns {{ k1: number, ks: number, ksText: string, from: string }}
+ */
 export function ruleSource(api, state, i) {
   const j = 1 - i;
   const other = state.ctrl[j];
   if (ARC_FAMILY.has(other.type)) {
-    return {
-      k1: other.k1_per_s,
-      ks: other.ks1_v_s_per_m + other.ks2_v_s_per_m,
-      from: `slot ${SLOTS[j]}'s ${controllerShort(other.type)}`,
-    };
+    return { ...arcLoop(other), from: `slot ${SLOTS[j]}'s ${controllerShort(other.type)}` };
   }
   const d = JSON.parse(api.defaultControllerJson("dcarc"));
   return {
-    k1: d.k1_per_s,
-    ks: d.ks1_v_s_per_m + d.ks2_v_s_per_m,
-    from: `the paper's DCARC gains (slot ${SLOTS[j]} is not an ARC controller)`,
+    ...arcLoop(d),
+    from: `the paper's ${controllerShort("dcarc")} gains (slot ${SLOTS[j]} is not an ARC controller)`,
   };
 }
 
-// The rule's gains for slot i, with its words: {source, gains, rule}.
+/**
+ * The rule's gains for slot i, with its words: {source, gains, rule}.
+ * @param {any} api the wasm bindings
+ * @param {any} state the page state
+ * @param {number} i
+ * @returns {{ source: ReturnType<typeof ruleSource>, gains: Record<string, number>, rule: string }}
+ */
 export function ruleFor(api, state, i) {
   const source = ruleSource(api, state, i);
   const { gains, rule } = JSON.parse(api.pidRuleJson(source.k1, source.ks));
   return { source, gains, rule };
 }
 
+/** @param {number} a @param {number} b */
 const same = (a, b) => Math.abs(a - b) <= 1e-9 * Math.max(1, Math.abs(b));
 
 /**
  * The rule box of slot i. getState() -> the page state; onApply(gains) sets the
  * slot's kp, ki, kd to the rule's. refresh() re-reads the other slot's loop.
+ * @param {{ api: any, getState: () => any, i: number, onApply: (gains: Record<string, number>) => void }} opts
+ * @returns {{ el: HTMLElement, refresh: () => void }}
  */
 export function ruleBox({ api, getState, i, onApply }) {
   const tag = SLOTS[i];
@@ -64,6 +98,7 @@ export function ruleBox({ api, getState, i, onApply }) {
     now,
     button,
   );
+  /** @type {ReturnType<typeof ruleFor> | null} */
   let current = null;
   const refresh = () => {
     const state = getState();
@@ -71,7 +106,7 @@ export function ruleBox({ api, getState, i, onApply }) {
       current = ruleFor(api, state, i);
     } catch (err) {
       current = null;
-      now.textContent = `The rule cannot be applied: ${err.message}.`;
+      now.textContent = `The rule cannot be applied: ${err instanceof Error ? err.message : String(err)}.`;
       button.disabled = true;
       return;
     }
@@ -80,7 +115,7 @@ export function ruleBox({ api, getState, i, onApply }) {
     const ctrl = state.ctrl[i];
     const follows = RULE_KEYS.every((k) => same(ctrl[k], gains[k]));
     now.replaceChildren(
-      `From ${source.from}: k1 = ${fmtNum(source.k1)} 1/s, ks = ks1 + ks2 = ${fmtNum(source.ks)} V s/m → `,
+      `From ${source.from}: k1 = ${fmtNum(source.k1)} 1/s, ${source.ksText} = ${fmtNum(source.ks)} V s/m → `,
       el("b", {
         text: `kp = ${fmtNum(gains.kp_v_per_m)} V/m, ki = ${fmtNum(gains.ki_v_per_m_s)} V/(m s), kd = ${fmtNum(gains.kd_v_s_per_m)} V s/m`,
       }),
@@ -96,7 +131,8 @@ export function ruleBox({ api, getState, i, onApply }) {
   };
   button.addEventListener("click", () => {
     if (!current) return;
-    onApply(Object.fromEntries(RULE_KEYS.map((k) => [k, current.gains[k]])));
+    const gains = current.gains;
+    onApply(Object.fromEntries(RULE_KEYS.map((k) => [k, gains[k]])));
   });
   refresh();
   return { el: box, refresh };

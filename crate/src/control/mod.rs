@@ -10,12 +10,14 @@
 
 mod arc_lugre;
 mod dcarc;
+mod kind;
 mod pid;
 pub mod projection;
 mod steps;
 
 pub use arc_lugre::{ArcLugre, ArcLugreGains};
 pub use dcarc::{ArcGains, ArcMode, Dcarc, THETA_NAMES};
+pub use kind::{ControllerKind, Family, VelocityGain, CONTROLLER_NAMES};
 pub use pid::{Pid, PidFfGains, PidGains, PID_INTEGRAL_CORNER_OF_K1, PID_RULE};
 pub use steps::{StepInput, Steps};
 
@@ -79,9 +81,6 @@ impl LoopContext {
     }
 }
 
-/// Names of all controllers, as used on the command line.
-pub const CONTROLLER_NAMES: &[&str] = &["pid", "pid-ff", "dcarc", "arc-lugre", "drc", "ac", "steps"];
-
 /// A controller and its gains, as serde data: `{"type": "dcarc", "k1_per_s": 400, ...}`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "type", rename_all = "kebab-case")]
@@ -103,35 +102,45 @@ pub enum ControllerConfig {
 }
 
 impl ControllerConfig {
-    /// The named controller with the paper's gains (or this project's documented
+    /// The controller of `kind` with the paper's gains (or this project's documented
     /// defaults where the paper gives none).
-    ///
-    /// # Errors
-    /// When `name` is not one of [`CONTROLLER_NAMES`].
-    pub fn default_for(name: &str) -> Result<Self> {
-        Ok(match name {
-            "pid" => ControllerConfig::Pid(PidGains::default()),
-            "pid-ff" => ControllerConfig::PidFf(PidFfGains::default()),
-            "dcarc" => ControllerConfig::Dcarc(ArcGains::default()),
-            "arc-lugre" => ControllerConfig::ArcLugre(ArcLugreGains::default()),
-            "drc" => ControllerConfig::Drc(ArcGains::default()),
-            "ac" => ControllerConfig::Ac(ArcGains::default()),
-            "steps" => ControllerConfig::Steps(StepInput::default()),
-            other => return Err(Error::unknown("controller", other, CONTROLLER_NAMES)),
-        })
+    pub fn default_for(kind: ControllerKind) -> Self {
+        match kind {
+            ControllerKind::Pid => ControllerConfig::Pid(PidGains::default()),
+            ControllerKind::PidFf => ControllerConfig::PidFf(PidFfGains::default()),
+            ControllerKind::Dcarc => ControllerConfig::Dcarc(ArcGains::default()),
+            ControllerKind::ArcLugre => ControllerConfig::ArcLugre(ArcLugreGains::default()),
+            ControllerKind::Drc => ControllerConfig::Drc(ArcGains::default()),
+            ControllerKind::Ac => ControllerConfig::Ac(ArcGains::default()),
+            ControllerKind::Steps => ControllerConfig::Steps(StepInput::default()),
+        }
     }
 
-    /// The controller's name.
-    pub fn name(&self) -> &'static str {
+    /// The named controller with its default gains: [`ControllerConfig::default_for`]
+    /// for a name typed on the command line, in a settings file or on the page.
+    ///
+    /// # Errors
+    /// When `name` is not one of [`CONTROLLER_NAMES`] (the message suggests the nearest).
+    pub fn default_named(name: &str) -> Result<Self> {
+        ControllerKind::parse(name).map(Self::default_for)
+    }
+
+    /// The controller's kind.
+    pub fn kind(&self) -> ControllerKind {
         match self {
-            ControllerConfig::Pid(_) => "pid",
-            ControllerConfig::PidFf(_) => "pid-ff",
-            ControllerConfig::Dcarc(_) => "dcarc",
-            ControllerConfig::ArcLugre(_) => "arc-lugre",
-            ControllerConfig::Drc(_) => "drc",
-            ControllerConfig::Ac(_) => "ac",
-            ControllerConfig::Steps(_) => "steps",
+            ControllerConfig::Pid(_) => ControllerKind::Pid,
+            ControllerConfig::PidFf(_) => ControllerKind::PidFf,
+            ControllerConfig::Dcarc(_) => ControllerKind::Dcarc,
+            ControllerConfig::ArcLugre(_) => ControllerKind::ArcLugre,
+            ControllerConfig::Drc(_) => ControllerKind::Drc,
+            ControllerConfig::Ac(_) => ControllerKind::Ac,
+            ControllerConfig::Steps(_) => ControllerKind::Steps,
         }
+    }
+
+    /// The controller's name ([`ControllerKind::name`]).
+    pub fn name(&self) -> &'static str {
+        self.kind().name()
     }
 
     /// The gain on the velocity error \[V/(m/s)\]: `ks = ks1 + ks2` of the ARC family

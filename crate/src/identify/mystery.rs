@@ -121,8 +121,7 @@ pub fn experiment(hidden: &[Effect], seed: u64) -> SimConfig {
             sweep_s: 14.0,
             dwell_s: 0.6,
         },
-        controller: ControllerConfig::default_for("pid-ff")
-            .unwrap_or(ControllerConfig::Pid(Default::default())),
+        controller: ControllerConfig::default_for(crate::control::ControllerKind::PidFf),
         ..SimConfig::default()
     }
 }

@@ -1,37 +1,68 @@
+// @ts-check
 // The rig and sensor panel: the stage's mass, amplifier and current loop, the forces on
 // the carriage (each effect switched on or off, with its parameters) and the sensor.
 // Every edit goes through the store (checked by the core for both slots); both slots
 // then restart. It can be folded away (a lecturer's choice, kept in local storage).
 
-import { el, paramList, selectRow } from "../controls.js";
+import { el, paramList as untypedParamList, selectRow as untypedSelectRow } from "../controls.js";
 import { hintFor } from "../hints.js";
-import { EFFECTS, EFFECT_ORDER } from "../labels.js";
+import { EFFECTS, EFFECT_ORDER, effectDefault, effectPhysics } from "../labels.js";
 import { clearMessage, clearMessages, setMessage } from "../messages.js";
 import { clone, getPath, setPath } from "../state.js";
 import { SHAPE_OPTIONS } from "./slot.js";
 
+/** @param {string} id */
 const $ = (id) => document.getElementById(id);
+
+// controls.js is not type-checked yet: its options, with the optional ones marked.
+/**
+ * @typedef {object} ParamListOptions
+ * @property {string} idPrefix
+ * @property {any[]} specs
+ * @property {(key: string) => any} get
+ * @property {(spec: any, v: any) => any} commit
+ * @property {(spec: any, text: string | null) => void} report
+ */
+/**
+ * @typedef {object} SelectRowOptions
+ * @property {string} id
+ * @property {string} label
+ * @property {string[][]} options
+ * @property {string} value
+ * @property {string} [help]
+ * @property {(v: string) => any} onChange
+ */
+const paramList = /** @type {(o: ParamListOptions) => { el: HTMLElement }} */ (/** @type {unknown} */ (untypedParamList));
+const selectRow = /** @type {(o: SelectRowOptions) => { el: HTMLElement }} */ (/** @type {unknown} */ (untypedSelectRow));
 
 const SHAPE_EPS = { key: "shape.eps_mps", label: "ε Sf", unit: "m/s", default: 1e-4, min: 1e-7, max: 1e-2, log: true, help: "smoothing velocity of the sign shape" };
 
-// The core's explanation of an effect without its leading "Name: " (the panel shows the
-// name above it).
-function effectHelp(api, name) {
-  try {
-    const text = api.effectExplanation(name);
-    const colon = text.indexOf(": ");
-    const body = colon > 0 && colon < 40 ? text.slice(colon + 2) : text;
-    return body.charAt(0).toUpperCase() + body.slice(1);
-  } catch {
-    return "";
-  }
+// The core's explanation of an effect (EffectKind::physics, from describe()) without its
+// leading "Name: " (the panel shows the name above it).
+/** @param {string} name @returns {string} */
+function effectHelp(name) {
+  const text = effectPhysics(name) ?? "";
+  const colon = text.indexOf(": ");
+  const body = colon > 0 && colon < 40 ? text.slice(colon + 2) : text;
+  return body.charAt(0).toUpperCase() + body.slice(1);
 }
 
+/**
+ * What the panel works with.
+ * @typedef {object} RigContext
+ * @property {any} api the wasm bindings
+ * @property {any} store the page's store (state, edit)
+ * @property {{ effects: string[] }} names
+ * @property {{ fx: Record<string, any[]>, sensor: any[] }} schemas
+ * @property {any} paperRig
+ */
+
 export class RigPanel {
-  // ctx: {api, store, names, schemas, paperRig}
+  /** @param {RigContext} ctx */
   constructor(ctx) {
     this.ctx = ctx;
-    this.fxMemory = {}; // an effect switched off keeps its parameters for the next tick
+    /** An effect switched off keeps its parameters for the next tick. @type {Record<string, any>} */
+    this.fxMemory = {};
   }
 
   get state() {
@@ -44,6 +75,7 @@ export class RigPanel {
 
   build() {
     const panel = $("rig-panel");
+    if (!panel) return;
     let open = true;
     try {
       open = localStorage.getItem("arclab.rigOpen") !== "0"; // a lecturer's choice, kept
@@ -59,7 +91,7 @@ export class RigPanel {
       "data-testid": "rig-toggle",
     });
     const bodyEl = el("div", { id: "rig-body", class: "rig-body" });
-    const setOpen = (o) => {
+    const setOpen = (/** @type {boolean} */ o) => {
       bodyEl.hidden = !o;
       toggle.setAttribute("aria-expanded", String(o));
       toggle.textContent = o ? "Rig and sensor ▾" : "Rig and sensor ▸ (hidden)";
@@ -81,7 +113,7 @@ export class RigPanel {
       text: "↺ paper rig",
       title: "The paper's rig: m = 0.12, LuGre friction with velocity-dependent σ1, 10 V amplifier",
       onclick: () => {
-        this.ctx.store.edit({ part: "rig" }, (d) => {
+        this.ctx.store.edit({ part: "rig" }, (/** @type {any} */ d) => {
           d.rig = clone(this.paperRig);
         });
         clearMessages("rig:");
@@ -93,9 +125,16 @@ export class RigPanel {
     setOpen(open);
   }
 
-  // Applies `edit` to a copy of the rig (or sensor) through the store.
+  /**
+   * Applies `edit` to a copy of the rig (or sensor) through the store.
+   * @param {"rig" | "sensor"} part
+   * @param {string} msgKey
+   * @param {string} label
+   * @param {(target: any) => void} edit
+   * @returns {string | null} the error, if refused
+   */
   commitShared(part, msgKey, label, edit) {
-    const err = this.ctx.store.edit({ part }, (d) => edit(d[part]));
+    const err = this.ctx.store.edit({ part }, (/** @type {any} */ d) => edit(d[part]));
     if (err) {
       setMessage(msgKey, `${label}: ${err}. ${hintFor(err, "A")}`);
       return err;
@@ -115,7 +154,7 @@ export class RigPanel {
       specs: stage,
       get: (key) => this.state.rig[key] ?? (key === "current_lag_s" ? 0 : null),
       commit: (spec, v) =>
-        this.commitShared("rig", `rig:${spec.key}`, `Rig, ${spec.label}`, (rig) => {
+        this.commitShared("rig", `rig:${spec.key}`, `Rig, ${spec.label}`, (/** @type {any} */ rig) => {
           // No lag is `null` in the Rust config (Option), shown as 0 here.
           rig[spec.key] = spec.key === "current_lag_s" && v === 0 ? null : v;
         }),
@@ -125,23 +164,23 @@ export class RigPanel {
   }
 
   rigEffects() {
-    const order = [...EFFECT_ORDER.filter((e) => this.ctx.names.effects.includes(e)), ...this.ctx.names.effects.filter((e) => !EFFECT_ORDER.includes(e))];
+    const order = [...EFFECT_ORDER.filter((/** @type {any} */ e) => this.ctx.names.effects.includes(e)), ...this.ctx.names.effects.filter((/** @type {any} */ e) => !EFFECT_ORDER.includes(e))];
     // Active forces in full (help, parameters); the others as a compact list of toggles.
     const active = [];
     const inactive = [];
     for (const name of order) {
-      const current = () => this.state.rig.effects.find((e) => e.type === name);
+      const current = () => this.state.rig.effects.find((/** @type {any} */ e) => e.type === name);
       const on = Boolean(current());
       const memory = () => current() ?? this.fxMemory[name] ?? JSON.parse(this.ctx.api.typicalEffectJson(name));
       const box = el("div", { class: `effect${on ? " on" : ""}`, "data-effect": name, id: `fx-${name}` });
       const check = el("input", { type: "checkbox", id: `fx-${name}-on`, "data-testid": `fx-${name}` });
       check.checked = on;
       check.addEventListener("change", () => {
-        const err = this.commitShared("rig", `rig:${name}`, EFFECTS[name]?.name ?? name, (rig) => {
+        const err = this.commitShared("rig", `rig:${name}`, EFFECTS[name]?.name ?? name, (/** @type {any} */ rig) => {
           if (check.checked) rig.effects.push(clone(memory()));
           else {
             this.fxMemory[name] = clone(current());
-            rig.effects = rig.effects.filter((e) => e.type !== name);
+            rig.effects = rig.effects.filter((/** @type {any} */ e) => e.type !== name);
           }
         });
         if (err) check.checked = !check.checked;
@@ -149,7 +188,7 @@ export class RigPanel {
       });
       const head = el(
         "div",
-        { class: "effect-head", title: on ? null : effectHelp(this.ctx.api, name) },
+        { class: "effect-head", title: on ? null : effectHelp(name) },
         check,
         el("label", { for: `fx-${name}-on`, text: EFFECTS[name]?.name ?? name }),
       );
@@ -158,7 +197,7 @@ export class RigPanel {
         inactive.push(box);
         continue;
       }
-      box.append(el("p", { class: "help", text: effectHelp(this.ctx.api, name) }));
+      box.append(el("p", { class: "help", text: effectHelp(name) }));
       this.effectParams(box, name, current);
       active.push(box);
     }
@@ -172,9 +211,15 @@ export class RigPanel {
 
   // The parameters of an active effect, plus its variants (LuGre's σ1 and g(v) forms,
   // the sign shape of the static friction effects).
+  /**
+   * @param {HTMLElement} box
+   * @param {string} name
+   * @param {() => any} current
+   */
   effectParams(box, name, current) {
     const fx = current();
-    const edit = (key, v) => (rig) => setPath(rig.effects.find((e) => e.type === name), key, v);
+    /** @type {(key: string, v: any) => (rig: any) => void} */
+    const edit = (key, v) => (rig) => setPath(rig.effects.find((/** @type {any} */ e) => e.type === name), key, v);
     const specs = [...this.ctx.schemas.fx[name]];
     if (fx.shape) specs.push(SHAPE_EPS);
     const constant = name === "lugre" && fx.damping?.type === "constant";
@@ -198,10 +243,11 @@ export class RigPanel {
           value: fx.damping?.type ?? "velocity-dependent",
           help: "constant σ1 = 1176 gives tens of volts at every high-speed reversal",
           onChange: (v) => {
-            this.commitShared("rig", "rig:lugre:damping", "LuGre σ1 damping", (rig) => {
-              const e = rig.effects.find((x) => x.type === "lugre");
+            this.commitShared("rig", "rig:lugre:damping", "LuGre σ1 damping", (/** @type {any} */ rig) => {
+              const e = rig.effects.find((/** @type {any} */ x) => x.type === "lugre");
               if (e.damping?.vd_mps !== undefined) this.fxMemory.lugreVd = e.damping.vd_mps;
-              e.damping = v === "constant" ? { type: "constant" } : { type: v, vd_mps: this.fxMemory.lugreVd ?? 0.0022 };
+              // Back to sigma1(v): the velocity scale it had, else the core's (LuGre::paper).
+              e.damping = v === "constant" ? { type: "constant" } : { type: v, vd_mps: this.fxMemory.lugreVd ?? effectDefault("lugre", "damping.vd_mps") };
             });
             this.build();
           },
@@ -215,8 +261,8 @@ export class RigPanel {
           ],
           value: fx.stribeck ?? "exponential",
           onChange: (v) =>
-            this.commitShared("rig", "rig:lugre:stribeck", "LuGre Stribeck form", (rig) => {
-              rig.effects.find((x) => x.type === "lugre").stribeck = v;
+            this.commitShared("rig", "rig:lugre:stribeck", "LuGre Stribeck form", (/** @type {any} */ rig) => {
+              rig.effects.find((/** @type {any} */ x) => x.type === "lugre").stribeck = v;
             }),
         }).el,
       );
@@ -243,18 +289,18 @@ export class RigPanel {
       specs,
       get: (key) => this.state.sensor[key],
       commit: (spec, v) =>
-        this.commitShared("sensor", `sensor:${spec.key}`, `Sensor, ${spec.label}`, (sensor) => {
+        this.commitShared("sensor", `sensor:${spec.key}`, `Sensor, ${spec.label}`, (/** @type {any} */ sensor) => {
           sensor[spec.key] = v;
         }),
       report: (spec, text) => setMessage(`sensor:${spec.key}`, text ? `Sensor: ${text}` : null),
     });
-    const quick = (label, res) =>
+    const quick = (/** @type {string} */ label, /** @type {number} */ res) =>
       el("button", {
         type: "button",
         class: "small",
         text: label,
         onclick: () => {
-          this.commitShared("sensor", "sensor:resolution_m", "Sensor", (sensor) => {
+          this.commitShared("sensor", "sensor:resolution_m", "Sensor", (/** @type {any} */ sensor) => {
             sensor.resolution_m = res;
           });
           this.build();
@@ -270,7 +316,7 @@ export class RigPanel {
       value: this.state.sensor.error_rate,
       help: "how the controllers form the error rate e'",
       onChange: (v) =>
-        this.commitShared("sensor", "sensor:error_rate", "Sensor, error rate", (sensor) => {
+        this.commitShared("sensor", "sensor:error_rate", "Sensor, error rate", (/** @type {any} */ sensor) => {
           sensor.error_rate = v;
         }),
     });

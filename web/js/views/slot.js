@@ -6,7 +6,7 @@ import { el, paramList, selectRow } from "../controls.js";
 import { displayUnit, fmtNum } from "../format.js";
 import { CONTROLLERS, controllerLong, gainGroup, PROJECTION_GROUP } from "../labels.js";
 import { clearMessage, clearMessages, setMessage } from "../messages.js";
-import { cleanName, slotName, usedSpecs } from "../naming.js";
+import { cleanName, slotName, usedSpecs, usesGain } from "../naming.js";
 import { PID_FAMILY, ruleBox } from "../pidrule.js";
 import { SLOTS, controllerFor, getPath, setPath } from "../state.js";
 
@@ -92,7 +92,8 @@ export class SlotPanel {
     });
     const list = paramList({
       idPrefix: `gain-${tag}`,
-      // Only the gains this controller uses (AC has no us2, DRC does not adapt).
+      // Only the gains this controller's law uses (the core's list: AC has no us2, DRC
+      // does not adapt).
       specs: usedSpecs(ctrl.type, schemas.ctrl[ctrl.type]),
       get: (key) => getPath(store.state.ctrl[i], key),
       groupOf: gainGroup,
@@ -102,7 +103,7 @@ export class SlotPanel {
     });
     const extras = [];
     this.rule = PID_FAMILY.has(ctrl.type) ? ruleBox({ api, getState: () => store.state, i, onApply: (gains) => this.applyRule(gains) }) : null;
-    if (typeof ctrl.projection === "boolean" && !["ac", "drc"].includes(ctrl.type)) {
+    if (typeof ctrl.projection === "boolean" && usesGain(ctrl.type, "projection")) {
       // The projection switch (eq. 16): off, the estimates may leave their bounds.
       const box = el("input", { type: "checkbox", id: `gain-${tag}-projection`, "data-testid": `gain-${tag}-projection` });
       box.checked = ctrl.projection;

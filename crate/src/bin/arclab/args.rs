@@ -130,14 +130,14 @@ pub enum UUnit {
     Ampere,
 }
 
-impl UUnit {
-    /// The unit as the measurement reader spells it.
-    pub fn symbol(self) -> &'static str {
-        match self {
-            UUnit::Volt => "V",
-            UUnit::Millivolt => "mV",
-            UUnit::Newton => "N",
-            UUnit::Ampere => "A",
+impl From<UUnit> for arclab::measurement::InputUnit {
+    fn from(u: UUnit) -> Self {
+        use arclab::measurement::InputUnit;
+        match u {
+            UUnit::Volt => InputUnit::Volt,
+            UUnit::Millivolt => InputUnit::Millivolt,
+            UUnit::Newton => InputUnit::Newton,
+            UUnit::Ampere => InputUnit::Ampere,
         }
     }
 }
@@ -162,15 +162,15 @@ pub enum XUnit {
     Counts,
 }
 
-impl XUnit {
-    /// The unit as the measurement reader spells it.
-    pub fn symbol(self) -> &'static str {
-        match self {
-            XUnit::Metre => "m",
-            XUnit::Millimetre => "mm",
-            XUnit::Micrometre => "um",
-            XUnit::Nanometre => "nm",
-            XUnit::Counts => "counts",
+impl From<XUnit> for arclab::measurement::PositionUnit {
+    fn from(x: XUnit) -> Self {
+        use arclab::measurement::PositionUnit;
+        match x {
+            XUnit::Metre => PositionUnit::Metre,
+            XUnit::Millimetre => PositionUnit::Millimetre,
+            XUnit::Micrometre => PositionUnit::Micrometre,
+            XUnit::Nanometre => PositionUnit::Nanometre,
+            XUnit::Counts => PositionUnit::Counts,
         }
     }
 }
@@ -193,8 +193,8 @@ impl UnitArgs {
     /// The reader's options.
     pub fn options(&self) -> arclab::measurement::ParseOptions {
         arclab::measurement::ParseOptions {
-            u_unit: self.u_unit.map(|u| u.symbol().to_string()),
-            x_unit: self.x_unit.map(|x| x.symbol().to_string()),
+            u_unit: self.u_unit.map(Into::into),
+            x_unit: self.x_unit.map(Into::into),
             count_m: self.count_m,
         }
     }

@@ -29,7 +29,7 @@ pub fn build_config(a: &RunArgs) -> Result<SimConfig, Error> {
     let mut cfg = match &a.config {
         Some(path) => serde_json::from_value(read_json(path)?)
             .map_err(|e| Error::parse(path.display().to_string(), e.to_string()))?,
-        None => p.config(ControllerConfig::default_for(&a.controller)?),
+        None => p.config(ControllerConfig::default_named(&a.controller)?),
     };
     apply_sets(&mut cfg, &a.sets)?;
     cfg.validate()?;

@@ -1,6 +1,6 @@
 //! The commands for class: `lesson`, `mystery`, and the lists of presets and controllers.
 
-use arclab::control::CONTROLLER_NAMES;
+use arclab::control::ControllerKind;
 use arclab::identify::mystery::{experiment, hidden_effects, measure, mysteries, step_experiment};
 use arclab::lessons::{lesson, run as run_lesson, LESSONS};
 use arclab::measurement::write_csv;
@@ -23,8 +23,8 @@ pub fn presets() -> Result<(), Error> {
 
 /// `arclab controllers`.
 pub fn controllers() {
-    for name in CONTROLLER_NAMES {
-        println!("{name}");
+    for kind in ControllerKind::ALL {
+        println!("{kind}");
     }
 }
 

@@ -1,0 +1,156 @@
+//! The core describes itself: everything the page renders about controllers, presets,
+//! the sensor and the effects, in one serde value ([`describe`]), so the page holds no
+//! copy of the core's names, words, families, unused gains or rules.
+
+use serde::Serialize;
+
+use crate::control::{ControllerKind, Family, VelocityGain};
+use crate::error::Result;
+use crate::plant::EFFECT_NAMES;
+use crate::presets::{preset, Reported, PRESET_NAMES};
+use crate::schema::{controller_schema, effect_schema, sensor_schema, ParamSpec};
+
+/// Everything the page shows about the core's choices.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Description {
+    /// Every controller, in [`ControllerKind::ALL`]'s order.
+    pub controllers: Vec<ControllerDescription>,
+    /// Every preset, in [`PRESET_NAMES`]'s order.
+    pub presets: Vec<PresetDescription>,
+    /// The sensor's editable values.
+    pub sensor: Vec<ParamSpec>,
+    /// The effects of the simulated rig, in [`EFFECT_NAMES`]'s order.
+    pub effects: Vec<EffectDescription>,
+}
+
+/// One controller kind, with its gains.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ControllerDescription {
+    /// Its name (`"dcarc"`).
+    pub kind: ControllerKind,
+    /// Short name ([`ControllerKind::short`]).
+    pub short: &'static str,
+    /// Long name ([`ControllerKind::long`]).
+    pub long: &'static str,
+    /// What it does ([`ControllerKind::help`]).
+    pub help: &'static str,
+    /// Its family.
+    pub family: Family,
+    /// Its editable gains, each marked used or not by its law.
+    pub gains: Vec<GainDescription>,
+    /// Keys of its configuration its law ignores (gains and switches such as
+    /// `projection`), [`ControllerKind::unused_gains`].
+    pub unused: &'static [&'static str],
+    /// Its gain on the velocity error and the law (`None`: open loop).
+    pub velocity_gain: Option<VelocityGain>,
+    /// Its stated tuning rule in words, if it has one ([`ControllerKind::tuning_rule`]).
+    pub tuning_rule: Option<&'static str>,
+}
+
+/// One gain of a controller.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GainDescription {
+    /// Label, unit, default, range, heading.
+    #[serde(flatten)]
+    pub spec: ParamSpec,
+    /// Whether the controller's law uses it ([`ControllerKind::uses`]).
+    pub used: bool,
+}
+
+/// One preset run.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PresetDescription {
+    /// Name, as on the command line.
+    pub name: &'static str,
+    /// Its title in the page's menu.
+    pub label: &'static str,
+    /// One line for humans.
+    pub description: &'static str,
+    /// What the paper reports for it (`None`: not one of the paper's runs).
+    pub reported: Option<Reported>,
+}
+
+/// One effect of the simulated rig, as the core knows it today.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct EffectDescription {
+    /// Name, as in the rig's JSON `type`.
+    pub name: &'static str,
+    /// Its physics in plain words ([`crate::plant::EffectKind::physics`]).
+    pub physics: &'static str,
+    /// Its editable parameters ([`effect_schema`]).
+    pub params: Vec<ParamSpec>,
+}
+
+/// The description of one controller kind.
+///
+/// # Errors
+/// Never in practice (a schema row without a default, which the tests catch).
+pub fn describe_controller(kind: ControllerKind) -> Result<ControllerDescription> {
+    let gains = controller_schema(kind)?
+        .into_iter()
+        .map(|spec| GainDescription { used: kind.uses(&spec.key), spec })
+        .collect();
+    Ok(ControllerDescription {
+        kind,
+        short: kind.short(),
+        long: kind.long(),
+        help: kind.help(),
+        family: kind.family(),
+        gains,
+        unused: kind.unused_gains(),
+        velocity_gain: kind.velocity_gain(),
+        tuning_rule: kind.tuning_rule(),
+    })
+}
+
+/// The whole description.
+///
+/// # Errors
+/// Never in practice (an unknown name in the core's own lists, which the tests catch).
+pub fn describe() -> Result<Description> {
+    let controllers = ControllerKind::ALL.into_iter().map(describe_controller).collect::<Result<_>>()?;
+    let presets = PRESET_NAMES
+        .iter()
+        .map(|name| {
+            let p = preset(name)?;
+            Ok(PresetDescription {
+                name: p.name,
+                label: p.label,
+                description: p.description,
+                reported: p.reported,
+            })
+        })
+        .collect::<Result<_>>()?;
+    let effects = EFFECT_NAMES
+        .iter()
+        .map(|&name| {
+            let kind = crate::plant::EffectKind::parse(name)?;
+            Ok(EffectDescription { name, physics: kind.physics(), params: effect_schema(name)? })
+        })
+        .collect::<Result<_>>()?;
+    Ok(Description { controllers, presets, sensor: sensor_schema()?, effects })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn describes_every_controller_preset_and_effect() {
+        let d = describe().expect("describe");
+        assert_eq!(d.controllers.len(), ControllerKind::ALL.len());
+        assert_eq!(d.presets.len(), PRESET_NAMES.len());
+        assert_eq!(d.effects.len(), EFFECT_NAMES.len());
+        let v = serde_json::to_value(&d).expect("json");
+        let ac = &v["controllers"][5];
+        assert_eq!(ac["kind"], "ac");
+        assert_eq!(ac["family"], "arc-family");
+        assert_eq!(ac["velocity_gain"]["text"], "ks = ks1");
+        let ks2 = ac["gains"].as_array().and_then(|g| g.iter().find(|s| s["key"] == "ks2_v_s_per_m"));
+        assert_eq!(ks2.map(|s| s["used"].clone()), Some(serde_json::json!(false)));
+        assert_eq!(ks2.map(|s| s["group"].clone()), Some(serde_json::json!("Feedback")));
+        assert_eq!(v["controllers"][0]["tuning_rule"], crate::control::PID_RULE);
+        assert_eq!(v["presets"][0]["label"], "Paper · high speed (0.4 m at 2 m/s)");
+        assert!(v["effects"][0]["physics"].as_str().is_some_and(|s| s.starts_with("Viscous friction")));
+    }
+}
