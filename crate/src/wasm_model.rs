@@ -89,7 +89,9 @@ impl ModelSession {
     ) -> Result<ModelSession, JsError> {
         use crate::measurement::{InputUnit, PositionUnit};
         // The page's strings become the core's units at once; a bad one names the valid.
-        let given = |s: &Option<String>| s.as_deref().map(str::trim).filter(|s| !s.is_empty());
+        fn given(s: &Option<String>) -> Option<&str> {
+            s.as_deref().map(str::trim).filter(|s| !s.is_empty())
+        }
         let opts = crate::measurement::ParseOptions {
             u_unit: given(&u_unit).map(InputUnit::parse).transpose().map_err(js)?,
             x_unit: given(&x_unit).map(PositionUnit::parse).transpose().map_err(js)?,
