@@ -70,7 +70,7 @@ fn main() -> Result<(), arclab::Error> {
         };
         let mut row = format!("| {name} | {verdict} |");
         for c in CONTROLLERS {
-            let cfg = SimConfig { controller: ControllerConfig::default_for(c)?, ..base.clone() };
+            let cfg = SimConfig { controller: ControllerConfig::default_named(c)?, ..base.clone() };
             let (_, late) = run(with_payload(cfg, at), at)?;
             let sat = if late.saturated_s > 0.0 { " (saturated)" } else { "" };
             row += &format!(" {} / {}{sat} |", um(late.rms_error_m), um(late.max_error_m));
