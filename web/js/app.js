@@ -296,6 +296,7 @@ export class App {
 // Loads the wasm core, then builds the page; main.js shows any failure in the page.
 export async function start() {
   await init();
+  (await import("./labels.js")).initLabels(api); // the core describes its controllers and presets
   performance.mark("arclab:wasm-ready");
   initMessages($("messages"));
   await new App(memoized(wasm)).start();
