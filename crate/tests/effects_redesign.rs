@@ -1,0 +1,188 @@
+//! The one-file-per-effect redesign changed where each force law is written, not the
+//! physics: simulations of a rig with each effect (and with all of them), and the
+//! identification of the mystery rigs, agree with the record made by the code before the
+//! redesign (`tests/fixtures/effects_redesign.json`, made at commit 8581778). The
+//! simulator now evaluates `phi(state) . theta`, so a sum may be taken in another order:
+//! the simulations agree to 1e-12 of each column's largest value, the fits to 1e-9.
+//! Regenerate only for an intended change of physics, with
+//! `ARCLAB_BLESS=1 cargo test --release --test effects_redesign`.
+#![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
+
+use serde::{Deserialize, Serialize};
+
+use arclab::identify::mystery::mystery_measurement;
+use arclab::identify::{diagnose, fit_effects, prepare_measurement, IdentifyConfig};
+use arclab::presets::config_for;
+use arclab::settings::apply_sets;
+use arclab::sim::simulate;
+
+const FIXTURE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/effects_redesign.json");
+
+/// Each simulated effect's typical instance added by its dotted path (as `--set` does),
+/// one rig each, and all of them on one rig.
+const RIGS: &[(&str, &[&str])] = &[
+    ("viscous", &["rig.viscous.b_v_s_per_m=0.2"]),
+    ("coulomb", &["rig.coulomb.af_v=0.1"]),
+    ("stribeck", &["rig.stribeck.alpha1_v=0.05"]),
+    ("asymmetry", &["rig.asymmetry.delta_v=0.03"]),
+    ("viscous-asymmetry", &["rig.viscous-asymmetry.delta_b_v_s_per_m=0.05"]),
+    ("spring", &["rig.spring.stiffness_v_per_m=2", "rig.spring.rest_m=-0.1"]),
+    ("position-friction", &["rig.position-friction.extra_v=0.06"]),
+    ("cogging", &["rig.cogging.pitch_m=0.024", "rig.cogging.harmonics=[{\"amplitude\":0.08,\"phase_rad\":0.3},{\"amplitude\":0.02,\"phase_rad\":-1.0}]"]),
+    ("ripple", &["rig.ripple.pitch_m=0.024"]),
+    ("offset", &["rig.offset.offset_v=0.05"]),
+    ("disturbance", &["rig.disturbance.sine_v=0.1", "rig.disturbance.noise_std_v=0.02"]),
+    ("payload", &["rig.payload.time_s=0.2"]),
+    ("vibration", &["rig.vibration.amplitude_v=0.1"]),
+    (
+        "all",
+        &[
+            "rig.stribeck.alpha1_v=0.05",
+            "rig.asymmetry.delta_v=0.03",
+            "rig.viscous-asymmetry.delta_b_v_s_per_m=0.05",
+            "rig.spring.stiffness_v_per_m=2",
+            "rig.position-friction.extra_v=0.06",
+            "rig.cogging.pitch_m=0.024",
+            "rig.ripple.pitch_m=0.024",
+            "rig.offset.offset_v=0.05",
+            "rig.disturbance.sine_v=0.1",
+            "rig.disturbance.noise_std_v=0.02",
+            "rig.payload.time_s=0.2",
+            "rig.vibration.amplitude_v=0.1",
+        ],
+    ),
+];
+
+const COLUMNS: &[&str] = &["x", "v", "u", "friction", "disturbance", "e"];
+
+/// Every `STRIDE`-th sample is kept.
+const STRIDE: usize = 20;
+
+/// The mystery rigs identified, and the effects fitted to each.
+const IDENTIFIED: &[(&str, &[&str])] = &[
+    ("bumpy-road", &["cogging"]),
+    ("uneven-push", &["ripple"]),
+    ("heavy-lunch", &["payload"]),
+    ("one-way-street", &["asymmetry"]),
+    ("sticky-slow", &["stribeck"]),
+    ("springy-start", &["presliding"]),
+    ("bumpy-uphill", &["cogging", "offset"]),
+    ("uphill", &["spring", "position-friction", "delay"]),
+];
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+struct SimRecord {
+    rig: String,
+    rows: Vec<Vec<f64>>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+struct FitRecord {
+    mystery: String,
+    effects: Vec<String>,
+    /// The fitted model's held-out residual, in-sample residual, fit percentage.
+    figures: Vec<f64>,
+    /// Every parameter of the fit, sorted by its name before the redesign.
+    params: Vec<(String, f64)>,
+    verdict: Option<String>,
+    /// The diagnosis' candidates: name and explained fraction.
+    candidates: Vec<(String, f64)>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+struct Record {
+    sims: Vec<SimRecord>,
+    fits: Vec<FitRecord>,
+}
+
+fn sim_record(name: &str, sets: &[&str]) -> SimRecord {
+    let mut cfg = config_for("paper-high-speed", "pid-ff").expect("preset");
+    cfg.duration_s = Some(0.6);
+    apply_sets(&mut cfg, sets).expect("edits");
+    let (trace, _) = simulate(cfg).expect("runs");
+    let cols: Vec<&[f64]> = COLUMNS.iter().map(|c| trace.column(c).expect("column")).collect();
+    let rows = (0..trace.len()).step_by(STRIDE).map(|k| cols.iter().map(|c| c[k]).collect()).collect();
+    SimRecord { rig: name.into(), rows }
+}
+
+/// The parameter names of the record made before the redesign, as the fit names them now.
+fn param_name(key: &str) -> String {
+    key.to_string()
+}
+
+fn fit_record(mystery: &str, effects: &[&str]) -> FitRecord {
+    let m = mystery_measurement(mystery, 1).expect("mystery");
+    let id = IdentifyConfig::default();
+    let s = prepare_measurement(&m, &id).expect("prepares");
+    let (model, fit) = fit_effects(&s, effects, &id).expect("fits");
+    let d = diagnose(&s, &model, id.folds).expect("diagnoses");
+    let json = serde_json::to_value(&fit.params).expect("params");
+    let mut params: Vec<(String, f64)> = json
+        .as_object()
+        .expect("a map")
+        .iter()
+        .map(|(k, v)| (param_name(k), v.as_f64().unwrap_or(f64::NAN)))
+        .collect();
+    params.sort_by(|a, b| a.0.cmp(&b.0));
+    FitRecord {
+        mystery: mystery.into(),
+        effects: effects.iter().map(|e| e.to_string()).collect(),
+        figures: vec![fit.heldout_rms, fit.residual_rms, fit.fit_percent],
+        params,
+        verdict: d.verdict.map(|k| k.to_string()),
+        candidates: d.candidates.iter().map(|c| (c.effect.to_string(), c.explained_fraction)).collect(),
+    }
+}
+
+fn close(a: f64, b: f64, scale: f64, rel: f64) -> bool {
+    (a.is_nan() && b.is_nan()) || (a - b).abs() <= rel * scale.max(1e-300)
+}
+
+#[test]
+fn the_redesign_keeps_every_force_and_every_fit() {
+    let record = Record {
+        sims: RIGS.iter().map(|(n, s)| sim_record(n, s)).collect(),
+        fits: IDENTIFIED.iter().map(|(m, e)| fit_record(m, e)).collect(),
+    };
+    if std::env::var_os("ARCLAB_BLESS").is_some() {
+        std::fs::write(FIXTURE, serde_json::to_string(&record).expect("serialise")).expect("write");
+        return;
+    }
+    let text = std::fs::read_to_string(FIXTURE).expect("fixture exists");
+    let old: Record = serde_json::from_str(&text).expect("fixture parses");
+    assert_eq!(old.sims.len(), record.sims.len());
+    for (o, n) in old.sims.iter().zip(&record.sims) {
+        assert_eq!(o.rig, n.rig);
+        assert_eq!(o.rows.len(), n.rows.len(), "{}", o.rig);
+        for (j, col) in COLUMNS.iter().enumerate() {
+            let scale = o.rows.iter().map(|r| r[j].abs()).fold(0.0, f64::max);
+            for (k, (ro, rn)) in o.rows.iter().zip(&n.rows).enumerate() {
+                assert!(
+                    close(ro[j], rn[j], scale, 1e-12),
+                    "rig {}: column {col} at row {k}: before {} now {}",
+                    o.rig,
+                    ro[j],
+                    rn[j]
+                );
+            }
+        }
+    }
+    assert_eq!(old.fits.len(), record.fits.len());
+    for (o, n) in old.fits.iter().zip(&record.fits) {
+        let what = format!("{} + {:?}", o.mystery, o.effects);
+        assert_eq!(o.verdict, n.verdict, "{what}");
+        for (a, b) in o.figures.iter().zip(&n.figures) {
+            assert!(close(*a, *b, a.abs(), 1e-9), "{what}: figures {:?} now {:?}", o.figures, n.figures);
+        }
+        assert_eq!(o.params.len(), n.params.len(), "{what}: {:?} now {:?}", o.params, n.params);
+        for ((ka, a), (kb, b)) in o.params.iter().zip(&n.params) {
+            assert_eq!(ka, kb, "{what}");
+            assert!(close(*a, *b, a.abs().max(1e-6), 1e-9), "{what}: {ka} before {a} now {b}");
+        }
+        assert_eq!(o.candidates.len(), n.candidates.len(), "{what}");
+        for ((ea, fa), (eb, fb)) in o.candidates.iter().zip(&n.candidates) {
+            assert_eq!(ea, eb, "{what}: candidate order");
+            assert!(close(*fa, *fb, 1.0, 1e-9), "{what}: {ea} explained {fa} now {fb}");
+        }
+    }
+}
