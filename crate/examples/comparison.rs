@@ -30,7 +30,7 @@ fn run(cfg: SimConfig, from_s: f64) -> Result<(Metrics, Metrics), arclab::Error>
 }
 
 fn with_payload(mut cfg: SimConfig, at_s: f64) -> SimConfig {
-    cfg.rig.effects.push(Effect::Payload { time_s: at_s, mass_ratio: 2.0 });
+    cfg.rig.effects.push(Effect::Payload(arclab::effects::Payload { time_s: at_s, mass_ratio: 2.0 }));
     cfg
 }
 

@@ -13,7 +13,7 @@
 use serde::Serialize;
 
 use crate::error::Result;
-use crate::plant::ForceInput;
+use crate::effects::{ForceInput, Role};
 use crate::sim::SimConfig;
 
 /// Below this fraction of the limit a run is feasible with room for feedback.
@@ -74,7 +74,8 @@ pub fn check(config: &SimConfig) -> Result<Feasibility> {
     let n = config.sample_count();
     let rig = &config.rig;
     let m0 = rig.mass_v_s2_per_m;
-    let mut states: Vec<_> = rig.effects.iter().map(|e| e.initial_state()).collect();
+    let mut states: Vec<_> = rig.effects.iter().map(|e| e.initial_state(ts)).collect();
+    let thetas: Vec<Vec<f64>> = rig.effects.iter().map(|e| e.theta_vec(m0)).collect();
     let mut u_prev = 0.0;
     let mut best: Option<(f64, usize, [f64; 6])> = None;
     for k in 0..n {
@@ -82,14 +83,14 @@ pub fn check(config: &SimConfig) -> Result<Feasibility> {
         let r = traj.sample(t);
         let inp = ForceInput { t_s: t, x_m: r.yd_m, v_mps: r.vd_mps, u_v: u_prev, h_s: ts, inv_h: 1.0 / ts };
         let (mut friction, mut dist, mut mass) = (0.0, 0.0, m0);
-        for (e, st) in rig.effects.iter().zip(states.iter_mut()) {
-            let f = e.force_v(st, &inp, 0.0);
-            if e.is_friction() {
-                friction -= f;
-            } else {
-                dist += f;
+        // Each effect's law, as the plant takes it (noise and delays left out).
+        for ((e, st), theta) in rig.effects.iter().zip(states.iter_mut()).zip(&thetas) {
+            match e.kind().role() {
+                Role::Friction => friction += e.step(st, &inp, theta),
+                Role::Force => dist -= e.step(st, &inp, theta),
+                Role::Inertia => mass += e.step(st, &inp, theta),
+                Role::Input => {}
             }
-            mass += e.extra_mass(t, m0);
         }
         let inertia = mass * r.ad_mps2;
         let u = inertia + friction - dist;

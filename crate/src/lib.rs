@@ -76,21 +76,22 @@
 //! let id = IdentifyConfig::default();
 //! let signals = prepare_measurement(&m, &id)?;
 //! let (model, fit) = fit_effects(&signals, &[], &id)?; // inertia + viscous + Coulomb
-//! let mass = fit.params[&arclab::identify::Param::Mass];
+//! let mass = fit.params[&arclab::identify::Param::MASS];
 //! assert!((mass - 0.12).abs() < 0.006, "mass {mass}");
 //!
 //! let diagnosis = diagnose(&signals, &model, id.folds)?;
 //! assert_eq!(diagnosis.verdict, Some(arclab::identify::EffectKind::Cogging));
 //! let cogging = &diagnosis.candidates[0];
 //! assert!(cogging.explained_fraction > 0.9); // of the held-out residual power
-//! assert!((cogging.params[&arclab::identify::Param::Pitch] - 0.03).abs() < 0.5e-3);
-//! assert!((cogging.params[&arclab::identify::Param::CoggingAmplitude] - 0.08).abs() < 0.008); // the typical instance
+//! assert!((cogging.params[&arclab::identify::Param(&arclab::effects::cogging::PITCH)] - 0.03).abs() < 0.5e-3);
+//! assert!((cogging.params[&arclab::identify::Param(&arclab::effects::cogging::AMPLITUDE)] - 0.08).abs() < 0.008); // the typical instance
 //! # Ok::<(), arclab::Error>(())
 //! ```
 //!
 //! ## Map
 //!
-//! - [`plant`]: the stage and its force effects;
+//! - [`effects`]: the force effects, one file each, and the one list of them;
+//! - [`plant`]: the stage (mass, effects, amplifier) and its integrator;
 //! - [`sensor`]: sampling, quantisation, velocity estimate;
 //! - [`trajectory`]: references and their phases;
 //! - [`control`]: the controllers behind one trait;
@@ -106,6 +107,7 @@ pub mod control;
 pub mod convergence;
 pub mod data;
 pub mod decimate;
+pub mod effects;
 pub mod error;
 pub mod feasibility;
 pub mod identify;

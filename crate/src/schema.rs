@@ -9,7 +9,7 @@ use serde_json::Value;
 
 use crate::control::{ControllerConfig, CONTROLLER_NAMES};
 use crate::error::{Error, Result};
-use crate::plant::{Effect, EFFECT_NAMES};
+use crate::effects::EffectKind;
 use crate::sensor::SensorConfig;
 
 /// One editable value.
@@ -156,69 +156,17 @@ pub fn controller_schema(name: &str) -> Result<Vec<ParamSpec>> {
     }
 }
 
-/// The editable parameters of an effect, with defaults from [`Effect::typical`].
+/// The editable parameters of an effect, with defaults from its typical instance: the
+/// fields its file declares ([`crate::effects::Spec::fields`]).
 ///
 /// # Errors
 /// An unknown effect name.
 pub fn effect_schema(name: &str) -> Result<Vec<ParamSpec>> {
-    let v = to_value(&Effect::typical(name)?)?;
-    let rows: &[Row] = match name {
-        "viscous" => &[("b_v_s_per_m", "B", "V/(m/s)", 0.0, 1.0, false, "viscous coefficient")],
-        "coulomb" => &[("af_v", "Af", "V", 0.0, 0.5, false, "Coulomb level")],
-        "stribeck" => &[
-            ("alpha1_v", "α1", "V", 0.0, 0.3, false, "stiction excess over Coulomb"),
-            ("vs_mps", "vs", "m/s", 1e-4, 0.05, true, "Stribeck velocity"),
-        ],
-        "lugre" => &[
-            ("alpha0_v", "α0", "V", 0.0, 0.5, false, "Coulomb level"),
-            ("alpha1_v", "α1", "V", 0.0, 0.3, false, "stiction excess"),
-            ("vs_mps", "vs", "m/s", 1e-4, 0.05, true, "Stribeck velocity"),
-            ("sigma0_v_per_m", "σ0", "V/m", 1e3, 5e4, true, "bristle stiffness"),
-            ("sigma1_v_s_per_m", "σ1", "V/(m/s)", 0.0, 3000.0, false, "bristle damping at rest"),
-            ("damping.vd_mps", "vd", "m/s", 1e-4, 0.05, true, "velocity scale of sigma1(v)"),
-            ("alpha2_v_s_per_m", "α2", "V/(m/s)", 0.0, 1.0, false, "viscous friction"),
-        ],
-        "asymmetry" => &[("delta_v", "δ", "V", -0.1, 0.1, false, "half the +x/-x Coulomb difference")],
-        "viscous-asymmetry" => {
-            &[("delta_b_v_s_per_m", "δB", "V/(m/s)", -0.3, 0.3, false, "half the +x/-x viscous difference")]
-        }
-        "spring" => &[
-            ("stiffness_v_per_m", "k", "V/m", 0.0, 10.0, false, "stiffness of the pull"),
-            ("rest_m", "x rest", "m", -1.0, 1.0, false, "where the pull vanishes"),
-        ],
-        "position-friction" => &[
-            ("start_m", "x start", "m", -0.5, 0.5, false, "start of the stretch"),
-            ("end_m", "x end", "m", -0.5, 0.5, false, "end of the stretch"),
-            ("extra_v", "ΔFc", "V", -0.1, 0.3, false, "extra Coulomb level on the stretch"),
-        ],
-        "cogging" => &[
-            ("pitch_m", "pitch", "m", 0.005, 0.06, false, "magnet pitch"),
-            ("harmonics.0.amplitude", "A1", "V", 0.0, 0.3, false, "first-harmonic amplitude"),
-        ],
-        "ripple" => &[
-            ("pitch_m", "pitch", "m", 0.005, 0.06, false, "magnet pitch"),
-            ("harmonics.0.amplitude", "r1", "-", 0.0, 0.2, false, "ripple as a fraction of u"),
-        ],
-        "offset" => &[("offset_v", "F0", "V", -0.5, 0.5, false, "constant force along +x")],
-        "disturbance" => &[
-            ("step_time_s", "t step", "s", 0.0, 10.0, false, "time of the step"),
-            ("step_v", "step", "V", -1.0, 1.0, false, "step height"),
-            ("sine_v", "sine", "V", 0.0, 1.0, false, "sine amplitude"),
-            ("sine_freq_hz", "f sine", "Hz", 0.1, 500.0, true, "sine frequency"),
-            ("noise_std_v", "σ noise", "V", 0.0, 0.5, false, "band-limited noise"),
-            ("noise_bandwidth_hz", "f noise", "Hz", 1.0, 2500.0, true, "noise bandwidth"),
-        ],
-        "payload" => &[
-            ("time_s", "t", "s", 0.0, 10.0, false, "when the payload is added"),
-            ("mass_ratio", "m ratio", "-", 0.2, 5.0, false, "new mass / old mass"),
-        ],
-        "vibration" => &[
-            ("amplitude_v", "A", "V", 0.0, 0.5, false, "force amplitude of amplifier noise"),
-            ("freq_hz", "f", "Hz", 1.0, 500.0, true, "frequency"),
-        ],
-        other => return Err(Error::unknown("effect", other, EFFECT_NAMES)),
-    };
-    specs(&v, rows)
+    let kind = EffectKind::parse(name)?;
+    let v = to_value(&kind.typical())?;
+    let rows: Vec<Row> =
+        kind.spec().fields.iter().map(|f| (f.key, f.symbol, f.unit, f.min, f.max, f.log, f.help)).collect();
+    specs(&v, &rows)
 }
 
 /// The editable sensor values, with the encoder's defaults.
@@ -250,6 +198,7 @@ pub fn sensor_schema() -> Result<Vec<ParamSpec>> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::effects::EFFECT_NAMES;
 
     #[test]
     fn every_controller_and_effect_has_a_schema_with_defaults_in_range() {

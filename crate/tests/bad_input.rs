@@ -125,7 +125,7 @@ fn a_diverging_run_stops_with_a_message() {
         ki_v_per_m_s: 0.0,
         ..PidGains::default()
     });
-    cfg.rig.effects.push(arclab::plant::Effect::Offset { offset_v: 2.0 });
+    cfg.rig.effects.push(arclab::plant::Effect::Offset(arclab::effects::Offset { offset_v: 2.0 }));
     let mut sim = Simulation::new(cfg).expect("valid");
     let err = sim.run().expect_err("runs away");
     let Error::Diverged { t_s, reason } = &err else { panic!("{err}") };

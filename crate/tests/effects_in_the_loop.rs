@@ -13,7 +13,7 @@ fn each_typical_effect_runs_in_closed_loop() {
         cfg.duration_s = Some(0.6);
         let effect = Effect::typical(name).expect("known effect");
         if *name == "payload" {
-            cfg.rig.effects.push(Effect::Payload { time_s: 0.3, mass_ratio: 1.5 });
+            cfg.rig.effects.push(Effect::Payload(arclab::effects::Payload { time_s: 0.3, mass_ratio: 1.5 }));
         } else if !matches!(effect, Effect::Lugre(_)) {
             cfg.rig.effects.push(effect);
         }

@@ -590,7 +590,7 @@ const MODELS: &[&str] = &[
 ];
 
 fn model_text() -> impl Strategy<Value = Vec<u8>> {
-    let names: Vec<&str> = arclab::identify::CANDIDATES.iter().map(|k| k.name()).collect();
+    let names: Vec<&str> = arclab::identify::candidates().iter().map(|k| k.name()).collect();
     prop_oneof![
         // Distinct catalogue names, plain or as {"effect": name}, in either form of file.
         (prop::sample::subsequence(names.to_vec(), 0..3), any::<bool>(), any::<bool>()).prop_map(

@@ -57,52 +57,52 @@ fn solve(name: &str, effect: &str) -> Params {
 #[test]
 fn cogging_is_found_with_its_pitch_and_amplitude() {
     let p = solve("bumpy-road", "cogging");
-    within("pitch_m", p[&Param::Pitch], 0.02, 0.02);
-    within("amplitude_v", p[&Param::CoggingAmplitude], 0.06, 0.10);
+    within("pitch_m", p[&Param(&arclab::effects::cogging::PITCH)], 0.02, 0.02);
+    within("amplitude_v", p[&Param(&arclab::effects::cogging::AMPLITUDE)], 0.06, 0.10);
 }
 
 #[test]
 fn ripple_is_found_with_its_pitch_and_fraction() {
     let p = solve("uneven-push", "ripple");
-    within("pitch_m", p[&Param::Pitch], 0.02, 0.02);
-    within("fraction", p[&Param::RippleFraction], 0.05, 0.10);
+    within("pitch_m", p[&Param(&arclab::effects::ripple::PITCH)], 0.02, 0.02);
+    within("fraction", p[&Param(&arclab::effects::ripple::FRACTION)], 0.05, 0.10);
 }
 
 #[test]
 fn payload_is_found_with_its_time_and_mass_ratio() {
     let p = solve("heavy-lunch", "payload");
-    assert!((p[&Param::PayloadTime] - 9.3).abs() <= 0.1, "time_s {}", p[&Param::PayloadTime]);
+    assert!((p[&Param(&arclab::effects::payload::TIME)] - 9.3).abs() <= 0.1, "time_s {}", p[&Param(&arclab::effects::payload::TIME)]);
     // The interval the data allow holds the truth and is short.
-    let (lo, hi) = (p[&Param::PayloadEarliest], p[&Param::PayloadLatest]);
+    let (lo, hi) = (p[&Param(&arclab::effects::payload::EARLIEST)], p[&Param(&arclab::effects::payload::LATEST)]);
     assert!(lo <= 9.3 && 9.3 <= hi && hi - lo < 0.2, "payload between {lo} and {hi} s");
-    within("mass_ratio", p[&Param::MassRatio], 1.6, 0.10);
+    within("mass_ratio", p[&Param(&arclab::effects::payload::RATIO)], 1.6, 0.10);
 }
 
 #[test]
 fn offset_is_found_with_its_force() {
     let p = solve("uphill", "offset");
-    // The offset pushes along +x; the model's term is a force to be supplied, so its
-    // sign is opposite: u = ... - offset.
-    within("offset_v", -p[&Param::Offset], 0.07, 0.10);
+    // The offset pushes along +x, and the fit reports the force on the carriage, as
+    // the rig's own offset effect holds it.
+    within("offset_v", p[&Param(&arclab::effects::offset::OFFSET)], 0.07, 0.10);
 }
 
 #[test]
 fn stribeck_is_found_with_its_level_and_velocity() {
     let p = solve("sticky-slow", "stribeck");
-    within("alpha1_v", p[&Param::Alpha1], 0.08, 0.10);
-    within("vs_mps", p[&Param::StribeckVelocity], 0.004, 0.10);
+    within("alpha1_v", p[&Param(&arclab::effects::stribeck::EXCESS)], 0.08, 0.10);
+    within("vs_mps", p[&Param(&arclab::effects::stribeck::VELOCITY)], 0.004, 0.10);
 }
 
 #[test]
 fn presliding_is_found_with_its_stiffness() {
     let p = solve("springy-start", "presliding");
-    within("coulomb_v", p[&Param::Coulomb], 0.1, 0.10);
+    within("coulomb_v", p[&arclab::identify::catalogue::COULOMB], 0.1, 0.10);
     // The candidate carries the LuGre bristle damping sigma1(v) dz/dt (with the
     // paper's vd); without it the damping force, which adds to the spring force while
     // the bristles deflect, made them look about 11 % stiffer. sigma0 comes out
     // about 5120 (+2.5 %). sigma1 itself (truth 50) is only loosely determined.
-    within("sigma0_v_per_m", p[&Param::Sigma0], 5000.0, 0.10);
-    assert!(p[&Param::Sigma1] > 0.0, "sigma1 {}", p[&Param::Sigma1]);
+    within("sigma0_v_per_m", p[&Param(&arclab::effects::presliding::SIGMA0)], 5000.0, 0.10);
+    assert!(p[&Param(&arclab::effects::presliding::SIGMA1)] > 0.0, "sigma1 {}", p[&Param(&arclab::effects::presliding::SIGMA1)]);
 }
 
 #[test]
@@ -203,9 +203,9 @@ mod grid {
     #[test]
     fn stribeck() {
         let cells = [0.05, 0.1].map(|a1| Cell {
-            hidden: vec![Effect::Stribeck { alpha1_v: a1, vs_mps: 0.004, shape: shape() }],
+            hidden: vec![Effect::Stribeck(arclab::effects::Stribeck { alpha1_v: a1, vs_mps: 0.004, shape: shape() })],
             lag_s: None,
-            key: Param::Alpha1,
+            key: Param(&arclab::effects::stribeck::EXCESS),
             truth: a1,
             tol: 0.15 * a1,
         });
@@ -217,7 +217,7 @@ mod grid {
         let cells = [4000.0, 12000.0].map(|s0| Cell {
             hidden: vec![presliding(s0)],
             lag_s: None,
-            key: Param::Sigma0,
+            key: Param(&arclab::effects::presliding::SIGMA0),
             truth: s0,
             tol: 0.25 * s0,
         });
@@ -227,12 +227,12 @@ mod grid {
     #[test]
     fn cogging() {
         let cells = [0.03, 0.08].map(|a| Cell {
-            hidden: vec![Effect::Cogging {
+            hidden: vec![Effect::Cogging(arclab::effects::Cogging {
                 pitch_m: 0.016,
                 harmonics: vec![Harmonic { amplitude: a, phase_rad: 0.4 }],
-            }],
+            })],
             lag_s: None,
-            key: Param::CoggingAmplitude,
+            key: Param(&arclab::effects::cogging::AMPLITUDE),
             truth: a,
             tol: 0.1 * a,
         });
@@ -242,12 +242,12 @@ mod grid {
     #[test]
     fn ripple() {
         let cells = [0.03, 0.06].map(|r| Cell {
-            hidden: vec![Effect::Ripple {
+            hidden: vec![Effect::Ripple(arclab::effects::Ripple {
                 pitch_m: 0.024,
                 harmonics: vec![Harmonic { amplitude: r, phase_rad: 1.0 }],
-            }],
+            })],
             lag_s: None,
-            key: Param::RippleFraction,
+            key: Param(&arclab::effects::ripple::FRACTION),
             truth: r,
             tol: 0.15 * r,
         });
@@ -257,9 +257,9 @@ mod grid {
     #[test]
     fn payload() {
         let cells = [1.3, 1.8].map(|r| Cell {
-            hidden: vec![Effect::Payload { time_s: 7.1, mass_ratio: r }],
+            hidden: vec![Effect::Payload(arclab::effects::Payload { time_s: 7.1, mass_ratio: r })],
             lag_s: None,
-            key: Param::MassRatio,
+            key: Param(&arclab::effects::payload::RATIO),
             truth: r,
             tol: 0.1,
         });
@@ -268,12 +268,12 @@ mod grid {
 
     #[test]
     fn offset() {
-        // On the input side: u = ... + offset_v, so a force +F on the carriage is -F.
+        // The fit reports the force on the carriage, as the rig holds it.
         let cells = [0.03, 0.08].map(|o| Cell {
-            hidden: vec![Effect::Offset { offset_v: o }],
+            hidden: vec![Effect::Offset(arclab::effects::Offset { offset_v: o })],
             lag_s: None,
-            key: Param::Offset,
-            truth: -o,
+            key: Param(&arclab::effects::offset::OFFSET),
+            truth: o,
             tol: 0.1 * o,
         });
         run(EffectKind::Offset, &cells);
@@ -286,7 +286,7 @@ mod grid {
         let cells = [2e-4, 5e-4].map(|tau| Cell {
             hidden: vec![],
             lag_s: Some(tau),
-            key: Param::Delay,
+            key: Param(&arclab::effects::delay::DELAY),
             truth: tau,
             tol: 0.3 * tau,
         });

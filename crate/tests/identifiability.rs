@@ -23,12 +23,13 @@ fn offset_with_a_coulomb_asymmetry_is_reported_as_collinear() {
         let (_, f) = fit_effects(&s, &["offset", "asymmetry"], &cfg).expect("fits");
         println!("{:?} {:?}", f.collinear, f.params);
         let k = f.collinear.first().expect("the collinearity is reported");
-        assert_eq!(k.params, [Param::DeltaCoulomb, Param::Offset]);
-        assert_eq!(k.dropped, Param::DeltaCoulomb);
+        assert_eq!(k.params, [Param(&arclab::effects::asymmetry::DELTA_COULOMB), Param(&arclab::effects::offset::OFFSET)]);
+        assert_eq!(k.dropped, Param(&arclab::effects::asymmetry::DELTA_COULOMB));
         // The force they share is carried by one of them, at its true size (the rig's
-        // delta is 0.03 V: u = ... + delta |sgn v|, so offset_v = +0.03).
-        assert_eq!(f.params[&Param::DeltaCoulomb], 0.0);
-        assert!((f.params[&Param::Offset] - 0.03).abs() < 0.003, "{:?}", f.params);
+        // delta is 0.03 V: u = ... + delta |sgn v|, the input an offset of -0.03 V on
+        // the carriage needs).
+        assert_eq!(f.params[&Param(&arclab::effects::asymmetry::DELTA_COULOMB)], 0.0);
+        assert!((f.params[&Param(&arclab::effects::offset::OFFSET)] + 0.03).abs() < 0.003, "{:?}", f.params);
     }
 }
 

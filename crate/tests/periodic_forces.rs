@@ -6,19 +6,19 @@ use arclab::plant::{Effect, EffectState, ForceInput, Harmonic};
 use proptest::prelude::*;
 
 fn force(e: &Effect, x_m: f64, u_v: f64) -> f64 {
-    let mut st = e.initial_state();
+    let mut st = e.initial_state(2e-4);
     let inp = ForceInput { t_s: 0.0, x_m, v_mps: 0.3, u_v, h_s: 1e-5, inv_h: 1e5 };
     e.force_v(&mut st, &inp, 0.0)
 }
 
 fn cogging(pitch_m: f64) -> Effect {
-    Effect::Cogging {
+    Effect::Cogging(arclab::effects::Cogging {
         pitch_m,
         harmonics: vec![
             Harmonic { amplitude: 0.08, phase_rad: 0.3 },
             Harmonic { amplitude: 0.02, phase_rad: -1.0 },
         ],
-    }
+    })
 }
 
 proptest! {
@@ -32,7 +32,7 @@ proptest! {
 
     #[test]
     fn ripple_is_periodic_and_proportional_to_input(x in -0.25f64..0.25, u in -10.0f64..10.0) {
-        let e = Effect::Ripple { pitch_m: 0.024, harmonics: vec![Harmonic { amplitude: 0.03, phase_rad: 0.0 }] };
+        let e = Effect::Ripple(arclab::effects::Ripple { pitch_m: 0.024, harmonics: vec![Harmonic { amplitude: 0.03, phase_rad: 0.0 }] });
         let a = force(&e, x, u);
         prop_assert!((a - force(&e, x + 0.024, u)).abs() < 1e-9);
         prop_assert!((force(&e, x, 2.0 * u) - 2.0 * a).abs() < 1e-12);
@@ -41,7 +41,7 @@ proptest! {
 
 #[test]
 fn cogging_has_the_amplitude_of_its_harmonic_and_no_mean() {
-    let e = Effect::Cogging { pitch_m: 0.024, harmonics: vec![Harmonic { amplitude: 0.08, phase_rad: 0.0 }] };
+    let e = Effect::Cogging(arclab::effects::Cogging { pitch_m: 0.024, harmonics: vec![Harmonic { amplitude: 0.08, phase_rad: 0.0 }] });
     let n = 2400;
     let xs: Vec<f64> = (0..n).map(|i| i as f64 * 0.024 / n as f64).collect();
     let f: Vec<f64> = xs.iter().map(|x| force(&e, *x, 0.0)).collect();
@@ -53,7 +53,7 @@ fn cogging_has_the_amplitude_of_its_harmonic_and_no_mean() {
 
 #[test]
 fn offset_is_constant_and_friction_opposes_motion() {
-    let off = Effect::Offset { offset_v: 0.05 };
+    let off = Effect::Offset(arclab::effects::Offset { offset_v: 0.05 });
     assert_eq!(force(&off, 0.1, 3.0), 0.05);
     assert_eq!(force(&off, -0.2, -3.0), 0.05);
     let mut st = EffectState::None;

@@ -14,7 +14,7 @@ use arclab::trajectory::TrajectoryConfig;
 fn the_peak_is_inertia_plus_viscous_friction_at_the_end_of_the_acceleration() {
     let (m, b, a, v) = (0.2, 0.5, 10.0, 1.0);
     let cfg = SimConfig {
-        rig: Rig { mass_v_s2_per_m: m, effects: vec![Effect::Viscous { b_v_s_per_m: b }], ..Rig::paper() },
+        rig: Rig { mass_v_s2_per_m: m, effects: vec![Effect::Viscous(arclab::effects::Viscous { b_v_s_per_m: b })], ..Rig::paper() },
         trajectory: TrajectoryConfig::Trapezoid {
             start_m: -0.1,
             distance_m: 0.2,
@@ -39,7 +39,7 @@ fn a_doubled_payload_on_the_papers_fast_run_is_infeasible_and_the_default_one_is
     cfg.rig.effects.push(typical);
     let f = check(&cfg).expect("valid");
     assert_eq!(f.verdict, FeasibilityVerdict::Feasible, "the rig panel's payload: {}", f.message);
-    let Some(Effect::Payload { mass_ratio, .. }) = cfg.rig.effects.last_mut() else { panic!("payload") };
+    let Some(Effect::Payload(arclab::effects::Payload { mass_ratio, .. })) = cfg.rig.effects.last_mut() else { panic!("payload") };
     *mass_ratio = 2.0;
     let f = check(&cfg).expect("valid");
     assert_eq!(f.verdict, FeasibilityVerdict::Infeasible, "{}", f.message);
@@ -53,7 +53,7 @@ fn a_doubled_payload_on_the_papers_fast_run_is_infeasible_and_the_default_one_is
 #[test]
 fn the_record_marks_saturation_and_adaptation_does_not_wind_up() {
     let mut cfg = config_for("paper-high-speed", "dcarc").expect("preset");
-    cfg.rig.effects.push(Effect::Payload { time_s: 1.0, mass_ratio: 2.0 });
+    cfg.rig.effects.push(Effect::Payload(arclab::effects::Payload { time_s: 1.0, mass_ratio: 2.0 }));
     let (trace, m) = simulate(cfg.clone()).expect("runs to the end");
     let limit = cfg.rig.saturation_v.expect("10 V");
     for (u, s) in trace.u_v.iter().zip(&trace.saturated) {

@@ -5,7 +5,7 @@
 use serde::Serialize;
 
 use super::bounds::Violation;
-use super::catalogue::{EffectKind, Param, Params, CANDIDATES};
+use super::catalogue::{candidates, EffectKind, Param, Params, COULOMB};
 use super::floor::{noise_floor, NoiseFloor};
 use super::locate::{locate, Region};
 use super::model::{fit, fit_with, FitReport, ModelEffect};
@@ -32,7 +32,7 @@ pub struct Candidate {
     pub explained_fraction: f64,
     /// Held-out blocks on which it lowers the residual, of all blocks.
     pub blocks_improved: Blocks,
-    /// Its own fitted parameters ([`EffectKind::shown_params`]; units in the names).
+    /// Its own fitted parameters, as its file reports them (units in `param_units`).
     pub params: Params,
     /// How it shows in the residual, in plain words ([`EffectKind::signature`]).
     pub explanation: &'static str,
@@ -154,47 +154,8 @@ fn regions(s: &Signals, r: &[f64], diag: &[Candidate]) -> Vec<String> {
     }
     let best = diag.iter().map(|c| c.explained_fraction).fold(0.0, f64::max);
     for c in diag.iter().filter(|c| c.explained_fraction >= MIN_EXPLAINED.max(0.8 * best)) {
-        let get = |p: Param| c.params.get(&p).copied();
-        match c.effect {
-            EffectKind::Cogging | EffectKind::Ripple => {
-                if let Some(p) = get(Param::Pitch) {
-                    words.push(format!("periodic in position, {:.1} mm ({})", p * 1e3, c.effect));
-                }
-            }
-            EffectKind::Payload => {
-                if let (Some(a), Some(b), Some(r)) =
-                    (get(Param::PayloadEarliest), get(Param::PayloadLatest), get(Param::MassRatio))
-                {
-                    words.push(format!(
-                        "proportional to acceleration from a time between {a:.3} and {b:.3} s on (mass x {r:.2})"
-                    ));
-                }
-            }
-            EffectKind::Offset => words.push("a constant bias, the same in both directions".into()),
-            EffectKind::Spring => {
-                if let (Some(_), Some(x0)) = (get(Param::Stiffness), get(Param::Rest)) {
-                    words.push(format!(
-                        "grows along the travel: a spring-like pull towards x = {:.1} mm",
-                        x0 * 1e3
-                    ));
-                }
-            }
-            EffectKind::PositionFriction => {
-                if let (Some(a), Some(b)) = (get(Param::StretchStart), get(Param::StretchEnd)) {
-                    words.push(format!("friction raised on x from {:.1} to {:.1} mm", a * 1e3, b * 1e3));
-                }
-            }
-            EffectKind::Asymmetry => words.push("depends on the direction of motion".into()),
-            EffectKind::Delay => words.push("follows changes of the input with a lag".into()),
-            EffectKind::Stribeck
-            | EffectKind::Presliding
-            | EffectKind::Viscous
-            | EffectKind::Coulomb
-            | EffectKind::Lugre
-            | EffectKind::ViscousAsymmetry
-            | EffectKind::Disturbance
-            | EffectKind::Vibration => {}
-        }
+        let params: Vec<(Param, f64)> = c.params.iter().map(|(p, v)| (*p, *v)).collect();
+        words.extend(c.effect.typical().identified().region(&params));
     }
     let corr = |a: &[f64]| {
         let (sa, sr, sar) =
@@ -259,10 +220,11 @@ fn unresolved_travel(effect: EffectKind, params: &Params, floor: &NoiseFloor) ->
     if effect != EffectKind::Presliding {
         return None;
     }
-    let (fc, sigma0) = (*params.get(&Param::Coulomb)?, *params.get(&Param::Sigma0)?);
+    let sigma0_q = Param(&crate::effects::presliding::SIGMA0);
+    let (fc, sigma0) = (*params.get(&COULOMB)?, *params.get(&sigma0_q)?);
     let resolution_m = floor.quantum_m.unwrap_or(0.0).max(floor.position_noise_m);
     (sigma0 > 0.0 && fc > 0.0 && fc / sigma0 < resolution_m).then_some(Violation {
-        param: Param::Sigma0,
+        param: sigma0_q,
         value: sigma0,
         range: "<= Fc / (position resolution)",
         meaning: "a presliding travel Fc/sigma0 finer than the encoder quantum or the noise: the record cannot show it",
@@ -277,13 +239,13 @@ fn unresolved_travel(effect: EffectKind, params: &Params, floor: &NoiseFloor) ->
 pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diagnosis> {
     let base = fit(s, model, folds)?;
     let base_ms = base.heldout_rms * base.heldout_rms;
-    let mass = base.params.get(&Param::Mass).copied().unwrap_or(0.0);
-    let viscous = base.params.get(&Param::Viscous).copied().unwrap_or(0.0);
+    let mass = base.params.get(&Param::MASS).copied().unwrap_or(0.0);
+    let viscous = base.params.get(&super::catalogue::VISCOUS).copied().unwrap_or(0.0);
     let floor = noise_floor(s, mass, viscous, base.heldout_rms, &base.heldout_block_ms);
     let mut cands = Vec::new();
     let mut untested = Vec::new();
     let missing: Vec<EffectKind> =
-        CANDIDATES.iter().copied().filter(|&k| !model.iter().any(|e| e.kind() == k)).collect();
+        candidates().into_iter().filter(|&k| !model.iter().any(|e| e.kind() == k)).collect();
     // Each candidate is searched and fitted on its own: natively they share the cores
     // (results are gathered in catalogue order, so the diagnosis is the same).
     let outcomes = par_map(&missing, |&effect| -> Result<Outcome> {
@@ -293,7 +255,7 @@ pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diag
             )));
         };
         let mut effects = model.to_vec();
-        effects.push(c);
+        effects.push(c.clone());
         // (The candidate's own residual is not needed: only its held-out scores.)
         Ok(match fit_with(s, &effects, folds, false) {
             Ok(f) => Outcome::Fitted(f),
@@ -311,8 +273,7 @@ pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diag
             }
         };
         let improved = f.heldout_block_ms.iter().zip(&base.heldout_block_ms).filter(|(a, b)| a < b).count();
-        let params: Params =
-            effect.shown_params().iter().filter_map(|p| f.params.get(p).map(|v| (*p, *v))).collect();
+        let params: Params = f.shown.last().map(|p| p.iter().copied().collect()).unwrap_or_default();
         // Only the candidate's own parameters count against it (a base model already
         // outside its range is reported with the model's fit).
         let mut own: Vec<_> = f
@@ -341,14 +302,14 @@ pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diag
     // offset before a spring or an asymmetry, which hold a constant too and so always
     // fit at least as well); among equals, the one the catalogue lists first.
     if let Some(best) = cands.iter().position(|c| c.physical) {
-        let rank = |e: EffectKind| CANDIDATES.iter().position(|c| *c == e).unwrap_or(usize::MAX);
+        let rank = |e: EffectKind| e.candidate().map_or(u8::MAX, |c| c.rank);
         let rb = cands[best].residual_rms_after;
         let simpler = cands
             .iter()
             .enumerate()
             .filter(|(_, c)| c.physical && c.residual_rms_after > 0.0)
             .filter(|(_, c)| 1.0 - (rb / c.residual_rms_after).powi(2) < OCCAM_MARGIN)
-            .min_by_key(|(_, c)| (c.effect.parameter_count(), rank(c.effect)))
+            .min_by_key(|(_, c)| (c.effect.candidate().map_or(usize::MAX, |k| k.parameter_count), rank(c.effect)))
             .map(|(i, _)| i);
         if let Some(i) = simpler {
             let c = cands.remove(i);

@@ -2,8 +2,8 @@
 //! the missing physical effect, add it and watch the error fall.
 //!
 //! The base model is inertia + viscous + Coulomb, `u = m a + B v + Af Sf(v)`, fitted by
-//! least squares on filtered signals ([`signals`]); the catalogue ([`CANDIDATES`],
-//! typed in [`catalogue`] and shared with the plant as [`EffectKind`]) adds
+//! least squares on filtered signals ([`signals`]); the catalogue ([`candidates`],
+//! the effects of [`crate::effects`] with a candidate form, [`EffectKind`]) adds
 //! Stribeck, presliding (LuGre bristles), cogging, ripple, payload, offset, asymmetry
 //! and delay, each with its nonlinear parameter found by search ([`search`]) and its
 //! linear ones by least squares. [`diagnose()`] ranks the missing effects by the residual
@@ -26,7 +26,7 @@ pub mod spectrum;
 pub mod steps;
 pub mod views;
 
-pub use catalogue::{candidates_named, EffectKind, ModelEffect, Param, Params, CANDIDATES};
+pub use catalogue::{candidate_at, candidates, candidates_named, EffectKind, ModelEffect, Param, Params};
 pub use diagnose::{diagnose, Candidate, Diagnosis};
 pub use model::{fit, FitReport};
 pub use signals::{prepare, Signals};
@@ -157,11 +157,11 @@ pub fn refine(s: &Signals, model: &mut [ModelEffect]) -> Result<()> {
         return Ok(());
     }
     for i in 0..model.len() {
-        if model[i].nonlinear().is_empty() {
+        if model[i].identified().searched().is_empty() {
             continue;
         }
         let others: Vec<ModelEffect> =
-            model.iter().enumerate().filter(|(j, _)| *j != i).map(|(_, e)| *e).collect();
+            model.iter().enumerate().filter(|(j, _)| *j != i).map(|(_, e)| e.clone()).collect();
         if let Some(e) = search::candidate(s, &others, model[i].kind())? {
             model[i] = e;
         }

@@ -4,17 +4,14 @@
 
 use serde::Serialize;
 
-use super::bounds::{self, Violation};
-pub use super::catalogue::{EffectKind, ModelEffect, Param, Params, CANDIDATES};
+pub use super::catalogue::{EffectKind, ModelEffect, Param, Params, COULOMB, VISCOUS};
 use super::lsq::{self, LinearFit};
-use super::signals::{phase_pair, Signals};
+use super::signals::Signals;
+pub use crate::effects::coulomb::SIGN_EPS_MPS;
+pub use crate::effects::presliding::{bristle_path, DAMPING_VD_MPS as PRESLIDING_DAMPING_VD_MPS};
+use crate::effects::{Base, Record, TimeWindow, Violation};
 use crate::error::Result;
-use crate::math::exp_neg;
 use crate::measurement::ForceUnit;
-use crate::plant::StribeckForm;
-
-/// Smoothing velocity of the sign function used in identification [m/s].
-pub const SIGN_EPS_MPS: f64 = 1e-4;
 
 /// Samples slower than this are left out of every fit [m/s]: at rest the friction
 /// force is whatever holds the stage (stiction), which no static model predicts, and
@@ -26,8 +23,11 @@ pub const REST_SPEED_MPS: f64 = 1e-3;
 pub struct FitReport {
     /// Effects of the model, in order.
     pub effects: Vec<EffectKind>,
-    /// Every parameter (units in the names).
+    /// Every parameter, by name (the units are in `param_units`).
     pub params: Params,
+    /// What each effect of the model shows of itself (its own parameters, in order).
+    #[serde(skip)]
+    pub shown: Vec<Vec<(Param, f64)>>,
     /// RMS of the force residual `u - f_model` \[V\].
     pub residual_rms: f64,
     /// RMS of the residual on held-out blocks \[V\].
@@ -87,29 +87,6 @@ impl FitReport {
     }
 }
 
-/// Normalised bristle deflection `zeta` in [-1, 1] along the path of `x`:
-/// `d zeta / dx = k (1 - sgn(dx) zeta)`, exactly per position increment. The LuGre
-/// presliding force is `Fc zeta` with `sigma0 = k Fc`.
-pub fn bristle_path(x_m: &[f64], k_per_m: f64) -> Vec<f64> {
-    let mut z = 0.0;
-    let mut out = Vec::with_capacity(x_m.len());
-    let mut prev = x_m.first().copied().unwrap_or(0.0);
-    for &x in x_m {
-        let dx = x - prev;
-        prev = x;
-        if dx != 0.0 {
-            let s = if dx > 0.0 { 1.0 } else { -1.0 };
-            // Once the bristles are fully deflected the update gives `s` again
-            // exactly: skip the exponential there (most of a run).
-            if z != s {
-                z = s + (z - s) * exp_neg(k_per_m * dx.abs());
-            }
-        }
-        out.push(z);
-    }
-    out
-}
-
 /// Shifts `y` later by `delay_s` (linear interpolation; the start is held).
 fn delayed(y: &[f64], delay_s: f64, dt_s: f64) -> Vec<f64> {
     let idx: Vec<usize> = (0..y.len()).collect();
@@ -141,45 +118,20 @@ pub fn input_delayed_at(s: &Signals, delay_s: f64, idx: &[usize]) -> Vec<f64> {
     delayed_at(&s.u_v, 0.5 * s.dt_s + delay_s, s.dt_s, idx)
 }
 
-/// Velocity scale of the presliding candidate's bristle damping, `sigma1(v) = sigma1
-/// exp(-(v/vd)^2)` [m/s]: the paper's identified value (the same as its `vs`), as in
-/// [`crate::plant::LuGre::paper`]. The excitation does not pin it down on its own (the
-/// held-out residual of a mystery rig stays within its noise for vd from 1.5 to
-/// 3 mm/s), so it is fixed rather than searched.
-pub const PRESLIDING_DAMPING_VD_MPS: f64 = 0.0022;
-
-/// The presliding columns with `k_per_m`, unfiltered: the normalised bristle
-/// deflection `zeta` (it replaces the base model's Coulomb column, coefficient `Fc`)
-/// and the bristle rate of the LuGre damping term `sigma1(v) dz/dt`, which is
-/// `(v - |v| zeta) exp(-(v/vd)^2)` with `vd` = [`PRESLIDING_DAMPING_VD_MPS`]
-/// (coefficient `sigma1`). Without the damping the bristles look stiffer than they
-/// are: the damping force adds to the spring force while the bristles are still
-/// deflecting.
-pub fn presliding_columns_raw(s: &Signals, k_per_m: f64) -> [Vec<f64>; 2] {
-    let zeta = bristle_path(&s.x_m, k_per_m);
-    let inv_vd = 1.0 / PRESLIDING_DAMPING_VD_MPS;
-    let rate = s
-        .v_mps
-        .iter()
-        .zip(&zeta)
-        .map(|(v, z)| {
-            let r = v * inv_vd;
-            (v - v.abs() * z) * exp_neg(r * r)
-        })
-        .collect();
-    [zeta, rate]
+/// The record as an effect's regressors see it.
+pub fn record(s: &Signals) -> Record<'_> {
+    Record { t_s: &s.t_s, x_m: &s.x_m, v_mps: &s.v_mps, a_mps2: &s.a_mps2, u_v: &s.u_raw_v, sign: &s.sign }
 }
 
-/// [`presliding_columns_raw`] through the identification filter.
-pub fn presliding_columns(s: &Signals, k_per_m: f64) -> [Vec<f64>; 2] {
-    let [mut zeta, mut rate] = presliding_columns_raw(s, k_per_m);
-    s.filter_in_place(&mut [zeta.as_mut_slice(), rate.as_mut_slice()]);
-    [zeta, rate]
+/// True when an effect of `effects` replaces the base model's `kind` (presliding its
+/// Coulomb jump).
+pub fn replaced(effects: &[ModelEffect], kind: EffectKind) -> bool {
+    effects.iter().any(|e| e.kind().candidate().is_some_and(|c| c.replaces.contains(&kind)))
 }
 
-/// Appends the columns (and their parameters) that effect `e` adds to the base
-/// model; none for `presliding` (it replaces the Coulomb column, see
-/// [`presliding_columns`]) and `delay` (it shifts the output, see [`input_delayed`]).
+/// Appends the columns (and their parameters) that effect `e` adds to the base model,
+/// through the identification filter where its regressors need it (nonlinear in the
+/// filtered signals); none for an effect that shifts the input (a delay).
 pub fn effect_columns(s: &Signals, e: &ModelEffect, names: &mut Vec<Param>, cols: &mut Vec<Vec<f64>>) {
     let from = cols.len();
     if effect_columns_raw(s, e, names, cols) {
@@ -190,96 +142,23 @@ pub fn effect_columns(s: &Signals, e: &ModelEffect, names: &mut Vec<Param>, cols
 
 /// As [`effect_columns`], before the identification filter: returns whether the
 /// appended columns still need it ([`Signals::filter_in_place`]). Each column is the
-/// derivative of the effect's force (on the input side, `u = m a + f`) with respect to
-/// its linear parameter: the plant's force law of [`crate::plant::Effect`] with the
-/// sign of friction (see `identify::rig`'s tests, which check the two agree).
+/// effect's own `phi` over the record ([`crate::effects::Identified::columns`]).
 pub fn effect_columns_raw(
     s: &Signals,
     e: &ModelEffect,
     names: &mut Vec<Param>,
     cols: &mut Vec<Vec<f64>>,
 ) -> bool {
-    let sf = &s.sign;
-    match *e {
-        ModelEffect::Presliding { .. } | ModelEffect::Delay { .. } => false,
-        ModelEffect::Offset => {
-            names.push(Param::Offset);
-            cols.push(vec![1.0; s.len()]);
-            false
-        }
-        ModelEffect::Asymmetry => {
-            // Coulomb and viscous parts: f = delta |Sf(v)| + delta_b |v|.
-            names.push(Param::DeltaCoulomb);
-            cols.push(sf.iter().map(|v| v.abs()).collect());
-            names.push(Param::DeltaViscous);
-            cols.push(s.v_mps.iter().map(|v| v.abs()).collect());
-            true
-        }
-        ModelEffect::Spring => {
-            // u = ... + k x + c with c = -k x_rest; linear in the (filtered) position,
-            // so its column needs no further filtering.
-            names.push(Param::Stiffness);
-            cols.push(s.x_m.clone());
-            names.push(Param::SpringConstant);
-            cols.push(vec![1.0; s.len()]);
-            false
-        }
-        ModelEffect::PositionFriction { start_m: a, end_m: b } => {
-            names.push(Param::StretchExtra);
-            cols.push(
-                s.x_m.iter().zip(sf).map(|(x, g)| if (a..=b).contains(x) { *g } else { 0.0 }).collect(),
-            );
-            true
-        }
-        ModelEffect::Stribeck { vs_mps: vs } => {
-            names.push(Param::Alpha1);
-            cols.push(
-                s.v_mps.iter().zip(sf).map(|(v, g)| StribeckForm::Exponential.decay(*v, vs) * g).collect(),
-            );
-            true
-        }
-        ModelEffect::Cogging { pitch_m } => {
-            let (sn, cs) = phase_pair(&s.x_m, pitch_m);
-            names.push(Param::CoggingSin);
-            cols.push(sn);
-            names.push(Param::CoggingCos);
-            cols.push(cs);
-            true
-        }
-        ModelEffect::Ripple { pitch_m } => {
-            let (mut sn, mut cs) = phase_pair(&s.x_m, pitch_m);
-            for ((u, a), b) in s.u_raw_v.iter().zip(&mut sn).zip(&mut cs) {
-                *a *= u;
-                *b *= u;
-            }
-            names.push(Param::RippleSin);
-            cols.push(sn);
-            names.push(Param::RippleCos);
-            cols.push(cs);
-            true
-        }
-        ModelEffect::Payload { time_s: t0 } => {
-            names.push(Param::PayloadMass);
-            cols.push(s.t_s.iter().zip(&s.a_mps2).map(|(t, a)| if *t >= t0 { *a } else { 0.0 }).collect());
-            false
-        }
-    }
+    let id = e.identified();
+    let from = cols.len();
+    id.columns(&record(s), cols);
+    names.extend(id.coefficients().iter().take(cols.len() - from).map(Param));
+    e.kind().candidate().is_some_and(|c| c.filtered)
 }
 
 /// How many columns a candidate of `kind` adds to the base model ([`effect_columns`]).
-pub const fn added_columns(kind: EffectKind) -> usize {
-    match kind {
-        EffectKind::Cogging | EffectKind::Ripple | EffectKind::Asymmetry | EffectKind::Spring => 2,
-        EffectKind::Presliding | EffectKind::Delay => 0,
-        EffectKind::Stribeck | EffectKind::Payload | EffectKind::Offset | EffectKind::PositionFriction => 1,
-        // Not candidates: no columns of their own.
-        EffectKind::Viscous
-        | EffectKind::Coulomb
-        | EffectKind::Lugre
-        | EffectKind::ViscousAsymmetry
-        | EffectKind::Disturbance
-        | EffectKind::Vibration => 0,
-    }
+pub fn added_columns(kind: EffectKind) -> usize {
+    kind.typical().identified().coefficients().len()
 }
 
 /// Regressor columns of a model, their parameter names, and the fitted output.
@@ -288,44 +167,35 @@ pub struct Design {
     pub names: Vec<Param>,
     /// Columns.
     pub cols: Vec<Vec<f64>>,
+    /// The effect of the model each column belongs to (`None`: the base model's).
+    pub owners: Vec<Option<usize>>,
     /// The output regressed on (filtered input, delayed by a `delay` effect).
     pub y: Vec<f64>,
 }
 
-/// Builds the regressors of the base plus `effects`.
+/// Builds the regressors of the base plus `effects`: inertia, viscous and Coulomb
+/// friction (unless an effect replaces its jump), then each effect's own columns.
 pub fn design(s: &Signals, effects: &[ModelEffect]) -> Design {
-    let mut names = vec![Param::Mass, Param::Viscous];
+    let mut names = vec![Param::MASS, VISCOUS];
     let mut cols = vec![s.a_mps2.clone(), s.v_mps.clone()];
-    let presliding = effects.iter().find_map(|e| match e {
-        ModelEffect::Presliding { k_per_m } => Some(*k_per_m),
-        _ => None,
-    });
-    let mut damping = None;
-    match presliding {
-        Some(k) => {
-            let [bristle, damp] = presliding_columns(s, k);
-            cols.push(bristle);
-            damping = Some(damp);
-        }
-        None => cols.push(s.coulomb.clone()),
+    if !replaced(effects, EffectKind::Coulomb) {
+        names.push(COULOMB);
+        cols.push(s.coulomb.clone());
     }
-    names.push(Param::Coulomb);
+    let mut owners = vec![None; cols.len()];
     // The input is held over each sample (zero-order hold), so on average it acts half
     // a sample late; the base model includes that, a `delay` effect adds to it.
     let mut y = input_delayed(s, 0.0);
-    for e in effects {
-        match *e {
-            ModelEffect::Presliding { .. } => {
-                if let Some(col) = damping.take() {
-                    names.push(Param::Sigma1);
-                    cols.push(col);
-                }
+    for (i, e) in effects.iter().enumerate() {
+        match e.identified().input_delay_s() {
+            Some(delay_s) => y = input_delayed(s, delay_s),
+            None => {
+                effect_columns(s, e, &mut names, &mut cols);
+                owners.resize(cols.len(), Some(i));
             }
-            ModelEffect::Delay { delay_s } => y = input_delayed(s, delay_s),
-            _ => effect_columns(s, e, &mut names, &mut cols),
         }
     }
-    Design { names, cols, y }
+    Design { names, cols, owners, y }
 }
 
 /// Fits the model's linear parameters, with cross-validation on `folds` blocks.
@@ -399,13 +269,14 @@ pub(crate) fn fit_with(
     for (&i, c) in active.iter().zip(&f.coef) {
         params.insert(d.names[i], *c);
     }
-    derived_params(s, &mut params, effects);
-    violations.extend(bounds::check(&params));
+    let (shown, derived) = derived_params(s, &d, &mut params, effects);
+    violations.extend(derived);
     let param_units = params.keys().map(|p| (*p, p.unit(ForceUnit::Volt.symbol()))).collect();
     Ok(FitReport {
         force_unit: ForceUnit::Volt,
         param_units,
         effects: effects.iter().map(ModelEffect::kind).collect(),
+        shown,
         params,
         residual_rms: f.rms,
         heldout_rms: f.heldout_rms,
@@ -433,62 +304,72 @@ pub fn payload_interval(s: &Signals, t0_s: f64) -> (f64, f64) {
     (lo - tau, hi + tau)
 }
 
-/// Adds the nonlinear values and the physical parameters derived from the linear
-/// coefficients (amplitudes of periodic terms, mass ratio, sigma0, the four
-/// direction levels, a spring's rest position, a payload's interval of times).
-fn derived_params(s: &Signals, p: &mut Params, effects: &[ModelEffect]) {
-    let get = |p: &Params, k: Param| p.get(&k).copied().unwrap_or(f64::NAN);
-    let m = get(p, Param::Mass);
-    let fc = get(p, Param::Coulomb);
-    for e in effects {
-        for (k, v) in e.nonlinear() {
+impl TimeWindow for Signals {
+    fn interval(&self, t_s: f64) -> (f64, f64) {
+        payload_interval(self, t_s)
+    }
+}
+
+/// Each effect's fitted coefficients, in the order of its
+/// [`crate::effects::Identified::coefficients`] (a coefficient held at its bound or
+/// dropped as collinear is zero).
+pub fn effect_thetas(d: &Design, params: &Params, effects: &[ModelEffect]) -> Vec<Vec<f64>> {
+    effects
+        .iter()
+        .enumerate()
+        .map(|(i, e)| {
+            let mut theta = e.theta_vec(1.0);
+            let owned = d.names.iter().zip(&d.owners).filter(|(_, o)| **o == Some(i)).map(|(n, _)| *n);
+            for (t, name) in theta.iter_mut().zip(owned) {
+                *t = params.get(&name).copied().unwrap_or(0.0);
+            }
+            theta
+        })
+        .collect()
+}
+
+/// The base model's fitted values.
+pub fn base_of(params: &Params) -> Base {
+    let get = |k: Param| params.get(&k).copied().unwrap_or(f64::NAN);
+    Base { mass: get(Param::MASS), viscous: get(VISCOUS), coulomb: get(COULOMB) }
+}
+
+/// Adds each effect's searched values and the parameters its report derives from the
+/// linear coefficients (amplitudes of periodic terms, mass ratio, sigma0, the four
+/// direction levels, a spring's rest position, a payload's interval of times); returns
+/// what each shows and the derived parameters outside their physical range.
+fn derived_params(
+    s: &Signals,
+    d: &Design,
+    p: &mut Params,
+    effects: &[ModelEffect],
+) -> (Vec<Vec<(Param, f64)>>, Vec<Violation>) {
+    let base = base_of(p);
+    let mut bad = Vec::new();
+    if base.mass.is_nan() || base.mass <= 0.0 {
+        bad.push(Violation::derived(Param::MASS, base.mass, "> 0", "a moving mass that is not positive"));
+    }
+    let thetas = effect_thetas(d, p, effects);
+    let mut shown = Vec::with_capacity(effects.len());
+    for (e, theta) in effects.iter().zip(&thetas) {
+        let id = e.identified();
+        for (k, v) in id.searched() {
             p.insert(k, v);
         }
-        match *e {
-            ModelEffect::Cogging { .. } => {
-                let a = get(p, Param::CoggingSin).hypot(get(p, Param::CoggingCos));
-                p.insert(Param::CoggingAmplitude, a);
-            }
-            ModelEffect::Ripple { .. } => {
-                let a = get(p, Param::RippleSin).hypot(get(p, Param::RippleCos));
-                p.insert(Param::RippleFraction, a);
-            }
-            ModelEffect::Payload { time_s } => {
-                let dm = get(p, Param::PayloadMass);
-                p.insert(Param::MassRatio, (m + dm) / m);
-                let (lo, hi) = payload_interval(s, time_s);
-                p.insert(Param::PayloadEarliest, lo);
-                p.insert(Param::PayloadLatest, hi);
-            }
-            ModelEffect::Presliding { k_per_m } => {
-                p.insert(Param::Sigma0, k_per_m * fc);
-            }
-            ModelEffect::Asymmetry => {
-                let b = get(p, Param::Viscous);
-                let (d, db) = (get(p, Param::DeltaCoulomb), get(p, Param::DeltaViscous));
-                p.insert(Param::CoulombPlus, fc + d);
-                p.insert(Param::CoulombMinus, fc - d);
-                p.insert(Param::ViscousPlus, b + db);
-                p.insert(Param::ViscousMinus, b - db);
-            }
-            ModelEffect::Spring => {
-                let (k, c) = (get(p, Param::Stiffness), get(p, Param::SpringConstant));
-                // (Held at zero stiffness the spring has no rest position.)
-                if k > 0.0 {
-                    p.insert(Param::Rest, -c / k);
-                }
-            }
-            ModelEffect::Stribeck { .. }
-            | ModelEffect::Offset
-            | ModelEffect::PositionFriction { .. }
-            | ModelEffect::Delay { .. } => {}
+        let (params, violations) = id.report(theta, &base, s);
+        for (k, v) in &params {
+            p.insert(*k, *v);
         }
+        bad.extend(violations);
+        shown.push(params);
     }
+    (shown, bad)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::effects::presliding::columns_raw;
     use crate::plant::{BristleDamping, LuGre};
 
     #[test]
@@ -509,7 +390,7 @@ mod tests {
             50.0,
         )
         .expect("prepares");
-        let [zeta, rate] = presliding_columns_raw(&s, 5e4);
+        let [zeta, rate] = columns_raw(&s.x_m, &s.v_mps, 5e4);
         let last = s.len() - 1;
         assert!((zeta[last] - 1.0).abs() < 1e-12 && rate[last].abs() < 1e-12);
         let v = s.v_mps[10];

@@ -30,45 +30,45 @@ pub fn mysteries() -> Vec<Mystery> {
         Mystery {
             name: "sticky-slow",
             answer: &["stribeck"],
-            hidden: vec![Effect::Stribeck { alpha1_v: 0.08, vs_mps: 0.004, shape }],
+            hidden: vec![Effect::Stribeck(crate::effects::Stribeck { alpha1_v: 0.08, vs_mps: 0.004, shape })],
         },
         Mystery { name: "springy-start", answer: &["presliding"], hidden: vec![presliding(5000.0)] },
         Mystery {
             name: "bumpy-road",
             answer: &["cogging"],
-            hidden: vec![Effect::Cogging {
+            hidden: vec![Effect::Cogging(crate::effects::Cogging {
                 pitch_m: 0.02,
                 harmonics: vec![Harmonic { amplitude: 0.06, phase_rad: 0.4 }],
-            }],
+            })],
         },
         Mystery {
             name: "uneven-push",
             answer: &["ripple"],
-            hidden: vec![Effect::Ripple {
+            hidden: vec![Effect::Ripple(crate::effects::Ripple {
                 pitch_m: 0.02,
                 harmonics: vec![Harmonic { amplitude: 0.05, phase_rad: -0.7 }],
-            }],
+            })],
         },
         Mystery {
             name: "heavy-lunch",
             answer: &["payload"],
-            hidden: vec![Effect::Payload { time_s: 9.3, mass_ratio: 1.6 }],
+            hidden: vec![Effect::Payload(crate::effects::Payload { time_s: 9.3, mass_ratio: 1.6 })],
         },
-        Mystery { name: "uphill", answer: &["offset"], hidden: vec![Effect::Offset { offset_v: 0.07 }] },
+        Mystery { name: "uphill", answer: &["offset"], hidden: vec![Effect::Offset(crate::effects::Offset { offset_v: 0.07 })] },
         Mystery {
             name: "one-way-street",
             answer: &["asymmetry"],
-            hidden: vec![Effect::Asymmetry { delta_v: 0.03, shape }],
+            hidden: vec![Effect::Asymmetry(crate::effects::Asymmetry { delta_v: 0.03, shape, delta_b_v_s_per_m: 0.0 })],
         },
         Mystery {
             name: "bumpy-uphill",
             answer: &["cogging", "offset"],
             hidden: vec![
-                Effect::Cogging {
+                Effect::Cogging(crate::effects::Cogging {
                     pitch_m: 0.02,
                     harmonics: vec![Harmonic { amplitude: 0.08, phase_rad: 0.4 }],
-                },
-                Effect::Offset { offset_v: 0.04 },
+                }),
+                Effect::Offset(crate::effects::Offset { offset_v: 0.04 }),
             ],
         },
         Mystery { name: "honest-rig", answer: &[], hidden: vec![] },
@@ -97,9 +97,9 @@ pub const MYSTERY_COULOMB_V: f64 = 0.1;
 /// B = 0.25, Af = 0.1. A hidden LuGre replaces its Coulomb term.
 pub fn base_rig(hidden: &[Effect]) -> Rig {
     let shape = SignShape::Tanh { eps_mps: 1e-4 };
-    let mut effects = vec![Effect::Viscous { b_v_s_per_m: 0.25 }];
+    let mut effects = vec![Effect::Viscous(crate::effects::Viscous { b_v_s_per_m: 0.25 })];
     if !hidden.iter().any(|e| matches!(e, Effect::Lugre(_))) {
-        effects.push(Effect::Coulomb { af_v: MYSTERY_COULOMB_V, shape });
+        effects.push(Effect::Coulomb(crate::effects::Coulomb { af_v: MYSTERY_COULOMB_V, shape }));
     }
     effects.extend(hidden.iter().cloned());
     Rig { mass_v_s2_per_m: 0.2, effects, ..Rig::paper() }

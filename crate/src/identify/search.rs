@@ -1,10 +1,14 @@
-//! Finding the nonlinear parameter of a candidate effect: a coarse grid, then golden
-//! section on the least-squares residual. Position-periodic candidates start from the
-//! peak of the residual's spectrum over position.
+//! Finding the nonlinear parameters of a candidate effect, as its file declares
+//! ([`crate::effects::Search`]): a coarse grid, then golden section on the
+//! least-squares residual. Position-periodic candidates start from the peak of the
+//! residual's spectrum over position; a stretch of travel from the residual's
+//! Coulomb-like profile along it.
 
+use super::catalogue::{candidate_at, EffectKind, ModelEffect};
 use super::lsq;
-use super::model::{self, design, EffectKind, ModelEffect};
+use super::model::{self, design, record, replaced};
 use super::signals::Signals;
+use crate::effects::{Record, Search};
 use crate::error::Result;
 use crate::math::{cos, sin};
 
@@ -17,10 +21,45 @@ pub const SEARCH_STRIDE: usize = 4;
 /// In-sample RMS of the model `base + cand`, every column built anew.
 fn objective_full(s: &Signals, base: &[ModelEffect], cand: &ModelEffect) -> f64 {
     let mut effects = base.to_vec();
-    effects.push(*cand);
+    effects.push(cand.clone());
     let d = design(s, &effects);
     let refs: Vec<&[f64]> = d.cols.iter().map(Vec::as_slice).collect();
     lsq::rms_only(&refs, &d.y, &s.moving, SEARCH_STRIDE)
+}
+
+/// The record at the strided samples only, for candidates whose columns need no filter.
+struct Strided {
+    t_s: Vec<f64>,
+    x_m: Vec<f64>,
+    v_mps: Vec<f64>,
+    a_mps2: Vec<f64>,
+    u_v: Vec<f64>,
+    sign: Vec<f64>,
+}
+
+impl Strided {
+    fn new(s: &Signals, idx: &[usize]) -> Self {
+        let pick = |y: &[f64]| idx.iter().map(|&k| y[k]).collect();
+        Strided {
+            t_s: pick(&s.t_s),
+            x_m: pick(&s.x_m),
+            v_mps: pick(&s.v_mps),
+            a_mps2: pick(&s.a_mps2),
+            u_v: pick(&s.u_raw_v),
+            sign: pick(&s.sign),
+        }
+    }
+
+    fn record(&self) -> Record<'_> {
+        Record {
+            t_s: &self.t_s,
+            x_m: &self.x_m,
+            v_mps: &self.v_mps,
+            a_mps2: &self.a_mps2,
+            u_v: &self.u_v,
+            sign: &self.sign,
+        }
+    }
 }
 
 /// The search objective for one candidate effect on top of `base`: the base model's
@@ -30,14 +69,22 @@ fn objective_full(s: &Signals, base: &[ModelEffect], cand: &ModelEffect) -> f64 
 struct Objective<'a> {
     s: &'a Signals,
     base: &'a [ModelEffect],
+    kind: EffectKind,
     /// The prepared base (`None`: build everything per trial).
     fast: Option<(lsq::FixedGram, Vec<lsq::Slot>)>,
+    /// The strided record, for a candidate whose columns need no filter.
+    strided: Option<Strided>,
 }
 
 impl<'a> Objective<'a> {
     fn new(s: &'a Signals, base: &'a [ModelEffect], kind: EffectKind) -> Self {
         let fast = if base.iter().any(|e| e.kind() == kind) { None } else { Self::prepare(s, base, kind) };
-        Objective { s, base, fast }
+        let unfiltered = kind.candidate().is_some_and(|c| !c.filtered);
+        let strided = match &fast {
+            Some((gram, _)) if unfiltered => Some(Strided::new(s, gram.strided_samples())),
+            _ => None,
+        };
+        Objective { s, base, kind, fast, strided }
     }
 
     fn prepare(
@@ -47,28 +94,18 @@ impl<'a> Objective<'a> {
     ) -> Option<(lsq::FixedGram, Vec<lsq::Slot>)> {
         use lsq::Slot::{Fixed, Trial};
         let d = design(s, base);
-        let pb = d.cols.len();
-        let (fixed, order): (Vec<&[f64]>, Vec<lsq::Slot>) = match kind {
-            // The bristle column takes the Coulomb column's place (index 2), the
-            // damping column comes last.
-            EffectKind::Presliding => {
-                let fixed = d.cols.iter().enumerate().filter(|(i, _)| *i != 2).map(|(_, c)| c.as_slice());
-                let order = (0..pb)
-                    .map(|i| match i {
-                        2 => Trial(0),
-                        i if i < 2 => Fixed(i),
-                        i => Fixed(i - 1),
-                    })
-                    .chain([Trial(1)]);
-                (fixed.collect(), order.collect())
-            }
-            EffectKind::Delay => (d.cols.iter().map(Vec::as_slice).collect(), (0..pb).map(Fixed).collect()),
-            _ => {
-                let order = (0..pb).map(Fixed).chain((0..model::added_columns(kind)).map(Trial)).collect();
-                (d.cols.iter().map(Vec::as_slice).collect(), order)
-            }
+        // The base columns the candidate replaces (presliding: the Coulomb jump) leave.
+        let replaces = kind.candidate().map_or(&[][..], |c| c.replaces);
+        let gone = |i: usize| {
+            d.owners[i].is_none()
+                && replaces.iter().any(|r| *r == EffectKind::Coulomb && d.names[i] == super::catalogue::COULOMB)
+                && !replaced(base, EffectKind::Coulomb)
         };
-        let y = (kind != EffectKind::Delay).then_some(d.y.as_slice());
+        let fixed: Vec<&[f64]> = (0..d.cols.len()).filter(|&i| !gone(i)).map(|i| d.cols[i].as_slice()).collect();
+        let pf = fixed.len();
+        let order = (0..pf).map(Fixed).chain((0..model::added_columns(kind)).map(Trial)).collect();
+        let delays = kind.typical().identified().input_delay_s().is_some();
+        let y = (!delays).then_some(d.y.as_slice());
         let gram = lsq::FixedGram::new(&fixed, y, &s.moving, SEARCH_STRIDE)?;
         Some((gram, order))
     }
@@ -87,60 +124,49 @@ impl<'a> Objective<'a> {
         // Each candidate's raw columns, then one filter pass over all that need it.
         let mut cols: Vec<Vec<f64>> = Vec::new();
         let mut filtered: Vec<bool> = Vec::new();
-        let trials: Vec<Option<TrialColumns>> =
+        let trials: Vec<TrialColumns> =
             cands.iter().map(|c| self.trial_columns(gram, c, &mut cols, &mut filtered)).collect();
         let mut refs: Vec<&mut [f64]> =
             cols.iter_mut().zip(&filtered).filter(|(_, f)| **f).map(|(c, _)| c.as_mut_slice()).collect();
         self.s.filter_in_place(&mut refs);
         trials
             .iter()
-            .map(|t| match t {
-                Some(t) => {
-                    let refs: Vec<&[f64]> = cols[t.cols.clone()].iter().map(Vec::as_slice).collect();
-                    gram.rms_with(order, &refs, t.y.as_deref())
-                }
-                None => f64::INFINITY,
+            .map(|t| {
+                let refs: Vec<&[f64]> = cols[t.cols.clone()].iter().map(Vec::as_slice).collect();
+                gram.rms_with(order, &refs, t.y.as_deref())
             })
             .collect()
     }
 
     /// Appends `cand`'s raw columns to `cols` (and to `filtered` whether each still
-    /// needs the filter).
+    /// needs the filter): over the strided samples only for a candidate whose columns
+    /// need no filter; a delay brings its own output instead.
     fn trial_columns(
         &self,
         gram: &lsq::FixedGram,
         cand: &ModelEffect,
         cols: &mut Vec<Vec<f64>>,
         filtered: &mut Vec<bool>,
-    ) -> Option<TrialColumns> {
+    ) -> TrialColumns {
         let s = self.s;
         let from = cols.len();
-        let y = match *cand {
-            ModelEffect::Presliding { k_per_m } => {
-                cols.extend(model::presliding_columns_raw(s, k_per_m));
-                filtered.extend([true, true]);
-                None
-            }
-            // Not filtered: needed at the strided samples only.
-            ModelEffect::Payload { time_s: t0 } => {
-                let col =
-                    gram.strided_samples().iter().map(|&k| if s.t_s[k] >= t0 { s.a_mps2[k] } else { 0.0 });
-                cols.push(col.collect());
-                filtered.push(false);
-                None
-            }
-            ModelEffect::Delay { delay_s } => {
+        let id = cand.identified();
+        let y = match id.input_delay_s() {
+            Some(delay_s) => {
                 let idx: Vec<usize> = gram.samples().collect();
                 Some(model::input_delayed_at(s, delay_s, &idx))
             }
-            _ => {
-                let mut names = Vec::new();
-                let f = model::effect_columns_raw(s, cand, &mut names, cols);
-                filtered.resize(cols.len(), f);
+            None => {
+                let needs_filter = self.kind.candidate().is_some_and(|c| c.filtered);
+                match &self.strided {
+                    Some(st) => id.columns(&st.record(), cols),
+                    None => id.columns(&record(s), cols),
+                }
+                filtered.resize(cols.len(), needs_filter);
                 None
             }
         };
-        Some(TrialColumns { cols: from..cols.len(), y })
+        TrialColumns { cols: from..cols.len(), y }
     }
 }
 
@@ -202,11 +228,11 @@ fn log_grid(lo: f64, hi: f64, n: usize) -> Vec<f64> {
 fn one(
     s: &Signals,
     base: &[ModelEffect],
-    make: fn(f64) -> ModelEffect,
+    kind: EffectKind,
     log: bool,
     grid: &[f64],
 ) -> Option<ModelEffect> {
-    let kind = make(1.0).kind();
+    let make = |p: f64| candidate_at(kind, &[p]);
     let obj = Objective::new(s, base, kind);
     let param = |g: f64| if log { g.exp() } else { g };
     let mut f = |gs: &[f64]| {
@@ -265,10 +291,10 @@ fn position_peak(x: &[f64], r: &[f64], w: Option<&[f64]>, k_lo: f64, k_hi: f64, 
     Some(best.1)
 }
 
-/// The candidate of `kind` with its nonlinear parameter fitted on top of `base`, or
-/// `None` when it cannot be tested on this data (a periodic effect with fewer than
-/// [`MIN_PERIODS`] periods in the travelled range, a payload without room around it)
-/// or `kind` is not a candidate of the identification.
+/// The candidate of `kind` with its nonlinear parameters fitted on top of `base`, as
+/// its file's [`Search`] says, or `None` when it cannot be tested on this data (a
+/// periodic effect with fewer than [`MIN_PERIODS`] periods in the travelled range, a
+/// stretch that would cover most of the travel) or `kind` is not a candidate.
 ///
 /// # Errors
 /// When the base model cannot be fitted.
@@ -277,7 +303,7 @@ pub fn candidate(s: &Signals, base: &[ModelEffect], kind: EffectKind) -> Result<
 }
 
 /// As [`candidate`], given the base model's residual when it is at hand (the
-/// position-periodic candidates start from its spectrum).
+/// position-periodic and stretch candidates start from it).
 ///
 /// # Errors
 /// As [`candidate`].
@@ -287,36 +313,28 @@ pub(crate) fn candidate_given(
     kind: EffectKind,
     base_residual: Option<&[f64]>,
 ) -> Result<Option<ModelEffect>> {
-    Ok(match kind {
-        EffectKind::Offset => Some(ModelEffect::Offset),
-        EffectKind::Asymmetry => Some(ModelEffect::Asymmetry),
-        EffectKind::Spring => Some(ModelEffect::Spring),
-        EffectKind::PositionFriction => {
+    let Some(c) = kind.candidate() else { return Ok(None) };
+    Ok(match c.search {
+        Search::None => Some(candidate_at(kind, &[])),
+        Search::Stretch => {
             let residual = residual_or_fit(s, base, base_residual)?;
-            stretch(s, base, &residual)
+            stretch(s, base, kind, &residual)
         }
-        EffectKind::Stribeck => {
-            one(s, base, |vs_mps| ModelEffect::Stribeck { vs_mps }, true, &log_grid(2e-4, 5e-2, 14))
+        Search::LogGrid { lo, hi, n } => one(s, base, kind, true, &log_grid(lo, hi, n)),
+        Search::LinearGrid { lo, hi, n } => {
+            let grid: Vec<f64> = (0..n).map(|k| lo + (hi - lo) * k as f64 / (n - 1).max(1) as f64).collect();
+            one(s, base, kind, false, &grid)
         }
-        EffectKind::Presliding => {
-            one(s, base, |k_per_m| ModelEffect::Presliding { k_per_m }, true, &log_grid(1e2, 3e6, 16))
-        }
-        EffectKind::Delay => {
-            let grid: Vec<f64> = (0..=20).map(|k| k as f64 * 1e-3).collect();
-            one(s, base, |delay_s| ModelEffect::Delay { delay_s }, false, &grid)
-        }
-        EffectKind::Payload => {
+        Search::RecordTime { margin, n } => {
             let (t0, t1) = (s.t_s[0], s.t_s[s.len() - 1]);
-            let margin = 0.05 * (t1 - t0);
+            let margin = margin * (t1 - t0);
+            let steps = (n - 1).max(1) as f64;
             let grid: Vec<f64> =
-                (0..=100).map(|k| t0 + margin + (t1 - t0 - 2.0 * margin) * k as f64 / 100.0).collect();
-            one(s, base, |time_s| ModelEffect::Payload { time_s }, false, &grid)
+                (0..n).map(|k| t0 + margin + (t1 - t0 - 2.0 * margin) * k as f64 / steps).collect();
+            one(s, base, kind, false, &grid)
         }
-        EffectKind::Cogging | EffectKind::Ripple => {
-            let make = |pitch_m| match kind {
-                EffectKind::Ripple => ModelEffect::Ripple { pitch_m },
-                _ => ModelEffect::Cogging { pitch_m },
-            };
+        Search::Pitch { by_input } => {
+            let make = |pitch_m: f64| candidate_at(kind, &[pitch_m]);
             let range = s.range_m();
             let v_rms = (s.v_mps.iter().map(|v| v * v).sum::<f64>() / s.len() as f64).sqrt();
             let p_min = (2.0 * v_rms / s.cutoff_hz).max(1e-3);
@@ -325,7 +343,7 @@ pub(crate) fn candidate_given(
                 return Ok(None);
             }
             let residual = residual_or_fit(s, base, base_residual)?;
-            let w = (kind == EffectKind::Ripple).then_some(s.u_raw_v.as_slice());
+            let w = by_input.then_some(s.u_raw_v.as_slice());
             let Some(k) = position_peak(&s.x_m, &residual, w, 1.0 / p_max, 1.0 / p_min, range) else {
                 return Ok(None);
             };
@@ -336,13 +354,6 @@ pub(crate) fn candidate_given(
             let (kb, _) = golden(lo, hi, 20, &mut f);
             Some(make(1.0 / kb))
         }
-        // Not candidates: the base model's, or the simulator's only.
-        EffectKind::Viscous
-        | EffectKind::Coulomb
-        | EffectKind::Lugre
-        | EffectKind::ViscousAsymmetry
-        | EffectKind::Disturbance
-        | EffectKind::Vibration => None,
     })
 }
 
@@ -359,9 +370,10 @@ fn residual_or_fit<'a>(
     })
 }
 
-/// A position-friction effect on the stretch `[a, b]`.
-pub fn stretch_effect(start_m: f64, end_m: f64) -> ModelEffect {
-    ModelEffect::PositionFriction { start_m, end_m }
+/// A candidate of `kind` on the stretch `[a, b]` (its searched values are the stretch's
+/// ends).
+pub fn stretch_effect(kind: EffectKind, start_m: f64, end_m: f64) -> ModelEffect {
+    candidate_at(kind, &[start_m, end_m])
 }
 
 /// Bins of the friction profile along the travel.
@@ -373,7 +385,7 @@ const STRETCH_BINS: usize = 50;
 /// then each edge by golden section on the least-squares residual, twice in turn.
 /// `None` when the stretch would cover most of the travel (that is the Coulomb level
 /// itself) or the travel is too short.
-fn stretch(s: &Signals, base: &[ModelEffect], r: &[f64]) -> Option<ModelEffect> {
+fn stretch(s: &Signals, base: &[ModelEffect], kind: EffectKind, r: &[f64]) -> Option<ModelEffect> {
     let idx: Vec<usize> = (0..s.len()).filter(|&k| s.moving[k]).collect();
     let (x0, x1) = idx.iter().fold((f64::MAX, f64::MIN), |(a, b), &k| (a.min(s.x_m[k]), b.max(s.x_m[k])));
     if x1 <= x0 || !x1.is_finite() || !x0.is_finite() {
@@ -406,19 +418,19 @@ fn stretch(s: &Signals, base: &[ModelEffect], r: &[f64]) -> Option<ModelEffect> 
     if (b - a + 1) * 10 > STRETCH_BINS * 7 {
         return None;
     }
-    let obj = Objective::new(s, base, EffectKind::PositionFriction);
+    let obj = Objective::new(s, base, kind);
     let (mut lo, mut hi) = (x0 + a as f64 * w, x0 + (b + 1) as f64 * w);
     for _ in 0..2 {
         let (l, _) = golden(lo - 1.5 * w, (lo + 1.5 * w).min(hi - 0.5 * w), 14, &mut |g| {
-            obj.eval_many(&[stretch_effect(g, hi)]).first().copied().unwrap_or(f64::INFINITY)
+            obj.eval_many(&[stretch_effect(kind, g, hi)]).first().copied().unwrap_or(f64::INFINITY)
         });
         lo = l;
         let (h, _) = golden((hi - 1.5 * w).max(lo + 0.5 * w), hi + 1.5 * w, 14, &mut |g| {
-            obj.eval_many(&[stretch_effect(lo, g)]).first().copied().unwrap_or(f64::INFINITY)
+            obj.eval_many(&[stretch_effect(kind, lo, g)]).first().copied().unwrap_or(f64::INFINITY)
         });
         hi = h;
     }
-    Some(stretch_effect(lo, hi))
+    Some(stretch_effect(kind, lo, hi))
 }
 
 #[cfg(test)]
@@ -441,22 +453,26 @@ mod tests {
         prepare(&t, &u, &x, 50.0).expect("prepares")
     }
 
+    fn at(kind: EffectKind, v: &[f64]) -> ModelEffect {
+        candidate_at(kind, v)
+    }
+
     #[test]
     fn the_prepared_objective_gives_the_same_bits_as_the_whole_design() {
         let s = signals();
         let bases: Vec<Vec<ModelEffect>> = vec![
             vec![],
-            vec![ModelEffect::Presliding { k_per_m: 3e4 }],
-            vec![ModelEffect::Delay { delay_s: 1e-3 }, ModelEffect::Offset],
-            vec![ModelEffect::Cogging { pitch_m: 0.01 }],
+            vec![at(EffectKind::Presliding, &[3e4])],
+            vec![at(EffectKind::Delay, &[1e-3]), at(EffectKind::Offset, &[])],
+            vec![at(EffectKind::Cogging, &[0.01])],
         ];
         let trials = [
-            ModelEffect::Stribeck { vs_mps: 3e-3 },
-            ModelEffect::Presliding { k_per_m: 5e4 },
-            ModelEffect::Cogging { pitch_m: 0.011 },
-            ModelEffect::Ripple { pitch_m: 0.013 },
-            ModelEffect::Payload { time_s: 1.1 },
-            ModelEffect::Delay { delay_s: 2.5e-3 },
+            at(EffectKind::Stribeck, &[3e-3]),
+            at(EffectKind::Presliding, &[5e4]),
+            at(EffectKind::Cogging, &[0.011]),
+            at(EffectKind::Ripple, &[0.013]),
+            at(EffectKind::Payload, &[1.1]),
+            at(EffectKind::Delay, &[2.5e-3]),
         ];
         for base in &bases {
             for cand in &trials {
@@ -472,10 +488,8 @@ mod tests {
     #[test]
     fn a_batch_of_trials_gives_the_values_one_by_one() {
         let s = signals();
-        let cands: Vec<ModelEffect> = [1e-3, 2e-3, 4e-3, 8e-3, 1.6e-2, 3.2e-2]
-            .iter()
-            .map(|v| ModelEffect::Stribeck { vs_mps: *v })
-            .collect();
+        let cands: Vec<ModelEffect> =
+            [1e-3, 2e-3, 4e-3, 8e-3, 1.6e-2, 3.2e-2].iter().map(|v| at(EffectKind::Stribeck, &[*v])).collect();
         let obj = Objective::new(&s, &[], EffectKind::Stribeck);
         let batch = obj.eval_many(&cands);
         // One column alone is filtered in pieces, four side by side as a whole: the

@@ -14,14 +14,14 @@ use serde::Serialize;
 use super::catalogue::{EffectKind, ModelEffect, Params};
 use super::diagnose::{diagnose, Diagnosis};
 use super::model::{bristle_path, design, REST_SPEED_MPS};
+use crate::effects::Role;
 use super::rig::{to_rig, FittedRig};
 use super::signals::Signals;
 use super::spectrum::amplitude_spectrum;
 use super::{fit_effects, IdentifyConfig};
 use crate::error::{Error, Result};
-use crate::math::SignShape;
 use crate::measurement::Measurement;
-use crate::plant::{Effect, Plant, Rig};
+use crate::plant::{Plant, Rig};
 
 /// Two-sided 99 % quantile of the standard normal distribution.
 pub const Z_99: f64 = 2.576;
@@ -74,42 +74,20 @@ pub fn rms(x: &[f64]) -> f64 {
     }
 }
 
-fn shape_eps(shape: &SignShape) -> f64 {
-    match *shape {
-        SignShape::Tanh { eps_mps } | SignShape::Atan { eps_mps } => eps_mps,
-    }
-}
-
 /// Sub-steps per sample period `dt_s` that keep the plant's explicit velocity update
-/// stable against the rig's stiffest term: the slope of a smoothed sign (Coulomb-like
-/// levels over their smoothing velocity), viscous and bristle damping, and the
-/// stiffness of the bristles and of a spring.
-pub fn stable_substeps(rig: &Rig, dt_s: f64) -> usize {
+/// stable against the rig's stiffest term (each effect's
+/// [`crate::effects::EffectLaw::stiffness`] with the coefficients `thetas` the plant is
+/// given: the slope of a smoothed sign, viscous and bristle damping, the stiffness of
+/// bristles and of a spring) and the lightest mass an inertia effect leaves.
+pub fn stable_substeps(rig: &Rig, thetas: &[Vec<f64>], dt_s: f64) -> usize {
     let m0 = rig.mass_v_s2_per_m;
     let (mut slope, mut stiffness, mut m) = (0.0, 0.0, m0);
-    for e in &rig.effects {
-        match e {
-            Effect::Viscous { b_v_s_per_m } => slope += b_v_s_per_m.abs(),
-            Effect::ViscousAsymmetry { delta_b_v_s_per_m } => slope += delta_b_v_s_per_m.abs(),
-            Effect::Coulomb { af_v: level, shape }
-            | Effect::Stribeck { alpha1_v: level, shape, .. }
-            | Effect::Asymmetry { delta_v: level, shape }
-            | Effect::PositionFriction { extra_v: level, shape, .. } => {
-                slope += level.abs() / shape_eps(shape)
-            }
-            Effect::Lugre(l) => {
-                slope += l.sigma1_v_s_per_m.abs() + l.alpha2_v_s_per_m.abs();
-                stiffness += l.sigma0_v_per_m.abs();
-            }
-            Effect::Spring { stiffness_v_per_m, .. } => stiffness += stiffness_v_per_m.abs(),
-            Effect::Payload { mass_ratio, .. } => m = m.min(m0 * mass_ratio),
-            // Forces that do not depend on the velocity (a pitch-periodic force is
-            // soft next to the friction slopes).
-            Effect::Cogging { .. }
-            | Effect::Ripple { .. }
-            | Effect::Offset { .. }
-            | Effect::Disturbance(_)
-            | Effect::Vibration { .. } => {}
+    for (e, theta) in rig.effects.iter().zip(thetas) {
+        let (s, k) = e.stiffness(theta);
+        slope += s;
+        stiffness += k;
+        if e.kind().role() == Role::Inertia {
+            m = m.min(m0 + theta.iter().sum::<f64>());
         }
     }
     let by_damping = dt_s * slope / (0.3 * m);
@@ -155,30 +133,21 @@ pub fn simulate_windows(s: &Signals, model: &FittedRig, window_s: f64) -> Result
     }
     let per_window = ((window_s / dt).round() as usize).max(1);
     let zeta_path = model.bristle_k_per_m.map(|k| (bristle_path(&s.x_m, k), k));
-    let sub = stable_substeps(&model.rig, dt);
-    let delay_samples = model.input_delay_s / dt;
-    let u_in = |k: usize| {
-        let d = k as f64 - delay_samples;
-        if d <= 0.0 {
-            return s.u_v[0];
-        }
-        let i = d.floor() as usize;
-        let frac = d - i as f64;
-        let a = s.u_v[i.min(n - 1)];
-        let b = s.u_v[(i + 1).min(n - 1)];
-        a + frac * (b - a)
-    };
+    let sub = stable_substeps(&model.rig, &model.thetas, dt);
+    // An input delay of the model acts in the plant: each window is given the inputs
+    // before it.
     let mut out = WindowSim { x_sim_m: vec![0.0; n], starts: Vec::new(), diverged: 0 };
     let mut k0 = 0;
     while k0 < n {
         let k1 = (k0 + per_window).min(n);
         out.starts.push(k0);
         let z0 = zeta_path.as_ref().map_or(0.0, |(z, k)| z[k0] / k);
-        let ok = Plant::new(model.rig.clone(), s.x_m[k0], dt).and_then(|mut plant| {
+        let ok = Plant::with_thetas(model.rig.clone(), model.thetas.clone(), s.x_m[k0], dt).and_then(|mut plant| {
             plant.set_state(s.x_m[k0], s.v_mps[k0], z0);
+            plant.set_input_history(&s.u_v[..k0]);
             for k in k0..k1 {
                 out.x_sim_m[k] = plant.state().x_m;
-                plant.advance(u_in(k), s.t_s[k], dt, sub)?;
+                plant.advance(s.u_v[k], s.t_s[k], dt, sub)?;
             }
             Ok(())
         });
@@ -509,7 +478,7 @@ pub fn analyse(
     let fit = &diagnosis.fit;
     let d = design(s, &model);
     let u_pred_v: Vec<f64> = d.y.iter().zip(&fit.residual).map(|(y, r)| y - r).collect();
-    let rig = to_rig(&model, &fit.params, travel_of(s))?;
+    let rig = to_rig(s, &model, &fit.params, travel_of(s))?;
     let sim = simulate_windows(s, &rig, window_s)?;
     let lo = offset_in(m, s)?;
     let x_meas_m = m.x_m[lo..lo + s.len()].to_vec();

@@ -7,13 +7,10 @@
 //! position update: exact for a force held over the sub-step); the LuGre bristle
 //! uses its exact exponential update inside each sub-step.
 
-mod disturbance;
-mod effect;
-mod lugre;
-
-pub use disturbance::{Disturbance, NoiseSource};
-pub use effect::{Effect, EffectKind, EffectState, ForceInput, Harmonic, EFFECT_NAMES};
-pub use lugre::{BristleDamping, LuGre, LuGreInverse, StribeckForm};
+pub use crate::effects::{
+    BristleDamping, Disturbance, Effect, EffectKind, EffectState, ForceInput, Harmonic, LuGre, LuGreInverse,
+    NoiseSource, Role, StribeckForm, EFFECT_NAMES,
+};
 
 use serde::{Deserialize, Serialize};
 
@@ -100,13 +97,14 @@ impl Rig {
         for e in &self.effects {
             p[0] += e.extra_mass(t_s, m0);
             match e {
-                Effect::Viscous { b_v_s_per_m } => p[1] += b_v_s_per_m,
-                Effect::Coulomb { af_v, .. } => p[2] += af_v,
+                Effect::Viscous(v) => p[1] += v.b_v_s_per_m,
+                Effect::Coulomb(c) => p[2] += c.af_v,
                 Effect::Lugre(l) => {
                     p[1] += l.alpha2_v_s_per_m;
                     p[2] += l.alpha0_v;
                 }
-                Effect::Offset { offset_v } => p[3] += offset_v,
+                Effect::Presliding(b) => p[2] += b.coulomb_v,
+                Effect::Offset(o) => p[3] += o.offset_v,
                 Effect::Disturbance(d) if t_s >= d.step_time_s => p[3] += d.step_v,
                 _ => {}
             }
@@ -149,8 +147,8 @@ pub struct ForceBreakdown {
 pub struct Plant {
     rig: Rig,
     states: Vec<EffectState>,
-    noises: Vec<Option<NoiseSource>>,
-    noise_values: Vec<f64>,
+    /// Each effect's linear coefficients, as its law takes them.
+    thetas: Vec<Vec<f64>>,
     state: PlantState,
     u_applied_v: f64,
     forces: ForceBreakdown,
@@ -173,25 +171,46 @@ impl Plant {
                 ),
             ));
         }
-        let states = rig.effects.iter().map(Effect::initial_state).collect();
-        let noises: Vec<Option<NoiseSource>> = rig
-            .effects
-            .iter()
-            .map(|e| match e {
-                Effect::Disturbance(d) if d.noise_std_v > 0.0 => Some(NoiseSource::new(d, sample_period_s)),
-                _ => None,
-            })
-            .collect();
-        let noise_values = vec![0.0; rig.effects.len()];
+        let states = rig.effects.iter().map(|e| e.initial_state(sample_period_s)).collect();
+        let thetas = rig.effects.iter().map(|e| e.theta_vec(rig.mass_v_s2_per_m)).collect();
         Ok(Plant {
             rig,
             states,
-            noises,
-            noise_values,
+            thetas,
             state: PlantState { x_m: x0_m, ..PlantState::default() },
             u_applied_v: 0.0,
             forces: ForceBreakdown::default(),
         })
+    }
+
+    /// As [`Plant::new`], with each effect's linear coefficients given (a fitted model's,
+    /// in the order of the rig's effects) instead of taken from its fields.
+    ///
+    /// # Errors
+    /// As [`Plant::new`], and coefficients of the wrong count for an effect.
+    pub fn with_thetas(rig: Rig, thetas: Vec<Vec<f64>>, x0_m: f64, sample_period_s: f64) -> Result<Self> {
+        let mut plant = Plant::new(rig, x0_m, sample_period_s)?;
+        if thetas.len() != plant.thetas.len()
+            || thetas.iter().zip(&plant.thetas).any(|(a, b)| a.len() != b.len() || a.iter().any(|v| !v.is_finite()))
+        {
+            return Err(Error::invalid("model", "the fitted coefficients do not match the model's effects"));
+        }
+        plant.thetas = thetas;
+        Ok(plant)
+    }
+
+    /// Gives every input effect (a delay) the commands of the samples before this one,
+    /// oldest first (only the last ones it keeps are read): to start a simulation
+    /// inside a measured record.
+    pub fn set_input_history(&mut self, past_v: &[f64]) {
+        for (e, st) in self.rig.effects.iter().zip(self.states.iter_mut()) {
+            let EffectState::History { inputs, keep, .. } = st else { continue };
+            inputs.clear();
+            let from = past_v.len().saturating_sub(*keep);
+            for u in &past_v[from..] {
+                e.begin_sample(st, *u);
+            }
+        }
     }
 
     /// The rig being simulated.
@@ -215,7 +234,7 @@ impl Plant {
             .iter()
             .find_map(|s| match s {
                 EffectState::Bristle { z_m, .. } => Some(*z_m),
-                EffectState::None => None,
+                _ => None,
             })
             .unwrap_or(0.0)
     }
@@ -251,12 +270,14 @@ impl Plant {
     pub fn advance(&mut self, u_cmd_v: f64, t0_s: f64, dt_s: f64, substeps: usize) -> Result<()> {
         let n = substeps.max(1);
         let h = dt_s / n as f64;
-        let u_cmd = self.saturate(u_cmd_v);
-        for (noise, value) in self.noises.iter_mut().zip(self.noise_values.iter_mut()) {
-            if let Some(src) = noise {
-                *value = src.sample();
+        let mut u_in = u_cmd_v;
+        for (e, st) in self.rig.effects.iter().zip(self.states.iter_mut()) {
+            e.begin_sample(st, u_cmd_v);
+            if let Some(u) = e.input(st, u_in) {
+                u_in = u;
             }
         }
+        let u_cmd = self.saturate(u_in);
         let lag = self.rig.current_lag_s.map(|tau| 1.0 - crate::math::exp(-h / tau));
         let m0 = self.rig.mass_v_s2_per_m;
         let inv_h = 1.0 / h;
@@ -267,7 +288,7 @@ impl Plant {
         let (mut friction, mut dist) = (0.0, 0.0);
         let states = &mut self.states;
         let effects = &self.rig.effects;
-        let noise_values = &self.noise_values;
+        let thetas = &self.thetas;
         for i in 0..n {
             let t_s = t0_s + i as f64 * h;
             u_app = match lag {
@@ -278,14 +299,15 @@ impl Plant {
             let mut mass = m0;
             friction = 0.0;
             dist = 0.0;
-            for ((e, st), nv) in effects.iter().zip(states.iter_mut()).zip(noise_values.iter()) {
-                let f = e.force_v(st, &inp, *nv);
-                if e.is_friction() {
-                    friction -= f;
-                } else {
-                    dist += f;
+            // Each effect's law on the input side: friction adds to f, a force on the
+            // carriage is minus its law, an inertia law is the mass it adds.
+            for ((e, st), theta) in effects.iter().zip(states.iter_mut()).zip(thetas) {
+                match e.kind().role() {
+                    Role::Friction => friction += e.step(st, &inp, theta),
+                    Role::Force => dist -= e.step(st, &inp, theta),
+                    Role::Inertia => mass += e.step(st, &inp, theta),
+                    Role::Input => {}
                 }
-                mass += e.extra_mass(t_s, m0);
             }
             if mass != mass_now {
                 mass_now = mass;

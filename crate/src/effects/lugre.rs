@@ -240,3 +240,94 @@ impl LuGre {
         crate::math::sign(v_mps) * self.g(v_mps) + self.alpha2_v_s_per_m * v_mps
     }
 }
+
+impl super::EffectLaw for LuGre {
+    const SPEC: super::Spec = super::Spec {
+        title: "LuGre dynamic friction",
+        physics: "LuGre dynamic friction: the contact behaves like elastic bristles, so before sliding the stage moves a few micrometres like a spring (presliding), and friction lags velocity changes. It holds Coulomb, Stribeck and viscous friction in one model.",
+        role: super::Role::Friction,
+        fields: &[
+            super::field("alpha0_v", "α0", "V", 0.0, 0.5, false, "Coulomb level"),
+            super::field("alpha1_v", "α1", "V", 0.0, 0.3, false, "stiction excess"),
+            super::field("vs_mps", "vs", "m/s", 1e-4, 0.05, true, "Stribeck velocity"),
+            super::field("sigma0_v_per_m", "σ0", "V/m", 1e3, 5e4, true, "bristle stiffness"),
+            super::field("sigma1_v_s_per_m", "σ1", "V/(m/s)", 0.0, 3000.0, false, "bristle damping at rest"),
+            super::field("damping.vd_mps", "vd", "m/s", 1e-4, 0.05, true, "velocity scale of sigma1(v)"),
+            super::field("alpha2_v_s_per_m", "α2", "V/(m/s)", 0.0, 1.0, false, "viscous friction"),
+        ],
+        // Its parameters enter the bristle dynamics nonlinearly; the identification's
+        // form of it is the presliding candidate (linear in Fc and sigma1 along the
+        // bristle path), `effects::presliding`.
+        candidate: None,
+    };
+
+    fn typical() -> Self {
+        LuGre::paper()
+    }
+
+    fn validate(&self, field: &str) -> Result<()> {
+        LuGre::validate(self, field)
+    }
+
+    /// None: `f = sigma0 z + sigma1(v) z' + alpha2 v` is linear in `(sigma0, sigma1,
+    /// alpha2)` only along a given bristle path `z`, which itself depends on them; the
+    /// simulator's step is the exact bristle update ([`LuGre::substep`]).
+    fn theta_len(&self) -> usize {
+        0
+    }
+
+    fn theta(&self, _mass: f64, _theta: &mut [f64]) {}
+
+    fn phi(&self, _s: &super::Sample, _phi: &mut [f64]) {}
+
+    fn with_theta(&self, _theta: &[f64], _mass: f64) -> Self {
+        *self
+    }
+
+    fn initial_state(&self, _sample_period_s: f64) -> super::EffectState {
+        super::EffectState::Bristle { z_m: 0.0, inverse: self.inverse() }
+    }
+
+    #[inline]
+    fn step(&self, state: &mut super::EffectState, inp: &super::ForceInput, _theta: &[f64]) -> f64 {
+        let super::EffectState::Bristle { z_m, inverse } = state else {
+            return 0.0;
+        };
+        let (z1, f) = self.substep(*z_m, inp.v_mps, inp.h_s, inp.inv_h, inverse);
+        *z_m = z1;
+        f
+    }
+
+    fn stiffness(&self, _theta: &[f64]) -> (f64, f64) {
+        (self.sigma1_v_s_per_m.abs() + self.alpha2_v_s_per_m.abs(), self.sigma0_v_per_m.abs())
+    }
+}
+
+impl super::Identified for LuGre {
+    fn columns(&self, _r: &super::Record<'_>, _cols: &mut Vec<Vec<f64>>) {}
+
+    fn coefficients(&self) -> &'static [super::Quantity] {
+        &[]
+    }
+
+    fn searched(&self) -> Vec<(super::Param, f64)> {
+        Vec::new()
+    }
+
+    fn with_searched(&self, _values: &[f64]) -> super::Effect {
+        super::Effect::Lugre(*self)
+    }
+
+    fn report(
+        &self,
+        _theta: &[f64],
+        _base: &super::Base,
+        _w: &dyn super::TimeWindow,
+    ) -> (Vec<(super::Param, f64)>, Vec<super::Violation>) {
+        (Vec::new(), Vec::new())
+    }
+
+    fn region(&self, _params: &[(super::Param, f64)]) -> Option<String> {
+        None
+    }
+}
