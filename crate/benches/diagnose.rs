@@ -1,10 +1,12 @@
-//! `diagnose` on 100 000 samples (20 s at 5 kHz) of a mystery rig with hidden cogging:
-//! filtering, the base fit, every candidate's search and the held-out ranking.
+//! `diagnose` on 100 000 samples (20 s at 5 kHz) of a mystery rig with hidden cogging,
+//! as `arclab diagnose` runs it (an [`arclab::identify::Session`]): filtering, the
+//! record checks, the base fit (shared by the checks and the diagnosis), every
+//! candidate's search and the held-out ranking.
 
 use arclab::identify::mystery::{experiment, measure, mysteries};
-use arclab::identify::{diagnose, prepare_measurement, IdentifyConfig};
+use arclab::identify::{IdentifyConfig, Session};
 use arclab::trajectory::TrajectoryConfig;
-use criterion::{criterion_group, criterion_main, Criterion};
+use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 
 fn bench(c: &mut Criterion) {
     let Some(m) = mysteries().into_iter().find(|m| m.name == "bumpy-road") else { return };
@@ -17,10 +19,15 @@ fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("diagnose");
     group.sample_size(10);
     group.bench_function(format!("{} samples", data.len()), |b| {
-        b.iter(|| {
-            let s = prepare_measurement(&data, &id).expect("prepares");
-            diagnose(&s, &[], id.folds).expect("diagnoses").verdict
-        })
+        // (The copy of the measurement a session owns is made outside the timing.)
+        b.iter_batched(
+            || data.clone(),
+            |data| {
+                let mut session = Session::new(data, id).expect("prepares");
+                session.diagnosis(&[]).expect("diagnoses").verdict
+            },
+            BatchSize::LargeInput,
+        )
     });
     group.finish();
 }

@@ -216,15 +216,15 @@ pub fn pid_rule_json(k1_per_s: f64, ks_v_s_per_m: f64) -> Result<String, JsError
 /// A malformed file (the message names the line and column) or unknown effects.
 #[wasm_bindgen(js_name = diagnoseCsv)]
 pub fn diagnose_csv(csv: &str, effects_json: &str) -> Result<String, JsError> {
-    use crate::identify::{diagnose, fit_effects, prepare_measurement, IdentifyConfig};
+    use crate::identify::{candidates_named, IdentifyConfig, Session};
     let names: Vec<String> =
         serde_json::from_str(effects_json).map_err(|e| JsError::new(&format!("effects: {e}")))?;
     let refs: Vec<&str> = names.iter().map(String::as_str).collect();
-    let cfg = IdentifyConfig::default();
     let data = crate::measurement::parse_csv(csv).map_err(js)?;
-    let s = prepare_measurement(&data, &cfg).map_err(js)?;
-    let (model, _) = fit_effects(&s, &refs, &cfg).map_err(js)?;
-    to_json(&diagnose(&s, &model, cfg.folds).map_err(js)?)
+    let mut session = Session::new(data, IdentifyConfig::default()).map_err(js)?;
+    session.checked().map_err(js)?;
+    let effects = candidates_named(&refs).map_err(js)?;
+    to_json(session.diagnosis(&effects).map_err(js)?)
 }
 
 /// The measurement of a mystery rig as CSV (`t,u,x,yd`), for teacher mode.

@@ -1,14 +1,15 @@
 //! WebAssembly bindings of the model page: a measurement held in wasm memory, analysed
 //! against any model version (base plus effects), its views as JSON, and the mystery
-//! rigs for teacher mode. Thin wrappers over [`crate::identify::views`].
+//! rigs for teacher mode. Thin wrappers over [`crate::identify::Session`] (which runs
+//! every stage once and keeps it) and [`crate::identify::views`].
 
 use wasm_bindgen::prelude::*;
 
 use crate::identify::mystery::{
     hidden_effects, measure, mysteries, mystery_measurement, step_experiment, DRAWN,
 };
-use crate::identify::views::{analyse, envelope, page_views, prediction_series, Analysis};
-use crate::identify::{check_motion, fit_effects, moving_samples, prepare_signals, IdentifyConfig, Signals};
+use crate::identify::views::{envelope, prediction_series};
+use crate::identify::{candidates_named, check_motion, moving_samples, EffectKind, IdentifyConfig, Session};
 use crate::measurement::{parse_csv, write_csv, Measurement};
 use crate::Error;
 
@@ -47,18 +48,11 @@ pub(crate) fn csv_text(m: &Measurement) -> Result<String, JsError> {
     String::from_utf8(out).map_err(|e| JsError::new(&e.to_string()))
 }
 
-/// Analyses kept per session (the current model and the one before, for overlays).
-const CACHED: usize = 4;
-
 /// A measurement loaded for the model page: parsed, filtered and differentiated once;
-/// every model version is analysed against it.
+/// every model version is analysed against it, each stage once
+/// ([`crate::identify::Session`], which keeps the most recent ones).
 #[wasm_bindgen]
-pub struct ModelSession {
-    m: Measurement,
-    s: Signals,
-    cfg: IdentifyConfig,
-    cache: Vec<(String, Analysis)>,
-}
+pub struct ModelSession(Session);
 
 #[wasm_bindgen]
 impl ModelSession {
@@ -96,16 +90,14 @@ impl ModelSession {
     }
 
     fn from_measurement(m: Measurement) -> Result<ModelSession, JsError> {
-        let cfg = IdentifyConfig::default();
-        let s = prepare_signals(&m, &cfg).map_err(js)?;
-        Ok(ModelSession { m, s, cfg, cache: Vec::new() })
+        Session::new(m, IdentifyConfig::default()).map(ModelSession).map_err(js)
     }
 
     /// True for a record at rest under input steps (too little motion for the motion
     /// fits): read it with [`ModelSession::steps_json`].
     #[wasm_bindgen(js_name = isSteps)]
     pub fn is_steps(&self) -> bool {
-        check_motion(&self.s).is_err()
+        check_motion(self.0.signals()).is_err()
     }
 
     /// The record read as a presliding step experiment: the file info with `report`
@@ -117,7 +109,7 @@ impl ModelSession {
     /// When the record is not a staircase of input steps at rest.
     #[wasm_bindgen(js_name = stepsJson)]
     pub fn steps_json(&self) -> Result<String, JsError> {
-        let m = &self.m;
+        let m = self.0.measurement();
         let report = crate::identify::steps::analyse_steps_with(m, self.volts()).map_err(js)?;
         let t0 = m.t_s.first().copied().unwrap_or(0.0);
         let trace = envelope(&m.t_s, &[&m.u_v, &m.x_m], t0, t0 + m.duration_s(), 1500);
@@ -127,46 +119,29 @@ impl ModelSession {
         to_json(&out)
     }
 
-    /// The signals the motion fits use, or the reason this record has none to offer.
-    fn motion(&self) -> Result<&Signals, JsError> {
-        check_motion(&self.s).map_err(js)?;
-        // The checks `arclab diagnose` makes before fitting: a still or flipped signal,
-        // units that do not look like the header's.
-        crate::identify::sanity::check_measurement(&self.m, &self.s, self.volts()).map_err(js)?;
-        Ok(&self.s)
+    /// The effects of a list of names, once the record passed the checks
+    /// `arclab diagnose` makes before fitting (a still or flipped signal, units that do
+    /// not look like the header's, too little motion): those are reported first.
+    fn effects(&mut self, names: &[String]) -> Result<Vec<EffectKind>, JsError> {
+        self.0.checked().map_err(js)?;
+        let refs: Vec<&str> = names.iter().map(String::as_str).collect();
+        candidates_named(&refs).map_err(js)
     }
 
     /// True when the record's force column is in volts (the unit checks depend on it).
     fn volts(&self) -> bool {
-        self.m.force_unit == crate::measurement::ForceUnit::Volt
+        self.0.measurement().force_unit == crate::measurement::ForceUnit::Volt
     }
 
     /// What was loaded, as JSON: samples, duration, sample rate, travelled range, which
     /// optional columns it has, its comments, and the samples the fits use.
     #[wasm_bindgen(js_name = infoJson)]
     pub fn info_json(&self) -> Result<String, JsError> {
-        let mut info = measurement_info(&self.m);
-        info["fitted_samples"] = self.s.len().into();
-        info["moving_samples"] = moving_samples(&self.s).into();
-        info["cutoff_hz"] = self.cfg.cutoff_hz.into();
+        let mut info = measurement_info(self.0.measurement());
+        info["fitted_samples"] = self.0.signals().len().into();
+        info["moving_samples"] = moving_samples(self.0.signals()).into();
+        info["cutoff_hz"] = self.0.config().cutoff_hz.into();
         to_json(&info)
-    }
-
-    fn analysis(&mut self, effects_json: &str, window_s: f64) -> Result<&Analysis, JsError> {
-        let names = effect_names(effects_json)?;
-        let key = format!("{}@{window_s}", names.join(","));
-        if let Some(i) = self.cache.iter().position(|(k, _)| *k == key) {
-            let hit = self.cache.remove(i);
-            self.cache.push(hit);
-        } else {
-            let refs: Vec<&str> = names.iter().map(String::as_str).collect();
-            let a = analyse(&self.m, self.motion()?, &refs, &self.cfg, window_s).map_err(js)?;
-            if self.cache.len() >= CACHED {
-                self.cache.remove(0);
-            }
-            self.cache.push((key, a));
-        }
-        self.cache.last().map(|(_, a)| a).ok_or_else(|| JsError::new("analysis cache is empty"))
     }
 
     /// Fits and diagnoses the base plus `effects` (a JSON list of names, in the order
@@ -176,9 +151,8 @@ impl ModelSession {
     /// # Errors
     /// Unknown or unfittable effects, a bad window.
     pub fn analyse(&mut self, effects_json: &str, window_s: f64) -> Result<String, JsError> {
-        self.analysis(effects_json, window_s)?;
-        let a = self.cache.last().map(|(_, a)| a).ok_or_else(|| JsError::new("analysis cache is empty"))?;
-        to_json(&page_views(&self.s, a))
+        let effects = self.effects(&effect_names(effects_json)?)?;
+        to_json(&self.0.page_views(&effects, window_s).map_err(js)?)
     }
 
     /// The prediction of a model over `[t0_s, t1_s]`, decimated to about `2 buckets`
@@ -194,8 +168,8 @@ impl ModelSession {
         t1_s: f64,
         buckets: usize,
     ) -> Result<String, JsError> {
-        let a = self.analysis(effects_json, window_s)?;
-        let p = &a.prediction;
+        let effects = self.effects(&effect_names(effects_json)?)?;
+        let p = &self.0.analysis(&effects, window_s).map_err(js)?.prediction;
         to_json(&envelope(&p.t_s, &prediction_series(p), t0_s, t1_s, buckets))
     }
 
@@ -204,10 +178,10 @@ impl ModelSession {
     ///
     /// # Errors
     /// Unknown or unfittable effects.
-    pub fn rung(&self, effects_json: &str) -> Result<String, JsError> {
+    pub fn rung(&mut self, effects_json: &str) -> Result<String, JsError> {
         let names = effect_names(effects_json)?;
-        let refs: Vec<&str> = names.iter().map(String::as_str).collect();
-        let (_, f) = fit_effects(self.motion()?, &refs, &self.cfg).map_err(js)?;
+        let effects = self.effects(&names)?;
+        let f = &self.0.fitted(&effects).map_err(js)?.fit;
         to_json(&serde_json::json!({
             "effects": names,
             "residual_rms_v": f.residual_rms,

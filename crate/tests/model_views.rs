@@ -6,12 +6,19 @@
 use arclab::data::write_trace_csv;
 use arclab::identify::mystery::mystery_measurement;
 use arclab::identify::views::{
-    analyse, autocorrelation, band_99, cross_correlation, envelope, fit_percent, page_views,
-    position_spectrum, time_spectrum, Direction, DEFAULT_WINDOW_S,
+    autocorrelation, band_99, cross_correlation, envelope, fit_percent, page_views, position_spectrum,
+    time_spectrum, Analysis, Direction, DEFAULT_WINDOW_S,
 };
-use arclab::identify::{prepare_measurement, EffectKind, IdentifyConfig};
+use arclab::identify::{candidates_named, EffectKind, IdentifyConfig, Session};
 use arclab::math::Rng;
-use arclab::measurement::parse_csv;
+use arclab::measurement::{parse_csv, Measurement};
+
+/// The page's analysis of `m` with `effects`, through the identification's session.
+fn analyse(m: &Measurement, effects: &[&str]) -> Analysis {
+    let mut session = Session::new(m.clone(), IdentifyConfig::default()).expect("prepares");
+    let effects = candidates_named(effects).expect("known effects");
+    session.analysis(&effects, DEFAULT_WINDOW_S).expect("analyses").clone()
+}
 
 #[test]
 fn a_perfect_prediction_fits_100_percent_and_the_mean_0() {
@@ -93,10 +100,8 @@ fn envelope_keeps_extremes_on_a_shared_axis() {
 #[test]
 fn the_true_model_reproduces_the_motion_and_the_missing_effect_does_not() {
     // honest-rig's truth is the base model: its windowed simulation must follow x.
-    let cfg = IdentifyConfig::default();
     let m = mystery_measurement("honest-rig", 1).expect("mystery");
-    let s = prepare_measurement(&m, &cfg).expect("prepares");
-    let a = analyse(&m, &s, &[], &cfg, DEFAULT_WINDOW_S).expect("analyses");
+    let a = analyse(&m, &[]);
     assert_eq!(a.diagnosis.verdict, None);
     assert_eq!(a.prediction.diverged_windows, 0);
     assert!(a.summary.motion_fit_percent > 99.0, "motion fit {:.3} %", a.summary.motion_fit_percent);
@@ -105,16 +110,17 @@ fn the_true_model_reproduces_the_motion_and_the_missing_effect_does_not() {
 
     // bumpy-road lacks cogging: the base model drifts more, adding cogging fixes it.
     let m = mystery_measurement("bumpy-road", 1).expect("mystery");
-    let s = prepare_measurement(&m, &cfg).expect("prepares");
-    let base = analyse(&m, &s, &[], &cfg, DEFAULT_WINDOW_S).expect("base");
+    let mut session = Session::new(m, IdentifyConfig::default()).expect("prepares");
+    let base = session.analysis(&[], DEFAULT_WINDOW_S).expect("base").clone();
     assert_eq!(base.diagnosis.verdict, Some(EffectKind::Cogging));
-    let fixed = analyse(&m, &s, &["cogging"], &cfg, DEFAULT_WINDOW_S).expect("with cogging");
+    let fixed = session.analysis(&[EffectKind::Cogging], DEFAULT_WINDOW_S).expect("with cogging").clone();
     assert!(fixed.summary.residual_rms_v < 0.2 * base.summary.residual_rms_v);
     assert!(fixed.summary.motion_error_rms_m < 0.5 * base.summary.motion_error_rms_m);
     assert!(fixed.summary.motion_error_rms_m < 20e-6, "{:.2e} m", fixed.summary.motion_error_rms_m);
 
     // The page's views: the position spectrum of the base residual peaks at 50 /m.
-    let v = page_views(&s, &base);
+    let v = page_views(session.signals(), &base);
+    assert_eq!(session.page_views(&[], DEFAULT_WINDOW_S).expect("views"), v, "the session's views, kept");
     let pos = v.spectra.position_both.as_ref().expect("position spectrum");
     assert!((pos.peak_freq - 50.0).abs() < 10.0, "peak at {} cycles/m", pos.peak_freq);
     assert!(v.scatter.residual_v.len() <= 4000 && v.scatter.residual_v.len() > 3000);
@@ -139,9 +145,7 @@ fn a_run_exported_by_the_lab_loads_as_a_measurement() {
     let m = parse_csv(&text).expect("the page's CSV parses as a measurement");
     assert_eq!(m.len(), trace.len());
     assert!(m.v_mps.is_some() && m.yd_m.is_some());
-    let cfg = IdentifyConfig::default();
-    let s = prepare_measurement(&m, &cfg).expect("prepares");
-    let a = analyse(&m, &s, &[], &cfg, DEFAULT_WINDOW_S).expect("analyses");
+    let a = analyse(&m, &[]);
     assert!(a.summary.force_fit_percent.is_finite());
 }
 
@@ -155,7 +159,6 @@ fn a_run_exported_by_the_lab_loads_as_a_measurement() {
 /// does, and its error fell from 32.0 to 5.9 um.)
 #[test]
 fn the_plant_driven_motion_windows_match_the_old_force_law() {
-    let cfg = IdentifyConfig::default();
     let old: [(&str, &[&str], f64, f64); 6] = [
         ("honest-rig", &[], 99.9553, 9.3130e-6),
         ("bumpy-road", &["cogging"], 99.9496, 1.0502e-5),
@@ -166,8 +169,7 @@ fn the_plant_driven_motion_windows_match_the_old_force_law() {
     ];
     for (name, effects, fit_old, err_old) in old {
         let m = mystery_measurement(name, 1).expect("mystery");
-        let s = prepare_measurement(&m, &cfg).expect("prepares");
-        let a = analyse(&m, &s, effects, &cfg, DEFAULT_WINDOW_S).expect("analyses");
+        let a = analyse(&m, effects);
         let (fit, err) = (a.summary.motion_fit_percent, a.summary.motion_error_rms_m);
         println!("{name} {effects:?}: fit {fit:.4} % (old {fit_old}), error {err:.4e} m (old {err_old:e})");
         assert_eq!(a.summary.diverged_windows, 0, "{name}");

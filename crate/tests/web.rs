@@ -155,7 +155,7 @@ fn model_session_diagnoses_adds_the_effect_and_rejects_bad_files() {
 fn model_session_reads_a_record_at_rest_as_the_presliding_experiment() {
     use arclab::wasm_model::{mystery_steps_csv, ModelSession};
     let csv = mystery_steps_csv("springy-start", 3).map_err(JsValue::from).expect("mystery");
-    let session = ModelSession::new(&csv).map_err(JsValue::from).expect("parses");
+    let mut session = ModelSession::new(&csv).map_err(JsValue::from).expect("parses");
     assert!(session.is_steps(), "at rest under input steps");
     let steps: serde_json::Value =
         serde_json::from_str(&session.steps_json().map_err(JsValue::from).expect("reads the steps"))

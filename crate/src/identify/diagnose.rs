@@ -270,12 +270,27 @@ fn unresolved_travel(effect: EffectKind, params: &Params, floor: &NoiseFloor) ->
     })
 }
 
-/// Diagnoses `model` against the signals: fits it, then every catalogue effect it lacks.
+/// Diagnoses `model` against the signals: fits it, then every catalogue effect it lacks
+/// ([`diagnose_fitted`]).
 ///
 /// # Errors
 /// When the model itself cannot be fitted.
 pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diagnosis> {
-    let base = fit(s, model, folds)?;
+    diagnose_fitted(s, model, fit(s, model, folds)?, folds)
+}
+
+/// Diagnoses `model` from its fit `base` (as [`fit`] gives it, on `folds` blocks, with
+/// its residual): fits every catalogue effect it lacks on top of it and ranks them.
+/// The model is not fitted again.
+///
+/// # Errors
+/// When a candidate's search cannot fit the model it starts from.
+pub fn diagnose_fitted(
+    s: &Signals,
+    model: &[ModelEffect],
+    base: FitReport,
+    folds: usize,
+) -> Result<Diagnosis> {
     let base_ms = base.heldout_rms * base.heldout_rms;
     let mass = base.params.get(&Param::Mass).copied().unwrap_or(0.0);
     let viscous = base.params.get(&Param::Viscous).copied().unwrap_or(0.0);

@@ -21,14 +21,16 @@ pub mod report;
 pub mod rig;
 pub mod sanity;
 pub mod search;
+pub mod session;
 pub mod signals;
 pub mod spectrum;
 pub mod steps;
 pub mod views;
 
 pub use catalogue::{candidates_named, EffectKind, ModelEffect, Param, Params, CANDIDATES};
-pub use diagnose::{diagnose, Candidate, Diagnosis};
+pub use diagnose::{diagnose, diagnose_fitted, Candidate, Diagnosis};
 pub use model::{fit, FitReport};
+pub use session::{Fitted, Session};
 pub use signals::{prepare, Signals};
 
 use serde::{Deserialize, Serialize};
@@ -172,15 +174,19 @@ pub fn refine(s: &Signals, model: &mut [ModelEffect]) -> Result<()> {
 /// Fewest moving samples (faster than the mask's 1 mm/s) the fits accept.
 pub const MIN_MOVING_SAMPLES: usize = 500;
 
-/// Prepares a measurement for identification with `cfg`'s filter.
+/// Prepares a measurement for identification with `cfg`'s filter, and checks it as a
+/// [`Session`] does (which also keeps the base fit the checks make, and every stage
+/// after it: the way to fit and diagnose a record).
 ///
 /// # Errors
-/// An invalid measurement or settings, or a record with too little motion to fit the
-/// base model (fewer than [`MIN_MOVING_SAMPLES`] moving samples; a presliding step
+/// An invalid measurement or settings, a record the sanity checks refuse
+/// ([`sanity::check_measurement`]), or one with too little motion to fit the base
+/// model (fewer than [`MIN_MOVING_SAMPLES`] moving samples; a presliding step
 /// experiment is read by [`steps::analyse_steps`] instead).
 pub fn prepare_measurement(m: &crate::measurement::Measurement, cfg: &IdentifyConfig) -> Result<Signals> {
     let s = prepare_signals(m, cfg)?;
-    sanity::check_measurement(m, &s, m.force_unit == crate::measurement::ForceUnit::Volt)?;
+    let base = |s: &Signals| session::fit_base(s, cfg.folds);
+    sanity::check_measurement(m, &s, m.force_unit == crate::measurement::ForceUnit::Volt, || base(&s), base)?;
     check_motion(&s)?;
     Ok(s)
 }

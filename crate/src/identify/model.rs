@@ -40,6 +40,16 @@ pub struct FitReport {
     /// The residual, one value per sample \[V\].
     #[serde(skip)]
     pub residual: Vec<f64>,
+    /// The output regressed on, one value per sample (the filtered input, delayed by
+    /// half a sample and by a `delay` effect) \[V\]: the model's force prediction is
+    /// `y - residual`. Kept with the residual (empty when that is).
+    #[serde(skip)]
+    pub y: Vec<f64>,
+    /// The least-squares fit of every column before any is held at its bound or left
+    /// out as collinear (the sanity checks read the base model's signs from it). Empty
+    /// when the residual is.
+    #[serde(skip)]
+    pub unconstrained: Unconstrained,
     /// Parameters whose unconstrained best fit lies outside their physical range
     /// ([`bounds`]); sign-bounded ones are held at their bound in `params`.
     pub violations: Vec<Violation>,
@@ -51,6 +61,21 @@ pub struct FitReport {
     pub force_unit: ForceUnit,
     /// The unit of every parameter, in the data's force unit (`"N s^2/m"`).
     pub param_units: std::collections::BTreeMap<Param, String>,
+}
+
+/// The unconstrained least-squares fit of a model's whole design, as the first step of
+/// [`fit`] computes it (before the projection onto the sign bounds).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Unconstrained {
+    /// Each column's parameter and coefficient, in the design's order (the base
+    /// model's mass, viscous and Coulomb first).
+    pub coef: Vec<(Param, f64)>,
+    /// Each column's force (its coefficient times its RMS on the fitted samples) as a
+    /// signed share of the output's RMS spread there (empty when the output does not
+    /// vary).
+    pub share: Vec<f64>,
+    /// Share of the output's spread explained, `100 (1 - rms / spread)` [%].
+    pub fit_percent: f64,
 }
 
 /// Parameters the data cannot tell apart.
@@ -351,9 +376,13 @@ pub(crate) fn fit_with(
     let mut active: Vec<usize> = (0..d.cols.len()).collect();
     let mut violations = Vec::new();
     let mut collinear = Vec::new();
+    let mut first: Option<(Vec<f64>, f64)> = None;
     let (f, refs): (LinearFit, Vec<&[f64]>) = loop {
         let refs: Vec<&[f64]> = active.iter().map(|&i| d.cols[i].as_slice()).collect();
         let f = lsq::fit_masked(&refs, &d.y, Some(keep), folds)?;
+        if first.is_none() {
+            first = Some((f.coef.clone(), f.rms));
+        }
         // Columns that are the same force on this data: the one added last leaves the
         // fit (its effect adds nothing the others do not), and the pair is reported.
         if let Some(group) = f.collinear.first().filter(|_| active.len() > 1) {
@@ -387,11 +416,24 @@ pub(crate) fn fit_with(
             _ => break (f, refs),
         }
     };
-    let residual = if residual { lsq::residual(&refs, &f.coef, &d.y) } else { Vec::new() };
+    let full = residual;
+    let residual = if full { lsq::residual(&refs, &f.coef, &d.y) } else { Vec::new() };
     let kept = || d.y.iter().zip(keep).filter(|(_, k)| **k).map(|(u, _)| *u);
     let count = kept().count().max(1) as f64;
     let mean = kept().sum::<f64>() / count;
     let spread = (kept().map(|u| (u - mean).powi(2)).sum::<f64>() / count).sqrt();
+    let unconstrained = match first.filter(|_| full) {
+        Some((coef, rms)) => Unconstrained {
+            share: if spread > 0.0 {
+                coef.iter().zip(&d.cols).map(|(c, col)| c * lsq::column_rms(col, keep) / spread).collect()
+            } else {
+                Vec::new()
+            },
+            coef: d.names.iter().copied().zip(coef).collect(),
+            fit_percent: if spread > 0.0 { 100.0 * (1.0 - rms / spread) } else { 0.0 },
+        },
+        None => Unconstrained::default(),
+    };
     let mut params = Params::new();
     for n in &d.names {
         params.insert(*n, 0.0);
@@ -412,6 +454,8 @@ pub(crate) fn fit_with(
         heldout_block_ms: f.heldout_block_ms,
         fit_percent: if spread > 0.0 { 100.0 * (1.0 - f.rms / spread) } else { 0.0 },
         residual,
+        y: if full { d.y } else { Vec::new() },
+        unconstrained,
         violations,
         collinear,
     })

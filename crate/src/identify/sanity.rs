@@ -33,7 +33,7 @@ use crate::error::{num, Error, Result};
 use crate::measurement::Measurement;
 
 use super::signals::Signals;
-use super::{lsq, moving_samples, MIN_MOVING_SAMPLES};
+use super::{moving_samples, MIN_MOVING_SAMPLES};
 
 /// Fastest carriage speed read as metres per second [m/s]: faster suggests millimetres.
 pub const MAX_SPEED_MPS: f64 = 20.0;
@@ -340,7 +340,10 @@ pub fn check_record(m: &Measurement, force_in_volts: bool) -> Option<Finding> {
 /// Checks of the filtered signals of a record that moves: plausible speed,
 /// acceleration and quantum for metres, and a base fit whose mass and friction are
 /// positive (skipped when too few samples move: [`super::check_motion`] says so).
-pub fn check_signals(s: &Signals) -> Option<Finding> {
+/// `base` gives the unconstrained base fit of `s` (the identification's own, see
+/// [`BaseFit`]); it is asked for only when the checks get that far, and `None`
+/// (a base model that cannot be fitted) skips the checks that read it.
+pub fn check_signals(s: &Signals, base: impl FnOnce() -> Option<BaseFit>) -> Option<Finding> {
     let moving: Vec<usize> = (0..s.len()).filter(|&k| s.moving[k]).collect();
     let peak = |col: &[f64]| moving.iter().fold(0.0_f64, |a, &k| a.max(col[k].abs()));
     let (v, a) = (peak(&s.v_mps), peak(&s.a_mps2));
@@ -356,7 +359,7 @@ pub fn check_signals(s: &Signals) -> Option<Finding> {
     if moving_samples(s) < MIN_MOVING_SAMPLES {
         return None;
     }
-    let f = base_fit(s)?;
+    let f = base()?;
     // Net negative work by the input (friction dissipates, inertia and conservative
     // forces give back what they take), and a negative force that carries a real share
     // of the input: the sign is no accident. A negative mass alone can be a closed
@@ -381,11 +384,22 @@ pub fn check_signals(s: &Signals) -> Option<Finding> {
 /// Every check of a record about to be fitted, `s` being its filtered signals.
 /// `force_in_volts`: u is an amplifier command in volts (the default); false when the
 /// file declares another unit (newtons), which lifts the amplifier-range check.
+/// `base` gives the base fit of `s` as [`check_signals`] asks for it (at most once);
+/// `fit_base` fits the base model to other signals (the record with u and x traded,
+/// when a finding may have that simpler cause).
 ///
 /// # Errors
 /// The first [`Finding`], as an [`Error::InvalidValue`] naming the column.
-pub fn check_measurement(m: &Measurement, s: &Signals, force_in_volts: bool) -> Result<()> {
-    let Some(found) = check_record(m, force_in_volts).or_else(|| check_signals(s)) else { return Ok(()) };
+pub fn check_measurement(
+    m: &Measurement,
+    s: &Signals,
+    force_in_volts: bool,
+    base: impl FnOnce() -> Option<BaseFit>,
+    fit_base: impl Fn(&Signals) -> Option<BaseFit>,
+) -> Result<()> {
+    let Some(found) = check_record(m, force_in_volts).or_else(|| check_signals(s, base)) else {
+        return Ok(());
+    };
     // A finding about how u and x relate may have a simpler cause: the columns swapped.
     let relational = matches!(
         found,
@@ -394,7 +408,7 @@ pub fn check_measurement(m: &Measurement, s: &Signals, force_in_volts: bool) -> 
             | Finding::InputUnrelated { .. }
     );
     if relational {
-        if let Some(fit_percent) = swapped_fit_percent(m, s.cutoff_hz) {
+        if let Some(fit_percent) = swapped_fit_percent(m, s.cutoff_hz, fit_base) {
             return Err(Finding::Swapped { fit_percent }.to_error());
         }
     }
@@ -402,44 +416,36 @@ pub fn check_measurement(m: &Measurement, s: &Signals, force_in_volts: bool) -> 
 }
 
 /// The base model's fit [%] with u and x traded, when that record passes every check
-/// of [`check_signals`] (`None` otherwise).
-fn swapped_fit_percent(m: &Measurement, cutoff_hz: f64) -> Option<f64> {
+/// of [`check_signals`] (`None` otherwise); `fit_base` fits it (once).
+fn swapped_fit_percent(
+    m: &Measurement,
+    cutoff_hz: f64,
+    fit_base: impl Fn(&Signals) -> Option<BaseFit>,
+) -> Option<f64> {
     let s = super::signals::prepare(&m.t_s, &m.x_m, &m.u_v, cutoff_hz).ok()?;
-    if check_signals(&s).is_some() || moving_samples(&s) < MIN_MOVING_SAMPLES {
-        return None;
-    }
-    base_fit(&s).map(|f| f.fit_percent).filter(|p| *p >= 50.0)
-}
-
-/// The unconstrained base fit `u = m a + B v + Fc Sf(v)` on the moving samples.
-struct BaseFit {
-    /// Mass, viscous, Coulomb.
-    coef: [f64; 3],
-    /// Each force's RMS as a signed share of the input's RMS spread.
-    share: [f64; 3],
-    /// Share of the input's spread explained [%].
-    fit_percent: f64,
-}
-
-fn base_fit(s: &Signals) -> Option<BaseFit> {
-    let moving: Vec<usize> = (0..s.len()).filter(|&k| s.moving[k]).collect();
-    let cols: [&[f64]; 3] = [&s.a_mps2, &s.v_mps, &s.coulomb];
-    let fit = lsq::fit_masked(&cols, &s.u_v, Some(&s.moving), 2).ok()?;
-    let n = moving.len().max(1) as f64;
-    let mean = moving.iter().map(|&k| s.u_v[k]).sum::<f64>() / n;
-    let spread = (moving.iter().map(|&k| (s.u_v[k] - mean).powi(2)).sum::<f64>() / n).sqrt();
-    if spread.is_nan() || spread <= 0.0 || fit.coef.len() != 3 {
-        return None;
-    }
-    let share = std::array::from_fn(|i| {
-        let rms = (moving.iter().map(|&k| cols[i][k].powi(2)).sum::<f64>() / n).sqrt();
-        fit.coef[i] * rms / spread
+    let mut fitted = None;
+    let finding = check_signals(&s, || {
+        fitted = fit_base(&s);
+        fitted
     });
-    Some(BaseFit {
-        coef: [fit.coef[0], fit.coef[1], fit.coef[2]],
-        share,
-        fit_percent: 100.0 * (1.0 - fit.rms / spread),
-    })
+    if finding.is_some() || moving_samples(&s) < MIN_MOVING_SAMPLES {
+        return None;
+    }
+    fitted.map(|f| f.fit_percent).filter(|p| *p >= 50.0)
+}
+
+/// What the sign checks read of the unconstrained base fit `u = m a + B v + Fc Sf(v)`
+/// on the moving samples: the identification's base fit before its projection onto
+/// the sign bounds (`identify::model::Unconstrained`), so the record is checked
+/// against the very fit the diagnosis starts from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BaseFit {
+    /// Mass [V s^2/m], viscous [V s/m], Coulomb \[V\].
+    pub coef: [f64; 3],
+    /// Each force's RMS as a signed share of the input's RMS spread.
+    pub share: [f64; 3],
+    /// Share of the input's spread explained [%].
+    pub fit_percent: f64,
 }
 
 /// One level of a step record, as [`check_steps`] reads it.
@@ -577,12 +583,15 @@ mod tests {
             .collect();
         let u: Vec<f64> =
             (0..t.len()).map(|k| 0.2 * a[k] + 0.25 * v[k] + 0.1 * (v[k] / 1e-4).tanh()).collect();
+        let base = |s: &Signals| super::super::session::fit_base(s, 5);
         let s = super::super::signals::prepare(&t, &u, &x, 50.0).expect("prepares");
-        assert_eq!(check_signals(&s), None);
-        let f = base_fit(&s).expect("fits");
+        assert_eq!(check_signals(&s, || base(&s)), None);
+        let f = base(&s).expect("fits");
         assert!((f.coef[0] / 0.2 - 1.0).abs() < 0.02, "mass {:?}", f.coef);
         let flipped: Vec<f64> = x.iter().map(|x| -x).collect();
         let s = super::super::signals::prepare(&t, &u, &flipped, 50.0).expect("prepares");
-        assert!(matches!(check_signals(&s), Some(Finding::AgainstTheModel { mass, .. }) if mass < 0.0));
+        assert!(
+            matches!(check_signals(&s, || base(&s)), Some(Finding::AgainstTheModel { mass, .. }) if mass < 0.0)
+        );
     }
 }

@@ -4,20 +4,19 @@
 //! spectra over position and time, auto- and cross-correlation with 99 % bands).
 //!
 //! Everything here reads the fitted model ([`FitReport`](super::FitReport) and its [`ModelEffect`]s);
-//! nothing is fitted again except in [`analyse`], which runs the same fit and
-//! diagnosis as `arclab diagnose`. The motion is the real plant's: the fitted model is
+//! nothing is fitted again: [`analyse`] takes the fit and diagnosis that
+//! [`super::Session`] made once (the same as `arclab diagnose`). The motion is the real plant's: the fitted model is
 //! converted to a [`crate::plant::Rig`] ([`super::rig::to_rig`]) and simulated by
 //! [`crate::plant::Plant`].
 
 use serde::Serialize;
 
 use super::catalogue::{EffectKind, ModelEffect, Params};
-use super::diagnose::{diagnose, Diagnosis};
-use super::model::{bristle_path, design, REST_SPEED_MPS};
+use super::diagnose::Diagnosis;
+use super::model::{bristle_path, REST_SPEED_MPS};
 use super::rig::{to_rig, FittedRig};
 use super::signals::Signals;
 use super::spectrum::amplitude_spectrum;
-use super::{fit_effects, IdentifyConfig};
 use crate::error::{Error, Result};
 use crate::math::SignShape;
 use crate::measurement::Measurement;
@@ -490,26 +489,27 @@ fn offset_in(m: &Measurement, s: &Signals) -> Result<usize> {
     Ok(lo as usize)
 }
 
-/// Fits the base plus `effects` (in order), diagnoses it like `arclab diagnose`, and
-/// predicts force and motion (windows of `window_s`).
+/// The views of `model`, fitted to the signals `s` of `m` and diagnosed (`diagnosis`,
+/// whose fit holds the output and the residual): the force prediction from that fit,
+/// the motion simulated over windows of `window_s`, and their figures. Nothing is
+/// fitted; [`super::Session::analysis`] runs the stages before it once.
 ///
 /// # Errors
-/// An unknown or unfittable effect, a bad window, or a measurement that does not match
-/// the signals.
+/// A fit without its per-sample series, a model the plant cannot run, a bad window, or
+/// a measurement that does not match the signals.
 pub fn analyse(
     m: &Measurement,
     s: &Signals,
-    effects: &[&str],
-    cfg: &IdentifyConfig,
+    model: &[ModelEffect],
+    diagnosis: &Diagnosis,
     window_s: f64,
 ) -> Result<Analysis> {
-    let (model, _) = fit_effects(s, effects, cfg)?;
-    let mut diagnosis = diagnose(s, &model, cfg.folds)?;
-    diagnosis.set_force_unit(m.force_unit);
     let fit = &diagnosis.fit;
-    let d = design(s, &model);
-    let u_pred_v: Vec<f64> = d.y.iter().zip(&fit.residual).map(|(y, r)| y - r).collect();
-    let rig = to_rig(&model, &fit.params, travel_of(s))?;
+    if fit.y.len() != s.len() || fit.residual.len() != s.len() {
+        return Err(Error::invalid("views", "the fit holds no prediction for these signals"));
+    }
+    let u_pred_v: Vec<f64> = fit.y.iter().zip(&fit.residual).map(|(y, r)| y - r).collect();
+    let rig = to_rig(model, &fit.params, travel_of(s))?;
     let sim = simulate_windows(s, &rig, window_s)?;
     let lo = offset_in(m, s)?;
     let x_meas_m = m.x_m[lo..lo + s.len()].to_vec();
@@ -540,7 +540,7 @@ pub fn analyse(
     };
     let prediction = Prediction {
         t_s: s.t_s.clone(),
-        u_meas_v: d.y,
+        u_meas_v: fit.y.clone(),
         u_pred_v,
         residual_v: fit.residual.clone(),
         x_meas_m,
@@ -548,7 +548,7 @@ pub fn analyse(
         window_s,
         diverged_windows: sim.diverged,
     };
-    Ok(Analysis { model, diagnosis, prediction, summary })
+    Ok(Analysis { model: model.to_vec(), diagnosis: diagnosis.clone(), prediction, summary })
 }
 
 /// Residual against the state, decimated for scatter plots.

@@ -4,7 +4,7 @@ use std::path::Path;
 
 use arclab::identify::report::{diagnosis_text, fit_text};
 use arclab::identify::steps::analyse_steps_with;
-use arclab::identify::{diagnose, fit_effects, prepare_measurement, IdentifyConfig, ModelEffect, Signals};
+use arclab::identify::{candidates_named, IdentifyConfig, Session};
 use arclab::measurement::{read_csv_with, ForceUnit};
 use arclab::model_file::parse_model_names;
 use arclab::Error;
@@ -12,16 +12,18 @@ use arclab::Error;
 use crate::args::{DataArgs, DiagnoseArgs, FitArgs, StepsArgs};
 use crate::io::{print_json, read_text};
 
-/// The measurement read and prepared (filtered derivatives) with the options given.
-fn load(a: &DataArgs) -> Result<(IdentifyConfig, ForceUnit, Signals), Error> {
+/// The measurement read with the options given, prepared (filtered derivatives) and
+/// checked: the identification's session on it.
+fn load(a: &DataArgs) -> Result<Session, Error> {
     let mut cfg = IdentifyConfig::default();
     if let Some(hz) = a.cutoff_hz {
         cfg.cutoff_hz = hz;
     }
     cfg.validate()?;
     let data = read_csv_with(&a.data, &a.units.options())?;
-    let s = prepare_measurement(&data, &cfg)?;
-    Ok((cfg, data.force_unit, s))
+    let mut session = Session::new(data, cfg)?;
+    session.checked()?;
+    Ok(session)
 }
 
 /// The effect names of a `--model` file (see [`arclab::model_file`]).
@@ -31,32 +33,30 @@ fn model_names(path: &Path) -> Result<Vec<String>, Error> {
 
 /// `arclab diagnose`.
 pub fn diagnose_cmd(a: &DiagnoseArgs) -> Result<(), Error> {
-    let (cfg, unit, s) = load(&a.data)?;
+    let mut session = load(&a.data)?;
     let names = match &a.model {
         Some(p) => model_names(p)?,
         None => Vec::new(),
     };
     let refs: Vec<&str> = names.iter().map(String::as_str).collect();
-    let (model, _) = fit_effects(&s, &refs, &cfg)?;
-    let mut d = diagnose(&s, &model, cfg.folds)?;
-    d.set_force_unit(unit);
+    let samples = session.signals().len();
+    let d = session.diagnosis(&candidates_named(&refs)?)?;
     if a.data.json {
-        return print_json(&d);
+        return print_json(d);
     }
-    print!("{}", diagnosis_text(&d, &refs, s.len()));
+    print!("{}", diagnosis_text(d, &refs, samples));
     Ok(())
 }
 
 /// `arclab fit`.
 pub fn fit_cmd(a: &FitArgs) -> Result<(), Error> {
-    let (cfg, unit, s) = load(&a.data)?;
+    let mut session = load(&a.data)?;
     let refs: Vec<&str> = a.effects.iter().map(|e| e.trim()).filter(|e| !e.is_empty()).collect();
-    let (model, mut report): (Vec<ModelEffect>, _) = fit_effects(&s, &refs, &cfg)?;
-    report.set_force_unit(unit);
+    let f = session.fitted(&candidates_named(&refs)?)?;
     if a.data.json {
-        return print_json(&serde_json::json!({ "model": model, "fit": report }));
+        return print_json(&serde_json::json!({ "model": f.model, "fit": f.fit }));
     }
-    print!("{}", fit_text(&report));
+    print!("{}", fit_text(&f.fit));
     Ok(())
 }
 

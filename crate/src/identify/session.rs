@@ -1,0 +1,288 @@
+//! The identification as one pipeline with one owner: a measurement, its record checks
+//! ([`sanity`], [`check_motion`]), the checked signals ([`prepare_signals`]), the model
+//! fitted for a list of effects ([`fit_kinds`]), its diagnosis ([`diagnose_fitted`])
+//! and its views ([`views::analyse`]).
+//!
+//! Each stage runs once and is kept: the checks and the signals for the session's
+//! life, the fitted models, their diagnoses and their views for the [`CACHED`] most
+//! recently used lists of effects. The checks read the base model's fit, which is also
+//! the fitted model of the empty list; a diagnosis starts from its model's fit (no
+//! second fit of the same model), and the views read the prediction from that fit (no
+//! second design). `arclab diagnose` and `arclab fit`, the model page's worker
+//! (`wasm_model::ModelSession`) and the lab's `diagnoseCsv` all run through it.
+
+use super::diagnose::{diagnose_fitted, Diagnosis};
+use super::model::FitReport;
+use super::sanity::{self, BaseFit};
+use super::signals::Signals;
+use super::views::{self, Analysis, PageViews};
+use super::{check_motion, fit_kinds, prepare_signals, EffectKind, IdentifyConfig, ModelEffect};
+use crate::error::Result;
+use crate::measurement::{ForceUnit, Measurement};
+
+/// Lists of effects whose fitted model, diagnosis and views a session keeps (the
+/// current model and the ones before it, for the page's overlays and ladder).
+pub const CACHED: usize = 4;
+
+/// A model fitted to a session's signals.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Fitted {
+    /// The model: the effects in the order asked for, each nonlinear parameter found
+    /// by search and refined with the others in place.
+    pub model: Vec<ModelEffect>,
+    /// Its fit, forces reported in the measurement's unit.
+    pub fit: FitReport,
+}
+
+/// The stages kept for one list of effects.
+struct Entry {
+    fitted: Fitted,
+    diagnosis: Option<Diagnosis>,
+}
+
+/// The most recently used values, at most [`CACHED`], the latest last.
+struct Recent<K, V> {
+    items: Vec<(K, V)>,
+}
+
+impl<K: PartialEq, V> Recent<K, V> {
+    fn new() -> Self {
+        Recent { items: Vec::new() }
+    }
+
+    /// The index of `key`'s value, made the most recent (the last).
+    fn find(&mut self, key: &K) -> Option<usize> {
+        let i = self.items.iter().position(|(k, _)| k == key)?;
+        let hit = self.items.remove(i);
+        self.items.push(hit);
+        Some(self.items.len() - 1)
+    }
+
+    /// Keeps `value` as the most recent, dropping the least recent beyond [`CACHED`].
+    fn insert(&mut self, key: K, value: V) -> &mut V {
+        self.items.retain(|(k, _)| *k != key);
+        if self.items.len() >= CACHED {
+            self.items.remove(0);
+        }
+        self.items.push((key, value));
+        let last = self.items.len() - 1;
+        &mut self.items[last].1
+    }
+}
+
+/// What a session is built on: the measurement, the settings and the prepared signals
+/// (fixed for the session's life).
+struct Data {
+    m: Measurement,
+    cfg: IdentifyConfig,
+    s: Signals,
+}
+
+impl Data {
+    /// Fits the base plus `effects`, forces reported in the measurement's unit.
+    fn fit(&self, effects: &[EffectKind]) -> Result<Fitted> {
+        let (model, mut fit) = fit_kinds(&self.s, effects, &self.cfg)?;
+        fit.set_force_unit(self.m.force_unit);
+        Ok(Fitted { model, fit })
+    }
+}
+
+/// One measurement under identification: every stage from its checks to its views,
+/// each computed once and kept (see the [module](self)).
+pub struct Session {
+    data: Data,
+    /// The record checks' outcome, once run.
+    checked: Option<Result<()>>,
+    /// Fitted models (and their diagnoses) by list of effects.
+    models: Recent<Vec<EffectKind>, Entry>,
+    /// Views by list of effects and window length (its bits).
+    analyses: Recent<(Vec<EffectKind>, u64), Analysis>,
+}
+
+impl Session {
+    /// A session on `m`: the settings and the measurement validated, the signals
+    /// filtered and differentiated. The record is not checked yet (a record at rest
+    /// is accepted: [`check_motion`] on [`Session::signals`] tells, and the fitting
+    /// stages refuse it).
+    ///
+    /// # Errors
+    /// Invalid settings or an invalid measurement (as [`prepare_signals`]).
+    pub fn new(m: Measurement, cfg: IdentifyConfig) -> Result<Session> {
+        let s = prepare_signals(&m, &cfg)?;
+        Ok(Session {
+            data: Data { m, cfg, s },
+            checked: None,
+            models: Recent::new(),
+            analyses: Recent::new(),
+        })
+    }
+
+    /// The measurement, as loaded.
+    pub fn measurement(&self) -> &Measurement {
+        &self.data.m
+    }
+
+    /// The settings of the identification.
+    pub fn config(&self) -> &IdentifyConfig {
+        &self.data.cfg
+    }
+
+    /// The prepared signals, checked or not (see [`Session::checked`]).
+    pub fn signals(&self) -> &Signals {
+        &self.data.s
+    }
+
+    /// The signals the fits use, once the record passed its checks: the sanity checks
+    /// of [`sanity::check_measurement`] (reading the base model's fit, which is kept as
+    /// the fitted model of no effects), then [`check_motion`]. Run once; later calls
+    /// give the same outcome.
+    ///
+    /// # Errors
+    /// The first finding about the record (a still or flipped signal, units that do not
+    /// look like the header's, too little motion), naming the column.
+    pub fn checked(&mut self) -> Result<&Signals> {
+        let outcome = match self.checked.take() {
+            Some(outcome) => outcome,
+            None => self.run_checks(),
+        };
+        self.checked = Some(outcome.clone());
+        outcome.map(|()| &self.data.s)
+    }
+
+    fn run_checks(&mut self) -> Result<()> {
+        let data = &self.data;
+        let volts = data.m.force_unit == ForceUnit::Volt;
+        let mut base = None;
+        let found = sanity::check_measurement(
+            &data.m,
+            &data.s,
+            volts,
+            || {
+                let fitted = data.fit(&[]).ok()?;
+                let signs = base_signs(&fitted.fit);
+                base = Some(fitted);
+                signs
+            },
+            |s| fit_base(s, data.cfg.folds),
+        );
+        if let Some(fitted) = base {
+            self.models.insert(Vec::new(), Entry { fitted, diagnosis: None });
+        }
+        found?;
+        check_motion(&self.data.s)
+    }
+
+    /// The base model plus `effects`, fitted ([`fit_kinds`]: each effect's nonlinear
+    /// parameter searched in the order given, refined with the others in place).
+    ///
+    /// # Errors
+    /// A record refused by its checks ([`Session::checked`]), an effect named twice,
+    /// or one that cannot be fitted to this data.
+    pub fn fitted(&mut self, effects: &[EffectKind]) -> Result<&Fitted> {
+        self.checked()?;
+        Ok(&entry(&self.data, &mut self.models, effects)?.fitted)
+    }
+
+    /// The diagnosis of the base model plus `effects` ([`diagnose_fitted`] from its
+    /// fit), forces reported in the measurement's unit.
+    ///
+    /// # Errors
+    /// As [`Session::fitted`].
+    pub fn diagnosis(&mut self, effects: &[EffectKind]) -> Result<&Diagnosis> {
+        self.checked()?;
+        Ok(diagnosed(&self.data, &mut self.models, effects)?.1)
+    }
+
+    /// The model's fit, diagnosis and prediction with its motion simulated over
+    /// windows of `window_s` ([`views::analyse`]).
+    ///
+    /// # Errors
+    /// As [`Session::fitted`], and a window shorter than one sample.
+    pub fn analysis(&mut self, effects: &[EffectKind], window_s: f64) -> Result<&Analysis> {
+        self.checked()?;
+        analysed(&self.data, &mut self.models, &mut self.analyses, effects, window_s)
+    }
+
+    /// Everything the model page draws for the base plus `effects`
+    /// ([`views::page_views`] of [`Session::analysis`]).
+    ///
+    /// # Errors
+    /// As [`Session::analysis`].
+    pub fn page_views(&mut self, effects: &[EffectKind], window_s: f64) -> Result<PageViews> {
+        self.checked()?;
+        let a = analysed(&self.data, &mut self.models, &mut self.analyses, effects, window_s)?;
+        Ok(views::page_views(&self.data.s, a))
+    }
+}
+
+/// The kept stages of `effects`, the model fitted first if it is not kept.
+fn entry<'a>(
+    data: &Data,
+    models: &'a mut Recent<Vec<EffectKind>, Entry>,
+    effects: &[EffectKind],
+) -> Result<&'a mut Entry> {
+    let key = effects.to_vec();
+    if let Some(i) = models.find(&key) {
+        return Ok(&mut models.items[i].1);
+    }
+    let fitted = data.fit(effects)?;
+    Ok(models.insert(key, Entry { fitted, diagnosis: None }))
+}
+
+/// The fitted model of `effects` and its diagnosis, each computed if it is not kept.
+fn diagnosed<'a>(
+    data: &Data,
+    models: &'a mut Recent<Vec<EffectKind>, Entry>,
+    effects: &[EffectKind],
+) -> Result<(&'a Fitted, &'a Diagnosis)> {
+    let e = entry(data, models, effects)?;
+    let d = match e.diagnosis.take() {
+        Some(d) => d,
+        None => {
+            let mut d = diagnose_fitted(&data.s, &e.fitted.model, e.fitted.fit.clone(), data.cfg.folds)?;
+            d.set_force_unit(data.m.force_unit);
+            d
+        }
+    };
+    let d = e.diagnosis.insert(d);
+    Ok((&e.fitted, d))
+}
+
+/// The views of `effects` over windows of `window_s`, computed if they are not kept.
+fn analysed<'a>(
+    data: &Data,
+    models: &mut Recent<Vec<EffectKind>, Entry>,
+    analyses: &'a mut Recent<(Vec<EffectKind>, u64), Analysis>,
+    effects: &[EffectKind],
+    window_s: f64,
+) -> Result<&'a Analysis> {
+    let key = (effects.to_vec(), window_s.to_bits());
+    if let Some(i) = analyses.find(&key) {
+        return Ok(&analyses.items[i].1);
+    }
+    let (fitted, d) = diagnosed(data, models, effects)?;
+    let a = views::analyse(&data.m, &data.s, &fitted.model, d, window_s)?;
+    Ok(analyses.insert(key, a))
+}
+
+/// What the sanity checks read of a base model's fit: its unconstrained mass, viscous
+/// and Coulomb coefficients, their shares of the input, and how much of it they
+/// explain (`None` for another model, or an input that does not vary).
+pub fn base_signs(fit: &FitReport) -> Option<BaseFit> {
+    let u = &fit.unconstrained;
+    let (&[(_, mass), (_, viscous), (_, coulomb)], &[a, b, c]) = (u.coef.as_slice(), u.share.as_slice())
+    else {
+        return None;
+    };
+    fit.effects.is_empty().then_some(BaseFit {
+        coef: [mass, viscous, coulomb],
+        share: [a, b, c],
+        fit_percent: u.fit_percent,
+    })
+}
+
+/// Fits the base model to `s` (cross-validated on `folds` blocks) for the sanity
+/// checks: [`base_signs`] of it, `None` when it cannot be fitted.
+pub fn fit_base(s: &Signals, folds: usize) -> Option<BaseFit> {
+    base_signs(&super::model::fit(s, &[], folds).ok()?)
+}
