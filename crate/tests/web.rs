@@ -137,7 +137,7 @@ fn model_session_diagnoses_adds_the_effect_and_rejects_bad_files() {
             .expect("json");
     assert_eq!(views["diagnosis"]["verdict"], direct["verdict"], "the page's session and diagnoseCsv agree");
     assert_eq!(views["diagnosis"]["verdict"], "cogging");
-    let rung = |effects: &str| -> f64 {
+    let mut rung = |effects: &str| -> f64 {
         let r: serde_json::Value =
             serde_json::from_str(&session.rung(effects).map_err(JsValue::from).expect("fits")).expect("json");
         r["heldout_rms_v"].as_f64().expect("rms")

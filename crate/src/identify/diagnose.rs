@@ -212,7 +212,7 @@ fn regions(s: &Signals, r: &[f64], diag: &[Candidate]) -> Vec<String> {
 /// What became of one candidate of the catalogue.
 enum Outcome {
     /// Searched and fitted: its report.
-    Fitted(FitReport),
+    Fitted(Box<FitReport>),
     /// Not tested, and why.
     Untested(String),
 }
@@ -311,7 +311,7 @@ pub fn diagnose_fitted(
         effects.push(c);
         // (The candidate's own residual is not needed: only its held-out scores.)
         Ok(match fit_with(s, &effects, folds, false) {
-            Ok(f) => Outcome::Fitted(f),
+            Ok(f) => Outcome::Fitted(Box::new(f)),
             Err(_) => Outcome::Untested(format!(
                 "{effect}: its regressor is indistinguishable from the model's on this data"
             )),

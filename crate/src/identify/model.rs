@@ -361,7 +361,8 @@ pub fn fit(s: &Signals, effects: &[ModelEffect], folds: usize) -> Result<FitRepo
     fit_with(s, effects, folds, true)
 }
 
-/// As [`fit`]; without the per-sample residual (left empty) unless `residual`.
+/// As [`fit`]; without the per-sample series (the residual and the output, left
+/// empty) and the unconstrained fit unless `residual`.
 pub(crate) fn fit_with(
     s: &Signals,
     effects: &[ModelEffect],
@@ -376,11 +377,12 @@ pub(crate) fn fit_with(
     let mut active: Vec<usize> = (0..d.cols.len()).collect();
     let mut violations = Vec::new();
     let mut collinear = Vec::new();
+    // The first fit is of every column: the unconstrained one (kept with the residual).
     let mut first: Option<(Vec<f64>, f64)> = None;
     let (f, refs): (LinearFit, Vec<&[f64]>) = loop {
         let refs: Vec<&[f64]> = active.iter().map(|&i| d.cols[i].as_slice()).collect();
         let f = lsq::fit_masked(&refs, &d.y, Some(keep), folds)?;
-        if first.is_none() {
+        if residual && first.is_none() {
             first = Some((f.coef.clone(), f.rms));
         }
         // Columns that are the same force on this data: the one added last leaves the
@@ -422,7 +424,7 @@ pub(crate) fn fit_with(
     let count = kept().count().max(1) as f64;
     let mean = kept().sum::<f64>() / count;
     let spread = (kept().map(|u| (u - mean).powi(2)).sum::<f64>() / count).sqrt();
-    let unconstrained = match first.filter(|_| full) {
+    let unconstrained = match first {
         Some((coef, rms)) => Unconstrained {
             share: if spread > 0.0 {
                 coef.iter().zip(&d.cols).map(|(c, col)| c * lsq::column_rms(col, keep) / spread).collect()
