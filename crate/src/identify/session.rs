@@ -286,3 +286,60 @@ pub fn base_signs(fit: &FitReport) -> Option<BaseFit> {
 pub fn fit_base(s: &Signals, folds: usize) -> Option<BaseFit> {
     base_signs(&super::model::fit(s, &[], folds).ok()?)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::identify::model::design;
+    use crate::identify::mystery::mystery_measurement;
+    use crate::identify::{diagnose, fit_effects, prepare_measurement};
+
+    #[test]
+    fn each_stage_is_what_the_hand_composed_pipeline_gave() {
+        let m = mystery_measurement("bumpy-road", 1).expect("mystery");
+        let cfg = IdentifyConfig::default();
+        let s = prepare_measurement(&m, &cfg).expect("prepares");
+        let mut session = Session::new(m, cfg).expect("prepares");
+        assert_eq!(session.checked().expect("passes its checks"), &s);
+        for effects in [&[][..], &[EffectKind::Cogging]] {
+            let names: Vec<&str> = effects.iter().map(|k| k.name()).collect();
+            let (model, fit) = fit_effects(&s, &names, &cfg).expect("fits");
+            let mut d = diagnose(&s, &model, cfg.folds).expect("diagnoses");
+            d.set_force_unit(ForceUnit::Volt);
+            let f = session.fitted(effects).expect("fits");
+            assert_eq!((&f.model, &f.fit), (&model, &fit));
+            assert_eq!(session.diagnosis(effects).expect("diagnoses"), &d);
+            // The prediction comes from the fit: the output regressed on is the design's.
+            let a = session.analysis(effects, 0.1).expect("analyses");
+            assert_eq!(a.prediction.u_meas_v, design(&s, &model).y);
+            assert_eq!(a.diagnosis, d);
+        }
+    }
+
+    #[test]
+    fn a_refused_record_is_refused_the_same_way_every_time() {
+        let mut m = mystery_measurement("uphill", 1).expect("mystery");
+        m.x_m.iter_mut().for_each(|x| *x = -*x);
+        let cfg = IdentifyConfig::default();
+        let direct = prepare_measurement(&m, &cfg).expect_err("x flipped").to_string();
+        let mut session = Session::new(m, cfg).expect("prepares");
+        let first = session.checked().expect_err("x flipped").to_string();
+        assert!(first.contains("negative mass"), "{first}");
+        assert_eq!(first, direct);
+        assert_eq!(session.diagnosis(&[]).expect_err("refused").to_string(), first);
+        assert_eq!(session.fitted(&[EffectKind::Offset]).expect_err("refused").to_string(), first);
+    }
+
+    #[test]
+    fn the_least_recently_used_stage_is_dropped_first() {
+        let mut r: Recent<u32, u32> = Recent::new();
+        for k in 0..CACHED as u32 {
+            r.insert(k, 10 * k);
+        }
+        assert_eq!(r.find(&0), Some(CACHED - 1), "a hit becomes the most recent");
+        r.insert(99, 990);
+        assert_eq!(r.items.len(), CACHED);
+        assert_eq!(r.find(&1), None, "the least recent went");
+        assert!(r.find(&0).is_some() && r.find(&99).is_some());
+    }
+}
