@@ -51,7 +51,7 @@ fn solve(name: &str, effect: &str) -> Params {
     let top = &d.candidates[0];
     assert!(top.explained_fraction > 0.4, "{name}: explains {}", top.explained_fraction);
     assert!(!top.explanation.is_empty());
-    top.params.clone()
+    top.params.iter().map(|(p, v)| (*p, *v)).collect()
 }
 
 #[test]

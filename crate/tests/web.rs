@@ -115,7 +115,7 @@ fn diagnosis_in_wasm_names_the_hidden_effect_like_native() {
         serde_json::from_str(&diagnose_csv(&csv, "[]").map_err(JsValue::from).expect("diagnoses"))
             .expect("json");
     assert_eq!(d["verdict"], "cogging");
-    let pitch = d["candidates"][0]["params"]["pitch_m"].as_f64().expect("pitch");
+    let pitch = d["candidates"][0]["params"]["cogging_pitch"].as_f64().expect("pitch");
     assert!((pitch - 0.02).abs() < 4e-4, "pitch {pitch}");
     let bad = csv.replacen("\n0", "\nzero", 1);
     let err = diagnose_csv(&bad, "[]").err().map(JsValue::from).expect("rejected");
@@ -137,7 +137,7 @@ fn model_session_diagnoses_adds_the_effect_and_rejects_bad_files() {
             .expect("json");
     assert_eq!(views["diagnosis"]["verdict"], direct["verdict"], "the page's session and diagnoseCsv agree");
     assert_eq!(views["diagnosis"]["verdict"], "cogging");
-    let rung = |effects: &str| -> f64 {
+    let mut rung = |effects: &str| -> f64 {
         let r: serde_json::Value =
             serde_json::from_str(&session.rung(effects).map_err(JsValue::from).expect("fits")).expect("json");
         r["heldout_rms_v"].as_f64().expect("rms")
@@ -155,7 +155,7 @@ fn model_session_diagnoses_adds_the_effect_and_rejects_bad_files() {
 fn model_session_reads_a_record_at_rest_as_the_presliding_experiment() {
     use arclab::wasm_model::{mystery_steps_csv, ModelSession};
     let csv = mystery_steps_csv("springy-start", 3).map_err(JsValue::from).expect("mystery");
-    let session = ModelSession::new(&csv).map_err(JsValue::from).expect("parses");
+    let mut session = ModelSession::new(&csv).map_err(JsValue::from).expect("parses");
     assert!(session.is_steps(), "at rest under input steps");
     let steps: serde_json::Value =
         serde_json::from_str(&session.steps_json().map_err(JsValue::from).expect("reads the steps"))

@@ -154,7 +154,7 @@ test("a file whose header says u [N] shows forces in newtons in the CLI text, it
   assert.doesNotMatch(words, /\d mV|\d V\b/, "no volts anywhere");
   const native = JSON.parse(cli("diagnose", file, "--json"));
   assert.equal(native.force_unit, "N");
-  assert.equal(native.param_units.mass_v_s2_per_m, "N s^2/m");
+  assert.equal(native.param_units.mass, "N s^2/m");
   assert.equal(native.fit.force_unit, "N");
 
   const page = await open(ctx, "model.html", { viewport: { width: 1500, height: 1000 } });
@@ -216,7 +216,7 @@ test("the located stretch of raised friction is shaded on the residual against p
   await ready(page, 1);
   const bands = JSON.parse(await page.evaluate(() => window.modelPage.charts.sx.card.dataset.bands));
   assert.equal(bands.length, 1, `one band: ${JSON.stringify(bands)}`);
-  assert.ok(Math.abs(bands[0][0] - c.params.start_m * 1e3) < 1e-9 && Math.abs(bands[0][1] - c.params.end_m * 1e3) < 1e-9, JSON.stringify(bands));
+  assert.ok(Math.abs(bands[0][0] - c.params.stretch_start * 1e3) < 1e-9 && Math.abs(bands[0][1] - c.params.stretch_end * 1e3) < 1e-9, JSON.stringify(bands));
   assert.ok(bands[0][0] > -5 && bands[0][1] < 45, "the typical 0..40 mm stretch, in mm on the plot");
   await page.locator("[data-testid='chart-res-x']").screenshot({ path: join(artifacts, "model-band.png") });
   assert.deepEqual(page.problems, [], "no console errors");

@@ -98,3 +98,49 @@ mod tests {
 pub fn candidate_at(kind: EffectKind, values: &[f64]) -> ModelEffect {
     template(kind).identified().with_searched(values)
 }
+
+/// A candidate's own parameters, in the order its file reports them (serialised as a
+/// map in that order, so the page reads them as the CLI prints them).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Shown(pub Vec<(Param, f64)>);
+
+impl Shown {
+    /// The value of `p`, if shown.
+    pub fn get(&self, p: &Param) -> Option<&f64> {
+        self.0.iter().find(|(q, _)| q == p).map(|(_, v)| v)
+    }
+
+    /// The parameters and values, in order.
+    pub fn iter(&self) -> impl Iterator<Item = (&Param, &f64)> {
+        self.0.iter().map(|(p, v)| (p, v))
+    }
+
+    /// The parameters, in order.
+    pub fn keys(&self) -> impl Iterator<Item = &Param> {
+        self.0.iter().map(|(p, _)| p)
+    }
+
+    /// True when nothing is shown.
+    pub fn is_empty(&self) -> bool {
+        self.0.is_empty()
+    }
+}
+
+impl std::ops::Index<&Param> for Shown {
+    type Output = f64;
+    fn index(&self, p: &Param) -> &f64 {
+        const MISSING: f64 = f64::NAN;
+        self.get(p).unwrap_or(&MISSING)
+    }
+}
+
+impl serde::Serialize for Shown {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut m = s.serialize_map(Some(self.0.len()))?;
+        for (k, v) in &self.0 {
+            m.serialize_entry(k, v)?;
+        }
+        m.end()
+    }
+}

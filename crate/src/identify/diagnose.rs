@@ -5,7 +5,7 @@
 use serde::Serialize;
 
 use super::bounds::Violation;
-use super::catalogue::{candidates, EffectKind, Param, Params, COULOMB};
+use super::catalogue::{candidates, EffectKind, Param, Params, Shown, COULOMB};
 use super::floor::{noise_floor, NoiseFloor};
 use super::locate::{locate, Region};
 use super::model::{fit, fit_with, FitReport, ModelEffect};
@@ -32,8 +32,9 @@ pub struct Candidate {
     pub explained_fraction: f64,
     /// Held-out blocks on which it lowers the residual, of all blocks.
     pub blocks_improved: Blocks,
-    /// Its own fitted parameters, as its file reports them (units in `param_units`).
-    pub params: Params,
+    /// Its own fitted parameters, in the order its file reports them (units in
+    /// `param_units`).
+    pub params: Shown,
     /// How it shows in the residual, in plain words ([`EffectKind::signature`]).
     pub explanation: &'static str,
     /// False when its unconstrained best fit lies outside the physical range of its
@@ -173,7 +174,7 @@ fn regions(s: &Signals, r: &[f64], diag: &[Candidate]) -> Vec<String> {
 /// What became of one candidate of the catalogue.
 enum Outcome {
     /// Searched and fitted: its report.
-    Fitted(FitReport),
+    Fitted(Box<FitReport>),
     /// Not tested, and why.
     Untested(String),
 }
@@ -232,12 +233,27 @@ fn unresolved_travel(effect: EffectKind, params: &Params, floor: &NoiseFloor) ->
     })
 }
 
-/// Diagnoses `model` against the signals: fits it, then every catalogue effect it lacks.
+/// Diagnoses `model` against the signals: fits it, then every catalogue effect it lacks
+/// ([`diagnose_fitted`]).
 ///
 /// # Errors
 /// When the model itself cannot be fitted.
 pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diagnosis> {
-    let base = fit(s, model, folds)?;
+    diagnose_fitted(s, model, fit(s, model, folds)?, folds)
+}
+
+/// Diagnoses `model` from its fit `base` (as [`fit`] gives it, on `folds` blocks, with
+/// its residual): fits every catalogue effect it lacks on top of it and ranks them.
+/// The model is not fitted again.
+///
+/// # Errors
+/// When a candidate's search cannot fit the model it starts from.
+pub fn diagnose_fitted(
+    s: &Signals,
+    model: &[ModelEffect],
+    base: FitReport,
+    folds: usize,
+) -> Result<Diagnosis> {
     let base_ms = base.heldout_rms * base.heldout_rms;
     let mass = base.params.get(&Param::MASS).copied().unwrap_or(0.0);
     let viscous = base.params.get(&super::catalogue::VISCOUS).copied().unwrap_or(0.0);
@@ -258,7 +274,7 @@ pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diag
         effects.push(c.clone());
         // (The candidate's own residual is not needed: only its held-out scores.)
         Ok(match fit_with(s, &effects, folds, false) {
-            Ok(f) => Outcome::Fitted(f),
+            Ok(f) => Outcome::Fitted(Box::new(f)),
             Err(_) => Outcome::Untested(format!(
                 "{effect}: its regressor is indistinguishable from the model's on this data"
             )),
@@ -273,7 +289,7 @@ pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diag
             }
         };
         let improved = f.heldout_block_ms.iter().zip(&base.heldout_block_ms).filter(|(a, b)| a < b).count();
-        let params: Params = f.shown.last().map(|p| p.iter().copied().collect()).unwrap_or_default();
+        let params = Shown(f.shown.last().cloned().unwrap_or_default());
         // Only the candidate's own parameters count against it (a base model already
         // outside its range is reported with the model's fit).
         let mut own: Vec<_> = f

@@ -7,8 +7,7 @@
 //! exactly the fitted `phi . theta`.
 
 use super::catalogue::{ModelEffect, Params};
-use super::model::{design, effect_thetas, replaced};
-use super::signals::Signals;
+use super::model::replaced;
 use crate::effects::coulomb::IDENTIFICATION_SIGN;
 use crate::effects::{Coulomb, Effect, EffectKind, Viscous};
 use crate::error::{Error, Result};
@@ -27,14 +26,19 @@ pub struct FittedRig {
     pub bristle_k_per_m: Option<f64>,
 }
 
-/// The fitted model (`effects` with the fit's `params`) on the signals `s` it was
-/// fitted to, as a rig with travel `travel_m` (no saturation, an ideal current loop:
-/// the fit knows neither).
+/// The fitted model (`effects` with the fit's `params` and each effect's coefficients
+/// `thetas`, as [`super::FitReport`] holds them), as a rig with travel `travel_m` (no
+/// saturation, an ideal current loop: the fit knows neither).
 ///
 /// # Errors
 /// A parameter the fit should have given is missing, or the fitted values cannot be
 /// simulated (a mass that is not positive, a friction level below zero).
-pub fn to_rig(s: &Signals, effects: &[ModelEffect], params: &Params, travel_m: [f64; 2]) -> Result<FittedRig> {
+pub fn to_rig(
+    effects: &[ModelEffect],
+    params: &Params,
+    thetas: &[Vec<f64>],
+    travel_m: [f64; 2],
+) -> Result<FittedRig> {
     let get = |p: super::catalogue::Param| {
         params
             .get(&p)
@@ -44,25 +48,27 @@ pub fn to_rig(s: &Signals, effects: &[ModelEffect], params: &Params, travel_m: [
     let mass = get(crate::effects::Param::MASS)?;
     let b = get(super::catalogue::VISCOUS)?;
     let mut out = vec![Effect::Viscous(Viscous { b_v_s_per_m: b })];
-    let mut thetas = vec![vec![b]];
+    let mut rig_thetas = vec![vec![b]];
     if !replaced(effects, EffectKind::Coulomb) {
         let fc = get(super::catalogue::COULOMB)?;
         out.push(Effect::Coulomb(Coulomb { af_v: fc, shape: IDENTIFICATION_SIGN }));
-        thetas.push(vec![fc]);
+        rig_thetas.push(vec![fc]);
     }
-    let d = design(s, effects);
+    if thetas.len() != effects.len() {
+        return Err(Error::invalid("model", "the fit holds no coefficients for its effects"));
+    }
     let mut bristle_k_per_m = None;
-    for (e, theta) in effects.iter().zip(effect_thetas(&d, params, effects)) {
+    for (e, theta) in effects.iter().zip(thetas) {
         if let Effect::Presliding(p) = e {
             bristle_k_per_m = Some(p.k_per_m());
         }
-        out.push(e.with_theta(&theta, mass));
-        thetas.push(theta);
+        out.push(e.with_theta(theta, mass));
+        rig_thetas.push(theta.clone());
     }
     let rig = Rig { mass_v_s2_per_m: mass, effects: out, saturation_v: None, current_lag_s: None, travel_m };
     rig.validate()
         .map_err(|e| Error::invalid("model", format!("the fitted values cannot be simulated: {e}")))?;
-    Ok(FittedRig { rig, thetas, bristle_k_per_m })
+    Ok(FittedRig { rig, thetas: rig_thetas, bristle_k_per_m })
 }
 
 #[cfg(test)]
@@ -72,7 +78,7 @@ mod tests {
     use crate::effects::{EffectState, ForceInput, Role};
     use crate::identify::catalogue::candidate_at;
     use crate::identify::model::{effect_columns_raw, fit};
-    use crate::identify::signals::prepare;
+    use crate::identify::signals::{prepare, Signals};
     use crate::plant::Plant;
 
     /// A stage-like record: a sweep with reversals, an input that holds inertia,
@@ -160,7 +166,7 @@ mod tests {
     fn check(model: &[ModelEffect]) {
         let s = signals();
         let report = fit(&s, model, 2).expect("fits");
-        let r = to_rig(&s, model, &report.params, [-1.0, 1.0]).expect("simulable");
+        let r = to_rig(model, &report.params, &report.thetas, [-1.0, 1.0]).expect("simulable");
         let want = regressed(&s, model, &report.params);
         let got = plant_force(&s, &r);
         let scale = (want.iter().map(|v| v * v).sum::<f64>() / want.len() as f64).sqrt();

@@ -97,7 +97,7 @@ function drawBands(d) {
   }
   if (d.verdict === "position-friction") {
     const c = d.candidates.find((c) => c.effect === d.verdict);
-    if (c?.params.start_m != null) on.sx.push([c.params.start_m * 1e3, c.params.end_m * 1e3]);
+    if (c?.params.stretch_start != null) on.sx.push([c.params.stretch_start * 1e3, c.params.stretch_end * 1e3]);
   }
   charts.st.setBands(on.st);
   charts.sx.setBands(on.sx);
