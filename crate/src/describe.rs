@@ -19,7 +19,7 @@ pub struct Description {
     pub presets: Vec<PresetDescription>,
     /// The sensor's editable values.
     pub sensor: Vec<ParamSpec>,
-    /// The effects of the simulated rig, in [`EFFECT_NAMES`]'s order.
+    /// The effects of the simulated rig, in the order of their list ([`EFFECT_NAMES`]).
     pub effects: Vec<EffectDescription>,
 }
 
@@ -75,6 +75,12 @@ pub struct PresetDescription {
 pub struct EffectDescription {
     /// Name, as in the rig's JSON `type`.
     pub name: &'static str,
+    /// Its name on the page ([`crate::effects::EffectKind::title`]).
+    pub title: &'static str,
+    /// Which part of the plant equation it belongs to.
+    pub role: crate::effects::Role,
+    /// Whether the identification searches for it.
+    pub candidate: bool,
     /// Its physics in plain words ([`crate::plant::EffectKind::physics`]).
     pub physics: &'static str,
     /// Its editable parameters ([`effect_schema`]).
@@ -125,7 +131,14 @@ pub fn describe() -> Result<Description> {
         .iter()
         .map(|&name| {
             let kind = crate::plant::EffectKind::parse(name)?;
-            Ok(EffectDescription { name, physics: kind.physics(), params: effect_schema(name)? })
+            Ok(EffectDescription {
+                name,
+                title: kind.title(),
+                role: kind.role(),
+                candidate: kind.is_candidate(),
+                physics: kind.physics(),
+                params: effect_schema(name)?,
+            })
         })
         .collect::<Result<_>>()?;
     Ok(Description { controllers, presets, sensor: sensor_schema()?, effects })
@@ -151,6 +164,7 @@ mod tests {
         assert_eq!(ks2.map(|s| s["group"].clone()), Some(serde_json::json!("Feedback")));
         assert_eq!(v["controllers"][0]["tuning_rule"], crate::control::PID_RULE);
         assert_eq!(v["presets"][0]["label"], "Paper · high speed (0.4 m at 2 m/s)");
-        assert!(v["effects"][0]["physics"].as_str().is_some_and(|s| s.starts_with("Viscous friction")));
+        assert!(v["effects"][0]["physics"].as_str().is_some_and(|s| s.starts_with("LuGre dynamic friction")));
+        assert_eq!(v["effects"][0]["title"], "LuGre dynamic friction");
     }
 }

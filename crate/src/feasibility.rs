@@ -12,8 +12,8 @@
 
 use serde::Serialize;
 
-use crate::error::Result;
 use crate::effects::{ForceInput, Role};
+use crate::error::Result;
 use crate::sim::SimConfig;
 
 /// Below this fraction of the limit a run is feasible with room for feedback.

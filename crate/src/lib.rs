@@ -95,7 +95,7 @@
 //! - [`sensor`]: sampling, quantisation, velocity estimate;
 //! - [`trajectory`]: references and their phases;
 //! - [`control`]: the controllers behind one trait;
-//! - [`sim`]: the sampled-data loop and its record;
+//! - [`sim`]: the sampled-data loop; [`trace`]: its record;
 //! - [`metrics`]: the paper's figures; [`presets`]: the paper's runs;
 //! - [`settings`]: `key=value` edits of a configuration;
 //! - [`measurement`]: measurement CSV in; [`data`]: records out;
@@ -123,6 +123,7 @@ pub mod schema;
 pub mod sensor;
 pub mod settings;
 pub mod sim;
+pub mod trace;
 pub mod trajectory;
 
 #[cfg(target_arch = "wasm32")]

@@ -77,6 +77,17 @@ impl ForceUnit {
 }
 
 impl ForceUnit {
+    /// A force in this unit, four significant digits, with a milli prefix below one
+    /// unit (`"1.790 N"`, `"12.34 mV"`).
+    pub fn format(self, v: f64) -> String {
+        let u = self.symbol();
+        if v != 0.0 && v.abs() < 1.0 {
+            format!("{} m{u}", sig4(v * 1e3))
+        } else {
+            format!("{} {u}", sig4(v))
+        }
+    }
+
     /// The unit's name in the plural (`"newtons"`).
     pub const fn plural(self) -> &'static str {
         match self {
@@ -1038,4 +1049,13 @@ pub fn write_csv<W: Write>(m: &Measurement, mut out: W) -> Result<()> {
     }
     out.write_all(buf.as_bytes()).map_err(io)?;
     out.flush().map_err(io)
+}
+
+/// `v` with four significant digits (at most twelve decimals).
+fn sig4(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return format!("{v}");
+    }
+    let digits = (3 - v.abs().log10().floor() as i32).clamp(0, 12) as usize;
+    format!("{v:.digits$}")
 }

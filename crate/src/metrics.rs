@@ -26,7 +26,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{check_non_negative, Result};
-use crate::sim::Trace;
+use crate::trace::Trace;
 use crate::trajectory::Phase;
 
 /// How the figures are computed.

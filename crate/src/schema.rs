@@ -8,8 +8,8 @@ use serde::Serialize;
 use serde_json::Value;
 
 use crate::control::{ControllerConfig, ControllerKind};
-use crate::error::{Error, Result};
 use crate::effects::EffectKind;
+use crate::error::{Error, Result};
 use crate::sensor::SensorConfig;
 
 /// One editable value.

@@ -71,9 +71,14 @@ fn ripple_is_found_with_its_pitch_and_fraction() {
 #[test]
 fn payload_is_found_with_its_time_and_mass_ratio() {
     let p = solve("heavy-lunch", "payload");
-    assert!((p[&Param(&arclab::effects::payload::TIME)] - 9.3).abs() <= 0.1, "time_s {}", p[&Param(&arclab::effects::payload::TIME)]);
+    assert!(
+        (p[&Param(&arclab::effects::payload::TIME)] - 9.3).abs() <= 0.1,
+        "time_s {}",
+        p[&Param(&arclab::effects::payload::TIME)]
+    );
     // The interval the data allow holds the truth and is short.
-    let (lo, hi) = (p[&Param(&arclab::effects::payload::EARLIEST)], p[&Param(&arclab::effects::payload::LATEST)]);
+    let (lo, hi) =
+        (p[&Param(&arclab::effects::payload::EARLIEST)], p[&Param(&arclab::effects::payload::LATEST)]);
     assert!(lo <= 9.3 && 9.3 <= hi && hi - lo < 0.2, "payload between {lo} and {hi} s");
     within("mass_ratio", p[&Param(&arclab::effects::payload::RATIO)], 1.6, 0.10);
 }
@@ -102,7 +107,11 @@ fn presliding_is_found_with_its_stiffness() {
     // the bristles deflect, made them look about 11 % stiffer. sigma0 comes out
     // about 5120 (+2.5 %). sigma1 itself (truth 50) is only loosely determined.
     within("sigma0_v_per_m", p[&Param(&arclab::effects::presliding::SIGMA0)], 5000.0, 0.10);
-    assert!(p[&Param(&arclab::effects::presliding::SIGMA1)] > 0.0, "sigma1 {}", p[&Param(&arclab::effects::presliding::SIGMA1)]);
+    assert!(
+        p[&Param(&arclab::effects::presliding::SIGMA1)] > 0.0,
+        "sigma1 {}",
+        p[&Param(&arclab::effects::presliding::SIGMA1)]
+    );
 }
 
 #[test]
@@ -203,7 +212,11 @@ mod grid {
     #[test]
     fn stribeck() {
         let cells = [0.05, 0.1].map(|a1| Cell {
-            hidden: vec![Effect::Stribeck(arclab::effects::Stribeck { alpha1_v: a1, vs_mps: 0.004, shape: shape() })],
+            hidden: vec![Effect::Stribeck(arclab::effects::Stribeck {
+                alpha1_v: a1,
+                vs_mps: 0.004,
+                shape: shape(),
+            })],
             lag_s: None,
             key: Param(&arclab::effects::stribeck::EXCESS),
             truth: a1,

@@ -23,7 +23,10 @@ fn offset_with_a_coulomb_asymmetry_is_reported_as_collinear() {
         let (_, f) = fit_effects(&s, &["offset", "asymmetry"], &cfg).expect("fits");
         println!("{:?} {:?}", f.collinear, f.params);
         let k = f.collinear.first().expect("the collinearity is reported");
-        assert_eq!(k.params, [Param(&arclab::effects::asymmetry::DELTA_COULOMB), Param(&arclab::effects::offset::OFFSET)]);
+        assert_eq!(
+            k.params,
+            [Param(&arclab::effects::asymmetry::DELTA_COULOMB), Param(&arclab::effects::offset::OFFSET)]
+        );
         assert_eq!(k.dropped, Param(&arclab::effects::asymmetry::DELTA_COULOMB));
         // The force they share is carried by one of them, at its true size (the rig's
         // delta is 0.03 V: u = ... + delta |sgn v|, the input an offset of -0.03 V on

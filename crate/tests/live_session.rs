@@ -53,7 +53,9 @@ fn retune_refuses_bad_gains_and_other_kinds() {
 #[test]
 fn estimates_have_true_values_including_a_payload() {
     let mut cfg = config_for("paper-high-speed", "dcarc").expect("preset");
-    cfg.rig.effects.push(arclab::plant::Effect::Payload(arclab::effects::Payload { time_s: 1.0, mass_ratio: 2.0 }));
+    cfg.rig
+        .effects
+        .push(arclab::plant::Effect::Payload(arclab::effects::Payload { time_s: 1.0, mass_ratio: 2.0 }));
     let mut sim = Simulation::new(cfg).expect("valid");
     sim.run().expect("runs");
     let m = sim.estimate_truth(0).expect("mass");

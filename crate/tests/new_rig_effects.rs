@@ -56,19 +56,41 @@ fn a_viscous_asymmetry_is_named_asymmetry_with_its_four_levels() {
         let b = 0.25;
         let (bp, bm) = (r_plus * b, r_minus * b);
         let hidden = [
-            Effect::ViscousAsymmetry(arclab::effects::ViscousAsymmetry { delta_b_v_s_per_m: 0.5 * (bp - bm) }),
+            Effect::ViscousAsymmetry(arclab::effects::ViscousAsymmetry {
+                delta_b_v_s_per_m: 0.5 * (bp - bm),
+            }),
             Effect::Asymmetry(arclab::effects::Asymmetry { delta_v, shape, delta_b_v_s_per_m: 0.0 }),
         ];
         for seed in SEEDS {
             let what = format!("B+ {bp} B- {bm} delta {delta_v} seed {seed}");
             let s = signals(&hidden, Some(0.5 * (bp + bm)), seed);
             let p = named_then_none(&s, "asymmetry", &what);
-            within(&format!("{what} B+"), p[&Param(&arclab::effects::asymmetry::VISCOUS_PLUS)], bp, 0.03 * bp);
-            within(&format!("{what} B-"), p[&Param(&arclab::effects::asymmetry::VISCOUS_MINUS)], bm, 0.03 * bm);
+            within(
+                &format!("{what} B+"),
+                p[&Param(&arclab::effects::asymmetry::VISCOUS_PLUS)],
+                bp,
+                0.03 * bp,
+            );
+            within(
+                &format!("{what} B-"),
+                p[&Param(&arclab::effects::asymmetry::VISCOUS_MINUS)],
+                bm,
+                0.03 * bm,
+            );
             // In sliding the Coulomb part and an offset are one force: their sum is
             // what the data fix.
-            within(&format!("{what} Fc+"), p[&Param(&arclab::effects::asymmetry::COULOMB_PLUS)], 0.1 + delta_v, 0.005);
-            within(&format!("{what} Fc-"), p[&Param(&arclab::effects::asymmetry::COULOMB_MINUS)], 0.1 - delta_v, 0.005);
+            within(
+                &format!("{what} Fc+"),
+                p[&Param(&arclab::effects::asymmetry::COULOMB_PLUS)],
+                0.1 + delta_v,
+                0.005,
+            );
+            within(
+                &format!("{what} Fc-"),
+                p[&Param(&arclab::effects::asymmetry::COULOMB_MINUS)],
+                0.1 - delta_v,
+                0.005,
+            );
         }
     }
 }
@@ -93,14 +115,29 @@ fn friction_raised_on_a_40_mm_stretch_is_located_to_5_mm() {
     // The sweep travels from -50 to +50 mm; both stretches lie inside it.
     for (start, extra) in [(-0.03, 0.03), (0.005, 0.06)] {
         let end = start + 0.04;
-        let hidden = [Effect::PositionFriction(arclab::effects::PositionFriction { start_m: start, end_m: end, extra_v: extra, shape })];
+        let hidden = [Effect::PositionFriction(arclab::effects::PositionFriction {
+            start_m: start,
+            end_m: end,
+            extra_v: extra,
+            shape,
+        })];
         for seed in SEEDS {
             let what = format!("stretch {start}..{end} extra {extra} seed {seed}");
             let s = signals(&hidden, None, seed);
             let p = named_then_none(&s, "position-friction", &what);
-            within(&format!("{what} start"), p[&Param(&arclab::effects::position_friction::START)], start, 0.005);
+            within(
+                &format!("{what} start"),
+                p[&Param(&arclab::effects::position_friction::START)],
+                start,
+                0.005,
+            );
             within(&format!("{what} end"), p[&Param(&arclab::effects::position_friction::END)], end, 0.005);
-            within(&format!("{what} extra"), p[&Param(&arclab::effects::position_friction::EXTRA)], extra, 0.15 * extra);
+            within(
+                &format!("{what} extra"),
+                p[&Param(&arclab::effects::position_friction::EXTRA)],
+                extra,
+                0.15 * extra,
+            );
         }
     }
 }

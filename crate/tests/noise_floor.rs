@@ -95,7 +95,9 @@ fn no_candidate_outside_its_physical_range_is_the_verdict() {
         for c in &d.candidates {
             assert_eq!(c.physical, c.violations.is_empty(), "{name}: {c:?}");
             // A sign-bounded parameter is held at its bound in the fit.
-            for key in [Param(&arclab::effects::stribeck::EXCESS), Param(&arclab::effects::presliding::SIGMA1)] {
+            for key in
+                [Param(&arclab::effects::stribeck::EXCESS), Param(&arclab::effects::presliding::SIGMA1)]
+            {
                 if let Some(v) = c.params.get(&key) {
                     assert!(*v >= 0.0, "{name}: {} {key} = {v}", c.effect);
                 }
@@ -119,7 +121,11 @@ fn a_forced_stribeck_fit_on_a_rig_without_it_is_held_at_zero_and_flagged() {
     let a1 = f.params[&Param(&arclab::effects::stribeck::EXCESS)];
     assert!(a1 >= 0.0, "alpha1 {a1}");
     if a1 == 0.0 {
-        let v = f.violations.iter().find(|v| v.param == Param(&arclab::effects::stribeck::EXCESS)).expect("flagged");
+        let v = f
+            .violations
+            .iter()
+            .find(|v| v.param == Param(&arclab::effects::stribeck::EXCESS))
+            .expect("flagged");
         assert!(v.value < 0.0 && v.projected, "{v:?}");
     } else {
         assert!(f.violations.is_empty());
@@ -155,7 +161,8 @@ fn a_bristle_travel_finer_than_the_encoder_is_not_a_verdict() {
         .iter()
         .find(|c| c.effect == arclab::plant::EffectKind::Presliding)
         .expect("presliding tried");
-    let travel = p.params[&arclab::identify::catalogue::COULOMB] / p.params[&Param(&arclab::effects::presliding::SIGMA0)];
+    let travel = p.params[&arclab::identify::catalogue::COULOMB]
+        / p.params[&Param(&arclab::effects::presliding::SIGMA0)];
     if travel < 0.5e-6 {
         assert!(!p.physical, "a travel of {travel:e} m is reported as not physical here");
         assert!(p.violations.iter().any(|v| v.to_string().contains("encoder quantum")), "{:?}", p.violations);

@@ -13,7 +13,9 @@ use arclab::sim::{SimConfig, Simulation};
 fn run(controller: ControllerConfig) -> (f64, f64) {
     let mut cfg = SimConfig { trajectory: payload_run_trajectory(), controller, ..SimConfig::default() };
     let duration = cfg.duration();
-    cfg.rig.effects.push(Effect::Payload(arclab::effects::Payload { time_s: duration / 4.0, mass_ratio: 2.0 }));
+    cfg.rig
+        .effects
+        .push(Effect::Payload(arclab::effects::Payload { time_s: duration / 4.0, mass_ratio: 2.0 }));
     let mut sim = Simulation::new(cfg).expect("valid");
     sim.run().expect("completes");
     let half = sim.trace().len() / 2;

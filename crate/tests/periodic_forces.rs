@@ -41,7 +41,10 @@ proptest! {
 
 #[test]
 fn cogging_has_the_amplitude_of_its_harmonic_and_no_mean() {
-    let e = Effect::Cogging(arclab::effects::Cogging { pitch_m: 0.024, harmonics: vec![Harmonic { amplitude: 0.08, phase_rad: 0.0 }] });
+    let e = Effect::Cogging(arclab::effects::Cogging {
+        pitch_m: 0.024,
+        harmonics: vec![Harmonic { amplitude: 0.08, phase_rad: 0.0 }],
+    });
     let n = 2400;
     let xs: Vec<f64> = (0..n).map(|i| i as f64 * 0.024 / n as f64).collect();
     let f: Vec<f64> = xs.iter().map(|x| force(&e, *x, 0.0)).collect();

@@ -51,7 +51,10 @@ fn static_laws_add_up_to_the_stribeck_curve() {
 fn asymmetry_splits_the_coulomb_level_by_direction() {
     let shape = SignShape::Tanh { eps_mps: 1e-6 };
     let (af, delta) = (0.15, 0.02);
-    let laws = [Effect::Coulomb(arclab::effects::Coulomb { af_v: af, shape }), Effect::Asymmetry(arclab::effects::Asymmetry { delta_v: delta, shape, delta_b_v_s_per_m: 0.0 })];
+    let laws = [
+        Effect::Coulomb(arclab::effects::Coulomb { af_v: af, shape }),
+        Effect::Asymmetry(arclab::effects::Asymmetry { delta_v: delta, shape, delta_b_v_s_per_m: 0.0 }),
+    ];
     let level = |v: f64| -> f64 { laws.iter().map(|e| -force_at(e, v, 0.0)).sum::<f64>().abs() };
     assert!((level(0.3) - (af + delta)).abs() < 1e-12, "+x: {}", level(0.3));
     assert!((level(-0.3) - (af - delta)).abs() < 1e-12, "-x: {}", level(-0.3));
@@ -60,7 +63,10 @@ fn asymmetry_splits_the_coulomb_level_by_direction() {
 #[test]
 fn payload_changes_the_acceleration_of_a_force_at_its_time() {
     let m = 0.12;
-    let rig = Rig { mass_v_s2_per_m: m, ..rig(vec![Effect::Payload(arclab::effects::Payload { time_s: 0.05, mass_ratio: 2.0 })]) };
+    let rig = Rig {
+        mass_v_s2_per_m: m,
+        ..rig(vec![Effect::Payload(arclab::effects::Payload { time_s: 0.05, mass_ratio: 2.0 })])
+    };
     let ts = 2e-4;
     let mut plant = Plant::new(rig, 0.0, ts).expect("valid rig");
     let u = 0.6;
@@ -132,7 +138,9 @@ fn vibration_at_rest_is_the_bristles_damped_spring() {
         );
     }
     // The typical setting reproduces the paper's "about 1 um at zero input".
-    let Effect::Vibration(arclab::effects::Vibration { amplitude_v, freq_hz }) = Effect::typical("vibration").expect("known") else {
+    let Effect::Vibration(arclab::effects::Vibration { amplitude_v, freq_hz }) =
+        Effect::typical("vibration").expect("known")
+    else {
         panic!("typical vibration is a vibration");
     };
     let x = vibration_at_rest(amplitude_v, freq_hz);

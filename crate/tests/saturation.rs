@@ -14,7 +14,11 @@ use arclab::trajectory::TrajectoryConfig;
 fn the_peak_is_inertia_plus_viscous_friction_at_the_end_of_the_acceleration() {
     let (m, b, a, v) = (0.2, 0.5, 10.0, 1.0);
     let cfg = SimConfig {
-        rig: Rig { mass_v_s2_per_m: m, effects: vec![Effect::Viscous(arclab::effects::Viscous { b_v_s_per_m: b })], ..Rig::paper() },
+        rig: Rig {
+            mass_v_s2_per_m: m,
+            effects: vec![Effect::Viscous(arclab::effects::Viscous { b_v_s_per_m: b })],
+            ..Rig::paper()
+        },
         trajectory: TrajectoryConfig::Trapezoid {
             start_m: -0.1,
             distance_m: 0.2,
@@ -39,7 +43,10 @@ fn a_doubled_payload_on_the_papers_fast_run_is_infeasible_and_the_default_one_is
     cfg.rig.effects.push(typical);
     let f = check(&cfg).expect("valid");
     assert_eq!(f.verdict, FeasibilityVerdict::Feasible, "the rig panel's payload: {}", f.message);
-    let Some(Effect::Payload(arclab::effects::Payload { mass_ratio, .. })) = cfg.rig.effects.last_mut() else { panic!("payload") };
+    let Some(Effect::Payload(arclab::effects::Payload { mass_ratio, .. })) = cfg.rig.effects.last_mut()
+    else {
+        panic!("payload")
+    };
     *mass_ratio = 2.0;
     let f = check(&cfg).expect("valid");
     assert_eq!(f.verdict, FeasibilityVerdict::Infeasible, "{}", f.message);

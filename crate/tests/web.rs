@@ -170,7 +170,9 @@ fn model_session_reads_a_record_at_rest_as_the_presliding_experiment() {
 /// The paper's high-speed run with the rig panel's payload effect at `mass_ratio`.
 fn payload_config(mass_ratio: f64) -> arclab::sim::SimConfig {
     let mut cfg = config_for("paper-high-speed", "dcarc").expect("preset");
-    cfg.rig.effects.push(arclab::plant::Effect::Payload(arclab::effects::Payload { time_s: 1.0, mass_ratio }));
+    cfg.rig
+        .effects
+        .push(arclab::plant::Effect::Payload(arclab::effects::Payload { time_s: 1.0, mass_ratio }));
     cfg
 }
 

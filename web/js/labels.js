@@ -65,6 +65,9 @@
 /**
  * @typedef {object} EffectInfo
  * @property {string} name
+ * @property {string} title
+ * @property {"friction" | "force" | "inertia" | "input"} role
+ * @property {boolean} candidate
  * @property {string} physics
  * @property {ParamSpec[]} params
  */
@@ -103,6 +106,11 @@ export function initLabels(api) {
     for (const g of c.gains) if (g.group) GROUPS.set(g.key, g.group);
   }
   for (const p of d.presets) PRESETS[p.name] = p.label;
+  EFFECT_ORDER.length = 0;
+  for (const e of d.effects) {
+    EFFECTS[e.name] = { name: e.title };
+    EFFECT_ORDER.push(e.name);
+  }
   if (![...GROUPS.values()].includes(PROJECTION_GROUP)) throw new Error(`labels: the core has no gain group "${PROJECTION_GROUP}"`);
   described = d;
   return d;
@@ -142,44 +150,14 @@ export function effectPhysics(effect) {
   return described?.effects.find((e) => e.name === effect)?.physics;
 }
 
-// The effects' names; their physics (the help under each name) comes from the core,
-// the same sentences the identification uses.
+// The effects' names on the page and the rig panel's order: the core's list
+// (crate/src/effects/mod.rs), filled by initLabels; their physics (the help under each
+// name) comes from the core too, the same sentences the identification uses.
 /** @type {Record<string, { name: string }>} */
-export const EFFECTS = {
-  lugre: { name: "LuGre dynamic friction" },
-  viscous: { name: "Viscous friction" },
-  coulomb: { name: "Coulomb friction" },
-  stribeck: { name: "Stribeck effect" },
-  asymmetry: { name: "Direction asymmetry" },
-  "viscous-asymmetry": { name: "Direction asymmetry, viscous" },
-  spring: { name: "Cable carrier spring" },
-  "position-friction": { name: "Friction on a stretch" },
-  cogging: { name: "Cogging" },
-  ripple: { name: "Force ripple" },
-  offset: { name: "Constant offset force" },
-  payload: { name: "Payload change" },
-  disturbance: { name: "External disturbance" },
-  vibration: { name: "Carriage vibration" },
-};
+export const EFFECTS = {};
 
-// Order of the rig panel: the paper's rig first, then the effects one adds in class.
 /** @type {string[]} */
-export const EFFECT_ORDER = [
-  "lugre",
-  "stribeck",
-  "coulomb",
-  "viscous",
-  "asymmetry",
-  "viscous-asymmetry",
-  "spring",
-  "position-friction",
-  "cogging",
-  "ripple",
-  "offset",
-  "payload",
-  "disturbance",
-  "vibration",
-];
+export const EFFECT_ORDER = [];
 
 /** @type {Record<string, { type: string, label: string }>} */
 export const CUSTOM_TRAJECTORIES = {

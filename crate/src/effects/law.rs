@@ -531,7 +531,12 @@ pub trait Identified {
     /// base model's values and the record's time window (a fit reports these, its
     /// coefficients and its searched values); with every derived parameter outside its
     /// physical range.
-    fn report(&self, theta: &[f64], base: &Base, window: &dyn TimeWindow) -> (Vec<(Param, f64)>, Vec<Violation>);
+    fn report(
+        &self,
+        theta: &[f64],
+        base: &Base,
+        window: &dyn TimeWindow,
+    ) -> (Vec<(Param, f64)>, Vec<Violation>);
 
     /// Where a residual this effect explains concentrates, in words, from its reported
     /// parameters (`None` when nothing is worth saying).

@@ -60,13 +60,17 @@ fn the_simulator_step_of_a_stateless_effect_is_its_phi_dot_theta() {
         let theta = e.theta_vec(mass);
         assert_eq!(theta.len(), e.theta_len(), "{k}");
         for s in samples() {
-            let inp = ForceInput { t_s: s.t_s, x_m: s.x_m, v_mps: s.v_mps, u_v: s.u_v, h_s: 1e-5, inv_h: 1e5 };
+            let inp =
+                ForceInput { t_s: s.t_s, x_m: s.x_m, v_mps: s.v_mps, u_v: s.u_v, h_s: 1e-5, inv_h: 1e5 };
             let mut st = e.initial_state(2e-4);
             let step = e.step(&mut st, &inp, &theta);
             let mut phi = vec![0.0; theta.len()];
             e.phi(&s, &mut phi);
             let dot: f64 = phi.iter().zip(&theta).map(|(p, t)| p * t).sum();
-            assert!((step - dot).abs() <= 1e-12 * dot.abs().max(1.0), "{k} at {s:?}: step {step}, phi.theta {dot}");
+            assert!(
+                (step - dot).abs() <= 1e-12 * dot.abs().max(1.0),
+                "{k} at {s:?}: step {step}, phi.theta {dot}"
+            );
         }
         // The instance with its own coefficients is itself.
         let again = e.with_theta(&theta, mass);

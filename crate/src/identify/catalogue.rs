@@ -5,8 +5,8 @@
 
 use std::collections::BTreeMap;
 
-use crate::error::{Error, Result};
 pub use crate::effects::{Base, EffectKind, Param, Quantity, Violation};
+use crate::error::{Error, Result};
 
 /// A candidate effect in a model, with its nonlinear parameters fixed (found by
 /// search); its linear ones are fitted by least squares. The same type as a rig's
@@ -17,11 +17,8 @@ pub type ModelEffect = crate::effects::Effect;
 pub type Params = BTreeMap<Param, f64>;
 
 /// The parameters of the base model (inertia, viscous, Coulomb).
-pub const BASE_PARAMS: [Param; 3] = [
-    Param::MASS,
-    Param(&crate::effects::viscous::VISCOUS),
-    Param(&crate::effects::coulomb::COULOMB),
-];
+pub const BASE_PARAMS: [Param; 3] =
+    [Param::MASS, Param(&crate::effects::viscous::VISCOUS), Param(&crate::effects::coulomb::COULOMB)];
 
 /// The base model's viscous coefficient.
 pub const VISCOUS: Param = BASE_PARAMS[1];

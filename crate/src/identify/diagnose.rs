@@ -325,7 +325,9 @@ pub fn diagnose_fitted(
             .enumerate()
             .filter(|(_, c)| c.physical && c.residual_rms_after > 0.0)
             .filter(|(_, c)| 1.0 - (rb / c.residual_rms_after).powi(2) < OCCAM_MARGIN)
-            .min_by_key(|(_, c)| (c.effect.candidate().map_or(usize::MAX, |k| k.parameter_count), rank(c.effect)))
+            .min_by_key(|(_, c)| {
+                (c.effect.candidate().map_or(usize::MAX, |k| k.parameter_count), rank(c.effect))
+            })
             .map(|(i, _)| i);
         if let Some(i) = simpler {
             let c = cands.remove(i);

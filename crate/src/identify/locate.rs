@@ -129,7 +129,7 @@ impl Region {
             "{:.0} % of the residual power in {:.0} % of the moving samples, RMS {}",
             100.0 * self.power_share,
             100.0 * self.sample_share,
-            super::report::force(self.rms_v, unit)
+            unit.format(self.rms_v)
         );
         match self.axis {
             Axis::Speed => {

@@ -12,6 +12,7 @@
 pub mod bounds;
 pub mod catalogue;
 pub mod diagnose;
+pub mod finding;
 pub mod floor;
 pub mod locate;
 pub mod lsq;

@@ -13,10 +13,7 @@ use crate::effects::{Base, Record, TimeWindow, Violation};
 use crate::error::Result;
 use crate::measurement::ForceUnit;
 
-/// Samples slower than this are left out of every fit [m/s]: at rest the friction
-/// force is whatever holds the stage (stiction), which no static model predicts, and
-/// the encoder's chatter there is pure artefact. Reported residuals still cover them.
-pub const REST_SPEED_MPS: f64 = 1e-3;
+pub use super::signals::REST_SPEED_MPS;
 
 /// The result of fitting a model.
 #[derive(Debug, Clone, PartialEq, Serialize)]

@@ -54,11 +54,19 @@ pub fn mysteries() -> Vec<Mystery> {
             answer: &["payload"],
             hidden: vec![Effect::Payload(crate::effects::Payload { time_s: 9.3, mass_ratio: 1.6 })],
         },
-        Mystery { name: "uphill", answer: &["offset"], hidden: vec![Effect::Offset(crate::effects::Offset { offset_v: 0.07 })] },
+        Mystery {
+            name: "uphill",
+            answer: &["offset"],
+            hidden: vec![Effect::Offset(crate::effects::Offset { offset_v: 0.07 })],
+        },
         Mystery {
             name: "one-way-street",
             answer: &["asymmetry"],
-            hidden: vec![Effect::Asymmetry(crate::effects::Asymmetry { delta_v: 0.03, shape, delta_b_v_s_per_m: 0.0 })],
+            hidden: vec![Effect::Asymmetry(crate::effects::Asymmetry {
+                delta_v: 0.03,
+                shape,
+                delta_b_v_s_per_m: 0.0,
+            })],
         },
         Mystery {
             name: "bumpy-uphill",

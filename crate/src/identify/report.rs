@@ -10,22 +10,9 @@ use super::model::FitReport;
 use crate::measurement::ForceUnit;
 
 /// A force in `unit`, four significant digits, with a milli prefix below one unit
-/// (`"1.790 N"`, `"12.34 mV"`).
+/// (`"1.790 N"`, `"12.34 mV"`): [`ForceUnit::format`].
 pub fn force(v: f64, unit: ForceUnit) -> String {
-    let u = unit.symbol();
-    if v != 0.0 && v.abs() < 1.0 {
-        format!("{} m{u}", sig4(v * 1e3))
-    } else {
-        format!("{} {u}", sig4(v))
-    }
-}
-
-fn sig4(v: f64) -> String {
-    if v == 0.0 || !v.is_finite() {
-        return format!("{v}");
-    }
-    let digits = (3 - v.abs().log10().floor() as i32).clamp(0, 12) as usize;
-    format!("{v:.digits$}")
+    unit.format(v)
 }
 
 /// One parameter line: key, value, unit in the data's force unit.

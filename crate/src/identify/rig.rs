@@ -110,7 +110,10 @@ mod tests {
     fn regressed(s: &Signals, model: &[ModelEffect], p: &Params) -> Vec<f64> {
         let c = |q: crate::effects::Param| p[&q];
         let mut f: Vec<f64> = (0..s.len())
-            .map(|k| c(crate::effects::Param::MASS) * s.a_mps2[k] + c(super::super::catalogue::VISCOUS) * s.v_mps[k])
+            .map(|k| {
+                c(crate::effects::Param::MASS) * s.a_mps2[k]
+                    + c(super::super::catalogue::VISCOUS) * s.v_mps[k]
+            })
             .collect();
         if !replaced(model, EffectKind::Coulomb) {
             (0..s.len()).for_each(|k| f[k] += c(super::super::catalogue::COULOMB) * s.sign[k]);

@@ -98,10 +98,13 @@ impl<'a> Objective<'a> {
         let replaces = kind.candidate().map_or(&[][..], |c| c.replaces);
         let gone = |i: usize| {
             d.owners[i].is_none()
-                && replaces.iter().any(|r| *r == EffectKind::Coulomb && d.names[i] == super::catalogue::COULOMB)
+                && replaces
+                    .iter()
+                    .any(|r| *r == EffectKind::Coulomb && d.names[i] == super::catalogue::COULOMB)
                 && !replaced(base, EffectKind::Coulomb)
         };
-        let fixed: Vec<&[f64]> = (0..d.cols.len()).filter(|&i| !gone(i)).map(|i| d.cols[i].as_slice()).collect();
+        let fixed: Vec<&[f64]> =
+            (0..d.cols.len()).filter(|&i| !gone(i)).map(|i| d.cols[i].as_slice()).collect();
         let pf = fixed.len();
         let order = (0..pf).map(Fixed).chain((0..model::added_columns(kind)).map(Trial)).collect();
         let delays = kind.typical().identified().input_delay_s().is_some();
@@ -225,13 +228,7 @@ fn log_grid(lo: f64, hi: f64, n: usize) -> Vec<f64> {
 
 /// The candidate `make(p)` with its one nonlinear parameter `p` searched over `grid`
 /// (of `ln p` when `log`).
-fn one(
-    s: &Signals,
-    base: &[ModelEffect],
-    kind: EffectKind,
-    log: bool,
-    grid: &[f64],
-) -> Option<ModelEffect> {
+fn one(s: &Signals, base: &[ModelEffect], kind: EffectKind, log: bool, grid: &[f64]) -> Option<ModelEffect> {
     let make = |p: f64| candidate_at(kind, &[p]);
     let obj = Objective::new(s, base, kind);
     let param = |g: f64| if log { g.exp() } else { g };
@@ -488,8 +485,10 @@ mod tests {
     #[test]
     fn a_batch_of_trials_gives_the_values_one_by_one() {
         let s = signals();
-        let cands: Vec<ModelEffect> =
-            [1e-3, 2e-3, 4e-3, 8e-3, 1.6e-2, 3.2e-2].iter().map(|v| at(EffectKind::Stribeck, &[*v])).collect();
+        let cands: Vec<ModelEffect> = [1e-3, 2e-3, 4e-3, 8e-3, 1.6e-2, 3.2e-2]
+            .iter()
+            .map(|v| at(EffectKind::Stribeck, &[*v]))
+            .collect();
         let obj = Objective::new(&s, &[], EffectKind::Stribeck);
         let batch = obj.eval_many(&cands);
         // One column alone is filtered in pieces, four side by side as a whole: the

@@ -7,6 +7,11 @@
 //! The filter edges are trimmed.
 
 use crate::error::{Error, Result};
+
+/// Samples slower than this are left out of every fit [m/s]: at rest the friction
+/// force is whatever holds the stage (stiction), which no static model predicts, and
+/// the encoder's chatter there is pure artefact. Reported residuals still cover them.
+pub const REST_SPEED_MPS: f64 = 1e-3;
 use crate::math::{cos, sin};
 
 /// Filtered signals on a uniform grid.
@@ -29,7 +34,7 @@ pub struct Signals {
     pub sign: Vec<f64>,
     /// `Sf(v)` through the identification filter: the base model's Coulomb column.
     pub coulomb: Vec<f64>,
-    /// Samples the fits use: moving faster than [`super::model::REST_SPEED_MPS`].
+    /// Samples the fits use: moving faster than [`REST_SPEED_MPS`].
     pub moving: Vec<bool>,
     /// Sample period \[s\].
     pub dt_s: f64,
@@ -253,7 +258,7 @@ pub fn prepare(t_s: &[f64], u_v: &[f64], x_m: &[f64], cutoff_hz: f64) -> Result<
         // A cut-off that is fine for a motion record but not for this one: the data's
         // time base is the likelier cause (milliseconds, or a slow logger).
         if cutoff_hz > 0.0 && cutoff_hz <= super::IdentifyConfig::default().cutoff_hz && 1.0 / dt < 1000.0 {
-            return Err(super::sanity::Finding::SampleRateTooLow { rate_hz: 1.0 / dt, cutoff_hz }.to_error());
+            return Err(super::finding::Finding::SampleRateTooLow { rate_hz: 1.0 / dt, cutoff_hz }.to_error());
         }
         return Err(Error::invalid(
             "identify.cutoff_hz (--cutoff-hz)",
@@ -297,9 +302,9 @@ pub fn prepare(t_s: &[f64], u_v: &[f64], x_m: &[f64], cutoff_hz: f64) -> Result<
         s.v_mps.push(vel[k]);
         s.a_mps2.push((vel[k + 1] - vel[k - 1]) * inv2);
     }
-    s.sign = s.v_mps.iter().map(|v| crate::math::tanh(v / super::model::SIGN_EPS_MPS)).collect();
+    s.sign = s.v_mps.iter().map(|v| crate::math::tanh(v / crate::effects::coulomb::SIGN_EPS_MPS)).collect();
     s.coulomb = s.filter(&s.sign);
-    let slow: Vec<bool> = s.v_mps.iter().map(|v| v.abs() < super::model::REST_SPEED_MPS).collect();
+    let slow: Vec<bool> = s.v_mps.iter().map(|v| v.abs() < REST_SPEED_MPS).collect();
     // The filter spreads what happens at rest (stiction, chatter) over about three of
     // its time constants: keep that far away from rest too.
     let reach = (DILATE_TIME_CONSTANTS / (std::f64::consts::TAU * cutoff_hz * dt)).ceil() as usize;

@@ -14,10 +14,10 @@ use serde::Serialize;
 use super::catalogue::{EffectKind, ModelEffect, Params};
 use super::diagnose::Diagnosis;
 use super::model::{bristle_path, REST_SPEED_MPS};
-use crate::effects::Role;
 use super::rig::{to_rig, FittedRig};
 use super::signals::Signals;
 use super::spectrum::amplitude_spectrum;
+use crate::effects::Role;
 use crate::error::{Error, Result};
 use crate::measurement::Measurement;
 use crate::plant::{Plant, Rig};
@@ -141,15 +141,17 @@ pub fn simulate_windows(s: &Signals, model: &FittedRig, window_s: f64) -> Result
         let k1 = (k0 + per_window).min(n);
         out.starts.push(k0);
         let z0 = zeta_path.as_ref().map_or(0.0, |(z, k)| z[k0] / k);
-        let ok = Plant::with_thetas(model.rig.clone(), model.thetas.clone(), s.x_m[k0], dt).and_then(|mut plant| {
-            plant.set_state(s.x_m[k0], s.v_mps[k0], z0);
-            plant.set_input_history(&s.u_v[..k0]);
-            for k in k0..k1 {
-                out.x_sim_m[k] = plant.state().x_m;
-                plant.advance(s.u_v[k], s.t_s[k], dt, sub)?;
-            }
-            Ok(())
-        });
+        let ok = Plant::with_thetas(model.rig.clone(), model.thetas.clone(), s.x_m[k0], dt).and_then(
+            |mut plant| {
+                plant.set_state(s.x_m[k0], s.v_mps[k0], z0);
+                plant.set_input_history(&s.u_v[..k0]);
+                for k in k0..k1 {
+                    out.x_sim_m[k] = plant.state().x_m;
+                    plant.advance(s.u_v[k], s.t_s[k], dt, sub)?;
+                }
+                Ok(())
+            },
+        );
         if ok.is_err() {
             out.diverged += 1;
             out.x_sim_m[k0..k1].copy_from_slice(&s.x_m[k0..k1]);

@@ -191,7 +191,10 @@ impl Plant {
     pub fn with_thetas(rig: Rig, thetas: Vec<Vec<f64>>, x0_m: f64, sample_period_s: f64) -> Result<Self> {
         let mut plant = Plant::new(rig, x0_m, sample_period_s)?;
         if thetas.len() != plant.thetas.len()
-            || thetas.iter().zip(&plant.thetas).any(|(a, b)| a.len() != b.len() || a.iter().any(|v| !v.is_finite()))
+            || thetas
+                .iter()
+                .zip(&plant.thetas)
+                .any(|(a, b)| a.len() != b.len() || a.iter().any(|v| !v.is_finite()))
         {
             return Err(Error::invalid("model", "the fitted coefficients do not match the model's effects"));
         }
