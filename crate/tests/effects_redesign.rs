@@ -2,8 +2,9 @@
 //! physics: simulations of a rig with each effect (and with all of them), and the
 //! identification of the mystery rigs, agree with the record made by the code before the
 //! redesign (`tests/fixtures/effects_redesign.json`, made at commit 8581778). The
-//! simulator now evaluates `phi(state) . theta`, so a sum may be taken in another order:
-//! the simulations agree to 1e-12 of each column's largest value, the fits to 1e-9.
+//! simulator now evaluates `phi(state) . theta`, so a product or a sum may be taken in
+//! another order: the simulations agree to [`SIM_TOLERANCE`] of each column's largest
+//! value, the fits to 1e-9.
 //! Regenerate only for an intended change of physics, with
 //! `ARCLAB_BLESS=1 cargo test --release --test effects_redesign`.
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
@@ -55,6 +56,13 @@ const RIGS: &[(&str, &[&str])] = &[
 
 const COLUMNS: &[&str] = &["x", "v", "u", "friction", "disturbance", "e"];
 
+/// How close the simulations stay, relative to each column's largest value: a law now
+/// multiplies `phi . theta` where it multiplied its parameters first (the Stribeck
+/// excess, `(d sgn) alpha1` for `(alpha1 d) sgn`), a difference of one rounding in the
+/// force that the closed loop carries on (measured: 3.2e-12 at most, in the Stribeck
+/// rig's friction; the paper's LuGre rig is bit for bit the same, see golden_record.rs).
+const SIM_TOLERANCE: f64 = 1e-10;
+
 /// Every `STRIDE`-th sample is kept.
 const STRIDE: usize = 20;
 
@@ -82,7 +90,8 @@ struct FitRecord {
     effects: Vec<String>,
     /// The fitted model's held-out residual, in-sample residual, fit percentage.
     figures: Vec<f64>,
-    /// Every parameter of the fit, sorted by its name before the redesign.
+    /// Every parameter of the fit, sorted by its name (the record's: as named before the
+    /// redesign).
     params: Vec<(String, f64)>,
     verdict: Option<String>,
     /// The diagnosis' candidates: name and explained fraction.
@@ -105,9 +114,50 @@ fn sim_record(name: &str, sets: &[&str]) -> SimRecord {
     SimRecord { rig: name.into(), rows }
 }
 
-/// The parameter names of the record made before the redesign, as the fit names them now.
-fn param_name(key: &str) -> String {
-    key.to_string()
+/// A parameter of the record made before the redesign as the fit names it now, and the
+/// sign it now has: the force laws of cogging, ripple and an offset are written for the
+/// force on the carriage, so their coefficients are the rig's own (the record held the
+/// input-side ones); `None` for a name the redesign dropped (`pitch_m` repeated the
+/// periodic effect's own pitch).
+fn renamed(old: &str) -> Option<(&'static str, f64)> {
+    Some(match old {
+        "mass_v_s2_per_m" => ("mass", 1.0),
+        "viscous_v_s_per_m" => ("viscous", 1.0),
+        "coulomb_v" => ("coulomb", 1.0),
+        "amplitude_v" => ("cogging_amplitude", 1.0),
+        "cogging_sin_v" => ("cogging_sin", -1.0),
+        "cogging_cos_v" => ("cogging_cos", -1.0),
+        "cogging_pitch_m" => ("cogging_pitch", 1.0),
+        "fraction" => ("ripple_fraction", 1.0),
+        "ripple_sin" => ("ripple_sin", -1.0),
+        "ripple_cos" => ("ripple_cos", -1.0),
+        "ripple_pitch_m" => ("ripple_pitch", 1.0),
+        "mass_ratio" => ("mass_ratio", 1.0),
+        "payload_mass_v_s2_per_m" => ("payload_mass", 1.0),
+        "time_s" => ("payload_time", 1.0),
+        "time_earliest_s" => ("payload_time_earliest", 1.0),
+        "time_latest_s" => ("payload_time_latest", 1.0),
+        "delta_v" => ("coulomb_asymmetry", 1.0),
+        "delta_b_v_s_per_m" => ("viscous_asymmetry", 1.0),
+        "coulomb_plus_v" => ("coulomb_plus", 1.0),
+        "coulomb_minus_v" => ("coulomb_minus", 1.0),
+        "viscous_plus_v_s_per_m" => ("viscous_plus", 1.0),
+        "viscous_minus_v_s_per_m" => ("viscous_minus", 1.0),
+        "alpha1_v" => ("stribeck_excess", 1.0),
+        "vs_mps" => ("stribeck_velocity", 1.0),
+        "k_per_m" => ("bristle_k", 1.0),
+        "sigma0_v_per_m" => ("sigma0", 1.0),
+        "sigma1_v_s_per_m" => ("sigma1", 1.0),
+        "offset_v" => ("offset", -1.0),
+        "delay_s" => ("delay", 1.0),
+        "start_m" => ("stretch_start", 1.0),
+        "end_m" => ("stretch_end", 1.0),
+        "extra_v" => ("stretch_extra", 1.0),
+        "stiffness_v_per_m" => ("stiffness", 1.0),
+        "rest_m" => ("spring_rest", 1.0),
+        "spring_constant_v" => ("spring_constant", 1.0),
+        _ => return None,
+    })
 }
 
 fn fit_record(mystery: &str, effects: &[&str]) -> FitRecord {
@@ -121,7 +171,7 @@ fn fit_record(mystery: &str, effects: &[&str]) -> FitRecord {
         .as_object()
         .expect("a map")
         .iter()
-        .map(|(k, v)| (param_name(k), v.as_f64().unwrap_or(f64::NAN)))
+        .map(|(k, v)| (k.clone(), v.as_f64().unwrap_or(f64::NAN)))
         .collect();
     params.sort_by(|a, b| a.0.cmp(&b.0));
     FitRecord {
@@ -151,14 +201,19 @@ fn the_redesign_keeps_every_force_and_every_fit() {
     let text = std::fs::read_to_string(FIXTURE).expect("fixture exists");
     let old: Record = serde_json::from_str(&text).expect("fixture parses");
     assert_eq!(old.sims.len(), record.sims.len());
+    let mut worst = (0.0_f64, String::new());
     for (o, n) in old.sims.iter().zip(&record.sims) {
         assert_eq!(o.rig, n.rig);
         assert_eq!(o.rows.len(), n.rows.len(), "{}", o.rig);
         for (j, col) in COLUMNS.iter().enumerate() {
-            let scale = o.rows.iter().map(|r| r[j].abs()).fold(0.0, f64::max);
+            let scale = o.rows.iter().map(|r| r[j].abs()).fold(0.0, f64::max).max(1e-300);
             for (k, (ro, rn)) in o.rows.iter().zip(&n.rows).enumerate() {
+                let d = (ro[j] - rn[j]).abs() / scale;
+                if d > worst.0 {
+                    worst = (d, format!("rig {}, column {col}, row {k}", o.rig));
+                }
                 assert!(
-                    close(ro[j], rn[j], scale, 1e-12),
+                    close(ro[j], rn[j], scale, SIM_TOLERANCE),
                     "rig {}: column {col} at row {k}: before {} now {}",
                     o.rig,
                     ro[j],
@@ -167,6 +222,7 @@ fn the_redesign_keeps_every_force_and_every_fit() {
             }
         }
     }
+    println!("simulations: worst relative difference {:e} ({})", worst.0, worst.1);
     assert_eq!(old.fits.len(), record.fits.len());
     for (o, n) in old.fits.iter().zip(&record.fits) {
         let what = format!("{} + {:?}", o.mystery, o.effects);
@@ -174,13 +230,23 @@ fn the_redesign_keeps_every_force_and_every_fit() {
         for (a, b) in o.figures.iter().zip(&n.figures) {
             assert!(close(*a, *b, a.abs(), 1e-9), "{what}: figures {:?} now {:?}", o.figures, n.figures);
         }
-        assert_eq!(o.params.len(), n.params.len(), "{what}: {:?} now {:?}", o.params, n.params);
-        for ((ka, a), (kb, b)) in o.params.iter().zip(&n.params) {
+        let mut before: Vec<(String, f64)> = o
+            .params
+            .iter()
+            .filter_map(|(k, v)| renamed(k).map(|(name, sign)| (name.to_string(), sign * v)))
+            .collect();
+        before.sort_by(|a, b| a.0.cmp(&b.0));
+        assert_eq!(before.len(), n.params.len(), "{what}: {before:?} now {:?}", n.params);
+        for ((ka, a), (kb, b)) in before.iter().zip(&n.params) {
             assert_eq!(ka, kb, "{what}");
             assert!(close(*a, *b, a.abs().max(1e-6), 1e-9), "{what}: {ka} before {a} now {b}");
         }
-        assert_eq!(o.candidates.len(), n.candidates.len(), "{what}");
-        for ((ea, fa), (eb, fb)) in o.candidates.iter().zip(&n.candidates) {
+        // An effect added to the list since the record is a new candidate: the others
+        // keep their scores and their order.
+        let known: Vec<&(String, f64)> =
+            n.candidates.iter().filter(|(e, _)| o.candidates.iter().any(|(k, _)| k == e)).collect();
+        assert_eq!(o.candidates.len(), known.len(), "{what}");
+        for ((ea, fa), (eb, fb)) in o.candidates.iter().zip(known) {
             assert_eq!(ea, eb, "{what}: candidate order");
             assert!(close(*fa, *fb, 1.0, 1e-9), "{what}: {ea} explained {fa} now {fb}");
         }

@@ -63,7 +63,8 @@ impl EffectLaw for Delay {
     };
 
     fn typical() -> Self {
-        Delay { delay_s: 1e-3 }
+        // One control sample at 5 kHz, as a fieldbus or a drive's sample clock adds.
+        Delay { delay_s: 2e-4 }
     }
 
     fn validate(&self, field: &str) -> Result<()> {

@@ -237,7 +237,7 @@ pub struct FitArgs {
     #[command(flatten)]
     pub data: DataArgs,
     /// Effects to fit beyond the base, comma-separated; repeated flags add up.
-    #[arg(long, value_name = "A,B,...", value_delimiter = ',')]
+    #[arg(long, value_name = "A,B,...", value_delimiter = ',', help = effects_help())]
     pub effects: Vec<String>,
 }
 
@@ -310,4 +310,10 @@ mod tests {
             assert!(parse_window(bad).is_err(), "{bad}");
         }
     }
+}
+
+/// The help of `--effects`: the catalogue's candidates, from the list of effects.
+fn effects_help() -> String {
+    let names: Vec<&str> = arclab::identify::candidates().iter().map(|k| k.name()).collect();
+    format!("Effects to fit beyond the base, comma-separated; repeated flags add up ({})", names.join(", "))
 }
