@@ -149,6 +149,12 @@ macro_rules! effects {
                 match self { $( Effect::$variant(e) => e.stiffness(theta), )* }
             }
 
+            /// `phi` at every sample of a record, as the law stands ([`phi_columns`]): what
+            /// the identification's regressor columns must equal.
+            pub fn law_columns(&self, r: &Record<'_>, cols: &mut Vec<Vec<f64>>) {
+                match self { $( Effect::$variant(e) => phi_columns(e, r, cols), )* }
+            }
+
             /// The identification's side of the effect (see [`Identified`]).
             pub fn identified(&self) -> &dyn Identified {
                 match self { $( Effect::$variant(e) => e, )* }

@@ -104,22 +104,7 @@ fn the_regressor_columns_are_phi_over_the_record() {
         e.identified().columns(&r, &mut cols);
         let mut slow = Vec::new();
         // The law as it stands, sample by sample.
-        match &e {
-            Effect::Viscous(l) => phi_columns(l, &r, &mut slow),
-            Effect::Coulomb(l) => phi_columns(l, &r, &mut slow),
-            Effect::Stribeck(l) => phi_columns(l, &r, &mut slow),
-            Effect::Asymmetry(l) => phi_columns(l, &r, &mut slow),
-            Effect::ViscousAsymmetry(l) => phi_columns(l, &r, &mut slow),
-            Effect::Spring(l) => phi_columns(l, &r, &mut slow),
-            Effect::PositionFriction(l) => phi_columns(l, &r, &mut slow),
-            Effect::Cogging(l) => phi_columns(l, &r, &mut slow),
-            Effect::Ripple(l) => phi_columns(l, &r, &mut slow),
-            Effect::Offset(l) => phi_columns(l, &r, &mut slow),
-            Effect::Payload(l) => phi_columns(l, &r, &mut slow),
-            Effect::Vibration(l) => phi_columns(l, &r, &mut slow),
-            Effect::Disturbance(l) => phi_columns(l, &r, &mut slow),
-            Effect::Lugre(_) | Effect::Presliding(_) | Effect::Delay(_) => continue,
-        }
+        e.law_columns(&r, &mut slow);
         assert_eq!(cols.len(), slow.len(), "{k}: column count");
         for (j, (a, b)) in cols.iter().zip(&slow).enumerate() {
             let worst = a.iter().zip(b).map(|(p, q)| (p - q).abs()).fold(0.0, f64::max);
