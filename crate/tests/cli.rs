@@ -96,7 +96,10 @@ fn mystery_then_diagnose_names_the_hidden_effect() {
     let (code, out, err) = arclab(&["fit", &p, "--effects", "ripple", "--json"]);
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
-    assert!(v["fit"]["params"]["ripple_fraction"].as_f64().is_some_and(|f| (f - 0.05).abs() < 0.005), "{out}");
+    assert!(
+        v["fit"]["params"]["ripple_fraction"].as_f64().is_some_and(|f| (f - 0.05).abs() < 0.005),
+        "{out}"
+    );
     let (code, _, err) = arclab(&["fit", &p, "--effects", "gremlins"]);
     assert_eq!(code, 2);
     assert!(err.contains("gremlins") && err.contains("cogging"), "{err}");
