@@ -197,6 +197,8 @@ effects! {
     "vibration" => Vibration(vibration::Vibration),
     /// An input delay (communication, current loop): the force lags the command.
     "delay" => Delay(delay::Delay),
+    /// Force droop: the iron core saturates, the force per volt falls at high input.
+    "droop" => Droop(droop::Droop),
 }
 
 pub use asymmetry::Asymmetry;
