@@ -52,7 +52,7 @@ pub struct FitReport {
     #[serde(skip)]
     pub unconstrained: Unconstrained,
     /// Parameters whose unconstrained best fit lies outside their physical range
-    /// ([`bounds`]); sign-bounded ones are held at their bound in `params`.
+    /// ([`super::bounds`]); sign-bounded ones are held at their bound in `params`.
     pub violations: Vec<Violation>,
     /// Parameters that are the same force on this data (their columns linearly
     /// dependent): the one added last is held at zero.
@@ -382,17 +382,16 @@ pub fn base_of(params: &Params) -> Base {
     Base { mass: get(Param::MASS), viscous: get(VISCOUS), coulomb: get(COULOMB) }
 }
 
+/// What [`derived_params`] gives: what each effect shows, each one's coefficients, and
+/// the derived parameters outside their physical range.
+type Derived = (Vec<Vec<(Param, f64)>>, Vec<Vec<f64>>, Vec<Violation>);
+
 /// Adds each effect's searched values and the parameters its report derives from the
 /// linear coefficients (amplitudes of periodic terms, mass ratio, sigma0, the four
 /// direction levels, a spring's rest position, a payload's interval of times); returns
 /// what each shows, each one's coefficients and the derived parameters outside their
 /// physical range.
-fn derived_params(
-    s: &Signals,
-    d: &Design,
-    p: &mut Params,
-    effects: &[ModelEffect],
-) -> (Vec<Vec<(Param, f64)>>, Vec<Vec<f64>>, Vec<Violation>) {
+fn derived_params(s: &Signals, d: &Design, p: &mut Params, effects: &[ModelEffect]) -> Derived {
     let base = base_of(p);
     let mut bad = Vec::new();
     if base.mass.is_nan() || base.mass <= 0.0 {

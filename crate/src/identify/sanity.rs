@@ -118,7 +118,7 @@ pub fn check_signals(s: &Signals, base: impl FnOnce() -> Option<BaseFit>) -> Opt
 /// when a finding may have that simpler cause).
 ///
 /// # Errors
-/// The first [`Finding`], as an [`Error::InvalidValue`] naming the column.
+/// The first [`Finding`], as an [`crate::Error::InvalidValue`] naming the column.
 pub fn check_measurement(
     m: &Measurement,
     s: &Signals,

@@ -293,6 +293,12 @@ pub struct MysteryArgs {
     pub out: Option<PathBuf>,
 }
 
+/// The help of `--effects`: the catalogue's candidates, from the list of effects.
+fn effects_help() -> String {
+    let names: Vec<&str> = arclab::identify::candidates().iter().map(|k| k.name()).collect();
+    format!("Effects to fit beyond the base, comma-separated; repeated flags add up ({})", names.join(", "))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -310,10 +316,4 @@ mod tests {
             assert!(parse_window(bad).is_err(), "{bad}");
         }
     }
-}
-
-/// The help of `--effects`: the catalogue's candidates, from the list of effects.
-fn effects_help() -> String {
-    let names: Vec<&str> = arclab::identify::candidates().iter().map(|k| k.name()).collect();
-    format!("Effects to fit beyond the base, comma-separated; repeated flags add up ({})", names.join(", "))
 }
