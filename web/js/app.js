@@ -9,6 +9,7 @@
 
 import init, * as wasm from "../pkg/arclab.js";
 import { memoized } from "./core.js";
+import { initLabels } from "./labels.js";
 import { applyExercise, exerciseBuilder, readExercise } from "./exercise.js";
 import { LessonsView } from "./lessons.js";
 import { clearMessage, clearMessages, initMessages, setMessage } from "./messages.js";
@@ -296,7 +297,7 @@ export class App {
 // Loads the wasm core, then builds the page; main.js shows any failure in the page.
 export async function start() {
   await init();
-  (await import("./labels.js")).initLabels(api); // the core describes its controllers and presets
+  initLabels(wasm); // the core describes its controllers, presets and effects
   performance.mark("arclab:wasm-ready");
   initMessages($("messages"));
   await new App(memoized(wasm)).start();
