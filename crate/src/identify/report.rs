@@ -15,6 +15,14 @@ pub fn force(v: f64, unit: ForceUnit) -> String {
     unit.format(v)
 }
 
+/// A fit's parameters, the base model's first (mass, viscous, Coulomb), then the rest
+/// by name.
+fn in_order(params: &super::catalogue::Params) -> impl Iterator<Item = (&Param, &f64)> {
+    const BASE: [Param; 3] = super::catalogue::BASE_PARAMS;
+    let first = BASE.iter().filter_map(|p| params.get_key_value(p));
+    first.chain(params.iter().filter(|(p, _)| !BASE.contains(p)))
+}
+
 /// One parameter line: key, value, unit in the data's force unit.
 fn param_line(out: &mut String, p: Param, v: f64, unit: ForceUnit) {
     let _ = writeln!(out, "  {:<28} {v:>14.6} {}", p.label(), p.unit(unit.symbol()));
@@ -32,7 +40,7 @@ pub fn fit_text(r: &FitReport) -> String {
         force(r.heldout_rms, u),
         u.plural()
     );
-    for (k, v) in &r.params {
+    for (k, v) in in_order(&r.params) {
         param_line(&mut out, *k, *v, u);
     }
     for v in &r.violations {
@@ -59,7 +67,7 @@ pub fn diagnosis_text(d: &Diagnosis, model_names: &[&str], samples: usize) -> St
         force(d.fit.heldout_rms, u),
         u.plural()
     );
-    for (k, v) in &d.fit.params {
+    for (k, v) in in_order(&d.fit.params) {
         param_line(&mut out, *k, *v, u);
     }
     let _ = writeln!(

@@ -126,7 +126,7 @@ export function drawDiagnosis(setModel) {
     if (!c.physical) tr.classList.add("not-physical");
     let why = c.physical ? c.explanation : `Not physical here: ${c.violations.map(violationText).join("; ")}. ${c.explanation}`;
     if (c.collinear.length) why = `${c.collinear.map(collinearText).join("; ")}. ${why}`;
-    const cells = [c.effect, mV(c.residual_rms_after), `${fmt(100 * c.explained_fraction, 3)} %`, blocks(c.blocks_improved), paramText(own), why];
+    const cells = [c.effect, mV(c.residual_rms_after), `${fmt(100 * c.explained_fraction, 3)} %`, blocks(c.blocks_improved), paramText(own, d.param_units ?? {}), why];
     cells.forEach((text, i) => {
       const td = document.createElement("td");
       td.textContent = text;

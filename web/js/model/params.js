@@ -42,13 +42,23 @@ const PARAM = {
   sigma1: ["σ1", "F/(m/s)", 1],
 };
 
-/** The parameters the page has labels for, in words. @param {Record<string, number>} params */
-export function paramText(params) {
+/**
+ * The parameters in words: with the page's label and scale where it has one, else by the
+ * core's name and the unit the core gives it (`units`: the diagnosis' param_units), so a
+ * new effect's parameters show without a line here.
+ * @param {Record<string, number>} params
+ * @param {Record<string, string>} [units]
+ */
+export function paramText(params, units = {}) {
   const F = store.state.unit;
   return Object.entries(params)
-    .filter(([k]) => PARAM[k])
     .map(([k, val]) => {
-      const [label, u, f] = PARAM[k];
+      const p = PARAM[k];
+      if (!p) {
+        const unit = units[k] ?? "";
+        return `${k.replace(/_/g, " ")} ${fmt(val)}${unit ? " " + unit : ""}`;
+      }
+      const [label, u, f] = p;
       const unit = u.replace("F", F);
       return `${label} ${fmt(val * f)}${unit ? " " + unit : ""}`;
     })
