@@ -3,7 +3,7 @@
 //!
 //! With the carriage exactly on the reference (`x = yd`, `x' = yd'`, `x'' = yd''`), the
 //! plant `m(t) x'' = u - f + D` needs `u = m(t) yd'' + f(yd, yd') - D(t, yd)`. Each force
-//! comes from the rig's own effects ([`crate::plant::Effect::force_v`], the same law the
+//! comes from the rig's own effects (each one's law, [`crate::effects::Effect::step`], the same the
 //! simulator integrates; the LuGre bristle is carried along the reference), so a payload,
 //! an offset or a cogging force counts exactly as it will act. Random disturbances count
 //! at zero. Where the largest `|u|` exceeds the amplifier's limit, no controller can
