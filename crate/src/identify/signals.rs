@@ -12,7 +12,6 @@ use crate::error::{Error, Result};
 /// force is whatever holds the stage (stiction), which no static model predicts, and
 /// the encoder's chatter there is pure artefact. Reported residuals still cover them.
 pub const REST_SPEED_MPS: f64 = 1e-3;
-use crate::math::{cos, sin};
 
 /// Filtered signals on a uniform grid.
 #[derive(Debug, Clone, PartialEq)]
@@ -424,54 +423,9 @@ fn dilate_false(slow: &[bool], reach: usize) -> Vec<bool> {
     keep
 }
 
-/// Every how many samples [`phase_pair`] takes `sin` and `cos` afresh.
-pub const PHASE_ANCHOR_SAMPLES: usize = 32;
-
-/// Largest phase step \[rad\] [`phase_pair`] advances by rotation; a larger step
-/// takes `sin` and `cos` afresh.
-const MAX_ROTATION_RAD: f64 = 0.25;
-
-/// `sin` and `cos` of `2 pi x / pitch` for every position.
-///
-/// The position moves little from one sample to the next, so the pair is advanced by
-/// rotating through the small phase step (its `sin` and `cos` by their Taylor series,
-/// exact to rounding below `MAX_ROTATION_RAD` (0.25 rad)) and taken afresh every
-/// [`PHASE_ANCHOR_SAMPLES`] samples: within a few 1e-15 of `sin` and `cos` of every
-/// sample, at a fraction of the cost. Basic arithmetic only, so every target gives the
-/// same bits.
-pub fn phase_pair(x_m: &[f64], pitch_m: f64) -> (Vec<f64>, Vec<f64>) {
-    let w = std::f64::consts::TAU / pitch_m;
-    let n = x_m.len();
-    let (mut sn, mut cs) = (Vec::with_capacity(n), Vec::with_capacity(n));
-    let (mut s, mut c) = (0.0, 0.0);
-    for (k, &x) in x_m.iter().enumerate() {
-        let d = if k == 0 { f64::INFINITY } else { w * (x - x_m[k - 1]) };
-        if k % PHASE_ANCHOR_SAMPLES == 0 || d.abs() > MAX_ROTATION_RAD {
-            s = sin(w * x);
-            c = cos(w * x);
-        } else {
-            let (sd, cd) = small_sin_cos(d);
-            (s, c) = (s * cd + c * sd, c * cd - s * sd);
-        }
-        sn.push(s);
-        cs.push(c);
-    }
-    (sn, cs)
-}
-
-/// `sin d` and `cos d` for `|d| <= 0.25` by their Taylor series (the first omitted
-/// terms are below 1e-17).
-#[inline]
-fn small_sin_cos(d: f64) -> (f64, f64) {
-    const S: [f64; 6] =
-        [-1.0 / 6.0, 1.0 / 120.0, -1.0 / 5040.0, 1.0 / 362_880.0, -1.0 / 39_916_800.0, 1.0 / 6_227_020_800.0];
-    const C: [f64; 6] =
-        [-0.5, 1.0 / 24.0, -1.0 / 720.0, 1.0 / 40_320.0, -1.0 / 3_628_800.0, 1.0 / 479_001_600.0];
-    let d2 = d * d;
-    let ps = S[0] + d2 * (S[1] + d2 * (S[2] + d2 * (S[3] + d2 * (S[4] + d2 * S[5]))));
-    let pc = C[0] + d2 * (C[1] + d2 * (C[2] + d2 * (C[3] + d2 * (C[4] + d2 * C[5]))));
-    (d + d * d2 * ps, 1.0 + d2 * pc)
-}
+/// `sin` and `cos` of the phase along a record, as the periodic effects' columns take
+/// them (one definition, in [`crate::effects::periodic`]).
+pub use crate::effects::periodic::{phase_pair, PHASE_ANCHOR_SAMPLES};
 
 #[cfg(test)]
 mod tests {
