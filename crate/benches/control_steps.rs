@@ -1,9 +1,9 @@
 //! Control steps per second for each controller on `paper-high-speed` at the default
 //! sub-steps. Criterion prints the throughput in elements (control steps) per second.
 
-use arclab::control::CONTROLLER_NAMES;
-use arclab::presets::config_for;
-use arclab::sim::Simulation;
+use arclab::sim::control::CONTROLLER_NAMES;
+use arclab::sim::run::Simulation;
+use arclab::teach::presets::config_for;
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 
 fn control_steps(c: &mut Criterion) {

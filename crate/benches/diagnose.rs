@@ -3,9 +3,9 @@
 //! record checks, the base fit (shared by the checks and the diagnosis), every
 //! candidate's search and the held-out ranking.
 
-use arclab::identify::mystery::{experiment, measure, mysteries};
 use arclab::identify::{IdentifyConfig, Session};
-use arclab::trajectory::TrajectoryConfig;
+use arclab::sim::trajectory::TrajectoryConfig;
+use arclab::teach::mysteries::{experiment, measure, mysteries};
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 
 fn bench(c: &mut Criterion) {

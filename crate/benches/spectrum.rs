@@ -2,7 +2,7 @@
 //! position (4096 cells, zero-padded 8 times: one transform of 32768 points) and over
 //! time (Welch, segments of 8192 samples overlapping by half: 23 transforms).
 
-use arclab::identify::views::{position_spectrum, time_spectrum, Direction};
+use arclab::identify::views::analyse::{position_spectrum, time_spectrum, Direction};
 use arclab::math::Rng;
 use criterion::{criterion_group, criterion_main, Criterion};
 

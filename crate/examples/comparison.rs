@@ -7,12 +7,12 @@
 //! cargo run --release --example comparison
 //! ```
 
-use arclab::control::ControllerConfig;
-use arclab::feasibility::{check, FeasibilityVerdict};
-use arclab::metrics::Metrics;
-use arclab::plant::Effect;
-use arclab::presets::{config_for, payload_run_trajectory, PRESET_NAMES};
-use arclab::sim::{SimConfig, Simulation};
+use arclab::sim::control::ControllerConfig;
+use arclab::sim::feasibility::{check, FeasibilityVerdict};
+use arclab::sim::metrics::Metrics;
+use arclab::sim::plant::Effect;
+use arclab::sim::run::{SimConfig, Simulation};
+use arclab::teach::presets::{config_for, payload_run_trajectory, PRESET_NAMES};
 
 const CONTROLLERS: [&str; 4] = ["dcarc", "arc-lugre", "pid", "pid-ff"];
 
@@ -91,7 +91,7 @@ fn main() -> Result<(), arclab::Error> {
         let mut row = format!("| {name} |");
         for c in CONTROLLERS {
             let mut cfg = config_for("paper-high-speed", c)?;
-            arclab::settings::apply_sets(&mut cfg, sets)?;
+            arclab::sim::settings::apply_sets(&mut cfg, sets)?;
             let (m, _) = run(cfg, 0.0)?;
             row += &format!(
                 " {} / {} / {} |",

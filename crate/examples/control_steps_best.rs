@@ -7,9 +7,9 @@
 
 use std::time::Instant;
 
-use arclab::control::CONTROLLER_NAMES;
-use arclab::presets::config_for;
-use arclab::sim::Simulation;
+use arclab::sim::control::CONTROLLER_NAMES;
+use arclab::sim::run::Simulation;
+use arclab::teach::presets::config_for;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let repeats: usize = match std::env::args().nth(1) {

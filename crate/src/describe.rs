@@ -4,11 +4,11 @@
 
 use serde::Serialize;
 
-use crate::control::{ControllerKind, Family, VelocityGain};
 use crate::error::Result;
-use crate::plant::EFFECT_NAMES;
-use crate::presets::{preset, Reported, PRESET_NAMES};
-use crate::schema::{controller_schema, effect_schema, sensor_schema, ParamSpec};
+use crate::sim::control::{ControllerKind, Family, VelocityGain};
+use crate::sim::plant::EFFECT_NAMES;
+use crate::sim::schema::{controller_schema, effect_schema, sensor_schema, ParamSpec};
+use crate::teach::presets::{preset, Reported, PRESET_NAMES};
 
 /// Everything the page shows about the core's choices.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -81,7 +81,7 @@ pub struct EffectDescription {
     pub role: crate::effects::Role,
     /// Whether the identification searches for it.
     pub candidate: bool,
-    /// Its physics in plain words ([`crate::plant::EffectKind::physics`]).
+    /// Its physics in plain words ([`crate::sim::plant::EffectKind::physics`]).
     pub physics: &'static str,
     /// Its editable parameters ([`effect_schema`]).
     pub params: Vec<ParamSpec>,
@@ -130,7 +130,7 @@ pub fn describe() -> Result<Description> {
     let effects = EFFECT_NAMES
         .iter()
         .map(|&name| {
-            let kind = crate::plant::EffectKind::parse(name)?;
+            let kind = crate::sim::plant::EffectKind::parse(name)?;
             Ok(EffectDescription {
                 name,
                 title: kind.title(),
@@ -162,7 +162,7 @@ mod tests {
         let ks2 = ac["gains"].as_array().and_then(|g| g.iter().find(|s| s["key"] == "ks2_v_s_per_m"));
         assert_eq!(ks2.map(|s| s["used"].clone()), Some(serde_json::json!(false)));
         assert_eq!(ks2.map(|s| s["group"].clone()), Some(serde_json::json!("Feedback")));
-        assert_eq!(v["controllers"][0]["tuning_rule"], crate::control::PID_RULE);
+        assert_eq!(v["controllers"][0]["tuning_rule"], crate::sim::control::PID_RULE);
         assert_eq!(v["presets"][0]["label"], "Paper · high speed (0.4 m at 2 m/s)");
         assert!(v["effects"][0]["physics"].as_str().is_some_and(|s| s.starts_with("LuGre dynamic friction")));
         assert_eq!(v["effects"][0]["title"], "LuGre dynamic friction");

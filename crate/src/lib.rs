@@ -22,13 +22,13 @@
 //! ### Simulate a paper run
 //!
 //! A preset is one of the paper's runs (trajectory, sensor, the figures it reports);
-//! [`presets::config_for`] pairs it with a controller by name, with the paper's gains.
-//! [`sim::simulate`] runs the sampled-data loop and returns the record and the
-//! paper's figures ([`metrics::Metrics`]).
+//! [`teach::presets::config_for`] pairs it with a controller by name, with the paper's gains.
+//! [`sim::run::simulate`] runs the sampled-data loop and returns the record and the
+//! paper's figures ([`sim::metrics::Metrics`]).
 //!
 //! ```
-//! use arclab::presets::{config_for, preset};
-//! use arclab::sim::simulate;
+//! use arclab::teach::presets::{config_for, preset};
+//! use arclab::sim::run::simulate;
 //!
 //! // The paper's 2 m/s run under DCARC (eq. 14-16), one move to keep the doc-test quick.
 //! let mut config = config_for("paper-high-speed", "dcarc")?;
@@ -50,24 +50,25 @@
 //! ### Fit a measurement
 //!
 //! A measurement is CSV with columns `t` \[s\], `u` \[V\], `x` \[m\]
-//! ([`measurement::parse_csv`]; the CSV a run exports is one). The identification fits
+//! ([`identify::data::measurement::parse_csv`]; the CSV a run exports is one). The identification fits
 //! `u = m a + B v + Af Sf(v)` by least squares on filtered signals
 //! ([`identify::prepare_measurement`], [`identify::fit_effects`]) and
 //! [`identify::diagnose()`] tries every effect of the catalogue the model lacks, as
 //! `arclab diagnose` does. Here the measurement comes from a simulated rig with cogging
-//! added (period 30 mm, by its dotted path as `--set` does: [`settings::apply_set`]);
+//! added (period 30 mm, by its dotted path as `--set` does: [`sim::settings::apply_set`]);
 //! its true mass is the paper's 0.12 V s^2/m.
 //!
 //! ```
 //! use arclab::identify::{diagnose, fit_effects, prepare_measurement, IdentifyConfig};
-//! use arclab::{data::write_trace_csv, measurement::parse_csv, presets::config_for};
+//! use arclab::identify::data::measurement::parse_csv;
+//! use arclab::{sim::export::write_trace_csv, teach::presets::config_for};
 //!
 //! let mut config = config_for("paper-high-speed", "pid-ff")?;
-//! config.trajectory = arclab::trajectory::TrajectoryConfig::Sweep {
+//! config.trajectory = arclab::sim::trajectory::TrajectoryConfig::Sweep {
 //!     start_m: -0.05, amplitude_m: 0.05, f_start_hz: 0.15, f_end_hz: 3.0, sweep_s: 8.0, dwell_s: 0.5,
 //! };
-//! arclab::settings::apply_set(&mut config, "rig.cogging.pitch_m=0.03")?;
-//! let (trace, _) = arclab::sim::simulate(config)?;
+//! arclab::sim::settings::apply_set(&mut config, "rig.cogging.pitch_m=0.03")?;
+//! let (trace, _) = arclab::sim::run::simulate(config)?;
 //! let mut csv = Vec::new();
 //! write_trace_csv(&trace, &[], &mut csv)?;
 //!
@@ -90,45 +91,31 @@
 //!
 //! ## Map
 //!
+//! - [`sim`]: the simulator: the stage ([`sim::plant`]: mass, effects, amplifier, its
+//!   integrator), the encoder ([`sim::sensor`]), references ([`sim::trajectory`]), the
+//!   controllers behind one trait ([`sim::control`]), the sampled-data loop
+//!   ([`sim::run`]) and its record ([`sim::trace`]), the paper's figures
+//!   ([`sim::metrics`]), `key=value` edits ([`sim::settings`]);
 //! - [`effects`]: the force effects, one file each, and the one list of them;
-//! - [`plant`]: the stage (mass, effects, amplifier) and its integrator;
-//! - [`sensor`]: sampling, quantisation, velocity estimate;
-//! - [`trajectory`]: references and their phases;
-//! - [`control`]: the controllers behind one trait;
-//! - [`sim`]: the sampled-data loop; [`trace`]: its record;
-//! - [`metrics`]: the paper's figures; [`presets`]: the paper's runs;
-//! - [`settings`]: `key=value` edits of a configuration;
-//! - [`measurement`]: measurement CSV in; [`data`]: records out;
-//! - [`identify`]: model against measurement (fit, diagnose, the model page's views).
+//! - [`identify`]: model against measurement: the measurement and its checks
+//!   ([`identify::data`]), the fitted model ([`identify::model`]), which effect is
+//!   missing ([`identify::diagnosis`]), separating experiments
+//!   ([`identify::experiments`]), the model page's views ([`identify::views`]), and the
+//!   pipeline that owns them ([`identify::session`]);
+//! - [`teach`]: the paper's runs as presets, lessons, mystery rigs;
+//! - [`describe`](mod@describe): the core's description for the pages; [`bindings`]: the wasm
+//!   bindings, one per page.
 
 #![warn(missing_docs)]
 
-pub mod control;
-pub mod convergence;
-pub mod data;
+pub mod bindings;
 pub mod decimate;
 pub mod describe;
 pub mod effects;
 pub mod error;
-pub mod feasibility;
 pub mod identify;
-pub mod lessons;
 pub mod math;
-pub mod measurement;
-pub mod metrics;
-pub mod model_file;
-pub mod plant;
-pub mod presets;
-pub mod schema;
-pub mod sensor;
-pub mod settings;
 pub mod sim;
-pub mod trace;
-pub mod trajectory;
-
-#[cfg(target_arch = "wasm32")]
-pub mod wasm;
-#[cfg(target_arch = "wasm32")]
-pub mod wasm_model;
+pub mod teach;
 
 pub use error::{Error, Result};

@@ -1,10 +1,10 @@
 //! Bad input gives an error that names the problem, never a panic.
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
-use arclab::control::{ArcGains, ArcLugreGains, ControllerConfig, PidGains};
-use arclab::presets::{config_for, preset};
-use arclab::settings::{apply_set, apply_sets};
-use arclab::sim::{SimConfig, Simulation};
+use arclab::sim::control::{ArcGains, ArcLugreGains, ControllerConfig, PidGains};
+use arclab::sim::run::{SimConfig, Simulation};
+use arclab::sim::settings::{apply_set, apply_sets};
+use arclab::teach::presets::{config_for, preset};
 use arclab::Error;
 
 fn err_of(cfg: SimConfig) -> String {
@@ -125,7 +125,7 @@ fn a_diverging_run_stops_with_a_message() {
         ki_v_per_m_s: 0.0,
         ..PidGains::default()
     });
-    cfg.rig.effects.push(arclab::plant::Effect::Offset(arclab::effects::Offset { offset_v: 2.0 }));
+    cfg.rig.effects.push(arclab::sim::plant::Effect::Offset(arclab::effects::Offset { offset_v: 2.0 }));
     let mut sim = Simulation::new(cfg).expect("valid");
     let err = sim.run().expect_err("runs away");
     let Error::Diverged { t_s, reason } = &err else { panic!("{err}") };
@@ -212,16 +212,16 @@ fn the_run_length_cap_names_what_made_the_run_long_and_the_memory() {
     assert!(msg.contains("sensor.sample_rate_hz") && msg.contains("GB"), "{msg}");
     let msg = set_err(&["duration_s=3999"]);
     assert!(msg.contains("duration_s") && msg.contains("1 GB"), "{msg}");
-    const { assert!(arclab::sim::MAX_SAMPLES * arclab::sim::RECORD_BYTES_PER_SAMPLE <= 1_000_000_000) };
+    const { assert!(arclab::sim::run::MAX_SAMPLES * arclab::sim::run::RECORD_BYTES_PER_SAMPLE <= 1_000_000_000) };
 }
 
 // ---- Sanity checks on a measurement before fitting: each case used to give numbers
 // (and a verdict) with exit 0; now it stops and names the cause and the fix.
 
-use arclab::identify::mystery::{experiment, measure, mystery_measurement};
+use arclab::identify::data::measurement::Measurement;
 use arclab::identify::{prepare_measurement, IdentifyConfig};
-use arclab::measurement::Measurement;
-use arclab::trajectory::TrajectoryConfig;
+use arclab::sim::trajectory::TrajectoryConfig;
+use arclab::teach::mysteries::{experiment, measure, mystery_measurement};
 
 /// The mystery sweep on the honest rig, over 8 mm of travel instead of 100 mm.
 fn short_sweep() -> Measurement {
@@ -248,7 +248,7 @@ fn refused(m: &Measurement) -> String {
 fn a_record_the_model_can_read_passes_the_checks() {
     // No false alarm on the sweeps the lab itself records: every mystery, two seeds,
     // and the short sweep in metres.
-    for m in arclab::identify::mystery::mysteries() {
+    for m in arclab::teach::mysteries::mysteries() {
         for seed in [1, 2] {
             let data = mystery_measurement(m.name, seed).expect("runs");
             if let Err(e) = prepare_measurement(&data, &IdentifyConfig::default()) {
@@ -318,7 +318,7 @@ fn x_in_millimetres_on_a_short_sweep_is_named() {
 
 #[test]
 fn u_in_millivolts_is_named_unless_the_force_is_not_in_volts() {
-    use arclab::identify::sanity::{check_record, Finding};
+    use arclab::identify::data::sanity::{check_record, Finding};
     // A gentle sweep logged in mV: |u| of a few hundred "V" is under the 1000 V bound
     // of the CSV reader, far above any amplifier's command.
     let mut m = short_sweep();
@@ -358,7 +358,7 @@ fn arclab_cli(args: &[&str]) -> (i32, String) {
 fn written(name: &str, m: &Measurement) -> String {
     let path = std::env::temp_dir().join(format!("arclab-sanity-{}-{name}.csv", std::process::id()));
     let file = std::fs::File::create(&path).expect("creates");
-    arclab::measurement::write_csv(m, std::io::BufWriter::new(file)).expect("writes");
+    arclab::identify::data::measurement::write_csv(m, std::io::BufWriter::new(file)).expect("writes");
     path.to_string_lossy().into_owned()
 }
 
@@ -395,7 +395,7 @@ fn the_cli_stops_on_data_the_model_cannot_read_and_says_why() {
 
 #[test]
 fn the_cli_steps_reading_stops_on_a_record_it_cannot_read() {
-    use arclab::identify::mystery::{mysteries, step_experiment};
+    use arclab::teach::mysteries::{mysteries, step_experiment};
     let hidden = mysteries().into_iter().find(|m| m.name == "springy-start").expect("a mystery").hidden;
     let m = measure(step_experiment(&hidden, 3)).expect("runs");
     let take = |v: &[f64]| v[..3500].to_vec();

@@ -17,7 +17,7 @@ fn arclab(args: &[&str]) -> (i32, String, String) {
 fn presets_lists_the_papers_runs() {
     let (code, out, _) = arclab(&["presets"]);
     assert_eq!(code, 0);
-    for p in arclab::presets::PRESET_NAMES {
+    for p in arclab::teach::presets::PRESET_NAMES {
         assert!(out.contains(p), "{p} missing from:\n{out}");
     }
 }
@@ -108,7 +108,7 @@ fn mystery_then_diagnose_names_the_hidden_effect() {
 
 #[test]
 fn a_drawn_mystery_on_a_chosen_trajectory_is_solved_by_its_answer() {
-    use arclab::identify::mystery::drawn;
+    use arclab::teach::mysteries::drawn;
     let path = std::env::temp_dir().join(format!("arclab-drawn-{}.csv", std::process::id()));
     let p = path.to_string_lossy().to_string();
     // A closed-loop back-and-forth move instead of the default sweep.

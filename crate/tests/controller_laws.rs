@@ -12,12 +12,12 @@
 //!   stay within their bounds whatever the input.
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
-use arclab::control::{
+use arclab::sim::control::{
     ArcGains, ArcLugre, ArcLugreGains, ArcMode, Controller, Dcarc, LoopContext, Pid, PidFfGains, PidGains,
 };
-use arclab::plant::LuGre;
-use arclab::sensor::Measurement;
-use arclab::trajectory::{Phase, RefSample};
+use arclab::sim::plant::LuGre;
+use arclab::sim::sensor::Measurement;
+use arclab::sim::trajectory::{Phase, RefSample};
 use proptest::prelude::*;
 
 const TS: f64 = 2e-4;
@@ -212,7 +212,7 @@ fn arc_lugre_compensates_steady_friction_at_steady_sliding() {
     // velocity, the observer settles at z_ss = sgn(v) g(v)/sigma0 and
     // [1 - sigma1|v|/g] sigma0 z_ss + (sigma1 + alpha2) v = g(v) sgn(v) + alpha2 v.
     for lugre in
-        [LuGre::paper(), LuGre { damping: arclab::plant::BristleDamping::Constant, ..LuGre::paper() }]
+        [LuGre::paper(), LuGre { damping: arclab::sim::plant::BristleDamping::Constant, ..LuGre::paper() }]
     {
         let g = ArcLugreGains { lugre, ..ArcLugreGains::default() };
         for v in [-0.5, -0.003, 0.0005, 0.002, 0.02, 2.0] {
@@ -234,8 +234,8 @@ fn arc_lugre_compensates_steady_friction_at_steady_sliding() {
 
 #[test]
 fn pid_defaults_follow_the_stated_rule() {
-    use arclab::control::{PidGains, PID_INTEGRAL_CORNER_OF_K1, PID_RULE};
-    let arc = arclab::control::ArcGains::default();
+    use arclab::sim::control::{PidGains, PID_INTEGRAL_CORNER_OF_K1, PID_RULE};
+    let arc = arclab::sim::control::ArcGains::default();
     let ks = arc.ks1_v_s_per_m + arc.ks2_v_s_per_m;
     let rule = PidGains::same_bandwidth(arc.k1_per_s, ks);
     assert_eq!(PidGains::default(), rule, "PID's defaults are the rule at DCARC's k1 and ks");
@@ -250,10 +250,10 @@ fn pid_defaults_follow_the_stated_rule() {
 }
 
 /// The run of `controller` on the paper's 2 m/s stage: (e, u) at every sample.
-fn run_record(controller: arclab::control::ControllerConfig) -> (Vec<f64>, Vec<f64>) {
-    let mut cfg = arclab::presets::config_for("paper-high-speed", "dcarc").expect("preset");
+fn run_record(controller: arclab::sim::control::ControllerConfig) -> (Vec<f64>, Vec<f64>) {
+    let mut cfg = arclab::teach::presets::config_for("paper-high-speed", "dcarc").expect("preset");
     cfg.controller = controller;
-    let mut sim = arclab::sim::Simulation::new(cfg).expect("valid");
+    let mut sim = arclab::sim::run::Simulation::new(cfg).expect("valid");
     sim.run().expect("runs");
     (sim.trace().e_m.clone(), sim.trace().u_v.clone())
 }
@@ -272,7 +272,7 @@ fn at<'a>(v: &'a mut serde_json::Value, key: &str) -> &'a mut serde_json::Value 
 /// and each gain the law uses (its velocity gain) changes something.
 #[test]
 fn the_gains_the_page_hides_change_nothing() {
-    use arclab::control::{ControllerConfig, ControllerKind};
+    use arclab::sim::control::{ControllerConfig, ControllerKind};
     let mut checked = 0;
     for kind in ControllerKind::ALL {
         let unused = kind.unused_gains();

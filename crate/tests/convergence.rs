@@ -4,9 +4,9 @@
 //! to the rig's values; DRC adapts nothing.
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
-use arclab::convergence::{assess, EstimateStatus};
-use arclab::presets::config_for;
-use arclab::sim::simulate;
+use arclab::sim::convergence::{assess, EstimateStatus};
+use arclab::sim::run::simulate;
+use arclab::teach::presets::config_for;
 
 fn statuses(preset: &str, controller: &str) -> Vec<(EstimateStatus, f64)> {
     let cfg = config_for(preset, controller).expect("names");

@@ -2,9 +2,9 @@
 //! the current-loop lag and the disturbance noise behave as documented.
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
-use arclab::plant::{BristleDamping, Disturbance, Effect, LuGre, NoiseSource, Plant, Rig, EFFECT_NAMES};
-use arclab::presets::config_for;
-use arclab::sim::simulate;
+use arclab::sim::plant::{BristleDamping, Disturbance, Effect, LuGre, NoiseSource, Plant, Rig, EFFECT_NAMES};
+use arclab::sim::run::simulate;
+use arclab::teach::presets::config_for;
 
 #[test]
 fn each_typical_effect_runs_in_closed_loop() {

@@ -11,11 +11,12 @@
 
 use serde::{Deserialize, Serialize};
 
-use arclab::identify::mystery::mystery_measurement;
-use arclab::identify::{diagnose, fit_effects, prepare_measurement, IdentifyConfig};
-use arclab::presets::config_for;
-use arclab::settings::apply_sets;
-use arclab::sim::simulate;
+use arclab::identify::diagnose;
+use arclab::identify::{fit_effects, prepare_measurement, IdentifyConfig};
+use arclab::sim::run::simulate;
+use arclab::sim::settings::apply_sets;
+use arclab::teach::mysteries::mystery_measurement;
+use arclab::teach::presets::config_for;
 
 const FIXTURE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fixtures/effects_redesign.json");
 

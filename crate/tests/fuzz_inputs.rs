@@ -5,7 +5,7 @@
 //! generous bound), and either give finite values or an error that names a place
 //! (a line and column, a key, the file).
 //!
-//! The `--model` reader is tested twice: in process (`arclab::model_file`, thousands of
+//! The `--model` reader is tested twice: in process (`arclab::identify::data::model_file`, thousands of
 //! cases) and through `arclab diagnose DATA --model FILE --json` (a process per case, so
 //! the names are also checked against the catalogue where they are fitted); the other
 //! two are library calls.
@@ -24,10 +24,10 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::OnceLock;
 use std::time::{Duration, Instant};
 
-use arclab::measurement::{parse_csv, read_csv, write_csv, Measurement, MIN_SAMPLES};
-use arclab::presets::config_for;
-use arclab::settings::apply_sets;
-use arclab::sim::SimConfig;
+use arclab::identify::data::measurement::{parse_csv, read_csv, write_csv, Measurement, MIN_SAMPLES};
+use arclab::sim::run::SimConfig;
+use arclab::sim::settings::apply_sets;
+use arclab::teach::presets::config_for;
 use arclab::Error;
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestRunner};
@@ -366,7 +366,7 @@ fn key_paths() -> &'static [String] {
         let mut out = Vec::new();
         let v = serde_json::to_value(base_config()).expect("serialises");
         walk(&v, "", &mut out);
-        for name in arclab::plant::EFFECT_NAMES {
+        for name in arclab::sim::plant::EFFECT_NAMES {
             out.push(format!("rig.{name}"));
             for field in
                 ["pitch_m", "amplitude_v", "offset_v", "sigma0_v_per_m", "delta_v", "mass_ratio", "foo"]
@@ -526,8 +526,8 @@ fn set_editor_takes_key_paths_and_values() {
 fn model_data() -> &'static str {
     static PATH: OnceLock<String> = OnceLock::new();
     PATH.get_or_init(|| {
-        let mut cfg = arclab::identify::mystery::experiment(&[], 2);
-        cfg.trajectory = arclab::trajectory::TrajectoryConfig::Sweep {
+        let mut cfg = arclab::teach::mysteries::experiment(&[], 2);
+        cfg.trajectory = arclab::sim::trajectory::TrajectoryConfig::Sweep {
             start_m: -0.05,
             amplitude_m: 0.05,
             f_start_hz: 0.5,
@@ -535,7 +535,7 @@ fn model_data() -> &'static str {
             sweep_s: 2.0,
             dwell_s: 0.3,
         };
-        let m = arclab::identify::mystery::measure(cfg).expect("runs");
+        let m = arclab::teach::mysteries::measure(cfg).expect("runs");
         let path = std::env::temp_dir().join(format!("arclab-fuzz-model-data-{}.csv", std::process::id()));
         let file = std::fs::File::create(&path).expect("creates");
         write_csv(&m, std::io::BufWriter::new(file)).expect("writes");
@@ -665,7 +665,7 @@ fn model_file_reader_names_the_file_and_the_entry() {
     run(5000, &MODEL_FILE, model_text(), |bytes| {
         let text = String::from_utf8_lossy(&bytes);
         let start = Instant::now();
-        let got = arclab::model_file::parse_model_names(&text, "model.json");
+        let got = arclab::identify::data::model_file::parse_model_names(&text, "model.json");
         let took = start.elapsed();
         prop_assert!(took < CASE_BOUND, "took {:?}", took);
         match got {

@@ -6,10 +6,9 @@
 //! without the hidden effect), and its fitted parameters match the truth.
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
-use arclab::identify::mystery::{experiment, measure, mysteries, Mystery};
-use arclab::identify::{
-    diagnose, fit_effects, ladder, prepare_measurement, IdentifyConfig, Param, Params, Signals,
-};
+use arclab::identify::diagnose;
+use arclab::identify::{fit_effects, ladder, prepare_measurement, IdentifyConfig, Param, Params, Signals};
+use arclab::teach::mysteries::{experiment, measure, mysteries, Mystery};
 
 fn mystery(name: &str) -> Mystery {
     mysteries().into_iter().find(|m| m.name == name).expect("mystery ships")
@@ -101,7 +100,7 @@ fn stribeck_is_found_with_its_level_and_velocity() {
 #[test]
 fn presliding_is_found_with_its_stiffness() {
     let p = solve("springy-start", "presliding");
-    within("coulomb_v", p[&arclab::identify::catalogue::COULOMB], 0.1, 0.10);
+    within("coulomb_v", p[&arclab::identify::model::catalogue::COULOMB], 0.1, 0.10);
     // The candidate carries the LuGre bristle damping sigma1(v) dz/dt (with the
     // paper's vd); without it the damping force, which adds to the spring force while
     // the bristles deflect, made them look about 11 % stiffer. sigma0 comes out
@@ -153,10 +152,10 @@ fn offset_and_asymmetry_are_flagged_as_the_same_residual() {
 /// `new_rig_effects.rs`.)
 mod grid {
     use super::*;
-    use arclab::identify::mystery::presliding;
     use arclab::identify::EffectKind;
     use arclab::math::SignShape;
-    use arclab::plant::{Effect, Harmonic};
+    use arclab::sim::plant::{Effect, Harmonic};
+    use arclab::teach::mysteries::presliding;
 
     const SEEDS: [u64; 3] = [5, 23, 71];
 

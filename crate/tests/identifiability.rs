@@ -3,11 +3,10 @@
 //! really separates an offset from a Coulomb asymmetry (one at rest).
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
-use arclab::identify::mystery::{experiment, measure, mysteries};
-use arclab::identify::{
-    diagnose, fit_effects, prepare_measurement, EffectKind, IdentifyConfig, Param, Signals,
-};
-use arclab::plant::Effect;
+use arclab::identify::diagnose;
+use arclab::identify::{fit_effects, prepare_measurement, EffectKind, IdentifyConfig, Param, Signals};
+use arclab::sim::plant::Effect;
+use arclab::teach::mysteries::{experiment, measure, mysteries};
 
 fn signals(name: &str, seed: u64) -> Signals {
     let hidden: Vec<Effect> = mysteries().into_iter().find(|m| m.name == name).expect("ships").hidden;

@@ -4,8 +4,8 @@
 //! requires), and a claim that does not hold says "failed".
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
-use arclab::lessons::{lesson, run, Claim, LESSONS};
-use arclab::metrics::Metrics;
+use arclab::sim::metrics::Metrics;
+use arclab::teach::lessons::{lesson, run, Claim, LESSONS};
 
 #[test]
 fn every_lessons_claim_holds() {
@@ -25,7 +25,12 @@ fn the_slots_differ_only_in_the_controller() {
         assert_eq!(a.sensor, b.sensor, "{}", l.id);
         assert_eq!(a.trajectory, b.trajectory, "{}", l.id);
         assert_ne!(a.controller, b.controller, "{}", l.id);
-        assert!(l.plots.iter().all(|p| arclab::lessons::PLOT_IDS.contains(p)), "{}: {:?}", l.id, l.plots);
+        assert!(
+            l.plots.iter().all(|p| arclab::teach::lessons::PLOT_IDS.contains(p)),
+            "{}: {:?}",
+            l.id,
+            l.plots
+        );
         let ids = LESSONS.iter().filter(|o| o.id == l.id).count();
         assert_eq!(ids, 1, "lesson ids are unique");
         if let Some([t0, t1]) = l.window_s {
@@ -64,5 +69,5 @@ fn the_payload_lesson_runs_the_comparisons_payload_run() {
     // The README's payload comparison (examples/comparison.rs) and tests/payload_change.rs
     // use presets::payload_run_trajectory; the lesson writes it as --set text.
     let [a, _] = lesson("payload-adaptation").and_then(|l| l.configs()).expect("the lesson's configs");
-    assert_eq!(a.trajectory, arclab::presets::payload_run_trajectory());
+    assert_eq!(a.trajectory, arclab::teach::presets::payload_run_trajectory());
 }

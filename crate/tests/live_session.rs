@@ -3,9 +3,9 @@
 //! beside them, and a wrong retune is refused with a message.
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
-use arclab::control::{ArcGains, ControllerConfig, PidGains};
-use arclab::presets::config_for;
-use arclab::sim::Simulation;
+use arclab::sim::control::{ArcGains, ControllerConfig, PidGains};
+use arclab::sim::run::Simulation;
+use arclab::teach::presets::config_for;
 
 #[test]
 fn reference_is_available_before_the_run() {
@@ -55,7 +55,7 @@ fn estimates_have_true_values_including_a_payload() {
     let mut cfg = config_for("paper-high-speed", "dcarc").expect("preset");
     cfg.rig
         .effects
-        .push(arclab::plant::Effect::Payload(arclab::effects::Payload { time_s: 1.0, mass_ratio: 2.0 }));
+        .push(arclab::sim::plant::Effect::Payload(arclab::effects::Payload { time_s: 1.0, mass_ratio: 2.0 }));
     let mut sim = Simulation::new(cfg).expect("valid");
     sim.run().expect("runs");
     let m = sim.estimate_truth(0).expect("mass");

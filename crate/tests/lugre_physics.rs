@@ -4,7 +4,7 @@
 //! update never leaves `|z| <= (alpha0+alpha1)/sigma0`, whatever the step.
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
-use arclab::plant::{BristleDamping, Effect, LuGre, Plant, Rig, StribeckForm};
+use arclab::sim::plant::{BristleDamping, Effect, LuGre, Plant, Rig, StribeckForm};
 use proptest::prelude::*;
 
 fn variants() -> Vec<LuGre> {

@@ -5,13 +5,13 @@
 //! measurement.
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
-use arclab::data::write_trace_csv;
-use arclab::measurement::{
+use arclab::identify::data::measurement::{
     parse_csv, parse_csv_with, read_csv, write_csv, ForceUnit, InputUnit, Measurement, ParseOptions,
     PositionUnit, MIN_SAMPLES,
 };
-use arclab::presets::config_for;
-use arclab::sim::simulate;
+use arclab::sim::export::write_trace_csv;
+use arclab::sim::run::simulate;
+use arclab::teach::presets::config_for;
 use arclab::Error;
 
 /// Sample period of the synthetic data [s] (1 kHz).
@@ -198,7 +198,7 @@ fn windows_line_endings_and_bom() {
 
 #[test]
 fn a_log_beyond_the_memory_limit_is_refused_before_parsing_with_the_figure() {
-    let text = format!("t,u,x\n{}", "\n".repeat(arclab::measurement::MAX_SAMPLES + 2000));
+    let text = format!("t,u,x\n{}", "\n".repeat(arclab::identify::data::measurement::MAX_SAMPLES + 2000));
     let err = parse_err_text(&text);
     assert!(err.contains("at most 4000000 samples") && err.contains("lines"), "{err}");
 }

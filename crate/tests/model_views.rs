@@ -3,15 +3,15 @@
 //! windowed simulation reproduces the measured motion, a perfect prediction fits 100 %.
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
-use arclab::data::write_trace_csv;
-use arclab::identify::mystery::mystery_measurement;
-use arclab::identify::views::{
+use arclab::identify::data::measurement::{parse_csv, Measurement};
+use arclab::identify::views::analyse::{
     autocorrelation, band_99, cross_correlation, envelope, fit_percent, page_views, position_spectrum,
     time_spectrum, Analysis, Direction, DEFAULT_WINDOW_S,
 };
 use arclab::identify::{candidates_named, EffectKind, IdentifyConfig, Session};
 use arclab::math::Rng;
-use arclab::measurement::{parse_csv, Measurement};
+use arclab::sim::export::write_trace_csv;
+use arclab::teach::mysteries::mystery_measurement;
 
 /// The page's analysis of `m` with `effects`, through the identification's session.
 fn analyse(m: &Measurement, effects: &[&str]) -> Analysis {
@@ -136,9 +136,9 @@ fn the_true_model_reproduces_the_motion_and_the_missing_effect_does_not() {
 
 #[test]
 fn a_run_exported_by_the_lab_loads_as_a_measurement() {
-    let mut c = arclab::presets::config_for("paper-high-speed", "dcarc").expect("preset");
+    let mut c = arclab::teach::presets::config_for("paper-high-speed", "dcarc").expect("preset");
     c.duration_s = Some(1.0);
-    let (trace, _) = arclab::sim::simulate(c).expect("runs");
+    let (trace, _) = arclab::sim::run::simulate(c).expect("runs");
     let mut out = Vec::new();
     write_trace_csv(&trace, &["arclab page export, controller dcarc".into()], &mut out).expect("writes");
     let text = String::from_utf8(out).expect("utf-8");

@@ -6,12 +6,13 @@
 //! stretch is located to within 5 mm.
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
-use arclab::identify::mystery::{experiment, measure};
+use arclab::identify::diagnose;
 use arclab::identify::{
-    diagnose, fit_effects, prepare_measurement, EffectKind, IdentifyConfig, Param, Params, Signals,
+    fit_effects, prepare_measurement, EffectKind, IdentifyConfig, Param, Params, Signals,
 };
 use arclab::math::SignShape;
-use arclab::plant::Effect;
+use arclab::sim::plant::Effect;
+use arclab::teach::mysteries::{experiment, measure};
 
 const SEEDS: [u64; 3] = [31, 47, 58];
 

@@ -3,11 +3,12 @@
 //! is reported as left, not explained. Seeds here were not used to build the estimate.
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
-use arclab::identify::diagnose::Status;
-use arclab::identify::mystery::{experiment, measure, mysteries};
-use arclab::identify::{diagnose, fit_effects, prepare_measurement, IdentifyConfig, Param, Signals};
-use arclab::plant::{Disturbance, Effect};
-use arclab::sim::SimConfig;
+use arclab::identify::diagnose;
+use arclab::identify::diagnosis::diagnose::Status;
+use arclab::identify::{fit_effects, prepare_measurement, IdentifyConfig, Param, Signals};
+use arclab::sim::plant::{Disturbance, Effect};
+use arclab::sim::run::SimConfig;
+use arclab::teach::mysteries::{experiment, measure, mysteries};
 
 fn signals_of(cfg: SimConfig) -> Signals {
     let data = measure(cfg).expect("experiment runs");
@@ -139,7 +140,7 @@ fn a_bristle_travel_finer_than_the_encoder_is_not_a_verdict() {
     // travel Fc/sigma0 = 0.33 um under the 0.5 um encoder quantum, for 36 % of a residual
     // already within 1.8x the floor. Such a travel cannot show in the record.
     let mut cfg = experiment(&[], 12);
-    arclab::settings::apply_sets(
+    arclab::sim::settings::apply_sets(
         &mut cfg,
         &[
             "rig.mass_v_s2_per_m=0.16",
@@ -159,9 +160,9 @@ fn a_bristle_travel_finer_than_the_encoder_is_not_a_verdict() {
     let p = d
         .candidates
         .iter()
-        .find(|c| c.effect == arclab::plant::EffectKind::Presliding)
+        .find(|c| c.effect == arclab::sim::plant::EffectKind::Presliding)
         .expect("presliding tried");
-    let travel = p.params[&arclab::identify::catalogue::COULOMB]
+    let travel = p.params[&arclab::identify::model::catalogue::COULOMB]
         / p.params[&Param(&arclab::effects::presliding::SIGMA0)];
     if travel < 0.5e-6 {
         assert!(!p.physical, "a travel of {travel:e} m is reported as not physical here");
@@ -170,5 +171,5 @@ fn a_bristle_travel_finer_than_the_encoder_is_not_a_verdict() {
     // The springy rig's bristles (travel about 14 um) are still seen.
     let s = signals_of(experiment(&hidden("springy-start"), 12));
     let d = diagnose(&s, &[], id.folds).expect("diagnoses");
-    assert_eq!(d.verdict, Some(arclab::plant::EffectKind::Presliding));
+    assert_eq!(d.verdict, Some(arclab::sim::plant::EffectKind::Presliding));
 }

@@ -5,10 +5,10 @@
 //! figure within the paper's bound: an exception is a measured cause, not a shrug.
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
-use arclab::metrics::Metrics;
-use arclab::presets::{config_for, preset, PRESET_NAMES};
-use arclab::settings::apply_sets;
-use arclab::sim::{simulate, SimConfig};
+use arclab::sim::metrics::Metrics;
+use arclab::sim::run::{simulate, SimConfig};
+use arclab::sim::settings::apply_sets;
+use arclab::teach::presets::{config_for, preset, PRESET_NAMES};
 
 /// Which figure of [`Metrics`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -153,7 +153,7 @@ fn the_at_stop_transient_is_the_d0_integral() {
 #[test]
 fn every_preset_runs_with_every_controller() {
     for p in PRESET_NAMES {
-        for c in arclab::control::CONTROLLER_NAMES {
+        for c in arclab::sim::control::CONTROLLER_NAMES {
             let cfg = config_for(p, c).expect("names exist");
             let (trace, m) = simulate(cfg).unwrap_or_else(|e| panic!("{p} / {c}: {e}"));
             assert!(trace.e_m.iter().all(|e| e.is_finite()), "{p} / {c}");

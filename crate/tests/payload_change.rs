@@ -4,11 +4,11 @@
 //! a 10-cycle back-and-forth run is at least 2x smaller.
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
-use arclab::control::{ArcGains, ControllerConfig, PidFfGains, PidGains};
-use arclab::metrics::Metrics;
-use arclab::plant::Effect;
-use arclab::presets::payload_run_trajectory;
-use arclab::sim::{SimConfig, Simulation};
+use arclab::sim::control::{ArcGains, ControllerConfig, PidFfGains, PidGains};
+use arclab::sim::metrics::Metrics;
+use arclab::sim::plant::Effect;
+use arclab::sim::run::{SimConfig, Simulation};
+use arclab::teach::presets::payload_run_trajectory;
 
 fn run(controller: ControllerConfig) -> (f64, f64) {
     let mut cfg = SimConfig { trajectory: payload_run_trajectory(), controller, ..SimConfig::default() };

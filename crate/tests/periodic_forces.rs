@@ -2,7 +2,7 @@
 //! input; the offset is constant.
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
-use arclab::plant::{Effect, EffectState, ForceInput, Harmonic};
+use arclab::sim::plant::{Effect, EffectState, ForceInput, Harmonic};
 use proptest::prelude::*;
 
 fn force(e: &Effect, x_m: f64, u_v: f64) -> f64 {

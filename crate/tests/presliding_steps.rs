@@ -4,14 +4,14 @@
 //! sigma0 from the record alone.
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
-use arclab::control::{ControllerConfig, StepInput};
-use arclab::identify::mystery::{measure, mysteries, step_experiment};
-use arclab::identify::steps::analyse_steps;
-use arclab::sensor::SensorConfig;
-use arclab::sim::SimConfig;
-use arclab::trajectory::TrajectoryConfig;
+use arclab::identify::experiments::steps::analyse_steps;
+use arclab::sim::control::{ControllerConfig, StepInput};
+use arclab::sim::run::SimConfig;
+use arclab::sim::sensor::SensorConfig;
+use arclab::sim::trajectory::TrajectoryConfig;
+use arclab::teach::mysteries::{measure, mysteries, step_experiment};
 
-fn hidden(name: &str) -> Vec<arclab::plant::Effect> {
+fn hidden(name: &str) -> Vec<arclab::sim::plant::Effect> {
     mysteries().into_iter().find(|m| m.name == name).expect("a mystery").hidden
 }
 
@@ -64,7 +64,7 @@ fn a_rig_without_bristles_creeps_instead() {
 
 #[test]
 fn a_sweep_is_not_a_step_experiment() {
-    let m = arclab::identify::mystery::mystery_measurement("honest-rig", 1).expect("runs");
+    let m = arclab::teach::mysteries::mystery_measurement("honest-rig", 1).expect("runs");
     let err = analyse_steps(&m).expect_err("not steps");
     assert!(err.to_string().contains("not a step experiment"), "{err}");
 }
@@ -89,10 +89,10 @@ fn the_motion_fits_refuse_a_record_at_rest_and_point_to_the_step_reading() {
 }
 
 /// The springy-start staircase cut to its first `rows` samples.
-fn cut(rows: usize) -> arclab::measurement::Measurement {
+fn cut(rows: usize) -> arclab::identify::data::measurement::Measurement {
     let m = measure(step_experiment(&hidden("springy-start"), 3)).expect("runs");
     let take = |v: &[f64]| v[..rows].to_vec();
-    arclab::measurement::Measurement {
+    arclab::identify::data::measurement::Measurement {
         t_s: take(&m.t_s),
         u_v: take(&m.u_v),
         x_m: take(&m.x_m),
@@ -134,7 +134,7 @@ fn x_in_millimetres_or_u_in_millivolts_is_named_instead_of_a_sigma0_off_by_1000(
     assert!(err.contains("data.u") && err.contains("millivolts") && err.contains("`u [mV]`"), "{err}");
     // With the force declared in newtons, 10-70 N is a plausible staircase: read,
     // and its stiffness is the volts' one times 1000.
-    let r = arclab::identify::steps::analyse_steps_with(&mv, false).expect("newtons");
+    let r = arclab::identify::experiments::steps::analyse_steps_with(&mv, false).expect("newtons");
     let s0 = r.sigma0_v_per_m.expect("a stiffness");
     assert!((s0 / 5.0e6 - 1.0).abs() < 0.05, "{s0}");
 }

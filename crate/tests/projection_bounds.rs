@@ -2,10 +2,10 @@
 //! bare operator and for DCARC driven by arbitrary measurements and references.
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
-use arclab::control::projection::{proj_rate, project_step};
-use arclab::control::{ArcGains, ArcMode, Controller, Dcarc, LoopContext};
-use arclab::sensor::Measurement;
-use arclab::trajectory::{Phase, RefSample};
+use arclab::sim::control::projection::{proj_rate, project_step};
+use arclab::sim::control::{ArcGains, ArcMode, Controller, Dcarc, LoopContext};
+use arclab::sim::sensor::Measurement;
+use arclab::sim::trajectory::{Phase, RefSample};
 use nalgebra::Vector4;
 use proptest::prelude::*;
 
@@ -69,8 +69,8 @@ proptest! {
 /// error is smaller. The default (`projection` absent from the JSON) is `true`.
 #[test]
 fn without_projection_the_drift_case_leaves_the_bounds_and_with_it_stays_bounded() {
-    use arclab::control::ControllerConfig;
-    use arclab::lessons::lesson;
+    use arclab::sim::control::ControllerConfig;
+    use arclab::teach::lessons::lesson;
     let l = lesson("projection-drift").expect("lesson");
     let [with, without] = l.configs().expect("configs");
     let (ControllerConfig::Dcarc(gw), ControllerConfig::Dcarc(go)) =
@@ -80,7 +80,7 @@ fn without_projection_the_drift_case_leaves_the_bounds_and_with_it_stays_bounded
     };
     assert!(gw.projection && !go.projection, "A projects, B does not");
     assert_eq!(ArcGains { projection: true, ..go }, gw, "the slots differ by the switch only");
-    let run = |cfg: arclab::sim::SimConfig| arclab::sim::simulate(cfg).expect("runs");
+    let run = |cfg: arclab::sim::run::SimConfig| arclab::sim::run::simulate(cfg).expect("runs");
     let (tw, mw) = run(with);
     let (to, mo) = run(without);
     for (k, col) in tw.estimates.iter().enumerate() {

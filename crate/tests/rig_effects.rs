@@ -6,7 +6,7 @@
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use arclab::math::SignShape;
-use arclab::plant::{Disturbance, Effect, EffectState, ForceInput, LuGre, Plant, Rig};
+use arclab::sim::plant::{Disturbance, Effect, EffectState, ForceInput, LuGre, Plant, Rig};
 
 /// Force of a stateless effect at velocity `v` [m/s], time `t` [s] (input 0).
 fn force_at(e: &Effect, v_mps: f64, t_s: f64) -> f64 {

@@ -4,11 +4,11 @@
 //! record marks the saturated samples, and adaptation does not wind up meanwhile.
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
-use arclab::feasibility::{check, FeasibilityVerdict};
-use arclab::plant::{Effect, Rig};
-use arclab::presets::config_for;
-use arclab::sim::{simulate, SimConfig};
-use arclab::trajectory::TrajectoryConfig;
+use arclab::sim::feasibility::{check, FeasibilityVerdict};
+use arclab::sim::plant::{Effect, Rig};
+use arclab::sim::run::{simulate, SimConfig};
+use arclab::sim::trajectory::TrajectoryConfig;
+use arclab::teach::presets::config_for;
 
 #[test]
 fn the_peak_is_inertia_plus_viscous_friction_at_the_end_of_the_acceleration() {
@@ -74,8 +74,8 @@ fn the_record_marks_saturation_and_adaptation_does_not_wind_up() {
     let m_hat = trace.estimates[0].iter().copied().fold(0.0, f64::max);
     assert!(m_hat < 0.3, "m^ reached {m_hat}");
     // The estimate stopped because it was frozen, and says so rather than "converged".
-    let st = arclab::convergence::assess(&trace, &cfg);
-    assert_eq!(st[0].status, arclab::convergence::EstimateStatus::Frozen, "{}", st[0].message);
+    let st = arclab::sim::convergence::assess(&trace, &cfg);
+    assert_eq!(st[0].status, arclab::sim::convergence::EstimateStatus::Frozen, "{}", st[0].message);
 }
 
 #[test]

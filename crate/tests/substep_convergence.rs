@@ -8,8 +8,8 @@
 //! within one count.
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
-use arclab::presets::config_for;
-use arclab::sim::{simulate, DEFAULT_SUBSTEPS};
+use arclab::sim::run::{simulate, DEFAULT_SUBSTEPS};
+use arclab::teach::presets::config_for;
 
 fn figures(preset: &str, controller: &str, substeps: usize, ideal_sensor: bool) -> [f64; 4] {
     let mut cfg = config_for(preset, controller).expect("names");

@@ -5,8 +5,8 @@
 
 mod common;
 
-use arclab::presets::config_for;
-use arclab::wasm::{default_config_json, presets_json, Lab};
+use arclab::bindings::lab::{default_config_json, presets_json, Lab};
+use arclab::teach::presets::config_for;
 use common::{compare, golden, Golden, GOLDEN_RUNS};
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::*;
@@ -73,7 +73,7 @@ fn bindings_reject_bad_config_with_message() {
 
 #[wasm_bindgen_test]
 fn live_tuning_and_page_helpers_work_in_wasm() {
-    use arclab::wasm::{controller_schema_json, default_controller_json, validate_config};
+    use arclab::bindings::lab::{controller_schema_json, default_controller_json, validate_config};
     let cfg = default_config_json("paper-high-speed", "pid").map_err(JsValue::from).expect("config");
     let mut lab = Lab::new(&cfg).map_err(JsValue::from).expect("valid");
     let total = lab.total_samples();
@@ -109,7 +109,7 @@ fn live_tuning_and_page_helpers_work_in_wasm() {
 
 #[wasm_bindgen_test]
 fn diagnosis_in_wasm_names_the_hidden_effect_like_native() {
-    use arclab::wasm::{diagnose_csv, mystery_csv};
+    use arclab::bindings::lab::{diagnose_csv, mystery_csv};
     let csv = mystery_csv("bumpy-road", 3).map_err(JsValue::from).expect("mystery");
     let d: serde_json::Value =
         serde_json::from_str(&diagnose_csv(&csv, "[]").map_err(JsValue::from).expect("diagnoses"))
@@ -125,8 +125,8 @@ fn diagnosis_in_wasm_names_the_hidden_effect_like_native() {
 
 #[wasm_bindgen_test]
 fn model_session_diagnoses_adds_the_effect_and_rejects_bad_files() {
-    use arclab::wasm::{diagnose_csv, mystery_csv};
-    use arclab::wasm_model::ModelSession;
+    use arclab::bindings::lab::{diagnose_csv, mystery_csv};
+    use arclab::bindings::model::ModelSession;
     let csv = mystery_csv("bumpy-road", 3).map_err(JsValue::from).expect("mystery");
     let mut session = ModelSession::new(&csv).map_err(JsValue::from).expect("parses");
     let views: serde_json::Value =
@@ -153,7 +153,7 @@ fn model_session_diagnoses_adds_the_effect_and_rejects_bad_files() {
 
 #[wasm_bindgen_test]
 fn model_session_reads_a_record_at_rest_as_the_presliding_experiment() {
-    use arclab::wasm_model::{mystery_steps_csv, ModelSession};
+    use arclab::bindings::model::{mystery_steps_csv, ModelSession};
     let csv = mystery_steps_csv("springy-start", 3).map_err(JsValue::from).expect("mystery");
     let mut session = ModelSession::new(&csv).map_err(JsValue::from).expect("parses");
     assert!(session.is_steps(), "at rest under input steps");
@@ -168,18 +168,18 @@ fn model_session_reads_a_record_at_rest_as_the_presliding_experiment() {
 }
 
 /// The paper's high-speed run with the rig panel's payload effect at `mass_ratio`.
-fn payload_config(mass_ratio: f64) -> arclab::sim::SimConfig {
+fn payload_config(mass_ratio: f64) -> arclab::sim::run::SimConfig {
     let mut cfg = config_for("paper-high-speed", "dcarc").expect("preset");
     cfg.rig
         .effects
-        .push(arclab::plant::Effect::Payload(arclab::effects::Payload { time_s: 1.0, mass_ratio }));
+        .push(arclab::sim::plant::Effect::Payload(arclab::effects::Payload { time_s: 1.0, mass_ratio }));
     cfg
 }
 
 #[wasm_bindgen_test]
 fn feasibility_binding_matches_the_core_and_tells_the_infeasible_payload() {
-    use arclab::feasibility::check;
-    use arclab::wasm::feasibility_json;
+    use arclab::bindings::lab::feasibility_json;
+    use arclab::sim::feasibility::check;
     for (ratio, verdict) in [(1.3, "feasible"), (2.0, "infeasible")] {
         let cfg = payload_config(ratio);
         let json = serde_json::to_string(&cfg).expect("serialise");
@@ -209,8 +209,8 @@ fn feasibility_binding_matches_the_core_and_tells_the_infeasible_payload() {
 
 #[wasm_bindgen_test]
 fn pid_rule_binding_gives_the_rule_and_its_words() {
-    use arclab::control::{PidGains, PID_RULE};
-    use arclab::wasm::{default_controller_json, pid_rule_json};
+    use arclab::bindings::lab::{default_controller_json, pid_rule_json};
+    use arclab::sim::control::{PidGains, PID_RULE};
     let rule: serde_json::Value =
         serde_json::from_str(&pid_rule_json(400.0, 600.0).map_err(JsValue::from).expect("rule"))
             .expect("json");
@@ -238,8 +238,8 @@ fn pid_rule_binding_gives_the_rule_and_its_words() {
 
 #[wasm_bindgen_test]
 fn convergence_binding_matches_the_core_and_the_excitation_run_converges() {
-    use arclab::convergence::assess;
-    use arclab::sim::Simulation;
+    use arclab::sim::convergence::assess;
+    use arclab::sim::run::Simulation;
     let cfg = config_for("excitation", "dcarc").expect("preset");
     let json = serde_json::to_string(&cfg).expect("serialise");
     let mut lab = Lab::new(&json).map_err(JsValue::from).expect("valid config");
@@ -298,8 +298,8 @@ fn saturated_column_marks_the_infeasible_payload_run() {
 
 #[wasm_bindgen_test]
 fn windowed_figures_binding_matches_the_core_window_and_refuses_a_bad_window() {
-    use arclab::metrics::Metrics;
-    use arclab::sim::Simulation;
+    use arclab::sim::metrics::Metrics;
+    use arclab::sim::run::Simulation;
     let cfg = config_for("paper-high-speed", "pid").expect("preset");
     let json = serde_json::to_string(&cfg).expect("serialise");
     let mut lab = Lab::new(&json).map_err(JsValue::from).expect("valid config");
@@ -352,7 +352,7 @@ fn windowed_figures_binding_matches_the_core_window_and_refuses_a_bad_window() {
 
 #[wasm_bindgen_test]
 fn sample_count_binding_counts_the_run_and_names_a_bad_value() {
-    use arclab::wasm::sample_count;
+    use arclab::bindings::lab::sample_count;
     let cfg = config_for("paper-high-speed", "dcarc").expect("preset");
     let json = serde_json::to_string(&cfg).expect("serialise");
     assert_eq!(sample_count(&json).map_err(JsValue::from).expect("valid"), cfg.sample_count());
@@ -370,7 +370,7 @@ fn sample_count_binding_counts_the_run_and_names_a_bad_value() {
 /// names, words and unused gains, equal to the native description.
 #[wasm_bindgen_test]
 fn describe_returns_the_core_description_as_an_object() {
-    let v = arclab::wasm::describe().map_err(JsValue::from).expect("describe");
+    let v = arclab::bindings::lab::describe().map_err(JsValue::from).expect("describe");
     let text: String = js_sys::JSON::stringify(&v).expect("plain JSON object").into();
     let native = serde_json::to_string(&arclab::describe::describe().expect("describe")).expect("json");
     // Both through the browser's JSON, so numbers print alike (1 and 1.0).

@@ -6,7 +6,7 @@
 // redesigned to describe themselves too).
 
 /**
- * One editable value (crate/src/schema.rs ParamSpec).
+ * One editable value (crate/src/sim/schema.rs ParamSpec).
  * @typedef {object} ParamSpec
  * @property {string} key dotted path in the object (`gamma.3`)
  * @property {string} label

@@ -5,9 +5,9 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::coulomb::{sign_column, sign_slope};
-use super::law::*;
-use super::EffectKind;
+use crate::effects::coulomb::{sign_column, sign_slope};
+use crate::effects::law::*;
+use crate::effects::EffectKind;
 use crate::error::{check_finite, Result};
 use crate::math::SignShape;
 
@@ -106,8 +106,8 @@ impl Identified for Asymmetry {
         Vec::new()
     }
 
-    fn with_searched(&self, _values: &[f64]) -> super::Effect {
-        super::Effect::Asymmetry(*self)
+    fn with_searched(&self, _values: &[f64]) -> crate::effects::Effect {
+        crate::effects::Effect::Asymmetry(*self)
     }
 
     fn report(&self, theta: &[f64], base: &Base, _w: &dyn TimeWindow) -> (Vec<(Param, f64)>, Vec<Violation>) {

@@ -4,9 +4,9 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::law::*;
-use super::periodic::{self, Harmonic};
-use super::EffectKind;
+use crate::effects::law::*;
+use crate::effects::periodic::{self, Harmonic};
+use crate::effects::EffectKind;
 use crate::error::Result;
 
 /// Cogging: a force periodic in position with the magnet pitch, present even with zero
@@ -94,8 +94,8 @@ impl Identified for Cogging {
         vec![(Param(&PITCH), self.pitch_m)]
     }
 
-    fn with_searched(&self, values: &[f64]) -> super::Effect {
-        super::Effect::Cogging(Cogging { pitch_m: values[0], ..Cogging::typical() })
+    fn with_searched(&self, values: &[f64]) -> crate::effects::Effect {
+        crate::effects::Effect::Cogging(Cogging { pitch_m: values[0], ..Cogging::typical() })
     }
 
     fn report(&self, theta: &[f64], _base: &Base, _w: &dyn TimeWindow) -> (Vec<(Param, f64)>, Vec<Violation>) {

@@ -6,7 +6,7 @@ use std::collections::VecDeque;
 
 use serde::{Deserialize, Serialize};
 
-use super::law::*;
+use crate::effects::law::*;
 use crate::error::{check_non_negative, Error, Result};
 
 /// Longest delay the simulator holds \[s\].
@@ -126,8 +126,8 @@ impl Identified for Delay {
         vec![(Param(&DELAY), self.delay_s)]
     }
 
-    fn with_searched(&self, values: &[f64]) -> super::Effect {
-        super::Effect::Delay(Delay { delay_s: values[0] })
+    fn with_searched(&self, values: &[f64]) -> crate::effects::Effect {
+        crate::effects::Effect::Delay(Delay { delay_s: values[0] })
     }
 
     fn report(&self, _theta: &[f64], _base: &Base, _w: &dyn TimeWindow) -> (Vec<(Param, f64)>, Vec<Violation>) {

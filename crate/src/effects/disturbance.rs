@@ -102,22 +102,22 @@ impl NoiseSource {
 }
 
 /// The disturbance's step height.
-pub const STEP: super::Quantity = super::quantity("disturbance_step", "disturbance step", super::dim(1, ""));
+pub const STEP: crate::effects::Quantity = crate::effects::quantity("disturbance_step", "disturbance step", crate::effects::dim(1, ""));
 /// The disturbance's sine amplitude.
-pub const SINE: super::Quantity = super::quantity("disturbance_sine", "disturbance sine", super::dim(1, ""));
+pub const SINE: crate::effects::Quantity = crate::effects::quantity("disturbance_sine", "disturbance sine", crate::effects::dim(1, ""));
 
-impl super::EffectLaw for Disturbance {
-    const SPEC: super::Spec = super::Spec {
+impl crate::effects::EffectLaw for Disturbance {
+    const SPEC: crate::effects::Spec = crate::effects::Spec {
         title: "External disturbance",
         physics: "External disturbance force: steps, vibration, or noise from the environment.",
-        role: super::Role::Force,
+        role: crate::effects::Role::Force,
         fields: &[
-            super::field("step_time_s", "t step", "s", 0.0, 10.0, false, "time of the step"),
-            super::field("step_v", "step", "V", -1.0, 1.0, false, "step height"),
-            super::field("sine_v", "sine", "V", 0.0, 1.0, false, "sine amplitude"),
-            super::field("sine_freq_hz", "f sine", "Hz", 0.1, 500.0, true, "sine frequency"),
-            super::field("noise_std_v", "σ noise", "V", 0.0, 0.5, false, "band-limited noise"),
-            super::field("noise_bandwidth_hz", "f noise", "Hz", 1.0, 2500.0, true, "noise bandwidth"),
+            crate::effects::field("step_time_s", "t step", "s", 0.0, 10.0, false, "time of the step"),
+            crate::effects::field("step_v", "step", "V", -1.0, 1.0, false, "step height"),
+            crate::effects::field("sine_v", "sine", "V", 0.0, 1.0, false, "sine amplitude"),
+            crate::effects::field("sine_freq_hz", "f sine", "Hz", 0.1, 500.0, true, "sine frequency"),
+            crate::effects::field("noise_std_v", "σ noise", "V", 0.0, 0.5, false, "band-limited noise"),
+            crate::effects::field("noise_bandwidth_hz", "f noise", "Hz", 1.0, 2500.0, true, "noise bandwidth"),
         ],
         candidate: None,
     };
@@ -141,7 +141,7 @@ impl super::EffectLaw for Disturbance {
 
     /// A force along +x on the carriage: its law is minus the step and the sine.
     #[inline]
-    fn phi(&self, s: &super::Sample, phi: &mut [f64]) {
+    fn phi(&self, s: &crate::effects::Sample, phi: &mut [f64]) {
         phi[0] = if s.t_s >= self.step_time_s { -1.0 } else { 0.0 };
         phi[1] = -sin(std::f64::consts::TAU * self.sine_freq_hz * s.t_s);
     }
@@ -150,58 +150,58 @@ impl super::EffectLaw for Disturbance {
         Disturbance { step_v: theta[0], sine_v: theta[1], ..*self }
     }
 
-    fn initial_state(&self, sample_period_s: f64) -> super::EffectState {
+    fn initial_state(&self, sample_period_s: f64) -> crate::effects::EffectState {
         if self.noise_std_v > 0.0 {
-            super::EffectState::Noise { source: NoiseSource::new(self, sample_period_s), value_v: 0.0 }
+            crate::effects::EffectState::Noise { source: NoiseSource::new(self, sample_period_s), value_v: 0.0 }
         } else {
-            super::EffectState::None
+            crate::effects::EffectState::None
         }
     }
 
-    fn begin_sample(&self, state: &mut super::EffectState, _u_cmd_v: f64) {
-        if let super::EffectState::Noise { source, value_v } = state {
+    fn begin_sample(&self, state: &mut crate::effects::EffectState, _u_cmd_v: f64) {
+        if let crate::effects::EffectState::Noise { source, value_v } = state {
             *value_v = source.sample();
         }
     }
 
     /// The step and the sine, and the noise value held over this control sample.
     #[inline]
-    fn step(&self, state: &mut super::EffectState, inp: &super::ForceInput, theta: &[f64]) -> f64 {
+    fn step(&self, state: &mut crate::effects::EffectState, inp: &crate::effects::ForceInput, theta: &[f64]) -> f64 {
         let noise = match state {
-            super::EffectState::Noise { value_v, .. } => *value_v,
+            crate::effects::EffectState::Noise { value_v, .. } => *value_v,
             _ => 0.0,
         };
-        super::law_value(self, &inp.sample(), theta) - noise
+        crate::effects::law_value(self, &inp.sample(), theta) - noise
     }
 }
 
-impl super::Identified for Disturbance {
-    fn columns(&self, r: &super::Record<'_>, cols: &mut Vec<Vec<f64>>) {
-        super::phi_columns(self, r, cols);
+impl crate::effects::Identified for Disturbance {
+    fn columns(&self, r: &crate::effects::Record<'_>, cols: &mut Vec<Vec<f64>>) {
+        crate::effects::phi_columns(self, r, cols);
     }
 
-    fn coefficients(&self) -> &'static [super::Quantity] {
+    fn coefficients(&self) -> &'static [crate::effects::Quantity] {
         &[STEP, SINE]
     }
 
-    fn searched(&self) -> Vec<(super::Param, f64)> {
+    fn searched(&self) -> Vec<(crate::effects::Param, f64)> {
         Vec::new()
     }
 
-    fn with_searched(&self, _values: &[f64]) -> super::Effect {
-        super::Effect::Disturbance(*self)
+    fn with_searched(&self, _values: &[f64]) -> crate::effects::Effect {
+        crate::effects::Effect::Disturbance(*self)
     }
 
     fn report(
         &self,
         theta: &[f64],
-        _base: &super::Base,
-        _w: &dyn super::TimeWindow,
-    ) -> (Vec<(super::Param, f64)>, Vec<super::Violation>) {
-        (vec![(super::Param(&STEP), theta[0]), (super::Param(&SINE), theta[1])], Vec::new())
+        _base: &crate::effects::Base,
+        _w: &dyn crate::effects::TimeWindow,
+    ) -> (Vec<(crate::effects::Param, f64)>, Vec<crate::effects::Violation>) {
+        (vec![(crate::effects::Param(&STEP), theta[0]), (crate::effects::Param(&SINE), theta[1])], Vec::new())
     }
 
-    fn region(&self, _params: &[(super::Param, f64)]) -> Option<String> {
+    fn region(&self, _params: &[(crate::effects::Param, f64)]) -> Option<String> {
         None
     }
 }

@@ -6,8 +6,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::law::*;
-use super::EffectKind;
+use crate::effects::law::*;
+use crate::effects::EffectKind;
 use crate::error::{check_finite, check_positive, Result};
 
 /// Force droop of an iron-core motor: the force `u (1 - droop (u/u_ref)^2)`.
@@ -95,8 +95,8 @@ impl Identified for Droop {
         Vec::new()
     }
 
-    fn with_searched(&self, _values: &[f64]) -> super::Effect {
-        super::Effect::Droop(*self)
+    fn with_searched(&self, _values: &[f64]) -> crate::effects::Effect {
+        crate::effects::Effect::Droop(*self)
     }
 
     fn report(&self, theta: &[f64], _base: &Base, _w: &dyn TimeWindow) -> (Vec<(Param, f64)>, Vec<Violation>) {

@@ -4,7 +4,7 @@ use serde::Serialize;
 
 use crate::error::Result;
 
-use super::EffectKind;
+use crate::effects::EffectKind;
 
 /// Most linear coefficients one effect has (a periodic force of 8 harmonics has 16).
 pub const MAX_THETA: usize = 16;
@@ -71,12 +71,12 @@ pub enum EffectState {
         /// Deflection \[m\].
         z_m: f64,
         /// Reciprocals of the model's parameters.
-        inverse: super::lugre::LuGreInverse,
+        inverse: crate::effects::lugre::LuGreInverse,
     },
     /// Band-limited noise, drawn once per control sample and held.
     Noise {
         /// The generator.
-        source: super::disturbance::NoiseSource,
+        source: crate::effects::disturbance::NoiseSource,
         /// The value held over the current sample \[V\].
         value_v: f64,
     },
@@ -525,7 +525,7 @@ pub trait Identified {
 
     /// The same effect with the searched values `values` (in the order of
     /// [`Identified::searched`]).
-    fn with_searched(&self, values: &[f64]) -> super::Effect;
+    fn with_searched(&self, values: &[f64]) -> crate::effects::Effect;
 
     /// The parameters a candidate of it shows, in order, given its fitted `theta`, the
     /// base model's values and the record's time window (a fit reports these, its

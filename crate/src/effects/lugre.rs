@@ -241,19 +241,19 @@ impl LuGre {
     }
 }
 
-impl super::EffectLaw for LuGre {
-    const SPEC: super::Spec = super::Spec {
+impl crate::effects::EffectLaw for LuGre {
+    const SPEC: crate::effects::Spec = crate::effects::Spec {
         title: "LuGre dynamic friction",
         physics: "LuGre dynamic friction: the contact behaves like elastic bristles, so before sliding the stage moves a few micrometres like a spring (presliding), and friction lags velocity changes. It holds Coulomb, Stribeck and viscous friction in one model.",
-        role: super::Role::Friction,
+        role: crate::effects::Role::Friction,
         fields: &[
-            super::field("alpha0_v", "α0", "V", 0.0, 0.5, false, "Coulomb level"),
-            super::field("alpha1_v", "α1", "V", 0.0, 0.3, false, "stiction excess"),
-            super::field("vs_mps", "vs", "m/s", 1e-4, 0.05, true, "Stribeck velocity"),
-            super::field("sigma0_v_per_m", "σ0", "V/m", 1e3, 5e4, true, "bristle stiffness"),
-            super::field("sigma1_v_s_per_m", "σ1", "V/(m/s)", 0.0, 3000.0, false, "bristle damping at rest"),
-            super::field("damping.vd_mps", "vd", "m/s", 1e-4, 0.05, true, "velocity scale of sigma1(v)"),
-            super::field("alpha2_v_s_per_m", "α2", "V/(m/s)", 0.0, 1.0, false, "viscous friction"),
+            crate::effects::field("alpha0_v", "α0", "V", 0.0, 0.5, false, "Coulomb level"),
+            crate::effects::field("alpha1_v", "α1", "V", 0.0, 0.3, false, "stiction excess"),
+            crate::effects::field("vs_mps", "vs", "m/s", 1e-4, 0.05, true, "Stribeck velocity"),
+            crate::effects::field("sigma0_v_per_m", "σ0", "V/m", 1e3, 5e4, true, "bristle stiffness"),
+            crate::effects::field("sigma1_v_s_per_m", "σ1", "V/(m/s)", 0.0, 3000.0, false, "bristle damping at rest"),
+            crate::effects::field("damping.vd_mps", "vd", "m/s", 1e-4, 0.05, true, "velocity scale of sigma1(v)"),
+            crate::effects::field("alpha2_v_s_per_m", "α2", "V/(m/s)", 0.0, 1.0, false, "viscous friction"),
         ],
         // Its parameters enter the bristle dynamics nonlinearly; the identification's
         // form of it is the presliding candidate (linear in Fc and sigma1 along the
@@ -278,19 +278,19 @@ impl super::EffectLaw for LuGre {
 
     fn theta(&self, _mass: f64, _theta: &mut [f64]) {}
 
-    fn phi(&self, _s: &super::Sample, _phi: &mut [f64]) {}
+    fn phi(&self, _s: &crate::effects::Sample, _phi: &mut [f64]) {}
 
     fn with_theta(&self, _theta: &[f64], _mass: f64) -> Self {
         *self
     }
 
-    fn initial_state(&self, _sample_period_s: f64) -> super::EffectState {
-        super::EffectState::Bristle { z_m: 0.0, inverse: self.inverse() }
+    fn initial_state(&self, _sample_period_s: f64) -> crate::effects::EffectState {
+        crate::effects::EffectState::Bristle { z_m: 0.0, inverse: self.inverse() }
     }
 
     #[inline]
-    fn step(&self, state: &mut super::EffectState, inp: &super::ForceInput, _theta: &[f64]) -> f64 {
-        let super::EffectState::Bristle { z_m, inverse } = state else {
+    fn step(&self, state: &mut crate::effects::EffectState, inp: &crate::effects::ForceInput, _theta: &[f64]) -> f64 {
+        let crate::effects::EffectState::Bristle { z_m, inverse } = state else {
             return 0.0;
         };
         let (z1, f) = self.substep(*z_m, inp.v_mps, inp.h_s, inp.inv_h, inverse);
@@ -303,31 +303,31 @@ impl super::EffectLaw for LuGre {
     }
 }
 
-impl super::Identified for LuGre {
-    fn columns(&self, _r: &super::Record<'_>, _cols: &mut Vec<Vec<f64>>) {}
+impl crate::effects::Identified for LuGre {
+    fn columns(&self, _r: &crate::effects::Record<'_>, _cols: &mut Vec<Vec<f64>>) {}
 
-    fn coefficients(&self) -> &'static [super::Quantity] {
+    fn coefficients(&self) -> &'static [crate::effects::Quantity] {
         &[]
     }
 
-    fn searched(&self) -> Vec<(super::Param, f64)> {
+    fn searched(&self) -> Vec<(crate::effects::Param, f64)> {
         Vec::new()
     }
 
-    fn with_searched(&self, _values: &[f64]) -> super::Effect {
-        super::Effect::Lugre(*self)
+    fn with_searched(&self, _values: &[f64]) -> crate::effects::Effect {
+        crate::effects::Effect::Lugre(*self)
     }
 
     fn report(
         &self,
         _theta: &[f64],
-        _base: &super::Base,
-        _w: &dyn super::TimeWindow,
-    ) -> (Vec<(super::Param, f64)>, Vec<super::Violation>) {
+        _base: &crate::effects::Base,
+        _w: &dyn crate::effects::TimeWindow,
+    ) -> (Vec<(crate::effects::Param, f64)>, Vec<crate::effects::Violation>) {
         (Vec::new(), Vec::new())
     }
 
-    fn region(&self, _params: &[(super::Param, f64)]) -> Option<String> {
+    fn region(&self, _params: &[(crate::effects::Param, f64)]) -> Option<String> {
         None
     }
 }

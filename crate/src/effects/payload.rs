@@ -3,8 +3,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::law::*;
-use super::EffectKind;
+use crate::effects::law::*;
+use crate::effects::EffectKind;
 use crate::error::{check_non_negative, check_positive, Result};
 
 /// A payload added at `time_s`: the moving mass becomes `mass_ratio` times the stage's
@@ -93,8 +93,8 @@ impl Identified for Payload {
         vec![(Param(&TIME), self.time_s)]
     }
 
-    fn with_searched(&self, values: &[f64]) -> super::Effect {
-        super::Effect::Payload(Payload { time_s: values[0], ..*self })
+    fn with_searched(&self, values: &[f64]) -> crate::effects::Effect {
+        crate::effects::Effect::Payload(Payload { time_s: values[0], ..*self })
     }
 
     fn report(&self, theta: &[f64], base: &Base, window: &dyn TimeWindow) -> (Vec<(Param, f64)>, Vec<Violation>) {

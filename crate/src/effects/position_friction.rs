@@ -3,9 +3,9 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::coulomb::{sign_column, sign_slope};
-use super::law::*;
-use super::EffectKind;
+use crate::effects::coulomb::{sign_column, sign_slope};
+use crate::effects::law::*;
+use crate::effects::EffectKind;
 use crate::error::{check_finite, Error, Result};
 use crate::math::SignShape;
 
@@ -109,8 +109,8 @@ impl Identified for PositionFriction {
         vec![(Param(&START), self.start_m), (Param(&END), self.end_m)]
     }
 
-    fn with_searched(&self, values: &[f64]) -> super::Effect {
-        super::Effect::PositionFriction(PositionFriction { start_m: values[0], end_m: values[1], ..*self })
+    fn with_searched(&self, values: &[f64]) -> crate::effects::Effect {
+        crate::effects::Effect::PositionFriction(PositionFriction { start_m: values[0], end_m: values[1], ..*self })
     }
 
     fn report(&self, theta: &[f64], base: &Base, _w: &dyn TimeWindow) -> (Vec<(Param, f64)>, Vec<Violation>) {

@@ -10,9 +10,9 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::law::*;
-use super::lugre::{BristleDamping, LuGre, StribeckForm};
-use super::EffectKind;
+use crate::effects::law::*;
+use crate::effects::lugre::{BristleDamping, LuGre, StribeckForm};
+use crate::effects::EffectKind;
 use crate::error::{check_non_negative, check_positive, Result};
 use crate::math::exp_neg;
 
@@ -189,22 +189,22 @@ impl Identified for Presliding {
     }
 
     fn coefficients(&self) -> &'static [Quantity] {
-        &[super::coulomb::COULOMB, SIGMA1]
+        &[crate::effects::coulomb::COULOMB, SIGMA1]
     }
 
     fn searched(&self) -> Vec<(Param, f64)> {
         vec![(Param(&BRISTLE_K), self.k_per_m())]
     }
 
-    fn with_searched(&self, values: &[f64]) -> super::Effect {
+    fn with_searched(&self, values: &[f64]) -> crate::effects::Effect {
         // A unit level, so the stiffness per metre is the searched value exactly.
-        super::Effect::Presliding(Presliding { coulomb_v: 1.0, sigma0_v_per_m: values[0], ..*self })
+        crate::effects::Effect::Presliding(Presliding { coulomb_v: 1.0, sigma0_v_per_m: values[0], ..*self })
     }
 
     fn report(&self, theta: &[f64], _base: &Base, _w: &dyn TimeWindow) -> (Vec<(Param, f64)>, Vec<Violation>) {
         let k = self.k_per_m();
         let params = vec![
-            (Param(&super::coulomb::COULOMB), theta[0]),
+            (Param(&crate::effects::coulomb::COULOMB), theta[0]),
             (Param(&SIGMA0), k * theta[0]),
             (Param(&SIGMA1), theta[1]),
         ];

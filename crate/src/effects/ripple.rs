@@ -3,8 +3,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::law::*;
-use super::periodic::{self, Harmonic};
+use crate::effects::law::*;
+use crate::effects::periodic::{self, Harmonic};
 use crate::error::Result;
 
 /// Force ripple: the force gain varies with position.
@@ -89,8 +89,8 @@ impl Identified for Ripple {
         vec![(Param(&PITCH), self.pitch_m)]
     }
 
-    fn with_searched(&self, values: &[f64]) -> super::Effect {
-        super::Effect::Ripple(Ripple { pitch_m: values[0], ..Ripple::typical() })
+    fn with_searched(&self, values: &[f64]) -> crate::effects::Effect {
+        crate::effects::Effect::Ripple(Ripple { pitch_m: values[0], ..Ripple::typical() })
     }
 
     fn report(&self, theta: &[f64], _base: &Base, _w: &dyn TimeWindow) -> (Vec<(Param, f64)>, Vec<Violation>) {

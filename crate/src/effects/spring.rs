@@ -3,8 +3,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::law::*;
-use super::EffectKind;
+use crate::effects::law::*;
+use crate::effects::EffectKind;
 use crate::error::{check_finite, Result};
 
 /// A spring-like pull along the travel, `F = -k (x - x_rest)`.
@@ -111,8 +111,8 @@ impl Identified for Spring {
         Vec::new()
     }
 
-    fn with_searched(&self, _values: &[f64]) -> super::Effect {
-        super::Effect::Spring(*self)
+    fn with_searched(&self, _values: &[f64]) -> crate::effects::Effect {
+        crate::effects::Effect::Spring(*self)
     }
 
     fn report(&self, theta: &[f64], _base: &Base, _w: &dyn TimeWindow) -> (Vec<(Param, f64)>, Vec<Violation>) {

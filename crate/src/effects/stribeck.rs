@@ -3,10 +3,10 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::coulomb::{sign_column, sign_slope};
-use super::law::*;
-use super::lugre::StribeckForm;
-use super::EffectKind;
+use crate::effects::coulomb::{sign_column, sign_slope};
+use crate::effects::law::*;
+use crate::effects::lugre::StribeckForm;
+use crate::effects::EffectKind;
 use crate::error::{check_non_negative, check_positive, Result};
 use crate::math::SignShape;
 
@@ -104,8 +104,8 @@ impl Identified for Stribeck {
         vec![(Param(&VELOCITY), self.vs_mps)]
     }
 
-    fn with_searched(&self, values: &[f64]) -> super::Effect {
-        super::Effect::Stribeck(Stribeck { vs_mps: values[0], ..*self })
+    fn with_searched(&self, values: &[f64]) -> crate::effects::Effect {
+        crate::effects::Effect::Stribeck(Stribeck { vs_mps: values[0], ..*self })
     }
 
     fn report(&self, theta: &[f64], _base: &Base, _w: &dyn TimeWindow) -> (Vec<(Param, f64)>, Vec<Violation>) {

@@ -2,9 +2,9 @@
 //! added by its file and its line, is checked like the others without a test of its own.
 
 use super::*;
-use crate::identify::catalogue::candidate_at;
-use crate::identify::model::{design, record};
-use crate::identify::signals::{prepare, Signals};
+use crate::identify::data::signals::{prepare, Signals};
+use crate::identify::model::catalogue::candidate_at;
+use crate::identify::model::design::{design, record};
 use crate::math::Rng;
 
 /// Instants spread over a stage's range: both directions, near rest and fast.
@@ -152,7 +152,7 @@ fn every_candidate_is_complete_and_a_fit_recovers_its_coefficients() {
             y.iter_mut().zip(col).for_each(|(y, c)| *y += t * c);
         }
         let refs: Vec<&[f64]> = d.cols.iter().map(Vec::as_slice).collect();
-        let lin = crate::identify::lsq::fit_masked(&refs, &y, Some(&s.moving), 2).expect("fits");
+        let lin = crate::identify::model::lsq::fit_masked(&refs, &y, Some(&s.moving), 2).expect("fits");
         let f: std::collections::BTreeMap<Param, f64> = d.names.iter().copied().zip(lin.coef).collect();
         let truth: Vec<f64> = e.identified().coefficients().iter().map(|q| want[&Param(q)]).collect();
         let owned: Vec<f64> = e.identified().coefficients().iter().map(|q| f[&Param(q)]).collect();

@@ -7,7 +7,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::law::*;
+use crate::effects::law::*;
 use crate::error::{check_finite, check_positive, Result};
 use crate::math::sin;
 
@@ -76,8 +76,8 @@ impl Identified for Vibration {
         Vec::new()
     }
 
-    fn with_searched(&self, _values: &[f64]) -> super::Effect {
-        super::Effect::Vibration(*self)
+    fn with_searched(&self, _values: &[f64]) -> crate::effects::Effect {
+        crate::effects::Effect::Vibration(*self)
     }
 
     fn report(&self, theta: &[f64], _base: &Base, _w: &dyn TimeWindow) -> (Vec<(Param, f64)>, Vec<Violation>) {

@@ -4,12 +4,12 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::asymmetry::DELTA_VISCOUS;
-use super::law::*;
+use crate::effects::asymmetry::DELTA_VISCOUS;
+use crate::effects::law::*;
 use crate::error::{check_finite, Result};
 
 /// Direction-dependent viscous friction: `f = delta_b |v|`. With
-/// [`super::asymmetry::Asymmetry`] it gives the four levels `Fc+, Fc-, B+, B-`.
+/// [`crate::effects::asymmetry::Asymmetry`] it gives the four levels `Fc+, Fc-, B+, B-`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ViscousAsymmetry {
     /// Half the difference of the two directions' viscous slopes [V/(m/s)].
@@ -76,8 +76,8 @@ impl Identified for ViscousAsymmetry {
         Vec::new()
     }
 
-    fn with_searched(&self, _values: &[f64]) -> super::Effect {
-        super::Effect::ViscousAsymmetry(*self)
+    fn with_searched(&self, _values: &[f64]) -> crate::effects::Effect {
+        crate::effects::Effect::ViscousAsymmetry(*self)
     }
 
     fn report(&self, theta: &[f64], _base: &Base, _w: &dyn TimeWindow) -> (Vec<(Param, f64)>, Vec<Violation>) {

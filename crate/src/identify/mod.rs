@@ -2,41 +2,33 @@
 //! the missing physical effect, add it and watch the error fall.
 //!
 //! The base model is inertia + viscous + Coulomb, `u = m a + B v + Af Sf(v)`, fitted by
-//! least squares on filtered signals ([`signals`]); the catalogue ([`candidates`],
+//! least squares on filtered signals ([`data::signals`]); the catalogue ([`candidates`],
 //! the effects of [`crate::effects`] with a candidate form, [`EffectKind`]) adds
 //! Stribeck, presliding (LuGre bristles), cogging, ripple, payload, offset, asymmetry
-//! and delay, each with its nonlinear parameter found by search ([`search`]) and its
+//! and delay, each with its nonlinear parameter found by search ([`diagnosis::search`]) and its
 //! linear ones by least squares. [`diagnose()`] ranks the missing effects by the residual
 //! they leave on held-out blocks.
 
-pub mod bounds;
-pub mod catalogue;
-pub mod diagnose;
-pub mod finding;
-pub mod floor;
-pub mod locate;
-pub mod lsq;
+pub mod data;
+pub mod diagnosis;
+pub mod experiments;
 pub mod model;
-pub mod mystery;
-pub mod report;
-pub mod rig;
-pub mod sanity;
-pub mod search;
 pub mod session;
-pub mod signals;
-pub mod spectrum;
-pub mod steps;
 pub mod views;
 
-pub use catalogue::{candidate_at, candidates, candidates_named, EffectKind, ModelEffect, Param, Params};
-pub use diagnose::{diagnose, diagnose_fitted, Candidate, Diagnosis};
-pub use model::{fit, FitReport};
+pub use data::signals::{prepare, Signals};
+pub use diagnosis::diagnose::{diagnose, diagnose_fitted, Candidate, Diagnosis};
+pub use model::catalogue::{
+    candidate_at, candidates, candidates_named, EffectKind, ModelEffect, Param, Params,
+};
+pub use model::design::{fit, FitReport};
 pub use session::{Fitted, Session};
-pub use signals::{prepare, Signals};
 
 use serde::{Deserialize, Serialize};
 
 use crate::error::{check_positive, Error, Result};
+use crate::identify::data::sanity;
+use crate::identify::diagnosis::search;
 
 /// Settings of the identification.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -183,11 +175,20 @@ pub const MIN_MOVING_SAMPLES: usize = 500;
 /// An invalid measurement or settings, a record the sanity checks refuse
 /// ([`sanity::check_measurement`]), or one with too little motion to fit the base
 /// model (fewer than [`MIN_MOVING_SAMPLES`] moving samples; a presliding step
-/// experiment is read by [`steps::analyse_steps`] instead).
-pub fn prepare_measurement(m: &crate::measurement::Measurement, cfg: &IdentifyConfig) -> Result<Signals> {
+/// experiment is read by [`experiments::steps::analyse_steps`] instead).
+pub fn prepare_measurement(
+    m: &crate::identify::data::measurement::Measurement,
+    cfg: &IdentifyConfig,
+) -> Result<Signals> {
     let s = prepare_signals(m, cfg)?;
     let base = |s: &Signals| session::fit_base(s, cfg.folds);
-    sanity::check_measurement(m, &s, m.force_unit == crate::measurement::ForceUnit::Volt, || base(&s), base)?;
+    sanity::check_measurement(
+        m,
+        &s,
+        m.force_unit == crate::identify::data::measurement::ForceUnit::Volt,
+        || base(&s),
+        base,
+    )?;
     check_motion(&s)?;
     Ok(s)
 }
@@ -217,7 +218,10 @@ pub fn check_motion(s: &Signals) -> Result<()> {
 ///
 /// # Errors
 /// An invalid measurement or settings.
-pub fn prepare_signals(m: &crate::measurement::Measurement, cfg: &IdentifyConfig) -> Result<Signals> {
+pub fn prepare_signals(
+    m: &crate::identify::data::measurement::Measurement,
+    cfg: &IdentifyConfig,
+) -> Result<Signals> {
     cfg.validate()?;
     m.validate()?;
     prepare(&m.t_s, &m.u_v, &m.x_m, cfg.cutoff_hz)

@@ -1,7 +1,7 @@
 //! The identification as one pipeline with one owner: a measurement, its record checks
 //! ([`sanity`], [`check_motion`]), the checked signals ([`prepare_signals`]), the model
 //! fitted for a list of effects ([`fit_kinds`]), its diagnosis ([`diagnose_fitted`])
-//! and its views ([`views::analyse`]).
+//! and its views ([`analyse`]).
 //!
 //! Each stage runs once and is kept: the checks and the signals for the session's
 //! life, the fitted models, their diagnoses and their views for the [`CACHED`] most
@@ -11,14 +11,16 @@
 //! second design). `arclab diagnose` and `arclab fit`, the model page's worker
 //! (`wasm_model::ModelSession`) and the lab's `diagnoseCsv` all run through it.
 
-use super::diagnose::{diagnose_fitted, Diagnosis};
-use super::model::FitReport;
-use super::sanity::{self, BaseFit};
-use super::signals::Signals;
-use super::views::{self, Analysis, PageViews};
-use super::{check_motion, fit_kinds, prepare_signals, EffectKind, IdentifyConfig, ModelEffect};
+use crate::identify::data::sanity;
+use crate::identify::data::sanity::BaseFit;
+use crate::identify::data::signals::Signals;
+use crate::identify::diagnosis::diagnose::{diagnose_fitted, Diagnosis};
+use crate::identify::model::design::FitReport;
+
 use crate::error::Result;
-use crate::measurement::{ForceUnit, Measurement};
+use crate::identify::data::measurement::{ForceUnit, Measurement};
+use crate::identify::views::analyse::{analyse, Analysis, PageViews};
+use crate::identify::{check_motion, fit_kinds, prepare_signals, EffectKind, IdentifyConfig, ModelEffect};
 
 /// Lists of effects whose fitted model, diagnosis and views a session keeps (the
 /// current model and the ones before it, for the page's overlays and ladder).
@@ -194,7 +196,7 @@ impl Session {
     }
 
     /// The model's fit, diagnosis and prediction with its motion simulated over
-    /// windows of `window_s` ([`views::analyse`]).
+    /// windows of `window_s` ([`analyse`]).
     ///
     /// # Errors
     /// As [`Session::fitted`], and a window shorter than one sample.
@@ -204,14 +206,14 @@ impl Session {
     }
 
     /// Everything the model page draws for the base plus `effects`
-    /// ([`views::page_views`] of [`Session::analysis`]).
+    /// ([`page_views`](crate::identify::views::analyse::page_views) of [`Session::analysis`]).
     ///
     /// # Errors
     /// As [`Session::analysis`].
     pub fn page_views(&mut self, effects: &[EffectKind], window_s: f64) -> Result<PageViews> {
         self.checked()?;
         let a = analysed(&self.data, &mut self.models, &mut self.analyses, effects, window_s)?;
-        Ok(views::page_views(&self.data.s, a))
+        Ok(crate::identify::views::analyse::page_views(&self.data.s, a))
     }
 }
 
@@ -261,7 +263,7 @@ fn analysed<'a>(
         return Ok(&analyses.items[i].1);
     }
     let (fitted, d) = diagnosed(data, models, effects)?;
-    let a = views::analyse(&data.m, &data.s, &fitted.model, d, window_s)?;
+    let a = analyse(&data.m, &data.s, &fitted.model, d, window_s)?;
     Ok(analyses.insert(key, a))
 }
 
@@ -284,15 +286,16 @@ pub fn base_signs(fit: &FitReport) -> Option<BaseFit> {
 /// Fits the base model to `s` (cross-validated on `folds` blocks) for the sanity
 /// checks: [`base_signs`] of it, `None` when it cannot be fitted.
 pub fn fit_base(s: &Signals, folds: usize) -> Option<BaseFit> {
-    base_signs(&super::model::fit(s, &[], folds).ok()?)
+    base_signs(&crate::identify::model::design::fit(s, &[], folds).ok()?)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::identify::model::design;
-    use crate::identify::mystery::mystery_measurement;
-    use crate::identify::{diagnose, fit_effects, prepare_measurement};
+    use crate::identify::diagnosis::diagnose::diagnose;
+    use crate::identify::model::design::design;
+    use crate::identify::{fit_effects, prepare_measurement};
+    use crate::teach::mysteries::mystery_measurement;
 
     #[test]
     fn each_stage_is_what_the_hand_composed_pipeline_gave() {

@@ -1,7 +1,7 @@
 //! Helpers shared by the native and the wasm test suites.
 
-use arclab::presets::config_for;
-use arclab::sim::simulate;
+use arclab::sim::run::simulate;
+use arclab::teach::presets::config_for;
 use serde::{Deserialize, Serialize};
 
 /// Runs compared between targets: (preset, controller).

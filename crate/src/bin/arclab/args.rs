@@ -130,9 +130,9 @@ pub enum UUnit {
     Ampere,
 }
 
-impl From<UUnit> for arclab::measurement::InputUnit {
+impl From<UUnit> for arclab::identify::data::measurement::InputUnit {
     fn from(u: UUnit) -> Self {
-        use arclab::measurement::InputUnit;
+        use arclab::identify::data::measurement::InputUnit;
         match u {
             UUnit::Volt => InputUnit::Volt,
             UUnit::Millivolt => InputUnit::Millivolt,
@@ -162,9 +162,9 @@ pub enum XUnit {
     Counts,
 }
 
-impl From<XUnit> for arclab::measurement::PositionUnit {
+impl From<XUnit> for arclab::identify::data::measurement::PositionUnit {
     fn from(x: XUnit) -> Self {
-        use arclab::measurement::PositionUnit;
+        use arclab::identify::data::measurement::PositionUnit;
         match x {
             XUnit::Metre => PositionUnit::Metre,
             XUnit::Millimetre => PositionUnit::Millimetre,
@@ -191,8 +191,8 @@ pub struct UnitArgs {
 
 impl UnitArgs {
     /// The reader's options.
-    pub fn options(&self) -> arclab::measurement::ParseOptions {
-        arclab::measurement::ParseOptions {
+    pub fn options(&self) -> arclab::identify::data::measurement::ParseOptions {
+        arclab::identify::data::measurement::ParseOptions {
             u_unit: self.u_unit.map(Into::into),
             x_unit: self.x_unit.map(Into::into),
             count_m: self.count_m,

@@ -2,11 +2,11 @@
 
 use std::path::Path;
 
-use arclab::identify::report::{diagnosis_text, fit_text};
-use arclab::identify::steps::analyse_steps_with;
+use arclab::identify::data::measurement::{read_csv_with, ForceUnit};
+use arclab::identify::data::model_file::parse_model_names;
+use arclab::identify::diagnosis::report::{diagnosis_text, fit_text};
+use arclab::identify::experiments::steps::analyse_steps_with;
 use arclab::identify::{candidates_named, IdentifyConfig, Session};
-use arclab::measurement::{read_csv_with, ForceUnit};
-use arclab::model_file::parse_model_names;
 use arclab::Error;
 
 use crate::args::{DataArgs, DiagnoseArgs, FitArgs, StepsArgs};
@@ -26,7 +26,7 @@ fn load(a: &DataArgs) -> Result<Session, Error> {
     Ok(session)
 }
 
-/// The effect names of a `--model` file (see [`arclab::model_file`]).
+/// The effect names of a `--model` file (see [`arclab::identify::data::model_file`]).
 fn model_names(path: &Path) -> Result<Vec<String>, Error> {
     parse_model_names(&read_text(path)?, &path.display().to_string())
 }

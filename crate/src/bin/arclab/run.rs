@@ -3,14 +3,14 @@
 use std::io::Write;
 use std::path::Path;
 
-use arclab::control::ControllerConfig;
-use arclab::convergence::assess;
-use arclab::data::{csv_row_bytes, TraceCsvWriter};
-use arclab::feasibility::check as check_feasibility;
-use arclab::metrics::Metrics;
-use arclab::presets::preset;
-use arclab::settings::apply_sets;
-use arclab::sim::{SimConfig, Simulation};
+use arclab::sim::control::ControllerConfig;
+use arclab::sim::convergence::assess;
+use arclab::sim::export::{csv_row_bytes, TraceCsvWriter};
+use arclab::sim::feasibility::check as check_feasibility;
+use arclab::sim::metrics::Metrics;
+use arclab::sim::run::{SimConfig, Simulation};
+use arclab::sim::settings::apply_sets;
+use arclab::teach::presets::preset;
 use arclab::Error;
 use serde_json::json;
 

@@ -1,11 +1,11 @@
 //! The commands for class: `lesson`, `mystery`, and the lists of presets and controllers.
 
-use arclab::control::ControllerKind;
-use arclab::identify::mystery::{experiment, hidden_effects, measure, mysteries, step_experiment};
-use arclab::lessons::{lesson, run as run_lesson, LESSONS};
-use arclab::measurement::write_csv;
-use arclab::presets::{preset, PRESET_NAMES};
-use arclab::settings::apply_sets;
+use arclab::identify::data::measurement::write_csv;
+use arclab::sim::control::ControllerKind;
+use arclab::sim::settings::apply_sets;
+use arclab::teach::lessons::{lesson, run as run_lesson, LESSONS};
+use arclab::teach::mysteries::{experiment, hidden_effects, measure, mysteries, step_experiment};
+use arclab::teach::presets::{preset, PRESET_NAMES};
 use arclab::Error;
 use serde_json::json;
 

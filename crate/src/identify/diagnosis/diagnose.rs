@@ -1,0 +1,389 @@
+//! Which effect is missing: every catalogue effect the model lacks is fitted on top of
+//! it and scored by the residual it leaves on held-out blocks; the regions where the
+//! residual concentrates are named in words.
+
+use serde::Serialize;
+
+use crate::error::Result;
+use crate::identify::data::measurement::ForceUnit;
+use crate::identify::data::signals::Signals;
+use crate::identify::diagnosis::floor::{noise_floor, NoiseFloor};
+use crate::identify::diagnosis::locate::{locate, Region};
+use crate::identify::diagnosis::search::candidate_given;
+use crate::identify::model::bounds::Violation;
+use crate::identify::model::catalogue::{candidates, EffectKind, Param, Params, Shown, COULOMB};
+use crate::identify::model::design::{fit, fit_with, FitReport, ModelEffect};
+
+/// Smallest share of the held-out residual power a candidate must remove to be named.
+pub const MIN_EXPLAINED: f64 = 0.10;
+
+/// A candidate with more parameters must remove at least this share of the residual
+/// power a simpler candidate leaves to be named before it.
+pub const OCCAM_MARGIN: f64 = 0.10;
+
+/// One candidate effect, fitted on top of the model.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Candidate {
+    /// The effect.
+    pub effect: EffectKind,
+    /// Held-out residual RMS with the effect added \[V\].
+    pub residual_rms_after: f64,
+    /// Share of the model's held-out residual power the effect removes.
+    pub explained_fraction: f64,
+    /// Held-out blocks on which it lowers the residual, of all blocks.
+    pub blocks_improved: Blocks,
+    /// Its own fitted parameters, in the order its file reports them (units in
+    /// `param_units`).
+    pub params: Shown,
+    /// How it shows in the residual, in plain words ([`EffectKind::signature`]).
+    pub explanation: &'static str,
+    /// False when its unconstrained best fit lies outside the physical range of its
+    /// parameters ("not physical here"): such a candidate is never the verdict.
+    pub physical: bool,
+    /// The parameters outside their range, with what they would mean.
+    pub violations: Vec<crate::identify::model::bounds::Violation>,
+    /// Its parameters that are the same force as the model's on this data (then held
+    /// at zero: the candidate adds nothing the model does not already have).
+    pub collinear: Vec<crate::identify::model::design::Collinearity>,
+}
+
+/// The diagnosis of a model against data.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Diagnosis {
+    /// The model as it is.
+    pub fit: FitReport,
+    /// Candidates, best (lowest held-out residual) first.
+    pub candidates: Vec<Candidate>,
+    /// The effect named (`None` when no physical candidate removes at least
+    /// [`MIN_EXPLAINED`] of the residual power on most held-out blocks).
+    pub verdict: Option<EffectKind>,
+    /// Why the diagnosis stops where it does.
+    pub status: Status,
+    /// The noise floor of the force residual, measured from the data.
+    pub floor: NoiseFloor,
+    /// Where the residual stands above the floor (speed, direction, travel, time).
+    pub unexplained: Vec<Region>,
+    /// Where the residual concentrates, in words.
+    pub regions: Vec<String>,
+    /// When the two best candidates explain the same residual: which experiment tells
+    /// them apart.
+    pub ambiguity: Option<String>,
+    /// Effects that could not be tested on this data, with the reason.
+    pub untested: Vec<String>,
+    /// The unit forces are in (the data's `u`).
+    pub force_unit: ForceUnit,
+    /// The unit of every parameter of the fit and the candidates, in that unit.
+    pub param_units: std::collections::BTreeMap<Param, String>,
+}
+
+impl Diagnosis {
+    /// Reports forces in `unit` (the data's: the numbers are as fitted).
+    pub fn set_force_unit(&mut self, unit: ForceUnit) {
+        self.force_unit = unit;
+        self.fit.set_force_unit(unit);
+        let keys = self.fit.params.keys().chain(self.candidates.iter().flat_map(|c| c.params.keys()));
+        self.param_units = keys.map(|p| (*p, p.unit(unit.symbol()))).collect();
+    }
+}
+
+/// Held-out blocks on which a candidate lowers the residual.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct Blocks {
+    /// Blocks where the residual is lower with the candidate.
+    pub improved: usize,
+    /// All held-out blocks.
+    pub of: usize,
+}
+
+impl Blocks {
+    /// True when the candidate is better on at least 4 in 5 of the blocks.
+    pub fn most(&self) -> bool {
+        self.improved * 5 >= self.of * 4
+    }
+}
+
+impl std::fmt::Display for Blocks {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.pad(&format!("{}/{}", self.improved, self.of))
+    }
+}
+
+/// How a diagnosis ends.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Status {
+    /// A catalogue effect is named: add it and diagnose again.
+    Named,
+    /// No effect is named and the held-out residual is within the measured noise floor.
+    AtNoiseFloor,
+    /// No effect is named but the residual stands above the floor: something the
+    /// catalogue does not hold is left (see [`Diagnosis::unexplained`]).
+    Unexplained,
+}
+
+impl Status {
+    /// The status in words.
+    pub fn describe(&self) -> &'static str {
+        match self {
+            Status::Named => "a catalogue effect explains the residual",
+            Status::AtNoiseFloor => "none: explained down to the noise floor",
+            Status::Unexplained => {
+                "none of the catalogue explains it: something the catalogue does not hold is left"
+            }
+        }
+    }
+}
+
+fn regions(s: &Signals, r: &[f64], diag: &[Candidate]) -> Vec<String> {
+    let n = r.len() as f64;
+    let total: f64 = r.iter().map(|x| x * x).sum::<f64>().max(1e-300);
+    let mut words = Vec::new();
+    let v_slow = 0.01;
+    let (mut e_slow, mut n_slow) = (0.0, 0.0);
+    for (v, x) in s.v_mps.iter().zip(r) {
+        if v.abs() < v_slow {
+            e_slow += x * x;
+            n_slow += 1.0;
+        }
+    }
+    if n_slow > 0.0 && e_slow / total > 2.0 * n_slow / n && e_slow / total > 0.3 {
+        words.push(format!(
+            "at velocity reversals: {:.0} % of the residual power in the {:.0} % of samples below 10 mm/s",
+            100.0 * e_slow / total,
+            100.0 * n_slow / n
+        ));
+    }
+    let best = diag.iter().map(|c| c.explained_fraction).fold(0.0, f64::max);
+    for c in diag.iter().filter(|c| c.explained_fraction >= MIN_EXPLAINED.max(0.8 * best)) {
+        let params: Vec<(Param, f64)> = c.params.iter().map(|(p, v)| (*p, *v)).collect();
+        words.extend(c.effect.typical().identified().region(&params));
+    }
+    let corr = |a: &[f64]| {
+        let (sa, sr, sar) =
+            a.iter().zip(r).fold((0.0, 0.0, 0.0), |(p, q, w), (x, y)| (p + x * x, q + y * y, w + x * y));
+        sar / (sa * sr).sqrt().max(1e-300)
+    };
+    let ca = corr(&s.a_mps2);
+    if ca.abs() > 0.3 {
+        words.push(format!("proportional to acceleration (correlation {ca:.2})"));
+    }
+    words.dedup();
+    words
+}
+
+/// What became of one candidate of the catalogue.
+enum Outcome {
+    /// Searched and fitted: its report.
+    Fitted(Box<FitReport>),
+    /// Not tested, and why.
+    Untested(String),
+}
+
+/// `f` over `items`, results in the order of `items`. Natively the items are spread over
+/// the available cores (scoped threads taking the next item in turn); in wasm, one
+/// after the other.
+fn par_map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> {
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        use std::sync::atomic::{AtomicUsize, Ordering};
+        use std::sync::Mutex;
+        let workers = std::thread::available_parallelism().map_or(1, |n| n.get()).min(items.len());
+        if workers > 1 {
+            let next = AtomicUsize::new(0);
+            let slots: Vec<Mutex<Option<R>>> = items.iter().map(|_| Mutex::new(None)).collect();
+            std::thread::scope(|scope| {
+                for _ in 0..workers {
+                    scope.spawn(|| loop {
+                        let i = next.fetch_add(1, Ordering::Relaxed);
+                        let Some(item) = items.get(i) else { break };
+                        let r = f(item);
+                        if let Ok(mut slot) = slots[i].lock() {
+                            *slot = Some(r);
+                        }
+                    });
+                }
+            });
+            let out: Vec<R> = slots.into_iter().filter_map(|m| m.into_inner().ok().flatten()).collect();
+            if out.len() == items.len() {
+                return out;
+            }
+            // A worker panicked (a bug): fall through and redo the work on this thread.
+        }
+    }
+    items.iter().map(f).collect()
+}
+
+/// A presliding fit whose bristle travel `Fc / sigma0` is finer than the data's position
+/// resolution (the encoder quantum or the noise, whichever is larger): such a travel
+/// cannot be seen in the record, so what the candidate explains is something else (the
+/// sign's smoothing at reversals, the velocity estimate there), not bristles.
+fn unresolved_travel(effect: EffectKind, params: &Params, floor: &NoiseFloor) -> Option<Violation> {
+    if effect != EffectKind::Presliding {
+        return None;
+    }
+    let sigma0_q = Param(&crate::effects::presliding::SIGMA0);
+    let (fc, sigma0) = (*params.get(&COULOMB)?, *params.get(&sigma0_q)?);
+    let resolution_m = floor.quantum_m.unwrap_or(0.0).max(floor.position_noise_m);
+    (sigma0 > 0.0 && fc > 0.0 && fc / sigma0 < resolution_m).then_some(Violation {
+        param: sigma0_q,
+        value: sigma0,
+        range: "<= Fc / (position resolution)",
+        meaning: "a presliding travel Fc/sigma0 finer than the encoder quantum or the noise: the record cannot show it",
+        projected: false,
+    })
+}
+
+/// Diagnoses `model` against the signals: fits it, then every catalogue effect it lacks
+/// ([`diagnose_fitted`]).
+///
+/// # Errors
+/// When the model itself cannot be fitted.
+pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diagnosis> {
+    diagnose_fitted(s, model, fit(s, model, folds)?, folds)
+}
+
+/// Diagnoses `model` from its fit `base` (as [`fit`] gives it, on `folds` blocks, with
+/// its residual): fits every catalogue effect it lacks on top of it and ranks them.
+/// The model is not fitted again.
+///
+/// # Errors
+/// When a candidate's search cannot fit the model it starts from.
+pub fn diagnose_fitted(
+    s: &Signals,
+    model: &[ModelEffect],
+    base: FitReport,
+    folds: usize,
+) -> Result<Diagnosis> {
+    let base_ms = base.heldout_rms * base.heldout_rms;
+    let mass = base.params.get(&Param::MASS).copied().unwrap_or(0.0);
+    let viscous = base.params.get(&crate::identify::model::catalogue::VISCOUS).copied().unwrap_or(0.0);
+    let floor = noise_floor(s, mass, viscous, base.heldout_rms, &base.heldout_block_ms);
+    let mut cands = Vec::new();
+    let mut untested = Vec::new();
+    let missing: Vec<EffectKind> =
+        candidates().into_iter().filter(|&k| !model.iter().any(|e| e.kind() == k)).collect();
+    // Each candidate is searched and fitted on its own: natively they share the cores
+    // (results are gathered in catalogue order, so the diagnosis is the same).
+    let outcomes = par_map(&missing, |&effect| -> Result<Outcome> {
+        let Some(c) = candidate_given(s, model, effect, Some(&base.residual))? else {
+            return Ok(Outcome::Untested(format!(
+                "{effect}: fewer than 3 periods fit in the travelled range, or no room in the data"
+            )));
+        };
+        let mut effects = model.to_vec();
+        effects.push(c.clone());
+        // (The candidate's own residual is not needed: only its held-out scores.)
+        Ok(match fit_with(s, &effects, folds, false) {
+            Ok(f) => Outcome::Fitted(Box::new(f)),
+            Err(_) => Outcome::Untested(format!(
+                "{effect}: its regressor is indistinguishable from the model's on this data"
+            )),
+        })
+    });
+    for (&effect, outcome) in missing.iter().zip(outcomes) {
+        let f = match outcome? {
+            Outcome::Fitted(f) => f,
+            Outcome::Untested(why) => {
+                untested.push(why);
+                continue;
+            }
+        };
+        let improved = f.heldout_block_ms.iter().zip(&base.heldout_block_ms).filter(|(a, b)| a < b).count();
+        let params = Shown(f.shown.last().cloned().unwrap_or_default());
+        // Only the candidate's own parameters count against it (a base model already
+        // outside its range is reported with the model's fit).
+        let mut own: Vec<_> = f
+            .violations
+            .iter()
+            .filter(|v| !base.violations.iter().any(|b| b.param == v.param))
+            .cloned()
+            .collect();
+        own.extend(unresolved_travel(effect, &f.params, &floor));
+        let collinear: Vec<_> = f.collinear.iter().filter(|c| !base.collinear.contains(c)).cloned().collect();
+        cands.push(Candidate {
+            effect,
+            residual_rms_after: f.heldout_rms,
+            explained_fraction: 1.0 - f.heldout_rms * f.heldout_rms / base_ms.max(1e-300),
+            blocks_improved: Blocks { improved, of: base.heldout_block_ms.len() },
+            params,
+            explanation: effect.signature(),
+            physical: own.is_empty(),
+            violations: own,
+            collinear,
+        });
+    }
+    cands.sort_by(|a, b| a.residual_rms_after.total_cmp(&b.residual_rms_after));
+    // Occam: a candidate with fewer parameters is named before the best one when the
+    // best does not remove at least MIN_EXPLAINED of what the simpler one leaves (an
+    // offset before a spring or an asymmetry, which hold a constant too and so always
+    // fit at least as well); among equals, the one the catalogue lists first.
+    if let Some(best) = cands.iter().position(|c| c.physical) {
+        let rank = |e: EffectKind| e.candidate().map_or(u8::MAX, |c| c.rank);
+        let rb = cands[best].residual_rms_after;
+        let simpler = cands
+            .iter()
+            .enumerate()
+            .filter(|(_, c)| c.physical && c.residual_rms_after > 0.0)
+            .filter(|(_, c)| 1.0 - (rb / c.residual_rms_after).powi(2) < OCCAM_MARGIN)
+            .min_by_key(|(_, c)| {
+                (c.effect.candidate().map_or(usize::MAX, |k| k.parameter_count), rank(c.effect))
+            })
+            .map(|(i, _)| i);
+        if let Some(i) = simpler {
+            let c = cands.remove(i);
+            cands.insert(0, c);
+        }
+    }
+    // A candidate outside its physical range is evidence against it, never a verdict.
+    let named = cands
+        .iter()
+        .find(|c| c.physical)
+        .filter(|c| c.explained_fraction >= MIN_EXPLAINED && c.blocks_improved.most());
+    let verdict = named.map(|c| c.effect);
+    let status = match (&verdict, floor.reached()) {
+        (Some(_), _) => Status::Named,
+        (None, true) => Status::AtNoiseFloor,
+        (None, false) => Status::Unexplained,
+    };
+    let unexplained =
+        if status != Status::Unexplained { Vec::new() } else { locate(s, &base.residual, floor.force_rms_v) };
+    let runner_up = named.and_then(|a| cands.iter().find(|c| c.physical && c.effect != a.effect));
+    let ambiguity = match (named, runner_up) {
+        (Some(a), Some(b)) if b.explained_fraction >= 0.8 * a.explained_fraction => a
+            .effect
+            .separating_experiment(b.effect)
+            .map(|exp| format!("{} and {} explain much the same residual. {exp}", a.effect, b.effect)),
+        _ => None,
+    };
+    let regions = regions(s, &base.residual, &cands);
+    let mut d = Diagnosis {
+        fit: base,
+        candidates: cands,
+        verdict,
+        status,
+        floor,
+        unexplained,
+        regions,
+        ambiguity,
+        untested,
+        force_unit: ForceUnit::Volt,
+        param_units: Default::default(),
+    };
+    d.set_force_unit(ForceUnit::Volt);
+    Ok(d)
+}
+
+#[cfg(test)]
+mod par_tests {
+    use super::par_map;
+
+    #[test]
+    fn par_map_keeps_the_order_of_its_items() {
+        let items: Vec<u64> = (0..37).collect();
+        // Uneven work, so workers finish out of order.
+        let out = par_map(&items, |&i| (0..(i % 5) * 20_000).fold(i, |a, k| a.wrapping_add(k % 3)) - i);
+        let want: Vec<u64> = items.iter().map(|&i| (0..(i % 5) * 20_000).fold(0, |a, k| a + k % 3)).collect();
+        assert_eq!(out, want);
+        assert!(par_map(&[] as &[u64], |&i| i).is_empty());
+    }
+}

@@ -1,0 +1,145 @@
+//! Where a residual is left, in the data's own coordinates: a band of speeds, a
+//! direction, a stretch of the travel, a window of time.
+//!
+//! Each axis is cut into bins of the moving samples (the fits use those); the bin whose
+//! mean-square residual stands highest is grown over its neighbours that stay above
+//! half of it, and reported when it stands above the noise floor and holds more than
+//! its share of the residual power.
+
+use serde::Serialize;
+
+use crate::identify::data::measurement::ForceUnit;
+use crate::identify::data::signals::Signals;
+use crate::identify::diagnosis::floor::FLOOR_TOLERANCE;
+
+/// An axis of the data a residual can concentrate on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Axis {
+    /// Speed `|v|` [m/s].
+    Speed,
+    /// Direction of motion: `from`/`to` are -1..0 (-x) or 0..1 (+x).
+    Direction,
+    /// Position \[m\].
+    Position,
+    /// Time \[s\].
+    Time,
+}
+
+/// A stretch of one axis where the residual concentrates.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Region {
+    /// The axis.
+    pub axis: Axis,
+    /// Start of the stretch (in the axis' unit).
+    pub from: f64,
+    /// End of the stretch.
+    pub to: f64,
+    /// Residual RMS inside \[V\].
+    pub rms_v: f64,
+    /// Share of the residual power inside.
+    pub power_share: f64,
+    /// Share of the (moving) samples inside.
+    pub sample_share: f64,
+}
+
+/// Bins per axis (speed uses its own log bands).
+const BINS: usize = 20;
+
+/// Speed bands [m/s]: a factor of about 2 apart from 1 mm/s.
+const SPEED_EDGES: [f64; 13] = [1e-3, 2e-3, 5e-3, 1e-2, 2e-2, 5e-2, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0];
+
+fn grow(
+    axis: Axis,
+    edges: &[f64],
+    ss: &[f64],
+    n: &[usize],
+    total: (f64, usize),
+    floor_v: f64,
+) -> Option<Region> {
+    let ms = |i: usize| if n[i] > 0 { ss[i] / n[i] as f64 } else { 0.0 };
+    let (best, _) =
+        (0..ss.len()).filter(|i| n[*i] > 0).map(|i| (i, ms(i))).max_by(|a, b| a.1.total_cmp(&b.1))?;
+    let top = ms(best);
+    let (mut a, mut b) = (best, best);
+    while a > 0 && n[a - 1] > 0 && ms(a - 1) >= 0.5 * top {
+        a -= 1;
+    }
+    while b + 1 < ss.len() && n[b + 1] > 0 && ms(b + 1) >= 0.5 * top {
+        b += 1;
+    }
+    let (s_in, n_in) = (ss[a..=b].iter().sum::<f64>(), n[a..=b].iter().sum::<usize>());
+    let power_share = s_in / total.0.max(1e-300);
+    let sample_share = n_in as f64 / total.1.max(1) as f64;
+    let rms_v = (s_in / n_in.max(1) as f64).sqrt();
+    (rms_v > FLOOR_TOLERANCE * floor_v
+        && power_share >= 0.1
+        && power_share >= 1.5 * sample_share
+        && sample_share < 0.7)
+        .then_some(Region { axis, from: edges[a], to: edges[b + 1], rms_v, power_share, sample_share })
+}
+
+/// The stretches of speed, direction, position and time where `residual` stands above
+/// the floor `floor_v` (RMS) and holds more than its share of the power.
+pub fn locate(s: &Signals, residual: &[f64], floor_v: f64) -> Vec<Region> {
+    let idx: Vec<usize> = (0..s.len().min(residual.len())).filter(|&k| s.moving[k]).collect();
+    if idx.is_empty() {
+        return Vec::new();
+    }
+    let total = (idx.iter().map(|&k| residual[k] * residual[k]).sum::<f64>(), idx.len());
+    let mut out = Vec::new();
+    let mut binned = |axis: Axis, edges: &[f64], bin: &dyn Fn(usize) -> usize| {
+        let nb = edges.len() - 1;
+        let (mut ss, mut n) = (vec![0.0; nb], vec![0usize; nb]);
+        for &k in &idx {
+            let b = bin(k).min(nb - 1);
+            ss[b] += residual[k] * residual[k];
+            n[b] += 1;
+        }
+        if let Some(r) = grow(axis, edges, &ss, &n, total, floor_v) {
+            out.push(r);
+        }
+    };
+    binned(Axis::Speed, &SPEED_EDGES, &|k| {
+        SPEED_EDGES.iter().rposition(|e| s.v_mps[k].abs() >= *e).unwrap_or(0)
+    });
+    binned(Axis::Direction, &[-1.0, 0.0, 1.0], &|k| usize::from(s.v_mps[k] > 0.0));
+    let (x0, x1) = idx.iter().fold((f64::MAX, f64::MIN), |(a, b), &k| (a.min(s.x_m[k]), b.max(s.x_m[k])));
+    if x1 > x0 {
+        let edges: Vec<f64> = (0..=BINS).map(|i| x0 + (x1 - x0) * i as f64 / BINS as f64).collect();
+        binned(Axis::Position, &edges, &|k| ((s.x_m[k] - x0) / (x1 - x0) * BINS as f64) as usize);
+    }
+    let (t0, t1) = (s.t_s[0], s.t_s[s.len() - 1]);
+    if t1 > t0 {
+        let edges: Vec<f64> = (0..=BINS).map(|i| t0 + (t1 - t0) * i as f64 / BINS as f64).collect();
+        binned(Axis::Time, &edges, &|k| ((s.t_s[k] - t0) / (t1 - t0) * BINS as f64) as usize);
+    }
+    out
+}
+
+impl Region {
+    /// The region in words, forces in volts.
+    pub fn describe(&self) -> String {
+        self.describe_in(ForceUnit::Volt)
+    }
+
+    /// The region in words, SI units and forces in `unit`.
+    pub fn describe_in(&self, unit: ForceUnit) -> String {
+        let share = format!(
+            "{:.0} % of the residual power in {:.0} % of the moving samples, RMS {}",
+            100.0 * self.power_share,
+            100.0 * self.sample_share,
+            unit.format(self.rms_v)
+        );
+        match self.axis {
+            Axis::Speed => {
+                format!("speeds {:.1} to {:.1} mm/s: {share}", 1e3 * self.from, 1e3 * self.to.min(1e3))
+            }
+            Axis::Direction => {
+                format!("moving in {}: {share}", if self.from < 0.0 && self.to <= 0.0 { "-x" } else { "+x" })
+            }
+            Axis::Position => format!("x from {:.1} to {:.1} mm: {share}", 1e3 * self.from, 1e3 * self.to),
+            Axis::Time => format!("t from {:.2} to {:.2} s: {share}", self.from, self.to),
+        }
+    }
+}

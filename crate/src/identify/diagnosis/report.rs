@@ -1,0 +1,156 @@
+//! The diagnosis and the fit in words, as `arclab diagnose` and `arclab fit` print
+//! them: every force in the data's own unit ([`ForceUnit`]), every parameter with its
+//! unit in it (mass in `N s^2/m`, that is kg, when `u` is in newtons).
+
+use std::fmt::Write as _;
+
+use crate::identify::data::measurement::ForceUnit;
+use crate::identify::diagnosis::diagnose::Diagnosis;
+use crate::identify::model::catalogue::Param;
+use crate::identify::model::design::FitReport;
+
+/// A force in `unit`, four significant digits, with a milli prefix below one unit
+/// (`"1.790 N"`, `"12.34 mV"`): [`ForceUnit::format`].
+pub fn force(v: f64, unit: ForceUnit) -> String {
+    unit.format(v)
+}
+
+/// A fit's parameters, the base model's first (mass, viscous, Coulomb), then the rest
+/// by name.
+fn in_order(params: &crate::identify::model::catalogue::Params) -> impl Iterator<Item = (&Param, &f64)> {
+    const BASE: [Param; 3] = crate::identify::model::catalogue::BASE_PARAMS;
+    let first = BASE.iter().filter_map(|p| params.get_key_value(p));
+    first.chain(params.iter().filter(|(p, _)| !BASE.contains(p)))
+}
+
+/// One parameter line: key, value, unit in the data's force unit.
+fn param_line(out: &mut String, p: Param, v: f64, unit: ForceUnit) {
+    let _ = writeln!(out, "  {:<28} {v:>14.6} {}", p.label(), p.unit(unit.symbol()));
+}
+
+/// The fit in words (`arclab fit`).
+pub fn fit_text(r: &FitReport) -> String {
+    let u = r.force_unit;
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "fit {:.2} %, residual RMS {} (held-out {}); forces in {}",
+        r.fit_percent,
+        force(r.residual_rms, u),
+        force(r.heldout_rms, u),
+        u.plural()
+    );
+    for (k, v) in in_order(&r.params) {
+        param_line(&mut out, *k, *v, u);
+    }
+    for v in &r.violations {
+        let _ = writeln!(out, "not physical here: {v}");
+    }
+    for k in &r.collinear {
+        let _ = writeln!(out, "collinear: {k}");
+    }
+    out
+}
+
+/// The diagnosis in words (`arclab diagnose`), for a model of the base plus
+/// `model_names` fitted on `samples` samples.
+pub fn diagnosis_text(d: &Diagnosis, model_names: &[&str], samples: usize) -> String {
+    let u = d.force_unit;
+    let mut out = String::new();
+    let with = if model_names.is_empty() { String::new() } else { format!(" + {}", model_names.join(" + ")) };
+    let _ = writeln!(out, "model: inertia + viscous + Coulomb{with}");
+    let _ = writeln!(
+        out,
+        "fit {:.2} %, residual RMS {} (held-out {}), {samples} samples; forces in {}",
+        d.fit.fit_percent,
+        force(d.fit.residual_rms, u),
+        force(d.fit.heldout_rms, u),
+        u.plural()
+    );
+    for (k, v) in in_order(&d.fit.params) {
+        param_line(&mut out, *k, *v, u);
+    }
+    let _ = writeln!(
+        out,
+        "where it fails: {}",
+        if d.regions.is_empty() { "nowhere in particular".into() } else { d.regions.join("; ") }
+    );
+    let _ = writeln!(
+        out,
+        "\n{:<17} {:>14} {:>10} {:>7}  parameters",
+        "candidate",
+        format!("residual [{}]", u.symbol()),
+        "explains",
+        "blocks"
+    );
+    for c in &d.candidates {
+        let params: Vec<String> = c
+            .params
+            .iter()
+            .map(|(k, v)| {
+                let unit = k.unit(u.symbol());
+                format!("{} = {v:.5}{}{unit}", k.label(), if unit.is_empty() { "" } else { " " })
+            })
+            .collect();
+        let _ = writeln!(
+            out,
+            "{:<17} {:>14.5} {:>9.1}% {:>7}  {}",
+            c.effect,
+            c.residual_rms_after,
+            100.0 * c.explained_fraction,
+            c.blocks_improved,
+            params.join(", ")
+        );
+        for v in &c.violations {
+            let _ = writeln!(out, "{:<17} not physical here: {v}", "");
+        }
+        for k in &c.collinear {
+            let _ = writeln!(out, "{:<17} {k}", "");
+        }
+    }
+    for v in &d.fit.violations {
+        let _ = writeln!(out, "model: {v}");
+    }
+    let _ = writeln!(
+        out,
+        "noise floor: {} (position noise {:.3} um{}); held-out residual {:.2}x the floor",
+        force(d.floor.force_rms_v, u),
+        d.floor.position_noise_m * 1e6,
+        d.floor.quantum_m.map_or_else(String::new, |q| format!(", encoder quantum {:.3} um", q * 1e6)),
+        d.floor.ratio
+    );
+    match d.verdict {
+        Some(v) => {
+            let _ = writeln!(out, "\nverdict: {v}");
+            if let Some(c) = d.candidates.iter().find(|c| c.effect == v) {
+                let _ = writeln!(out, "  {}", c.explanation);
+            }
+        }
+        None => {
+            let _ = writeln!(out, "\nverdict: {}", d.status.describe());
+        }
+    }
+    for r in &d.unexplained {
+        let _ = writeln!(out, "  left: {}", r.describe_in(u));
+    }
+    if let Some(amb) = &d.ambiguity {
+        let _ = writeln!(out, "note: {amb}");
+    }
+    for t in &d.untested {
+        let _ = writeln!(out, "not tested: {t}");
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn forces_are_written_in_their_unit_with_a_milli_prefix_below_one() {
+        assert_eq!(force(1.79, ForceUnit::Newton), "1.790 N");
+        assert_eq!(force(0.01234, ForceUnit::Volt), "12.34 mV");
+        assert_eq!(force(-0.5, ForceUnit::Ampere), "-500.0 mA");
+        assert_eq!(force(0.0, ForceUnit::Newton), "0 N");
+    }
+}

@@ -1,0 +1,449 @@
+//! The model being fitted: the base (inertia + viscous + Coulomb) plus effects of the
+//! catalogue, each with its nonlinear parameters fixed; everything else enters
+//! linearly and is fitted by least squares.
+
+use serde::Serialize;
+
+pub use crate::effects::coulomb::SIGN_EPS_MPS;
+pub use crate::effects::presliding::{bristle_path, DAMPING_VD_MPS as PRESLIDING_DAMPING_VD_MPS};
+use crate::effects::{Base, Record, TimeWindow, Violation};
+use crate::error::Result;
+use crate::identify::data::measurement::ForceUnit;
+use crate::identify::data::signals::Signals;
+pub use crate::identify::model::catalogue::{EffectKind, ModelEffect, Param, Params, COULOMB, VISCOUS};
+use crate::identify::model::lsq;
+use crate::identify::model::lsq::LinearFit;
+
+pub use crate::identify::data::signals::REST_SPEED_MPS;
+
+/// The result of fitting a model.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FitReport {
+    /// Effects of the model, in order.
+    pub effects: Vec<EffectKind>,
+    /// Every parameter, by name (the units are in `param_units`).
+    pub params: Params,
+    /// What each effect of the model shows of itself (its own parameters, in order).
+    #[serde(skip)]
+    pub shown: Vec<Vec<(Param, f64)>>,
+    /// Each effect's fitted linear coefficients, in the order of its
+    /// [`crate::effects::Identified::coefficients`].
+    #[serde(skip)]
+    pub thetas: Vec<Vec<f64>>,
+    /// RMS of the force residual `u - f_model` \[V\].
+    pub residual_rms: f64,
+    /// RMS of the residual on held-out blocks \[V\].
+    pub heldout_rms: f64,
+    /// Held-out mean square per block [V^2].
+    #[serde(skip)]
+    pub heldout_block_ms: Vec<f64>,
+    /// Fit of the force prediction, `100 (1 - |r| / |u - mean u|)` [%].
+    pub fit_percent: f64,
+    /// The residual, one value per sample \[V\].
+    #[serde(skip)]
+    pub residual: Vec<f64>,
+    /// The output regressed on, one value per sample (the filtered input, delayed by
+    /// half a sample and by a `delay` effect) \[V\]: the model's force prediction is
+    /// `y - residual`. Kept with the residual (empty when that is).
+    #[serde(skip)]
+    pub y: Vec<f64>,
+    /// The least-squares fit of every column before any is held at its bound or left
+    /// out as collinear (the sanity checks read the base model's signs from it). Empty
+    /// when the residual is.
+    #[serde(skip)]
+    pub unconstrained: Unconstrained,
+    /// Parameters whose unconstrained best fit lies outside their physical range
+    /// ([`crate::identify::model::bounds`]); sign-bounded ones are held at their bound in `params`.
+    pub violations: Vec<Violation>,
+    /// Parameters that are the same force on this data (their columns linearly
+    /// dependent): the one added last is held at zero.
+    pub collinear: Vec<Collinearity>,
+    /// The unit forces are in (the data's `u`; the keys of `params` keep the volt
+    /// spelling of the paper, `param_units` gives each one's unit in this one).
+    pub force_unit: ForceUnit,
+    /// The unit of every parameter, in the data's force unit (`"N s^2/m"`).
+    pub param_units: std::collections::BTreeMap<Param, String>,
+}
+
+/// The unconstrained least-squares fit of a model's whole design, as the first step of
+/// [`fit`] computes it (before the projection onto the sign bounds).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Unconstrained {
+    /// Each column's parameter and coefficient, in the design's order (the base
+    /// model's mass, viscous and Coulomb first).
+    pub coef: Vec<(Param, f64)>,
+    /// Each column's force (its coefficient times its RMS on the fitted samples) as a
+    /// signed share of the output's RMS spread there (empty when the output does not
+    /// vary).
+    pub share: Vec<f64>,
+    /// Share of the output's spread explained, `100 (1 - rms / spread)` [%].
+    pub fit_percent: f64,
+}
+
+/// Parameters the data cannot tell apart.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Collinearity {
+    /// The parameters whose columns are linearly dependent on this data.
+    pub params: Vec<Param>,
+    /// The one left out of the fit (held at zero).
+    pub dropped: Param,
+}
+
+impl std::fmt::Display for Collinearity {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let names: Vec<&str> = self.params.iter().map(|p| p.label()).collect();
+        write!(
+            f,
+            "{} are the same force on this data; {} is held at zero",
+            names.join(" and "),
+            self.dropped.label()
+        )
+    }
+}
+
+impl FitReport {
+    /// Reports forces in `unit` (the data's: the numbers are as fitted).
+    pub fn set_force_unit(&mut self, unit: ForceUnit) {
+        self.force_unit = unit;
+        self.param_units = self.params.keys().map(|p| (*p, p.unit(unit.symbol()))).collect();
+    }
+
+    /// True when every parameter's unconstrained best fit is physical.
+    pub fn physical(&self) -> bool {
+        self.violations.is_empty()
+    }
+}
+
+/// Shifts `y` later by `delay_s` (linear interpolation; the start is held).
+fn delayed(y: &[f64], delay_s: f64, dt_s: f64) -> Vec<f64> {
+    let idx: Vec<usize> = (0..y.len()).collect();
+    delayed_at(y, delay_s, dt_s, &idx)
+}
+
+/// [`delayed`] at the samples `idx` only.
+fn delayed_at(y: &[f64], delay_s: f64, dt_s: f64, idx: &[usize]) -> Vec<f64> {
+    let d = delay_s / dt_s;
+    let whole = d.floor() as usize;
+    let frac = d - whole as f64;
+    idx.iter()
+        .map(|&k| {
+            let i = k.saturating_sub(whole);
+            let j = i.saturating_sub(1);
+            (1.0 - frac) * y[i] + frac * y[j]
+        })
+        .collect()
+}
+
+/// The output regressed on: the filtered input, delayed by half a sample (the
+/// zero-order hold) plus `delay_s`.
+pub fn input_delayed(s: &Signals, delay_s: f64) -> Vec<f64> {
+    delayed(&s.u_v, 0.5 * s.dt_s + delay_s, s.dt_s)
+}
+
+/// [`input_delayed`] at the samples `idx` only (each below [`Signals::len`]).
+pub fn input_delayed_at(s: &Signals, delay_s: f64, idx: &[usize]) -> Vec<f64> {
+    delayed_at(&s.u_v, 0.5 * s.dt_s + delay_s, s.dt_s, idx)
+}
+
+/// The record as an effect's regressors see it.
+pub fn record(s: &Signals) -> Record<'_> {
+    Record { t_s: &s.t_s, x_m: &s.x_m, v_mps: &s.v_mps, a_mps2: &s.a_mps2, u_v: &s.u_raw_v, sign: &s.sign }
+}
+
+/// True when an effect of `effects` replaces the base model's `kind` (presliding its
+/// Coulomb jump).
+pub fn replaced(effects: &[ModelEffect], kind: EffectKind) -> bool {
+    effects.iter().any(|e| e.kind().candidate().is_some_and(|c| c.replaces.contains(&kind)))
+}
+
+/// Appends the columns (and their parameters) that effect `e` adds to the base model,
+/// through the identification filter where its regressors need it (nonlinear in the
+/// filtered signals); none for an effect that shifts the input (a delay).
+pub fn effect_columns(s: &Signals, e: &ModelEffect, names: &mut Vec<Param>, cols: &mut Vec<Vec<f64>>) {
+    let from = cols.len();
+    if effect_columns_raw(s, e, names, cols) {
+        let mut refs: Vec<&mut [f64]> = cols[from..].iter_mut().map(Vec::as_mut_slice).collect();
+        s.filter_in_place(&mut refs);
+    }
+}
+
+/// As [`effect_columns`], before the identification filter: returns whether the
+/// appended columns still need it ([`Signals::filter_in_place`]). Each column is the
+/// effect's own `phi` over the record ([`crate::effects::Identified::columns`]).
+pub fn effect_columns_raw(
+    s: &Signals,
+    e: &ModelEffect,
+    names: &mut Vec<Param>,
+    cols: &mut Vec<Vec<f64>>,
+) -> bool {
+    let id = e.identified();
+    let from = cols.len();
+    id.columns(&record(s), cols);
+    names.extend(id.coefficients().iter().take(cols.len() - from).map(Param));
+    e.kind().candidate().is_some_and(|c| c.filtered)
+}
+
+/// How many columns a candidate of `kind` adds to the base model ([`effect_columns`]).
+pub fn added_columns(kind: EffectKind) -> usize {
+    kind.typical().identified().coefficients().len()
+}
+
+/// Regressor columns of a model, their parameter names, and the fitted output.
+pub struct Design {
+    /// Parameter of each column.
+    pub names: Vec<Param>,
+    /// Columns.
+    pub cols: Vec<Vec<f64>>,
+    /// The effect of the model each column belongs to (`None`: the base model's).
+    pub owners: Vec<Option<usize>>,
+    /// The output regressed on (filtered input, delayed by a `delay` effect).
+    pub y: Vec<f64>,
+}
+
+/// Builds the regressors of the base plus `effects`: inertia, viscous and Coulomb
+/// friction (unless an effect replaces its jump), then each effect's own columns.
+pub fn design(s: &Signals, effects: &[ModelEffect]) -> Design {
+    let mut names = vec![Param::MASS, VISCOUS];
+    let mut cols = vec![s.a_mps2.clone(), s.v_mps.clone()];
+    if !replaced(effects, EffectKind::Coulomb) {
+        names.push(COULOMB);
+        cols.push(s.coulomb.clone());
+    }
+    let mut owners = vec![None; cols.len()];
+    // The input is held over each sample (zero-order hold), so on average it acts half
+    // a sample late; the base model includes that, a `delay` effect adds to it.
+    let mut y = input_delayed(s, 0.0);
+    for (i, e) in effects.iter().enumerate() {
+        match e.identified().input_delay_s() {
+            Some(delay_s) => y = input_delayed(s, delay_s),
+            None => {
+                effect_columns(s, e, &mut names, &mut cols);
+                owners.resize(cols.len(), Some(i));
+            }
+        }
+    }
+    Design { names, cols, owners, y }
+}
+
+/// Fits the model's linear parameters, with cross-validation on `folds` blocks.
+///
+/// # Errors
+/// A system that cannot be solved (too few samples).
+pub fn fit(s: &Signals, effects: &[ModelEffect], folds: usize) -> Result<FitReport> {
+    fit_with(s, effects, folds, true)
+}
+
+/// As [`fit`]; without the per-sample series (the residual and the output, left
+/// empty) and the unconstrained fit unless `residual`.
+pub(crate) fn fit_with(
+    s: &Signals,
+    effects: &[ModelEffect],
+    folds: usize,
+    residual: bool,
+) -> Result<FitReport> {
+    let d = design(s, effects);
+    let keep = &s.moving;
+    // Projection onto the sign bounds (an active set): the most violated bounded
+    // coefficient is held at its bound (zero: its column leaves the fit) and the rest
+    // refitted, until every coefficient is admissible.
+    let mut active: Vec<usize> = (0..d.cols.len()).collect();
+    let mut violations = Vec::new();
+    let mut collinear = Vec::new();
+    // The first fit is of every column: the unconstrained one (kept with the residual).
+    let mut first: Option<(Vec<f64>, f64)> = None;
+    let (f, refs): (LinearFit, Vec<&[f64]>) = loop {
+        let refs: Vec<&[f64]> = active.iter().map(|&i| d.cols[i].as_slice()).collect();
+        let f = lsq::fit_masked(&refs, &d.y, Some(keep), folds)?;
+        if residual && first.is_none() {
+            first = Some((f.coef.clone(), f.rms));
+        }
+        // Columns that are the same force on this data: the one added last leaves the
+        // fit (its effect adds nothing the others do not), and the pair is reported.
+        if let Some(group) = f.collinear.first().filter(|_| active.len() > 1) {
+            let Some(&last) = group.iter().max() else { break (f, refs) };
+            let mut params: Vec<Param> = group.iter().map(|&j| d.names[active[j]]).collect();
+            params.sort_by_key(|p| p.key());
+            collinear.push(Collinearity { params, dropped: d.names[active[last]] });
+            active.remove(last);
+            continue;
+        }
+        let worst = active
+            .iter()
+            .zip(&f.coef)
+            .enumerate()
+            .filter_map(|(slot, (&i, &c))| {
+                let (lo, meaning) = d.names[i].lower_bound()?;
+                (c < lo).then(|| (slot, i, c, meaning, (c - lo) * lsq::column_rms(&d.cols[i], keep)))
+            })
+            .min_by(|a, b| a.4.total_cmp(&b.4));
+        match worst {
+            Some((slot, i, c, meaning, _)) if active.len() > 1 => {
+                violations.push(Violation {
+                    param: d.names[i],
+                    value: c,
+                    range: ">= 0",
+                    meaning,
+                    projected: true,
+                });
+                active.remove(slot);
+            }
+            _ => break (f, refs),
+        }
+    };
+    let full = residual;
+    let residual = if full { lsq::residual(&refs, &f.coef, &d.y) } else { Vec::new() };
+    let kept = || d.y.iter().zip(keep).filter(|(_, k)| **k).map(|(u, _)| *u);
+    let count = kept().count().max(1) as f64;
+    let mean = kept().sum::<f64>() / count;
+    let spread = (kept().map(|u| (u - mean).powi(2)).sum::<f64>() / count).sqrt();
+    let unconstrained = match first {
+        Some((coef, rms)) => Unconstrained {
+            share: if spread > 0.0 {
+                coef.iter().zip(&d.cols).map(|(c, col)| c * lsq::column_rms(col, keep) / spread).collect()
+            } else {
+                Vec::new()
+            },
+            coef: d.names.iter().copied().zip(coef).collect(),
+            fit_percent: if spread > 0.0 { 100.0 * (1.0 - rms / spread) } else { 0.0 },
+        },
+        None => Unconstrained::default(),
+    };
+    let mut params = Params::new();
+    for n in &d.names {
+        params.insert(*n, 0.0);
+    }
+    for (&i, c) in active.iter().zip(&f.coef) {
+        params.insert(d.names[i], *c);
+    }
+    let (shown, thetas, derived) = derived_params(s, &d, &mut params, effects);
+    violations.extend(derived);
+    let param_units = params.keys().map(|p| (*p, p.unit(ForceUnit::Volt.symbol()))).collect();
+    Ok(FitReport {
+        force_unit: ForceUnit::Volt,
+        param_units,
+        effects: effects.iter().map(ModelEffect::kind).collect(),
+        shown,
+        thetas,
+        params,
+        residual_rms: f.rms,
+        heldout_rms: f.heldout_rms,
+        heldout_block_ms: f.heldout_block_ms,
+        fit_percent: if spread > 0.0 { 100.0 * (1.0 - f.rms / spread) } else { 0.0 },
+        residual,
+        y: if full { d.y } else { Vec::new() },
+        unconstrained,
+        violations,
+        collinear,
+    })
+}
+
+/// The times a payload change at `t0_s` may have happened at, as far as the data show:
+/// a mass shows only while the carriage accelerates, so the change lies between the
+/// last moving sample before `t0_s` and the first at or after it whose acceleration
+/// exceeds a tenth of the record's RMS acceleration, widened by the filter's time
+/// constant `1 / (2 pi fc)` (the filtered acceleration cannot place it closer).
+pub fn payload_interval(s: &Signals, t0_s: f64) -> (f64, f64) {
+    let tau = 1.0 / (std::f64::consts::TAU * s.cutoff_hz);
+    let n = s.len().max(1) as f64;
+    let a_rms = (s.a_mps2.iter().map(|a| a * a).sum::<f64>() / n).sqrt();
+    let strong = |k: &usize| s.moving[*k] && s.a_mps2[*k].abs() > 0.1 * a_rms;
+    let split = s.t_s.partition_point(|t| *t < t0_s);
+    let lo = (0..split).rev().find(strong).map_or(s.t_s[0], |k| s.t_s[k]);
+    let hi = (split..s.len()).find(strong).map_or(s.t_s[s.len() - 1], |k| s.t_s[k]);
+    (lo - tau, hi + tau)
+}
+
+impl TimeWindow for Signals {
+    fn interval(&self, t_s: f64) -> (f64, f64) {
+        payload_interval(self, t_s)
+    }
+}
+
+/// Each effect's fitted coefficients, in the order of its
+/// [`crate::effects::Identified::coefficients`] (a coefficient held at its bound or
+/// dropped as collinear is zero).
+pub fn effect_thetas(d: &Design, params: &Params, effects: &[ModelEffect]) -> Vec<Vec<f64>> {
+    effects
+        .iter()
+        .enumerate()
+        .map(|(i, e)| {
+            let mut theta = e.theta_vec(1.0);
+            let owned = d.names.iter().zip(&d.owners).filter(|(_, o)| **o == Some(i)).map(|(n, _)| *n);
+            for (t, name) in theta.iter_mut().zip(owned) {
+                *t = params.get(&name).copied().unwrap_or(0.0);
+            }
+            theta
+        })
+        .collect()
+}
+
+/// The base model's fitted values.
+pub fn base_of(params: &Params) -> Base {
+    let get = |k: Param| params.get(&k).copied().unwrap_or(f64::NAN);
+    Base { mass: get(Param::MASS), viscous: get(VISCOUS), coulomb: get(COULOMB) }
+}
+
+/// What [`derived_params`] gives: what each effect shows, each one's coefficients, and
+/// the derived parameters outside their physical range.
+type Derived = (Vec<Vec<(Param, f64)>>, Vec<Vec<f64>>, Vec<Violation>);
+
+/// Adds each effect's searched values and the parameters its report derives from the
+/// linear coefficients (amplitudes of periodic terms, mass ratio, sigma0, the four
+/// direction levels, a spring's rest position, a payload's interval of times); returns
+/// what each shows, each one's coefficients and the derived parameters outside their
+/// physical range.
+fn derived_params(s: &Signals, d: &Design, p: &mut Params, effects: &[ModelEffect]) -> Derived {
+    let base = base_of(p);
+    let mut bad = Vec::new();
+    if base.mass.is_nan() || base.mass <= 0.0 {
+        bad.push(Violation::derived(Param::MASS, base.mass, "> 0", "a moving mass that is not positive"));
+    }
+    let thetas = effect_thetas(d, p, effects);
+    let mut shown = Vec::with_capacity(effects.len());
+    for (e, theta) in effects.iter().zip(&thetas) {
+        let id = e.identified();
+        for (k, v) in id.searched() {
+            p.insert(k, v);
+        }
+        let (params, violations) = id.report(theta, &base, s);
+        for (k, v) in &params {
+            p.insert(*k, *v);
+        }
+        bad.extend(violations);
+        shown.push(params);
+    }
+    (shown, thetas, bad)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::effects::presliding::columns_raw;
+    use crate::sim::plant::{BristleDamping, LuGre};
+
+    #[test]
+    fn the_presliding_damping_velocity_is_the_papers() {
+        let BristleDamping::VelocityDependent { vd_mps } = LuGre::paper().damping else {
+            panic!("the paper's damping depends on velocity")
+        };
+        assert_eq!(vd_mps, PRESLIDING_DAMPING_VD_MPS);
+    }
+
+    #[test]
+    fn the_bristle_rate_is_the_lugre_deflection_rate() {
+        // dz/dt = v - sigma0 |v| z / g = v - |v| zeta; zero once fully deflected.
+        let s = crate::identify::data::signals::prepare(
+            &(0..4000).map(|k| k as f64 * 2e-4).collect::<Vec<_>>(),
+            &[0.0; 4000],
+            &(0..4000).map(|k| 1e-6 * k as f64).collect::<Vec<_>>(),
+            50.0,
+        )
+        .expect("prepares");
+        let [zeta, rate] = columns_raw(&s.x_m, &s.v_mps, 5e4);
+        let last = s.len() - 1;
+        assert!((zeta[last] - 1.0).abs() < 1e-12 && rate[last].abs() < 1e-12);
+        let v = s.v_mps[10];
+        let r = v / PRESLIDING_DAMPING_VD_MPS;
+        assert!((rate[10] - (v - v.abs() * zeta[10]) * (-r * r).exp()).abs() < 1e-15);
+    }
+}
