@@ -1,11 +1,16 @@
 //! The core describes itself: everything the page renders about controllers, presets,
 //! the sensor and the effects, in one serde value ([`describe`]), so the page holds no
-//! copy of the core's names, words, families, unused gains or rules.
+//! copy of the core's names, words, families, unused gains or rules; and the statuses
+//! and verdicts its answers carry ([`Statuses`]), which the page's `web/js/kinds.js`
+//! names once and a page test holds to this list.
 
 use serde::Serialize;
 
 use crate::error::Result;
+use crate::identify::diagnosis::diagnose::Status as DiagnosisStatus;
 use crate::sim::control::{ControllerKind, Family, VelocityGain};
+use crate::sim::convergence::EstimateStatus;
+use crate::sim::feasibility::FeasibilityVerdict;
 use crate::sim::plant::EFFECT_NAMES;
 use crate::sim::schema::{controller_schema, effect_schema, sensor_schema, ParamSpec};
 use crate::teach::presets::{preset, Reported, PRESET_NAMES};
@@ -21,6 +26,48 @@ pub struct Description {
     pub sensor: Vec<ParamSpec>,
     /// The effects of the simulated rig, in the order of their list ([`EFFECT_NAMES`]).
     pub effects: Vec<EffectDescription>,
+    /// Every status and verdict the core's answers carry, by their serde names.
+    pub statuses: Statuses,
+}
+
+/// The statuses and verdicts the page tells apart, each list every variant of its enum.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Statuses {
+    /// What became of an estimate ([`EstimateStatus`], `Lab.convergence`).
+    pub convergence: Vec<EstimateStatus>,
+    /// Can the amplifier drive a reference ([`FeasibilityVerdict`], `feasibility`).
+    pub feasibility: Vec<FeasibilityVerdict>,
+    /// How a diagnosis ends ([`DiagnosisStatus`], the model page's analysis).
+    pub diagnosis: Vec<DiagnosisStatus>,
+}
+
+impl Statuses {
+    /// Every variant of each enum. The matches make a new variant a compile error here,
+    /// beside the list it must join.
+    pub fn all() -> Statuses {
+        use DiagnosisStatus as D;
+        use EstimateStatus as E;
+        use FeasibilityVerdict as F;
+        let convergence = [E::Converged, E::Settling, E::NotExcited, E::NotAdapted, E::Frozen];
+        let feasibility = [F::Feasible, F::Marginal, F::Infeasible, F::Unlimited];
+        let diagnosis = [D::Named, D::AtNoiseFloor, D::Unexplained];
+        let _listed = |e: E, f: F, d: D| {
+            match e {
+                E::Converged | E::Settling | E::NotExcited | E::NotAdapted | E::Frozen => {}
+            }
+            match f {
+                F::Feasible | F::Marginal | F::Infeasible | F::Unlimited => {}
+            }
+            match d {
+                D::Named | D::AtNoiseFloor | D::Unexplained => {}
+            }
+        };
+        Statuses {
+            convergence: convergence.to_vec(),
+            feasibility: feasibility.to_vec(),
+            diagnosis: diagnosis.to_vec(),
+        }
+    }
 }
 
 /// One controller kind, with its gains.
@@ -141,7 +188,7 @@ pub fn describe() -> Result<Description> {
             })
         })
         .collect::<Result<_>>()?;
-    Ok(Description { controllers, presets, sensor: sensor_schema()?, effects })
+    Ok(Description { controllers, presets, sensor: sensor_schema()?, effects, statuses: Statuses::all() })
 }
 
 #[cfg(test)]
@@ -166,5 +213,8 @@ mod tests {
         assert_eq!(v["presets"][0]["label"], "Paper · high speed (0.4 m at 2 m/s)");
         assert!(v["effects"][0]["physics"].as_str().is_some_and(|s| s.starts_with("LuGre dynamic friction")));
         assert_eq!(v["effects"][0]["title"], "LuGre dynamic friction");
+        assert_eq!(v["statuses"]["diagnosis"][1], "at-noise-floor");
+        assert_eq!(v["statuses"]["convergence"][4], "frozen");
+        assert_eq!(v["statuses"]["feasibility"].as_array().map(Vec::len), Some(4));
     }
 }

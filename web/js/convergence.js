@@ -1,9 +1,10 @@
 // @ts-check
 // Under the parameter estimate plot: for each slot that adapts, whether each estimate
 // converged on the run so far, and its adaptation time constant. The verdicts come from
-// the core (Lab.convergenceJson: persistent excitation decides); this only shows them.
+// the core (Lab.convergence: persistent excitation decides); this only shows them.
 
 import { el } from "./controls.js";
+import { ESTIMATE_STATUS } from "./kinds.js";
 import { fmtNum, isNum, splitName } from "./format.js";
 
 const FROZEN_NOTE_S = 0.01;
@@ -46,7 +47,7 @@ export class ConvergenceView {
               "data-status": c.status,
             },
             el("span", { class: "conv-name", text: hat(symbol) }),
-            el("span", { class: "conv-status", text: c.status === "frozen" ? "frozen by saturation" : c.status.replace(/-/g, " ") }),
+            el("span", { class: "conv-status", text: c.status === ESTIMATE_STATUS.FROZEN ? "frozen by saturation" : c.status.replace(/-/g, " ") }),
             el("span", { class: "conv-tau", text: tau }),
           );
         }),

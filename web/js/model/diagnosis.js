@@ -5,6 +5,7 @@
 // held-out error against each model version.
 
 import { $, fig, fmt } from "./dom.js";
+import { DIAGNOSIS_STATUS } from "../kinds.js";
 import { collinearText, paramText, regionText, violationText } from "./params.js";
 import { blocks, keyOf, mV, modelName, store } from "./store.js";
 
@@ -76,7 +77,7 @@ export function drawDiagnosis(setModel) {
   if (d.verdict == null || !best) {
     h.innerHTML = `Verdict: <strong data-testid="verdict-name">none</strong>`;
     const p = document.createElement("p");
-    p.textContent = d.status === "at-noise-floor"
+    p.textContent = d.status === DIAGNOSIS_STATUS.AT_NOISE_FLOOR
       ? `No physical effect of the catalogue removes at least 10 % of the held-out residual power on most folds, and ${modelName(effects)} explains this measurement down to the noise floor.`
       : `No physical effect of the catalogue explains what is left, yet the residual stands well above the noise floor: something the catalogue does not hold is left.`;
     box.append(h, p, floor);

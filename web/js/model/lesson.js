@@ -7,6 +7,8 @@
 // After each analysis the body carries data-lesson="mystery-found" and, once the
 // verdict is in the model, data-lesson-claim="held" or "failed".
 
+import { DIAGNOSIS_STATUS } from "../kinds.js";
+
 export const MODEL_LESSON = {
   id: "mystery-found",
   title: "Model against measurement: a mystery rig found and fixed",
@@ -90,7 +92,7 @@ export class ModelLesson {
       this.verdictNode.textContent = `${effects.join(" + ")} is not the effect the diagnosis named first: add that one and see what is left.`;
       return;
     }
-    const held = d.verdict == null && d.status === "at-noise-floor";
+    const held = d.verdict == null && d.status === DIAGNOSIS_STATUS.AT_NOISE_FLOOR;
     document.body.dataset.lessonClaim = held ? "held" : "failed";
     this.verdictNode.className = `lesson-verdict ${held ? "held" : "failed"}`;
     this.verdictNode.replaceChildren(

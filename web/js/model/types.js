@@ -65,7 +65,7 @@
  * Which effect is missing (crate::identify diagnosis).
  * @typedef {object} Diagnosis
  * @property {string | null} verdict
- * @property {string} status "at-noise-floor" or another
+ * @property {import("../kinds.js").DiagnosisStatus} status how it ends (kinds.js DIAGNOSIS_STATUS)
  * @property {Candidate[]} candidates
  * @property {string[]} untested
  * @property {Region[]} unexplained
