@@ -8,10 +8,22 @@ mod common;
 use arclab::bindings::lab::{default_config_json, presets_json, Lab};
 use arclab::teach::presets::config_for;
 use common::{compare, golden, Golden, GOLDEN_RUNS};
-use wasm_bindgen::JsValue;
+use wasm_bindgen::{JsError, JsValue};
 use wasm_bindgen_test::*;
 
 wasm_bindgen_test_configure!(run_in_browser);
+
+/// A typed answer of the bindings read back into a Rust type (`serde_json::Value` to look
+/// into it): the object the page receives, with no JSON text in between.
+fn typed<T: serde::de::DeserializeOwned>(answer: Result<JsValue, JsError>) -> T {
+    let v = answer.map_err(JsValue::from).expect("an answer");
+    serde_wasm_bindgen::from_value(v).expect("a serde value")
+}
+
+/// JSON text as the plain JS object the page passes.
+fn object(json: &str) -> JsValue {
+    js_sys::JSON::parse(json).expect("JSON")
+}
 
 const FIXTURE: &str = include_str!("fixtures/golden.json");
 
@@ -47,9 +59,11 @@ fn lab_binding_traces_match_the_core() {
         let v = e[k * common::GOLDEN_STRIDE];
         assert!((v - row[je]).abs() <= 1e-9 * 20e-6, "sample {k}: {v} vs {}", row[je]);
     }
-    let metrics: serde_json::Value =
-        serde_json::from_str(&lab.metrics_json().map_err(JsValue::from).expect("metrics")).expect("json");
+    let metrics: serde_json::Value = typed(lab.metrics());
     assert!(metrics["max_error_m"].as_f64().expect("number") < 20e-6);
+    let names: serde_json::Value = typed(lab.series_names());
+    assert_eq!(names["estimates"].as_array().map(Vec::len), Some(4), "DCARC's four estimates: {names}");
+    assert!(names["terms"].as_array().is_some_and(|t| !t.is_empty()), "{names}");
 }
 
 #[wasm_bindgen_test]
@@ -73,7 +87,9 @@ fn bindings_reject_bad_config_with_message() {
 
 #[wasm_bindgen_test]
 fn live_tuning_and_page_helpers_work_in_wasm() {
-    use arclab::bindings::lab::{controller_schema_json, default_controller_json, validate_config};
+    use arclab::bindings::lab::{
+        controller_schema_json, default_controller_json, validate_config, validate_controller,
+    };
     let cfg = default_config_json("paper-high-speed", "pid").map_err(JsValue::from).expect("config");
     let mut lab = Lab::new(&cfg).map_err(JsValue::from).expect("valid");
     let total = lab.total_samples();
@@ -84,12 +100,26 @@ fn live_tuning_and_page_helpers_work_in_wasm() {
         .map_err(JsValue::from)
         .expect("pid")
         .replace("\"kd_v_s_per_m\":600.0", "\"kd_v_s_per_m\":-3.0");
-    let err = lab.retune(&bad).err().map(JsValue::from).expect("rejected");
+    // The page's gain edit: one call checks the controller (a typed object) and retunes.
+    let err = lab.retune(object(&bad)).err().map(JsValue::from).expect("rejected");
     let msg = js_sys::Error::from(err).message().as_string().unwrap_or_default();
     assert!(msg.contains("controller.kd_v_s_per_m"), "{msg}");
+    let config: serde_json::Value = typed(lab.config());
+    assert_eq!(config["controller"]["kd_v_s_per_m"], 600.0, "a refused retune changes nothing");
+    // With no run to retune, the controller alone is validated, with the same message.
+    let err = validate_controller(object(&bad)).err().map(JsValue::from).expect("rejected");
+    let again = js_sys::Error::from(err).message().as_string().unwrap_or_default();
+    assert_eq!(again, msg, "validateController says what retune says");
+    let err = validate_controller(JsValue::from_str("pid")).err().map(JsValue::from).expect("rejected");
+    let msg = js_sys::Error::from(err).message().as_string().unwrap_or_default();
+    assert!(msg.starts_with("controller: "), "{msg}");
 
     let good = default_controller_json("pid").map_err(JsValue::from).expect("pid");
-    lab.retune(&good).map_err(JsValue::from).expect("valid retune");
+    assert!(validate_controller(object(&good)).is_ok());
+    let faster = good.replace("\"kd_v_s_per_m\":600.0", "\"kd_v_s_per_m\":700.0");
+    lab.retune(object(&faster)).map_err(JsValue::from).expect("valid retune");
+    let config: serde_json::Value = typed(lab.config());
+    assert_eq!(config["controller"]["kd_v_s_per_m"], 700.0, "the session runs the new gain");
     lab.advance(total).map_err(JsValue::from).expect("runs");
     assert!(lab.finished());
 
@@ -178,14 +208,12 @@ fn payload_config(mass_ratio: f64) -> arclab::sim::run::SimConfig {
 
 #[wasm_bindgen_test]
 fn feasibility_binding_matches_the_core_and_tells_the_infeasible_payload() {
-    use arclab::bindings::lab::feasibility_json;
+    use arclab::bindings::lab::feasibility;
     use arclab::sim::feasibility::check;
     for (ratio, verdict) in [(1.3, "feasible"), (2.0, "infeasible")] {
         let cfg = payload_config(ratio);
         let json = serde_json::to_string(&cfg).expect("serialise");
-        let page: serde_json::Value =
-            serde_json::from_str(&feasibility_json(&json).map_err(JsValue::from).expect("checks"))
-                .expect("json");
+        let page: serde_json::Value = typed(feasibility(&json));
         let core = check(&cfg).expect("core check");
         assert_eq!(page["verdict"], verdict, "payload x{ratio}: {}", page["message"]);
         let peak = page["peak_v"].as_f64().expect("peak");
@@ -202,37 +230,34 @@ fn feasibility_binding_matches_the_core_and_tells_the_infeasible_payload() {
     assert!((x2.peak_v - 11.7).abs() < 0.1, "peak {}", x2.peak_v);
     assert!(x2.message.contains("Infeasible") && x2.message.contains(" V"), "{}", x2.message);
 
-    let err = feasibility_json("{not json").err().map(JsValue::from).expect("rejected");
+    let err = feasibility("{not json").err().map(JsValue::from).expect("rejected");
     let msg = js_sys::Error::from(err).message().as_string().unwrap_or_default();
     assert!(msg.contains("configuration"), "{msg}");
 }
 
 #[wasm_bindgen_test]
 fn pid_rule_binding_gives_the_rule_and_its_words() {
-    use arclab::bindings::lab::{default_controller_json, pid_rule_json};
+    use arclab::bindings::lab::{default_controller_json, pid_rule};
     use arclab::sim::control::{PidGains, PID_RULE};
-    let rule: serde_json::Value =
-        serde_json::from_str(&pid_rule_json(400.0, 600.0).map_err(JsValue::from).expect("rule"))
-            .expect("json");
+    let rule: serde_json::Value = typed(pid_rule(400.0, 600.0));
     assert_eq!(rule["rule"].as_str(), Some(PID_RULE));
     let defaults: serde_json::Value =
         serde_json::from_str(&default_controller_json("pid").map_err(JsValue::from).expect("pid"))
             .expect("json");
     for key in ["kp_v_per_m", "ki_v_per_m_s", "kd_v_s_per_m", "derivative_cutoff_hz", "integral_limit_v"] {
         assert_eq!(
-            rule["gains"][key], defaults[key],
+            rule["gains"][key].as_f64(),
+            defaults[key].as_f64(),
             "PID's default {key} is the rule at k1 = 400, ks = 600"
         );
     }
-    let other: serde_json::Value =
-        serde_json::from_str(&pid_rule_json(500.0, 300.0).map_err(JsValue::from).expect("rule"))
-            .expect("json");
+    let other: serde_json::Value = typed(pid_rule(500.0, 300.0));
     let core = PidGains::same_bandwidth(500.0, 300.0);
     assert_eq!(other["gains"]["kp_v_per_m"].as_f64(), Some(core.kp_v_per_m));
     assert_eq!(other["gains"]["ki_v_per_m_s"].as_f64(), Some(core.ki_v_per_m_s));
     assert_eq!(other["gains"]["kd_v_s_per_m"].as_f64(), Some(core.kd_v_s_per_m));
     for (k1, ks) in [(0.0, 600.0), (400.0, f64::NAN)] {
-        assert!(pid_rule_json(k1, ks).is_err(), "k1 = {k1}, ks = {ks} refused");
+        assert!(pid_rule(k1, ks).is_err(), "k1 = {k1}, ks = {ks} refused");
     }
 }
 
@@ -243,14 +268,12 @@ fn convergence_binding_matches_the_core_and_the_excitation_run_converges() {
     let cfg = config_for("excitation", "dcarc").expect("preset");
     let json = serde_json::to_string(&cfg).expect("serialise");
     let mut lab = Lab::new(&json).map_err(JsValue::from).expect("valid config");
-    let early: Vec<serde_json::Value> =
-        serde_json::from_str(&lab.convergence_json().map_err(JsValue::from).expect("json")).expect("list");
+    let early: Vec<serde_json::Value> = typed(lab.convergence());
     assert!(early.is_empty(), "nothing recorded, nothing assessed");
     while !lab.finished() {
         lab.advance(5000).map_err(JsValue::from).expect("runs");
     }
-    let page: Vec<serde_json::Value> =
-        serde_json::from_str(&lab.convergence_json().map_err(JsValue::from).expect("json")).expect("list");
+    let page: Vec<serde_json::Value> = typed(lab.convergence());
     let mut sim = Simulation::new(cfg.clone()).expect("valid");
     sim.advance(usize::MAX).expect("runs");
     let core = assess(sim.trace(), &cfg);
@@ -272,7 +295,8 @@ fn convergence_binding_matches_the_core_and_the_excitation_run_converges() {
         serde_json::to_string(&config_for("paper-high-speed", "pid").expect("preset")).expect("serialise");
     let mut lab = Lab::new(&pid).map_err(JsValue::from).expect("valid config");
     lab.advance(1000).map_err(JsValue::from).expect("runs");
-    assert_eq!(lab.convergence_json().map_err(JsValue::from).expect("json"), "[]");
+    let none: Vec<serde_json::Value> = typed(lab.convergence());
+    assert!(none.is_empty());
 }
 
 #[wasm_bindgen_test]
@@ -286,8 +310,7 @@ fn saturated_column_marks_the_infeasible_payload_run() {
     let sat = lab.column("saturated").map_err(JsValue::from).expect("column");
     let marked = sat.iter().filter(|&&s| s > 0.5).count();
     assert!(marked > 0, "the amplifier limits somewhere");
-    let metrics: serde_json::Value =
-        serde_json::from_str(&lab.metrics_json().map_err(JsValue::from).expect("metrics")).expect("json");
+    let metrics: serde_json::Value = typed(lab.metrics());
     let ts = lab.sample_period_s();
     let saturated_s = metrics["saturated_s"].as_f64().expect("saturated_s");
     assert!((saturated_s - marked as f64 * ts).abs() <= 2.0 * ts, "{saturated_s} s vs {marked} samples");
@@ -309,10 +332,8 @@ fn windowed_figures_binding_matches_the_core_window_and_refuses_a_bad_window() {
     let mut sim = Simulation::new(cfg.clone()).expect("valid");
     sim.advance(usize::MAX).expect("runs");
     let core = Metrics::compute_window(sim.trace(), &cfg.metrics, 1.0, 1.6);
-    let page: Metrics =
-        serde_json::from_str(&lab.metrics_window_json(1.0, 1.6).map_err(JsValue::from).expect("window"))
-            .expect("metrics");
-    // Through JSON: serde_json's float parsing may miss the last bit (no float_roundtrip).
+    let page: Metrics = typed(lab.metrics_window(1.0, 1.6));
+    // A typed object carries the core's f64 as is; the tolerance is kept from the JSON days.
     let same = |a: Option<f64>, b: Option<f64>| match (a, b) {
         (Some(x), Some(y)) => (x - y).abs() <= 1e-14 * y.abs().max(1e-300),
         (x, y) => x == y,
@@ -333,18 +354,15 @@ fn windowed_figures_binding_matches_the_core_window_and_refuses_a_bad_window() {
         assert!(same(*a, *b), "figure {k}: binding {a:?}, core {b:?}");
     }
     assert_eq!(page.samples, core.samples, "the binding's window is the core's");
-    let whole: Metrics =
-        serde_json::from_str(&lab.metrics_json().map_err(JsValue::from).expect("metrics")).expect("metrics");
+    let whole: Metrics = typed(lab.metrics());
     assert!(page.samples < whole.samples / 4, "{} of {} samples", page.samples, whole.samples);
     assert!(page.rms_error_m.expect("rms") != whole.rms_error_m.expect("rms"));
-    let all: Metrics =
-        serde_json::from_str(&lab.metrics_window_json(-1.0, 1e9).map_err(JsValue::from).expect("window"))
-            .expect("metrics");
+    let all: Metrics = typed(lab.metrics_window(-1.0, 1e9));
     assert_eq!(all.samples, whole.samples, "a window over the whole run gives the whole run's figures");
     assert_eq!(all.max_error_m, whole.max_error_m);
     assert_eq!(all.rms_error_m, whole.rms_error_m);
     for (t0, t1) in [(2.0, 1.0), (f64::NAN, 1.0), (0.0, f64::INFINITY), (1.0, 1.0)] {
-        let err = lab.metrics_window_json(t0, t1).map(|_| ()).map_err(JsValue::from).expect_err("refused");
+        let err = lab.metrics_window(t0, t1).map(|_| ()).map_err(JsValue::from).expect_err("refused");
         let text = format!("{err:?}");
         assert!(text.contains("figures window"), "{text}");
     }
@@ -379,5 +397,6 @@ fn describe_returns_the_core_description_as_an_object() {
     assert_eq!(text, native, "the wasm object is the native description");
     let from_js: serde_json::Value = serde_json::from_str(&text).expect("JSON");
     assert_eq!(from_js["controllers"][4]["kind"], "drc");
+    assert_eq!(from_js["statuses"]["diagnosis"][1], "at-noise-floor", "the statuses kinds.js names");
     assert!(from_js["controllers"][4]["unused"].as_array().is_some_and(|u| u.iter().any(|k| k == "gamma.0")));
 }

@@ -122,9 +122,9 @@ test("PID's rule is stated beside its gains and auto-tune applies it after k1 or
   await waitDone(page);
   const rule = await page.evaluate(async () => {
     const m = await import("./pkg/arclab.js");
-    return m.pidRuleJson(400, 600);
+    return m.pidRule(400, 600);
   });
-  const { rule: words } = JSON.parse(rule);
+  const { rule: words } = rule;
   assert.equal(await page.getByTestId("pid-rule-B").textContent(), words, "the core's words, not retyped");
   assert.match(words, /kp = ks k1, kd = ks/);
   assert.match(words, /nominal model \(m0, B0, Af0 = DCARC's initial estimates\)/);

@@ -92,7 +92,8 @@ export class App {
 
   async start() {
     const api = this.api;
-    this.store = labStore(api, await restoreState(api));
+    // A gain edit retunes the running slot as its check (one call to the core).
+    this.store = labStore(api, await restoreState(api), (i, ctrl) => this.runner.retune(i, ctrl));
     this.store.subscribe((change) => this.onChange(change));
 
     const ctx = {
@@ -155,7 +156,7 @@ export class App {
     switch (change.part) {
       case "gains": {
         const i = /** @type {number} */ (change.slot);
-        runs.applyGains(i);
+        runs.applyGains();
         this.slotPanels[i].refreshName();
         runs.scheduleRelabel();
         // k1 or ks of one slot move the other slot's rule; its own gains may now follow it.

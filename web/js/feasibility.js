@@ -1,16 +1,18 @@
 // @ts-check
-// Saturation told before a run: the core's inverse-dynamics check (feasibilityJson)
+// Saturation told before a run: the core's inverse-dynamics check (feasibility)
 // on each slot's configuration. An infeasible or marginal reference gets a warning that
 // names the peak input and how far it is from the amplifier's limit; a feasible one
 // says nothing. No physics here: the numbers and the sentence come from the core.
 
+import { FEASIBILITY_VERDICT } from "./kinds.js";
 import { SLOTS } from "./state.js";
 
 /** @typedef {typeof import("../pkg/arclab.js")} Api */
 /** @typedef {import("./types.js").SimConfig} SimConfig */
-/** `feasibilityJson` (crate::feasibility::check): the verdict, the peak input and its parts, in words. @typedef {{verdict: string, message: string, [key: string]: unknown}} Feasibility */
+/** @typedef {import("./types.js").Feasibility} Feasibility */
 
-const WARN = new Set(["infeasible", "marginal"]);
+/** @type {ReadonlySet<string>} */
+const WARN = new Set([FEASIBILITY_VERDICT.INFEASIBLE, FEASIBILITY_VERDICT.MARGINAL]);
 
 // What to change, for a person at the page.
 const ADVICE = "To fit: lower a max or v max (Edit as a custom trapezoid), the payload's m ratio, or raise u max (rig panel).";
@@ -24,7 +26,7 @@ const ADVICE = "To fit: lower a max or v max (Edit as a custom trapezoid), the p
 export function checkFeasibility(api, configs) {
   const checks = configs.map((cfg) => {
     try {
-      return /** @type {Feasibility} */ (JSON.parse(api.feasibilityJson(JSON.stringify(cfg))));
+      return /** @type {Feasibility} */ (api.feasibility(JSON.stringify(cfg)));
     } catch {
       return null; // the run itself reports a bad configuration
     }

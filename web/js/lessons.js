@@ -2,7 +2,7 @@
 // Lessons: a list of buttons in the controls, and the card of the lesson in use above
 // the plots (what to look at, the question for the class before Play, and after the
 // run the claim with its verdict and the explanation). The lessons, their setups and
-// the verdicts come from the core (lessonsJson, lessonVerdictJson): this file never
+// the verdicts come from the core (lessonsJson, lessonVerdict): this file never
 // writes a number about a run.
 
 import { el } from "./controls.js";

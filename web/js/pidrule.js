@@ -1,6 +1,6 @@
 // @ts-check
 // PID's stated tuning rule beside its gains: the rule in the core's words
-// (pidRuleJson), the ARC loop it is matched to (the other slot's k1 and its velocity
+// (pidRule), the ARC loop it is matched to (the other slot's k1 and its velocity
 // gain by the core's law, ks = ks1 + ks2, or ks1 alone for AC; the paper's DCARC gains
 // when that slot is not an ARC controller), the gains the rule gives, whether the slot's
 // gains follow it, and a button that applies it. Families and laws come from the core
@@ -66,7 +66,8 @@ export function ruleSource(api, state, i) {
  */
 export function ruleFor(api, state, i) {
   const source = ruleSource(api, state, i);
-  const { gains, rule } = JSON.parse(api.pidRuleJson(source.k1, source.ks));
+  /** @type {import("./types.js").PidRule} */
+  const { gains, rule } = api.pidRule(source.k1, source.ks);
   return { source, gains, rule };
 }
 

@@ -36,6 +36,9 @@ export class Runner {
     this.labs = [null, null];
     /** @type {(string | null)[]} */
     this.errors = [null, null];
+    // Whether each lab has finished (its end, or an error), as of its last advance: read
+    // without asking the core (a gain edit asks whether the run goes on).
+    this.ended = [true, true];
     this.playing = false;
     this.speed = "realtime";
     this.acc = 0;
@@ -56,10 +59,13 @@ export class Runner {
     this.free();
     configs.forEach((cfg, i) => {
       try {
-        this.labs[i] = new this.wasm.Lab(JSON.stringify(cfg));
+        const lab = new this.wasm.Lab(JSON.stringify(cfg));
+        this.labs[i] = lab;
         this.errors[i] = null;
+        this.ended[i] = lab.finished();
       } catch (err) {
         this.labs[i] = null;
+        this.ended[i] = true;
         this.errors[i] = String(err?.message ?? err);
         this.onSlotError(i, this.errors[i], null);
       }
@@ -72,6 +78,7 @@ export class Runner {
   free() {
     for (const lab of this.labs) lab?.free();
     this.labs = [null, null];
+    this.ended = [true, true];
   }
 
   get samplePeriod() {
@@ -93,7 +100,7 @@ export class Runner {
   }
 
   finished() {
-    return this.labs.every((lab) => !lab || lab.finished());
+    return this.ended.every(Boolean);
   }
 
   // Runs `n` more samples on every unfinished lab; a diverging lab keeps its record
@@ -102,13 +109,14 @@ export class Runner {
   advance(n) {
     if (n <= 0) return;
     this.labs.forEach((lab, i) => {
-      if (!lab || lab.finished()) return;
+      if (!lab || this.ended[i]) return;
       try {
         lab.advance(n);
       } catch (err) {
         this.errors[i] = String(err?.message ?? err);
         this.onSlotError(i, this.errors[i], lab.timeS());
       }
+      this.ended[i] = lab.finished();
     });
   }
 
@@ -143,12 +151,16 @@ export class Runner {
     if (this.finished()) this.onDone();
   }
 
-  // Live tuning: new gains for one slot's running session, keeping its state.
-  /** @param {number} i @param {ControllerConfig} controller */
+  // Live tuning: new gains for one slot's session while the run goes on, keeping its
+  // state. One call to the core checks the controller and applies it; a refused one
+  // throws the core's message and changes nothing. False when there is no run to tune
+  // (the slot did not start, or every slot finished: the edit replays the run).
+  /** @param {number} i @param {ControllerConfig} controller @returns {boolean} */
   retune(i, controller) {
     const lab = this.labs[i];
-    if (!lab) return;
-    lab.retune(JSON.stringify(controller));
+    if (!lab || this.finished()) return false;
+    lab.retune(controller);
+    return true;
   }
 
   /** @param {number} now */

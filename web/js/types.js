@@ -1,8 +1,10 @@
 // @ts-check
-// The shapes of the data that crosses from the wasm core as JSON (serde's output of the
-// Rust types named beside each), and of the lab page's own state. Types only: nothing
+// The shapes of the data that crosses from the wasm core (serde's output of the Rust
+// types named beside each: as typed objects through serde-wasm-bindgen, or as JSON text
+// for the `*Json` descriptions), and of the lab page's own state. Types only: nothing
 // here runs. The functions' and classes' signatures are pkg/arclab.d.ts, which
-// wasm-bindgen writes.
+// wasm-bindgen writes; where it says `any` (a serde-wasm-bindgen object), the type named
+// here is the one the Rust struct serializes to, written by hand beside it.
 
 /**
  * A controller's configuration, `crate::control::ControllerConfig` (serde tag `type`):
@@ -67,14 +69,61 @@
  * @property {string} why
  */
 
-/** `lessonVerdictJson`: whether a lesson's claim held. @typedef {{held: boolean, claim: string, explanation: string}} Verdict */
+/** `lessonVerdict`: whether a lesson's claim held (crate::teach::lessons::Verdict). @typedef {{held: boolean, claim: string, explanation: string}} Verdict */
 
 /**
- * `metricsJson` / `metricsWindowJson`: the figures of merit (crate::metrics::Metrics), in SI.
- * @typedef {{max_error_m: number, saturated_s: number, [key: string]: number | null}} Metrics
+ * `Lab.metrics` / `Lab.metricsWindow`: the figures of merit (crate::sim::metrics::Metrics),
+ * in SI; `null`: not defined by the run so far (no constant-speed part, no stop).
+ * @typedef {{
+ *   max_error_m: number | null,
+ *   constant_velocity_error_m: number | null,
+ *   constant_velocity_full_error_m: number | null,
+ *   settled_error_m: number | null,
+ *   steady_stop_error_m: number | null,
+ *   rms_error_m: number | null,
+ *   rms_control_v: number | null,
+ *   max_control_v: number | null,
+ *   max_applied_control_v: number | null,
+ *   saturated_s: number,
+ *   first_saturation_s: number | null,
+ *   samples: number,
+ *   [key: string]: number | null,
+ * }} Metrics
  */
 
-/** `convergenceJson`: one estimate's convergence (crate::convergence). @typedef {{name: string, status: string, time_constant_s: number | null, message: string}} Convergence */
+/**
+ * `Lab.convergence`: one estimate's convergence (crate::sim::convergence::EstimateConvergence).
+ * @typedef {{
+ *   name: string,
+ *   status: import("./kinds.js").EstimateStatus,
+ *   time_constant_s: number | null,
+ *   final_value: number,
+ *   drift: number,
+ *   message: string,
+ * }} Convergence
+ */
+
+/**
+ * `feasibility`: can the amplifier drive the reference (crate::sim::feasibility::Feasibility).
+ * @typedef {{
+ *   verdict: import("./kinds.js").FeasibilityVerdict,
+ *   limit_v: number | null,
+ *   peak_v: number,
+ *   at_t_s: number,
+ *   inertia_v: number,
+ *   friction_v: number,
+ *   other_v: number,
+ *   accel_mps2: number,
+ *   speed_mps: number,
+ *   mass_v_s2_per_m: number,
+ *   amax_fitting_mps2: number | null,
+ *   message: string,
+ * }} Feasibility
+ */
+
+/** `Lab.seriesNames`: the control terms and the estimates, each "symbol [unit]". @typedef {{terms: string[], estimates: string[]}} SeriesNames */
+
+/** `pidRule`: PID's gains by its tuning rule, in the controller's keys, and the rule in words. @typedef {{gains: Record<string, number>, rule: string}} PidRule */
 
 /** A series the core names with its unit, "m [V s^2/m]", split (format.js splitName). @typedef {{index: number, symbol: string, unit: string}} SeriesName */
 

@@ -1,7 +1,14 @@
 //! WebAssembly bindings: thin wrappers over the core, no physics here.
 //!
-//! Configurations and figures cross the boundary as JSON text (serde on the Rust
-//! side, `JSON.parse` on the JS side); bulk numbers never do: traces are read as
+//! What the page asks during a run crosses as typed objects (serde-wasm-bindgen, no
+//! JSON text): a controller into [`Lab::retune`] and [`validate_controller`], and the
+//! answers of [`Lab::metrics`], [`Lab::metrics_window`], [`Lab::convergence`],
+//! [`Lab::series_names`], [`Lab::config`], [`pid_rule`], [`feasibility`] and
+//! [`lesson_verdict`] (their TypeScript shapes are the JSDoc types of `web/js/types.js`).
+//! A whole configuration goes in as JSON text (once per run: the text the CLI reads and
+//! a shared link holds), and so do the core's pure descriptions (`*Json`: read once,
+//! memoized by the page, parsed into fresh objects it edits). Bulk numbers never cross
+//! as either: traces are read as
 //! `Float64Array` copies of Rust-owned columns, or as views through
 //! [`Lab::column_ptr`] over wasm memory (rebuilt after each `advance`, since memory
 //! growth invalidates views). Every fallible call returns `Result<_, JsError>`, so a
@@ -25,6 +32,18 @@ fn to_json<T: serde::Serialize>(v: &T) -> Result<String, JsError> {
     serde_json::to_string(v).map_err(|e| JsError::new(&e.to_string()))
 }
 
+/// A serde value as a plain JS object (maps as objects, `None` as `null`, as
+/// `JSON.parse` of serde_json's text would give, but without the text).
+pub(crate) fn to_js<T: serde::Serialize>(v: &T) -> Result<JsValue, JsError> {
+    let ser = serde_wasm_bindgen::Serializer::json_compatible();
+    v.serialize(&ser).map_err(|e| JsError::new(&e.to_string()))
+}
+
+/// A controller configuration given as a JS object; a malformed one is named `controller`.
+fn controller_from(value: JsValue) -> Result<ControllerConfig, JsError> {
+    serde_wasm_bindgen::from_value(value).map_err(|e| JsError::new(&format!("controller: {e}")))
+}
+
 /// Installs the panic hook so a Rust panic shows its message in the console.
 #[wasm_bindgen(start)]
 pub fn start() {
@@ -42,9 +61,7 @@ pub fn start() {
 /// Never in practice (the native tests build the same description).
 #[wasm_bindgen(js_name = describe)]
 pub fn describe() -> Result<JsValue, JsError> {
-    let d = crate::describe::describe().map_err(js)?;
-    let ser = serde_wasm_bindgen::Serializer::json_compatible();
-    serde::Serialize::serialize(&d, &ser).map_err(|e| JsError::new(&e.to_string()))
+    to_js(&crate::describe::describe().map_err(js)?)
 }
 
 /// The lessons as JSON: `[{id, title, look_at, question, plots, window_s, claim, slots,
@@ -70,16 +87,16 @@ pub fn lessons_json() -> Result<String, JsError> {
 }
 
 /// The verdict of lesson `id` on the runs of slots A and B (their figures over the
-/// lesson's window): `{held, claim, explanation}`.
+/// lesson's window), as an object `{held, claim, explanation}`.
 ///
 /// # Errors
 /// An unknown lesson id.
-#[wasm_bindgen(js_name = lessonVerdictJson)]
-pub fn lesson_verdict_json(id: &str, a: &Lab, b: &Lab) -> Result<String, JsError> {
+#[wasm_bindgen(js_name = lessonVerdict)]
+pub fn lesson_verdict(id: &str, a: &Lab, b: &Lab) -> Result<JsValue, JsError> {
     let l = crate::teach::lessons::lesson(id).map_err(js)?;
     let fa = l.figures(a.0.trace(), a.0.config());
     let fb = l.figures(b.0.trace(), b.0.config());
-    to_json(&l.evaluate(&fa, &fb))
+    to_js(&l.evaluate(&fa, &fb))
 }
 
 /// The presets as JSON: `[{name, description, reported}]`.
@@ -186,6 +203,17 @@ pub fn sample_count(config_json: &str) -> Result<usize, JsError> {
     Ok(cfg.sample_count())
 }
 
+/// Checks a controller configuration alone (its gains and bounds), given as a JS object,
+/// as [`Lab::retune`] checks it: what a gain edit changes, when no run is in progress to
+/// retune. The other parts of a configuration do not depend on the controller.
+///
+/// # Errors
+/// A malformed controller or an invalid value (named `controller.<gain>`).
+#[wasm_bindgen(js_name = validateController)]
+pub fn validate_controller(controller: JsValue) -> Result<(), JsError> {
+    controller_from(controller)?.validate().map_err(js)
+}
+
 /// Checks a whole configuration without running it; the error names the first bad value.
 ///
 /// # Errors
@@ -199,30 +227,31 @@ pub fn validate_config(config_json: &str) -> Result<(), JsError> {
 
 /// Can the amplifier drive the reference of a configuration at all? The inverse-dynamics
 /// check of [`crate::sim::feasibility::check`] (verdict, peak input and its parts, message),
-/// as JSON, before anything runs.
+/// as an object, before anything runs.
 ///
 /// # Errors
 /// Invalid JSON or an invalid configuration, with the offending field named.
-#[wasm_bindgen(js_name = feasibilityJson)]
-pub fn feasibility_json(config_json: &str) -> Result<String, JsError> {
+#[wasm_bindgen(js_name = feasibility)]
+pub fn feasibility(config_json: &str) -> Result<JsValue, JsError> {
     let cfg: SimConfig =
         serde_json::from_str(config_json).map_err(|e| JsError::new(&format!("configuration: {e}")))?;
-    to_json(&crate::sim::feasibility::check(&cfg).map_err(js)?)
+    to_js(&crate::sim::feasibility::check(&cfg).map_err(js)?)
 }
 
 /// PID's stated tuning rule for an ARC loop of error bandwidth `k1_per_s` and feedback
-/// gain `ks_v_s_per_m` ([`PidGains::same_bandwidth`]), as JSON `{gains, rule}`: `gains`
-/// in the controller's own keys (`kp_v_per_m`, ...), `rule` the text of [`PID_RULE`].
+/// gain `ks_v_s_per_m` ([`PidGains::same_bandwidth`]), as an object `{gains, rule}`:
+/// `gains` in the controller's own keys (`kp_v_per_m`, ...), `rule` the text of
+/// [`PID_RULE`].
 ///
 /// # Errors
 /// A non-positive or non-finite `k1_per_s` or `ks_v_s_per_m`.
-#[wasm_bindgen(js_name = pidRuleJson)]
-pub fn pid_rule_json(k1_per_s: f64, ks_v_s_per_m: f64) -> Result<String, JsError> {
+#[wasm_bindgen(js_name = pidRule)]
+pub fn pid_rule(k1_per_s: f64, ks_v_s_per_m: f64) -> Result<JsValue, JsError> {
     crate::error::check_positive("controller.k1_per_s", k1_per_s).map_err(js)?;
     crate::error::check_positive("controller.ks_v_s_per_m", ks_v_s_per_m).map_err(js)?;
     let gains = PidGains::same_bandwidth(k1_per_s, ks_v_s_per_m);
     gains.validate("controller.").map_err(js)?;
-    to_json(&serde_json::json!({ "gains": gains, "rule": PID_RULE }))
+    to_js(&serde_json::json!({ "gains": gains, "rule": PID_RULE }))
 }
 
 /// Diagnoses a measurement given as CSV text against the base model plus `effects`
@@ -280,20 +309,23 @@ impl Lab {
         self.0.advance(samples).map_err(js)
     }
 
-    /// Replaces the controller's gains during the run (live tuning), keeping its state.
+    /// Replaces the controller's gains during the run (live tuning), keeping its state:
+    /// the controller, given as a JS object, is checked and applied in one call, and a
+    /// refused one changes nothing (the page's gain edit is this one call).
     ///
     /// # Errors
-    /// Invalid JSON, an invalid gain (named), or another controller kind.
-    pub fn retune(&mut self, controller_json: &str) -> Result<(), JsError> {
-        let c: ControllerConfig =
-            serde_json::from_str(controller_json).map_err(|e| JsError::new(&format!("controller: {e}")))?;
-        self.0.retune(c).map_err(js)
+    /// A malformed controller, an invalid gain (named `controller.<gain>`), or another
+    /// controller kind.
+    pub fn retune(&mut self, controller: JsValue) -> Result<(), JsError> {
+        self.0.retune(controller_from(controller)?).map_err(js)
     }
 
-    /// The configuration being run (with the current gains), as JSON.
-    #[wasm_bindgen(js_name = configJson)]
-    pub fn config_json(&self) -> Result<String, JsError> {
-        to_json(self.0.config())
+    /// The configuration being run (with the current gains), as an object.
+    ///
+    /// # Errors
+    /// Never in practice (a configuration always serializes).
+    pub fn config(&self) -> Result<JsValue, JsError> {
+        to_js(self.0.config())
     }
 
     /// Simulation time reached \[s\].
@@ -412,26 +444,28 @@ impl Lab {
         self.0.total_samples()
     }
 
-    /// The figures so far, as JSON.
-    #[wasm_bindgen(js_name = metricsJson)]
-    pub fn metrics_json(&self) -> Result<String, JsError> {
-        to_json(&self.0.metrics())
+    /// The figures so far ([`crate::sim::metrics::Metrics`]), as an object.
+    ///
+    /// # Errors
+    /// Never in practice (the figures always serialize).
+    pub fn metrics(&self) -> Result<JsValue, JsError> {
+        to_js(&self.0.metrics())
     }
 
     /// The figures over the samples with `t0_s <= t <= t1_s` (the plots' zoomed window,
-    /// or a lesson's), as JSON: [`crate::sim::metrics::Metrics::compute_window`], the same
-    /// computation as `arclab simulate --window t0,t1`.
+    /// or a lesson's), as an object: [`crate::sim::metrics::Metrics::compute_window`], the
+    /// same computation as `arclab simulate --window t0,t1`.
     ///
     /// # Errors
     /// A window that is not two finite times with `t0_s < t1_s`.
-    #[wasm_bindgen(js_name = metricsWindowJson)]
-    pub fn metrics_window_json(&self, t0_s: f64, t1_s: f64) -> Result<String, JsError> {
+    #[wasm_bindgen(js_name = metricsWindow)]
+    pub fn metrics_window(&self, t0_s: f64, t1_s: f64) -> Result<JsValue, JsError> {
         if !(t0_s.is_finite() && t1_s.is_finite() && t0_s < t1_s) {
             return Err(JsError::new(&format!(
                 "figures window: expected two finite times t0 < t1 in seconds, got {t0_s} and {t1_s}"
             )));
         }
-        to_json(&crate::sim::metrics::Metrics::compute_window(
+        to_js(&crate::sim::metrics::Metrics::compute_window(
             self.0.trace(),
             &self.0.config().metrics,
             t0_s,
@@ -441,17 +475,22 @@ impl Lab {
 
     /// Whether each parameter estimate converged on the record so far
     /// ([`crate::sim::convergence::assess`]: status, time constant, final value, drift,
-    /// message), as a JSON list; empty for a controller that estimates nothing.
-    #[wasm_bindgen(js_name = convergenceJson)]
-    pub fn convergence_json(&self) -> Result<String, JsError> {
-        to_json(&crate::sim::convergence::assess(self.0.trace(), self.0.config()))
+    /// message), as an array of objects; empty for a controller that estimates nothing.
+    ///
+    /// # Errors
+    /// Never in practice (the assessment always serializes).
+    pub fn convergence(&self) -> Result<JsValue, JsError> {
+        to_js(&crate::sim::convergence::assess(self.0.trace(), self.0.config()))
     }
 
-    /// Names of the control terms and estimates, as JSON `{terms, estimates}`.
-    #[wasm_bindgen(js_name = seriesNamesJson)]
-    pub fn names_json(&self) -> Result<String, JsError> {
+    /// Names of the control terms and estimates, as an object `{terms, estimates}`.
+    ///
+    /// # Errors
+    /// Never in practice (two lists of names always serialize).
+    #[wasm_bindgen(js_name = seriesNames)]
+    pub fn series_names(&self) -> Result<JsValue, JsError> {
         let t = self.0.trace();
-        to_json(&serde_json::json!({"terms": t.term_names, "estimates": t.estimate_names}))
+        to_js(&serde_json::json!({"terms": t.term_names, "estimates": t.estimate_names}))
     }
 
     /// A copy of a column (see [`crate::sim::run::Trace::column`] for the names).

@@ -18,11 +18,11 @@ import { SLOTS } from "../state.js";
 
 /** The figures of a lab over `window` ([t0, t1], or null for the whole run). @param {Lab} lab @param {number[] | null} window @returns {Metrics} */
 export function labMetrics(lab, window) {
-  return JSON.parse(window ? lab.metricsWindowJson(window[0], window[1]) : lab.metricsJson());
+  return window ? lab.metricsWindow(window[0], window[1]) : lab.metrics();
 }
 
 /** @param {Lab} lab @returns {Convergence[]} */
-export const labConvergence = (lab) => JSON.parse(lab.convergenceJson());
+export const labConvergence = (lab) => lab.convergence();
 
 /**
  * @typedef {object} FiguresContext
@@ -76,7 +76,7 @@ export class Figures {
       if (lab) {
         metrics = lab.len() > 0 ? labMetrics(lab, window) : null;
         if (runner.errors[i]) status = "(stopped)";
-        else if (!lab.finished()) status = "(running)";
+        else if (!runner.ended[i]) status = "(running)";
       } else {
         status = "(not run)";
       }
@@ -84,7 +84,10 @@ export class Figures {
       return { tag, name: slotName(i), metrics, status, openLoop: type === "steps" };
     });
     this.table.render(slots, preset ? preset.reported : null, window);
-    for (const x of slots) if (x.metrics && Number.isFinite(x.metrics.max_error_m)) this.maxErrorM = Math.max(this.maxErrorM, x.metrics.max_error_m);
+    for (const x of slots) {
+      const m = x.metrics?.max_error_m;
+      if (typeof m === "number" && Number.isFinite(m)) this.maxErrorM = Math.max(this.maxErrorM, m);
+    }
     this.renderConvergence(slots.map((x) => x.metrics));
   }
 
@@ -101,7 +104,7 @@ export class Figures {
           tag,
           short: slotName(i),
           items,
-          running: Boolean(lab && !lab.finished()),
+          running: Boolean(lab && !runner.ended[i]),
           saturatedS: metrics[i]?.saturated_s ?? 0,
         };
       }),

@@ -18,7 +18,7 @@ export function exposeHooks(app) {
     /** @param {string} id */
     plot: (id) => app.plots.byId(id),
     state: () => clone(app.store.state),
-    configs: () => labs().map((l) => (l ? JSON.parse(l.configJson()) : null)),
+    configs: () => labs().map((l) => (l ? l.config() : null)),
     metrics: () => labs().map((l) => (l ? labMetrics(l, null) : null)),
     // The figures the table shows (over its window) and that window ([t0, t1] or null).
     shownMetrics: () => {

@@ -94,8 +94,8 @@ export class Runs {
     const slots = [];
     runner.labs.forEach((lab, i) => {
       if (!lab) return;
-      /** @type {{terms: string[], estimates: string[]}} */
-      const names = JSON.parse(lab.seriesNamesJson());
+      /** @type {import("../types.js").SeriesNames} */
+      const names = lab.seriesNames();
       slots.push({
         i,
         tag: SLOTS[i],
@@ -127,19 +127,11 @@ export class Runs {
     this.relabelTimer = setTimeout(() => this.relabel(), RELABEL_AFTER_MS);
   }
 
-  // Live tuning while a run is in progress; after the end, a replay with the new gains.
-  /** @param {number} i */
-  applyGains(i) {
-    const { runner } = this.app;
-    if (runner.finished()) {
-      this.scheduleRestart(true);
-      return;
-    }
-    try {
-      runner.retune(i, this.app.state.ctrl[i]);
-    } catch (err) {
-      setMessage(`gain:${i}:retune`, `Slot ${SLOTS[i]}: ${err.message}. ${hintFor(err.message, SLOTS[i])}`);
-    }
+  // New gains were taken: during a run the store's check retuned the slot's session
+  // (labstore.js: checking them there is applying them); after the end, a replay with
+  // the new gains.
+  applyGains() {
+    if (this.app.runner.finished()) this.scheduleRestart(true);
   }
 
   /** @param {boolean} done */
@@ -180,7 +172,7 @@ export class Runs {
       return;
     }
     try {
-      lessons.verdict(/** @type {Verdict} */ (JSON.parse(api.lessonVerdictJson(lesson.id, a, b))));
+      lessons.verdict(/** @type {Verdict} */ (api.lessonVerdict(lesson.id, a, b)));
     } catch (err) {
       lessons.verdict({ held: false, claim: `The claim could not be judged: ${err.message}.`, explanation: lesson.why });
     }
