@@ -27,7 +27,8 @@ pub use session::{Fitted, Session};
 use serde::{Deserialize, Serialize};
 
 use crate::error::{check_positive, Error, Result};
-use crate::identify::data::sanity;
+use crate::identify::data::quality::{self, Quality};
+use crate::identify::data::{sanity, signals};
 use crate::identify::diagnosis::search;
 
 /// Settings of the identification.
@@ -214,7 +215,8 @@ pub fn check_motion(s: &Signals) -> Result<()> {
 }
 
 /// The filtered signals of a measurement, without the check that it moves enough to
-/// fit (for callers that read a record at rest another way, as the model page does).
+/// fit (for callers that read a record at rest another way, as the model page does);
+/// the record's defects are left out ([`prepare_inspected`]).
 ///
 /// # Errors
 /// An invalid measurement or settings.
@@ -222,9 +224,25 @@ pub fn prepare_signals(
     m: &crate::identify::data::measurement::Measurement,
     cfg: &IdentifyConfig,
 ) -> Result<Signals> {
+    Ok(prepare_inspected(m, cfg)?.0)
+}
+
+/// The record's defects ([`quality::inspect`]) and the filtered signals with the
+/// samples they spoil left out of every fit ([`signals::prepare_excluding`]); the
+/// quality says how much was left out.
+///
+/// # Errors
+/// An invalid measurement or settings.
+pub fn prepare_inspected(
+    m: &crate::identify::data::measurement::Measurement,
+    cfg: &IdentifyConfig,
+) -> Result<(Signals, Quality)> {
     cfg.validate()?;
     m.validate()?;
-    prepare(&m.t_s, &m.u_v, &m.x_m, cfg.cutoff_hz)
+    let mut q = quality::inspect(&m.t_s, &m.u_v, &m.x_m, signals::quantum(&m.x_m));
+    let s = signals::prepare_excluding(&m.t_s, &m.u_v, &m.x_m, cfg.cutoff_hz, &q.bad_ranges())?;
+    q.excluded_fraction = s.spoiled as f64 / s.len().max(1) as f64;
+    Ok((s, q))
 }
 
 /// Samples faster than the motion mask's 1 mm/s: the motion fits need at least

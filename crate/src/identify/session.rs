@@ -19,8 +19,9 @@ use crate::identify::model::design::FitReport;
 
 use crate::error::Result;
 use crate::identify::data::measurement::{ForceUnit, Measurement};
+use crate::identify::data::quality::{Quality, MAX_EXCLUDED_FRACTION};
 use crate::identify::views::analyse::{analyse, Analysis, PageViews};
-use crate::identify::{check_motion, fit_kinds, prepare_signals, EffectKind, IdentifyConfig, ModelEffect};
+use crate::identify::{check_motion, fit_kinds, prepare_inspected, EffectKind, IdentifyConfig, ModelEffect};
 
 /// Lists of effects whose fitted model, diagnosis and views a session keeps (the
 /// current model and the ones before it, for the page's overlays and ladder).
@@ -78,6 +79,8 @@ struct Data {
     m: Measurement,
     cfg: IdentifyConfig,
     s: Signals,
+    /// The record's defects, left out of `s`'s fits.
+    q: Quality,
 }
 
 impl Data {
@@ -110,9 +113,9 @@ impl Session {
     /// # Errors
     /// Invalid settings or an invalid measurement (as [`prepare_signals`]).
     pub fn new(m: Measurement, cfg: IdentifyConfig) -> Result<Session> {
-        let s = prepare_signals(&m, &cfg)?;
+        let (s, q) = prepare_inspected(&m, &cfg)?;
         Ok(Session {
-            data: Data { m, cfg, s },
+            data: Data { m, cfg, s, q },
             checked: None,
             models: Recent::new(),
             analyses: Recent::new(),
@@ -127,6 +130,12 @@ impl Session {
     /// The settings of the identification.
     pub fn config(&self) -> &IdentifyConfig {
         &self.data.cfg
+    }
+
+    /// The record's defects, found before anything was fitted and left out of every
+    /// fit ([`prepare_inspected`]).
+    pub fn quality(&self) -> &Quality {
+        &self.data.q
     }
 
     /// The prepared signals, checked or not (see [`Session::checked`]).
@@ -153,6 +162,9 @@ impl Session {
 
     fn run_checks(&mut self) -> Result<()> {
         let data = &self.data;
+        if data.q.excluded_fraction > MAX_EXCLUDED_FRACTION {
+            return Err(defects_left_too_little(&data.q, &data.s, data.m.force_unit));
+        }
         let volts = data.m.force_unit == ForceUnit::Volt;
         let mut base = None;
         let found = sanity::check_measurement(
@@ -171,7 +183,10 @@ impl Session {
             self.models.insert(Vec::new(), Entry { fitted, diagnosis: None });
         }
         found?;
-        check_motion(&self.data.s)
+        check_motion(&self.data.s).map_err(|e| match self.data.q.is_clean() {
+            true => e,
+            false => defects_left_too_little(&self.data.q, &self.data.s, self.data.m.force_unit),
+        })
     }
 
     /// The base model plus `effects`, fitted ([`fit_kinds`]: each effect's nonlinear
@@ -243,11 +258,31 @@ fn diagnosed<'a>(
         None => {
             let mut d = diagnose_fitted(&data.s, &e.fitted.model, e.fitted.fit.clone(), data.cfg.folds)?;
             d.set_force_unit(data.m.force_unit);
+            d.record = data.q.clone();
             d
         }
     };
     let d = e.diagnosis.insert(d);
     Ok((&e.fitted, d))
+}
+
+/// The refusal of a record whose defects leave too little motion to fit: the cause
+/// (each defect) and the fix.
+fn defects_left_too_little(q: &Quality, s: &Signals, unit: ForceUnit) -> crate::error::Error {
+    let moving = s.moving.iter().filter(|k| **k).count();
+    crate::error::Error::invalid(
+        "data",
+        format!(
+            "the record's defects spoil {:.1} % of it ({}); {moving} samples are left that move faster than \
+             1 mm/s, and no fit is drawn from what the defects left (at most {:.0} % may be spoiled, and at least \
+             {} moving samples are needed). Fix the record: log the input before its limit, re-read a frozen or \
+             glitching encoder, fit joined logs one by one",
+            100.0 * q.excluded_fraction,
+            q.defects.iter().map(|d| d.text(unit.symbol())).collect::<Vec<_>>().join("; "),
+            100.0 * MAX_EXCLUDED_FRACTION,
+            crate::identify::MIN_MOVING_SAMPLES
+        ),
+    )
 }
 
 /// The views of `effects` over windows of `window_s`, computed if they are not kept.

@@ -4,7 +4,7 @@ use std::path::Path;
 
 use arclab::identify::data::measurement::{read_csv_with, ForceUnit};
 use arclab::identify::data::model_file::parse_model_names;
-use arclab::identify::diagnosis::report::{diagnosis_text, fit_text};
+use arclab::identify::diagnosis::report::{diagnosis_text, fit_text, record_text};
 use arclab::identify::experiments::steps::analyse_steps_with;
 use arclab::identify::{candidates_named, IdentifyConfig, Session};
 use arclab::Error;
@@ -52,11 +52,13 @@ pub fn diagnose_cmd(a: &DiagnoseArgs) -> Result<(), Error> {
 pub fn fit_cmd(a: &FitArgs) -> Result<(), Error> {
     let mut session = load(&a.data)?;
     let refs: Vec<&str> = a.effects.iter().map(|e| e.trim()).filter(|e| !e.is_empty()).collect();
+    let record = record_text(session.quality(), session.measurement().force_unit);
+    let quality = session.quality().clone();
     let f = session.fitted(&candidates_named(&refs)?)?;
     if a.data.json {
-        return print_json(&serde_json::json!({ "model": f.model, "fit": f.fit }));
+        return print_json(&serde_json::json!({ "model": f.model, "fit": f.fit, "record": quality }));
     }
-    print!("{}", fit_text(&f.fit));
+    print!("{record}{}", fit_text(&f.fit));
     Ok(())
 }
 

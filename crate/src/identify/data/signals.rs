@@ -44,6 +44,9 @@ pub struct Signals {
     /// The encoder's quantum \[m\], when every position step is a whole multiple of
     /// the smallest one (a quantised record); `None` for a continuous one.
     pub quantum_m: Option<f64>,
+    /// Samples left out of every fit because a defect of the record spoils them (or
+    /// lies within the filter's start-up of them): see [`prepare_excluding`].
+    pub spoiled: usize,
 }
 
 impl Signals {
@@ -248,6 +251,24 @@ pub fn filtfilt_many(cols: &mut [&mut [f64]], fc_hz: f64, dt_s: f64) {
 /// When the cut-off is not below the Nyquist frequency or too few samples remain after
 /// trimming the filter edges.
 pub fn prepare(t_s: &[f64], u_v: &[f64], x_m: &[f64], cutoff_hz: f64) -> Result<Signals> {
+    prepare_excluding(t_s, u_v, x_m, cutoff_hz, &[])
+}
+
+/// [`prepare`], with the raw sample ranges `bad` (sorted, not overlapping: the defects
+/// of [`super::quality::inspect`]) left out of every fit: no sample within the filter's
+/// start-up (the edge trim, about three filter time constants) of a bad sample is
+/// marked [`Signals::moving`], and the position-noise sums skip them. With no bad
+/// range this is [`prepare`], to the bit.
+///
+/// # Errors
+/// As [`prepare`].
+pub fn prepare_excluding(
+    t_s: &[f64],
+    u_v: &[f64],
+    x_m: &[f64],
+    cutoff_hz: f64,
+    bad: &[std::ops::Range<usize>],
+) -> Result<Signals> {
     let n = t_s.len().min(u_v.len()).min(x_m.len());
     if n < 3 {
         return Err(Error::invalid("measurement", "fewer than 3 samples"));
@@ -299,8 +320,9 @@ pub fn prepare(t_s: &[f64], u_v: &[f64], x_m: &[f64], cutoff_hz: f64) -> Result<
         moving: Vec::new(),
         dt_s: dt,
         cutoff_hz,
-        noise_sums: NoiseSums::of(&x_m[..n], &u_v[..n], dt),
+        noise_sums: NoiseSums::of_good(&x_m[..n], &u_v[..n], dt, bad),
         quantum_m: quantum(&x_m[..n]),
+        spoiled: 0,
     };
     let inv2 = 0.5 / dt;
     let vel: Vec<f64> = (lo - 1..hi + 1).map(|k| (xf[k + 1] - xf[k - 1]) * inv2).collect();
@@ -315,6 +337,17 @@ pub fn prepare(t_s: &[f64], u_v: &[f64], x_m: &[f64], cutoff_hz: f64) -> Result<
     // its time constants: keep that far away from rest too.
     let reach = (DILATE_TIME_CONSTANTS / (std::f64::consts::TAU * cutoff_hz * dt)).ceil() as usize;
     s.moving = dilate_false(&slow, reach);
+    if !bad.is_empty() {
+        // Each raw range widened by the filter's start-up, in the trimmed samples' index.
+        let mut spoiled = vec![false; hi - lo];
+        for r in bad {
+            let a = r.start.saturating_sub(trim).clamp(lo, hi) - lo;
+            let b = r.end.saturating_add(trim).clamp(lo, hi) - lo;
+            spoiled[a..b.max(a)].iter_mut().for_each(|k| *k = true);
+        }
+        s.moving.iter_mut().zip(&spoiled).for_each(|(m, sp)| *m &= !sp);
+        s.spoiled = spoiled.iter().filter(|k| **k).count();
+    }
     Ok(s)
 }
 
@@ -361,6 +394,30 @@ impl NoiseSums {
                 out.gg[a] += g4 * g4;
             }
             out.count += 1;
+        }
+        out
+    }
+
+    /// The sums over the stretches of a raw record between the `bad` ranges (sorted, not
+    /// overlapping), so a defect of the record does not count as noise. With no bad
+    /// range, [`NoiseSums::of`].
+    pub fn of_good(x_m: &[f64], u_v: &[f64], dt_s: f64, bad: &[std::ops::Range<usize>]) -> Self {
+        if bad.is_empty() {
+            return Self::of(x_m, u_v, dt_s);
+        }
+        let n = x_m.len().min(u_v.len());
+        let mut out = NoiseSums::default();
+        let mut start = 0;
+        for r in bad.iter().chain(std::iter::once(&(n..n))) {
+            let end = r.start.clamp(start, n);
+            let part = Self::of(&x_m[start..end], &u_v[start..end], dt_s);
+            out.count += part.count;
+            out.dd += part.dd;
+            for a in 0..2 {
+                out.dg[a] += part.dg[a];
+                out.gg[a] += part.gg[a];
+            }
+            start = r.end.clamp(start, n);
         }
         out
     }

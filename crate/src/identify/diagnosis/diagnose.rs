@@ -6,6 +6,7 @@ use serde::Serialize;
 
 use crate::error::Result;
 use crate::identify::data::measurement::ForceUnit;
+use crate::identify::data::quality::Quality;
 use crate::identify::data::signals::Signals;
 use crate::identify::diagnosis::floor::{noise_floor, NoiseFloor};
 use crate::identify::diagnosis::locate::{locate, Region};
@@ -70,6 +71,9 @@ pub struct Diagnosis {
     pub ambiguity: Option<String>,
     /// Effects that could not be tested on this data, with the reason.
     pub untested: Vec<String>,
+    /// The record's defects, left out of every fit (set by the
+    /// [`Session`](crate::identify::session::Session); empty when not inspected).
+    pub record: Quality,
     /// The unit forces are in (the data's `u`).
     pub force_unit: ForceUnit,
     /// The unit of every parameter of the fit and the candidates, in that unit.
@@ -368,6 +372,7 @@ pub fn diagnose_fitted(
         untested,
         force_unit: ForceUnit::Volt,
         param_units: Default::default(),
+        record: Quality::default(),
     };
     d.set_force_unit(ForceUnit::Volt);
     Ok(d)

@@ -5,6 +5,7 @@
 use std::fmt::Write as _;
 
 use crate::identify::data::measurement::ForceUnit;
+use crate::identify::data::quality::Quality;
 use crate::identify::diagnosis::diagnose::Diagnosis;
 use crate::identify::model::catalogue::Param;
 use crate::identify::model::design::FitReport;
@@ -52,12 +53,31 @@ pub fn fit_text(r: &FitReport) -> String {
     out
 }
 
+/// The record's defects, a line each under `record:` (nothing for a clean record).
+pub fn record_text(q: &Quality, u: ForceUnit) -> String {
+    let mut out = String::new();
+    let lines = q.lines(u.symbol());
+    if !lines.is_empty() {
+        let _ = writeln!(
+            out,
+            "record: {} defect{} found before fitting",
+            q.defects.len(),
+            if q.defects.len() == 1 { "" } else { "s" }
+        );
+        for l in lines {
+            let _ = writeln!(out, "  {l}");
+        }
+    }
+    out
+}
+
 /// The diagnosis in words (`arclab diagnose`), for a model of the base plus
 /// `model_names` fitted on `samples` samples.
 pub fn diagnosis_text(d: &Diagnosis, model_names: &[&str], samples: usize) -> String {
     let u = d.force_unit;
     let mut out = String::new();
     let with = if model_names.is_empty() { String::new() } else { format!(" + {}", model_names.join(" + ")) };
+    out.push_str(&record_text(&d.record, u));
     let _ = writeln!(out, "model: inertia + viscous + Coulomb{with}");
     let _ = writeln!(
         out,

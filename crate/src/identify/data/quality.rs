@@ -1,0 +1,418 @@
+//! The record's own defects, found before anything is fitted: what a logger, an encoder
+//! or an editor did to the record, not what the stage did. A defect is never physics:
+//! a position that jumps by millimetres in one sample (an encoder re-zeroed, two logs
+//! joined), a single-sample spike, an encoder that froze while the carriage moved on, an
+//! input clipped at a level, an input that stopped updating.
+//!
+//! [`inspect`] reads the raw samples and returns each [`Defect`] with its kind, times
+//! and size, and the raw sample ranges it spoils. The signals ([`super::signals`])
+//! leave those ranges out of every fit, with the filter's reach around them (a
+//! filtered derivative spreads a jump over its start-up), so no fitted value and no
+//! verdict is drawn from a marked stretch; what was left out is said
+//! ([`Quality::excluded_fraction`]).
+//!
+//! # How each is told from motion
+//!
+//! Smooth motion is predicted one sample ahead by its last two samples; the error of
+//! that prediction is the second difference of position, `a dt^2` plus the encoder's
+//! quantum and noise. A break is an error above [`Thresholds::break_m`]: ten times the
+//! record's own 99.9th percentile of that error, at least ten quanta and at least the
+//! travel of [`MIN_BREAK_ACCEL_MPS2`] over one sample. The 0.1 % of samples that set
+//! the percentile cannot hide a defect of a few samples; a genuine acceleration ten
+//! times larger than any other in the record, reached and left within one sample, is
+//! not motion a stage makes.
+//!
+//! - **Spike**: after the break, position returns to the prediction within
+//!   [`MAX_SPIKE_SAMPLES`] samples.
+//! - **Frozen**: before a break that does not return, position held exactly still for
+//!   at least [`MIN_FROZEN_S`] while it moved before: the break is the encoder
+//!   catching up with where the carriage went meanwhile.
+//! - **Jump**: a break that does not return, without a frozen stretch before it.
+//! - **Clipped**: the input sits exactly at its largest (or smallest) value in at least
+//!   [`MIN_CLIPPED_FRACTION`] of the samples, in several stretches, while the carriage
+//!   moves: a limit of the amplifier or of the logger's range. (A staircase at rest
+//!   holds its top level too, but does not move.)
+//! - **Input held**: in a record whose input changes at almost every sample (closed
+//!   loop), the input repeats one value exactly for at least [`MIN_HELD_S`] while the
+//!   carriage moves: the logger stopped updating it.
+
+use std::ops::Range;
+
+use serde::Serialize;
+
+use crate::error::num;
+use crate::identify::data::signals::REST_SPEED_MPS;
+
+/// Longest spike, in samples: a break that returns to the motion within this many
+/// samples is a spike; one that does not is a jump.
+pub const MAX_SPIKE_SAMPLES: usize = 3;
+
+/// Shortest stretch of exactly constant position before a break that makes it a frozen
+/// encoder \[s\] (and at least 5 samples).
+pub const MIN_FROZEN_S: f64 = 2e-3;
+
+/// Least acceleration whose travel over one sample counts as a break [m/s^2].
+pub const MIN_BREAK_ACCEL_MPS2: f64 = 50.0;
+
+/// Least fraction of the samples at the input's extreme value that makes it clipped.
+pub const MIN_CLIPPED_FRACTION: f64 = 0.005;
+
+/// Shortest stretch of an exactly repeated input that makes it held \[s\] (and at least
+/// 20 samples).
+pub const MIN_HELD_S: f64 = 4e-3;
+
+/// Most of a record the defects may spoil: beyond it the fit is refused (the rest is
+/// what the defects left, not a sample of the motion).
+pub const MAX_EXCLUDED_FRACTION: f64 = 0.5;
+
+/// What kind of defect of the record.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum DefectKind {
+    /// Position jumps and stays: an encoder re-zeroed, or two logs joined.
+    Jump,
+    /// Position leaves the motion for a few samples and comes back.
+    Spike,
+    /// Position held still while the carriage moved, then caught up.
+    Frozen,
+    /// The input sits at a limit.
+    Clipped,
+    /// The input repeats one value while everything else moves.
+    InputHeld,
+}
+
+impl DefectKind {
+    /// The defect's name in words.
+    pub fn title(self) -> &'static str {
+        match self {
+            DefectKind::Jump => "position jump",
+            DefectKind::Spike => "position spike",
+            DefectKind::Frozen => "frozen encoder",
+            DefectKind::Clipped => "clipped input",
+            DefectKind::InputHeld => "input not updating",
+        }
+    }
+}
+
+/// One defect of the record.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Defect {
+    /// What it is.
+    pub kind: DefectKind,
+    /// Where it starts \[s\] (the record's time).
+    pub start_s: f64,
+    /// Where it ends \[s\].
+    pub end_s: f64,
+    /// Its size: the jump or the spike's height, the catch-up of a frozen encoder \[m\];
+    /// the clipping level or the held value (the input's unit).
+    pub size: f64,
+    /// How many samples it spoils.
+    pub samples: usize,
+    /// In how many separate stretches (a clipped input: each time it reached the limit).
+    pub stretches: usize,
+    /// The raw samples it spoils, a range per stretch.
+    #[serde(skip)]
+    pub ranges: Vec<Range<usize>>,
+}
+
+impl Defect {
+    /// The defect in words, with its times and size (`force` is the input's unit symbol).
+    pub fn text(&self, force: &str) -> String {
+        let mm = |m: f64| format!("{:.3} mm", m * 1e3);
+        let when = if self.end_s - self.start_s > 0.0 {
+            format!("from t = {:.4} s to {:.4} s", self.start_s, self.end_s)
+        } else {
+            format!("at t = {:.4} s", self.start_s)
+        };
+        match self.kind {
+            DefectKind::Jump => format!(
+                "position jump {when}: x jumps by {} in one sample (an encoder re-zeroed, or two logs joined)",
+                mm(self.size)
+            ),
+            DefectKind::Spike => format!(
+                "position spike {when}: x leaves the motion by {} for {} sample{} and comes back (a read error)",
+                mm(self.size),
+                self.samples,
+                if self.samples == 1 { "" } else { "s" }
+            ),
+            DefectKind::Frozen => format!(
+                "frozen encoder {when} ({:.1} ms): x held still while the carriage moved, then caught up by {}",
+                (self.end_s - self.start_s) * 1e3,
+                mm(self.size)
+            ),
+            DefectKind::Clipped => format!(
+                "clipped input: u sits at {} {force} in {} samples ({} stretches, from t = {:.4} s to {:.4} s) \
+                 while the carriage moves (an amplifier or logger limit)",
+                num(self.size),
+                self.samples,
+                self.stretches,
+                self.start_s,
+                self.end_s
+            ),
+            DefectKind::InputHeld => format!(
+                "input not updating {when}: u repeats {} {force} for {} samples while the carriage moves",
+                num(self.size),
+                self.samples
+            ),
+        }
+    }
+}
+
+/// The thresholds [`inspect`] used on a record.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct Thresholds {
+    /// Least one-sample prediction error of position that is a break \[m\].
+    pub break_m: f64,
+}
+
+/// The defects of a record and what they spoil.
+#[derive(Debug, Clone, PartialEq, Default, Serialize)]
+pub struct Quality {
+    /// Every defect found, in time order within each kind.
+    pub defects: Vec<Defect>,
+    /// The thresholds used.
+    pub thresholds: Thresholds,
+    /// Fraction of the fitted samples left out because of the defects (the marked
+    /// samples and the filter's reach around them), set by the signals.
+    pub excluded_fraction: f64,
+    /// Raw samples in the record.
+    pub samples: usize,
+}
+
+impl Quality {
+    /// The raw sample ranges the defects spoil, sorted and merged.
+    pub fn bad_ranges(&self) -> Vec<Range<usize>> {
+        let mut r: Vec<Range<usize>> = self.defects.iter().flat_map(|d| d.ranges.iter().cloned()).collect();
+        r.sort_by_key(|x| x.start);
+        merge(r)
+    }
+
+    /// True when no defect was found.
+    pub fn is_clean(&self) -> bool {
+        self.defects.is_empty()
+    }
+
+    /// The defects in words, a line each, with what was left out.
+    pub fn lines(&self, force: &str) -> Vec<String> {
+        if self.defects.is_empty() {
+            return Vec::new();
+        }
+        let mut out: Vec<String> = self.defects.iter().map(|d| d.text(force)).collect();
+        out.push(format!(
+            "left out of every fit: {:.1} % of the samples (the defects and the filter's reach around them)",
+            100.0 * self.excluded_fraction
+        ));
+        out
+    }
+}
+
+/// Overlapping or touching ranges merged.
+fn merge(sorted: Vec<Range<usize>>) -> Vec<Range<usize>> {
+    let mut out: Vec<Range<usize>> = Vec::with_capacity(sorted.len());
+    for r in sorted {
+        match out.last_mut() {
+            Some(last) if r.start <= last.end => last.end = last.end.max(r.end),
+            _ => out.push(r),
+        }
+    }
+    out
+}
+
+/// The `p` quantile (0..1) of `v`'s absolute values.
+fn abs_quantile(v: &[f64], p: f64) -> f64 {
+    let mut a: Vec<f64> = v.iter().map(|x| x.abs()).filter(|x| x.is_finite()).collect();
+    if a.is_empty() {
+        return 0.0;
+    }
+    let k = ((a.len() - 1) as f64 * p).round() as usize;
+    let (_, q, _) = a.select_nth_unstable_by(k, f64::total_cmp);
+    *q
+}
+
+/// Maximal runs of `true` in `mask`.
+fn runs(mask: &[bool]) -> Vec<Range<usize>> {
+    let mut out = Vec::new();
+    let mut start = None;
+    for (k, &m) in mask.iter().chain(std::iter::once(&false)).enumerate() {
+        match (m, start) {
+            (true, None) => start = Some(k),
+            (false, Some(s)) => {
+                out.push(s..k);
+                start = None;
+            }
+            _ => {}
+        }
+    }
+    out
+}
+
+/// The defects of a raw record (`t_s`, `u_v`, `x_m` of equal length, uniformly
+/// sampled): see the [module](self).
+pub fn inspect(t_s: &[f64], u_v: &[f64], x_m: &[f64], quantum_m: Option<f64>) -> Quality {
+    let n = t_s.len().min(u_v.len()).min(x_m.len());
+    let dt = if n > 1 { (t_s[n - 1] - t_s[0]) / (n - 1) as f64 } else { 0.0 };
+    let mut defects = Vec::new();
+    let break_m = if n >= 8 && dt > 0.0 {
+        let d2: Vec<f64> = (1..n - 1).map(|k| x_m[k + 1] - 2.0 * x_m[k] + x_m[k - 1]).collect();
+        (10.0 * abs_quantile(&d2, 0.999))
+            .max(10.0 * quantum_m.unwrap_or(0.0))
+            .max(MIN_BREAK_ACCEL_MPS2 * dt * dt)
+    } else {
+        f64::INFINITY
+    };
+    if break_m.is_finite() && break_m > 0.0 {
+        position_breaks(t_s, x_m, n, dt, break_m, &mut defects);
+        input_defects(t_s, u_v, x_m, n, dt, &mut defects);
+    }
+    Quality { defects, thresholds: Thresholds { break_m }, excluded_fraction: 0.0, samples: n }
+}
+
+/// Spikes, frozen stretches and jumps of position.
+fn position_breaks(t: &[f64], x_m: &[f64], n: usize, dt: f64, break_m: f64, out: &mut Vec<Defect>) {
+    let min_frozen = ((MIN_FROZEN_S / dt).ceil() as usize).max(5);
+    // A copy with each spike replaced by the line it left, so the samples after it are
+    // predicted from the motion, not from the spike.
+    let mut x = x_m[..n].to_vec();
+    // How long position holds exactly still from sample `k` on.
+    let hold = |x: &[f64], k: usize| x[k..].iter().take_while(|&&v| v == x[k]).count();
+    let mut k = 2;
+    while k < n {
+        let slope = x[k - 1] - x[k - 2];
+        let err = x[k] - (x[k - 1] + slope);
+        if err.abs() <= break_m {
+            k += 1;
+            continue;
+        }
+        // A spike: back on the line through the two samples before it within a few samples.
+        let back = (1..=MAX_SPIKE_SAMPLES)
+            .find(|&l| k + l < n && (x[k + l] - (x[k - 1] + (l + 1) as f64 * slope)).abs() <= break_m);
+        if let Some(l) = back {
+            let x0 = x[k - 1];
+            let line = |j: usize| x0 + (j + 1 - k) as f64 * slope;
+            let size =
+                (k..k + l).map(|j| x[j] - line(j)).fold(0.0f64, |a, e| if e.abs() > a.abs() { e } else { a });
+            for (j, v) in x.iter_mut().enumerate().skip(k).take(l) {
+                *v = line(j);
+            }
+            out.push(Defect {
+                kind: DefectKind::Spike,
+                start_s: t[k],
+                end_s: t[k + l - 1],
+                size,
+                samples: l,
+                stretches: 1,
+                ranges: std::iter::once(k..k + l).collect(),
+            });
+            k += l + 1;
+            continue;
+        }
+        // Not back. An encoder that stops dead while the carriage moves fast, holds,
+        // then catches up: the stop is a break too.
+        let held = hold(&x, k);
+        if held >= min_frozen && k + held < n && (x[k + held] - x[k + held - 1]).abs() > break_m {
+            let e = k + held;
+            out.push(Defect {
+                kind: DefectKind::Frozen,
+                start_s: t[k],
+                end_s: t[e],
+                size: x[e] - x[e - 1],
+                samples: held,
+                stretches: 1,
+                ranges: std::iter::once(k - 1..e + 1).collect(),
+            });
+            k = e + 2;
+            continue;
+        }
+        // A catch-up after a stretch held still while the carriage was moving before it.
+        let mut j = k - 1;
+        while j > 0 && x[j - 1] == x[k - 1] {
+            j -= 1;
+        }
+        let moved_before = j >= 11 && ((x[j - 1] - x[j - 11]) / (10.0 * dt)).abs() > REST_SPEED_MPS;
+        if k - j >= min_frozen && moved_before {
+            out.push(Defect {
+                kind: DefectKind::Frozen,
+                start_s: t[j],
+                end_s: t[k],
+                size: x[k] - x[k - 1],
+                samples: k - j,
+                stretches: 1,
+                ranges: std::iter::once(j..k + 1).collect(),
+            });
+        } else {
+            out.push(Defect {
+                kind: DefectKind::Jump,
+                start_s: t[k - 1],
+                end_s: t[k],
+                size: err,
+                samples: 2,
+                stretches: 1,
+                ranges: std::iter::once(k - 1..k + 1).collect(),
+            });
+        }
+        k += 2;
+    }
+}
+
+/// A clipped input and an input that stopped updating.
+fn input_defects(t: &[f64], u: &[f64], x: &[f64], n: usize, dt: f64, out: &mut Vec<Defect>) {
+    let speed = |r: &Range<usize>| {
+        let (a, b) = (r.start.saturating_sub(1), (r.end).min(n - 1));
+        if b > a {
+            (x[b] - x[a]).abs() / ((b - a) as f64 * dt)
+        } else {
+            0.0
+        }
+    };
+    let (lo, hi) = u[..n].iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| (a.min(v), b.max(v)));
+    if hi.partial_cmp(&lo) != Some(std::cmp::Ordering::Greater) {
+        return;
+    }
+    let mut clipped = vec![false; n];
+    for level in [hi, lo] {
+        let at: Vec<bool> = u[..n].iter().map(|&v| v == level).collect();
+        let stretches: Vec<Range<usize>> = runs(&at).into_iter().filter(|r| r.len() >= 2).collect();
+        let samples: usize = stretches.iter().map(|r| r.len()).sum();
+        let moving: usize = stretches.iter().filter(|r| speed(r) > REST_SPEED_MPS).map(|r| r.len()).sum();
+        if stretches.len() >= 2
+            && samples as f64 >= MIN_CLIPPED_FRACTION * n as f64
+            && samples >= 20
+            && 2 * moving >= samples
+        {
+            for r in &stretches {
+                clipped[r.clone()].iter_mut().for_each(|c| *c = true);
+            }
+            let (first, last) = (stretches[0].start, stretches[stretches.len() - 1].end - 1);
+            out.push(Defect {
+                kind: DefectKind::Clipped,
+                start_s: t[first],
+                end_s: t[last],
+                size: level,
+                samples,
+                stretches: stretches.len(),
+                ranges: stretches,
+            });
+        }
+    }
+    // Held input: only in a record whose input changes at almost every sample.
+    let repeats = (1..n).filter(|&k| u[k] == u[k - 1]).count();
+    if repeats as f64 > 0.05 * n as f64 {
+        return;
+    }
+    let min_held = ((MIN_HELD_S / dt).ceil() as usize).max(20);
+    let same: Vec<bool> = (0..n).map(|k| k > 0 && u[k] == u[k - 1] && !clipped[k]).collect();
+    for r in runs(&same) {
+        let r = r.start - 1..r.end;
+        if r.len() >= min_held && speed(&r) > REST_SPEED_MPS {
+            out.push(Defect {
+                kind: DefectKind::InputHeld,
+                start_s: t[r.start],
+                end_s: t[r.end - 1],
+                size: u[r.start],
+                samples: r.len(),
+                stretches: 1,
+                ranges: vec![r],
+            });
+        }
+    }
+}
