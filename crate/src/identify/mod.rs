@@ -240,8 +240,10 @@ pub fn prepare_inspected(
     cfg.validate()?;
     m.validate()?;
     let mut q = quality::inspect(&m.t_s, &m.u_v, &m.x_m, signals::quantum(&m.x_m));
-    let s = signals::prepare_excluding(&m.t_s, &m.u_v, &m.x_m, cfg.cutoff_hz, &q.bad_ranges())?;
-    q.excluded_fraction = s.spoiled as f64 / s.len().max(1) as f64;
+    let repaired = q.repaired_position(&m.x_m);
+    let x = repaired.as_deref().unwrap_or(&m.x_m);
+    let s = signals::prepare_excluding(&m.t_s, &m.u_v, x, cfg.cutoff_hz, &q.bad_ranges())?;
+    q.excluded_fraction = s.spoiled_count() as f64 / s.len().max(1) as f64;
     Ok((s, q))
 }
 

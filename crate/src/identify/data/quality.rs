@@ -24,10 +24,17 @@
 //!
 //! - **Spike**: after the break, position returns to the prediction within
 //!   [`MAX_SPIKE_SAMPLES`] samples.
-//! - **Frozen**: before a break that does not return, position held exactly still for
-//!   at least [`MIN_FROZEN_S`] while it moved before: the break is the encoder
-//!   catching up with where the carriage went meanwhile.
-//! - **Jump**: a break that does not return, without a frozen stretch before it.
+//! - **Frozen**: position holds exactly still for at least [`MIN_FROZEN_S`] right after
+//!   moving faster than [`FROZEN_SPEED_MPS`], and leaves as fast or by a break: the
+//!   encoder stopped while the carriage moved on (a stage that fast slows down over
+//!   many samples before it stops), and then caught up.
+//! - **Re-zero**: a break that does not return while the motion runs on (the sample
+//!   after the break is predicted again by the line through the two before it, shifted
+//!   by the jump): the carriage did not jump, its count did (an encoder re-zeroed, or
+//!   counts lost). The jump is undone for the fits ([`Quality::repaired_position`]),
+//!   so position-dependent forces keep one coordinate.
+//! - **Join**: a break that does not return and after which the motion does not run
+//!   on either: two logs joined. Each part keeps the coordinate it was logged in.
 //! - **Clipped**: the input sits exactly at its largest (or smallest) value in at least
 //!   [`MIN_CLIPPED_FRACTION`] of the samples, in several stretches, while the carriage
 //!   moves: a limit of the amplifier or of the logger's range. (A staircase at rest
@@ -69,8 +76,11 @@ pub const MAX_EXCLUDED_FRACTION: f64 = 0.5;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum DefectKind {
-    /// Position jumps and stays: an encoder re-zeroed, or two logs joined.
-    Jump,
+    /// Position jumps and stays while the motion runs on: an encoder re-zeroed (or
+    /// counts lost); undone for the fits.
+    Rezero,
+    /// Position and velocity jump at once: two logs joined.
+    Join,
     /// Position leaves the motion for a few samples and comes back.
     Spike,
     /// Position held still while the carriage moved, then caught up.
@@ -85,7 +95,8 @@ impl DefectKind {
     /// The defect's name in words.
     pub fn title(self) -> &'static str {
         match self {
-            DefectKind::Jump => "position jump",
+            DefectKind::Rezero => "position re-zero",
+            DefectKind::Join => "join of two logs",
             DefectKind::Spike => "position spike",
             DefectKind::Frozen => "frozen encoder",
             DefectKind::Clipped => "clipped input",
@@ -125,8 +136,14 @@ impl Defect {
             format!("at t = {:.4} s", self.start_s)
         };
         match self.kind {
-            DefectKind::Jump => format!(
-                "position jump {when}: x jumps by {} in one sample (an encoder re-zeroed, or two logs joined)",
+            DefectKind::Rezero => format!(
+                "position re-zero {when}: x jumps by {} in one sample while the motion runs on (an encoder \
+                 re-zeroed, or counts lost); the jump is undone for the fits",
+                mm(self.size)
+            ),
+            DefectKind::Join => format!(
+                "join of two logs {when}: x jumps by {} and the motion with it (two records joined); each part \
+                 keeps its own coordinate",
                 mm(self.size)
             ),
             DefectKind::Spike => format!(
@@ -187,6 +204,21 @@ impl Quality {
         merge(r)
     }
 
+    /// The raw position with every re-zero undone (each later sample moved back by its
+    /// jump); `None` when there is none to undo.
+    pub fn repaired_position(&self, x_m: &[f64]) -> Option<Vec<f64>> {
+        let rezeros: Vec<&Defect> = self.defects.iter().filter(|d| d.kind == DefectKind::Rezero).collect();
+        if rezeros.is_empty() {
+            return None;
+        }
+        let mut x = x_m.to_vec();
+        for d in rezeros {
+            let from = d.ranges.first().map_or(x.len(), |r| r.end - 1);
+            x[from.min(x_m.len())..].iter_mut().for_each(|v| *v -= d.size);
+        }
+        Some(x)
+    }
+
     /// True when no defect was found.
     pub fn is_clean(&self) -> bool {
         self.defects.is_empty()
@@ -197,7 +229,32 @@ impl Quality {
         if self.defects.is_empty() {
             return Vec::new();
         }
-        let mut out: Vec<String> = self.defects.iter().map(|d| d.text(force)).collect();
+        let mut out = Vec::new();
+        for kind in [
+            DefectKind::Rezero,
+            DefectKind::Join,
+            DefectKind::Spike,
+            DefectKind::Frozen,
+            DefectKind::Clipped,
+            DefectKind::InputHeld,
+        ] {
+            let of: Vec<&Defect> = self.defects.iter().filter(|d| d.kind == kind).collect();
+            if of.len() > 3 {
+                // Many of one kind: counted, the largest and the first times.
+                let largest = of.iter().map(|d| d.size.abs()).fold(0.0, f64::max);
+                let times: Vec<String> = of.iter().take(5).map(|d| format!("{:.4}", d.start_s)).collect();
+                out.push(format!(
+                    "{} {}s, the largest {:.3} mm, at t = {}{} s",
+                    of.len(),
+                    kind.title(),
+                    largest * 1e3,
+                    times.join(", "),
+                    if of.len() > 5 { ", ..." } else { "" }
+                ));
+            } else {
+                out.extend(of.iter().map(|d| d.text(force)));
+            }
+        }
         out.push(format!(
             "left out of every fit: {:.1} % of the samples (the defects and the filter's reach around them)",
             100.0 * self.excluded_fraction
@@ -267,19 +324,30 @@ pub fn inspect(t_s: &[f64], u_v: &[f64], x_m: &[f64], quantum_m: Option<f64>) ->
     Quality { defects, thresholds: Thresholds { break_m }, excluded_fraction: 0.0, samples: n }
 }
 
-/// Spikes, frozen stretches and jumps of position.
+/// Frozen stretches, then spikes and jumps of position.
 fn position_breaks(t: &[f64], x_m: &[f64], n: usize, dt: f64, break_m: f64, out: &mut Vec<Defect>) {
-    let min_frozen = ((MIN_FROZEN_S / dt).ceil() as usize).max(5);
+    let frozen = frozen_stretches(x_m, n, dt, break_m);
+    for r in &frozen {
+        let (j, e) = (r.start, r.end);
+        out.push(Defect {
+            kind: DefectKind::Frozen,
+            start_s: t[j],
+            end_s: t[e.min(n - 1)],
+            size: if e < n { x_m[e] - x_m[e - 1] } else { 0.0 },
+            samples: e - j,
+            stretches: 1,
+            ranges: std::iter::once(j.saturating_sub(1)..(e + 1).min(n)).collect(),
+        });
+    }
+    let in_frozen = |k: usize| frozen.iter().any(|r| k + 1 >= r.start && k <= r.end + 1);
     // A copy with each spike replaced by the line it left, so the samples after it are
     // predicted from the motion, not from the spike.
     let mut x = x_m[..n].to_vec();
-    // How long position holds exactly still from sample `k` on.
-    let hold = |x: &[f64], k: usize| x[k..].iter().take_while(|&&v| v == x[k]).count();
     let mut k = 2;
     while k < n {
         let slope = x[k - 1] - x[k - 2];
         let err = x[k] - (x[k - 1] + slope);
-        if err.abs() <= break_m {
+        if err.abs() <= break_m || in_frozen(k) {
             k += 1;
             continue;
         }
@@ -306,52 +374,55 @@ fn position_breaks(t: &[f64], x_m: &[f64], n: usize, dt: f64, break_m: f64, out:
             k += l + 1;
             continue;
         }
-        // Not back. An encoder that stops dead while the carriage moves fast, holds,
-        // then catches up: the stop is a break too.
-        let held = hold(&x, k);
-        if held >= min_frozen && k + held < n && (x[k + held] - x[k + held - 1]).abs() > break_m {
-            let e = k + held;
-            out.push(Defect {
-                kind: DefectKind::Frozen,
-                start_s: t[k],
-                end_s: t[e],
-                size: x[e] - x[e - 1],
-                samples: held,
-                stretches: 1,
-                ranges: std::iter::once(k - 1..e + 1).collect(),
-            });
-            k = e + 2;
-            continue;
-        }
-        // A catch-up after a stretch held still while the carriage was moving before it.
-        let mut j = k - 1;
-        while j > 0 && x[j - 1] == x[k - 1] {
-            j -= 1;
-        }
-        let moved_before = j >= 11 && ((x[j - 1] - x[j - 11]) / (10.0 * dt)).abs() > REST_SPEED_MPS;
-        if k - j >= min_frozen && moved_before {
-            out.push(Defect {
-                kind: DefectKind::Frozen,
-                start_s: t[j],
-                end_s: t[k],
-                size: x[k] - x[k - 1],
-                samples: k - j,
-                stretches: 1,
-                ranges: std::iter::once(j..k + 1).collect(),
-            });
-        } else {
-            out.push(Defect {
-                kind: DefectKind::Jump,
-                start_s: t[k - 1],
-                end_s: t[k],
-                size: err,
-                samples: 2,
-                stretches: 1,
-                ranges: std::iter::once(k - 1..k + 1).collect(),
-            });
-        }
+        // The motion runs on when the sample after the break is on the line again, shifted.
+        let runs_on = k + 1 < n && (x[k + 1] - (x[k - 1] + 2.0 * slope) - err).abs() <= break_m;
+        out.push(Defect {
+            kind: if runs_on { DefectKind::Rezero } else { DefectKind::Join },
+            start_s: t[k - 1],
+            end_s: t[k],
+            size: err,
+            samples: 2,
+            stretches: 1,
+            ranges: std::iter::once(k - 1..k + 1).collect(),
+        });
         k += 2;
     }
+}
+
+/// Least speed before a stretch of exactly still position that makes it a frozen
+/// encoder [m/s]: a stage moving this fast slows down over many samples before it stops.
+pub const FROZEN_SPEED_MPS: f64 = 0.01;
+
+/// Stretches where position holds exactly still for at least [`MIN_FROZEN_S`] right
+/// after moving faster than [`FROZEN_SPEED_MPS`] (over the ten samples before, each of
+/// them a new position), and
+/// leaves either as fast or by a break (the encoder catching up).
+fn frozen_stretches(x: &[f64], n: usize, dt: f64, break_m: f64) -> Vec<Range<usize>> {
+    let min_frozen = ((MIN_FROZEN_S / dt).ceil() as usize).max(5);
+    let fast = |a: usize, b: usize| ((x[b] - x[a]) / ((b - a) as f64 * dt)).abs() > FROZEN_SPEED_MPS;
+    let mut out = Vec::new();
+    let mut j = 11;
+    while j < n {
+        if x[j] != x[j - 1] {
+            j += 1;
+            continue;
+        }
+        // x[j - 1] ..= x[e - 1] all equal.
+        let start = j - 1;
+        let mut e = j;
+        while e < n && x[e] == x[start] {
+            e += 1;
+        }
+        let leaves = e == n || (x[e] - x[e - 1]).abs() > break_m || (e + 10 < n && fast(e - 1, e + 10));
+        // Moving before: fast, and changing at every one of the ten samples (a coarse
+        // quantum holds still between its steps while moving).
+        let moving = start >= 10 && fast(start - 10, start) && (start - 9..=start).all(|i| x[i] != x[i - 1]);
+        if e - start >= min_frozen && moving && leaves {
+            out.push(start..e);
+        }
+        j = e + 1;
+    }
+    out
 }
 
 /// A clipped input and an input that stopped updating.
@@ -414,5 +485,68 @@ fn input_defects(t: &[f64], u: &[f64], x: &[f64], n: usize, dt: f64, out: &mut V
                 ranges: vec![r],
             });
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A smooth sine record at 5 kHz: 2 s, 40 mm amplitude at 1 Hz, a 0.1 um quantum.
+    fn record() -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+        let dt = 2e-4;
+        let t: Vec<f64> = (0..10_000).map(|k| k as f64 * dt).collect();
+        let x = t.iter().map(|t| (0.04 * (std::f64::consts::TAU * t).sin() / 1e-7).round() * 1e-7).collect();
+        let u =
+            t.iter().map(|t| 0.3 * (std::f64::consts::TAU * t).cos() + 0.01 * (977.0 * t).sin()).collect();
+        (t, u, x)
+    }
+
+    #[test]
+    fn a_clean_record_has_no_defect() {
+        let (t, u, x) = record();
+        assert!(inspect(&t, &u, &x, Some(1e-7)).is_clean());
+    }
+
+    #[test]
+    fn a_jump_a_spike_and_a_freeze_are_told_apart_with_their_times_and_sizes() {
+        let (t, u, mut x) = record();
+        x[3000..].iter_mut().for_each(|v| *v += 2e-3); // re-zero at 0.6 s
+        x[5000] -= 1e-3; // spike at 1.0 s
+        let x0 = x[7300]; // frozen 40 ms from 1.46 s (moving at about 0.25 m/s)
+        x[7300..7500].iter_mut().for_each(|v| *v = x0);
+        let q = inspect(&t, &u, &x, Some(1e-7));
+        let kinds: Vec<DefectKind> = q.defects.iter().map(|d| d.kind).collect();
+        assert_eq!(kinds, [DefectKind::Frozen, DefectKind::Rezero, DefectKind::Spike], "{:?}", q.defects);
+        let (frozen, jump, spike) = (&q.defects[0], &q.defects[1], &q.defects[2]);
+        assert!((jump.end_s - 0.6).abs() < 1e-9 && (jump.size - 2e-3).abs() < 1e-5, "{jump:?}");
+        assert!((spike.start_s - 1.0).abs() < 1e-9 && (spike.size + 1e-3).abs() < 1e-5, "{spike:?}");
+        assert!((frozen.start_s - 1.46).abs() < 1e-9 && (frozen.end_s - 1.5).abs() < 1e-9, "{frozen:?}");
+        assert_eq!(q.bad_ranges().len(), 3);
+        // The re-zero undone: the repaired record is the original to rounding, but at
+        // the spike and the freeze.
+        let fixed = q.repaired_position(&x).expect("a re-zero to undo");
+        let (_, _, x_orig) = record();
+        assert!((0..10_000)
+            .filter(|k| *k != 5000 && !(7300..7500).contains(k))
+            .all(|k| (fixed[k] - x_orig[k]).abs() < 1e-9));
+    }
+
+    #[test]
+    fn a_staircase_at_rest_is_not_a_clipped_input() {
+        // Input levels held exactly, twice at the top, with the carriage at rest.
+        let dt = 2e-4;
+        let t: Vec<f64> = (0..10_000).map(|k| k as f64 * dt).collect();
+        let u: Vec<f64> = (0..10_000).map(|k| [0.0, 0.1, 0.2, 0.1, 0.2][k / 2000]).collect();
+        let x: Vec<f64> = u.iter().map(|u| u * 1e-5).collect();
+        assert!(inspect(&t, &u, &x, None).is_clean());
+    }
+
+    #[test]
+    fn a_coarse_quantum_holding_between_steps_is_not_a_frozen_encoder() {
+        let (t, u, x) = record();
+        let coarse: Vec<f64> = x.iter().map(|v| (v / 1e-3).round() * 1e-3).collect();
+        let q = inspect(&t, &u, &coarse, Some(1e-3));
+        assert!(!q.defects.iter().any(|d| d.kind == DefectKind::Frozen), "{:?}", q.defects);
     }
 }

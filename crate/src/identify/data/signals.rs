@@ -45,8 +45,9 @@ pub struct Signals {
     /// the smallest one (a quantised record); `None` for a continuous one.
     pub quantum_m: Option<f64>,
     /// Samples left out of every fit because a defect of the record spoils them (or
-    /// lies within the filter's start-up of them): see [`prepare_excluding`].
-    pub spoiled: usize,
+    /// lies within the filter's start-up of them): see [`prepare_excluding`]. Empty
+    /// for a record without defects.
+    pub spoiled: Vec<bool>,
 }
 
 impl Signals {
@@ -69,6 +70,16 @@ impl Signals {
     /// [`Signals::filter`] in place on several columns at once.
     pub fn filter_in_place(&self, cols: &mut [&mut [f64]]) {
         filtfilt_many(cols, self.cutoff_hz, self.dt_s);
+    }
+
+    /// Samples a defect of the record spoils ([`Signals::spoiled`]).
+    pub fn spoiled_count(&self) -> usize {
+        self.spoiled.iter().filter(|k| **k).count()
+    }
+
+    /// True at sample `k` unless a defect of the record spoils it.
+    pub fn unspoiled(&self, k: usize) -> bool {
+        !self.spoiled.get(k).copied().unwrap_or(false)
     }
 
     /// Travelled range `max x - min x` \[m\].
@@ -322,7 +333,7 @@ pub fn prepare_excluding(
         cutoff_hz,
         noise_sums: NoiseSums::of_good(&x_m[..n], &u_v[..n], dt, bad),
         quantum_m: quantum(&x_m[..n]),
-        spoiled: 0,
+        spoiled: Vec::new(),
     };
     let inv2 = 0.5 / dt;
     let vel: Vec<f64> = (lo - 1..hi + 1).map(|k| (xf[k + 1] - xf[k - 1]) * inv2).collect();
@@ -346,7 +357,7 @@ pub fn prepare_excluding(
             spoiled[a..b.max(a)].iter_mut().for_each(|k| *k = true);
         }
         s.moving.iter_mut().zip(&spoiled).for_each(|(m, sp)| *m &= !sp);
-        s.spoiled = spoiled.iter().filter(|k| **k).count();
+        s.spoiled = spoiled;
     }
     Ok(s)
 }

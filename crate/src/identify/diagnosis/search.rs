@@ -242,8 +242,10 @@ fn one(s: &Signals, base: &[ModelEffect], kind: EffectKind, log: bool, grid: &[f
 }
 
 /// Spectrum of `r` (or of the ratio `r / w` when `w` is given, for ripple) over
-/// position: the strongest wavenumber [cycles/m] in `[k_lo, k_hi]`.
-fn position_peak(x: &[f64], r: &[f64], w: Option<&[f64]>, k_lo: f64, k_hi: f64, range: f64) -> Option<f64> {
+/// position, the samples a defect of the record spoils left out: the strongest
+/// wavenumber [cycles/m] in `[k_lo, k_hi]`.
+fn position_peak(s: &Signals, r: &[f64], w: Option<&[f64]>, k_lo: f64, k_hi: f64, range: f64) -> Option<f64> {
+    let x = &s.x_m;
     let (lo, hi) = x.iter().fold((f64::MAX, f64::MIN), |(a, b), v| (a.min(*v), b.max(*v)));
     let nb = ((range / 1e-4).ceil() as usize).clamp(256, 8192);
     let width = (hi - lo) / nb as f64;
@@ -251,7 +253,7 @@ fn position_peak(x: &[f64], r: &[f64], w: Option<&[f64]>, k_lo: f64, k_hi: f64, 
         return None;
     }
     let (mut num, mut den) = (vec![0.0; nb], vec![0.0; nb]);
-    for k in 0..x.len() {
+    for k in (0..x.len()).filter(|&k| s.unspoiled(k)) {
         let b = (((x[k] - lo) / width) as usize).min(nb - 1);
         match w {
             Some(w) => {
@@ -342,7 +344,7 @@ pub(crate) fn candidate_given(
             }
             let residual = residual_or_fit(s, base, base_residual)?;
             let w = by_input.then_some(s.u_raw_v.as_slice());
-            let Some(k) = position_peak(&s.x_m, &residual, w, 1.0 / p_max, 1.0 / p_min, range) else {
+            let Some(k) = position_peak(s, &residual, w, 1.0 / p_max, 1.0 / p_min, range) else {
                 return Ok(None);
             };
             let step = 0.2 / range;
