@@ -244,6 +244,7 @@ pub fn prepare_inspected(
     let x = repaired.as_deref().unwrap_or(&m.x_m);
     let s = signals::prepare_excluding(&m.t_s, &m.u_v, x, cfg.cutoff_hz, &q.bad_ranges())?;
     q.excluded_fraction = s.spoiled_count() as f64 / s.len().max(1) as f64;
+    q.words = q.lines(m.force_unit.symbol());
     Ok((s, q))
 }
 

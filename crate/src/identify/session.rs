@@ -344,6 +344,8 @@ mod tests {
             let (model, fit) = fit_effects(&s, &names, &cfg).expect("fits");
             let mut d = diagnose(&s, &model, cfg.folds).expect("diagnoses");
             d.set_force_unit(ForceUnit::Volt);
+            // (The session adds the record's defects, found before the signals.)
+            d.record = session.quality().clone();
             let f = session.fitted(effects).expect("fits");
             assert_eq!((&f.model, &f.fit), (&model, &fit));
             assert_eq!(session.diagnosis(effects).expect("diagnoses"), &d);

@@ -194,6 +194,9 @@ pub struct Quality {
     pub excluded_fraction: f64,
     /// Raw samples in the record.
     pub samples: usize,
+    /// Each defect, and what was left out, in words ([`Quality::lines`] in the
+    /// measurement's unit), for the page.
+    pub words: Vec<String>,
 }
 
 impl Quality {
@@ -321,7 +324,13 @@ pub fn inspect(t_s: &[f64], u_v: &[f64], x_m: &[f64], quantum_m: Option<f64>) ->
         position_breaks(t_s, x_m, n, dt, break_m, &mut defects);
         input_defects(t_s, u_v, x_m, n, dt, &mut defects);
     }
-    Quality { defects, thresholds: Thresholds { break_m }, excluded_fraction: 0.0, samples: n }
+    Quality {
+        defects,
+        thresholds: Thresholds { break_m },
+        excluded_fraction: 0.0,
+        samples: n,
+        words: Vec::new(),
+    }
 }
 
 /// Frozen stretches, then spikes and jumps of position.

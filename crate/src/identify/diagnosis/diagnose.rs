@@ -139,12 +139,14 @@ impl Status {
 }
 
 fn regions(s: &Signals, r: &[f64], diag: &[Candidate]) -> Vec<String> {
-    let n = r.len() as f64;
-    let total: f64 = r.iter().map(|x| x * x).sum::<f64>().max(1e-300);
+    // (Samples a defect of the record spoils say nothing about where the model fails.)
+    let clean = |k: &usize| s.unspoiled(*k);
+    let n = (0..r.len()).filter(clean).count() as f64;
+    let total: f64 = (0..r.len()).filter(clean).map(|k| r[k] * r[k]).sum::<f64>().max(1e-300);
     let mut words = Vec::new();
     let v_slow = 0.01;
     let (mut e_slow, mut n_slow) = (0.0, 0.0);
-    for (v, x) in s.v_mps.iter().zip(r) {
+    for (v, x) in (0..r.len()).filter(clean).map(|k| (s.v_mps[k], r[k])) {
         if v.abs() < v_slow {
             e_slow += x * x;
             n_slow += 1.0;
@@ -163,8 +165,10 @@ fn regions(s: &Signals, r: &[f64], diag: &[Candidate]) -> Vec<String> {
         words.extend(c.effect.typical().identified().region(&params));
     }
     let corr = |a: &[f64]| {
-        let (sa, sr, sar) =
-            a.iter().zip(r).fold((0.0, 0.0, 0.0), |(p, q, w), (x, y)| (p + x * x, q + y * y, w + x * y));
+        let (sa, sr, sar) = (0..r.len())
+            .filter(clean)
+            .map(|k| (a[k], r[k]))
+            .fold((0.0, 0.0, 0.0), |(p, q, w), (x, y)| (p + x * x, q + y * y, w + x * y));
         sar / (sa * sr).sqrt().max(1e-300)
     };
     let ca = corr(&s.a_mps2);

@@ -56,7 +56,7 @@ pub fn fit_text(r: &FitReport) -> String {
 /// The record's defects, a line each under `record:` (nothing for a clean record).
 pub fn record_text(q: &Quality, u: ForceUnit) -> String {
     let mut out = String::new();
-    let lines = q.lines(u.symbol());
+    let lines = if q.words.is_empty() { q.lines(u.symbol()) } else { q.words.clone() };
     if !lines.is_empty() {
         let _ = writeln!(
             out,
