@@ -6,6 +6,7 @@ use serde::Serialize;
 
 use crate::error::Result;
 use crate::identify::data::measurement::ForceUnit;
+use crate::identify::data::quality::Quality;
 use crate::identify::data::signals::Signals;
 use crate::identify::diagnosis::floor::{noise_floor, NoiseFloor};
 use crate::identify::diagnosis::locate::{locate, Region};
@@ -70,6 +71,9 @@ pub struct Diagnosis {
     pub ambiguity: Option<String>,
     /// Effects that could not be tested on this data, with the reason.
     pub untested: Vec<String>,
+    /// The record's defects, left out of every fit (set by the
+    /// [`Session`](crate::identify::session::Session); empty when not inspected).
+    pub record: Quality,
     /// The unit forces are in (the data's `u`).
     pub force_unit: ForceUnit,
     /// The unit of every parameter of the fit and the candidates, in that unit.
@@ -135,12 +139,14 @@ impl Status {
 }
 
 fn regions(s: &Signals, r: &[f64], diag: &[Candidate]) -> Vec<String> {
-    let n = r.len() as f64;
-    let total: f64 = r.iter().map(|x| x * x).sum::<f64>().max(1e-300);
+    // (Samples a defect of the record spoils say nothing about where the model fails.)
+    let clean = |k: &usize| s.unspoiled(*k);
+    let n = (0..r.len()).filter(clean).count() as f64;
+    let total: f64 = (0..r.len()).filter(clean).map(|k| r[k] * r[k]).sum::<f64>().max(1e-300);
     let mut words = Vec::new();
     let v_slow = 0.01;
     let (mut e_slow, mut n_slow) = (0.0, 0.0);
-    for (v, x) in s.v_mps.iter().zip(r) {
+    for (v, x) in (0..r.len()).filter(clean).map(|k| (s.v_mps[k], r[k])) {
         if v.abs() < v_slow {
             e_slow += x * x;
             n_slow += 1.0;
@@ -159,8 +165,10 @@ fn regions(s: &Signals, r: &[f64], diag: &[Candidate]) -> Vec<String> {
         words.extend(c.effect.typical().identified().region(&params));
     }
     let corr = |a: &[f64]| {
-        let (sa, sr, sar) =
-            a.iter().zip(r).fold((0.0, 0.0, 0.0), |(p, q, w), (x, y)| (p + x * x, q + y * y, w + x * y));
+        let (sa, sr, sar) = (0..r.len())
+            .filter(clean)
+            .map(|k| (a[k], r[k]))
+            .fold((0.0, 0.0, 0.0), |(p, q, w), (x, y)| (p + x * x, q + y * y, w + x * y));
         sar / (sa * sr).sqrt().max(1e-300)
     };
     let ca = corr(&s.a_mps2);
@@ -368,6 +376,7 @@ pub fn diagnose_fitted(
         untested,
         force_unit: ForceUnit::Volt,
         param_units: Default::default(),
+        record: Quality::default(),
     };
     d.set_force_unit(ForceUnit::Volt);
     Ok(d)
