@@ -12,7 +12,7 @@ use crate::identify::diagnosis::locate::{locate, Region};
 use crate::identify::diagnosis::search::candidate_given;
 use crate::identify::model::bounds::Violation;
 use crate::identify::model::catalogue::{candidates, EffectKind, Param, Params, Shown, COULOMB};
-use crate::identify::model::design::{fit, fit_with, FitReport, ModelEffect};
+use crate::identify::model::design::{design, fit, fit_view, Design, FitReport, ModelEffect};
 
 /// Smallest share of the held-out residual power a candidate must remove to be named.
 pub const MIN_EXPLAINED: f64 = 0.10;
@@ -262,10 +262,13 @@ pub fn diagnose_fitted(
     let mut untested = Vec::new();
     let missing: Vec<EffectKind> =
         candidates().into_iter().filter(|&k| !model.iter().any(|e| e.kind() == k)).collect();
+    // The model's design, built once: every candidate's search and fit add their own
+    // columns to it.
+    let d: Design = design(s, model);
     // Each candidate is searched and fitted on its own: natively they share the cores
     // (results are gathered in catalogue order, so the diagnosis is the same).
     let outcomes = par_map(&missing, |&effect| -> Result<Outcome> {
-        let Some(c) = candidate_given(s, model, effect, Some(&base.residual))? else {
+        let Some(c) = candidate_given(s, model, &d, effect, Some(&base.residual))? else {
             return Ok(Outcome::Untested(format!(
                 "{effect}: fewer than 3 periods fit in the travelled range, or no room in the data"
             )));
@@ -273,7 +276,8 @@ pub fn diagnose_fitted(
         let mut effects = model.to_vec();
         effects.push(c.clone());
         // (The candidate's own residual is not needed: only its held-out scores.)
-        Ok(match fit_with(s, &effects, folds, false) {
+        let added = Design::added(s, &c);
+        Ok(match fit_view(s, &d.with_effect(model, &c, &added), &effects, folds, false) {
             Ok(f) => Outcome::Fitted(Box::new(f)),
             Err(_) => Outcome::Untested(format!(
                 "{effect}: its regressor is indistinguishable from the model's on this data"

@@ -9,7 +9,7 @@ use crate::error::Result;
 use crate::identify::data::signals::Signals;
 use crate::identify::model::catalogue::{candidate_at, EffectKind, ModelEffect};
 use crate::identify::model::design;
-use crate::identify::model::design::{design, record, replaced};
+use crate::identify::model::design::{design, record, replaced, Design};
 use crate::identify::model::lsq;
 use crate::math::{cos, sin};
 
@@ -78,8 +78,9 @@ struct Objective<'a> {
 }
 
 impl<'a> Objective<'a> {
-    fn new(s: &'a Signals, base: &'a [ModelEffect], kind: EffectKind) -> Self {
-        let fast = if base.iter().any(|e| e.kind() == kind) { None } else { Self::prepare(s, base, kind) };
+    /// The objective for `kind` on top of `base`, whose design is `d`.
+    fn new(s: &'a Signals, base: &'a [ModelEffect], d: &Design, kind: EffectKind) -> Self {
+        let fast = if base.iter().any(|e| e.kind() == kind) { None } else { Self::prepare(s, base, d, kind) };
         let unfiltered = kind.candidate().is_some_and(|c| !c.filtered);
         let strided = match &fast {
             Some((gram, _)) if unfiltered => Some(Strided::new(s, gram.strided_samples())),
@@ -91,10 +92,10 @@ impl<'a> Objective<'a> {
     fn prepare(
         s: &Signals,
         base: &[ModelEffect],
+        d: &Design,
         kind: EffectKind,
     ) -> Option<(lsq::FixedGram, Vec<lsq::Slot>)> {
         use lsq::Slot::{Fixed, Trial};
-        let d = design(s, base);
         // The base columns the candidate replaces (presliding: the Coulomb jump) leave.
         let replaces = kind.candidate().map_or(&[][..], |c| c.replaces);
         let gone = |i: usize| {
@@ -229,9 +230,15 @@ fn log_grid(lo: f64, hi: f64, n: usize) -> Vec<f64> {
 
 /// The candidate `make(p)` with its one nonlinear parameter `p` searched over `grid`
 /// (of `ln p` when `log`).
-fn one(s: &Signals, base: &[ModelEffect], kind: EffectKind, log: bool, grid: &[f64]) -> Option<ModelEffect> {
+fn one(
+    s: &Signals,
+    (base, d): (&[ModelEffect], &Design),
+    kind: EffectKind,
+    log: bool,
+    grid: &[f64],
+) -> Option<ModelEffect> {
     let make = |p: f64| candidate_at(kind, &[p]);
-    let obj = Objective::new(s, base, kind);
+    let obj = Objective::new(s, base, d, kind);
     let param = |g: f64| if log { g.exp() } else { g };
     let mut f = |gs: &[f64]| {
         let cands: Vec<ModelEffect> = gs.iter().map(|g| make(param(*g))).collect();
@@ -297,10 +304,16 @@ fn position_peak(x: &[f64], r: &[f64], w: Option<&[f64]>, k_lo: f64, k_hi: f64, 
 /// # Errors
 /// When the base model cannot be fitted.
 pub fn candidate(s: &Signals, base: &[ModelEffect], kind: EffectKind) -> Result<Option<ModelEffect>> {
-    candidate_given(s, base, kind, None)
+    match kind.candidate() {
+        // (Nothing to search: no design needed.)
+        Some(c) if c.search == Search::None => Ok(Some(candidate_at(kind, &[]))),
+        Some(_) => candidate_given(s, base, &design(s, base), kind, None),
+        None => Ok(None),
+    }
 }
 
-/// As [`candidate`], given the base model's residual when it is at hand (the
+/// As [`candidate`], given the design `d` of `base` ([`design`]; the searches add
+/// their trial columns to it) and the base model's residual when it is at hand (the
 /// position-periodic and stretch candidates start from it).
 ///
 /// # Errors
@@ -308,20 +321,22 @@ pub fn candidate(s: &Signals, base: &[ModelEffect], kind: EffectKind) -> Result<
 pub(crate) fn candidate_given(
     s: &Signals,
     base: &[ModelEffect],
+    d: &Design,
     kind: EffectKind,
     base_residual: Option<&[f64]>,
 ) -> Result<Option<ModelEffect>> {
     let Some(c) = kind.candidate() else { return Ok(None) };
+    let bd = (base, d);
     Ok(match c.search {
         Search::None => Some(candidate_at(kind, &[])),
         Search::Stretch => {
             let residual = residual_or_fit(s, base, base_residual)?;
-            stretch(s, base, kind, &residual)
+            stretch(s, bd, kind, &residual)
         }
-        Search::LogGrid { lo, hi, n } => one(s, base, kind, true, &log_grid(lo, hi, n)),
+        Search::LogGrid { lo, hi, n } => one(s, bd, kind, true, &log_grid(lo, hi, n)),
         Search::LinearGrid { lo, hi, n } => {
             let grid: Vec<f64> = (0..n).map(|k| lo + (hi - lo) * k as f64 / (n - 1).max(1) as f64).collect();
-            one(s, base, kind, false, &grid)
+            one(s, bd, kind, false, &grid)
         }
         Search::RecordTime { margin, n } => {
             let (t0, t1) = (s.t_s[0], s.t_s[s.len() - 1]);
@@ -329,7 +344,7 @@ pub(crate) fn candidate_given(
             let steps = (n - 1).max(1) as f64;
             let grid: Vec<f64> =
                 (0..n).map(|k| t0 + margin + (t1 - t0 - 2.0 * margin) * k as f64 / steps).collect();
-            one(s, base, kind, false, &grid)
+            one(s, bd, kind, false, &grid)
         }
         Search::Pitch { by_input } => {
             let make = |pitch_m: f64| candidate_at(kind, &[pitch_m]);
@@ -347,7 +362,7 @@ pub(crate) fn candidate_given(
             };
             let step = 0.2 / range;
             let (lo, hi) = ((k - step).max(1.0 / p_max), (k + step).min(1.0 / p_min));
-            let obj = Objective::new(s, base, kind);
+            let obj = Objective::new(s, base, d, kind);
             let mut f = |kk: f64| obj.eval_many(&[make(1.0 / kk)]).first().copied().unwrap_or(f64::INFINITY);
             let (kb, _) = golden(lo, hi, 20, &mut f);
             Some(make(1.0 / kb))
@@ -383,7 +398,12 @@ const STRETCH_BINS: usize = 50;
 /// then each edge by golden section on the least-squares residual, twice in turn.
 /// `None` when the stretch would cover most of the travel (that is the Coulomb level
 /// itself) or the travel is too short.
-fn stretch(s: &Signals, base: &[ModelEffect], kind: EffectKind, r: &[f64]) -> Option<ModelEffect> {
+fn stretch(
+    s: &Signals,
+    (base, d): (&[ModelEffect], &Design),
+    kind: EffectKind,
+    r: &[f64],
+) -> Option<ModelEffect> {
     let idx: Vec<usize> = (0..s.len()).filter(|&k| s.moving[k]).collect();
     let (x0, x1) = idx.iter().fold((f64::MAX, f64::MIN), |(a, b), &k| (a.min(s.x_m[k]), b.max(s.x_m[k])));
     if x1 <= x0 || !x1.is_finite() || !x0.is_finite() {
@@ -416,7 +436,7 @@ fn stretch(s: &Signals, base: &[ModelEffect], kind: EffectKind, r: &[f64]) -> Op
     if (b - a + 1) * 10 > STRETCH_BINS * 7 {
         return None;
     }
-    let obj = Objective::new(s, base, kind);
+    let obj = Objective::new(s, base, d, kind);
     let (mut lo, mut hi) = (x0 + a as f64 * w, x0 + (b + 1) as f64 * w);
     for _ in 0..2 {
         let (l, _) = golden(lo - 1.5 * w, (lo + 1.5 * w).min(hi - 0.5 * w), 14, &mut |g| {
@@ -474,7 +494,7 @@ mod tests {
         ];
         for base in &bases {
             for cand in &trials {
-                let obj = Objective::new(&s, base, cand.kind());
+                let obj = Objective::new(&s, base, &design(&s, base), cand.kind());
                 let fast = obj.eval_many(std::slice::from_ref(cand))[0];
                 let full = objective_full(&s, base, cand);
                 assert!(fast.is_finite(), "{base:?} + {cand:?}");
@@ -490,7 +510,7 @@ mod tests {
             .iter()
             .map(|v| at(EffectKind::Stribeck, &[*v]))
             .collect();
-        let obj = Objective::new(&s, &[], EffectKind::Stribeck);
+        let obj = Objective::new(&s, &[], &design(&s, &[]), EffectKind::Stribeck);
         let batch = obj.eval_many(&cands);
         // One column alone is filtered in pieces, four side by side as a whole: the
         // two agree to within the filter's rounding noise.

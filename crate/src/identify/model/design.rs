@@ -242,6 +242,88 @@ pub(crate) fn fit_with(
     residual: bool,
 ) -> Result<FitReport> {
     let d = design(s, effects);
+    fit_view(s, &d.view(), effects, folds, residual)
+}
+
+/// A design whose columns are borrowed: the base model's from a [`Design`] built once,
+/// a candidate's own beside them ([`Design::with_effect`]).
+pub(crate) struct DesignView<'a> {
+    names: Vec<Param>,
+    cols: Vec<&'a [f64]>,
+    owners: Vec<Option<usize>>,
+    y: &'a [f64],
+}
+
+/// A candidate's own columns and output, to be viewed beside a base [`Design`]
+/// ([`Design::with_effect`]).
+pub(crate) struct Added {
+    names: Vec<Param>,
+    cols: Vec<Vec<f64>>,
+    y: Option<Vec<f64>>,
+}
+
+impl Design {
+    /// The whole design, borrowed.
+    fn view(&self) -> DesignView<'_> {
+        DesignView {
+            names: self.names.clone(),
+            cols: self.cols.iter().map(Vec::as_slice).collect(),
+            owners: self.owners.clone(),
+            y: &self.y,
+        }
+    }
+
+    /// The columns and output that `e` adds to this design (of the model `base`):
+    /// its own columns, or the delayed input of a delay.
+    pub(crate) fn added(s: &Signals, e: &ModelEffect) -> Added {
+        let (mut names, mut cols) = (Vec::new(), Vec::new());
+        let y = match e.identified().input_delay_s() {
+            Some(delay_s) => Some(input_delayed(s, delay_s)),
+            None => {
+                effect_columns(s, e, &mut names, &mut cols);
+                None
+            }
+        };
+        Added { names, cols, y }
+    }
+
+    /// This design (of the model `base`) with `e` appended, its columns from `added`:
+    /// the same columns, in the same order, and the same output as [`design`] of
+    /// `base` and `e` builds anew (the base Coulomb column leaves when `e` replaces it).
+    pub(crate) fn with_effect<'a>(
+        &'a self,
+        base: &[ModelEffect],
+        e: &ModelEffect,
+        added: &'a Added,
+    ) -> DesignView<'a> {
+        let mut v = self.view();
+        let replaces = e.kind().candidate().is_some_and(|c| c.replaces.contains(&EffectKind::Coulomb));
+        if replaces && !replaced(base, EffectKind::Coulomb) {
+            if let Some(i) = (0..v.names.len()).find(|&i| v.owners[i].is_none() && v.names[i] == COULOMB) {
+                v.names.remove(i);
+                v.cols.remove(i);
+                v.owners.remove(i);
+            }
+        }
+        v.names.extend(&added.names);
+        v.cols.extend(added.cols.iter().map(Vec::as_slice));
+        v.owners.resize(v.cols.len(), Some(base.len()));
+        if let Some(y) = &added.y {
+            v.y = y;
+        }
+        v
+    }
+}
+
+/// As [`fit_with`], on the design `d` of `effects` (built by [`design`] or viewed by
+/// [`Design::with_effect`]).
+pub(crate) fn fit_view(
+    s: &Signals,
+    d: &DesignView<'_>,
+    effects: &[ModelEffect],
+    folds: usize,
+    residual: bool,
+) -> Result<FitReport> {
     let keep = &s.moving;
     // Projection onto the sign bounds (an active set): the most violated bounded
     // coefficient is held at its bound (zero: its column leaves the fit) and the rest
@@ -252,8 +334,8 @@ pub(crate) fn fit_with(
     // The first fit is of every column: the unconstrained one (kept with the residual).
     let mut first: Option<(Vec<f64>, f64)> = None;
     let (f, refs): (LinearFit, Vec<&[f64]>) = loop {
-        let refs: Vec<&[f64]> = active.iter().map(|&i| d.cols[i].as_slice()).collect();
-        let f = lsq::fit_masked(&refs, &d.y, Some(keep), folds)?;
+        let refs: Vec<&[f64]> = active.iter().map(|&i| d.cols[i]).collect();
+        let f = lsq::fit_masked(&refs, d.y, Some(keep), folds)?;
         if residual && first.is_none() {
             first = Some((f.coef.clone(), f.rms));
         }
@@ -273,7 +355,7 @@ pub(crate) fn fit_with(
             .enumerate()
             .filter_map(|(slot, (&i, &c))| {
                 let (lo, meaning) = d.names[i].lower_bound()?;
-                (c < lo).then(|| (slot, i, c, meaning, (c - lo) * lsq::column_rms(&d.cols[i], keep)))
+                (c < lo).then(|| (slot, i, c, meaning, (c - lo) * lsq::column_rms(d.cols[i], keep)))
             })
             .min_by(|a, b| a.4.total_cmp(&b.4));
         match worst {
@@ -291,7 +373,7 @@ pub(crate) fn fit_with(
         }
     };
     let full = residual;
-    let residual = if full { lsq::residual(&refs, &f.coef, &d.y) } else { Vec::new() };
+    let residual = if full { lsq::residual(&refs, &f.coef, d.y) } else { Vec::new() };
     let kept = || d.y.iter().zip(keep).filter(|(_, k)| **k).map(|(u, _)| *u);
     let count = kept().count().max(1) as f64;
     let mean = kept().sum::<f64>() / count;
@@ -315,7 +397,7 @@ pub(crate) fn fit_with(
     for (&i, c) in active.iter().zip(&f.coef) {
         params.insert(d.names[i], *c);
     }
-    let (shown, thetas, derived) = derived_params(s, &d, &mut params, effects);
+    let (shown, thetas, derived) = derived_params(s, (&d.names, &d.owners), &mut params, effects);
     violations.extend(derived);
     let param_units = params.keys().map(|p| (*p, p.unit(ForceUnit::Volt.symbol()))).collect();
     Ok(FitReport {
@@ -330,7 +412,7 @@ pub(crate) fn fit_with(
         heldout_block_ms: f.heldout_block_ms,
         fit_percent: if spread > 0.0 { 100.0 * (1.0 - f.rms / spread) } else { 0.0 },
         residual,
-        y: if full { d.y } else { Vec::new() },
+        y: if full { d.y.to_vec() } else { Vec::new() },
         unconstrained,
         violations,
         collinear,
@@ -363,12 +445,18 @@ impl TimeWindow for Signals {
 /// [`crate::effects::Identified::coefficients`] (a coefficient held at its bound or
 /// dropped as collinear is zero).
 pub fn effect_thetas(d: &Design, params: &Params, effects: &[ModelEffect]) -> Vec<Vec<f64>> {
+    thetas_of((&d.names, &d.owners), params, effects)
+}
+
+/// [`effect_thetas`] from a design's parameter names and column owners.
+fn thetas_of(d: (&[Param], &[Option<usize>]), params: &Params, effects: &[ModelEffect]) -> Vec<Vec<f64>> {
+    let (names, owners) = d;
     effects
         .iter()
         .enumerate()
         .map(|(i, e)| {
             let mut theta = e.theta_vec(1.0);
-            let owned = d.names.iter().zip(&d.owners).filter(|(_, o)| **o == Some(i)).map(|(n, _)| *n);
+            let owned = names.iter().zip(owners).filter(|(_, o)| **o == Some(i)).map(|(n, _)| *n);
             for (t, name) in theta.iter_mut().zip(owned) {
                 *t = params.get(&name).copied().unwrap_or(0.0);
             }
@@ -392,13 +480,18 @@ type Derived = (Vec<Vec<(Param, f64)>>, Vec<Vec<f64>>, Vec<Violation>);
 /// direction levels, a spring's rest position, a payload's interval of times); returns
 /// what each shows, each one's coefficients and the derived parameters outside their
 /// physical range.
-fn derived_params(s: &Signals, d: &Design, p: &mut Params, effects: &[ModelEffect]) -> Derived {
+fn derived_params(
+    s: &Signals,
+    d: (&[Param], &[Option<usize>]),
+    p: &mut Params,
+    effects: &[ModelEffect],
+) -> Derived {
     let base = base_of(p);
     let mut bad = Vec::new();
     if base.mass.is_nan() || base.mass <= 0.0 {
         bad.push(Violation::derived(Param::MASS, base.mass, "> 0", "a moving mass that is not positive"));
     }
-    let thetas = effect_thetas(d, p, effects);
+    let thetas = thetas_of(d, p, effects);
     let mut shown = Vec::with_capacity(effects.len());
     for (e, theta) in effects.iter().zip(&thetas) {
         let id = e.identified();
@@ -420,6 +513,51 @@ mod tests {
     use super::*;
     use crate::effects::presliding::columns_raw;
     use crate::sim::plant::{BristleDamping, LuGre};
+
+    #[test]
+    fn a_design_viewed_with_an_effect_is_the_design_built_anew() {
+        // A stage-like record: a sweep with reversals, an input that depends on it.
+        let t: Vec<f64> = (0..12_000).map(|k| k as f64 * 2e-4).collect();
+        let x: Vec<f64> =
+            t.iter().map(|t| 0.03 * (std::f64::consts::TAU * (0.5 + 0.4 * t) * t).sin()).collect();
+        let u: Vec<f64> = t
+            .iter()
+            .zip(&x)
+            .map(|(t, x)| 0.1 * (3.0 * t).cos() + 0.05 * (300.0 * x).sin() + 0.02 * (t * 7.0).sin())
+            .collect();
+        let s = crate::identify::data::signals::prepare(&t, &u, &x, 50.0).expect("prepares");
+        let at = crate::identify::model::catalogue::candidate_at;
+        let bases: Vec<Vec<ModelEffect>> = vec![
+            vec![],
+            vec![at(EffectKind::Presliding, &[3e4])],
+            vec![at(EffectKind::Delay, &[1e-3]), at(EffectKind::Offset, &[])],
+            vec![at(EffectKind::Cogging, &[0.01])],
+        ];
+        let cands = [
+            at(EffectKind::Stribeck, &[3e-3]),
+            at(EffectKind::Presliding, &[5e4]),
+            at(EffectKind::Ripple, &[0.013]),
+            at(EffectKind::Payload, &[1.1]),
+            at(EffectKind::Delay, &[2.5e-3]),
+            at(EffectKind::Offset, &[]),
+        ];
+        for base in &bases {
+            let d = design(&s, base);
+            for cand in &cands {
+                let added = Design::added(&s, cand);
+                let view = d.with_effect(base, cand, &added);
+                let mut effects = base.clone();
+                effects.push(cand.clone());
+                let whole = design(&s, &effects);
+                let cols: Vec<&[f64]> = whole.cols.iter().map(Vec::as_slice).collect();
+                assert_eq!((&view.names, &view.owners), (&whole.names, &whole.owners), "{effects:?}");
+                assert!(view.cols == cols && view.y == whole.y.as_slice(), "{effects:?}");
+                // (Debug text: equal NaNs compare equal.)
+                let viewed = format!("{:?}", fit_view(&s, &view, &effects, 5, false));
+                assert_eq!(viewed, format!("{:?}", fit_with(&s, &effects, 5, false)), "{effects:?}");
+            }
+        }
+    }
 
     #[test]
     fn the_presliding_damping_velocity_is_the_papers() {
