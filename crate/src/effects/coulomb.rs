@@ -34,10 +34,11 @@ pub fn sign_slope(level: f64, shape: &SignShape) -> f64 {
 }
 
 /// `shape(v)` at every sample: the record's own sign when the shape is the
-/// identification's (the same function, computed once), else evaluated.
-pub fn sign_column(shape: &SignShape, r: &Record<'_>) -> Vec<f64> {
+/// identification's (the same function, computed once: borrowed, not copied), else
+/// evaluated.
+pub fn sign_column<'a>(shape: &SignShape, r: &Record<'a>) -> std::borrow::Cow<'a, [f64]> {
     if *shape == IDENTIFICATION_SIGN && r.sign.len() == r.len() {
-        r.sign.to_vec()
+        std::borrow::Cow::Borrowed(r.sign)
     } else {
         r.v_mps.iter().map(|v| shape.eval(*v)).collect()
     }
@@ -85,7 +86,7 @@ impl EffectLaw for Coulomb {
 
 impl Identified for Coulomb {
     fn columns(&self, r: &Record<'_>, cols: &mut Vec<Vec<f64>>) {
-        cols.push(sign_column(&self.shape, r));
+        cols.push(sign_column(&self.shape, r).into_owned());
     }
 
     fn coefficients(&self) -> &'static [Quantity] {

@@ -98,7 +98,7 @@ impl Identified for PositionFriction {
     fn columns(&self, r: &Record<'_>, cols: &mut Vec<Vec<f64>>) {
         let (a, b) = (self.start_m, self.end_m);
         let sign = sign_column(&self.shape, r);
-        cols.push(r.x_m.iter().zip(&sign).map(|(x, g)| if (a..=b).contains(x) { *g } else { 0.0 }).collect());
+        cols.push(r.x_m.iter().zip(sign.iter()).map(|(x, g)| if (a..=b).contains(x) { *g } else { 0.0 }).collect());
     }
 
     fn coefficients(&self) -> &'static [Quantity] {

@@ -93,7 +93,7 @@ impl Identified for Stribeck {
     fn columns(&self, r: &Record<'_>, cols: &mut Vec<Vec<f64>>) {
         let sign = sign_column(&self.shape, r);
         let vs = self.vs_mps;
-        cols.push(r.v_mps.iter().zip(&sign).map(|(v, g)| StribeckForm::Exponential.decay(*v, vs) * g).collect());
+        cols.push(r.v_mps.iter().zip(sign.iter()).map(|(v, g)| StribeckForm::Exponential.decay(*v, vs) * g).collect());
     }
 
     fn coefficients(&self) -> &'static [Quantity] {
