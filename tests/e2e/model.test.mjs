@@ -247,3 +247,35 @@ test("the model page's lesson: a hidden mystery rig found, its verdict added, th
   assert.deepEqual(page.problems, [], "no console errors");
   await page.context().close();
 });
+
+test("a record with position spikes: the page names them as defects of the record, as the CLI does, and keeps the rig's verdict", async () => {
+  const clean = join(tmp, "spikes-clean.csv");
+  cli("mystery", "bumpy-road", "--seed", "4", "--out", clean);
+  // Three single-sample 2 mm read errors of the encoder, in the middle of the motion.
+  const lines = readFileSync(clean, "utf8").split("\n");
+  const rows = lines.map((l, i) => [l, i]).filter(([l]) => /^[-0-9]/.test(l));
+  for (const frac of [0.3, 0.5, 0.7]) {
+    const [line, i] = rows[Math.floor(frac * rows.length)];
+    const cells = line.split(",");
+    cells[2] = String(Number(cells[2]) + 2e-3);
+    lines[i] = cells.join(",");
+  }
+  const file = join(tmp, "spikes.csv");
+  writeFileSync(file, lines.join("\n"));
+  const native = JSON.parse(cli("diagnose", file, "--json"));
+  assert.deepEqual(native.record.defects.map((d) => d.kind), ["spike", "spike", "spike"], "the CLI finds the three spikes");
+  assert.equal(native.verdict, "cogging", "the rig's own verdict");
+
+  const page = await open(ctx, "model.html", { viewport: { width: 1500, height: 1000 } });
+  await page.waitForFunction(() => document.body.dataset.started === "1", null, { timeout: LONG });
+  await page.setInputFiles("[data-testid='csv-file']", file);
+  await ready(page, 1);
+  assert.equal(await page.textContent("[data-testid='verdict-name']"), native.verdict);
+  const shown = await page.$$eval("[data-testid='record-defects'] li", (els) => els.map((e) => e.textContent));
+  assert.deepEqual(shown, native.record.words, "the page shows the core's words for each defect");
+  assert.match(shown[0], /position spike at t = .* x leaves the motion by 2\.000 mm for 1 sample/);
+  assert.match(shown[shown.length - 1], /left out of every fit: \d+\.\d % of the samples/);
+  await page.screenshot({ path: join(artifacts, "model-record-defects.png") });
+  assert.deepEqual(page.problems, [], "no console errors");
+  await page.context().close();
+});

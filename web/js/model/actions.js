@@ -147,6 +147,10 @@ export class ModelActions {
         d.unit = unit;
       });
     }
+    // The previous file's defects do not belong to this one (its analysis redraws them).
+    const rec = $("record-defects");
+    rec.hidden = true;
+    rec.replaceChildren();
     const el = $("info");
     el.replaceChildren();
     const h = document.createElement("strong");

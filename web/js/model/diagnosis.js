@@ -106,6 +106,7 @@ export function drawDiagnosis(setModel) {
     p.textContent = `The model ${modelName(effects)}: ${notes.join(" ")}`;
     box.append(p);
   }
+  drawRecord(d.record);
   const amb = $("ambiguity");
   amb.hidden = !d.ambiguity;
   amb.textContent = d.ambiguity ? `Ambiguous: ${d.ambiguity}` : "";
@@ -147,6 +148,28 @@ export function drawDiagnosis(setModel) {
     t.append(tr);
   }
   $("untested").textContent = d.untested.length ? `Not tested: ${d.untested.join("; ")}.` : "";
+}
+
+/**
+ * The record's defects, in the core's words (a jump, a spike, a frozen encoder, a clipped
+ * input: named as defects of the record, never as physics).
+ * @param {import("./types.js").RecordQuality | undefined} q
+ */
+function drawRecord(q) {
+  const box = $("record-defects");
+  const words = q?.words ?? [];
+  box.hidden = !words.length;
+  box.replaceChildren();
+  if (!q || !words.length) return;
+  const h = document.createElement("strong");
+  h.textContent = `Defects of the record (${q.defects.length}), found before fitting:`;
+  const ul = document.createElement("ul");
+  for (const w of words) {
+    const li = document.createElement("li");
+    li.textContent = w;
+    ul.append(li);
+  }
+  box.append(h, ul);
 }
 
 export function drawLadder() {

@@ -74,6 +74,15 @@
  * @property {{position_noise_m: number, quantum_m: number | null, force_rms_v: number, ratio: number, blocks_at_floor: number}} floor
  * @property {{heldout_rms: number, violations: Violation[], collinear: Collinear[]}} fit
  * @property {Record<string, string>} [param_units]
+ * @property {RecordQuality} [record] the record's defects, left out of every fit
+ */
+
+/**
+ * The record's defects (crate/src/identify/data/quality.rs Quality).
+ * @typedef {object} RecordQuality
+ * @property {{kind: string, start_s: number, end_s: number, size: number, samples: number, stretches: number}[]} defects
+ * @property {number} excluded_fraction of the fitted samples
+ * @property {string[]} words each defect, and what was left out, in words
  */
 
 /** A spectrum. @typedef {{freq: number[], amplitude_v: number[], peak_freq: number}} Spectrum */
