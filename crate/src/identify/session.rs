@@ -1,5 +1,6 @@
 //! The identification as one pipeline with one owner: a measurement, its record checks
-//! ([`sanity`], [`check_motion`]), the checked signals ([`prepare_signals`]), the model
+//! ([`sanity`], [`check_motion`]), the record's defects and the checked signals
+//! ([`prepare_inspected`]: [`crate::identify::data::quality`]), the model
 //! fitted for a list of effects ([`fit_kinds`]), its diagnosis ([`diagnose_fitted`])
 //! and its views ([`analyse`]).
 //!
@@ -111,7 +112,7 @@ impl Session {
     /// stages refuse it).
     ///
     /// # Errors
-    /// Invalid settings or an invalid measurement (as [`prepare_signals`]).
+    /// Invalid settings or an invalid measurement (as [`prepare_inspected`]).
     pub fn new(m: Measurement, cfg: IdentifyConfig) -> Result<Session> {
         let (s, q) = prepare_inspected(&m, &cfg)?;
         Ok(Session {
