@@ -350,6 +350,27 @@ fn time_in_milliseconds_or_slow_data_names_the_time_base_and_the_cutoff_flag() {
     assert!(msg.contains("--cutoff-hz") && msg.contains("below 2250 Hz"), "{msg}");
 }
 
+#[test]
+fn a_cutoff_too_low_for_the_record_is_an_error_with_the_lowest_that_works_not_a_panic() {
+    // Was: `arclab diagnose --cutoff-hz=1e-16 FILE` exited 101 ("range start index
+    // 18446744073709551615 out of range"), the filter's start-up overflowing the count.
+    let m = short_sweep();
+    for hz in [1e-16, 1e-3, 0.05] {
+        let cfg = IdentifyConfig { cutoff_hz: hz, ..IdentifyConfig::default() };
+        let msg = prepare_measurement(&m, &cfg).expect_err("too low").to_string();
+        assert!(
+            msg.contains("--cutoff-hz") && msg.contains("starts up over") && msg.contains("must be above"),
+            "{msg}"
+        );
+    }
+    let path = written("cutoff", &m);
+    for cmd in ["diagnose", "fit"] {
+        let (code, err) = arclab_cli(&[cmd, &path, "--cutoff-hz=1e-16"]);
+        assert_eq!(code, 2, "{cmd}: {err}");
+        assert!(err.contains("must be above") && !err.contains("panicked"), "{cmd}: {err}");
+    }
+}
+
 fn arclab_cli(args: &[&str]) -> (i32, String) {
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_arclab")).args(args).output().expect("runs");
     (out.status.code().unwrap_or(-1), String::from_utf8_lossy(&out.stderr).into_owned())

@@ -310,14 +310,24 @@ pub fn prepare_excluding(
     }
     let xf = filtfilt(&x_m[..n], cutoff_hz, dt);
     let uf = filtfilt(&u_v[..n], cutoff_hz, dt);
-    // Trim the edges where the filter's start-up still shows: about 3 time constants.
-    let trim = ((3.0 / (cutoff_hz * dt)).ceil() as usize).max(2);
-    if n <= 2 * trim + 10 {
+    // Trim the edges where the filter's start-up still shows: about 3 time constants
+    // (reckoned in floating point: a tiny cut-off must not overflow the sample count).
+    let trim_samples = (3.0 / (cutoff_hz * dt)).ceil().max(2.0);
+    if !(trim_samples.is_finite() && 2.0 * trim_samples + 10.0 < n as f64) {
+        let duration_s = dt * (n - 1) as f64;
         return Err(Error::invalid(
-            "measurement",
-            format!("{n} samples are too few for a {cutoff_hz} Hz filter"),
+            "identify.cutoff_hz (--cutoff-hz)",
+            format!(
+                "a {} Hz filter starts up over 3 / cutoff = {} s at each end, which leaves nothing of this {} s \
+                 record ({n} samples): the cut-off must be above {} Hz here (50 Hz is the default)",
+                crate::error::num(cutoff_hz),
+                crate::error::num(3.0 / cutoff_hz),
+                crate::error::num(duration_s),
+                crate::error::num(6.0 / (duration_s - 10.0 * dt).max(dt))
+            ),
         ));
     }
+    let trim = trim_samples as usize;
     let (lo, hi) = (trim, n - trim);
     let mut s = Signals {
         t_s: t_s[lo..hi].to_vec(),
