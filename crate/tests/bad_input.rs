@@ -25,6 +25,31 @@ fn zero_or_negative_sample_rate() {
 }
 
 #[test]
+fn a_run_too_costly_to_compute_is_refused_before_it_starts_with_its_cost() {
+    // Was: `simulate --set sensor.sample_rate_hz=1000000 --set substeps=1000` ran 98.7 s
+    // with no word. The cost (samples x substeps) is predicted and refused above the budget.
+    let mut cfg = SimConfig::default();
+    let msg = apply_sets(&mut cfg, &["sensor.sample_rate_hz=1000000", "substeps=1000"])
+        .expect_err("costly")
+        .to_string();
+    assert!(
+        msg.contains("substeps") && msg.contains("2.18e9 plant steps") && msg.contains("at most 2e8"),
+        "{msg}"
+    );
+    let mut cfg = SimConfig { substeps: 1000, ..SimConfig::default() };
+    cfg.sensor.sample_rate_hz = 1e6;
+    assert!(err_of(cfg).contains("plant steps"), "Simulation::new refuses it too");
+    // A long run with many substeps; the longest record at the default rate and
+    // substeps still runs.
+    let mut cfg = SimConfig::default();
+    let msg = apply_sets(&mut cfg, &["duration_s=300", "substeps=200"]).expect_err("costly").to_string();
+    assert!(msg.contains("1500001 samples x 200 substeps") && msg.contains("about 12 s"), "{msg}");
+    let mut cfg = SimConfig::default();
+    cfg.duration_s = Some(arclab::sim::run::MAX_SAMPLES as f64 / cfg.sensor.sample_rate_hz - 1.0);
+    assert!(cfg.validate().is_ok(), "{:?}", cfg.validate());
+}
+
+#[test]
 fn nan_gain_is_named() {
     let cfg = SimConfig {
         controller: ControllerConfig::Dcarc(ArcGains { k1_per_s: f64::NAN, ..ArcGains::default() }),

@@ -23,6 +23,15 @@ pub const RECORD_BYTES_PER_SAMPLE: usize = 26 * 8;
 /// Largest record a run may hold \[bytes\]: 1 GB, which a laptop and a browser tab survive.
 pub const MAX_RECORD_BYTES: usize = 1_000_000_000;
 
+/// Most plant steps (samples x substeps) a run may take: 2 x 10^8, about 8 s of
+/// computing at the plant step's measured 40 ns (`cargo bench --bench control_steps`,
+/// docs/benchmarks.md), in a terminal or a browser tab. The default run (2.6 s at 5 kHz,
+/// 16 substeps) takes 2 x 10^5; the longest record (960 s at 5 kHz) 8 x 10^7.
+pub const MAX_PLANT_STEPS: f64 = 2e8;
+
+/// Plant step cost used to predict a run's computing time \[s\] (measured: 38 ns).
+const PLANT_STEP_S: f64 = 40e-9;
+
 /// Longest run accepted \[samples\]: 4.8 million, 960 s at 5 kHz (a 1 GB record).
 pub const MAX_SAMPLES: usize = MAX_RECORD_BYTES / RECORD_BYTES_PER_SAMPLE;
 
@@ -108,6 +117,28 @@ impl SimConfig {
                     (n as f64) * RECORD_BYTES_PER_SAMPLE as f64 / 1e9,
                     crate::error::num(MAX_SAMPLES as f64 / rate),
                     crate::error::num(rate)
+                ),
+            ));
+        }
+        let steps = n as f64 * self.substeps as f64;
+        if steps > MAX_PLANT_STEPS {
+            let field = if self.substeps > DEFAULT_SUBSTEPS {
+                "substeps"
+            } else if self.sensor.sample_rate_hz > 1e5 {
+                "sensor.sample_rate_hz"
+            } else {
+                "duration_s"
+            };
+            return Err(Error::invalid(
+                field,
+                format!(
+                    "{n} samples x {} substeps is {steps:.2e} plant steps, about {:.0} s of computing at {:.0} ns a \
+                     step; at most {MAX_PLANT_STEPS:.0e} (about {:.0} s) are run: lower substeps, \
+                     sensor.sample_rate_hz or the run's length",
+                    self.substeps,
+                    steps * PLANT_STEP_S,
+                    PLANT_STEP_S * 1e9,
+                    MAX_PLANT_STEPS * PLANT_STEP_S
                 ),
             ));
         }
