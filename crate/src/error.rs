@@ -135,7 +135,7 @@ pub fn edit_distance(a: &str, b: &str) -> usize {
 }
 
 /// The valid name nearest to `given`, when it is near enough to be a likely typo (at
-/// most a third of its length, and at least 1, edits away), or the one valid name that
+/// most a third of its length rounded up, and at least 1, edits away), or the one valid name that
 /// is `given` with a unit suffix.
 pub fn nearest<'a, I: IntoIterator<Item = &'a str>>(given: &str, valid: I) -> Option<&'a str> {
     let valid: Vec<&'a str> = valid.into_iter().collect();
@@ -148,7 +148,7 @@ pub fn nearest<'a, I: IntoIterator<Item = &'a str>>(given: &str, valid: I) -> Op
     if let [only] = prefixed.as_slice() {
         return Some(only);
     }
-    let limit = (given.chars().count() / 3).max(1);
+    let limit = given.chars().count().div_ceil(3).max(1);
     valid
         .into_iter()
         .map(|v| (edit_distance(given, v), v))

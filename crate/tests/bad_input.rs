@@ -50,6 +50,22 @@ fn a_run_too_costly_to_compute_is_refused_before_it_starts_with_its_cost() {
 }
 
 #[test]
+fn a_misspelt_effect_under_rig_gets_the_nearest_effect_and_a_count_size_is_bounded() {
+    // Was: `rig.cogin` listed the rig's own keys only, without the effects it can name.
+    let mut cfg = SimConfig::default();
+    let msg = apply_set(&mut cfg, "rig.cogin.pitch_m=0.02").expect_err("unknown").to_string();
+    assert!(msg.contains("did you mean \"cogging\"?"), "{msg}");
+    // Was: --count-m=-1 ignored, --count-m=1e300 printed with 300 digits.
+    use arclab::identify::data::measurement::{parse_csv_with, ParseOptions};
+    let csv = "t,u,x\n0,0,0\n0.001,0,0\n";
+    for c in [-1.0, 0.0, 1e300, f64::NAN] {
+        let opts = ParseOptions { count_m: Some(c), ..ParseOptions::default() };
+        let msg = parse_csv_with(csv, &opts).expect_err("refused").to_string();
+        assert!(msg.contains("--count-m") && msg.contains("between") && msg.len() < 200, "{msg}");
+    }
+}
+
+#[test]
 fn nan_gain_is_named() {
     let cfg = SimConfig {
         controller: ControllerConfig::Dcarc(ArcGains { k1_per_s: f64::NAN, ..ArcGains::default() }),

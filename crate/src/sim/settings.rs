@@ -182,7 +182,11 @@ fn walk<'a>(mut node: &'a mut Value, path: &[&str], key: &str, prefix: &str) -> 
         };
         node = match node {
             Value::Object(map) => {
-                let valid: Vec<String> = map.keys().filter(|k| k.as_str() != "type").cloned().collect();
+                let mut valid: Vec<String> = map.keys().filter(|k| k.as_str() != "type").cloned().collect();
+                if here == "rig" {
+                    // `rig.<effect>` names an effect (adding it when absent).
+                    valid.extend(EFFECT_NAMES.iter().map(|e| e.to_string()));
+                }
                 match map.get_mut(*seg) {
                     Some(v) if *seg != "type" || depth == path.len() - 1 => v,
                     _ => {

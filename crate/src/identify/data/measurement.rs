@@ -708,6 +708,12 @@ fn given_scale(given: Given) -> (Scale, Option<ForceUnit>) {
     }
 }
 
+/// Smallest encoder count accepted \[m\]: a picometre (interferometers resolve about 1e-11 m).
+pub const MIN_COUNT_M: f64 = 1e-12;
+
+/// Largest encoder count accepted \[m\]: 10 mm.
+pub const MAX_COUNT_M: f64 = 1e-2;
+
 /// The count size of a comment line `count_m = 5e-7` (or `count_m: 5e-7`).
 fn count_from_comments(comments: &[String]) -> Option<f64> {
     comments.iter().find_map(|c| {
@@ -724,6 +730,20 @@ fn count_from_comments(comments: &[String]) -> Option<f64> {
 pub fn parse_csv_with(text: &str, opts: &ParseOptions) -> Result<Measurement> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     check_size(text)?;
+    if let Some(c) = opts.count_m {
+        if !(MIN_COUNT_M..=MAX_COUNT_M).contains(&c) {
+            return Err(Error::invalid(
+                "--count-m",
+                format!(
+                    "{} m is not the size of one encoder count: it must be between {} and {} m (0.5 um is {})",
+                    crate::error::num(c),
+                    crate::error::num(MIN_COUNT_M),
+                    crate::error::num(MAX_COUNT_M),
+                    crate::error::num(5e-7)
+                ),
+            ));
+        }
+    }
     let mut comments = Vec::new();
     let mut lines = file_lines(text).enumerate().map(|(i, l)| (i + 1, l));
 
