@@ -245,6 +245,11 @@ fn divergence_names_its_likely_cause() {
     assert!(msg.contains("likely cause: sensor.sample_rate_hz") && msg.contains("2500 Hz"), "{msg}");
     let msg = diverged(&["controller.ks2_v_s_per_m=20000", "rig.saturation_v=null"]);
     assert!(msg.contains("likely cause") && msg.contains("ks"), "{msg}");
+    // Was: both "the gains are too high or a sign is wrong".
+    let msg = diverged(&["sensor.resolution_m=1"]);
+    assert!(msg.contains("likely cause: sensor.resolution_m = 1 m is coarser"), "{msg}");
+    let msg = diverged(&["rig.current_lag_s=1"]);
+    assert!(msg.contains("likely cause: rig.current_lag_s = 1 s is slower than the velocity loop"), "{msg}");
 }
 
 #[test]

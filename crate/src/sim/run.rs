@@ -407,9 +407,33 @@ pub fn likely_cause(config: &SimConfig) -> String {
             format!("likely cause: {what}; lower the controller's ks (or kd)")
         };
     }
+    let num = crate::error::num;
+    let q = config.sensor.resolution_m;
+    if q > COARSE_ENCODER_M {
+        return format!(
+            "likely cause: sensor.resolution_m = {} m is coarser than the motion a controller can close a loop \
+             on (above {} m: the measured position jumps by whole counts of that size); use an encoder count of \
+             micrometres or finer (the paper's: 0.5 um)",
+            num(q),
+            num(COARSE_ENCODER_M)
+        );
+    }
+    if let Some(lag) = config.rig.current_lag_s.filter(|&lag| lag * kv / m > 1.0) {
+        return format!(
+            "likely cause: rig.current_lag_s = {} s is slower than the velocity loop it sits in (m / kv = {} s): \
+             the force arrives after the loop has already corrected; lower the lag below {} s or the velocity gain",
+            num(lag),
+            num(m / kv),
+            num(m / kv)
+        );
+    }
     "likely cause: the gains are too high or a sign is wrong; lower the gains or check the controller's signs"
         .into()
 }
+
+/// An encoder count coarser than this \[m\] is named as the likely cause of a diverged
+/// run: a millimetre, thousands of times the paper's 0.5 um.
+pub const COARSE_ENCODER_M: f64 = 1e-3;
 
 /// Runs a configuration to the end and returns its record and figures.
 ///
