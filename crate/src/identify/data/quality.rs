@@ -18,9 +18,10 @@
 //! quantum and noise. A break is an error above [`Thresholds::break_m`]: ten times the
 //! record's own 99.9th percentile of that error, at least ten quanta and at least the
 //! travel of [`MIN_BREAK_ACCEL_MPS2`] over one sample. The 0.1 % of samples that set
-//! the percentile cannot hide a defect of a few samples; a genuine acceleration ten
-//! times larger than any other in the record, reached and left within one sample, is
-//! not motion a stage makes.
+//! the percentile cannot hide a defect of a few samples (each spike or jump spoils two
+//! or three second differences: more than one defect in about 3000 samples does hide);
+//! a genuine acceleration ten times larger than any other in the record, reached and
+//! left within one sample, is not motion a stage makes.
 //!
 //! - **Spike**: after the break, position returns to the prediction within
 //!   [`MAX_SPIKE_SAMPLES`] samples.
@@ -246,11 +247,15 @@ impl Quality {
                 // Many of one kind: counted, the largest and the first times.
                 let largest = of.iter().map(|d| d.size.abs()).fold(0.0, f64::max);
                 let times: Vec<String> = of.iter().take(5).map(|d| format!("{:.4}", d.start_s)).collect();
+                // Position defects are sized in millimetres, input ones in the input's unit.
+                let size = match kind {
+                    DefectKind::Clipped | DefectKind::InputHeld => format!("{} {force}", num(largest)),
+                    _ => format!("{:.3} mm", largest * 1e3),
+                };
                 out.push(format!(
-                    "{} {}s, the largest {:.3} mm, at t = {}{} s",
+                    "{} {}s, the largest {size}, at t = {}{} s",
                     of.len(),
                     kind.title(),
-                    largest * 1e3,
                     times.join(", "),
                     if of.len() > 5 { ", ..." } else { "" }
                 ));
@@ -539,6 +544,28 @@ mod tests {
         assert!((0..10_000)
             .filter(|k| *k != 5000 && !(7300..7500).contains(k))
             .all(|k| (fixed[k] - x_orig[k]).abs() < 1e-9));
+    }
+
+    #[test]
+    fn many_defects_of_one_kind_are_counted_in_one_line() {
+        // 50 000 samples (10 s), so five spikes stay within the 0.1 % that set the threshold.
+        let dt = 2e-4;
+        let t: Vec<f64> = (0..50_000).map(|k| k as f64 * dt).collect();
+        let mut x: Vec<f64> =
+            t.iter().map(|t| (0.04 * (std::f64::consts::TAU * t).sin() / 1e-7).round() * 1e-7).collect();
+        let u: Vec<f64> =
+            t.iter().map(|t| 0.3 * (std::f64::consts::TAU * t).cos() + 0.01 * (977.0 * t).sin()).collect();
+        for k in [1000, 2000, 3000, 4000, 6000] {
+            x[k] += 1e-3;
+        }
+        let q = inspect(&t, &u, &x, Some(1e-7));
+        assert_eq!(q.defects.len(), 5, "{:?}", q.defects);
+        let lines = q.lines("V");
+        assert_eq!(
+            lines[0],
+            "5 position spikes, the largest 1.000 mm, at t = 0.2000, 0.4000, 0.6000, 0.8000, 1.2000 s"
+        );
+        assert!(lines[1].starts_with("left out of every fit:"), "{lines:?}");
     }
 
     #[test]
