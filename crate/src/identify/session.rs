@@ -270,7 +270,7 @@ fn diagnosed<'a>(
 /// The refusal of a record whose defects leave too little motion to fit: the cause
 /// (each defect) and the fix.
 fn defects_left_too_little(q: &Quality, s: &Signals, unit: ForceUnit) -> crate::error::Error {
-    let moving = s.moving.iter().filter(|k| **k).count();
+    let moving = crate::identify::moving_samples(s);
     crate::error::Error::invalid(
         "data",
         format!(

@@ -506,14 +506,19 @@ fn input_defects(t: &[f64], u: &[f64], x: &[f64], n: usize, dt: f64, out: &mut V
 mod tests {
     use super::*;
 
-    /// A smooth sine record at 5 kHz: 2 s, 40 mm amplitude at 1 Hz, a 0.1 um quantum.
-    fn record() -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+    /// A smooth sine record at 5 kHz: `n` samples, 40 mm amplitude at 1 Hz, a 0.1 um quantum.
+    fn record_of(n: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
         let dt = 2e-4;
-        let t: Vec<f64> = (0..10_000).map(|k| k as f64 * dt).collect();
+        let t: Vec<f64> = (0..n).map(|k| k as f64 * dt).collect();
         let x = t.iter().map(|t| (0.04 * (std::f64::consts::TAU * t).sin() / 1e-7).round() * 1e-7).collect();
         let u =
             t.iter().map(|t| 0.3 * (std::f64::consts::TAU * t).cos() + 0.01 * (977.0 * t).sin()).collect();
         (t, u, x)
+    }
+
+    /// [`record_of`] 10 000 samples (2 s).
+    fn record() -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+        record_of(10_000)
     }
 
     #[test]
@@ -549,12 +554,7 @@ mod tests {
     #[test]
     fn many_defects_of_one_kind_are_counted_in_one_line() {
         // 50 000 samples (10 s), so five spikes stay within the 0.1 % that set the threshold.
-        let dt = 2e-4;
-        let t: Vec<f64> = (0..50_000).map(|k| k as f64 * dt).collect();
-        let mut x: Vec<f64> =
-            t.iter().map(|t| (0.04 * (std::f64::consts::TAU * t).sin() / 1e-7).round() * 1e-7).collect();
-        let u: Vec<f64> =
-            t.iter().map(|t| 0.3 * (std::f64::consts::TAU * t).cos() + 0.01 * (977.0 * t).sin()).collect();
+        let (t, u, mut x) = record_of(50_000);
         for k in [1000, 2000, 3000, 4000, 6000] {
             x[k] += 1e-3;
         }

@@ -512,6 +512,21 @@ fn dilate_false(slow: &[bool], reach: usize) -> Vec<bool> {
 /// them (one definition, in [`crate::effects::periodic`]).
 pub use crate::effects::periodic::{phase_pair, PHASE_ANCHOR_SAMPLES};
 
+/// A stage-like record for the identification's unit tests: a 2.4 s sweep with
+/// reversals at 5 kHz and an input that depends on it, through the 50 Hz filter.
+#[cfg(test)]
+pub(crate) fn test_sweep() -> Signals {
+    let dt = 2e-4;
+    let t: Vec<f64> = (0..12_000).map(|k| k as f64 * dt).collect();
+    let x: Vec<f64> = t.iter().map(|t| 0.03 * (std::f64::consts::TAU * (0.5 + 0.4 * t) * t).sin()).collect();
+    let u: Vec<f64> = t
+        .iter()
+        .zip(&x)
+        .map(|(t, x)| 0.1 * (3.0 * t).cos() + 0.05 * (300.0 * x).sin() + 0.02 * (t * 7.0).sin())
+        .collect();
+    prepare(&t, &u, &x, 50.0).expect("prepares")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -456,22 +456,7 @@ fn stretch(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::identify::data::signals::prepare;
-
-    /// A stage-like record: a sweep with reversals, an input that depends on it.
-    fn signals() -> Signals {
-        let dt = 2e-4;
-        let n = 12_000;
-        let t: Vec<f64> = (0..n).map(|k| k as f64 * dt).collect();
-        let x: Vec<f64> =
-            t.iter().map(|t| 0.03 * (std::f64::consts::TAU * (0.5 + 0.4 * t) * t).sin()).collect();
-        let u: Vec<f64> = t
-            .iter()
-            .zip(&x)
-            .map(|(t, x)| 0.1 * (3.0 * t).cos() + 0.05 * (300.0 * x).sin() + 0.02 * (t * 7.0).sin())
-            .collect();
-        prepare(&t, &u, &x, 50.0).expect("prepares")
-    }
+    use crate::identify::data::signals::test_sweep as signals;
 
     fn at(kind: EffectKind, v: &[f64]) -> ModelEffect {
         candidate_at(kind, v)

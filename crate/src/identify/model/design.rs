@@ -516,16 +516,7 @@ mod tests {
 
     #[test]
     fn a_design_viewed_with_an_effect_is_the_design_built_anew() {
-        // A stage-like record: a sweep with reversals, an input that depends on it.
-        let t: Vec<f64> = (0..12_000).map(|k| k as f64 * 2e-4).collect();
-        let x: Vec<f64> =
-            t.iter().map(|t| 0.03 * (std::f64::consts::TAU * (0.5 + 0.4 * t) * t).sin()).collect();
-        let u: Vec<f64> = t
-            .iter()
-            .zip(&x)
-            .map(|(t, x)| 0.1 * (3.0 * t).cos() + 0.05 * (300.0 * x).sin() + 0.02 * (t * 7.0).sin())
-            .collect();
-        let s = crate::identify::data::signals::prepare(&t, &u, &x, 50.0).expect("prepares");
+        let s = crate::identify::data::signals::test_sweep();
         let at = crate::identify::model::catalogue::candidate_at;
         let bases: Vec<Vec<ModelEffect>> = vec![
             vec![],
