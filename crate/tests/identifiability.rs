@@ -55,3 +55,26 @@ fn the_advice_for_offset_against_asymmetry_is_an_experiment_at_rest() {
     let amb = d.ambiguity.expect("ambiguity reported");
     assert!(amb.contains("same force") && amb.contains("at rest") && amb.contains("steps"), "{amb}");
 }
+
+#[test]
+fn a_cogging_rig_with_two_equal_forces_in_the_model_still_gets_cogging_at_its_pitch() {
+    // Offset and asymmetry (or spring and asymmetry) are one force on a record that never
+    // rests: the fit keeps one of them, and the cogging is still found, at the rig's 20 mm.
+    let cfg = IdentifyConfig::default();
+    for (seed, model) in
+        [(5, ["asymmetry", "offset"]), (6, ["offset", "asymmetry"]), (7, ["spring", "asymmetry"])]
+    {
+        let s = signals("bumpy-road", seed);
+        let (effects, f) = fit_effects(&s, &model, &cfg).expect("fits");
+        assert!(!f.collinear.is_empty(), "{model:?}: the pair is reported");
+        let largest = f.params.values().fold(0.0f64, |a, v| a.max(v.abs()));
+        assert!(largest < 1.0, "{model:?}: no huge opposite values: {:?}", f.params);
+        let d = diagnose(&s, &effects, cfg.folds).expect("diagnoses");
+        assert_eq!(d.verdict, Some(EffectKind::Cogging), "{model:?}");
+        let c =
+            d.candidates.iter().find(|c| c.effect == EffectKind::Cogging).expect("cogging is a candidate");
+        let pitch = c.params[&Param(&arclab::effects::cogging::PITCH)];
+        assert!((pitch - 0.02).abs() < 2e-4, "{model:?}: pitch {pitch}");
+        assert!(c.explained_fraction > 0.9, "{model:?}: {}", c.explained_fraction);
+    }
+}

@@ -279,3 +279,26 @@ test("a record with position spikes: the page names them as defects of the recor
   assert.deepEqual(page.problems, [], "no console errors");
   await page.context().close();
 });
+
+test("adding the second of two forces the record cannot tell apart warns, and the cogging is still found as the CLI finds it", async () => {
+  const file = join(tmp, "mystery-pair.csv");
+  cli("mystery", "bumpy-road", "--seed", "3", "--out", file);
+  const model = join(tmp, "pair.json");
+  writeFileSync(model, JSON.stringify(["asymmetry", "offset"]));
+  const native = JSON.parse(cli("diagnose", file, "--model", model, "--json"));
+  assert.equal(native.verdict, "cogging");
+  const page = await open(ctx, "model.html", { viewport: { width: 1500, height: 1000 } });
+  await page.waitForFunction(() => document.body.dataset.started === "1", null, { timeout: LONG });
+  await page.setInputFiles("[data-testid='csv-file']", file);
+  await ready(page, 1);
+  await page.click("[data-testid='add-asymmetry']");
+  await ready(page, 2);
+  assert.equal(await page.getByTestId("model-warning").count(), 0, "one of the pair alone: no warning");
+  await page.click("[data-testid='add-offset']");
+  await ready(page, 3);
+  const warning = await page.textContent("[data-testid='model-warning']");
+  assert.match(warning, /You added offset, but on this record .*same force on this data/, warning);
+  assert.equal(await page.textContent("[data-testid='verdict-name']"), native.verdict, "the CLI's verdict with the same model");
+  assert.deepEqual(page.problems, [], "no console errors");
+  await page.context().close();
+});

@@ -98,6 +98,17 @@ export function drawDiagnosis(setModel) {
     p.textContent = `${best.explanation} Adding it removes ${fmt(100 * best.explained_fraction, 3)} % of the held-out residual power (better on ${blocks(best.blocks_improved)} folds).`;
     box.append(h, p, floor);
   }
+  // The effect just added, when the data cannot tell it from another force of the model.
+  const added = effects[effects.length - 1];
+  const clash = added ? d.fit.collinear.find((k) => k.effects.includes(added) && k.params.length > 1) : undefined;
+  if (clash) {
+    const w = document.createElement("p");
+    w.className = "model-warning";
+    w.dataset.testid = "model-warning";
+    w.setAttribute("role", "alert");
+    w.textContent = `You added ${added}, but on this record ${collinearText(clash)}. The fit keeps one of the two, and the candidates below are judged against that model.`;
+    box.prepend(w);
+  }
   const notes = [...d.fit.violations.map((v) => `Not physical here: ${violationText(v)}.`), ...d.fit.collinear.map((k) => `${collinearText(k)}.`)];
   if (notes.length) {
     const p = document.createElement("p");

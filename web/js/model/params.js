@@ -85,7 +85,12 @@ export function violationText(v) {
 
 /** @param {Collinear} k */
 export function collinearText(k) {
-  return `${k.params.map(paramName).join(" and ")} are the same force on this data (${paramName(k.dropped)} held at zero)`;
+  const names = k.params.map(paramName).join(" and ");
+  const n = k.near;
+  if (!n) return `${names} are the same force on this data (${paramName(k.dropped)} held at zero)`;
+  const together = k.params.map((p, i) => `${paramName(p)} ${paramValue(p, n.together[i])}`).join(", ");
+  const kept = k.params.find((p) => p !== k.dropped) ?? k.params[0];
+  return `${names} are nearly the same force on this data (their estimates correlate at ${n.correlation.toFixed(4)}; fitted together ${together}: forces of ${mV(n.each_rms)} RMS that sum to ${mV(n.sum_rms)}), so ${paramName(k.dropped)} is held at zero: ${paramName(kept)} alone leaves ${mV(n.kept_alone_rms)}, ${paramName(k.dropped)} alone ${mV(n.dropped_alone_rms)}`;
 }
 
 /** @param {Region} r */

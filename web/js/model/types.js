@@ -45,7 +45,14 @@
 
 /** A range of a residual the diagnosis located. @typedef {{axis: string, from: number, to: number, power_share: number, sample_share: number, rms_v: number}} Region */
 /** A fitted value outside its physical range. @typedef {{param: string, value: number, range: string, meaning: string, projected: boolean}} Violation */
-/** Parameters that are the same force on the data. @typedef {{params: string[], dropped: string}} Collinear */
+/**
+ * Two forces nearly equal on the data (crate::identify::model::design::NearEqual): forces in V.
+ * @typedef {{correlation: number, together: number[], sum_rms: number, each_rms: number, kept_alone_rms: number, dropped_alone_rms: number}} NearEqual
+ */
+/**
+ * Parameters that are (nearly) the same force on the data; `effects`: the model's effects they belong to.
+ * @typedef {{params: string[], dropped: string, effects: string[], near: NearEqual | null}} Collinear
+ */
 
 /**
  * A catalogue effect tried against the residual.

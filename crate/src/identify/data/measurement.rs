@@ -1072,7 +1072,7 @@ pub fn write_csv<W: Write>(m: &Measurement, mut out: W) -> Result<()> {
 }
 
 /// `v` with four significant digits (at most twelve decimals).
-fn sig4(v: f64) -> String {
+pub fn sig4(v: f64) -> String {
     if v == 0.0 || !v.is_finite() {
         return format!("{v}");
     }

@@ -48,7 +48,7 @@ pub fn fit_text(r: &FitReport) -> String {
         let _ = writeln!(out, "not physical here: {v}");
     }
     for k in &r.collinear {
-        let _ = writeln!(out, "collinear: {k}");
+        let _ = writeln!(out, "collinear: {}", k.text(u));
     }
     out
 }
@@ -125,11 +125,14 @@ pub fn diagnosis_text(d: &Diagnosis, model_names: &[&str], samples: usize) -> St
             let _ = writeln!(out, "{:<17} not physical here: {v}", "");
         }
         for k in &c.collinear {
-            let _ = writeln!(out, "{:<17} {k}", "");
+            let _ = writeln!(out, "{:<17} {}", "", k.text(u));
         }
     }
     for v in &d.fit.violations {
         let _ = writeln!(out, "model: {v}");
+    }
+    for k in &d.fit.collinear {
+        let _ = writeln!(out, "model: {}", k.text(u));
     }
     let _ = writeln!(
         out,

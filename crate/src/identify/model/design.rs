@@ -8,7 +8,7 @@ pub use crate::effects::coulomb::SIGN_EPS_MPS;
 pub use crate::effects::presliding::{bristle_path, DAMPING_VD_MPS as PRESLIDING_DAMPING_VD_MPS};
 use crate::effects::{Base, Record, TimeWindow, Violation};
 use crate::error::Result;
-use crate::identify::data::measurement::ForceUnit;
+use crate::identify::data::measurement::{sig4, ForceUnit};
 use crate::identify::data::signals::Signals;
 pub use crate::identify::model::catalogue::{EffectKind, ModelEffect, Param, Params, COULOMB, VISCOUS};
 use crate::identify::model::lsq;
@@ -87,17 +87,81 @@ pub struct Collinearity {
     pub params: Vec<Param>,
     /// The one left out of the fit (held at zero).
     pub dropped: Param,
+    /// The effects of the model the parameters belong to, in the model's order (the
+    /// base model's mass, viscous and Coulomb belong to none).
+    pub effects: Vec<EffectKind>,
+    /// When the columns are not exactly dependent but nearly: what the fit of both
+    /// gave, and why the one kept was kept (`None`: exactly the same force).
+    pub near: Option<NearEqual>,
+}
+
+/// Two forces the data can tell apart only by a cancelling difference: their
+/// estimates correlate near +-1 and, fitted together, they are large and opposite while
+/// their sum is small. The one whose fit alone leaves the smaller residual is kept
+/// (the better-determined one: it explains what the pair explains).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct NearEqual {
+    /// Correlation of the two estimates in the fit of both.
+    pub correlation: f64,
+    /// The two coefficients fitted together, in the order of `params` (each in its
+    /// parameter's unit).
+    pub together: Vec<f64>,
+    /// RMS over the fitted samples of the force the two give together \[V\]: small
+    /// against each one's own.
+    pub sum_rms: f64,
+    /// RMS of the larger of the two forces alone, as fitted together \[V\].
+    pub each_rms: f64,
+    /// In-sample residual RMS with the kept one alone (the other held at zero) \[V\].
+    pub kept_alone_rms: f64,
+    /// In-sample residual RMS with the dropped one alone \[V\].
+    pub dropped_alone_rms: f64,
+}
+
+/// Estimates that correlate above this (in magnitude) and cancel are nearly the same
+/// force on the data (see [`NearEqual`]).
+pub const NEAR_CORRELATION: f64 = 0.99;
+
+/// Two nearly equal forces cancel when the force of their sum is below this share of
+/// the larger one's.
+pub const CANCELLING_SHARE: f64 = 0.5;
+
+impl Collinearity {
+    /// What the fit did, in words, forces in `unit` (the data's).
+    pub fn text(&self, unit: ForceUnit) -> String {
+        let names: Vec<&str> = self.params.iter().map(|p| p.label()).collect();
+        let Some(n) = &self.near else {
+            return format!(
+                "{} are the same force on this data; {} is held at zero",
+                names.join(" and "),
+                self.dropped.label()
+            );
+        };
+        let together: Vec<String> = self
+            .params
+            .iter()
+            .zip(&n.together)
+            .map(|(p, v)| format!("{} {}", sig4(*v), p.unit(unit.symbol())))
+            .collect();
+        let kept = self.params.iter().find(|p| **p != self.dropped).map_or("the other", |p| p.label());
+        format!(
+            "{} are nearly the same force on this data (their estimates correlate at {:.4}; fitted together they are {}, forces of {} RMS that sum to {} RMS); {} is held at zero: {} alone leaves a residual of {} RMS, {} alone {}",
+            names.join(" and "),
+            n.correlation,
+            together.join(" and "),
+            unit.format(n.each_rms),
+            unit.format(n.sum_rms),
+            self.dropped.label(),
+            kept,
+            unit.format(n.kept_alone_rms),
+            self.dropped.label(),
+            unit.format(n.dropped_alone_rms),
+        )
+    }
 }
 
 impl std::fmt::Display for Collinearity {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        let names: Vec<&str> = self.params.iter().map(|p| p.label()).collect();
-        write!(
-            f,
-            "{} are the same force on this data; {} is held at zero",
-            names.join(" and "),
-            self.dropped.label()
-        )
+        f.write_str(&self.text(ForceUnit::Volt))
     }
 }
 
@@ -345,8 +409,17 @@ pub(crate) fn fit_view(
             let Some(&last) = group.iter().max() else { break (f, refs) };
             let mut params: Vec<Param> = group.iter().map(|&j| d.names[active[j]]).collect();
             params.sort_by_key(|p| p.key());
-            collinear.push(Collinearity { params, dropped: d.names[active[last]] });
+            let slots: Vec<usize> = group.iter().map(|&j| active[j]).collect();
+            let effects = owning_effects(d, &slots, effects);
+            collinear.push(Collinearity { params, dropped: d.names[active[last]], effects, near: None });
             active.remove(last);
+            continue;
+        }
+        // Columns that are nearly the same force (cancelling): the one whose fit alone
+        // is the worse leaves the fit.
+        if let Some((slot, k)) = near_equal(d, &active, &refs, &f, keep, folds, effects) {
+            collinear.push(k);
+            active.remove(slot);
             continue;
         }
         let worst = active
@@ -417,6 +490,81 @@ pub(crate) fn fit_view(
         violations,
         collinear,
     })
+}
+
+/// The effects of `model` that own the columns `slots` of `d`, in the model's order.
+fn owning_effects(d: &DesignView<'_>, slots: &[usize], model: &[ModelEffect]) -> Vec<EffectKind> {
+    let mut owners: Vec<usize> = slots.iter().filter_map(|&i| d.owners[i]).collect();
+    owners.sort_unstable();
+    owners.dedup();
+    owners.iter().filter_map(|&o| model.get(o)).map(ModelEffect::kind).collect()
+}
+
+/// The most correlated pair of the fit `f` (of the columns `active` of `d`) whose
+/// estimates correlate above [`NEAR_CORRELATION`] and cancel (see [`NearEqual`]), owned
+/// by two different effects of the catalogue (the base model's mass, viscous and Coulomb
+/// are not judged: a payload change searched to the record's start is near the mass,
+/// and its search, not this check, places it): the slot (in `active`) of the one to
+/// drop and the report.
+fn near_equal(
+    d: &DesignView<'_>,
+    active: &[usize],
+    refs: &[&[f64]],
+    f: &LinearFit,
+    keep: &[bool],
+    folds: usize,
+    model: &[ModelEffect],
+) -> Option<(usize, Collinearity)> {
+    let p = active.len();
+    let mut best: Option<(usize, usize, f64)> = None;
+    for a in 0..p {
+        for b in a + 1..p {
+            let rho = f.correlation.get((a, b)).copied().unwrap_or(0.0);
+            let (oa, ob) = (d.owners[active[a]], d.owners[active[b]]);
+            if oa.is_none() || ob.is_none() || oa == ob || rho.abs() <= NEAR_CORRELATION {
+                continue;
+            }
+            if best.map_or(true, |(_, _, r)| rho.abs() > r.abs()) {
+                best = Some((a, b, rho));
+            }
+        }
+    }
+    let (a, b, rho) = best?;
+    let (ca, cb) = (f.coef[a], f.coef[b]);
+    let each_rms = (ca.abs() * lsq::column_rms(refs[a], keep)).max(cb.abs() * lsq::column_rms(refs[b], keep));
+    let sum: Vec<f64> = refs[a].iter().zip(refs[b]).map(|(x, y)| ca * x + cb * y).collect();
+    let sum_rms = lsq::column_rms(&sum, keep);
+    // (Also when either is not finite.)
+    if sum_rms.is_nan() || each_rms.is_nan() || sum_rms >= CANCELLING_SHARE * each_rms {
+        return None;
+    }
+    let alone = |drop: usize| {
+        let cols: Vec<&[f64]> =
+            refs.iter().enumerate().filter(|(i, _)| *i != drop).map(|(_, c)| *c).collect();
+        lsq::fit_masked(&cols, d.y, Some(keep), folds).map_or(f64::INFINITY, |g| g.rms)
+    };
+    // `a_alone`: b dropped. Ties keep the one added first (the lower slot).
+    let (a_alone, b_alone) = (alone(b), alone(a));
+    let (drop, kept_rms, dropped_rms) =
+        if b_alone < a_alone { (a, b_alone, a_alone) } else { (b, a_alone, b_alone) };
+    let mut pair = [(d.names[active[a]], ca), (d.names[active[b]], cb)];
+    pair.sort_by_key(|(p, _)| p.key());
+    Some((
+        drop,
+        Collinearity {
+            params: pair.iter().map(|(p, _)| *p).collect(),
+            dropped: d.names[active[drop]],
+            effects: owning_effects(d, &[active[a], active[b]], model),
+            near: Some(NearEqual {
+                correlation: rho,
+                together: pair.iter().map(|(_, c)| *c).collect(),
+                sum_rms,
+                each_rms,
+                kept_alone_rms: kept_rms,
+                dropped_alone_rms: dropped_rms,
+            }),
+        },
+    ))
 }
 
 /// The times a payload change at `t0_s` may have happened at, as far as the data show:
@@ -548,6 +696,54 @@ mod tests {
                 assert_eq!(viewed, format!("{:?}", fit_with(&s, &effects, 5, false)), "{effects:?}");
             }
         }
+    }
+
+    #[test]
+    fn two_nearly_equal_forces_keep_the_one_that_fits_alone() {
+        // Effect 0's column is 1; effect 1's is 1 + 0.02 sin(2 pi x / 13 mm): nearly the
+        // same force. The output holds 0.1 of effect 1's plus a small force of the shape
+        // of their difference that neither holds alone, which a fit of both reads as
+        // large opposite values (0.3 and -0.2).
+        let s = crate::identify::data::signals::test_sweep();
+        let base = design(&s, &[]);
+        let wave: Vec<f64> = s.x_m.iter().map(|x| (std::f64::consts::TAU * x / 0.013).sin()).collect();
+        let a = vec![1.0; s.len()];
+        let b: Vec<f64> = wave.iter().map(|w| 1.0 + 0.02 * w).collect();
+        // The base model's force: mass 0.2, viscous 0.3, Coulomb 0.1 (in its units).
+        let f0: Vec<f64> = (0..s.len())
+            .map(|k| 0.2 * base.cols[0][k] + 0.3 * base.cols[1][k] + 0.1 * base.cols[2][k])
+            .collect();
+        let y: Vec<f64> = f0.iter().zip(&b).zip(&wave).map(|((y, b), w)| y + 0.1 * b + 0.004 * w).collect();
+        let (pa, pb) =
+            (Param(&crate::effects::offset::OFFSET), Param(&crate::effects::asymmetry::DELTA_COULOMB));
+        let mut view = DesignView {
+            names: base.names.clone(),
+            cols: base.cols.iter().map(Vec::as_slice).collect(),
+            owners: base.owners.clone(),
+            y: &y,
+        };
+        view.names.extend([pa, pb]);
+        view.cols.extend([a.as_slice(), b.as_slice()]);
+        view.owners.extend([Some(0), Some(1)]);
+        let f = fit_view(&s, &view, &[], 5, false).expect("fits");
+        let k = f.collinear.first().expect("the pair is reported");
+        let near = k.near.as_ref().expect("as nearly, not exactly, the same force");
+        // Effect 1 explains the pair's force alone, effect 0 does not: effect 0 goes,
+        // though it came first.
+        assert_eq!(k.dropped, pa, "{k:?}");
+        assert!(near.correlation.abs() > NEAR_CORRELATION, "{near:?}");
+        assert!(near.sum_rms < CANCELLING_SHARE * near.each_rms, "{near:?}");
+        assert!(near.kept_alone_rms < near.dropped_alone_rms, "{near:?}");
+        assert_eq!(f.params[&pa], 0.0);
+        assert!((f.params[&pb] - 0.1).abs() < 0.01, "{:?}", f.params);
+        assert!(k.text(ForceUnit::Volt).contains("nearly the same force"), "{}", k.text(ForceUnit::Volt));
+
+        // Without the small force the data tell them apart: nothing is dropped.
+        let y: Vec<f64> = f0.iter().zip(&b).map(|(y, b)| y + 0.1 * b).collect();
+        view.y = &y;
+        let f = fit_view(&s, &view, &[], 5, false).expect("fits");
+        assert!(f.collinear.is_empty(), "{:?}", f.collinear);
+        assert!((f.params[&pb] - 0.1).abs() < 1e-6 && f.params[&pa].abs() < 1e-6, "{:?}", f.params);
     }
 
     #[test]

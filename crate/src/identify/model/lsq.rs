@@ -49,6 +49,11 @@ pub struct LinearFit {
     /// Groups of columns (indices) that are the same force on this data: the fit
     /// cannot tell them apart (see [`RANK_TOLERANCE`]).
     pub collinear: Vec<Vec<usize>>,
+    /// Correlation of the coefficients' estimates, one row and column per column:
+    /// `C_ij = P_ij / sqrt(P_ii P_jj)` with `P` the (pseudo-)inverse of the normal
+    /// matrix (scale-free; 0 for a column the fit left out as collinear). Near +-1 for
+    /// two columns the data can only tell apart by their sum or difference.
+    pub correlation: DMatrix<f64>,
 }
 
 /// Contiguous segments the data are cut into for cross-validation.
@@ -176,6 +181,29 @@ fn collinear_groups(s: &Sums) -> Vec<Vec<usize>> {
     out
 }
 
+/// The correlation of the estimates from the sums (see [`LinearFit::correlation`]):
+/// the pseudo-inverse of the scaled normal matrix over the directions [`solve`] keeps.
+fn estimate_correlation(s: &Sums) -> DMatrix<f64> {
+    let p = s.xty.len();
+    let Some(eig) = s.xtx.clone().try_symmetric_eigen(f64::EPSILON, 0) else { return DMatrix::zeros(p, p) };
+    let top = eig.eigenvalues.iter().fold(0.0f64, |a, v| a.max(*v));
+    let mut pinv = DMatrix::zeros(p, p);
+    for (i, lam) in eig.eigenvalues.iter().enumerate() {
+        if *lam > RANK_TOLERANCE * top {
+            let v = eig.eigenvectors.column(i);
+            pinv += (v * v.transpose()) / *lam;
+        }
+    }
+    DMatrix::from_fn(p, p, |i, j| {
+        let d = (pinv[(i, i)] * pinv[(j, j)]).sqrt();
+        if d > 0.0 && d.is_finite() {
+            pinv[(i, j)] / d
+        } else {
+            0.0
+        }
+    })
+}
+
 fn sse(s: &Sums, beta: &DVector<f64>) -> f64 {
     // |y - X b|^2 = y'y - 2 b'X'y + b'X'X b
     (s.yty - 2.0 * beta.dot(&s.xty) + (&s.xtx * beta).dot(beta)).max(0.0)
@@ -281,6 +309,7 @@ pub fn fit_masked(cols: &[&[f64]], y: &[f64], keep: Option<&[bool]>, folds: usiz
         heldout_rms: (held_sse / used).sqrt(),
         heldout_block_ms: held,
         collinear: collinear_groups(&total),
+        correlation: estimate_correlation(&total),
     })
 }
 
