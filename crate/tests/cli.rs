@@ -285,3 +285,41 @@ fn a_run_that_stops_keeps_its_rows_up_to_the_stop() {
     let rows = data_rows(&text);
     assert!(!rows.is_empty() && rows.len() < 10_000, "{} rows", rows.len());
 }
+
+#[test]
+fn a_pitch_too_short_for_the_cut_off_is_said_and_the_cut_off_it_names_finds_it() {
+    // The paper's 2 m/s run with a 24 mm cogging: at 50 Hz the pitch search starts above
+    // 40 mm (the force of a shorter pitch at that speed is filtered out), and says so;
+    // the cut-off it names finds the cogging at 24 mm.
+    let path = std::env::temp_dir().join(format!("arclab-cli-pitch-{}.csv", std::process::id()));
+    let file = path.to_str().expect("utf-8 path");
+    let (code, _, err) =
+        arclab(&["simulate", "--controller", "pid-ff", "--set", "rig.cogging=on", "--out", file]);
+    assert_eq!(code, 0, "{err}");
+    let (_, out, err) = arclab(&["diagnose", file]);
+    let note = out
+        .lines()
+        .find(|l| l.starts_with("not tested: cogging and ripple"))
+        .unwrap_or_else(|| panic!("{out}{err}"));
+    assert!(!out.contains("verdict: cogging"), "{out}");
+    let shortest: f64 = note
+        .split("below ")
+        .nth(1)
+        .and_then(|r| r.split(' ').next())
+        .and_then(|v| v.parse().ok())
+        .expect("a pitch");
+    assert!(shortest > 24.0, "{note}");
+    let cutoff = note.split("a cut-off of ").nth(1).and_then(|r| r.split(' ').next()).expect("a cut-off");
+    let reach: f64 = note
+        .split("down to ")
+        .nth(1)
+        .and_then(|r| r.split(' ').next())
+        .and_then(|v| v.parse().ok())
+        .expect("a reach");
+    assert!(reach < 24.0, "{note}");
+    let (code, out, err) = arclab(&["diagnose", file, "--cutoff-hz", cutoff]);
+    let _ = std::fs::remove_file(&path);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("verdict: cogging"), "{out}");
+    assert!(out.contains("cogging pitch = 0.02400 m"), "{out}");
+}

@@ -4,13 +4,14 @@
 
 use serde::Serialize;
 
+use crate::effects::Search;
 use crate::error::Result;
 use crate::identify::data::measurement::ForceUnit;
 use crate::identify::data::quality::Quality;
 use crate::identify::data::signals::Signals;
 use crate::identify::diagnosis::floor::{noise_floor, NoiseFloor};
 use crate::identify::diagnosis::locate::{locate, Region};
-use crate::identify::diagnosis::search::candidate_given;
+use crate::identify::diagnosis::search::{candidate_given, pitch_range, SHORTEST_PITCH_M};
 use crate::identify::model::bounds::Violation;
 use crate::identify::model::catalogue::{candidates, EffectKind, Param, Params, Shown, COULOMB};
 use crate::identify::model::design::{design, fit, fit_view, Design, FitReport, ModelEffect};
@@ -292,6 +293,9 @@ pub fn diagnose_fitted(
             )),
         })
     });
+    if let Some(note) = short_pitches_untried(s, &missing) {
+        untested.push(note);
+    }
     for (&effect, outcome) in missing.iter().zip(outcomes) {
         let f = match outcome? {
             Outcome::Fitted(f) => f,
@@ -384,6 +388,41 @@ pub fn diagnose_fitted(
     };
     d.set_force_unit(ForceUnit::Volt);
     Ok(d)
+}
+
+/// What the pitch search of the periodic candidates among `missing` leaves out on `s`
+/// ([`pitch_range`]): the pitches below its shortest, whose force at the record's speed
+/// the identification filter removes, with the cut-off that reaches a quarter of it (at
+/// most 0.4 of the sample rate).
+fn short_pitches_untried(s: &Signals, missing: &[EffectKind]) -> Option<String> {
+    let periodic: Vec<String> = missing
+        .iter()
+        .filter(|k| k.candidate().is_some_and(|c| matches!(c.search, Search::Pitch { .. })))
+        .map(ToString::to_string)
+        .collect();
+    let r = pitch_range(s);
+    if periodic.is_empty() || r.shortest_m <= SHORTEST_PITCH_M || r.longest_m <= r.shortest_m {
+        return None;
+    }
+    let cutoff_max = 0.4 / s.dt_s;
+    let wanted = (r.shortest_m / 4.0).max(SHORTEST_PITCH_M);
+    let cutoff = (2.0 * r.v_rms_mps / wanted).min(cutoff_max);
+    let reach = (2.0 * r.v_rms_mps / cutoff).max(SHORTEST_PITCH_M);
+    let advice = if reach < r.shortest_m {
+        format!(
+            "a cut-off of {cutoff:.0} Hz tries pitches down to {:.1} mm, at a higher noise floor",
+            reach * 1e3
+        )
+    } else {
+        "a slower record would show them".to_string()
+    };
+    Some(format!(
+        "{} with a pitch below {:.1} mm: at this record's RMS speed of {:.3} m/s the force of a shorter pitch lies above half the {} Hz cut-off, which the identification filter removes; {advice}",
+        periodic.join(" and "),
+        r.shortest_m * 1e3,
+        r.v_rms_mps,
+        s.cutoff_hz
+    ))
 }
 
 #[cfg(test)]

@@ -351,9 +351,7 @@ pub(crate) fn candidate_given(
         Search::Pitch { by_input } => {
             let make = |pitch_m: f64| candidate_at(kind, &[pitch_m]);
             let range = s.range_m();
-            let v_rms = (s.v_mps.iter().map(|v| v * v).sum::<f64>() / s.len() as f64).sqrt();
-            let p_min = (2.0 * v_rms / s.cutoff_hz).max(1e-3);
-            let p_max = range / MIN_PERIODS;
+            let PitchRange { shortest_m: p_min, longest_m: p_max, .. } = pitch_range(s);
             if p_max <= p_min {
                 return Ok(None);
             }
@@ -370,6 +368,32 @@ pub(crate) fn candidate_given(
             Some(make(1.0 / kb))
         }
     })
+}
+
+/// No periodic force is searched below this pitch \[m\].
+pub const SHORTEST_PITCH_M: f64 = 1e-3;
+
+/// The pitches a periodic force (cogging, ripple) is searched over on a record.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PitchRange {
+    /// The shortest: `2 v_rms / fc` (a force of this pitch at the record's RMS speed
+    /// has a frequency of half the cut-off, and still passes the identification filter),
+    /// but not below [`SHORTEST_PITCH_M`] \[m\].
+    pub shortest_m: f64,
+    /// The longest: the travelled range over [`MIN_PERIODS`] \[m\].
+    pub longest_m: f64,
+    /// The record's RMS speed \[m/s\].
+    pub v_rms_mps: f64,
+}
+
+/// The pitch range of [`PitchRange`] on `s`.
+pub fn pitch_range(s: &Signals) -> PitchRange {
+    let v_rms = (s.v_mps.iter().map(|v| v * v).sum::<f64>() / s.len().max(1) as f64).sqrt();
+    PitchRange {
+        shortest_m: (2.0 * v_rms / s.cutoff_hz).max(SHORTEST_PITCH_M),
+        longest_m: s.range_m() / MIN_PERIODS,
+        v_rms_mps: v_rms,
+    }
 }
 
 /// The base model's residual: the one the caller already has (same length as the
