@@ -482,3 +482,38 @@ fn the_cli_steps_reading_stops_on_a_record_it_cannot_read() {
         assert!(err.contains(cause), "{name}: {err}");
     }
 }
+
+#[test]
+fn a_header_in_millivolts_over_numbers_in_volts_is_named_and_the_slowest_real_commands_pass() {
+    use arclab::identify::data::measurement::parse_csv;
+    // The honest rig's sweep, written with a header that says mV over its volts.
+    let m = mystery_measurement("honest-rig", 4).expect("runs");
+    let rows: String =
+        (0..m.t_s.len()).map(|k| format!("{},{},{}\n", m.t_s[k], m.u_v[k], m.x_m[k])).collect();
+    let wrong = parse_csv(&format!("t,u [mV],x\n{rows}")).expect("reads");
+    let msg = refused(&wrong);
+    assert!(
+        msg.contains("data.u") && msg.contains("too small for volts") && msg.contains("`u [V]`"),
+        "{msg}"
+    );
+    let right = parse_csv(&format!("t,u [V],x\n{rows}")).expect("reads");
+    prepare_measurement(&right, &IdentifyConfig::default()).expect("the same numbers in volts pass");
+    // The paper's slowest run (0.2 mm/s, a command of about 0.1 V) is well above the bound.
+    let mut cfg = arclab::teach::presets::config_for("paper-low-speed-3", "dcarc").expect("ships");
+    cfg.duration_s = Some(2.0);
+    let (run, _) = arclab::sim::run::simulate(cfg).expect("runs");
+    let peak = run.u_applied_v.iter().fold(0.0_f64, |a, u| a.max(u.abs()));
+    assert!(peak > 10.0 * arclab::identify::data::sanity::MIN_COMMAND_PEAK_V, "peak {peak} V");
+}
+
+#[test]
+fn a_position_quantised_to_a_millimetre_names_a_coarse_encoder_beside_millimetres() {
+    // Metres, but quantised to 1 mm: the speed and acceleration are a stage's, only the
+    // step of x is not; either cause is named, with its fix.
+    let mut m = mystery_measurement("honest-rig", 2).expect("runs");
+    m.x_m.iter_mut().for_each(|x| *x = (*x / 1e-3).round() * 1e-3);
+    let msg = refused(&m);
+    assert!(msg.contains("data.x") && msg.contains("too coarsely"), "{msg}");
+    assert!(msg.contains("`x [mm]`") && msg.contains("the encoder resolves only 1 mm"), "{msg}");
+    assert!(!msg.contains("looks like millimetres"), "{msg}");
+}

@@ -202,11 +202,26 @@ pub fn prepare_measurement(
 pub fn check_motion(s: &Signals) -> Result<()> {
     let moving = moving_samples(s);
     if moving < MIN_MOVING_SAMPLES {
+        let peak_v = s.v_mps.iter().fold(0.0_f64, |a, v| a.max(v.abs()));
+        let travel = s.range_m();
+        // A record too slow to fit that travels less than a millimetre in all: a unit
+        // that shrank it (a header `x [mm]` over metres) is the likelier cause.
+        let tiny = travel < 1e-3 && peak_v > 0.0;
+        let unit = if tiny {
+            format!(
+                " x travels {} mm in all at up to {} mm/s as read (the header's unit applied): if the numbers \
+                 are metres under a header `x [mm]`, name the column `x [m]`;",
+                crate::identify::data::measurement::sig4(travel * 1e3),
+                crate::identify::data::measurement::sig4(peak_v * 1e3)
+            )
+        } else {
+            String::new()
+        };
         return Err(Error::invalid(
             "data.x",
             format!(
                 "only {moving} samples move faster than 1 mm/s (at least {MIN_MOVING_SAMPLES} are needed to fit \
-                 mass, viscous and Coulomb friction); a record at rest under input steps is a presliding \
+                 mass, viscous and Coulomb friction);{unit} a record at rest under input steps is a presliding \
                  experiment: read it with `arclab steps`"
             ),
         ));

@@ -17,6 +17,12 @@ pub const MAX_QUANTUM_M: f64 = 1e-4;
 /// Largest command of an amplifier \[V\] when the force is in volts (they take +-10 V,
 /// some up to +-50 V): more suggests millivolts.
 pub const MAX_COMMAND_V: f64 = 50.0;
+
+/// Smallest peak |u| of a record in volts \[V\]: 10 mV, 0.1 % of an amplifier's
+/// +-10 V and about 33 steps of a 16-bit converter over it, near the millivolt of noise
+/// an analogue command line picks up: no drive is run that far down its range (the
+/// paper's slowest run, 0.2 mm/s, peaks above 0.1 V).
+pub const MIN_COMMAND_PEAK_V: f64 = 1e-2;
 /// Largest settled presliding displacement \[m\]: bristles deflect by micrometres
 /// (the paper's 0.2 V on 7000 V/m is 30 um), so more suggests millimetres.
 pub const MAX_PRESLIDING_M: f64 = 5e-4;
@@ -96,6 +102,12 @@ pub enum Finding {
         /// Largest |u| as read \[V\].
         peak_v: f64,
     },
+    /// A command in volts too small for any drive: a header's unit (`u [mV]`) over
+    /// numbers that are volts.
+    InputTooSmallForVolts {
+        /// Largest |u| as read, the header's unit applied \[V\].
+        peak_v: f64,
+    },
     /// The sample rate as read is too slow for the identification filter.
     SampleRateTooLow {
         /// Sample rate as read \[Hz\].
@@ -132,6 +144,7 @@ impl Finding {
         match self {
             Finding::InputStill { .. }
             | Finding::InputInMillivolts { .. }
+            | Finding::InputTooSmallForVolts { .. }
             | Finding::StepsInputTooLarge { .. } => "data.u",
             Finding::PositionStill { .. }
             | Finding::PositionInMillimetres { .. }
@@ -206,6 +219,19 @@ impl Finding {
                 if let Some(q) = quantum_m.filter(|q| *q > MAX_QUANTUM_M) {
                     seen.push(format!("an encoder quantum of {} m (linear encoders resolve micrometres)", num(q)));
                 }
+                let motion_fits_metres = *peak_speed_mps <= MAX_SPEED_MPS && *peak_accel_mps2 <= MAX_ACCEL_MPS2;
+                if motion_fits_metres {
+                    // Only the quantum gives it away: a coarse encoder reads the same.
+                    return format!(
+                        "x steps too coarsely for this identification: {}. Either x is in millimetres (a travel of \
+                         {} mm: name the column `x [mm]`), or the encoder resolves only {} mm, too coarse to \
+                         differentiate into a velocity and an acceleration (log a finer encoder, or interpolated \
+                         counts)",
+                        seen.join(", "),
+                        num(*travel_m),
+                        num(quantum_m.unwrap_or(0.0) * 1e3)
+                    );
+                }
                 format!(
                     "x looks like millimetres, not metres: {}. In millimetres that is a travel of {} mm at up to {} \
                      m/s. Give x in metres, or name the column `x [mm]`",
@@ -219,6 +245,15 @@ impl Finding {
                  +-{MAX_COMMAND_V} V). Give u in volts, or name the column `u [mV]` (or `u [N]` if it is a \
                  force in newtons)",
                 num(*peak_v)
+            ),
+            Finding::InputTooSmallForVolts { peak_v } => format!(
+                "u is too small for volts of motor command: |u| peaks at {} mV as read (the header's unit \
+                 applied), below {} mV, which is {:.0} steps of a 16-bit converter over +-10 V; no drive is \
+                 commanded that finely. If the numbers are volts, name the column `u [V]` (a header `u [mV]` \
+                 divides them by 1000); if u is a force, `u [N]`",
+                num(*peak_v * 1e3),
+                num(MIN_COMMAND_PEAK_V * 1e3),
+                MIN_COMMAND_PEAK_V / (20.0 / 65536.0)
             ),
             Finding::SampleRateTooLow { rate_hz, cutoff_hz } => format!(
                 "the data is sampled at {} Hz as read (t steps by {} s): too slow for the identification filter's \

@@ -143,8 +143,8 @@ impl Defect {
                 mm(self.size)
             ),
             DefectKind::Join => format!(
-                "join of two logs {when}: x jumps by {} and the motion with it (two records joined); each part \
-                 keeps its own coordinate",
+                "join of two logs {when}: x jumps by {} and the motion with it (two records joined, or samples \
+                 the logger dropped while its time base ran on); each part keeps its own coordinate",
                 mm(self.size)
             ),
             DefectKind::Spike => format!(

@@ -63,6 +63,9 @@ pub fn check_record(m: &Measurement, force_in_volts: bool) -> Option<Finding> {
     if force_in_volts && peak > MAX_COMMAND_V {
         return Some(Finding::InputInMillivolts { peak_v: peak });
     }
+    if force_in_volts && peak < MIN_COMMAND_PEAK_V {
+        return Some(Finding::InputTooSmallForVolts { peak_v: peak });
+    }
     None
 }
 
@@ -135,6 +138,7 @@ pub fn check_measurement(
         Finding::PositionInMillimetres { .. }
             | Finding::AgainstTheModel { .. }
             | Finding::InputUnrelated { .. }
+            | Finding::InputTooSmallForVolts { .. }
     );
     if relational {
         if let Some(fit_percent) = swapped_fit_percent(m, s.cutoff_hz, fit_base) {
@@ -219,6 +223,9 @@ pub fn check_steps(levels: &[LevelReading], visible_m: f64, force_in_volts: bool
     if force_in_volts && peak > MAX_COMMAND_V {
         return Some(Finding::InputInMillivolts { peak_v: peak });
     }
+    if force_in_volts && peak < MIN_COMMAND_PEAK_V {
+        return Some(Finding::InputTooSmallForVolts { peak_v: peak });
+    }
     None
 }
 
@@ -283,6 +290,7 @@ mod tests {
                 quantum_m: Some(5e-4),
             },
             Finding::InputInMillivolts { peak_v: 300.0 },
+            Finding::InputTooSmallForVolts { peak_v: 1.5e-3 },
             Finding::SampleRateTooLow { rate_hz: 5.0, cutoff_hz: 50.0 },
             Finding::StepsAgainstInput { visible: 4, against: 4, example: (-2e-6, 0.01) },
             Finding::StepsTooFar { largest_m: 0.02, u_v: 0.07 },
