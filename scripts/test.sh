@@ -2,7 +2,8 @@
 # Runs every test suite, as CI does:
 #   1. style: cargo fmt --check, clippy -D warnings (native and wasm32), rustdoc -D warnings;
 #   2. native: unit, integration and doc tests (release build: the physics tests run
-#      full paper trajectories);
+#      full paper trajectories), then 63 bad or unusual inputs to the CLI by class
+#      (scripts/input_classes.py);
 #   3. wasm: the wasm-bindgen tests of crate/tests/web.rs in headless Chromium, through
 #      `wasm-pack test` (and in headless Firefox too where firefox-esr and geckodriver
 #      are installed: `bash scripts/setup.sh --firefox`);
@@ -64,6 +65,9 @@ wasm_suite() { # BROWSER_FLAG BROWSER_NAME LOG
     exit 1
   fi
 }
+
+step "bad and unusual inputs to the CLI, by class (scripts/input_classes.py: no panic, hang or silently wrong answer)"
+python3 scripts/input_classes.py --bin "${CARGO_TARGET_DIR:-target}/release/arclab"
 
 step "wasm tests in headless Chromium (wasm-pack test --headless --chrome)"
 wasm_suite --chrome Chrome "$logs/wasm.txt"
