@@ -83,6 +83,11 @@ step "type-check the page (tsc --noEmit -p web: every module against pkg/arclab.
 web/node_modules/.bin/tsc --noEmit -p web
 
 step "page end to end (headless Chromium)"
+# setup.sh installs tests/node_modules once; a checkout from before axe-core was pinned
+# (tests/package-lock.json) gets it here.
+if [ ! -f tests/node_modules/axe-core/axe.min.js ]; then
+  ( cd tests && npm ci --no-audit --no-fund )
+fi
 ( cd tests && node --test e2e/ ) 2>&1 | tee "$logs/e2e.txt"
 e2e=$(grep -Eo '^# pass [0-9]+' "$logs/e2e.txt" | awk '{s += $3} END {print s + 0}')
 
