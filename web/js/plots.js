@@ -240,8 +240,12 @@ export class Plots {
   // the figures table (projector mode), the error plot's share of the row.
   /** @param {Plot} p */
   plotWidth(p) {
-    const full = this.root.clientWidth - 2;
-    if (p.def.mini) return Math.max(280, Math.floor(full / 2) - 8);
+    // Inside the card's padding and border (was: the root's width, so the right 9 px of
+    // every plot, its last samples and tick label, were cut off by the card).
+    const cs = getComputedStyle(p.section);
+    const inset = ["paddingLeft", "paddingRight", "borderLeftWidth", "borderRightWidth"].reduce((s, k) => s + (parseFloat(cs[/** @type {any} */ (k)]) || 0), 0);
+    const full = this.root.clientWidth - 2 - Math.ceil(inset);
+    if (p.def.mini) return Math.max(280, Math.floor(full / 2) - 12);
     if (p.section.classList.contains("with-side")) return Math.max(300, Math.floor(full * 0.56) - 14);
     return Math.max(300, full);
   }

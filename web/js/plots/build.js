@@ -7,6 +7,7 @@ import uPlot from "../../vendor/uPlot.esm.js";
 import { fmtNum, isNum } from "../format.js";
 import { GRID, INK, font } from "../plotstyle.js";
 import { drawBands } from "../saturation.js";
+import { drawMarks, labelGutter } from "./marks.js";
 import { group } from "./series.js";
 
 /** @typedef {import("./series.js").PlotDef} PlotDef */
@@ -113,6 +114,8 @@ function options(h, def, series) {
     width: Math.max(300, h.root.clientWidth - 2),
     height: h.plotHeight(def),
     class: `uplot-${def.id}`,
+    // Room right of the plot for the traces' end labels (marks.js).
+    padding: [null, labelGutter(series, projector) || null, null, null],
     legend: { show: true, live: true },
     cursor: {
       sync: { key: SYNC.key, setSeries: false },
@@ -185,7 +188,10 @@ function options(h, def, series) {
           u.setSelect({ left: 0, top: 0, width: 0, height: 0 }, false);
         },
       ],
-      draw: def.marks ? [(u) => drawBands(u, h.saturation)] : [],
+      draw: [
+        ...(def.marks ? [(/** @type {uPlot} */ u) => drawBands(u, h.saturation)] : []),
+        (/** @type {uPlot} */ u) => drawMarks(u, series, projector),
+      ],
       setSeries: [
         (u, i) => {
           if (i != null && u.series[i]) h.hidden.set(String(u.series[i].label), !u.series[i].show);

@@ -38,17 +38,35 @@
  * @property {number} width
  * @property {number[]} [dash]
  * @property {boolean} [term] a controller term (folded at a projector)
+ * @property {import("./marks.js").Marker} [marker] the slot's marker shape, drawn along the trace
+ * @property {string} [end] the label at the trace's end (the slot's tag, "true m"; the legend names it in full)
  */
 
+// Every line is at least 3:1 against the white plot (WCAG 2.1 1.4.11) and every colour
+// used for text at least 4.5:1: A 6.0:1, B 6.1:1, C 5.4:1; the terms 4.0 to 7.7:1; the
+// reference 3.6:1. Colour is never the only cue: each slot has its own dash and marker
+// (SLOT_STYLE) and every trace a label at its end (marks.js).
 export const COLORS = {
-  // Terms are lighter, translucent shades of their slot's colour.
-  A: { main: "#1f5fc4", terms: ["#7fb2f2b0", "#1596bcb0", "#5a4fd0b0", "#5c7cfab0"] },
-  B: { main: "#d35400", terms: ["#f2a93bb0", "#a5480fb0", "#e0507fb0", "#c98a00b0"] },
-  ref: "#a7b0bb",
+  // Terms are other shades of their slot's colour, told apart by their dash.
+  A: { main: "#1f5fc4", terms: ["#3d7fd6", "#0f7c9c", "#5a4fd0", "#4a63d9"] },
+  B: { main: "#a84300", terms: ["#b36b00", "#8a3c0c", "#c2185b", "#8f6a00"] },
+  // A third slot's (issue 19 plans one): green, 5.4:1 on white.
+  C: { main: "#1e7a3c", terms: ["#2e8b57", "#1b5e20", "#558b2f", "#00796b"] },
+  ref: "#7d8896",
   truth: "#1b2430",
 };
 /** @param {string} tag */
-export const slotColors = (tag) => (tag === "B" ? COLORS.B : COLORS.A);
+export const slotColors = (tag) => (tag === "B" ? COLORS.B : tag === "C" ? COLORS.C : COLORS.A);
+// Each slot's line and marker, so the slots stay apart in greyscale: A solid with
+// circles, B dashed with triangles, C dotted with squares.
+/** @type {Record<string, {dash: number[], marker: import("./marks.js").Marker}>} */
+export const SLOT_STYLE = {
+  A: { dash: [], marker: "circle" },
+  B: { dash: [7, 4], marker: "triangle" },
+  C: { dash: [2, 3], marker: "square" },
+};
+/** The colour, dash and marker of a slot's traces. @param {string} tag */
+export const slotStyle = (tag) => ({ color: slotColors(tag).main, ...(SLOT_STYLE[tag] ?? SLOT_STYLE.A) });
 const TERM_DASH = [[], [9, 4], [2, 3], [12, 3, 2, 3]];
 
 /** @type {PlotDef[]} */
@@ -127,7 +145,10 @@ export function seriesFor(slots, def, estimate) {
   /** @type {Series[]} */
   const out = [];
   /** @param {PlotSlot} s @param {string} col @param {number} k @param {Partial<Series> & {label: string, unit: string}} extra @returns {Series} */
-  const lab = (s, col, k, extra) => ({ src: { slot: s.i, col, k }, color: slotColors(s.tag).main, width: 2, ...extra });
+  const lab = (s, col, k, extra) => {
+    const st = slotStyle(s.tag);
+    return { src: { slot: s.i, col, k }, color: st.color, dash: st.dash, marker: st.marker, end: s.tag, width: 2, ...extra };
+  };
   // One estimate of every slot that has it, and the rig's true value (from the first).
   /** @param {string | null} symbol */
   const estimates = (symbol) => {
@@ -149,7 +170,8 @@ export function seriesFor(slots, def, estimate) {
         src: { truth: truthFrom.slot, index: truthFrom.index, k: 1 },
         color: COLORS.truth,
         width: 2,
-        dash: [10, 6],
+        dash: [12, 6],
+        end: `true ${symbol}`,
       });
     }
     return { truthFrom, bounds };
@@ -157,7 +179,7 @@ export function seriesFor(slots, def, estimate) {
   if (id === "error") {
     for (const s of slots) out.push(lab(s, "e", 1e6, { label: `${s.tag} ${s.short} e`, unit: "µm" }));
   } else if (id === "position") {
-    out.push({ label: "y_d reference", unit: "mm", src: { ref: true, k: 1e3 }, color: COLORS.ref, width: 7 });
+    out.push({ label: "y_d reference", unit: "mm", src: { ref: true, k: 1e3 }, color: COLORS.ref, width: 7, end: "y_d" });
     for (const s of slots) out.push(lab(s, "x", 1e3, { label: `${s.tag} ${s.short} x`, unit: "mm", width: 1.75 }));
   } else if (id === "control") {
     // The terms first, so both inputs u are drawn on top of them.
@@ -173,6 +195,8 @@ export function seriesFor(slots, def, estimate) {
               color: slotColors(s.tag).terms[j % 4],
               width: 1.3,
               dash: TERM_DASH[j % 4],
+              marker: undefined,
+              end: `${s.tag} ${t.symbol}`,
             }),
           ),
         );
@@ -186,13 +210,13 @@ export function seriesFor(slots, def, estimate) {
     const { truthFrom, bounds } = estimates(symbol);
     if (bounds && truthFrom) {
       for (const [word, v] of /** @type {[string, number][]} */ ([["min", bounds[0]], ["max", bounds[1]]])) {
-        out.push({ label: `${symbol} ${word} (projection)`, unit: truthFrom.unit, src: { constant: v }, color: "#6b7684", width: 1.5, dash: [2, 4] });
+        out.push({ label: `${symbol} ${word} (projection)`, unit: truthFrom.unit, src: { constant: v }, color: "#6b7684", width: 1.5, dash: [2, 4], end: word });
       }
     }
   } else if (id === "friction") {
     for (const s of slots) out.push(lab(s, "z", 1e6, { label: `${s.tag} ${s.short} z`, unit: "µm" }));
     for (const s of slots) {
-      if (s.observer) out.push(lab(s, "z_hat", 1e6, { label: `${s.tag} ẑ`, unit: "µm", dash: [8, 5], width: 2.25 }));
+      if (s.observer) out.push(lab(s, "z_hat", 1e6, { label: `${s.tag} ẑ`, unit: "µm", dash: [12, 4, 2, 4], marker: "diamond", end: `${s.tag} ẑ`, width: 2.25 }));
     }
   }
   return out;
