@@ -73,3 +73,91 @@ test("the model page after analysing a mystery rig has no WCAG 2.1 AA violation"
   assert.deepEqual(page.problems, []);
   await context.close();
 });
+
+test("each plot is an image named by its title and described by a summary computed from the run", async () => {
+  const page = await fastPage("");
+  await waitDone(page);
+  const plots = await page.evaluate(() =>
+    [...document.querySelectorAll("#plots > .plot")].map((s) => {
+      const img = s.querySelector(".u-wrap");
+      const name = (img?.getAttribute("aria-labelledby") ?? "").split(" ").map((id) => document.getElementById(id)?.textContent ?? "").join(" ");
+      const desc = (img?.getAttribute("aria-describedby") ?? "").split(" ").map((id) => document.getElementById(id)?.textContent ?? "").join(" ");
+      return { id: s.id, role: img?.getAttribute("role"), name, desc, title: s.querySelector("h3")?.textContent ?? "" };
+    }),
+  );
+  assert.ok(plots.length >= 5, `${plots.length} plots`);
+  for (const p of plots) {
+    assert.equal(p.role, "img", p.id);
+    assert.equal(p.name, p.title, `${p.id} is named by its title`);
+    assert.ok(p.desc.length > 40, `${p.id} has a summary: ${p.desc}`);
+  }
+  // The error plot's summary quotes the extremes of what it draws (the decimation keeps
+  // every bucket's min and max): computed from the data, not fixed words.
+  const expected = async () =>
+    page.evaluate(async () => {
+      const { fmtNum } = await import("./js/format.js");
+      const u = window.arclab.plot("error");
+      return u.series.slice(1).map((s, k) => {
+        const ys = u.data[k + 1].filter((v) => typeof v === "number" && Number.isFinite(v));
+        return `${s.label} from ${fmtNum(Math.min(...ys), 3)} to ${fmtNum(Math.max(...ys), 3)} µm`;
+      });
+    });
+  const summary = () => page.getByTestId("plot-summary-error").textContent();
+  const first = await summary();
+  for (const part of await expected()) assert.ok(first.includes(part), `“${part}” in “${first}”`);
+  // Another run, another summary.
+  const run = await page.evaluate(() => Number(document.body.dataset.run));
+  await page.getByTestId("gain-A-k1_per_s").fill("100");
+  await page.getByTestId("gain-A-k1_per_s").press("Enter");
+  await waitDone(page, run);
+  await page.waitForFunction((old) => document.querySelector("[data-testid='plot-summary-error']").textContent !== old, first);
+  const second = await summary();
+  for (const part of await expected()) assert.ok(second.includes(part), `“${part}” in “${second}”`);
+  assert.deepEqual(page.problems, []);
+  await page.context().close();
+});
+
+test("the end of a run is said through the polite live region with its figures; the ticking status line is not live", async () => {
+  const page = await fastPage("");
+  await waitDone(page);
+  const region = page.getByTestId("announce");
+  assert.equal(await region.getAttribute("aria-live"), "polite");
+  assert.equal(await region.getAttribute("role"), "status");
+  assert.equal(await page.evaluate(() => document.getElementById("status").closest("[aria-live]:not([aria-live='off'])")), null, "the status line is not announced every frame");
+  await page.waitForFunction(() => /Run finished/.test(document.getElementById("announce").textContent), null, { timeout: LONG });
+  const said = await region.textContent();
+  for (const slot of ["A", "B"]) {
+    const fig = (await page.getByTestId(`metric-${slot}-max_error_m`).textContent()).trim();
+    assert.ok(new RegExp(`${slot} \\w+ ${fig.replace(".", "\\.")} µm`).test(said), `slot ${slot}'s ${fig} µm in “${said}”`);
+  }
+  assert.match(said, new RegExp(`t = ${(await page.evaluate(() => window.arclab.lengths()[0] - 1) * 0.0002).toFixed(3)} s`));
+  assert.deepEqual(page.problems, []);
+  await page.context().close();
+});
+
+// The stage is drawn while a run grows, unless the system asks for reduced motion: then
+// only the finished run is drawn. Real-time speed, a window tall enough to see the stage.
+async function stageMidRun(reducedMotion) {
+  const context = await ctx.browser.newContext({ viewport: { width: 1400, height: 2000 }, reducedMotion });
+  const page = await open(ctx, "", { context });
+  await page.waitForFunction(() => document.body.dataset.done === "0" && window.arclab?.lengths()[0] > 1500, null, { timeout: LONG });
+  const mid = await page.evaluate(() => ({ stage: window.arclab.stage(), done: document.body.dataset.done, motion: document.querySelector("[data-testid='stage']").dataset.motion, caption: document.querySelector("[data-testid='stage-caption']").textContent }));
+  await waitDone(page);
+  const end = await page.evaluate(() => window.arclab.stage());
+  const t = await page.evaluate(() => (window.arclab.lengths()[0] - 1) * 0.0002);
+  assert.deepEqual(page.problems, []);
+  await context.close();
+  return { mid, end, t };
+}
+
+test("with prefers-reduced-motion the stage does not move during a run and draws its end", async () => {
+  const reduced = await stageMidRun("reduce");
+  assert.equal(reduced.mid.done, "0", "sampled during the run");
+  assert.equal(reduced.mid.motion, "reduced");
+  assert.equal(reduced.mid.stage, null, `nothing drawn mid-run: ${JSON.stringify(reduced.mid.stage)}`);
+  assert.match(reduced.mid.caption, /drawn when the run ends/);
+  assert.ok(reduced.end && Math.abs(reduced.end.t - reduced.t) < 1e-6, `the end drawn: ${JSON.stringify(reduced.end)} at ${reduced.t}`);
+  const full = await stageMidRun("no-preference");
+  assert.equal(full.mid.motion, "full");
+  assert.ok(full.mid.stage && full.mid.stage.t > 0 && full.mid.stage.t < full.t, `without the preference the stage moves: ${JSON.stringify(full.mid.stage)}`);
+});

@@ -84,10 +84,11 @@ export class LessonsView {
     );
   }
 
-  // The run finished: the claim with its verdict and the explanation, from the core.
-  /** @param {import("./types.js").Verdict} v */
+  // The run finished: the claim with its verdict and the explanation, from the core;
+  // returns what the live region says ("Lesson …: Claim held. …").
+  /** @param {import("./types.js").Verdict} v @returns {string} */
   verdict(v) {
-    if (!this.current) return;
+    if (!this.current) return "";
     document.body.dataset.lessonClaim = v.held ? "held" : "failed";
     const node = this.card.querySelector(".lesson-verdict");
     node.className = `lesson-verdict ${v.held ? "held" : "failed"}`;
@@ -96,6 +97,7 @@ export class LessonsView {
     const why = el("details", { class: "lesson-why" }, el("summary", { text: "Why" }), v.explanation);
     why.open = !document.documentElement.classList.contains("projector");
     node.replaceChildren(el("strong", { text: v.held ? "Claim held. " : "Claim failed. " }), v.claim, why);
+    return `Lesson “${this.current.title}”: ${v.held ? "Claim held." : "Claim failed."} ${v.claim}`;
   }
 
   close() {

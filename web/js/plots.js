@@ -8,6 +8,7 @@
 // plots off screen skipped while a run grows, line widths adapted to dense traces.
 
 import uPlot from "../vendor/uPlot.esm.js";
+import { fmtNum } from "./format.js";
 import { buildPlot } from "./plots/build.js";
 import { plotsPng } from "./plots/export.js";
 import { DEFS, estimateChoices, group, plotDefs, seriesFor, yLabel } from "./plots/series.js";
@@ -37,6 +38,34 @@ const PROJECTOR_WIDTH = 1.7;
  * @property {Record<string, HTMLElement>} [extras] {plotId: element} shown under that plot, kept across
  *   rebuilds (the estimates' convergence under the estimate plot)
  */
+
+// A plot's text alternative, computed from what it draws: over the window, each shown
+// trace's least and largest value and its last one (the decimation keeps every bucket's
+// extremes, so they are the record's), and which traces are hidden.
+/** @param {Plot} p @param {(number | null | undefined)[][]} data @param {number} x0 @param {number} x1 */
+export function summarize(p, data, x0, x1) {
+  const shown = [];
+  const hidden = [];
+  p.series.forEach((s, k) => {
+    if (p.u.series[k + 1]?.show === false) {
+      hidden.push(s.label);
+      return;
+    }
+    let lo = Infinity;
+    let hi = -Infinity;
+    /** @type {number | null} */
+    let last = null;
+    for (const v of data[k + 1] ?? []) {
+      if (typeof v !== "number" || !Number.isFinite(v)) continue;
+      if (v < lo) lo = v;
+      if (v > hi) hi = v;
+      last = v;
+    }
+    const unit = s.unit ? ` ${s.unit}` : "";
+    shown.push(last === null ? `${s.label}: no data yet` : `${s.label} from ${fmtNum(lo, 3)} to ${fmtNum(hi, 3)}${unit}, last ${fmtNum(last, 3)}${unit}`);
+  });
+  return `${p.def.title} from t = ${fmtNum(x0, 3)} s to ${fmtNum(x1, 3)} s: ${shown.join("; ") || "no trace shown"}.${hidden.length ? ` Hidden: ${hidden.join(", ")}.` : ""}`;
+}
 
 export class Plots {
   /** @param {HTMLElement} root @param {PlotsOptions} options */
@@ -190,6 +219,12 @@ export class Plots {
     return this.slots.some((s) => s.observer);
   }
 
+  /** @param {string} id */
+  redescribe(id) {
+    const p = this.plots.find((q) => q.def.id === id);
+    if (p) p.summary.textContent = summarize(p, /** @type {(number | null | undefined)[][]} */ (p.u.data), this.view.x0, this.view.x1);
+  }
+
   /** @param {string} g */
   toggleFold(g) {
     if (this.collapsed.has(g)) this.collapsed.delete(g);
@@ -324,6 +359,7 @@ export class Plots {
       const data = mergeJoin(tables);
       this.adaptWidths(p, tables, buckets);
       p.u.setData(/** @type {uPlot.AlignedData} */ (data));
+      if (!onscreenOnly) p.summary.textContent = summarize(p, data, x0, x1);
       if (p.def.id !== "position" && data[0].length > 1) drew = true;
     }
     if (drew && !this.firstTraceSeen) {

@@ -4,7 +4,10 @@
 // error magnified by a stated factor K (1-2-5 steps, chosen so the largest error of the
 // run so far spans at most MAX_OFFSET_PX). During a run it shows the newest sample; a
 // finished run follows the plots' cursor. The numbers come from the labs' records
-// (lab.decimated over one sample), nothing is computed here but the drawing.
+// (lab.decimated over one sample), nothing is computed here but the drawing. Where the
+// system asks for reduced motion (prefers-reduced-motion: reduce) the carriages do not
+// move during a run: the stage is drawn once the run has ended (and at the plots'
+// cursor, which the user moves); data-motion on the stage says which.
 
 import { COLORS } from "./plots/series.js";
 import { font } from "./plotstyle.js";
@@ -15,6 +18,7 @@ const MAX_OFFSET_PX = 36;
 const HEIGHT_PX = 132;
 const CARRIAGE_PX = 46;
 const STEPS = [1, 2, 5];
+const REDUCED = typeof matchMedia === "function" ? matchMedia("(prefers-reduced-motion: reduce)") : null;
 
 // The largest 1-2-5 factor K with K * err_m * px_per_m <= MAX_OFFSET_PX (null while
 // there is no error to scale by).
@@ -61,16 +65,30 @@ export class StageView {
     this.slots = [];
     // Scrolled out of sight, the stage is not redrawn while a run grows.
     this.visible = true;
+    this.el.dataset.motion = this.reducedMotion ? "reduced" : "full";
+    REDUCED?.addEventListener("change", () => (this.el.dataset.motion = this.reducedMotion ? "reduced" : "full"));
     new IntersectionObserver((entries) => {
       for (const e of entries) this.visible = e.isIntersecting;
     }).observe(this.el);
   }
 
-  // A new run: its slots ({i, tag, short}); the factor starts over.
+  // Reduced motion asked for: no carriage moves while a run grows.
+  get reducedMotion() {
+    return Boolean(REDUCED?.matches);
+  }
+
+  // A new run: its slots ({i, tag, short}); the factor starts over. With reduced motion
+  // the old drawing goes and the caption says when the stage is drawn.
   /** @param {{i: number, tag: string, short: string}[]} slots */
   reset(slots) {
     this.slots = slots;
     this.k = 0;
+    if (this.reducedMotion) {
+      this.last = null;
+      this.canvas.getContext("2d")?.clearRect(0, 0, this.canvas.width, this.canvas.height);
+      this.caption.textContent = "The stage is drawn when the run ends (reduced motion is on), then follows the plots' cursor.";
+      this.canvas.setAttribute("aria-label", this.caption.textContent);
+    }
   }
 
   // Draws the slots' carriages at time t (the newest sample when t is null).
@@ -112,6 +130,8 @@ export class StageView {
     }
     /** @type {{tag: string, x: number, yd: number, drawn: number}[]} */
     const shown = [];
+    /** @type {string[]} */
+    const said = [];
     let time = t;
     this.slots.forEach((s, row) => {
       const lab = labs[s.i];
@@ -143,8 +163,14 @@ export class StageView {
       ctx.textAlign = "left";
       ctx.font = font(12, 600);
       const label = `${s.tag} ${s.short}: e = ${((x - yd) * 1e6).toFixed(2)} µm`;
-      const lx = Math.min(width - pad - ctx.measureText(label).width, Math.max(pad, X(drawn) + CARRIAGE_PX / 2 + 6));
+      const lw = ctx.measureText(label).width;
+      const lx = Math.min(width - pad - lw, Math.max(pad, X(drawn) + CARRIAGE_PX / 2 + 6));
+      // On a white box: the slot's colour is 6:1 on white, under 4.5:1 on the magnets.
+      ctx.fillStyle = "rgba(255, 255, 255, 0.92)";
+      ctx.fillRect(lx - 3, y - 25, lw + 6, 16);
+      ctx.fillStyle = color;
       ctx.fillText(label, lx, y - 13);
+      said.push(label);
       ctx.textAlign = "center";
       shown.push({ tag: s.tag, x, yd, drawn });
     });
@@ -155,6 +181,6 @@ export class StageView {
         : `The stage at t = ${time.toFixed(3)} s: each carriage at y_d + ${K.toLocaleString("en")} × e (the error drawn ${K.toLocaleString(
             "en",
           )} times larger); dashed: where the reference is. ${t === null ? "" : "(At the plots' cursor.)"}`;
-    this.canvas.setAttribute("aria-label", this.caption.textContent);
+    this.canvas.setAttribute("aria-label", [this.caption.textContent, ...said].join(" "));
   }
 }

@@ -4,8 +4,9 @@
 // changes; each animation frame redraws the plots, the stage and (a few times a second)
 // the figures; the end of a run judges the lesson's claim.
 
+import { announce } from "../announce.js";
 import { checkFeasibility } from "../feasibility.js";
-import { splitName } from "../format.js";
+import { fmtFigure, splitName } from "../format.js";
 import { hintFor } from "../hints.js";
 import { controllerLong } from "../labels.js";
 import { clearMessages, setMessage } from "../messages.js";
@@ -138,7 +139,8 @@ export class Runs {
   onFrame(done) {
     const { runner, plots, stage, figures, topBar } = this.app;
     plots.update({ refreshTruth: done, onscreenOnly: !done });
-    if (done || stage.visible) stage.draw(runner.labs, null, figures.maxErrorM);
+    // The stage moves with the run, unless reduced motion is asked for (drawn at the end).
+    if (done || (stage.visible && !stage.reducedMotion)) stage.draw(runner.labs, null, figures.maxErrorM);
     // The figures are computed over the whole record (O(n)): refreshed a few times a
     // second, less often when a long record makes them costly.
     const now = performance.now();
@@ -153,7 +155,8 @@ export class Runs {
   onDone() {
     const { runner, stage, figures, topBar } = this.app;
     if (!runner.finished()) return;
-    this.judgeLesson();
+    const verdict = this.judgeLesson();
+    announce([this.doneText(), verdict].filter(Boolean).join(" "));
     figures.render();
     stage.draw(runner.labs, null, figures.maxErrorM);
     topBar.updatePlayButton();
@@ -161,20 +164,37 @@ export class Runs {
     document.body.dataset.done = "1";
   }
 
-  // The lesson's claim, judged by the core on both finished runs.
+  // What a screen reader is told when a run ends: its end and each slot's largest error
+  // over the motion, from the core's figures of this run.
+  doneText() {
+    const { runner, slotPanels } = this.app;
+    const parts = runner.labs.map((lab, i) => {
+      if (!lab) return null;
+      const m = /** @type {import("../types.js").Metrics} */ (lab.metrics());
+      const e = m.max_error_m;
+      return `${SLOTS[i]} ${slotPanels[i].name} ${e === null ? "no figure" : `${fmtFigure(e * 1e6)} µm`}`;
+    });
+    const shown = parts.filter(Boolean);
+    const failed = runner.errors.map((e, i) => (e ? SLOTS[i] : null)).filter(Boolean);
+    return `Run finished at t = ${runner.time.toFixed(3)} s.${shown.length ? ` Max |e| over the motion: ${shown.join(", ")}.` : ""}${
+      failed.length ? ` Slot ${failed.join(" and ")} stopped early: see the message.` : ""
+    }`;
+  }
+
+  // The lesson's claim, judged by the core on both finished runs; returns the words the
+  // card shows (for the live region), "" without a lesson.
   judgeLesson() {
     const { lessons, runner, api } = this.app;
     const lesson = lessons?.current;
     const [a, b] = runner.labs;
-    if (!lesson) return;
+    if (!lesson) return "";
     if (!a || !b || runner.errors.some(Boolean)) {
-      lessons.verdict({ held: false, claim: "A slot did not run to the end, so the claim cannot be judged.", explanation: lesson.why });
-      return;
+      return lessons.verdict({ held: false, claim: "A slot did not run to the end, so the claim cannot be judged.", explanation: lesson.why });
     }
     try {
-      lessons.verdict(/** @type {Verdict} */ (api.lessonVerdict(lesson.id, a, b)));
+      return lessons.verdict(/** @type {Verdict} */ (api.lessonVerdict(lesson.id, a, b)));
     } catch (err) {
-      lessons.verdict({ held: false, claim: `The claim could not be judged: ${err.message}.`, explanation: lesson.why });
+      return lessons.verdict({ held: false, claim: `The claim could not be judged: ${err.message}.`, explanation: lesson.why });
     }
   }
 

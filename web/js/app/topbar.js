@@ -3,6 +3,7 @@
 // Restart, with Space and R on the keyboard), share and export, the page's switches,
 // and the status line (time reached, running or paused).
 
+import { announce } from "../announce.js";
 import { el } from "../controls.js";
 import { CUSTOM_TRAJECTORIES, PRESETS } from "../labels.js";
 import { clearMessage, setMessage } from "../messages.js";
@@ -103,11 +104,14 @@ export class TopBar {
     if (runner.playing) {
       runner.pause();
       runs.holdPaused = true;
+      announce(`Paused at t = ${runner.time.toFixed(3)} s of ${runner.endTime.toFixed(3)} s.`);
     } else if (runner.finished()) {
       runs.restart({ keepView: true, play: true });
+      announce("Playing again from t = 0.");
     } else {
       runs.holdPaused = false;
       runner.play();
+      announce(`Playing from t = ${runner.time.toFixed(3)} s.`);
     }
     this.updatePlayButton();
     this.updateStatus();
@@ -139,7 +143,10 @@ export class TopBar {
       if (e.ctrlKey || e.metaKey || e.altKey) return;
       const t = e.target;
       if (t instanceof HTMLInputElement || t instanceof HTMLSelectElement || t instanceof HTMLTextAreaElement) return;
-      if (e.key === " " && !(t instanceof HTMLButtonElement)) {
+      // Space on anything the keyboard operates (a button, a "Why" or "Show the answer"
+      // fold, a link, a legend entry) is that control's, not Play's.
+      const operable = t instanceof Element && t.closest("button, summary, a[href], [role='button'], [contenteditable='true']");
+      if (e.key === " " && !operable) {
         e.preventDefault();
         this.togglePlay();
       } else if (e.key === "r" || e.key === "R") {

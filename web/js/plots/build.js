@@ -25,6 +25,7 @@ import { group } from "./series.js";
  * @property {HTMLElement | null} satNote
  * @property {uPlot} u
  * @property {() => void} setFold
+ * @property {HTMLElement} summary the plot's text alternative (what it shows, computed from its data)
  * @property {boolean} [stale] left out of date while off screen
  */
 
@@ -43,6 +44,7 @@ import { group } from "./series.js";
  * @property {() => HTMLElement} estimatePicker
  * @property {() => boolean} hasObserver
  * @property {(g: string) => void} toggleFold
+ * @property {(id: string) => void} redescribe a trace was shown or hidden: the summary follows
  */
 
 const FONT = font(15);
@@ -70,7 +72,13 @@ export function buildPlot(h, def, series) {
   section.dataset.plot = def.id;
   const head = node("div", "plot-head");
   const title = node("h3", undefined, def.title);
+  title.id = `plot-title-${def.id}`;
   title.append(" ", node("span", "sub", def.sub));
+  // The text alternative of the drawing: each trace's range over the window and its last
+  // value (plots.js summarize), read by a screen reader through aria-describedby.
+  const summary = node("p", "sr plot-summary", "");
+  summary.id = `plot-summary-${def.id}`;
+  summary.dataset.testid = `plot-summary-${def.id}`;
   head.append(title);
   if (def.id === "estimate") head.append(h.estimatePicker());
   /** @type {HTMLElement | null} */
@@ -89,7 +97,7 @@ export function buildPlot(h, def, series) {
   fold.type = "button";
   fold.title = "Hide or show this plot";
   const host = node("div", "plot-host");
-  section.append(head, host);
+  section.append(head, summary, host);
   if (extra) section.append(extra);
   head.append(fold);
   h.root.append(section);
@@ -102,7 +110,44 @@ export function buildPlot(h, def, series) {
   fold.addEventListener("click", () => h.toggleFold(group(def.id)));
   setFold();
   const u = new uPlot(options(h, def, series), [[]], host);
-  return { def, series, section, host, satNote, u, setFold };
+  describePlot(u, def);
+  return { def, series, section, host, satNote, u, setFold, summary };
+}
+
+// A screen reader meets the drawing as one image named by the plot's title and described
+// by its summary; the legend's entries are buttons that show or hide their trace, by keyboard too.
+/** @param {uPlot} u @param {PlotDef} def */
+function describePlot(u, def) {
+  const wrap = /** @type {HTMLElement | null} */ (u.root.querySelector(".u-wrap"));
+  if (wrap) {
+    wrap.setAttribute("role", "img");
+    wrap.setAttribute("aria-labelledby", `plot-title-${def.id}`);
+    wrap.setAttribute("aria-describedby", `plot-summary-${def.id}`);
+  }
+  const rows = /** @type {HTMLElement[]} */ ([...u.root.querySelectorAll(".u-legend .u-series")]);
+  rows.forEach((row, i) => {
+    if (i === 0) return; // the time column: no trace
+    const cell = /** @type {HTMLElement | null} */ (row.querySelector("th"));
+    if (!cell) return;
+    cell.tabIndex = 0;
+    cell.setAttribute("role", "button");
+    cell.setAttribute("aria-pressed", String(u.series[i].show !== false));
+    cell.title = "Show or hide this trace (Enter or Space)";
+    cell.addEventListener("keydown", (e) => {
+      if (e.key !== "Enter" && e.key !== " ") return;
+      e.preventDefault();
+      e.stopPropagation();
+      u.setSeries(i, { show: !u.series[i].show });
+    });
+  });
+}
+
+/** Marks each legend button pressed or not as its trace is shown. @param {uPlot} u */
+function syncLegend(u) {
+  const rows = /** @type {HTMLElement[]} */ ([...u.root.querySelectorAll(".u-legend .u-series")]);
+  rows.forEach((row, i) => {
+    if (i > 0) row.querySelector("th")?.setAttribute("aria-pressed", String(u.series[i]?.show !== false));
+  });
 }
 
 /** @param {PlotHost} h @param {PlotDef} def @param {Series[]} series @returns {uPlot.Options} */
@@ -195,6 +240,8 @@ function options(h, def, series) {
       setSeries: [
         (u, i) => {
           if (i != null && u.series[i]) h.hidden.set(String(u.series[i].label), !u.series[i].show);
+          syncLegend(u);
+          h.redescribe(def.id);
         },
       ],
     },
