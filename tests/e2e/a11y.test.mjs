@@ -70,6 +70,30 @@ test("the model page after analysing a mystery rig has no WCAG 2.1 AA violation"
   await page.click("[data-testid='mystery-load']");
   await page.waitForFunction(() => Number(document.body.dataset.ready) >= 1 && document.body.dataset.busy === "0", null, { timeout: LONG });
   await expectClean(page, "model page after a mystery's analysis");
+  // Each chart drawn is an image named by its title, described by a summary of its data;
+  // the status line (role=status) says the verdict.
+  const charts = await page.evaluate(() =>
+    [...document.querySelectorAll("figure.mplot")]
+      .filter((f) => f.offsetParent !== null)
+      .map((f) => {
+        const img = f.querySelector(".u-wrap");
+        return {
+          id: f.dataset.testid,
+          role: img?.getAttribute("role"),
+          name: document.getElementById(img?.getAttribute("aria-labelledby") ?? "")?.textContent,
+          title: f.querySelector("h3")?.textContent,
+          desc: document.getElementById(img?.getAttribute("aria-describedby") ?? "")?.textContent ?? "",
+        };
+      }),
+  );
+  assert.ok(charts.length >= 4, `${charts.length} charts`);
+  for (const c of charts) {
+    assert.equal(c.role, "img", c.id);
+    assert.equal(c.name, c.title, c.id);
+    assert.match(c.desc, /from -?[\d.e-]+ to -?[\d.e-]+/, `${c.id}: ${c.desc}`);
+  }
+  const verdict = await page.textContent("[data-testid='verdict-name']");
+  assert.match(await page.getByTestId("status").textContent(), new RegExp(`verdict: ${verdict} is missing`));
   assert.deepEqual(page.problems, []);
   await context.close();
 });

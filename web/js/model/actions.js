@@ -105,7 +105,9 @@ export class ModelActions {
     await this.loadDetail();
     showMessage("");
     const { effects, rungs } = store.state;
-    $("status").textContent = `${modelName(effects)}: analysed in ${fmt(views.analyse_ms / 1000, 2)} s in the worker`;
+    // The status line is the page's polite live region: it says the verdict too.
+    const named = views.diagnosis.verdict;
+    $("status").textContent = `${modelName(effects)}: analysed in ${fmt(views.analyse_ms / 1000, 2)} s in the worker; verdict: ${named == null ? "none" : `${named} is missing`}`;
     const base = rungs.get(keyOf([]));
     this.lesson()?.update(effects, views.diagnosis, base?.heldout_rms_v ?? views.diagnosis.fit.heldout_rms, mV);
     document.body.dataset.analyseMs = String(views.analyse_ms);

@@ -3,6 +3,7 @@
 // subtitle saying what is drawn, axes labelled with their units, legible fonts.
 
 import uPlot from "../../vendor/uPlot.esm.js";
+import { fmtNum } from "../format.js";
 import { GRID, INK, font } from "../plotstyle.js";
 
 export const C = {
@@ -52,6 +53,7 @@ export class Chart {
     const head = document.createElement("figcaption");
     head.className = "plot-head";
     const h = document.createElement("h3");
+    h.id = `chart-title-${def.id}`;
     h.textContent = def.title;
     this.subEl = document.createElement("span");
     this.subEl.className = "sub";
@@ -59,7 +61,12 @@ export class Chart {
     head.append(h, this.subEl);
     this.plotHost = document.createElement("div");
     this.plotHost.className = "plot-host";
-    card.append(head, this.plotHost);
+    // The drawing's text alternative, computed from its data in set().
+    this.summary = document.createElement("p");
+    this.summary.className = "sr";
+    this.summary.id = `chart-summary-${def.id}`;
+    this.summary.dataset.testid = `chart-summary-${def.id}`;
+    card.append(head, this.summary, this.plotHost);
     host.append(card);
     this.card = card;
     /** @type {uPlot | null} */
@@ -122,6 +129,10 @@ export class Chart {
     /** @type {uPlot.AlignedData} */
     const empty = [[], ...seriesDefs.map(() => /** @type {number[]} */ ([]))];
     this.u = new uPlot(/** @type {uPlot.Options} */ (opts), empty, this.plotHost);
+    const wrap = this.u.root.querySelector(".u-wrap");
+    wrap?.setAttribute("role", "img");
+    wrap?.setAttribute("aria-labelledby", `chart-title-${d.id}`);
+    wrap?.setAttribute("aria-describedby", `chart-summary-${d.id}`);
     this.key = seriesDefs.map((s) => s.label).join("|");
   }
 
@@ -133,6 +144,7 @@ export class Chart {
     if (!this.u || key !== this.key) this.build(seriesDefs);
     this.yRange = yRange;
     this.u?.setData(/** @type {uPlot.AlignedData} */ (data), true);
+    this.summary.textContent = summarize(this.def, seriesDefs, data);
   }
 
   // Shaded stretches of the x axis ([from, to] in data units): where the diagnosis
@@ -167,6 +179,24 @@ export class Chart {
   resize() {
     if (this.u) this.u.setSize({ width: this.width(), height: this.def.height ?? 250 });
   }
+}
+
+// What a chart shows, in words: the x range, and each series' least and largest value.
+/** @param {ChartDef} def @param {SeriesDef[]} seriesDefs @param {(number | null | undefined)[][]} data */
+function summarize(def, seriesDefs, data) {
+  /** @param {(number | null | undefined)[] | undefined} vs */
+  const range = (vs) => {
+    let lo = Infinity;
+    let hi = -Infinity;
+    for (const v of vs ?? []) {
+      if (typeof v !== "number" || !Number.isFinite(v)) continue;
+      if (v < lo) lo = v;
+      if (v > hi) hi = v;
+    }
+    return lo <= hi ? `from ${fmtNum(lo, 3)} to ${fmtNum(hi, 3)}` : "no data";
+  };
+  const parts = seriesDefs.map((s, k) => `${s.label} ${range(data[k + 1])}`);
+  return `${def.title}: ${def.x} ${range(data[0])}; ${def.y}: ${parts.join("; ")}.`;
 }
 
 // Sorts the pairs (x[i], ys[j][i]) by x, as uPlot wants its x ascending.

@@ -49,7 +49,8 @@ export class ModelLesson {
       return;
     }
     document.body.dataset.lesson = MODEL_LESSON.id;
-    this.verdictNode = el("p", { class: "lesson-verdict pending", "data-testid": "lesson-verdict", text: "Loading the mystery rig…" });
+    // Polite live region: a screen reader hears the verdict when an added effect changes it.
+    this.verdictNode = el("p", { class: "lesson-verdict pending", "data-testid": "lesson-verdict", role: "status", "aria-live": "polite", text: "Loading the mystery rig…" });
     card.replaceChildren(
       el("div", { class: "lesson-head" }, el("h2", { text: MODEL_LESSON.title })),
       el(
