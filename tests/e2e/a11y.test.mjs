@@ -185,3 +185,28 @@ test("with prefers-reduced-motion the stage does not move during a run and draws
   assert.equal(full.mid.motion, "full");
   assert.ok(full.mid.stage && full.mid.stage.t > 0 && full.mid.stage.t < full.t, `without the preference the stage moves: ${JSON.stringify(full.mid.stage)}`);
 });
+
+test("the slots' traces differ in dash and marker, not colour alone, and each is labelled at its end", async () => {
+  for (const path of ["", "?projector=1"]) {
+    const page = await fastPage(path);
+    await waitDone(page);
+    const error = await page.evaluate(() => {
+      const u = window.arclab.plot("error");
+      return { dash: u.series.slice(1).map((s) => JSON.stringify(s.dash ?? [])), marks: JSON.parse(u.root.dataset.marks ?? "{}") };
+    });
+    assert.notEqual(error.dash[0], error.dash[1], `${path}: A and B have different dashes: ${error.dash}`);
+    assert.deepEqual([...error.marks.labels].sort(), ["A", "B"], `${path}: end labels ${JSON.stringify(error.marks)}`);
+    for (const label of ["A DCARC e", "B PID e"]) assert.ok(error.marks.markers[label] >= 4, `${path}: markers along ${label}: ${JSON.stringify(error.marks.markers)}`);
+    // Every shown trace of every plot has its end label.
+    const plots = await page.evaluate(() =>
+      window.arclab.plots.map((u) => ({ cls: u.root.className, shown: u.series.slice(1).filter((s) => s.show).length, labels: JSON.parse(u.root.dataset.marks ?? '{"labels":[]}').labels })),
+    );
+    for (const p of plots) assert.equal(p.labels.length, p.shown, `${path}: ${p.cls}: ${p.labels.join(", ")} for ${p.shown} traces`);
+    // The time axes stay aligned: every full-width plot has the same plotting area (the
+    // projector's error plot beside the figures and its estimate minis are narrower by design).
+    const widths = await page.evaluate(() => window.arclab.plots.filter((u) => !u.root.closest(".mini, .with-side")).map((u) => Math.round(u.bbox.width)));
+    assert.equal(new Set(widths).size, 1, `${path}: plotting widths ${widths}`);
+    assert.deepEqual(page.problems, []);
+    await page.context().close();
+  }
+});

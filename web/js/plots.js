@@ -10,6 +10,7 @@
 import uPlot from "../vendor/uPlot.esm.js";
 import { fmtNum } from "./format.js";
 import { buildPlot } from "./plots/build.js";
+import { labelGutter } from "./plots/marks.js";
 import { plotsPng } from "./plots/export.js";
 import { DEFS, estimateChoices, group, plotDefs, seriesFor, yLabel } from "./plots/series.js";
 import { Sources, mergeJoin } from "./plots/sources.js";
@@ -93,6 +94,8 @@ export class Plots {
     this.estimateChoices = [];
     this.redrawPending = false;
     this.firstTraceSeen = false;
+    /** CSS px right of every plot for the traces' end labels: the widest label's. */
+    this.gutter = 0;
     /** @type {Set<string>} */
     this.collapsed = new Set();
     /** @type {SaturationBand[]} [{tag, color, intervals}] of the view, for the shaded marks */
@@ -194,6 +197,7 @@ export class Plots {
     this.offscreen.clear();
     this.root.replaceChildren();
     this.plots = [];
+    this.gutter = Math.max(0, ...specs.map((s) => labelGutter(s.series, this.projector)));
     for (const { def, series } of specs) {
       const p = buildPlot(this, def, series);
       this.plots.push(p);

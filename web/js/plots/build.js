@@ -7,7 +7,7 @@ import uPlot from "../../vendor/uPlot.esm.js";
 import { fmtNum, isNum } from "../format.js";
 import { GRID, INK, font } from "../plotstyle.js";
 import { drawBands } from "../saturation.js";
-import { drawMarks, labelGutter } from "./marks.js";
+import { drawMarks } from "./marks.js";
 import { group } from "./series.js";
 
 /** @typedef {import("./series.js").PlotDef} PlotDef */
@@ -33,6 +33,7 @@ import { group } from "./series.js";
  * What a plot needs of the plots it belongs to.
  * @typedef {object} PlotHost
  * @property {boolean} projector
+ * @property {number} gutter CSS px right of every plot for the end labels (one for all, so the time axes align)
  * @property {TimeView} time
  * @property {Set<string>} collapsed
  * @property {Map<string, boolean>} hidden series label -> hidden, kept across rebuilds
@@ -159,8 +160,9 @@ function options(h, def, series) {
     width: Math.max(300, h.root.clientWidth - 2),
     height: h.plotHeight(def),
     class: `uplot-${def.id}`,
-    // Room right of the plot for the traces' end labels (marks.js).
-    padding: [null, labelGutter(series, projector) || null, null, null],
+    // Room right of the plot for the traces' end labels (marks.js), the same in every
+    // plot so that their time axes stay aligned.
+    padding: [null, h.gutter || null, null, null],
     legend: { show: true, live: true },
     cursor: {
       sync: { key: SYNC.key, setSeries: false },

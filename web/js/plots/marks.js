@@ -10,11 +10,17 @@
 import uPlot from "../../vendor/uPlot.esm.js";
 
 /** @typedef {"circle" | "triangle" | "square" | "diamond"} Marker */
-/** What to draw for one series (index k of the list is uPlot series k + 1). @typedef {{marker?: Marker, end?: string, color: string}} MarkSpec */
+/**
+ * What to draw for one series (index k of the list is uPlot series k + 1): its marker, its
+ * end label, the line's colour (the label's border and leader) and the label text's
+ * colour (`ink`, a colour of at least 4.5:1 on white; the page's ink when not given).
+ * @typedef {{marker?: Marker, end?: string, color: string, ink?: string}} MarkSpec
+ */
 
 const MARK_SPACING_PX = 96;
 const SHAPES = /** @type {Marker[]} */ (["circle", "triangle", "square", "diamond"]);
 const FAMILY = "system-ui, -apple-system, 'Segoe UI', sans-serif";
+const INK = "#1b2430"; // 15.6:1 on white
 
 /** @param {CanvasRenderingContext2D} ctx @param {Marker} shape @param {number} x @param {number} y @param {number} r */
 function shapePath(ctx, shape, x, y, r) {
@@ -67,8 +73,10 @@ export function drawMarks(u, specs, projector) {
   ctx.beginPath();
   ctx.rect(left - r * 2, top - r * 2, width + r * 4, height + r * 4);
   ctx.clip();
-  /** @type {{text: string, color: string, x: number, y: number}[]} */
+  /** @type {{text: string, color: string, ink: string, x: number, y: number}[]} */
   const labels = [];
+  /** @type {Record<string, number>} markers drawn per series label, for the tests */
+  const drawn = {};
   specs.forEach((spec, k) => {
     const s = u.series[k + 1];
     const ys = /** @type {(number | null | undefined)[]} */ (u.data[k + 1]);
@@ -89,6 +97,8 @@ export function drawMarks(u, specs, projector) {
         shapePath(ctx, spec.marker, x, y, r);
         ctx.fill();
         ctx.stroke();
+        const key = `${s.label ?? k}`;
+        drawn[key] = (drawn[key] ?? 0) + 1;
       }
     }
     if (spec.end) {
@@ -104,6 +114,7 @@ export function drawMarks(u, specs, projector) {
         labels.push({
           text: spec.end,
           color: spec.color,
+          ink: spec.ink ?? INK,
           x: u.valToPos(xs[j], "x", true),
           y: u.valToPos(/** @type {number} */ (ys[j]), /** @type {string} */ (s.scale ?? "y"), true),
         });
@@ -115,6 +126,9 @@ export function drawMarks(u, specs, projector) {
   ctx.setLineDash([]);
   drawLabels(ctx, labels, { left, top, width, height, right: u.width * dpr }, dpr, projector);
   ctx.restore();
+  // What was drawn, for the tests: the end labels (in order down the plot) and the markers.
+  const said = JSON.stringify({ labels: labels.sort((a, b) => a.y - b.y).map((l) => l.text), markers: drawn });
+  if (u.root.dataset.marks !== said) u.root.dataset.marks = said;
 }
 
 // The width (CSS px) to keep right of a plot for its end labels.
@@ -129,11 +143,11 @@ export function labelGutter(specs, projector) {
 }
 
 // The end labels: just right of each trace's last point (in the gutter right of the plot
-// once the trace reaches the window's end), boxed in white (the text in the slot's
-// colour, at least 4.5:1 on white), moved apart vertically where they would overlap,
+// once the trace reaches the window's end), boxed in white and framed in the line's colour
+// (the text in the slot's colour or the page's ink, at least 4.5:1 on white), moved apart vertically where they would overlap,
 // with a leader line to the point when moved.
 /**
- * @param {CanvasRenderingContext2D} ctx @param {{text: string, color: string, x: number, y: number}[]} labels
+ * @param {CanvasRenderingContext2D} ctx @param {{text: string, color: string, ink: string, x: number, y: number}[]} labels
  * @param {{left: number, top: number, width: number, height: number, right: number}} box @param {number} dpr @param {boolean} projector
  */
 function drawLabels(ctx, labels, box, dpr, projector) {
@@ -167,7 +181,7 @@ function drawLabels(ctx, labels, box, dpr, projector) {
     ctx.strokeStyle = l.color;
     ctx.lineWidth = 1 * dpr;
     ctx.strokeRect(x0 + 0.5, l.ly - h / 2 + 0.5, l.w - 1, h - 1);
-    ctx.fillStyle = l.color;
+    ctx.fillStyle = l.ink;
     ctx.textAlign = "left";
     ctx.fillText(l.text, x0 + 4 * dpr, l.ly + 0.5 * dpr);
   }

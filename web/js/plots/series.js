@@ -39,6 +39,7 @@
  * @property {number[]} [dash]
  * @property {boolean} [term] a controller term (folded at a projector)
  * @property {import("./marks.js").Marker} [marker] the slot's marker shape, drawn along the trace
+ * @property {string} [ink] the end label's text colour when not the page's ink (a slot's colour, >= 4.5:1)
  * @property {string} [end] the label at the trace's end (the slot's tag, "true m"; the legend names it in full)
  */
 
@@ -147,7 +148,7 @@ export function seriesFor(slots, def, estimate) {
   /** @param {PlotSlot} s @param {string} col @param {number} k @param {Partial<Series> & {label: string, unit: string}} extra @returns {Series} */
   const lab = (s, col, k, extra) => {
     const st = slotStyle(s.tag);
-    return { src: { slot: s.i, col, k }, color: st.color, dash: st.dash, marker: st.marker, end: s.tag, width: 2, ...extra };
+    return { src: { slot: s.i, col, k }, color: st.color, dash: st.dash, marker: st.marker, end: s.tag, ink: st.color, width: 2, ...extra };
   };
   // One estimate of every slot that has it, and the rig's true value (from the first).
   /** @param {string | null} symbol */
@@ -196,6 +197,7 @@ export function seriesFor(slots, def, estimate) {
               width: 1.3,
               dash: TERM_DASH[j % 4],
               marker: undefined,
+              ink: undefined,
               end: `${s.tag} ${t.symbol}`,
             }),
           ),
