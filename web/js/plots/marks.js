@@ -92,6 +92,8 @@ export function drawMarks(u, specs, projector) {
         const j = nearest(ys, u.posToIdx(px / dpr - left / dpr));
         if (j < 0) continue;
         const x = u.valToPos(xs[j], "x", true);
+        // Past the newest sample of a growing run there is no trace to mark.
+        if (Math.abs(x - px) > spacing / 2) continue;
         const y = u.valToPos(/** @type {number} */ (ys[j]), /** @type {string} */ (s.scale ?? "y"), true);
         if (y < top - r || y > top + height + r) continue;
         shapePath(ctx, spec.marker, x, y, r);

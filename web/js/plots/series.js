@@ -44,13 +44,14 @@
  */
 
 // Every line is at least 3:1 against the white plot (WCAG 2.1 1.4.11) and every colour
-// used for text at least 4.5:1: A 6.0:1, B 6.1:1, C 5.4:1; the terms 4.0 to 7.7:1; the
+// used for text at least 4.5:1: A 6.0:1, B 6.1:1, C 5.4:1; the terms 4.2 to 7.6:1; the
 // reference 3.6:1. Colour is never the only cue: each slot has its own dash and marker
 // (SLOT_STYLE) and every trace a label at its end (marks.js).
 export const COLORS = {
-  // Terms are other shades of their slot's colour, told apart by their dash.
-  A: { main: "#1f5fc4", terms: ["#3d7fd6", "#0f7c9c", "#5a4fd0", "#4a63d9"] },
-  B: { main: "#a84300", terms: ["#b36b00", "#8a3c0c", "#c2185b", "#8f6a00"] },
+  // Terms are kin of their slot's colour but none close to it (the slot's u is drawn on
+  // top in the slot's own colour), thinner and told apart by their dash.
+  A: { main: "#1f5fc4", terms: ["#0f7c9c", "#5a4fd0", "#4f6d8a", "#2a7ab0"] },
+  B: { main: "#a84300", terms: ["#b36b00", "#c2185b", "#6d4c41", "#7a6a00"] },
   // A third slot's (issue 19 plans one): green, 5.4:1 on white.
   C: { main: "#1e7a3c", terms: ["#2e8b57", "#1b5e20", "#558b2f", "#00796b"] },
   ref: "#7d8896",
