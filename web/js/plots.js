@@ -8,7 +8,9 @@
 // plots off screen skipped while a run grows, line widths adapted to dense traces.
 
 import uPlot from "../vendor/uPlot.esm.js";
+import { fmtNum } from "./format.js";
 import { buildPlot } from "./plots/build.js";
+import { labelGutter } from "./plots/marks.js";
 import { plotsPng } from "./plots/export.js";
 import { DEFS, estimateChoices, group, plotDefs, seriesFor, yLabel } from "./plots/series.js";
 import { Sources, mergeJoin } from "./plots/sources.js";
@@ -38,6 +40,34 @@ const PROJECTOR_WIDTH = 1.7;
  *   rebuilds (the estimates' convergence under the estimate plot)
  */
 
+// A plot's text alternative, computed from what it draws: over the window, each shown
+// trace's least and largest value and its last one (the decimation keeps every bucket's
+// extremes, so they are the record's), and which traces are hidden.
+/** @param {Plot} p @param {(number | null | undefined)[][]} data @param {number} x0 @param {number} x1 */
+export function summarize(p, data, x0, x1) {
+  const shown = [];
+  const hidden = [];
+  p.series.forEach((s, k) => {
+    if (p.u.series[k + 1]?.show === false) {
+      hidden.push(s.label);
+      return;
+    }
+    let lo = Infinity;
+    let hi = -Infinity;
+    /** @type {number | null} */
+    let last = null;
+    for (const v of data[k + 1] ?? []) {
+      if (typeof v !== "number" || !Number.isFinite(v)) continue;
+      if (v < lo) lo = v;
+      if (v > hi) hi = v;
+      last = v;
+    }
+    const unit = s.unit ? ` ${s.unit}` : "";
+    shown.push(last === null ? `${s.label}: no data yet` : `${s.label} from ${fmtNum(lo, 3)} to ${fmtNum(hi, 3)}${unit}, last ${fmtNum(last, 3)}${unit}`);
+  });
+  return `${p.def.title} from t = ${fmtNum(x0, 3)} s to ${fmtNum(x1, 3)} s: ${shown.join("; ") || "no trace shown"}.${hidden.length ? ` Hidden: ${hidden.join(", ")}.` : ""}`;
+}
+
 export class Plots {
   /** @param {HTMLElement} root @param {PlotsOptions} options */
   constructor(root, { getLabs, onFirstTrace, onView = () => {}, extras = {} }) {
@@ -64,6 +94,8 @@ export class Plots {
     this.estimateChoices = [];
     this.redrawPending = false;
     this.firstTraceSeen = false;
+    /** CSS px right of every plot for the traces' end labels: the widest label's. */
+    this.gutter = 0;
     /** @type {Set<string>} */
     this.collapsed = new Set();
     /** @type {SaturationBand[]} [{tag, color, intervals}] of the view, for the shaded marks */
@@ -165,6 +197,7 @@ export class Plots {
     this.offscreen.clear();
     this.root.replaceChildren();
     this.plots = [];
+    this.gutter = Math.max(0, ...specs.map((s) => labelGutter(s.series, this.projector)));
     for (const { def, series } of specs) {
       const p = buildPlot(this, def, series);
       this.plots.push(p);
@@ -188,6 +221,12 @@ export class Plots {
 
   hasObserver() {
     return this.slots.some((s) => s.observer);
+  }
+
+  /** @param {string} id */
+  redescribe(id) {
+    const p = this.plots.find((q) => q.def.id === id);
+    if (p) p.summary.textContent = summarize(p, /** @type {(number | null | undefined)[][]} */ (p.u.data), this.view.x0, this.view.x1);
   }
 
   /** @param {string} g */
@@ -240,8 +279,12 @@ export class Plots {
   // the figures table (projector mode), the error plot's share of the row.
   /** @param {Plot} p */
   plotWidth(p) {
-    const full = this.root.clientWidth - 2;
-    if (p.def.mini) return Math.max(280, Math.floor(full / 2) - 8);
+    // Inside the card's padding and border (was: the root's width, so the right 9 px of
+    // every plot, its last samples and tick label, were cut off by the card).
+    const cs = getComputedStyle(p.section);
+    const inset = ["paddingLeft", "paddingRight", "borderLeftWidth", "borderRightWidth"].reduce((s, k) => s + (parseFloat(cs[/** @type {any} */ (k)]) || 0), 0);
+    const full = this.root.clientWidth - 2 - Math.ceil(inset);
+    if (p.def.mini) return Math.max(280, Math.floor(full / 2) - 12);
     if (p.section.classList.contains("with-side")) return Math.max(300, Math.floor(full * 0.56) - 14);
     return Math.max(300, full);
   }
@@ -320,6 +363,7 @@ export class Plots {
       const data = mergeJoin(tables);
       this.adaptWidths(p, tables, buckets);
       p.u.setData(/** @type {uPlot.AlignedData} */ (data));
+      if (!onscreenOnly) p.summary.textContent = summarize(p, data, x0, x1);
       if (p.def.id !== "position" && data[0].length > 1) drew = true;
     }
     if (drew && !this.firstTraceSeen) {

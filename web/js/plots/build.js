@@ -7,6 +7,7 @@ import uPlot from "../../vendor/uPlot.esm.js";
 import { fmtNum, isNum } from "../format.js";
 import { GRID, INK, font } from "../plotstyle.js";
 import { drawBands } from "../saturation.js";
+import { drawMarks } from "./marks.js";
 import { group } from "./series.js";
 
 /** @typedef {import("./series.js").PlotDef} PlotDef */
@@ -24,6 +25,7 @@ import { group } from "./series.js";
  * @property {HTMLElement | null} satNote
  * @property {uPlot} u
  * @property {() => void} setFold
+ * @property {HTMLElement} summary the plot's text alternative (what it shows, computed from its data)
  * @property {boolean} [stale] left out of date while off screen
  */
 
@@ -31,6 +33,7 @@ import { group } from "./series.js";
  * What a plot needs of the plots it belongs to.
  * @typedef {object} PlotHost
  * @property {boolean} projector
+ * @property {number} gutter CSS px right of every plot for the end labels (one for all, so the time axes align)
  * @property {TimeView} time
  * @property {Set<string>} collapsed
  * @property {Map<string, boolean>} hidden series label -> hidden, kept across rebuilds
@@ -42,6 +45,7 @@ import { group } from "./series.js";
  * @property {() => HTMLElement} estimatePicker
  * @property {() => boolean} hasObserver
  * @property {(g: string) => void} toggleFold
+ * @property {(id: string) => void} redescribe a trace was shown or hidden: the summary follows
  */
 
 const FONT = font(15);
@@ -69,7 +73,13 @@ export function buildPlot(h, def, series) {
   section.dataset.plot = def.id;
   const head = node("div", "plot-head");
   const title = node("h3", undefined, def.title);
+  title.id = `plot-title-${def.id}`;
   title.append(" ", node("span", "sub", def.sub));
+  // The text alternative of the drawing: each trace's range over the window and its last
+  // value (plots.js summarize), read by a screen reader through aria-describedby.
+  const summary = node("p", "sr plot-summary", "");
+  summary.id = `plot-summary-${def.id}`;
+  summary.dataset.testid = `plot-summary-${def.id}`;
   head.append(title);
   if (def.id === "estimate") head.append(h.estimatePicker());
   /** @type {HTMLElement | null} */
@@ -88,7 +98,7 @@ export function buildPlot(h, def, series) {
   fold.type = "button";
   fold.title = "Hide or show this plot";
   const host = node("div", "plot-host");
-  section.append(head, host);
+  section.append(head, summary, host);
   if (extra) section.append(extra);
   head.append(fold);
   h.root.append(section);
@@ -101,7 +111,44 @@ export function buildPlot(h, def, series) {
   fold.addEventListener("click", () => h.toggleFold(group(def.id)));
   setFold();
   const u = new uPlot(options(h, def, series), [[]], host);
-  return { def, series, section, host, satNote, u, setFold };
+  describePlot(u, def);
+  return { def, series, section, host, satNote, u, setFold, summary };
+}
+
+// A screen reader meets the drawing as one image named by the plot's title and described
+// by its summary; the legend's entries are buttons that show or hide their trace, by keyboard too.
+/** @param {uPlot} u @param {PlotDef} def */
+function describePlot(u, def) {
+  const wrap = /** @type {HTMLElement | null} */ (u.root.querySelector(".u-wrap"));
+  if (wrap) {
+    wrap.setAttribute("role", "img");
+    wrap.setAttribute("aria-labelledby", `plot-title-${def.id}`);
+    wrap.setAttribute("aria-describedby", `plot-summary-${def.id}`);
+  }
+  const rows = /** @type {HTMLElement[]} */ ([...u.root.querySelectorAll(".u-legend .u-series")]);
+  rows.forEach((row, i) => {
+    if (i === 0) return; // the time column: no trace
+    const cell = /** @type {HTMLElement | null} */ (row.querySelector("th"));
+    if (!cell) return;
+    cell.tabIndex = 0;
+    cell.setAttribute("role", "button");
+    cell.setAttribute("aria-pressed", String(u.series[i].show !== false));
+    cell.title = "Show or hide this trace (Enter or Space)";
+    cell.addEventListener("keydown", (e) => {
+      if (e.key !== "Enter" && e.key !== " ") return;
+      e.preventDefault();
+      e.stopPropagation();
+      u.setSeries(i, { show: !u.series[i].show });
+    });
+  });
+}
+
+/** Marks each legend button pressed or not as its trace is shown. @param {uPlot} u */
+function syncLegend(u) {
+  const rows = /** @type {HTMLElement[]} */ ([...u.root.querySelectorAll(".u-legend .u-series")]);
+  rows.forEach((row, i) => {
+    if (i > 0) row.querySelector("th")?.setAttribute("aria-pressed", String(u.series[i]?.show !== false));
+  });
 }
 
 /** @param {PlotHost} h @param {PlotDef} def @param {Series[]} series @returns {uPlot.Options} */
@@ -113,6 +160,9 @@ function options(h, def, series) {
     width: Math.max(300, h.root.clientWidth - 2),
     height: h.plotHeight(def),
     class: `uplot-${def.id}`,
+    // Room right of the plot for the traces' end labels (marks.js), the same in every
+    // plot so that their time axes stay aligned.
+    padding: [null, h.gutter || null, null, null],
     legend: { show: true, live: true },
     cursor: {
       sync: { key: SYNC.key, setSeries: false },
@@ -185,10 +235,15 @@ function options(h, def, series) {
           u.setSelect({ left: 0, top: 0, width: 0, height: 0 }, false);
         },
       ],
-      draw: def.marks ? [(u) => drawBands(u, h.saturation)] : [],
+      draw: [
+        ...(def.marks ? [(/** @type {uPlot} */ u) => drawBands(u, h.saturation)] : []),
+        (/** @type {uPlot} */ u) => drawMarks(u, series, projector),
+      ],
       setSeries: [
         (u, i) => {
           if (i != null && u.series[i]) h.hidden.set(String(u.series[i].label), !u.series[i].show);
+          syncLegend(u);
+          h.redescribe(def.id);
         },
       ],
     },
