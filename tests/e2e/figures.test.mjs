@@ -18,7 +18,7 @@ const FIGURES = ["max_error_m", "constant_velocity_error_m", "steady_stop_error_
 
 // The release CLI (scripts/test.sh's cargo test builds it); built here when missing.
 function cli() {
-  const bin = join(root, "target/release/arclab");
+  const bin = process.env.ARCLAB_BIN ?? join(process.env.CARGO_TARGET_DIR ?? join(root, "target"), "release", "arclab");
   if (!existsSync(bin)) execFileSync("cargo", ["build", "--release", "--bin", "arclab"], { cwd: root, stdio: "inherit" });
   return bin;
 }
