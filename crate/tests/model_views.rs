@@ -177,3 +177,30 @@ fn the_plant_driven_motion_windows_match_the_old_force_law() {
         assert!(err <= 1.1 * err_old, "{name}: error {err:e} m, old {err_old:e} m");
     }
 }
+
+#[test]
+fn the_overview_leaves_gaps_where_a_defect_spoils_the_record() {
+    // Three 2 mm position spikes: the stage names them and leaves their stretches out of
+    // the fits; the page's overview draws no prediction or residual there (the spike's
+    // residual is the spike, not the model's miss), and the measured input whole.
+    let mut m = mystery_measurement("honest-rig", 3).expect("mystery");
+    let n = m.x_m.len();
+    let at = [n / 5, n / 2, 4 * n / 5];
+    for &k in &at {
+        m.x_m[k] += 2e-3;
+    }
+    let mut session = Session::new(m, IdentifyConfig::default()).expect("prepares");
+    let v = session.page_views(&[], DEFAULT_WINDOW_S).expect("views");
+    let gaps = |i: usize| v.overview.series[i].iter().filter(|x| x.is_nan()).count();
+    assert!(gaps(1) > 0 && gaps(2) > 0, "prediction and residual gaps: {} {}", gaps(1), gaps(2));
+    assert_eq!((gaps(0), gaps(3), gaps(4)), (0, 0, 0), "measured u, measured x and model x are whole");
+    // Every gap lies near a spike (within the filter's reach, 3 / 50 Hz = 60 ms, and a bucket).
+    let t_spike: Vec<f64> = at.iter().map(|&k| k as f64 * 2e-4).collect();
+    for (t, r) in v.overview.t_s.iter().zip(&v.overview.series[2]) {
+        if r.is_nan() {
+            assert!(t_spike.iter().any(|ts| (t - ts).abs() < 0.1), "a gap at t = {t} s, no spike near");
+        } else {
+            assert!(r.is_finite());
+        }
+    }
+}

@@ -143,8 +143,10 @@ export class Chart {
     const key = seriesDefs.map((s) => s.label).join("|");
     if (!this.u || key !== this.key) this.build(seriesDefs);
     this.yRange = yRange;
-    this.u?.setData(/** @type {uPlot.AlignedData} */ (data), true);
-    this.summary.textContent = summarize(this.def, seriesDefs, data);
+    // A value the core left out (NaN: a sample a defect of the record spoils) is a gap.
+    const gaps = data.map((col, i) => (i === 0 ? col : col.map((v) => (v == null || Number.isFinite(v) ? v : null))));
+    this.u?.setData(/** @type {uPlot.AlignedData} */ (gaps), true);
+    this.summary.textContent = summarize(this.def, seriesDefs, gaps);
   }
 
   // Shaded stretches of the x axis ([from, to] in data units): where the diagnosis

@@ -372,8 +372,11 @@ pub fn envelope(t_s: &[f64], series: &[&[f64]], t0_s: f64, t1_s: f64, buckets: u
         out.t_s.push(t_s[e - 1]);
         for (y, o) in series.iter().zip(out.series.iter_mut()) {
             let seg = &y[a..e];
-            let (mut imin, mut imax) = (0, 0);
-            for (i, v) in seg.iter().enumerate() {
+            // Extremes of the finite values (a sample left out as NaN is a gap; a bucket
+            // of gaps only is one).
+            let first = seg.iter().position(|v| v.is_finite()).unwrap_or(0);
+            let (mut imin, mut imax) = (first, first);
+            for (i, v) in seg.iter().enumerate().skip(first) {
                 if *v < seg[imin] {
                     imin = i;
                 }
@@ -650,7 +653,17 @@ pub fn prediction_series(p: &Prediction) -> [&[f64]; 5] {
 pub fn page_views(s: &Signals, a: &Analysis) -> PageViews {
     let p = &a.prediction;
     let (t0, t1) = (p.t_s.first().copied().unwrap_or(0.0), p.t_s.last().copied().unwrap_or(0.0));
-    let overview = envelope(&p.t_s, &prediction_series(p), t0, t1, OVERVIEW_BUCKETS);
+    // The prediction and its residual are not drawn where a defect of the record spoils
+    // the samples (a spike's residual is the spike, not the model's miss).
+    let gap = |y: &[f64]| -> Vec<f64> {
+        y.iter()
+            .enumerate()
+            .map(|(k, v)| if s.spoiled.get(k).copied().unwrap_or(false) { f64::NAN } else { *v })
+            .collect()
+    };
+    let (pred, resid) = (gap(&p.u_pred_v), gap(&p.residual_v));
+    let series: [&[f64]; 5] = [&p.u_meas_v, &pred, &resid, &p.x_meas_m, &p.x_sim_m];
+    let overview = envelope(&p.t_s, &series, t0, t1, OVERVIEW_BUCKETS);
     let (scatter, spectra, correlations) = failure_views(s, p);
     PageViews {
         summary: a.summary.clone(),
