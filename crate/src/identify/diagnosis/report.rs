@@ -9,6 +9,7 @@ use crate::identify::data::quality::Quality;
 use crate::identify::diagnosis::diagnose::Diagnosis;
 use crate::identify::model::catalogue::Param;
 use crate::identify::model::design::FitReport;
+use crate::identify::model::lsq;
 
 /// A force in `unit`, four significant digits, with a milli prefix below one unit
 /// (`"1.790 N"`, `"12.34 mV"`): [`ForceUnit::format`].
@@ -24,9 +25,43 @@ fn in_order(params: &crate::identify::model::catalogue::Params) -> impl Iterator
     first.chain(params.iter().filter(|(p, _)| !BASE.contains(p)))
 }
 
-/// One parameter line: key, value, unit in the data's force unit.
-fn param_line(out: &mut String, p: Param, v: f64, unit: ForceUnit) {
-    let _ = writeln!(out, "  {:<28} {v:>14.6} {}", p.label(), p.unit(unit.symbol()));
+/// One parameter line: key, value, unit in the data's force unit; with the 95 %
+/// interval `+- half` when the fit estimated its standard error, the value then given
+/// to the digits the interval allows (two significant ones of the half-width).
+fn param_line(out: &mut String, p: Param, v: f64, half: Option<f64>, unit: ForceUnit) {
+    let u = p.unit(unit.symbol());
+    match half.filter(|h| *h > 0.0 && h.is_finite()) {
+        Some(h) => {
+            let (value, pm) = with_interval(v, h);
+            let _ = writeln!(out, "  {:<28} {value:>14} +- {pm} {u}", p.label());
+        }
+        None => {
+            let _ = writeln!(out, "  {:<28} {v:>14.6} {u}", p.label());
+        }
+    }
+}
+
+/// `v` and the half-width `h` of its interval as text, both to the decimal place of
+/// `h`'s second significant digit (`0.199998`, `0.000012`), in scientific notation
+/// when that place lies beyond 12 decimals or above 10^6.
+pub fn with_interval(v: f64, h: f64) -> (String, String) {
+    let place = h.abs().log10().floor() as i32 - 1; // the second significant digit
+    if !(-12..=6).contains(&place) {
+        return (format!("{v:.3e}"), format!("{h:.1e}"));
+    }
+    let decimals = (-place).max(0) as usize;
+    let round = |x: f64| {
+        let q = 10f64.powi(place);
+        (x / q).round() * q
+    };
+    (format!("{:.decimals$}", round(v)), format!("{:.decimals$}", round(h)))
+}
+
+/// The half-width of the 95 % interval of parameter `p` in fit `r` (`None` without a
+/// standard error).
+pub fn half_width(r: &FitReport, p: &Param) -> Option<f64> {
+    let se = r.std_errors.get(p)?;
+    Some(lsq::t_quantile_95(r.jackknife_segments.saturating_sub(1)) * se)
 }
 
 /// The fit in words (`arclab fit`).
@@ -42,7 +77,7 @@ pub fn fit_text(r: &FitReport) -> String {
         u.plural()
     );
     for (k, v) in in_order(&r.params) {
-        param_line(&mut out, *k, *v, u);
+        param_line(&mut out, *k, *v, half_width(r, k), u);
     }
     for v in &r.violations {
         let _ = writeln!(out, "not physical here: {v}");
@@ -88,7 +123,7 @@ pub fn diagnosis_text(d: &Diagnosis, model_names: &[&str], samples: usize) -> St
         u.plural()
     );
     for (k, v) in in_order(&d.fit.params) {
-        param_line(&mut out, *k, *v, u);
+        param_line(&mut out, *k, *v, half_width(&d.fit, k), u);
     }
     let _ = writeln!(
         out,

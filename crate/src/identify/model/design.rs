@@ -63,6 +63,13 @@ pub struct FitReport {
     pub force_unit: ForceUnit,
     /// The unit of every parameter, in the data's force unit (`"N s^2/m"`).
     pub param_units: std::collections::BTreeMap<Param, String>,
+    /// Standard error of each linear parameter the fit estimated (held-at-zero and
+    /// derived ones have none), from a jackknife over contiguous segments of the record
+    /// ([`lsq::Uncertainty`]), in the parameter's unit; empty for a candidate's fit.
+    pub std_errors: Params,
+    /// The segments the jackknife left out in turn (its degrees of freedom are one
+    /// fewer): the 95 % interval is `value +- t_95(segments - 1) * std_error`.
+    pub jackknife_segments: usize,
 }
 
 /// The unconstrained least-squares fit of a model's whole design, as the first step of
@@ -397,9 +404,11 @@ pub(crate) fn fit_view(
     let mut collinear = Vec::new();
     // The first fit is of every column: the unconstrained one (kept with the residual).
     let mut first: Option<(Vec<f64>, f64)> = None;
+    // Standard errors for a full fit (the model's own), not for a candidate's scores.
+    let errors = if residual { lsq::Uncertainty::Jackknife } else { lsq::Uncertainty::None };
     let (f, refs): (LinearFit, Vec<&[f64]>) = loop {
         let refs: Vec<&[f64]> = active.iter().map(|&i| d.cols[i]).collect();
-        let f = lsq::fit_masked(&refs, d.y, Some(keep), folds)?;
+        let f = lsq::fit_masked_with_errors(&refs, d.y, Some(keep), folds, errors)?;
         if residual && first.is_none() {
             first = Some((f.coef.clone(), f.rms));
         }
@@ -470,6 +479,12 @@ pub(crate) fn fit_view(
     for (&i, c) in active.iter().zip(&f.coef) {
         params.insert(d.names[i], *c);
     }
+    let std_errors: Params = active
+        .iter()
+        .zip(&f.std_err)
+        .filter(|(_, e)| e.is_finite())
+        .map(|(&i, e)| (d.names[i], *e))
+        .collect();
     let (shown, thetas, derived) = derived_params(s, (&d.names, &d.owners), &mut params, effects);
     violations.extend(derived);
     let param_units = params.keys().map(|p| (*p, p.unit(ForceUnit::Volt.symbol()))).collect();
@@ -489,6 +504,8 @@ pub(crate) fn fit_view(
         unconstrained,
         violations,
         collinear,
+        std_errors,
+        jackknife_segments: f.jackknife_segments,
     })
 }
 

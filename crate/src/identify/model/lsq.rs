@@ -33,6 +33,15 @@ impl Sums {
         self.yty += o.yty;
         self.n += o.n;
     }
+
+    fn minus(&self, o: &Sums) -> Sums {
+        Sums {
+            xtx: &self.xtx - &o.xtx,
+            xty: &self.xty - &o.xty,
+            yty: self.yty - o.yty,
+            n: self.n.saturating_sub(o.n),
+        }
+    }
 }
 
 /// A least-squares fit of `y` on the columns.
@@ -54,6 +63,44 @@ pub struct LinearFit {
     /// matrix (scale-free; 0 for a column the fit left out as collinear). Near +-1 for
     /// two columns the data can only tell apart by their sum or difference.
     pub correlation: DMatrix<f64>,
+    /// Standard error of each coefficient (in its column's unit) from a delete-one-segment
+    /// jackknife over the [`SEGMENTS`] contiguous segments (see [`Uncertainty`]); empty
+    /// unless asked for ([`fit_masked_with_errors`]).
+    pub std_err: Vec<f64>,
+    /// Non-empty segments the jackknife left out in turn (its degrees of freedom are one
+    /// fewer); 0 when not computed.
+    pub jackknife_segments: usize,
+}
+
+/// How the standard errors are estimated: each contiguous segment (about a fortieth of
+/// the fitted samples) is left out in turn and the fit repeated on the rest; the spread
+/// of those fits, `(G - 1) / G sum (b_g - mean b)^2`, is the jackknife variance. A
+/// segment is far longer than the residual's correlation time (the identification
+/// filter's `1 / (2 pi fc)`, 3 ms at 50 Hz), so the estimate holds for a coloured
+/// residual, where `sigma^2 (X^T X)^-1` would count every filtered sample as new
+/// information and come out several times too small.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Uncertainty {
+    /// No standard errors (the candidates' searches and fits: only their scores count).
+    None,
+    /// Jackknife standard errors over the segments.
+    Jackknife,
+}
+
+/// The two-sided 95 % quantile of Student's t with `dof` degrees of freedom (the normal
+/// 1.96 as `dof` grows), by the Cornish-Fisher expansion to the fourth order: within
+/// 0.1 % of the table from 5 degrees of freedom on.
+pub fn t_quantile_95(dof: usize) -> f64 {
+    let z: f64 = 1.959_963_984_540_054;
+    let nu = dof.max(1) as f64;
+    let terms = [
+        (z.powi(3) + z) / 4.0,
+        (5.0 * z.powi(5) + 16.0 * z.powi(3) + 3.0 * z) / 96.0,
+        (3.0 * z.powi(7) + 19.0 * z.powi(5) + 17.0 * z.powi(3) - 15.0 * z) / 384.0,
+        (79.0 * z.powi(9) + 776.0 * z.powi(7) + 1482.0 * z.powi(5) - 1920.0 * z.powi(3) - 945.0 * z)
+            / 92160.0,
+    ];
+    z + terms.iter().enumerate().map(|(i, c)| c / nu.powi(i as i32 + 1)).sum::<f64>()
 }
 
 /// Contiguous segments the data are cut into for cross-validation.
@@ -249,6 +296,20 @@ pub fn fit(cols: &[&[f64]], y: &[f64], folds: usize) -> Result<LinearFit> {
 /// # Errors
 /// As [`fit`].
 pub fn fit_masked(cols: &[&[f64]], y: &[f64], keep: Option<&[bool]>, folds: usize) -> Result<LinearFit> {
+    fit_masked_with_errors(cols, y, keep, folds, Uncertainty::None)
+}
+
+/// As [`fit_masked`], with the coefficients' standard errors when `errors` asks for them.
+///
+/// # Errors
+/// As [`fit`].
+pub fn fit_masked_with_errors(
+    cols: &[&[f64]],
+    y: &[f64],
+    keep: Option<&[bool]>,
+    folds: usize,
+    errors: Uncertainty,
+) -> Result<LinearFit> {
     let p = cols.len();
     let n = y.len();
     if p == 0 || cols.iter().any(|c| c.len() != n) || keep.is_some_and(|m| m.len() != n) || n < 2 * p.max(1) {
@@ -269,10 +330,17 @@ pub fn fit_masked(cols: &[&[f64]], y: &[f64], keep: Option<&[bool]>, folds: usiz
     let folds = folds.clamp(2, 20);
     let segments = (SEGMENTS / folds).max(1) * folds;
     let edges = segment_edges(n, keep, segments);
+    // Each segment's sums; a fold's are the sums of its segments (dealt round-robin).
+    let segs: Vec<Sums> = (0..segments)
+        .map(|b| block_sums(cols, y, keep, std::slice::from_ref(&(edges[b]..edges[b + 1])), &scale))
+        .collect();
     let blocks: Vec<Sums> = (0..folds)
         .map(|f| {
-            let ranges: Vec<_> = (f..segments).step_by(folds).map(|b| edges[b]..edges[b + 1]).collect();
-            block_sums(cols, y, keep, &ranges, &scale)
+            let mut acc = Sums::zeros(p);
+            for seg in segs.iter().skip(f).step_by(folds) {
+                acc.add(seg);
+            }
+            acc
         })
         .collect();
     let mut total = Sums::zeros(p);
@@ -303,6 +371,10 @@ pub fn fit_masked(cols: &[&[f64]], y: &[f64], keep: Option<&[bool]>, folds: usiz
         held_sse += e;
         held.push(e / blk.n.max(1) as f64);
     }
+    let (std_err, jackknife_segments) = match errors {
+        Uncertainty::None => (Vec::new(), 0),
+        Uncertainty::Jackknife => jackknife(&total, &segs, &scale),
+    };
     Ok(LinearFit {
         coef: beta.iter().zip(&scale).map(|(b, s)| b * s).collect(),
         rms,
@@ -310,7 +382,30 @@ pub fn fit_masked(cols: &[&[f64]], y: &[f64], keep: Option<&[bool]>, folds: usiz
         heldout_block_ms: held,
         collinear: collinear_groups(&total),
         correlation: estimate_correlation(&total),
+        std_err,
+        jackknife_segments,
     })
+}
+
+/// Delete-one-segment jackknife standard errors (see [`Uncertainty`]) in the columns'
+/// units, and the number of segments used (NaN errors when fewer than 3 hold samples).
+fn jackknife(total: &Sums, segs: &[Sums], scale: &[f64]) -> (Vec<f64>, usize) {
+    let p = scale.len();
+    let fits: Vec<DVector<f64>> =
+        segs.iter().filter(|g| g.n > 0).filter_map(|g| solve(&total.minus(g))).collect();
+    let g = fits.len();
+    if g < 3 {
+        return (vec![f64::NAN; p], g);
+    }
+    let mean = fits.iter().fold(DVector::zeros(p), |a, b| a + b) / g as f64;
+    let factor = (g - 1) as f64 / g as f64;
+    let se = (0..p)
+        .map(|i| {
+            let var = factor * fits.iter().map(|b| (b[i] - mean[i]).powi(2)).sum::<f64>();
+            var.sqrt() * scale[i]
+        })
+        .collect();
+    (se, g)
 }
 
 /// In-sample RMS residual of the fit of `y` on `cols`, using every `stride`-th kept
@@ -554,6 +649,68 @@ pub fn residual(cols: &[&[f64]], coef: &[f64], y: &[f64]) -> Vec<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// `y = 2 x + 0.5 + e` over `n` samples of a slow chirp, `e` white (`rho = 0`) or
+    /// AR(1) with coefficient `rho` (correlation time `1 / (1 - rho)` samples), RMS 0.1.
+    fn line(n: usize, rho: f64, seed: u64) -> (Vec<f64>, Vec<f64>) {
+        let mut rng = crate::math::Rng::new(seed);
+        let x: Vec<f64> = (0..n).map(|k| (k as f64 * 1e-3 * (1.0 + k as f64 * 2e-5)).sin()).collect();
+        let mut e = 0.0;
+        let gain = (1.0 - rho * rho).sqrt();
+        let y = x
+            .iter()
+            .map(|x| {
+                e = rho * e + gain * 0.1 * rng.normal();
+                2.0 * x + 0.5 + e
+            })
+            .collect();
+        (x, y)
+    }
+
+    #[test]
+    fn the_jackknife_error_is_the_textbook_one_for_white_noise_and_honest_for_coloured() {
+        let n = 40_000;
+        let ones = vec![1.0; n];
+        let fit_at = |rho: f64, seed: u64| {
+            let (x, y) = line(n, rho, seed);
+            fit_masked_with_errors(&[&x, &ones], &y, None, 5, Uncertainty::Jackknife).expect("fits")
+        };
+        // White noise: sigma / sqrt(sum (x - mean x)^2), the least-squares textbook value.
+        let f = fit_at(0.0, 3);
+        let (x, _) = line(n, 0.0, 3);
+        let mean = x.iter().sum::<f64>() / n as f64;
+        let textbook = 0.1 / x.iter().map(|v| (v - mean).powi(2)).sum::<f64>().sqrt();
+        assert_eq!(f.jackknife_segments, SEGMENTS);
+        let ratio = f.std_err[0] / textbook;
+        assert!((0.75..1.3).contains(&ratio), "jackknife {} against textbook {textbook}", f.std_err[0]);
+        // Coloured noise (correlation time 200 samples): the spread of the slope over
+        // 40 records against the mean jackknife error, and against the white-noise
+        // formula, which counts every sample as new information.
+        let rho = 1.0 - 1.0 / 200.0;
+        let fits: Vec<LinearFit> = (0..40).map(|seed| fit_at(rho, 100 + seed)).collect();
+        let slopes: Vec<f64> = fits.iter().map(|f| f.coef[0]).collect();
+        let m = slopes.iter().sum::<f64>() / slopes.len() as f64;
+        let spread = (slopes.iter().map(|b| (b - m).powi(2)).sum::<f64>() / (slopes.len() - 1) as f64).sqrt();
+        let jack = fits.iter().map(|f| f.std_err[0]).sum::<f64>() / fits.len() as f64;
+        assert!((0.6..1.6).contains(&(jack / spread)), "jackknife {jack} against the true spread {spread}");
+        assert!(
+            spread > 5.0 * textbook,
+            "the white-noise formula would be {:.1}x too small",
+            spread / textbook
+        );
+        let covered = fits
+            .iter()
+            .filter(|f| (f.coef[0] - 2.0).abs() <= t_quantile_95(SEGMENTS - 1) * f.std_err[0])
+            .count();
+        assert!(covered >= 34, "95 % intervals cover the true slope in {covered} of 40 records");
+    }
+
+    #[test]
+    fn the_t_quantile_is_the_tables() {
+        for (dof, table) in [(5, 2.5706), (10, 2.2281), (39, 2.0227), (120, 1.9799)] {
+            assert!((t_quantile_95(dof) / table - 1.0).abs() < 1e-3, "{dof}: {}", t_quantile_95(dof));
+        }
+    }
 
     #[test]
     fn every_fold_holds_out_kept_samples_when_only_the_start_moves() {
