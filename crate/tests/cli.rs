@@ -323,3 +323,53 @@ fn a_pitch_too_short_for_the_cut_off_is_said_and_the_cut_off_it_names_finds_it()
     assert!(out.contains("verdict: cogging"), "{out}");
     assert!(out.contains("cogging pitch = 0.02400 m"), "{out}");
 }
+
+#[test]
+fn a_saved_model_holds_on_a_second_record_of_its_rig_and_says_where_it_fails_on_another() {
+    let dir = std::env::temp_dir().join(format!("arclab-cli-compare-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let path = |name: &str| dir.join(name).to_str().expect("utf-8").to_string();
+    for (rig, seed, file) in
+        [("bumpy-road", "11", "a.csv"), ("bumpy-road", "12", "b.csv"), ("uneven-push", "12", "c.csv")]
+    {
+        let (code, _, err) = arclab(&["mystery", rig, "--seed", seed, "--out", &path(file)]);
+        assert_eq!(code, 0, "{err}");
+    }
+    let (code, _, err) = arclab(&["fit", &path("a.csv"), "--effects", "cogging", "--save", &path("m.json")]);
+    assert_eq!(code, 0, "{err}");
+    let judge = |file: &str| -> serde_json::Value {
+        let (code, out, err) = arclab(&["compare", &path(file), "--model", &path("m.json"), "--json"]);
+        assert_eq!(code, 0, "{err}");
+        serde_json::from_str(&out).expect("JSON")
+    };
+    // The second record of the same rig: the saved model (nothing refitted) within 10 %
+    // of refitting that record, at its noise floor.
+    let same = judge("b.csv");
+    let (saved, refit) = (
+        same["comparison"]["residual_rms"].as_f64().expect("rms"),
+        same["refit"]["residual_rms"].as_f64().expect("rms"),
+    );
+    assert!(saved < 1.1 * refit, "saved {saved} against refitted {refit}");
+    assert!(same["comparison"]["floor_ratio"].as_f64().is_some_and(|r| r < 1.5), "{}", same["comparison"]);
+    // A rig with ripple instead of cogging: the misfit and where it is.
+    let other = judge("c.csv");
+    let (saved, refit) = (
+        other["comparison"]["residual_rms"].as_f64().expect("rms"),
+        other["refit"]["residual_rms"].as_f64().expect("rms"),
+    );
+    assert!(saved > 1.5 * refit, "saved {saved} against refitted {refit}");
+    assert!(other["comparison"]["floor_ratio"].as_f64().is_some_and(|r| r > 10.0), "{}", other["comparison"]);
+    assert!(
+        other["comparison"]["regions"].as_array().is_some_and(|r| !r.is_empty()),
+        "{}",
+        other["comparison"]
+    );
+    let (_, text, _) = arclab(&["compare", &path("c.csv"), "--model", &path("m.json")]);
+    assert!(text.contains("nothing refitted") && text.contains("where it fails: "), "{text}");
+    // A file that is not a saved model says so, with the command that writes one.
+    std::fs::write(path("names.json"), "[\"cogging\"]").expect("writes");
+    let (code, _, err) = arclab(&["compare", &path("b.csv"), "--model", &path("names.json")]);
+    assert_eq!(code, 2);
+    assert!(err.contains("not a saved model") && err.contains("--save"), "{err}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

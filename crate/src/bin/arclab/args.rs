@@ -41,8 +41,12 @@ pub enum Command {
     /// Fit the model (inertia + viscous + Coulomb, plus the effects of --model) to a
     /// measurement and rank the effects it lacks.
     Diagnose(DiagnoseArgs),
-    /// Fit the base model plus the effects given.
+    /// Fit the base model plus the effects given (--save writes the fitted model).
     Fit(FitArgs),
+    /// Judge a saved model (`fit --save`) on another record, nothing refitted: fit,
+    /// residual against this record's noise floor, each effect's share, where it fails,
+    /// and the same model refitted here for reference.
+    Compare(CompareArgs),
     /// Read a presliding step experiment (Fig. 2 of the paper): the settled displacement
     /// of each input level, sigma0, break-away, and whether the rig has bristles.
     Steps(StepsArgs),
@@ -239,6 +243,21 @@ pub struct FitArgs {
     /// Effects to fit beyond the base, comma-separated; repeated flags add up.
     #[arg(long, value_name = "A,B,...", value_delimiter = ',', help = effects_help())]
     pub effects: Vec<String>,
+    /// Write the fitted model (effects with their searched values, parameters with their
+    /// units and standard errors, the record it came from) as JSON, for `arclab compare`.
+    #[arg(long, value_name = "MODEL.json")]
+    pub save: Option<PathBuf>,
+}
+
+/// `arclab compare`.
+#[derive(Debug, Args)]
+pub struct CompareArgs {
+    /// The data and output options.
+    #[command(flatten)]
+    pub data: DataArgs,
+    /// The saved model (`arclab fit A.csv --effects ... --save MODEL.json`).
+    #[arg(long, value_name = "MODEL.json")]
+    pub model: PathBuf,
 }
 
 /// `arclab steps`.

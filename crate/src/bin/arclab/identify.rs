@@ -9,7 +9,10 @@ use arclab::identify::experiments::steps::analyse_steps_with;
 use arclab::identify::{candidates_named, IdentifyConfig, Session};
 use arclab::Error;
 
-use crate::args::{DataArgs, DiagnoseArgs, FitArgs, StepsArgs};
+use arclab::identify::diagnosis::report::force;
+use arclab::identify::model::saved::{compare, SavedModel};
+
+use crate::args::{CompareArgs, DataArgs, DiagnoseArgs, FitArgs, StepsArgs};
 use crate::io::{print_json, read_text};
 
 /// The measurement read with the options given, prepared (filtered derivatives) and
@@ -54,11 +57,65 @@ pub fn fit_cmd(a: &FitArgs) -> Result<(), Error> {
     let refs: Vec<&str> = a.effects.iter().map(|e| e.trim()).filter(|e| !e.is_empty()).collect();
     let record = record_text(session.quality(), session.measurement().force_unit);
     let quality = session.quality().clone();
+    if let Some(path) = &a.save {
+        let samples = session.signals().len();
+        let f = session.fitted(&candidates_named(&refs)?)?;
+        let saved = SavedModel::new(&f.model, &f.fit, &a.data.data.display().to_string(), samples);
+        let text = serde_json::to_string_pretty(&saved).map_err(|e| Error::Io(e.to_string()))?;
+        std::fs::write(path, text + "\n")
+            .map_err(|e| Error::Io(format!("writing {}: {e}", path.display())))?;
+    }
     let f = session.fitted(&candidates_named(&refs)?)?;
     if a.data.json {
         return print_json(&serde_json::json!({ "model": f.model, "fit": f.fit, "record": quality }));
     }
     print!("{record}{}", fit_text(&f.fit));
+    Ok(())
+}
+
+/// `arclab compare`.
+pub fn compare_cmd(a: &CompareArgs) -> Result<(), Error> {
+    let saved = SavedModel::parse(&read_text(&a.model)?, &a.model.display().to_string())?;
+    let mut session = load(&a.data)?;
+    let unit = session.measurement().force_unit;
+    let c = compare(&saved, session.signals(), unit)?;
+    let refit = session.fitted(&saved.kinds())?.fit.clone();
+    if a.data.json {
+        return print_json(&serde_json::json!({ "comparison": c, "refit": refit, "model": saved }));
+    }
+    print!("{}", record_text(session.quality(), unit));
+    let names: Vec<String> = saved.kinds().iter().map(ToString::to_string).collect();
+    println!(
+        "model: inertia + viscous + Coulomb{} from {} ({} samples, held-out residual {} there)",
+        names.iter().map(|n| format!(" + {n}")).collect::<String>(),
+        saved.source.file,
+        saved.source.samples,
+        force(saved.source.heldout_rms, unit)
+    );
+    println!(
+        "on this record, nothing refitted: fit {:.2} %, residual RMS {} on {} samples; noise floor {}: {:.2}x the floor",
+        c.fit_percent,
+        force(c.residual_rms, unit),
+        c.samples,
+        force(c.floor_rms, unit),
+        c.floor_ratio
+    );
+    let above = 100.0 * (c.residual_rms / refit.residual_rms - 1.0);
+    println!(
+        "the same effects refitted here: residual RMS {} (the saved model's is {:.1} % {})",
+        force(refit.residual_rms, unit),
+        above.abs(),
+        if above >= 0.0 { "above it" } else { "below it" }
+    );
+    for (part, share) in &c.shares {
+        println!("  {part:<18} force {:.1} % of the input's spread", 100.0 * share);
+    }
+    if c.regions.is_empty() {
+        println!("where it fails: nowhere in particular");
+    }
+    for r in &c.regions {
+        println!("where it fails: {}", r.describe_in(unit));
+    }
     Ok(())
 }
 

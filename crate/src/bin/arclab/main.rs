@@ -40,6 +40,7 @@ fn dispatch(cli: &args::Cli) -> Result<(), arclab::Error> {
         Command::Simulate(a) => run::simulate(a),
         Command::Diagnose(a) => identify::diagnose_cmd(a),
         Command::Fit(a) => identify::fit_cmd(a),
+        Command::Compare(a) => identify::compare_cmd(a),
         Command::Steps(a) => identify::steps_cmd(a),
         Command::Lesson(a) => teach::lesson_cmd(a),
         Command::Mystery(a) => teach::mystery_cmd(a),
