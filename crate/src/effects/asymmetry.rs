@@ -141,7 +141,27 @@ impl Identified for Asymmetry {
         (params, bad)
     }
 
-    fn region(&self, _params: &[(Param, f64)]) -> Option<String> {
-        Some("depends on the direction of motion".into())
+    /// Which direction the friction is higher in, from the sign of the fitted Coulomb
+    /// difference (of the viscous one when the Coulomb levels are equal).
+    fn region(&self, params: &[(Param, f64)]) -> Option<String> {
+        let d = value_of(params, &DELTA_COULOMB).unwrap_or(0.0);
+        let d = if d != 0.0 { d } else { value_of(params, &DELTA_VISCOUS).unwrap_or(0.0) };
+        Some(match d.partial_cmp(&0.0) {
+            Some(std::cmp::Ordering::Greater) => "depends on the direction of motion: friction higher moving in +x".into(),
+            Some(std::cmp::Ordering::Less) => "depends on the direction of motion: friction higher moving in -x".into(),
+            _ => "depends on the direction of motion".into(),
+        })
+    }
+}
+
+#[cfg(test)]
+mod words {
+    use super::*;
+
+    #[test]
+    fn the_direction_with_more_friction_follows_the_sign_of_the_difference() {
+        let w = |d: f64| Asymmetry::typical().region(&[(Param(&DELTA_COULOMB), d), (Param(&DELTA_VISCOUS), 0.0)]);
+        assert!(w(0.02).is_some_and(|s| s.ends_with("moving in +x")));
+        assert!(w(-0.02).is_some_and(|s| s.ends_with("moving in -x")));
     }
 }

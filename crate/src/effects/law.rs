@@ -539,13 +539,63 @@ pub trait Identified {
     ) -> (Vec<(Param, f64)>, Vec<Violation>);
 
     /// Where a residual this effect explains concentrates, in words, from its reported
-    /// parameters (`None` when nothing is worth saying).
+    /// parameters alone (`None` when nothing is worth saying). The words follow the
+    /// fitted signs; without the data's ranges no value is printed that only the data
+    /// can judge (a spring's rest position): see [`Identified::region_on`].
     fn region(&self, params: &[(Param, f64)]) -> Option<String>;
+
+    /// [`Identified::region`] judged on the fitted samples' ranges `on` (travel,
+    /// speeds, times): a value outside them, or outside its physical range, is not
+    /// printed as a value but said as what it is on this data.
+    fn region_on(&self, params: &[(Param, f64)], on: &Span) -> Option<String> {
+        let _ = on;
+        self.region(params)
+    }
 
     /// An input delay beyond the zero-order hold \[s\], for an effect that shifts the
     /// input instead of adding columns.
     fn input_delay_s(&self) -> Option<f64> {
         None
+    }
+}
+
+/// The ranges of the fitted (moving) samples of a record, which the words about a
+/// fitted effect are judged on ([`Identified::region_on`]), and the unit its forces are
+/// printed in.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Span {
+    /// Lowest position of the fitted samples \[m\].
+    pub x_min_m: f64,
+    /// Highest position of the fitted samples \[m\].
+    pub x_max_m: f64,
+    /// Lowest speed `|v|` of the fitted samples [m/s].
+    pub speed_min_mps: f64,
+    /// Highest speed `|v|` of the fitted samples [m/s].
+    pub speed_max_mps: f64,
+    /// The data's force unit (forces are printed in it).
+    pub unit: crate::identify::data::measurement::ForceUnit,
+}
+
+/// How far outside the travelled range a position may lie and still be printed as a
+/// position on it (a spring's rest): a quarter of the range on either side.
+pub const NEAR_TRAVEL: f64 = 0.25;
+
+impl Span {
+    /// The travelled range `x_max - x_min` \[m\].
+    pub fn travel_m(&self) -> f64 {
+        self.x_max_m - self.x_min_m
+    }
+
+    /// The centre of the travelled range \[m\].
+    pub fn centre_m(&self) -> f64 {
+        0.5 * (self.x_min_m + self.x_max_m)
+    }
+
+    /// True when `x_m` lies within the travelled range widened by [`NEAR_TRAVEL`] of it
+    /// on each side.
+    pub fn near_travel(&self, x_m: f64) -> bool {
+        let pad = NEAR_TRAVEL * self.travel_m();
+        x_m.is_finite() && x_m >= self.x_min_m - pad && x_m <= self.x_max_m + pad
     }
 }
 

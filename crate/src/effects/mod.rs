@@ -30,8 +30,8 @@ pub mod periodic;
 
 pub use law::{
     bounded, dim, field, law_value, phi_columns, quantity, value_of, Base, Candidate, Dimension, EffectLaw,
-    EffectState, Field, ForceInput, Identified, Param, Quantity, Record, Role, Sample, Search, Spec,
-    TimeWindow, Violation, MASS, MAX_THETA,
+    EffectState, Field, ForceInput, Identified, Param, Quantity, Record, Role, Sample, Search, Span, Spec,
+    TimeWindow, Violation, MASS, MAX_THETA, NEAR_TRAVEL,
 };
 pub use periodic::Harmonic;
 

@@ -127,8 +127,34 @@ impl Identified for PositionFriction {
         (vec![(Param(&START), self.start_m), (Param(&END), self.end_m), (Param(&EXTRA), e)], bad)
     }
 
+    /// "raised" or "lowered" from the sign of the fitted extra level (nothing when it
+    /// is zero: no stretch differs).
     fn region(&self, params: &[(Param, f64)]) -> Option<String> {
-        let (a, b) = (value_of(params, &START)?, value_of(params, &END)?);
-        Some(format!("friction raised on x from {:.1} to {:.1} mm", a * 1e3, b * 1e3))
+        let (a, b, e) = (value_of(params, &START)?, value_of(params, &END)?, value_of(params, &EXTRA)?);
+        let how = if e > 0.0 {
+            "raised"
+        } else if e < 0.0 {
+            "lowered"
+        } else {
+            return None;
+        };
+        Some(format!("friction {how} on x from {:.1} to {:.1} mm", a * 1e3, b * 1e3))
+    }
+}
+
+#[cfg(test)]
+mod words {
+    use super::*;
+
+    fn words(extra: f64) -> Option<String> {
+        let p = PositionFriction::typical();
+        p.region(&[(Param(&START), 0.01), (Param(&END), 0.05), (Param(&EXTRA), extra)])
+    }
+
+    #[test]
+    fn the_stretch_is_raised_or_lowered_with_the_sign_of_its_extra_friction() {
+        assert_eq!(words(0.05).as_deref(), Some("friction raised on x from 10.0 to 50.0 mm"));
+        assert_eq!(words(-1.32).as_deref(), Some("friction lowered on x from 10.0 to 50.0 mm"));
+        assert_eq!(words(0.0), None);
     }
 }

@@ -126,9 +126,65 @@ impl Identified for Spring {
         (params, Vec::new())
     }
 
+    /// Without the travelled range the rest position cannot be judged: only the shape.
     fn region(&self, params: &[(Param, f64)]) -> Option<String> {
-        let x0 = value_of(params, &REST)?;
-        value_of(params, &STIFFNESS)?;
-        Some(format!("grows along the travel: a spring-like pull towards x = {:.1} mm", x0 * 1e3))
+        (value_of(params, &STIFFNESS)? > 0.0).then(|| "grows along the travel: a force linear in position, k x + c".into())
+    }
+
+    /// The rest position `-c / k` is printed only when it lies on (or within
+    /// [`NEAR_TRAVEL`] of) the travelled range; further out the fit is a constant plus
+    /// a slope on this data, and is said so: the slope and the force at the travel's
+    /// centre.
+    fn region_on(&self, params: &[(Param, f64)], on: &Span) -> Option<String> {
+        let (k, c) = (value_of(params, &STIFFNESS)?, value_of(params, &CONSTANT)?);
+        if k.is_nan() || k <= 0.0 {
+            return None;
+        }
+        let rest = -c / k;
+        let travel = format!("{:.1} to {:.1} mm", on.x_min_m * 1e3, on.x_max_m * 1e3);
+        if on.near_travel(rest) {
+            let place = if (on.x_min_m..=on.x_max_m).contains(&rest) { "inside" } else { "near" };
+            return Some(format!(
+                "grows along the travel: a spring-like pull towards x = {:.1} mm, {place} the travelled x from {travel}",
+                rest * 1e3
+            ));
+        }
+        let xc = on.centre_m();
+        Some(format!(
+            "a force linear in position on this data: slope k {}/m and a constant {} at the travel's centre x = {:.1} mm \
+             (it would vanish far outside the travelled x from {travel}: no rest position on this data)",
+            on.unit.format(k),
+            on.unit.format(k * xc + c),
+            // (+ 0.0: a centre that rounds to zero is "0.0", never "-0.0".)
+            (xc * 1e3 * 10.0).round() / 10.0 + 0.0
+        ))
+    }
+}
+
+#[cfg(test)]
+mod words {
+    use super::*;
+    use crate::identify::data::measurement::ForceUnit;
+
+    const ON: Span =
+        Span { x_min_m: 0.0, x_max_m: 0.246, speed_min_mps: 1e-3, speed_max_mps: 0.2, unit: ForceUnit::Newton };
+
+    fn words(k: f64, rest_m: f64) -> Option<String> {
+        Spring::typical().region_on(&[(Param(&STIFFNESS), k), (Param(&REST), rest_m), (Param(&CONSTANT), -k * rest_m)], &ON)
+    }
+
+    #[test]
+    fn a_rest_on_the_travel_is_a_pull_towards_it_and_one_far_outside_is_a_slope_and_a_constant() {
+        let inside = words(2.0, 0.1).expect("words");
+        assert!(inside.contains("towards x = 100.0 mm, inside the travelled x from 0.0 to 246.0 mm"), "{inside}");
+        let near = words(2.0, 0.29).expect("words");
+        assert!(near.contains("towards x = 290.0 mm, near"), "{near}");
+        // 1012 mm, four times the 246 mm travel: k (x - 1.012) is 2 N/m and -2 (1.012 - 0.123) N at the centre.
+        let far = words(2.0, 1.012).expect("words");
+        let (slope, mid) = (ForceUnit::Newton.format(2.0), ForceUnit::Newton.format(-2.0 * (1.012 - 0.123)));
+        assert!(far.starts_with(&format!("a force linear in position on this data: slope k {slope}/m")), "{far}");
+        assert!(far.contains(&format!("a constant {mid} at the travel's centre x = 123.0 mm")), "{far}");
+        assert!(!far.contains("1012"), "the rest position is not printed: {far}");
+        assert!(words(0.0, 0.1).is_none());
     }
 }

@@ -112,7 +112,60 @@ impl Identified for Stribeck {
         (vec![(Param(&EXCESS), theta[0]), (Param(&VELOCITY), self.vs_mps)], Vec::new())
     }
 
-    fn region(&self, _params: &[(Param, f64)]) -> Option<String> {
-        None
+    /// The band of speeds where the excess acts, from the fitted Stribeck velocity: it
+    /// falls to a tenth by `vs ln 10`. Above or below the Coulomb level from the sign
+    /// of the fitted excess (below is the opposite of Stribeck: no band is printed).
+    fn region(&self, params: &[(Param, f64)]) -> Option<String> {
+        let (excess, vs) = (value_of(params, &EXCESS)?, value_of(params, &VELOCITY)?);
+        if excess < 0.0 {
+            return Some("friction below the Coulomb level at low speed (the opposite of Stribeck)".into());
+        }
+        (excess > 0.0 && vs > 0.0).then(|| {
+            format!(
+                "friction above the Coulomb level at low speed, on both sides of every reversal: the excess falls to a tenth by {:.1} mm/s (Stribeck velocity {:.1} mm/s)",
+                1e3 * vs * std::f64::consts::LN_10,
+                1e3 * vs
+            )
+        })
+    }
+
+    /// As [`Identified::region`], with the band printed only when it reaches into the
+    /// fitted speeds and ends below the fastest of them.
+    fn region_on(&self, params: &[(Param, f64)], on: &Span) -> Option<String> {
+        let (excess, vs) = (value_of(params, &EXCESS)?, value_of(params, &VELOCITY)?);
+        let band = vs * std::f64::consts::LN_10;
+        if excess > 0.0 && band < on.speed_min_mps {
+            return Some(format!(
+                "friction above the Coulomb level at the lowest fitted speeds: its band ends below the slowest fitted sample ({:.1} mm/s)",
+                1e3 * on.speed_min_mps
+            ));
+        }
+        if excess > 0.0 && vs > on.speed_max_mps {
+            return Some(format!(
+                "friction falling with speed over all the fitted speeds (up to {:.1} mm/s): no low-speed band on this data",
+                1e3 * on.speed_max_mps
+            ));
+        }
+        self.region(params)
+    }
+}
+
+#[cfg(test)]
+mod words {
+    use super::*;
+
+    fn words(excess: f64, vs_mps: f64) -> Option<String> {
+        Stribeck::typical().region(&[(Param(&EXCESS), excess), (Param(&VELOCITY), vs_mps)])
+    }
+
+    #[test]
+    fn the_band_moves_with_the_stribeck_velocity_and_flips_with_the_excess() {
+        let slow = words(0.05, 2e-3).expect("words");
+        let fast = words(0.05, 8e-3).expect("words");
+        assert!(slow.contains("by 4.6 mm/s (Stribeck velocity 2.0 mm/s)"), "{slow}");
+        assert!(fast.contains("by 18.4 mm/s (Stribeck velocity 8.0 mm/s)"), "{fast}");
+        let below = words(-0.05, 2e-3).expect("words");
+        assert!(below.starts_with("friction below") && !below.contains("mm/s"), "{below}");
+        assert_eq!(words(0.0, 2e-3), None);
     }
 }
