@@ -5,11 +5,18 @@
 //! mean-square residual stands highest is grown over its neighbours that stay above
 //! half of it, and reported when it stands above the noise floor and holds more than
 //! its share of the residual power.
+//!
+//! [`words`] says where the residual a model leaves sits, in sentences computed from
+//! the same fitted samples ([`Signals::moving`]: samples near rest and those a defect of
+//! the record spoils are left out, as the fits leave them out) and from the fitted
+//! signs and ranges of the candidates that explain it ([`crate::effects::Identified::region_on`]).
 
 use serde::Serialize;
 
+use crate::effects::{Param, Span};
 use crate::identify::data::measurement::ForceUnit;
 use crate::identify::data::signals::Signals;
+use crate::identify::diagnosis::diagnose::{Candidate, MIN_EXPLAINED};
 use crate::identify::diagnosis::floor::FLOOR_TOLERANCE;
 
 /// An axis of the data a residual can concentrate on.
@@ -126,7 +133,7 @@ impl Region {
     /// The region in words, SI units and forces in `unit`.
     pub fn describe_in(&self, unit: ForceUnit) -> String {
         let share = format!(
-            "{:.0} % of the residual power in {:.0} % of the moving samples, RMS {}",
+            "{:.0} % of the residual power in {:.0} % of the fitted (moving) samples, RMS {}",
             100.0 * self.power_share,
             100.0 * self.sample_share,
             unit.format(self.rms_v)
@@ -142,4 +149,64 @@ impl Region {
             Axis::Time => format!("t from {:.2} to {:.2} s: {share}", self.from, self.to),
         }
     }
+}
+
+/// The ranges of the fitted samples of `s` (position, speed), forces in `unit`; `None`
+/// when no sample is fitted.
+pub fn span(s: &Signals, unit: ForceUnit) -> Option<Span> {
+    let idx = (0..s.len()).filter(|&k| s.moving[k]);
+    let (x0, x1, v0, v1) = idx.fold((f64::MAX, f64::MIN, f64::MAX, 0.0_f64), |(a, b, c, d), k| {
+        let v = s.v_mps[k].abs();
+        (a.min(s.x_m[k]), b.max(s.x_m[k]), c.min(v), d.max(v))
+    });
+    (x1 >= x0).then_some(Span { x_min_m: x0, x_max_m: x1, speed_min_mps: v0, speed_max_mps: v1, unit })
+}
+
+/// Speed under which the residual is said to sit "at velocity reversals" [m/s].
+pub const REVERSAL_SPEED_MPS: f64 = 0.01;
+
+/// Where the residual `residual` of a model sits, in words, forces in `unit`: the
+/// share at velocity reversals (below [`REVERSAL_SPEED_MPS`]), what each candidate that
+/// explains most of it says of it ([`crate::effects::Identified::region_on`] on the fitted ranges),
+/// and a correlation with the acceleration. Every share and correlation is taken over
+/// the fitted samples ([`Signals::moving`]) only.
+pub fn words(s: &Signals, residual: &[f64], cands: &[Candidate], unit: ForceUnit) -> Vec<String> {
+    let idx: Vec<usize> = (0..s.len().min(residual.len())).filter(|&k| s.moving[k]).collect();
+    let mut words = Vec::new();
+    let Some(on) = span(s, unit) else { return words };
+    if let Some(w) = reversal_share(s, residual, &idx) {
+        words.push(w);
+    }
+    let best = cands.iter().map(|c| c.explained_fraction).fold(0.0, f64::max);
+    for c in cands.iter().filter(|c| c.explained_fraction >= MIN_EXPLAINED.max(0.8 * best)) {
+        let params: Vec<(Param, f64)> = c.params.iter().map(|(p, v)| (*p, *v)).collect();
+        words.extend(c.effect.typical().identified().region_on(&params, &on));
+    }
+    let (sa, sr, sar) = idx
+        .iter()
+        .map(|&k| (s.a_mps2[k], residual[k]))
+        .fold((0.0, 0.0, 0.0), |(p, q, w), (a, r)| (p + a * a, q + r * r, w + a * r));
+    let ca = sar / (sa * sr).sqrt().max(1e-300);
+    if ca.abs() > 0.3 {
+        words.push(format!("proportional to acceleration on the fitted samples (correlation {ca:.2})"));
+    }
+    words.dedup();
+    words
+}
+
+/// "At velocity reversals" when the fitted samples below [`REVERSAL_SPEED_MPS`] hold at
+/// least 30 % of the residual power and twice their share of the samples.
+fn reversal_share(s: &Signals, residual: &[f64], idx: &[usize]) -> Option<String> {
+    let total = idx.iter().map(|&k| residual[k] * residual[k]).sum::<f64>().max(1e-300);
+    let slow: Vec<usize> = idx.iter().copied().filter(|&k| s.v_mps[k].abs() < REVERSAL_SPEED_MPS).collect();
+    let power = slow.iter().map(|&k| residual[k] * residual[k]).sum::<f64>() / total;
+    let share = slow.len() as f64 / idx.len().max(1) as f64;
+    (!slow.is_empty() && power > 2.0 * share && power > 0.3).then(|| {
+        format!(
+            "at velocity reversals: {:.0} % of the residual power on the fitted samples in the {:.0} % of them below {:.0} mm/s",
+            100.0 * power,
+            100.0 * share,
+            1e3 * REVERSAL_SPEED_MPS
+        )
+    })
 }
