@@ -93,9 +93,12 @@ export function collinearText(k) {
   return `${names} are nearly the same force on this data (their estimates correlate at ${n.correlation.toFixed(4)}; fitted together ${together}: forces of ${mV(n.each_rms)} RMS that sum to ${mV(n.sum_rms)}), so ${paramName(k.dropped)} is held at zero: ${paramName(kept)} alone leaves ${mV(n.kept_alone_rms)}, ${paramName(k.dropped)} alone ${mV(n.dropped_alone_rms)}`;
 }
 
+// A located region in words, as the core's Region::describe_in says it: its shares are of
+// the fitted (moving) samples, the ones the fits use (near-rest samples and those a record
+// defect spoils are left out).
 /** @param {Region} r */
 export function regionText(r) {
-  const share = `${fmt(100 * r.power_share, 3)} % of the residual power in ${fmt(100 * r.sample_share, 3)} % of the moving samples (${mV(r.rms_v)} RMS)`;
+  const share = `${fmt(100 * r.power_share, 3)} % of the residual power in ${fmt(100 * r.sample_share, 3)} % of the fitted (moving) samples (${mV(r.rms_v)} RMS)`;
   switch (r.axis) {
     case "speed": return `speeds ${fmt(r.from * 1e3, 3)} to ${Number.isFinite(r.to) ? fmt(r.to * 1e3, 3) : "∞"} mm/s: ${share}`;
     case "direction": return `moving in ${r.to <= 0 ? "-x" : "+x"}: ${share}`;

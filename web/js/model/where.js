@@ -83,7 +83,9 @@ export function drawWhere() {
 
 // The stretches the diagnosis located, shaded on the residual plot of their axis:
 // what is left above the noise floor (speed, direction, travel, time), and the
-// stretch of raised friction when that is the verdict.
+// stretch of raised (or lowered: the sign of its fitted extra friction) friction when
+// that is the verdict. The words beside the plots are the core's (diagnosis.regions),
+// computed on the same fitted samples the grey/blue points separate.
 /** @param {Diagnosis} d */
 function drawBands(d) {
   /** @type {{st: number[][], sx: number[][], sv: number[][]}} */
