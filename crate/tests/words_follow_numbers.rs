@@ -96,9 +96,9 @@ fn a_spring_resting_on_the_travel_pulls_towards_it_and_one_resting_far_outside_i
             assert!(line.contains(&format!("a constant {mid} at the travel's centre")), "{line}");
             assert!(one_with(&w, "towards x =").is_none(), "no rest position is printed: {w:?}");
             assert!(!line.contains(&format!("{:.1}", fitted_rest * 1e3)), "{line}");
+            // Nor do the diagnosis' own words.
+            assert!(one_with(&d.regions, "towards x =").is_none(), "{:?}", d.regions);
         }
-        // The diagnosis' own words (without the travel) never print a rest position.
-        assert!(one_with(&d.regions, "towards x =").is_none(), "{:?}", d.regions);
     }
 }
 

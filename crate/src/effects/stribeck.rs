@@ -168,4 +168,24 @@ mod words {
         assert!(below.starts_with("friction below") && !below.contains("mm/s"), "{below}");
         assert_eq!(words(0.0, 2e-3), None);
     }
+
+    #[test]
+    fn a_band_outside_the_fitted_speeds_is_said_without_its_value() {
+        use crate::identify::data::measurement::ForceUnit;
+        let on = Span { x_min_m: -0.05, x_max_m: 0.05, speed_min_mps: 0.02, speed_max_mps: 0.9, unit: ForceUnit::Volt };
+        let w = |vs: f64| {
+            Stribeck::typical().region_on(&[(Param(&EXCESS), 0.05), (Param(&VELOCITY), vs)], &on).expect("words")
+        };
+        // vs ln 10 = 4.6 mm/s, below the slowest fitted 20 mm/s; 8 mm/s gives 18.4 mm/s, still below.
+        for vs in [2e-3, 8e-3] {
+            let below = w(vs);
+            assert!(below.contains("ends below the slowest fitted sample (20.0 mm/s)"), "{below}");
+            assert!(!below.contains("Stribeck velocity"), "{below}");
+        }
+        let inside = w(0.05);
+        assert!(inside.contains("by 115.1 mm/s (Stribeck velocity 50.0 mm/s)"), "{inside}");
+        let beyond = w(1.5);
+        assert!(beyond.contains("over all the fitted speeds (up to 900.0 mm/s)"), "{beyond}");
+        assert!(!beyond.contains("Stribeck velocity"), "{beyond}");
+    }
 }
