@@ -259,6 +259,13 @@ fn diagnosed<'a>(
         None => {
             let mut d = diagnose_fitted(&data.s, &e.fitted.model, e.fitted.fit.clone(), data.cfg.folds)?;
             d.set_force_unit(data.m.force_unit);
+            // The words in the data's force unit (diagnose_fitted says them in volts).
+            d.regions = crate::identify::diagnosis::locate::words(
+                &data.s,
+                &d.fit.residual,
+                &d.candidates,
+                data.m.force_unit,
+            );
             d.record = data.q.clone();
             d
         }

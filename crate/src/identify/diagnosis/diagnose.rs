@@ -139,47 +139,6 @@ impl Status {
     }
 }
 
-fn regions(s: &Signals, r: &[f64], diag: &[Candidate]) -> Vec<String> {
-    // (Samples a defect of the record spoils say nothing about where the model fails.)
-    let clean = |k: &usize| s.unspoiled(*k);
-    let n = (0..r.len()).filter(clean).count() as f64;
-    let total: f64 = (0..r.len()).filter(clean).map(|k| r[k] * r[k]).sum::<f64>().max(1e-300);
-    let mut words = Vec::new();
-    let v_slow = 0.01;
-    let (mut e_slow, mut n_slow) = (0.0, 0.0);
-    for (v, x) in (0..r.len()).filter(clean).map(|k| (s.v_mps[k], r[k])) {
-        if v.abs() < v_slow {
-            e_slow += x * x;
-            n_slow += 1.0;
-        }
-    }
-    if n_slow > 0.0 && e_slow / total > 2.0 * n_slow / n && e_slow / total > 0.3 {
-        words.push(format!(
-            "at velocity reversals: {:.0} % of the residual power in the {:.0} % of samples below 10 mm/s",
-            100.0 * e_slow / total,
-            100.0 * n_slow / n
-        ));
-    }
-    let best = diag.iter().map(|c| c.explained_fraction).fold(0.0, f64::max);
-    for c in diag.iter().filter(|c| c.explained_fraction >= MIN_EXPLAINED.max(0.8 * best)) {
-        let params: Vec<(Param, f64)> = c.params.iter().map(|(p, v)| (*p, *v)).collect();
-        words.extend(c.effect.typical().identified().region(&params));
-    }
-    let corr = |a: &[f64]| {
-        let (sa, sr, sar) = (0..r.len())
-            .filter(clean)
-            .map(|k| (a[k], r[k]))
-            .fold((0.0, 0.0, 0.0), |(p, q, w), (x, y)| (p + x * x, q + y * y, w + x * y));
-        sar / (sa * sr).sqrt().max(1e-300)
-    };
-    let ca = corr(&s.a_mps2);
-    if ca.abs() > 0.3 {
-        words.push(format!("proportional to acceleration (correlation {ca:.2})"));
-    }
-    words.dedup();
-    words
-}
-
 /// What became of one candidate of the catalogue.
 enum Outcome {
     /// Searched and fitted: its report.
@@ -371,7 +330,9 @@ pub fn diagnose_fitted(
             .map(|exp| format!("{} and {} explain much the same residual. {exp}", a.effect, b.effect)),
         _ => None,
     };
-    let regions = regions(s, &base.residual, &cands);
+    // (In volts: a caller that knows the data's force unit says the words in it with
+    // locate::words, as the Session does.)
+    let regions = crate::identify::diagnosis::locate::words(s, &base.residual, &cands, ForceUnit::Volt);
     let mut d = Diagnosis {
         fit: base,
         candidates: cands,
