@@ -373,3 +373,36 @@ fn a_saved_model_holds_on_a_second_record_of_its_rig_and_says_where_it_fails_on_
     assert!(err.contains("not a saved model") && err.contains("--save"), "{err}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn a_record_at_one_speed_reports_viscous_and_coulomb_nearly_the_same_force_and_a_sweep_does_not() {
+    // The paper's 2 m/s trapezoid spends most of its motion at one speed: a viscous and a
+    // Coulomb force are then nearly one force; the mystery sweep covers speeds from
+    // rest to 1 m/s and separates them.
+    let dir = std::env::temp_dir().join(format!("arclab-cli-corr-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let (fast, sweep) = (dir.join("fast.csv"), dir.join("sweep.csv"));
+    let (fast, sweep) = (fast.to_str().expect("utf-8"), sweep.to_str().expect("utf-8"));
+    assert_eq!(arclab(&["simulate", "--controller", "pid-ff", "--out", fast]).0, 0);
+    assert_eq!(arclab(&["mystery", "honest-rig", "--seed", "3", "--out", sweep]).0, 0);
+    let correlated = |file: &str| -> Vec<serde_json::Value> {
+        let (code, out, err) = arclab(&["fit", file, "--json"]);
+        assert_eq!(code, 0, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).expect("JSON");
+        v["fit"]["correlated"].as_array().cloned().unwrap_or_default()
+    };
+    let c = correlated(fast);
+    let pair = c
+        .iter()
+        .find(|p| p["params"] == serde_json::json!(["viscous", "coulomb"]))
+        .unwrap_or_else(|| panic!("{c:?}"));
+    assert!(pair["correlation"].as_f64().is_some_and(|r| r.abs() > 0.95), "{pair}");
+    assert!(pair["separate_by"].as_str().is_some_and(|s| s.contains("wider range of speeds")), "{pair}");
+    assert!(correlated(sweep).is_empty(), "{:?}", correlated(sweep));
+    let (_, text, _) = arclab(&["fit", fast]);
+    assert!(
+        text.contains("correlated: viscous and coulomb are nearly the same force on this record"),
+        "{text}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -6,7 +6,7 @@
 
 import { $, fig, fmt } from "./dom.js";
 import { DIAGNOSIS_STATUS } from "../kinds.js";
-import { collinearText, paramText, regionText, violationText } from "./params.js";
+import { collinearText, correlatedText, paramText, regionText, violationText, withInterval } from "./params.js";
 import { blocks, keyOf, mV, modelName, store } from "./store.js";
 
 /** @typedef {(effects: string[]) => unknown} SetModel a new model, fitted and shown */
@@ -51,7 +51,9 @@ export function drawFigures(setModel) {
     a.textContent = k;
     const b = document.createElement("td");
     const unit = current.diagnosis.param_units?.[k] ?? "";
-    b.textContent = `${fmt(val, 5)}${unit ? " " + unit : ""}`;
+    const half = current.diagnosis.fit.interval_95?.[k];
+    b.textContent = `${half ? withInterval(val, half) : fmt(val, 5)}${unit ? " " + unit : ""}`;
+    if (half) b.dataset.interval = String(half);
     b.dataset.unit = unit;
     tr.append(a, b);
     t.append(tr);
@@ -109,7 +111,7 @@ export function drawDiagnosis(setModel) {
     w.textContent = `You added ${added}, but on this record ${collinearText(clash)}. The fit keeps one of the two, and the candidates below are judged against that model.`;
     box.prepend(w);
   }
-  const notes = [...d.fit.violations.map((v) => `Not physical here: ${violationText(v)}.`), ...d.fit.collinear.map((k) => `${collinearText(k)}.`)];
+  const notes = [...d.fit.violations.map((v) => `Not physical here: ${violationText(v)}.`), ...d.fit.collinear.map((k) => `${collinearText(k)}.`), ...(d.fit.correlated ?? []).map((c) => `${correlatedText(c)}.`)];
   if (notes.length) {
     const p = document.createElement("p");
     p.className = "constraint-notes";

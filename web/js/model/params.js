@@ -106,3 +106,24 @@ export function regionText(r) {
     default: return `t from ${fmt(r.from, 4)} to ${fmt(r.to, 4)} s: ${share}`;
   }
 }
+
+/**
+ * A value and the half-width of its 95 % interval, both to the decimal place of the
+ * half-width's second significant digit (the core's `report::with_interval` rule for the
+ * CLI): `0.1999983 ± 0.0000018`.
+ * @param {number} v @param {number} h
+ */
+export function withInterval(v, h) {
+  const place = Math.floor(Math.log10(Math.abs(h))) - 1;
+  if (place < -12 || place > 6) return `${v.toExponential(3)} ± ${h.toExponential(1)}`;
+  const d = Math.max(0, -place);
+  return `${v.toFixed(d)} ± ${h.toFixed(d)}`;
+}
+
+/**
+ * Two fitted parameters the record separates only barely (the core's `Correlated`).
+ * @param {{params: string[], correlation: number, separate_by: string}} c
+ */
+export function correlatedText(c) {
+  return `${c.params.map(paramName).join(" and ")} are nearly the same force on this record (their estimates correlate at ${c.correlation.toFixed(3)}): each one's interval is wide along the other; ${c.separate_by} would separate them`;
+}

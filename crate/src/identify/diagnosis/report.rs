@@ -9,7 +9,6 @@ use crate::identify::data::quality::Quality;
 use crate::identify::diagnosis::diagnose::Diagnosis;
 use crate::identify::model::catalogue::Param;
 use crate::identify::model::design::FitReport;
-use crate::identify::model::lsq;
 
 /// A force in `unit`, four significant digits, with a milli prefix below one unit
 /// (`"1.790 N"`, `"12.34 mV"`): [`ForceUnit::format`].
@@ -60,8 +59,7 @@ pub fn with_interval(v: f64, h: f64) -> (String, String) {
 /// The half-width of the 95 % interval of parameter `p` in fit `r` (`None` without a
 /// standard error).
 pub fn half_width(r: &FitReport, p: &Param) -> Option<f64> {
-    let se = r.std_errors.get(p)?;
-    Some(lsq::t_quantile_95(r.jackknife_segments.saturating_sub(1)) * se)
+    r.interval_95.get(p).copied()
 }
 
 /// The fit in words (`arclab fit`).
@@ -84,6 +82,9 @@ pub fn fit_text(r: &FitReport) -> String {
     }
     for k in &r.collinear {
         let _ = writeln!(out, "collinear: {}", k.text(u));
+    }
+    for c in &r.correlated {
+        let _ = writeln!(out, "correlated: {}", c.text());
     }
     out
 }
@@ -168,6 +169,9 @@ pub fn diagnosis_text(d: &Diagnosis, model_names: &[&str], samples: usize) -> St
     }
     for k in &d.fit.collinear {
         let _ = writeln!(out, "model: {}", k.text(u));
+    }
+    for c in &d.fit.correlated {
+        let _ = writeln!(out, "model: {}", c.text());
     }
     let _ = writeln!(
         out,

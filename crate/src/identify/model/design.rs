@@ -58,6 +58,10 @@ pub struct FitReport {
     /// Parameters that are the same force on this data (their columns linearly
     /// dependent): the one added last is held at zero.
     pub collinear: Vec<Collinearity>,
+    /// Pairs of fitted parameters whose estimates correlate above [`REPORTED_CORRELATION`]
+    /// in magnitude (both kept: the data separate them, but barely), with the kind of
+    /// record that would separate them better.
+    pub correlated: Vec<Correlated>,
     /// The unit forces are in (the data's `u`; the keys of `params` keep the volt
     /// spelling of the paper, `param_units` gives each one's unit in this one).
     pub force_unit: ForceUnit,
@@ -70,6 +74,9 @@ pub struct FitReport {
     /// The segments the jackknife left out in turn (its degrees of freedom are one
     /// fewer): the 95 % interval is `value +- t_95(segments - 1) * std_error`.
     pub jackknife_segments: usize,
+    /// The half-width of each `std_errors` entry's 95 % interval,
+    /// `t_95(jackknife_segments - 1) * std_error` (Student's t), in the parameter's unit.
+    pub interval_95: Params,
 }
 
 /// The unconstrained least-squares fit of a model's whole design, as the first step of
@@ -122,6 +129,50 @@ pub struct NearEqual {
     pub kept_alone_rms: f64,
     /// In-sample residual RMS with the dropped one alone \[V\].
     pub dropped_alone_rms: f64,
+}
+
+/// Estimates that correlate above this (in magnitude) are reported as nearly the same
+/// force on the data ([`Correlated`]).
+pub const REPORTED_CORRELATION: f64 = 0.95;
+
+/// Two fitted parameters the record separates only barely.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Correlated {
+    /// The two parameters, by key.
+    pub params: [Param; 2],
+    /// The correlation of their estimates.
+    pub correlation: f64,
+    /// The kind of record that tells them apart better.
+    pub separate_by: &'static str,
+}
+
+impl Correlated {
+    /// The pair in words.
+    pub fn text(&self) -> String {
+        format!(
+            "{} and {} are nearly the same force on this record (their estimates correlate at {:.3}): each one's interval is wide along the other; {} would separate them",
+            self.params[0].label(),
+            self.params[1].label(),
+            self.correlation,
+            self.separate_by
+        )
+    }
+}
+
+/// The record that separates the forces of two parameters: rests for a constant force,
+/// larger accelerations for a mass, a wider range of speeds for friction laws, more
+/// travel for position-dependent forces.
+fn separating_record(a: Param, b: Param) -> &'static str {
+    let has = |k: &str| a.key().contains(k) || b.key().contains(k);
+    if has("offset") || has("constant") {
+        "a record with the carriage at rest under load (a force at rest is no friction)"
+    } else if has("mass") {
+        "a record with larger accelerations at low speed"
+    } else if has("viscous") || has("coulomb") || has("stribeck") {
+        "a record over a wider range of speeds, slow ones included"
+    } else {
+        "a record over more travel, at more speeds"
+    }
 }
 
 /// Estimates that correlate above this (in magnitude) and cancel are nearly the same
@@ -485,6 +536,24 @@ pub(crate) fn fit_view(
         .filter(|(_, e)| e.is_finite())
         .map(|(&i, e)| (d.names[i], *e))
         .collect();
+    let t95 = lsq::t_quantile_95(f.jackknife_segments.saturating_sub(1));
+    let interval_95: Params = std_errors.iter().map(|(p, e)| (*p, t95 * e)).collect();
+    let mut correlated = Vec::new();
+    if full {
+        for a in 0..active.len() {
+            for b in a + 1..active.len() {
+                let rho = f.correlation.get((a, b)).copied().unwrap_or(0.0);
+                if rho.abs() > REPORTED_CORRELATION {
+                    let (pa, pb) = (d.names[active[a]], d.names[active[b]]);
+                    correlated.push(Correlated {
+                        params: [pa, pb],
+                        correlation: rho,
+                        separate_by: separating_record(pa, pb),
+                    });
+                }
+            }
+        }
+    }
     let (shown, thetas, derived) = derived_params(s, (&d.names, &d.owners), &mut params, effects);
     violations.extend(derived);
     let param_units = params.keys().map(|p| (*p, p.unit(ForceUnit::Volt.symbol()))).collect();
@@ -506,6 +575,8 @@ pub(crate) fn fit_view(
         collinear,
         std_errors,
         jackknife_segments: f.jackknife_segments,
+        interval_95,
+        correlated,
     })
 }
 
