@@ -302,3 +302,25 @@ test("adding the second of two forces the record cannot tell apart warns, and th
   assert.deepEqual(page.problems, [], "no console errors");
   await page.context().close();
 });
+
+test("the model's parameters show the CLI's 95 % intervals", async () => {
+  const file = join(tmp, "mystery-interval.csv");
+  cli("mystery", "honest-rig", "--seed", "6", "--out", file);
+  const native = JSON.parse(cli("fit", file, "--json"));
+  const half = native.fit.interval_95.mass;
+  assert.ok(half > 0 && half < 1e-3 * native.fit.params.mass, `the CLI's mass interval ${half}`);
+  const page = await open(ctx, "model.html", { viewport: { width: 1500, height: 1000 } });
+  await page.waitForFunction(() => document.body.dataset.started === "1", null, { timeout: LONG });
+  await page.setInputFiles("[data-testid='csv-file']", file);
+  await ready(page, 1);
+  const cell = await page.$$eval("#params tr", (rows) => {
+    const r = rows.find((tr) => tr.querySelector("th")?.textContent === "mass");
+    const td = r?.querySelector("td");
+    return td ? { text: td.textContent, interval: Number(td.dataset.interval) } : null;
+  });
+  assert.ok(cell, "a mass row");
+  assert.ok(Math.abs(cell.interval - half) <= 1e-12 * half + 1e-15, `page ${cell.interval} against CLI ${half}`);
+  assert.match(cell.text, /^0\.\d+ ± 0\.0+\d{2} /, cell.text);
+  assert.deepEqual(page.problems, [], "no console errors");
+  await page.context().close();
+});
