@@ -330,17 +330,10 @@ pub fn fit_masked_with_errors(
     let folds = folds.clamp(2, 20);
     let segments = (SEGMENTS / folds).max(1) * folds;
     let edges = segment_edges(n, keep, segments);
-    // Each segment's sums; a fold's are the sums of its segments (dealt round-robin).
-    let segs: Vec<Sums> = (0..segments)
-        .map(|b| block_sums(cols, y, keep, std::slice::from_ref(&(edges[b]..edges[b + 1])), &scale))
-        .collect();
     let blocks: Vec<Sums> = (0..folds)
         .map(|f| {
-            let mut acc = Sums::zeros(p);
-            for seg in segs.iter().skip(f).step_by(folds) {
-                acc.add(seg);
-            }
-            acc
+            let ranges: Vec<_> = (f..segments).step_by(folds).map(|b| edges[b]..edges[b + 1]).collect();
+            block_sums(cols, y, keep, &ranges, &scale)
         })
         .collect();
     let mut total = Sums::zeros(p);
@@ -373,7 +366,15 @@ pub fn fit_masked_with_errors(
     }
     let (std_err, jackknife_segments) = match errors {
         Uncertainty::None => (Vec::new(), 0),
-        Uncertainty::Jackknife => jackknife(&total, &segs, &scale),
+        Uncertainty::Jackknife => {
+            // Each segment's own sums, for the jackknife only: the folds' sums above
+            // keep their order of summation (the fits are the same to the bit with or
+            // without standard errors).
+            let segs: Vec<Sums> = (0..segments)
+                .map(|b| block_sums(cols, y, keep, std::slice::from_ref(&(edges[b]..edges[b + 1])), &scale))
+                .collect();
+            jackknife(&total, &segs, &scale)
+        }
     };
     Ok(LinearFit {
         coef: beta.iter().zip(&scale).map(|(b, s)| b * s).collect(),
@@ -677,6 +678,13 @@ mod tests {
         };
         // White noise: sigma / sqrt(sum (x - mean x)^2), the least-squares textbook value.
         let f = fit_at(0.0, 3);
+        let (x3, y3) = line(n, 0.0, 3);
+        let plain = fit_masked(&[&x3, &ones], &y3, None, 5).expect("fits");
+        assert_eq!(
+            (&plain.coef, plain.rms, plain.heldout_rms),
+            (&f.coef, f.rms, f.heldout_rms),
+            "the same fit to the bit"
+        );
         let (x, _) = line(n, 0.0, 3);
         let mean = x.iter().sum::<f64>() / n as f64;
         let textbook = 0.1 / x.iter().map(|v| (v - mean).powi(2)).sum::<f64>().sqrt();
