@@ -149,7 +149,7 @@ test("a file whose header says u [N] shows forces in newtons in the CLI text, it
   writeFileSync(file, text);
   const words = cli("diagnose", file);
   assert.match(words, /forces in newtons/);
-  assert.match(words, /\n  mass\s+\S+ N s\^2\/m/, words);
+  assert.match(words, /\n  mass\s+\S+ \+- \S+ N s\^2\/m/, words);
   assert.match(words, /noise floor: [-0-9.]+ m?N /, words);
   assert.doesNotMatch(words, /\d mV|\d V\b/, "no volts anywhere");
   const native = JSON.parse(cli("diagnose", file, "--json"));
