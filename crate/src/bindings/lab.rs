@@ -65,7 +65,8 @@ pub fn describe() -> Result<JsValue, JsError> {
 }
 
 /// The lessons as JSON: `[{id, title, look_at, question, plots, window_s, claim, slots,
-/// why, configs: [A, B]}]` ([`crate::teach::lessons::LESSONS`]).
+/// why, configs: [A, B], prediction: {question, choices: [{id, text}]}}]`
+/// ([`crate::teach::lessons::LESSONS`], [`crate::teach::predict::prediction`]).
 ///
 /// # Errors
 /// When a lesson's configuration does not build (a bug the native tests catch).
@@ -79,6 +80,11 @@ pub fn lessons_json() -> Result<String, JsError> {
             obj.insert(
                 "configs".into(),
                 serde_json::to_value(configs).map_err(|e| JsError::new(&e.to_string()))?,
+            );
+            obj.insert(
+                "prediction".into(),
+                serde_json::to_value(crate::teach::predict::prediction(l))
+                    .map_err(|e| JsError::new(&e.to_string()))?,
             );
         }
         list.push(v);
@@ -97,6 +103,20 @@ pub fn lesson_verdict(id: &str, a: &Lab, b: &Lab) -> Result<JsValue, JsError> {
     let fa = l.figures(a.0.trace(), a.0.config());
     let fb = l.figures(b.0.trace(), b.0.config());
     to_js(&l.evaluate(&fa, &fb))
+}
+
+/// Which of lesson `id`'s prediction choices the runs of slots A and B bear out (their
+/// figures over the lesson's window): the choice's id, or `undefined` when a run lacks
+/// the figure ([`crate::teach::predict::outcome`]).
+///
+/// # Errors
+/// An unknown lesson id.
+#[wasm_bindgen(js_name = lessonOutcome)]
+pub fn lesson_outcome(id: &str, a: &Lab, b: &Lab) -> Result<Option<String>, JsError> {
+    let l = crate::teach::lessons::lesson(id).map_err(js)?;
+    let fa = l.figures(a.0.trace(), a.0.config());
+    let fb = l.figures(b.0.trace(), b.0.config());
+    Ok(crate::teach::predict::outcome(l, &fa, &fb).map(str::to_string))
 }
 
 /// The presets as JSON: `[{name, description, reported}]`.

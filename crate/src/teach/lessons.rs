@@ -142,7 +142,8 @@ pub struct Verdict {
     pub explanation: String,
 }
 
-fn um(x: f64) -> String {
+/// A length in µm with sensible digits.
+pub(crate) fn um(x: f64) -> String {
     let v = x * 1e6;
     if v >= 100.0 {
         format!("{v:.0} µm")

@@ -4,4 +4,5 @@
 
 pub mod lessons;
 pub mod mysteries;
+pub mod predict;
 pub mod presets;
