@@ -5,7 +5,7 @@
 // rule, the element's selector and axe's fix.
 import { test } from "node:test";
 import assert from "node:assert/strict";
-import { LONG, open, setup, waitDone } from "./helpers.mjs";
+import { LONG, open, playLesson, setup, waitDone } from "./helpers.mjs";
 import { axeViolations, count, describe } from "./axe.mjs";
 
 const ctx = setup();
@@ -41,10 +41,14 @@ test("the lab in projector mode has no WCAG 2.1 AA violation", async () => {
   await page.context().close();
 });
 
-test("the lab with a lesson open and judged has no WCAG 2.1 AA violation", async () => {
+test("the lab with a lesson armed, then judged, has no WCAG 2.1 AA violation", async () => {
   const page = await fastPage("?lesson=pid-vs-dcarc");
-  await page.waitForFunction(() => document.body.dataset.lesson === "pid-vs-dcarc" && document.body.dataset.lessonClaim, null, { timeout: LONG * 2 });
-  await expectClean(page, "lab with a lesson");
+  await page.waitForFunction(() => document.body.dataset.lessonState === "armed", null, { timeout: LONG * 2 });
+  await page.getByTestId("predict-a-far").check();
+  await expectClean(page, "lab with a lesson armed (its prediction chosen)");
+  await playLesson(page, "pid-vs-dcarc");
+  await page.locator(".lesson-why summary").click();
+  await expectClean(page, "lab with a lesson judged (its Why open)");
   assert.deepEqual(page.problems, []);
   await page.context().close();
 });

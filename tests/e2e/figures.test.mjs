@@ -10,7 +10,7 @@ import { existsSync, mkdtempSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
-import { LONG, open, setup, waitDone } from "./helpers.mjs";
+import { LONG, open, playLesson, setup, waitDone } from "./helpers.mjs";
 
 const ctx = setup();
 const root = join(dirname(fileURLToPath(import.meta.url)), "../..");
@@ -76,7 +76,7 @@ test("zoomed, the figures are arclab simulate --window's on the same configurati
 
 test("a lesson's window is the table's window", async () => {
   const page = await fastPage("?lesson=payload-adaptation");
-  await page.waitForFunction(() => document.body.dataset.lessonClaim, null, { timeout: LONG * 2 });
+  await playLesson(page, "payload-adaptation");
   const { window } = await page.evaluate(() => window.arclab.shownMetrics());
   assert.deepEqual(window, [5.5, 11.0]);
   assert.match(await page.getByTestId("metrics-window").textContent(), /window t = 5\.500 s to 11\.000 s/);

@@ -72,3 +72,11 @@ export async function typeValue(page, testid, text) {
 }
 
 export const messages = (page) => page.$$eval("#messages .message", (els) => els.map((e) => e.textContent));
+
+// A lesson opens armed (body[data-lesson-state="armed"], nothing run yet): press Play
+// and wait for its verdict.
+export async function playLesson(page, id) {
+  await page.waitForFunction((lid) => document.body.dataset.lessonState === "armed" && (!lid || document.body.dataset.lesson === lid), id, { timeout: LONG * 2 });
+  await page.getByTestId("play").click();
+  await page.waitForFunction(() => document.body.dataset.lessonClaim || document.body.dataset.lessonState === "withheld", null, { timeout: LONG * 2 });
+}

@@ -80,13 +80,12 @@ test("keyboard only: open a lesson, play it, reveal its Why, change a gain, hide
   await page.waitForFunction(() => !document.body.classList.contains("controls-hidden"));
   await tabTo(page, "[data-testid='lesson-pid-vs-dcarc']");
   await page.keyboard.press("Enter");
-  await page.waitForFunction(() => document.body.dataset.lesson === "pid-vs-dcarc" && document.body.dataset.lessonClaim, null, { timeout: LONG * 2 });
-  // Play it again: back up to the transport.
-  const run = await page.evaluate(() => Number(document.body.dataset.run));
+  // The lesson waits armed at t = 0 until Play: back up to the transport.
+  await page.waitForFunction(() => document.body.dataset.lesson === "pid-vs-dcarc" && document.body.dataset.lessonState === "armed", null, { timeout: LONG * 2 });
+  assert.equal(await page.evaluate(() => document.body.dataset.done), "0", "nothing ran yet");
   await tabTo(page, "#play", { back: true });
   await page.keyboard.press("Enter");
-  await waitDone(page, run);
-  await page.waitForFunction(() => document.body.dataset.lessonClaim === "held", null, { timeout: LONG });
+  await page.waitForFunction(() => document.body.dataset.lessonClaim === "held" && document.body.dataset.done === "1", null, { timeout: LONG * 2 });
   // The verdict is said through the live region, with this run's figures.
   await page.waitForFunction(() => /Claim held\./.test(document.getElementById("announce").textContent), null, { timeout: LONG });
   const said = await page.getByTestId("announce").textContent();

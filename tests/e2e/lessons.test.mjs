@@ -1,11 +1,11 @@
-// Every lesson runs from a fresh load through its link (?lesson=ID) and its claim holds
+// Every lesson runs from a fresh load through its link (?lesson=ID) and Play, and its claim holds
 // on the page's own run (body[data-lesson-claim="held"]), with the verdict the core
 // renders; an unknown lesson in a link says so. A screenshot of each lesson at 1280x720
 // (a projector) lands in tests/artifacts/.
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { join } from "node:path";
-import { LONG, artifacts, messages, open, setup } from "./helpers.mjs";
+import { LONG, artifacts, messages, open, playLesson, setup } from "./helpers.mjs";
 
 const ctx = setup();
 
@@ -29,11 +29,7 @@ test("every lesson's link runs it and its claim holds", async () => {
       }
     });
     const page = await open(ctx, `?lesson=${id}`, { context });
-    await page.waitForFunction(
-      (lid) => document.body.dataset.lesson === lid && document.body.dataset.lessonClaim,
-      id,
-      { timeout: LONG * 2 },
-    );
+    await playLesson(page, id);
     const claim = await page.evaluate(() => document.body.dataset.lessonClaim);
     const verdict = await page.getByTestId("lesson-verdict").textContent();
     assert.equal(claim, "held", `${id}: ${verdict}`);
@@ -52,7 +48,8 @@ test("a lesson button applies the lesson; an unknown lesson in a link is named",
   assert.match(shown, /no lesson “no-such-lesson”/, shown);
   await page.selectOption("#speed", "max");
   await page.getByTestId("lesson-pid-vs-dcarc").click();
-  await page.waitForFunction(() => document.body.dataset.lessonClaim === "held", null, { timeout: LONG });
+  await playLesson(page, "pid-vs-dcarc");
+  assert.equal(await page.evaluate(() => document.body.dataset.lessonClaim), "held");
   const ctrl = await page.evaluate(() => window.arclab.state().ctrl.map((c) => c.type));
   assert.deepEqual(ctrl, ["dcarc", "pid"]);
   assert.match(page.url(), /lesson=pid-vs-dcarc/);

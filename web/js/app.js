@@ -114,7 +114,7 @@ export class App {
     this.buildPanels();
     this.setProjector(projectorWanted());
     this.lessons = new LessonsView($("lessons-panel"), $("lesson-card"), JSON.parse(api.lessonsJson()), (/** @type {Lesson} */ l) =>
-      this.applyLesson(l),
+      this.pickLesson(l),
     );
     exerciseBuilder($("exercise-panel"), {
       getLesson: () => this.lessons.current?.id ?? null,
@@ -208,8 +208,25 @@ export class App {
     this.runs.restart();
   }
 
+  // A lesson picked from the list (or by N / P).
+  /** @param {Lesson} lesson */
+  pickLesson(lesson) {
+    this.applyLesson(lesson);
+  }
+
+  // The presenter's N / P: the next or previous lesson in the list (the first or last
+  // when none is open).
+  /** @param {number} step +1 or -1 */
+  stepLesson(step) {
+    const list = this.lessons.lessons;
+    const k = this.lessons.current ? list.indexOf(this.lessons.current) : step > 0 ? -1 : list.length;
+    const next = list[k + step];
+    if (next) this.pickLesson(next);
+  }
+
   // A lesson replaces the whole setup (trajectory, rig, sensor, both controllers), folds
-  // the plots it does not use, zooms on its window and runs; the verdict follows the run.
+  // the plots it does not use and zooms on its window, then waits armed at t = 0: the
+  // class predicts, the run starts on Play, the verdict follows the run.
   /** @param {Lesson} lesson */
   applyLesson(lesson) {
     const [a, b] = lesson.configs;
@@ -240,7 +257,8 @@ export class App {
     history.replaceState(null, "", url);
     clearMessage("lesson");
     this.lessons.show(lesson);
-    this.runs.restart({ play: true });
+    this.runs.holdPaused = true; // edits while armed rebuild the run, which still waits for Play
+    this.runs.restart({ play: false });
     this.plots.showOnly(lesson.plots);
     if (lesson.window_s) this.plots.setView(lesson.window_s[0], lesson.window_s[1]);
   }

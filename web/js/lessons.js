@@ -1,25 +1,44 @@
 // @ts-check
 // Lessons: a list of buttons in the controls, and the card of the lesson in use above
-// the plots (what to look at, the question for the class before Play, and after the
-// run the claim with its verdict and the explanation). The lessons, their setups and
-// the verdicts come from the core (lessonsJson, lessonVerdict): this file never
-// writes a number about a run.
+// the plots. A lesson opens armed (body[data-lesson-state="armed"]): the card shows what
+// to look at and the question, and asks the class to predict, with choices the core
+// makes from the lesson's own claim (lessonsJson: `prediction`); nothing runs until
+// Play. During the run ("running") the prediction is locked; after it ("revealed") the
+// card shows the claim with its verdict, whether the prediction was right (the core's
+// lessonOutcome on the two runs) and the explanation, folded until asked for. In an
+// exercise that hides the figures the verdict quotes them, so it is held back
+// ("withheld") until the student asks for it. The lessons, their setups, the choices
+// and the verdicts come from the core (lessonsJson, lessonVerdict, lessonOutcome): this
+// file never writes a number about a run.
 
 import { el } from "./controls.js";
 
+/** @typedef {import("./types.js").Lesson} Lesson */
+/** @typedef {import("./types.js").Verdict} Verdict */
+/** @typedef {"armed" | "running" | "revealed" | "withheld"} LessonState */
+
 export class LessonsView {
-  // panel: the list's container; card: the lesson card; onPick(lesson): apply and run.
+  // panel: the list's container; card: the lesson card; onPick(lesson): apply it (armed).
   /**
    * @param {HTMLElement} panel @param {HTMLElement} card
-   * @param {import("./types.js").Lesson[]} lessons the core's (lessonsJson)
-   * @param {(lesson: import("./types.js").Lesson) => void} onPick
+   * @param {Lesson[]} lessons the core's (lessonsJson)
+   * @param {(lesson: Lesson) => void} onPick
    */
   constructor(panel, card, lessons, onPick) {
     this.panel = panel;
     this.card = card;
     this.lessons = lessons;
     this.onPick = onPick;
+    /** @type {Lesson | null} */
     this.current = null;
+    /** @type {LessonState | null} */
+    this.state = null;
+    /** @type {string | null} the class's prediction: a choice id of the lesson's prediction */
+    this.predicted = null;
+    /** the verdict quotes figures an exercise hides: held back until asked for */
+    this.withhold = false;
+    /** @type {{verdict: Verdict, outcome: string | null} | null} the last run's, kept while withheld */
+    this.pending = null;
     this.renderList();
   }
 
@@ -45,22 +64,55 @@ export class LessonsView {
     );
     this.panel.replaceChildren(
       el("h2", { text: "Lessons" }),
-      el("p", { class: "note", text: "Each sets up both slots, the rig and the zoom, asks a question, and after the run checks its claim on the figures." }),
+      el("p", {
+        class: "note",
+        text: "Each sets up both slots, the rig and the zoom, asks the class to predict, and runs on Play; after the run it checks its claim on the figures. Keys: N / P next / previous lesson.",
+      }),
       el("ol", { class: "lesson-list" }, items),
       el("a", { href: "model.html?lesson=mystery-found", class: "lesson-model-link", "data-testid": "lesson-mystery-found", text: "Then: model against measurement, a mystery rig found and fixed →" }),
     );
   }
 
-  // A lesson was applied: show its card with the question; the verdict comes later.
-  /** @param {import("./types.js").Lesson} lesson */
+  /** @param {LessonState | null} s */
+  setState(s) {
+    this.state = s;
+    if (s) document.body.dataset.lessonState = s;
+    else delete document.body.dataset.lessonState;
+  }
+
+  /** @returns {HTMLElement} */
+  get verdictNode() {
+    return /** @type {HTMLElement} */ (this.card.querySelector(".lesson-verdict"));
+  }
+
+  // A lesson was applied: its card, armed, with the question and the choices to predict.
+  /** @param {Lesson} lesson */
   show(lesson) {
     this.current = lesson;
+    this.predicted = null;
+    this.pending = null;
     for (const b of /** @type {NodeListOf<HTMLElement>} */ (this.panel.querySelectorAll(".lesson-btn"))) {
       b.classList.toggle("active", b.dataset.testid === `lesson-${lesson.id}`);
     }
     delete document.body.dataset.lessonClaim;
+    delete document.body.dataset.lessonPrediction;
     document.body.dataset.lesson = lesson.id;
     const [a, b] = lesson.slots.map((s) => s.label);
+    const p = lesson.prediction;
+    const choices = p.choices.map((c, k) =>
+      el(
+        "label",
+        { class: "lesson-choice" },
+        el("input", {
+          type: "radio",
+          name: "lesson-prediction",
+          value: c.id,
+          "data-testid": `predict-${c.id}`,
+          onchange: () => this.choose(c.id),
+        }),
+        ` ${k + 1}. ${c.text}`,
+      ),
+    );
     this.card.hidden = false;
     this.card.replaceChildren(
       el(
@@ -79,32 +131,148 @@ export class LessonsView {
           el("p", { class: "lesson-question" }, el("strong", { text: "Question: " }), lesson.question),
           el("p", {}, el("strong", { text: "Look at: " }), lesson.look_at),
         ),
-        el("p", { class: "lesson-verdict pending", "data-testid": "lesson-verdict", text: "The run decides: press Play, or wait for the run to finish." }),
+        el(
+          "div",
+          { class: "lesson-side" },
+          el(
+            "fieldset",
+            { class: "lesson-predict", "data-testid": "lesson-predict" },
+            el("legend", { text: `Predict first: ${p.question}` }),
+            choices,
+          ),
+          el("p", { class: "lesson-verdict pending", "data-testid": "lesson-verdict" }),
+        ),
       ),
     );
+    this.setState("armed");
+    this.say("Predict (keys 1–" + p.choices.length + "), then press Play (Space): the run starts only then, and the verdict shows when it ends.");
   }
 
-  // The run finished: the claim with its verdict and the explanation, from the core;
-  // returns what the live region says ("Lesson …: Claim held. …").
-  /** @param {import("./types.js").Verdict} v @returns {string} */
-  verdict(v) {
+  // The pending line under the choices (no verdict in it).
+  /** @param {string} text */
+  say(text) {
+    const node = this.verdictNode;
+    node.className = "lesson-verdict pending";
+    node.replaceChildren(text);
+  }
+
+  // The class's prediction, by its id (a radio, or the keys 1-4); locked once the run starts.
+  /** @param {string} id */
+  choose(id) {
+    if (!this.current || this.state !== "armed") return;
+    if (!this.current.prediction.choices.some((c) => c.id === id)) return;
+    this.predicted = id;
+    document.body.dataset.lessonPrediction = id;
+    const radio = /** @type {HTMLInputElement | null} */ (this.card.querySelector(`input[value="${id}"]`));
+    if (radio) radio.checked = true;
+  }
+
+  // The k-th choice (keys 1-4), 0-based.
+  /** @param {number} k */
+  chooseNth(k) {
+    const c = this.current?.prediction.choices[k];
+    if (c) this.choose(c.id);
+  }
+
+  // A run starts (Play, Step, a replay): the prediction is locked and the verdict waits.
+  started() {
+    if (!this.current) return;
+    if (this.state === "running") return;
+    for (const r of /** @type {NodeListOf<HTMLInputElement>} */ (this.card.querySelectorAll(".lesson-predict input"))) r.disabled = true;
+    this.card.querySelector(".lesson-predict")?.classList.add("locked");
+    this.pending = null;
+    delete document.body.dataset.lessonClaim;
+    this.setState("running");
+    this.say(this.predicted ? "Running: the prediction is locked; the verdict shows when the run ends." : "Running, with no prediction recorded: the verdict shows when the run ends.");
+  }
+
+  // The run was rebuilt at t = 0: armed stays armed until Play; a judged lesson waits
+  // for this new run's verdict.
+  /** @param {boolean} play */
+  restarted(play) {
+    if (!this.current) return;
+    if (this.state === "armed" && !play) return;
+    this.started();
+  }
+
+  // The run finished: the claim with its verdict, the prediction judged and the
+  // explanation (folded), from the core; returns what the live region says ("" while
+  // withheld).
+  /** @param {Verdict} v @param {string | null} outcome the choice the runs bear out @returns {string} */
+  verdict(v, outcome) {
     if (!this.current) return "";
+    this.pending = { verdict: v, outcome };
+    if (this.withhold) {
+      this.setState("withheld");
+      const node = this.verdictNode;
+      node.className = "lesson-verdict pending";
+      node.replaceChildren(
+        "The run has ended. In this exercise the figures are hidden, and the lesson's verdict quotes them: it is held back until you ask for it. ",
+        el("button", { type: "button", class: "small", "data-testid": "lesson-unwithhold", text: "Show the lesson's verdict", onclick: () => this.unwithhold() }),
+      );
+      return "The run has ended; the lesson's verdict is held back in this exercise.";
+    }
+    return this.render(v, outcome);
+  }
+
+  // The student asked for the verdict an exercise held back.
+  unwithhold() {
+    if (!this.pending) return;
+    this.withhold = false;
+    this.render(this.pending.verdict, this.pending.outcome);
+  }
+
+  /** @param {Verdict} v @param {string | null} outcome @returns {string} */
+  render(v, outcome) {
+    const lesson = /** @type {Lesson} */ (this.current);
     document.body.dataset.lessonClaim = v.held ? "held" : "failed";
-    const node = this.card.querySelector(".lesson-verdict");
+    const node = this.verdictNode;
     node.className = `lesson-verdict ${v.held ? "held" : "failed"}`;
-    // The why folds away on a projector (the error plot and the figures need the
-    // screen); the class opens it when the question has been answered.
-    const why = el("details", { class: "lesson-why" }, el("summary", { text: "Why" }), v.explanation);
-    why.open = !document.documentElement.classList.contains("projector");
-    node.replaceChildren(el("strong", { text: v.held ? "Claim held. " : "Claim failed. " }), v.claim, why);
-    return `Lesson “${this.current.title}”: ${v.held ? "Claim held." : "Claim failed."} ${v.claim}`;
+    const text = (/** @type {string | null} */ id) => lesson.prediction.choices.find((c) => c.id === id)?.text ?? id;
+    let judged = "";
+    if (outcome === null) {
+      judged = this.predicted ? `Your prediction, “${text(this.predicted)}”, cannot be judged: the runs lack the figure.` : "";
+      delete document.body.dataset.predictionRight;
+    } else if (this.predicted) {
+      const right = this.predicted === outcome;
+      document.body.dataset.predictionRight = right ? "yes" : "no";
+      judged = right ? `Your prediction, “${text(this.predicted)}”, was right.` : `Your prediction, “${text(this.predicted)}”, was wrong: the run gave “${text(outcome)}”.`;
+    } else {
+      delete document.body.dataset.predictionRight;
+      judged = `No prediction was recorded; the run gave “${text(outcome)}”.`;
+    }
+    const why = el("details", { class: "lesson-why" }, el("summary", { text: "Why (W)" }), v.explanation);
+    why.open = false; // the class answers first; the lecturer opens it (click, Enter or W)
+    node.replaceChildren(
+      el("strong", { text: v.held ? "Claim held. " : "Claim failed. " }),
+      v.claim,
+      judged ? el("p", { class: "lesson-judged", "data-testid": "lesson-judged", text: judged }) : null,
+      why,
+    );
+    this.setState("revealed");
+    return `Lesson “${lesson.title}”: ${v.held ? "Claim held." : "Claim failed."} ${v.claim} ${judged}`.trim();
+  }
+
+  // The presenter's reveal (W): opens or folds the Why once the run has been judged;
+  // returns what happened, for the live region.
+  toggleWhy() {
+    const why = /** @type {HTMLDetailsElement | null} */ (this.card.querySelector(".lesson-why"));
+    if (!this.current) return "";
+    if (this.state !== "revealed" || !why) return "The Why shows after the run: press Play first.";
+    why.open = !why.open;
+    return why.open ? "Why: shown." : "Why: folded.";
   }
 
   close() {
     this.current = null;
+    this.predicted = null;
+    this.pending = null;
     this.card.hidden = true;
+    this.setState(null);
     delete document.body.dataset.lesson;
     delete document.body.dataset.lessonClaim;
+    delete document.body.dataset.lessonPrediction;
+    delete document.body.dataset.predictionRight;
     for (const b of this.panel.querySelectorAll(".lesson-btn")) b.classList.remove("active");
     const url = new URL(location.href);
     url.searchParams.delete("lesson");

@@ -88,6 +88,9 @@ export class StageView {
       this.canvas.getContext("2d")?.clearRect(0, 0, this.canvas.width, this.canvas.height);
       this.caption.textContent = "The stage is drawn when the run ends (reduced motion is on), then follows the plots' cursor.";
       this.canvas.setAttribute("aria-label", this.caption.textContent);
+    } else {
+      // A run waiting at t = 0 (a lesson armed) has drawn nothing yet: say so.
+      this.canvas.setAttribute("aria-label", "The stage: drawn when the run starts (press Play).");
     }
   }
 

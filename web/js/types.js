@@ -67,6 +67,7 @@
  * @property {string[]} plots the plots it shows
  * @property {[number, number] | null} window_s the zoom it opens on
  * @property {string} why
+ * @property {{question: string, choices: {id: string, text: string}[]}} prediction what the class predicts before the run (crate::teach::predict)
  */
 
 /** `lessonVerdict`: whether a lesson's claim held (crate::teach::lessons::Verdict). @typedef {{held: boolean, claim: string, explanation: string}} Verdict */

@@ -27,6 +27,8 @@ export function exposeHooks(app) {
     },
     feasibility: () => clone(app.runs.feasibility),
     lessons: () => app.lessons.lessons.map((/** @type {import("../types.js").Lesson} */ l) => l.id),
+    /** @param {string} id the lesson as the core describes it (its claim, its prediction) */
+    lessonData: (id) => clone(app.lessons.byId(id)),
     convergence: () => labs().map((l) => (l ? labConvergence(l) : null)),
     saturation: () => clone(app.plots.saturation),
     lengths: () => labs().map((l) => (l ? l.len() : 0)),

@@ -80,6 +80,8 @@ export class Runs {
     this.lastMetrics = 0;
     figures.render();
     runner.setSpeed(this.app.state.speed);
+    // A lesson opened waits armed for Play; a judged one waits for this run's verdict.
+    this.app.lessons?.restarted(play && Boolean(first));
     if (!first) this.onDone();
     else if (play) runner.play();
     topBar.updatePlayButton();
@@ -181,20 +183,22 @@ export class Runs {
     }`;
   }
 
-  // The lesson's claim, judged by the core on both finished runs; returns the words the
-  // card shows (for the live region), "" without a lesson.
+  // The lesson's claim, judged by the core on both finished runs, and which prediction
+  // they bear out; returns the words the card shows (for the live region), "" without a
+  // lesson.
   judgeLesson() {
     const { lessons, runner, api } = this.app;
     const lesson = lessons?.current;
     const [a, b] = runner.labs;
     if (!lesson) return "";
     if (!a || !b || runner.errors.some(Boolean)) {
-      return lessons.verdict({ held: false, claim: "A slot did not run to the end, so the claim cannot be judged.", explanation: lesson.why });
+      return lessons.verdict({ held: false, claim: "A slot did not run to the end, so the claim cannot be judged.", explanation: lesson.why }, null);
     }
     try {
-      return lessons.verdict(/** @type {Verdict} */ (api.lessonVerdict(lesson.id, a, b)));
+      const verdict = /** @type {Verdict} */ (api.lessonVerdict(lesson.id, a, b));
+      return lessons.verdict(verdict, api.lessonOutcome(lesson.id, a, b) ?? null);
     } catch (err) {
-      return lessons.verdict({ held: false, claim: `The claim could not be judged: ${err.message}.`, explanation: lesson.why });
+      return lessons.verdict({ held: false, claim: `The claim could not be judged: ${err.message}.`, explanation: lesson.why }, null);
     }
   }
 

@@ -1,7 +1,8 @@
 // @ts-check
 // The top bar: the trajectory and speed pickers, the transport (Play/Pause, Step,
 // Restart, with Space and R on the keyboard), share and export, the page's switches,
-// and the status line (time reached, running or paused).
+// and the status line (time reached, running or paused). The presenter's keys: N / P
+// the next / previous lesson (opened armed), 1-4 a prediction, Space Play, W the Why.
 
 import { announce } from "../announce.js";
 import { el } from "../controls.js";
@@ -110,6 +111,7 @@ export class TopBar {
       announce("Playing again from t = 0.");
     } else {
       runs.holdPaused = false;
+      this.app.lessons?.started();
       runner.play();
       announce(`Playing from t = ${runner.time.toFixed(3)} s.`);
     }
@@ -128,6 +130,7 @@ export class TopBar {
     clearMessage("step");
     if (runner.finished()) return;
     runs.holdPaused = true;
+    this.app.lessons?.started();
     runner.step(n);
     this.updatePlayButton();
   }
@@ -151,6 +154,14 @@ export class TopBar {
         this.togglePlay();
       } else if (e.key === "r" || e.key === "R") {
         runs.restart({ keepView: true, play: true });
+      } else if (e.key === "n" || e.key === "N" || e.key === "p" || e.key === "P") {
+        // The presenter's keys: the next or previous lesson, opened armed.
+        this.app.stepLesson(e.key.toLowerCase() === "n" ? 1 : -1);
+      } else if (e.key === "w" || e.key === "W") {
+        const said = this.app.lessons?.toggleWhy();
+        if (said) announce(said);
+      } else if (/^[1-9]$/.test(e.key) && this.app.lessons?.state === "armed") {
+        this.app.lessons.chooseNth(Number(e.key) - 1);
       }
     });
   }
