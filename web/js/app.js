@@ -10,7 +10,7 @@
 import init, * as wasm from "../pkg/arclab.js";
 import { memoized } from "./core.js";
 import { initLabels } from "./labels.js";
-import { applyExercise, exerciseBuilder, readExercise } from "./exercise.js";
+import { applyExercise, exerciseBuilder, exerciseGuard, lessonsBlocked, readExercise } from "./exercise.js";
 import { LessonsView } from "./lessons.js";
 import { clearMessage, clearMessages, initMessages, setMessage } from "./messages.js";
 import { Plots } from "./plots.js";
@@ -136,6 +136,9 @@ export class App {
     }
     if (lesson) this.applyLesson(lesson);
     else this.runs.restart();
+    // From here an exercise's locked and hidden parts stay as it set them up, whatever
+    // control (a panel, the top bar, the lesson list, a key) tries to change them.
+    if (this.exercise) this.store.guard = exerciseGuard(this.exercise, this.state);
   }
 
   /** @param {boolean} on */
@@ -208,9 +211,19 @@ export class App {
     this.runs.restart();
   }
 
-  // A lesson picked from the list (or by N / P).
+  // Whether the lecturer's controls may open another lesson: not in an exercise that
+  // hides or locks a part a lesson would replace (exercise.js, lessonsBlocked).
+  lessonsOpen() {
+    return !(this.exercise && lessonsBlocked(this.exercise));
+  }
+
+  // A lesson picked from the list (or by N / P): refused while an exercise holds the setup.
   /** @param {Lesson} lesson */
   pickLesson(lesson) {
+    if (!this.lessonsOpen()) {
+      setMessage("lesson", "This exercise holds the setup: no other lesson can be opened during it.", "info");
+      return;
+    }
     this.applyLesson(lesson);
   }
 
@@ -279,6 +292,16 @@ export class App {
     }
     const exercise = this.exercise;
     applyExercise(exercise, $("exercise-card"));
+    // Hidden parts leave no trace: no true values drawn with the rig hidden, no verdict
+    // (it quotes the figures) with the figures hidden until the student asks.
+    this.plots.showTruth = !exercise.hide.includes("rig");
+    this.lessons.withhold = exercise.hide.includes("figures");
+    // A locked or hidden trajectory is locked in the top bar too.
+    if (exercise.hide.includes("trajectory") || exercise.lock.includes("trajectory")) {
+      const traj = /** @type {HTMLSelectElement} */ ($("trajectory"));
+      traj.disabled = true;
+      traj.title = "Locked in this exercise";
+    }
     if (exercise.hide.length || exercise.lock.length) {
       const reset = /** @type {HTMLButtonElement} */ ($("reset-all"));
       reset.disabled = true;

@@ -4,8 +4,11 @@
 // hidden while they tune gains, so a payload change in the rig is theirs to detect)
 // and which they see but cannot change, a question and its answer. The link opens the
 // same setup (the state in the hash, as Copy link does; the lesson in ?lesson=) with
-// the exercise in ?x=, a compressed JSON token; the students read the question and
-// reveal the answer when they are ready.
+// the exercise in ?x=, a compressed JSON token. The students' link carries no answer:
+// the lecturer's own link (made beside it) carries it, to reveal in class. What a
+// locked or hidden part holds stays fixed whatever control tries to change it
+// (exerciseGuard, in the store), and the lessons stay closed while any part a lesson
+// would replace is held (lessonsBlocked).
 
 import { el } from "./controls.js";
 import { decodeState, encodeState } from "./state.js";
@@ -48,6 +51,38 @@ export function normalizeExercise(raw) {
   return out;
 }
 
+// The parts of the page's state each exercise part holds: what a lock (or a hiding)
+// keeps fixed, whatever control tries to change it (exercise.test.mjs tries each).
+/** @type {Record<string, (s: import("./types.js").State) => unknown>} */
+const HOLDS = {
+  trajectory: (s) => [s.traj, s.trajectory, s.metrics],
+  "slot-A": (s) => [s.ctrl[0], s.slotNames[0]],
+  "slot-B": (s) => [s.ctrl[1], s.slotNames[1]],
+  rig: (s) => [s.rig, s.sensor, s.substeps],
+};
+
+// A guard for the store (store.js `guard`): refuses any state whose locked or hidden
+// parts differ from `state`'s, naming the part.
+/** @param {Exercise} ex @param {import("./types.js").State} state @returns {(candidate: import("./types.js").State) => string | null} */
+export function exerciseGuard(ex, state) {
+  const held = PARTS.filter(([k]) => HOLDS[k] && (ex.lock.includes(k) || ex.hide.includes(k))).map(([k, words]) => ({
+    words,
+    get: HOLDS[k],
+    was: JSON.stringify(HOLDS[k](state)),
+  }));
+  return (candidate) => {
+    const moved = held.find((h) => JSON.stringify(h.get(candidate)) !== h.was);
+    return moved ? `${moved.words} is locked in this exercise` : null;
+  };
+}
+
+// Whether an exercise keeps the lessons closed: the list hidden or locked, or a part a
+// lesson replaces (trajectory, slots, rig) hidden or locked.
+/** @param {Exercise} ex */
+export function lessonsBlocked(ex) {
+  return ["lessons", ...Object.keys(HOLDS)].some((k) => ex.hide.includes(k) || ex.lock.includes(k));
+}
+
 /** @param {string} token */
 export async function readExercise(token) {
   return normalizeExercise(await decodeState(token));
@@ -57,19 +92,20 @@ export async function readExercise(token) {
 // and locked parts.
 /** @param {Exercise} ex @param {HTMLElement} card */
 export function applyExercise(ex, card) {
+  const blocked = lessonsBlocked(ex);
   for (const [key, , id] of PARTS) {
     const node = document.getElementById(id);
     if (!node) continue;
     const hidden = ex.hide.includes(key);
     node.hidden = hidden;
     node.dataset.exerciseHidden = hidden ? "1" : "";
-    const locked = !hidden && ex.lock.includes(key);
+    const locked = !hidden && (ex.lock.includes(key) || (key === "lessons" && blocked));
     node.inert = locked;
     node.classList.toggle("locked", locked);
   }
   document.body.dataset.exercise = "1";
   const hiddenWords = PARTS.filter(([k]) => ex.hide.includes(k)).map(([, w]) => w);
-  const lockedWords = PARTS.filter(([k]) => ex.lock.includes(k) && !ex.hide.includes(k)).map(([, w]) => w);
+  const lockedWords = PARTS.filter(([k]) => (ex.lock.includes(k) || (k === "lessons" && blocked)) && !ex.hide.includes(k)).map(([, w]) => w);
   const notes = [];
   if (hiddenWords.length) notes.push(`hidden: ${hiddenWords.join(", ")}`);
   if (lockedWords.length) notes.push(`locked: ${lockedWords.join(", ")}`);
@@ -84,7 +120,7 @@ export function applyExercise(ex, card) {
           el("summary", { "data-testid": "exercise-reveal", text: "Show the answer" }),
           el("p", { "data-testid": "exercise-answer-text", text: ex.answer }),
         )
-      : null,
+      : el("p", { class: "note", "data-testid": "exercise-no-answer", text: "The answer is not in this link: your lecturer has it." }),
   );
 }
 
@@ -113,7 +149,9 @@ export function exerciseBuilder(panel, { getLesson, getStateUrl }) {
   const question = el("textarea", { rows: 3, maxlength: MAX_TEXT, "data-testid": "exercise-question", placeholder: "What should the students find out?" });
   const answer = el("textarea", { rows: 3, maxlength: MAX_TEXT, "data-testid": "exercise-answer", placeholder: "The answer they reveal after trying" });
   const withLesson = el("input", { type: "checkbox", "data-testid": "exercise-with-lesson", checked: true });
-  const out = el("input", { readonly: true, "data-testid": "exercise-url", class: "exercise-url", "aria-label": "the exercise link" });
+  const out = el("input", { readonly: true, "data-testid": "exercise-url", class: "exercise-url", "aria-label": "the students' link (no answer in it)" });
+  const keyOut = el("input", { readonly: true, "data-testid": "exercise-answer-url", class: "exercise-url", "aria-label": "your link, with the answer" });
+  const keyLabel = el("p", { class: "note", text: "Your link, with the answer (keep it; do not hand it out):" });
   const note = el("p", { class: "note", "aria-live": "polite" });
   const make = el("button", {
     type: "button",
@@ -138,14 +176,27 @@ export function exerciseBuilder(panel, { getLesson, getStateUrl }) {
       if (lesson && withLesson.checked) url.searchParams.set("lesson", lesson);
       else url.searchParams.delete("lesson");
       url.searchParams.delete("projector");
-      url.searchParams.set("x", await encodeState(ex));
+      // The students' link carries no answer (a compressed token is readable by anyone
+      // who decodes it); the answer travels only in the lecturer's own link. A lesson's
+      // verdict needs no answer in any link: the page computes it from the run.
+      const keyUrl = new URL(url);
+      url.searchParams.set("x", await encodeState({ ...ex, answer: "" }));
       out.value = url.href;
       out.hidden = false;
+      const keyed = Boolean(ex.answer);
+      if (keyed) {
+        keyUrl.searchParams.set("x", await encodeState(ex));
+        keyOut.value = keyUrl.href;
+      }
+      keyOut.hidden = !keyed;
+      keyLabel.hidden = !keyed;
       out.select();
-      note.textContent = `The link opens this setup${lesson && withLesson.checked ? ` through the lesson “${lesson}”` : ""} with the question; select it and copy (Ctrl+C).`;
+      note.textContent = `The students' link opens this setup${lesson && withLesson.checked ? ` through the lesson “${lesson}”` : ""} with the question and without the answer; select it and copy (Ctrl+C).${keyed ? " Your link below opens the same exercise with the answer to reveal." : ""}`;
     },
   });
   out.hidden = true;
+  keyOut.hidden = true;
+  keyLabel.hidden = true;
   panel.replaceChildren(
     el(
       "details",
@@ -154,10 +205,12 @@ export function exerciseBuilder(panel, { getLesson, getStateUrl }) {
       el("p", { class: "note", text: "Set the page up first (or open a lesson): the link carries this setup. Hidden parts are not shown; locked ones are shown but cannot be changed." }),
       grid,
       el("label", { class: "exercise-field" }, "Question", question),
-      el("label", { class: "exercise-field" }, "Answer (revealed on request)", answer),
+      el("label", { class: "exercise-field" }, "Answer (in your link only, not the students')", answer),
       el("label", { class: "exercise-check" }, withLesson, " open through the current lesson, if one is open"),
       make,
       out,
+      keyLabel,
+      keyOut,
       note,
     ),
   );

@@ -90,6 +90,8 @@ export class Plots {
     this.sources = new Sources();
     /** @type {string | null} */
     this.estimate = null;
+    /** draw the rig's true values beside the estimates (not when an exercise hides the rig) */
+    this.showTruth = true;
     /** @type {SeriesName[]} */
     this.estimateChoices = [];
     this.redrawPending = false;
@@ -153,8 +155,8 @@ export class Plots {
     this.firstTraceSeen = false;
     /** @param {Series[]} list */
     const thick = (list) => (this.projector ? list.map((x) => ({ ...x, width: x.width * PROJECTOR_WIDTH })) : list);
-    const specs = plotDefs(this.projector, choices).map((def) => ({ def, series: thick(seriesFor(slots, def, this.estimate)) }));
-    const signature = JSON.stringify([this.projector, specs.map((s) => [s.def.id, s.series.map((x) => x.label), this.estimate])]);
+    const specs = plotDefs(this.projector, choices, this.showTruth).map((def) => ({ def, series: thick(seriesFor(slots, def, this.estimate, this.showTruth)) }));
+    const signature = JSON.stringify([this.projector, this.showTruth, specs.map((s) => [s.def.id, s.series.map((x) => x.label), this.estimate])]);
     if (signature !== this.signature) this.build(specs);
     this.signature = signature;
     this.update();

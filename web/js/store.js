@@ -34,6 +34,8 @@ export class Store {
     this.listeners = [];
     /** @type {ReturnType<typeof setTimeout> | undefined} */
     this.persistTimer = undefined;
+    /** @type {(candidate: S) => string | null} parts held fixed (an exercise's locks): why a candidate is refused */
+    this.guard = () => null;
   }
 
   get state() {
@@ -56,7 +58,7 @@ export class Store {
   edit(change, fn) {
     const draft = this.draft(this.current, change);
     fn(draft);
-    const err = this.checker(draft, change);
+    const err = this.guard(draft) ?? this.checker(draft, change);
     if (err) return err;
     this.current = draft;
     this.persist();
@@ -67,7 +69,7 @@ export class Store {
   // Replaces the whole state (a lesson, a reset) and announces `change`.
   /** @param {S} state @param {Change} [change] */
   replace(state, change = { part: "all" }) {
-    const err = this.checker(state, change);
+    const err = this.guard(state) ?? this.checker(state, change);
     if (err) return err;
     this.current = clone(state);
     this.persist();

@@ -167,9 +167,11 @@ export class Runs {
   }
 
   // What a screen reader is told when a run ends: its end and each slot's largest error
-  // over the motion, from the core's figures of this run.
+  // over the motion, from the core's figures of this run (not when an exercise hides the
+  // figures).
   doneText() {
     const { runner, slotPanels } = this.app;
+    const hidden = this.app.exercise?.hide.includes("figures") ?? false;
     const parts = runner.labs.map((lab, i) => {
       if (!lab) return null;
       const m = /** @type {import("../types.js").Metrics} */ (lab.metrics());
@@ -178,7 +180,7 @@ export class Runs {
     });
     const shown = parts.filter(Boolean);
     const failed = runner.errors.map((e, i) => (e ? SLOTS[i] : null)).filter(Boolean);
-    return `Run finished at t = ${runner.time.toFixed(3)} s.${shown.length ? ` Max |e| over the motion: ${shown.join(", ")}.` : ""}${
+    return `Run finished at t = ${runner.time.toFixed(3)} s.${shown.length && !hidden ? ` Max |e| over the motion: ${shown.join(", ")}.` : ""}${
       failed.length ? ` Slot ${failed.join(" and ")} stopped early: see the message.` : ""
     }`;
   }

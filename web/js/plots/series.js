@@ -112,12 +112,15 @@ export function estimateChoices(slots) {
 
 // The plots: in projector mode every estimate has a plot of its own (all at once,
 // with the projection's bounds), else one estimate plot with a picker.
-/** @param {boolean} projector @param {SeriesName[]} choices @returns {PlotDef[]} */
-export function plotDefs(projector, choices) {
-  if (!projector || !choices.length) return DEFS;
+// Without the rig's true values (an exercise hiding the rig) the subtitles do not
+// promise a dashed line.
+/** @param {boolean} projector @param {SeriesName[]} choices @param {boolean} [truth] @returns {PlotDef[]} */
+export function plotDefs(projector, choices, truth = true) {
+  const defs = truth ? DEFS : DEFS.map((d) => (d.id === "estimate" ? { ...d, sub: "θ̂ of each slot (the rig's true values are hidden in this exercise)" } : d));
+  if (!projector || !choices.length) return defs;
   /** @type {PlotDef[]} */
   const out = [];
-  for (const d of DEFS) {
+  for (const d of defs) {
     if (d.id !== "estimate") out.push(d);
     else {
       choices.forEach((c, k) =>
@@ -127,7 +130,7 @@ export function plotDefs(projector, choices) {
           mini: true,
           last: k === choices.length - 1,
           title: `Estimate ${hat(c.symbol)}`,
-          sub: "dashed: true value; dotted: projection bounds",
+          sub: truth ? "dashed: true value; dotted: projection bounds" : "dotted: projection bounds",
           unit: c.unit,
           minSpan: 1e-3,
         }),
@@ -138,11 +141,12 @@ export function plotDefs(projector, choices) {
 }
 
 /**
- * The series of plot `def` for the slots; `estimate` is the symbol the estimate plot shows.
- * @param {PlotSlot[]} slots @param {PlotDef} def @param {string | null} estimate
+ * The series of plot `def` for the slots; `estimate` is the symbol the estimate plot
+ * shows; `truth` false leaves out the rig's true values (an exercise hiding the rig).
+ * @param {PlotSlot[]} slots @param {PlotDef} def @param {string | null} estimate @param {boolean} [truth]
  * @returns {Series[]}
  */
-export function seriesFor(slots, def, estimate) {
+export function seriesFor(slots, def, estimate, truth = true) {
   const id = def.id;
   /** @type {Series[]} */
   const out = [];
@@ -165,7 +169,7 @@ export function seriesFor(slots, def, estimate) {
       truthFrom ??= { slot: s.i, index: e.index, unit: e.unit };
       bounds ??= s.bounds?.[e.index] ?? null;
     }
-    if (truthFrom) {
+    if (truthFrom && truth) {
       out.push({
         label: `true ${symbol}`,
         unit: truthFrom.unit,
