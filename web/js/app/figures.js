@@ -76,7 +76,7 @@ export class Figures {
       if (lab) {
         metrics = lab.len() > 0 ? labMetrics(lab, window) : null;
         if (runner.errors[i]) status = "(stopped)";
-        else if (!runner.ended[i]) status = "(running)";
+        else if (!runner.ended[i]) status = lab.len() > 0 ? "(running)" : "(not started)";
       } else {
         status = "(not run)";
       }
