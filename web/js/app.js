@@ -10,7 +10,7 @@
 import init, * as wasm from "../pkg/arclab.js";
 import { memoized } from "./core.js";
 import { initLabels } from "./labels.js";
-import { applyExercise, exerciseBuilder, readExercise } from "./exercise.js";
+import { applyExercise, exerciseBuilder, exerciseGuard, lessonsBlocked, readExercise } from "./exercise.js";
 import { LessonsView } from "./lessons.js";
 import { clearMessage, clearMessages, initMessages, setMessage } from "./messages.js";
 import { Plots } from "./plots.js";
@@ -114,7 +114,7 @@ export class App {
     this.buildPanels();
     this.setProjector(projectorWanted());
     this.lessons = new LessonsView($("lessons-panel"), $("lesson-card"), JSON.parse(api.lessonsJson()), (/** @type {Lesson} */ l) =>
-      this.applyLesson(l),
+      this.pickLesson(l),
     );
     exerciseBuilder($("exercise-panel"), {
       getLesson: () => this.lessons.current?.id ?? null,
@@ -136,6 +136,9 @@ export class App {
     }
     if (lesson) this.applyLesson(lesson);
     else this.runs.restart();
+    // From here an exercise's locked and hidden parts stay as it set them up, whatever
+    // control (a panel, the top bar, the lesson list, a key) tries to change them.
+    if (this.exercise) this.store.guard = exerciseGuard(this.exercise, this.state);
   }
 
   /** @param {boolean} on */
@@ -208,8 +211,35 @@ export class App {
     this.runs.restart();
   }
 
+  // Whether the lecturer's controls may open another lesson: not in an exercise that
+  // hides or locks a part a lesson would replace (exercise.js, lessonsBlocked).
+  lessonsOpen() {
+    return !(this.exercise && lessonsBlocked(this.exercise));
+  }
+
+  // A lesson picked from the list (or by N / P): refused while an exercise holds the setup.
+  /** @param {Lesson} lesson */
+  pickLesson(lesson) {
+    if (!this.lessonsOpen()) {
+      setMessage("lesson", "This exercise holds the setup: no other lesson can be opened during it.", "info");
+      return;
+    }
+    this.applyLesson(lesson);
+  }
+
+  // The presenter's N / P: the next or previous lesson in the list (the first or last
+  // when none is open).
+  /** @param {number} step +1 or -1 */
+  stepLesson(step) {
+    const list = this.lessons.lessons;
+    const k = this.lessons.current ? list.indexOf(this.lessons.current) : step > 0 ? -1 : list.length;
+    const next = list[k + step];
+    if (next) this.pickLesson(next);
+  }
+
   // A lesson replaces the whole setup (trajectory, rig, sensor, both controllers), folds
-  // the plots it does not use, zooms on its window and runs; the verdict follows the run.
+  // the plots it does not use and zooms on its window, then waits armed at t = 0: the
+  // class predicts, the run starts on Play, the verdict follows the run.
   /** @param {Lesson} lesson */
   applyLesson(lesson) {
     const [a, b] = lesson.configs;
@@ -240,7 +270,8 @@ export class App {
     history.replaceState(null, "", url);
     clearMessage("lesson");
     this.lessons.show(lesson);
-    this.runs.restart({ play: true });
+    this.runs.holdPaused = true; // edits while armed rebuild the run, which still waits for Play
+    this.runs.restart({ play: false });
     this.plots.showOnly(lesson.plots);
     if (lesson.window_s) this.plots.setView(lesson.window_s[0], lesson.window_s[1]);
   }
@@ -261,6 +292,16 @@ export class App {
     }
     const exercise = this.exercise;
     applyExercise(exercise, $("exercise-card"));
+    // Hidden parts leave no trace: no true values drawn with the rig hidden, no verdict
+    // (it quotes the figures) with the figures hidden until the student asks.
+    this.plots.showTruth = !exercise.hide.includes("rig");
+    this.lessons.withhold = exercise.hide.includes("figures");
+    // A locked or hidden trajectory is locked in the top bar too.
+    if (exercise.hide.includes("trajectory") || exercise.lock.includes("trajectory")) {
+      const traj = /** @type {HTMLSelectElement} */ ($("trajectory"));
+      traj.disabled = true;
+      traj.title = "Locked in this exercise";
+    }
     if (exercise.hide.length || exercise.lock.length) {
       const reset = /** @type {HTMLButtonElement} */ ($("reset-all"));
       reset.disabled = true;

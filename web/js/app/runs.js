@@ -80,6 +80,8 @@ export class Runs {
     this.lastMetrics = 0;
     figures.render();
     runner.setSpeed(this.app.state.speed);
+    // A lesson opened waits armed for Play; a judged one waits for this run's verdict.
+    this.app.lessons?.restarted(play && Boolean(first));
     if (!first) this.onDone();
     else if (play) runner.play();
     topBar.updatePlayButton();
@@ -165,9 +167,11 @@ export class Runs {
   }
 
   // What a screen reader is told when a run ends: its end and each slot's largest error
-  // over the motion, from the core's figures of this run.
+  // over the motion, from the core's figures of this run (not when an exercise hides the
+  // figures).
   doneText() {
     const { runner, slotPanels } = this.app;
+    const hidden = this.app.exercise?.hide.includes("figures") ?? false;
     const parts = runner.labs.map((lab, i) => {
       if (!lab) return null;
       const m = /** @type {import("../types.js").Metrics} */ (lab.metrics());
@@ -176,25 +180,27 @@ export class Runs {
     });
     const shown = parts.filter(Boolean);
     const failed = runner.errors.map((e, i) => (e ? SLOTS[i] : null)).filter(Boolean);
-    return `Run finished at t = ${runner.time.toFixed(3)} s.${shown.length ? ` Max |e| over the motion: ${shown.join(", ")}.` : ""}${
+    return `Run finished at t = ${runner.time.toFixed(3)} s.${shown.length && !hidden ? ` Max |e| over the motion: ${shown.join(", ")}.` : ""}${
       failed.length ? ` Slot ${failed.join(" and ")} stopped early: see the message.` : ""
     }`;
   }
 
-  // The lesson's claim, judged by the core on both finished runs; returns the words the
-  // card shows (for the live region), "" without a lesson.
+  // The lesson's claim, judged by the core on both finished runs, and which prediction
+  // they bear out; returns the words the card shows (for the live region), "" without a
+  // lesson.
   judgeLesson() {
     const { lessons, runner, api } = this.app;
     const lesson = lessons?.current;
     const [a, b] = runner.labs;
     if (!lesson) return "";
     if (!a || !b || runner.errors.some(Boolean)) {
-      return lessons.verdict({ held: false, claim: "A slot did not run to the end, so the claim cannot be judged.", explanation: lesson.why });
+      return lessons.verdict({ held: false, claim: "A slot did not run to the end, so the claim cannot be judged.", explanation: lesson.why }, null);
     }
     try {
-      return lessons.verdict(/** @type {Verdict} */ (api.lessonVerdict(lesson.id, a, b)));
+      const verdict = /** @type {Verdict} */ (api.lessonVerdict(lesson.id, a, b));
+      return lessons.verdict(verdict, api.lessonOutcome(lesson.id, a, b) ?? null);
     } catch (err) {
-      return lessons.verdict({ held: false, claim: `The claim could not be judged: ${err.message}.`, explanation: lesson.why });
+      return lessons.verdict({ held: false, claim: `The claim could not be judged: ${err.message}.`, explanation: lesson.why }, null);
     }
   }
 
