@@ -9,6 +9,7 @@
 
 use arclab::effects::{value_of, Quantity};
 use arclab::identify::data::measurement::ForceUnit;
+use arclab::identify::diagnosis::diagnose::explaining;
 use arclab::identify::diagnosis::locate::{span, words, REVERSAL_SPEED_MPS};
 use arclab::identify::{
     diagnose, prepare_measurement, Diagnosis, EffectKind, IdentifyConfig, Param, Signals,
@@ -32,7 +33,7 @@ fn diagnosed(hidden: &[Effect]) -> (Signals, Diagnosis) {
 
 /// The words of the diagnosis of the base model, judged on the fitted samples' ranges.
 fn words_of(s: &Signals, d: &Diagnosis) -> Vec<String> {
-    words(s, &d.fit.residual, &d.candidates, ForceUnit::Volt)
+    words(s, &d.fit.residual, &explaining(&d.candidates), ForceUnit::Volt)
 }
 
 /// A fitted parameter of the candidate `effect`.
@@ -140,5 +141,5 @@ fn the_share_below_10_mm_per_s_is_of_the_fitted_samples_only() {
     let mut r = d.fit.residual.clone();
     let big = 100.0 * r.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
     (0..s.len()).filter(|&k| !s.moving[k]).for_each(|k| r[k] = big);
-    assert_eq!(words(&s, &r, &d.candidates, ForceUnit::Volt), w);
+    assert_eq!(words(&s, &r, &explaining(&d.candidates), ForceUnit::Volt), w);
 }

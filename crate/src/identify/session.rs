@@ -263,7 +263,7 @@ fn diagnosed<'a>(
             d.regions = crate::identify::diagnosis::locate::words(
                 &data.s,
                 &d.fit.residual,
-                &d.candidates,
+                &crate::identify::diagnosis::diagnose::explaining(&d.candidates),
                 data.m.force_unit,
             );
             d.record = data.q.clone();

@@ -139,6 +139,17 @@ impl Status {
     }
 }
 
+/// The candidates that explain enough of the residual to be described where it fails:
+/// at least [`MIN_EXPLAINED`] and within 80 % of the best, with their parameters.
+pub fn explaining(cands: &[Candidate]) -> Vec<crate::identify::diagnosis::locate::Explaining> {
+    let best = cands.iter().map(|c| c.explained_fraction).fold(0.0, f64::max);
+    cands
+        .iter()
+        .filter(|c| c.explained_fraction >= MIN_EXPLAINED.max(0.8 * best))
+        .map(|c| (c.effect, c.params.iter().map(|(p, v)| (*p, *v)).collect()))
+        .collect()
+}
+
 /// What became of one candidate of the catalogue.
 enum Outcome {
     /// Searched and fitted: its report.
@@ -332,7 +343,8 @@ pub fn diagnose_fitted(
     };
     // (In volts: a caller that knows the data's force unit says the words in it with
     // locate::words, as the Session does.)
-    let regions = crate::identify::diagnosis::locate::words(s, &base.residual, &cands, ForceUnit::Volt);
+    let regions =
+        crate::identify::diagnosis::locate::words(s, &base.residual, &explaining(&cands), ForceUnit::Volt);
     let mut d = Diagnosis {
         fit: base,
         candidates: cands,

@@ -16,8 +16,8 @@ use serde::Serialize;
 use crate::effects::{Param, Span};
 use crate::identify::data::measurement::ForceUnit;
 use crate::identify::data::signals::Signals;
-use crate::identify::diagnosis::diagnose::{Candidate, MIN_EXPLAINED};
 use crate::identify::diagnosis::floor::FLOOR_TOLERANCE;
+use crate::identify::model::catalogue::EffectKind;
 
 /// An axis of the data a residual can concentrate on.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -165,22 +165,24 @@ pub fn span(s: &Signals, unit: ForceUnit) -> Option<Span> {
 /// Speed under which the residual is said to sit "at velocity reversals" [m/s].
 pub const REVERSAL_SPEED_MPS: f64 = 0.01;
 
+/// A candidate whose fit explains enough of the residual to be described, with its
+/// fitted parameters (chosen by the diagnosis: [`crate::identify::diagnosis::diagnose::explaining`]).
+pub type Explaining = (EffectKind, Vec<(Param, f64)>);
+
 /// Where the residual `residual` of a model sits, in words, forces in `unit`: the
 /// share at velocity reversals (below [`REVERSAL_SPEED_MPS`]), what each candidate that
 /// explains most of it says of it ([`crate::effects::Identified::region_on`] on the fitted ranges),
 /// and a correlation with the acceleration. Every share and correlation is taken over
 /// the fitted samples ([`Signals::moving`]) only.
-pub fn words(s: &Signals, residual: &[f64], cands: &[Candidate], unit: ForceUnit) -> Vec<String> {
+pub fn words(s: &Signals, residual: &[f64], explaining: &[Explaining], unit: ForceUnit) -> Vec<String> {
     let idx: Vec<usize> = (0..s.len().min(residual.len())).filter(|&k| s.moving[k]).collect();
     let mut words = Vec::new();
     let Some(on) = span(s, unit) else { return words };
     if let Some(w) = reversal_share(s, residual, &idx) {
         words.push(w);
     }
-    let best = cands.iter().map(|c| c.explained_fraction).fold(0.0, f64::max);
-    for c in cands.iter().filter(|c| c.explained_fraction >= MIN_EXPLAINED.max(0.8 * best)) {
-        let params: Vec<(Param, f64)> = c.params.iter().map(|(p, v)| (*p, *v)).collect();
-        words.extend(c.effect.typical().identified().region_on(&params, &on));
+    for (effect, params) in explaining {
+        words.extend(effect.typical().identified().region_on(params, &on));
     }
     let (sa, sr, sar) = idx
         .iter()
