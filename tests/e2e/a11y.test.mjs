@@ -5,19 +5,13 @@
 // rule, the element's selector and axe's fix.
 import { test } from "node:test";
 import assert from "node:assert/strict";
-import { LONG, open, playLesson, setup, waitDone } from "./helpers.mjs";
+import { LONG, open, playLesson, setup, waitDone, openFast } from "./helpers.mjs";
 import { axeViolations, count, describe } from "./axe.mjs";
 
 const ctx = setup();
 const VIEW = { width: 1280, height: 720 };
 
-async function fastPage(path) {
-  const context = await ctx.browser.newContext({ viewport: VIEW });
-  await context.addInitScript(() => {
-    if (!localStorage.getItem("arclab.session.v1")) localStorage.setItem("arclab.session.v1", JSON.stringify({ v: 1, speed: "max" }));
-  });
-  return open(ctx, path, { context });
-}
+const fastPage = (path = "") => openFast(ctx, path, VIEW);
 
 async function expectClean(page, what) {
   const v = await axeViolations(page);

@@ -10,7 +10,7 @@ import { existsSync, mkdtempSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
-import { LONG, open, playLesson, setup, waitDone } from "./helpers.mjs";
+import { LONG, playLesson, setup, waitDone, openFast } from "./helpers.mjs";
 
 const ctx = setup();
 const root = join(dirname(fileURLToPath(import.meta.url)), "../..");
@@ -35,13 +35,7 @@ function simulate(config, window, preset = null) {
 
 const close = (a, b) => (a === null || b === null ? a === b : Math.abs(a - b) <= 1e-12 * Math.max(1e-9, Math.abs(b)));
 
-async function fastPage(path = "") {
-  const context = await ctx.browser.newContext({ viewport: { width: 1400, height: 1000 } });
-  await context.addInitScript(() => {
-    if (!localStorage.getItem("arclab.session.v1")) localStorage.setItem("arclab.session.v1", JSON.stringify({ v: 1, speed: "max" }));
-  });
-  return open(ctx, path, { context });
-}
+const fastPage = (path = "") => openFast(ctx, path);
 
 test("zoomed, the figures are arclab simulate --window's on the same configuration, with the A/B ratio", async () => {
   const page = await fastPage();

@@ -42,6 +42,16 @@ export async function open(ctx, path = "", { viewport = { width: 1400, height: 1
   return page;
 }
 
+// As `open`, with the run speed set to "as fast as possible" unless the session already
+// holds one (a fresh context: the page's saved session starts with it).
+export async function openFast(ctx, path = "", viewport = { width: 1400, height: 1000 }) {
+  const context = await ctx.browser.newContext({ viewport });
+  await context.addInitScript(() => {
+    if (!localStorage.getItem("arclab.session.v1")) localStorage.setItem("arclab.session.v1", JSON.stringify({ v: 1, speed: "max" }));
+  });
+  return open(ctx, path, { context });
+}
+
 export async function waitDone(page, afterRun = 0) {
   await page.waitForFunction(
     (n) => document.body.dataset.done === "1" && Number(document.body.dataset.run ?? 0) > n,

@@ -6,18 +6,12 @@
 // revealed the same way. No page.click anywhere in this file.
 import { test } from "node:test";
 import assert from "node:assert/strict";
-import { LONG, open, setup, waitDone } from "./helpers.mjs";
+import { LONG, setup, waitDone, openFast } from "./helpers.mjs";
 
 const ctx = setup();
 const VIEW = { width: 1280, height: 720 };
 
-async function fastPage(path) {
-  const context = await ctx.browser.newContext({ viewport: VIEW });
-  await context.addInitScript(() => {
-    if (!localStorage.getItem("arclab.session.v1")) localStorage.setItem("arclab.session.v1", JSON.stringify({ v: 1, speed: "max" }));
-  });
-  return open(ctx, path, { context });
-}
+const fastPage = (path = "") => openFast(ctx, path, VIEW);
 
 // What has the focus: a description, the region it is in, and whether its ring shows.
 const focused = (page) =>

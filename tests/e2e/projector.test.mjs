@@ -6,18 +6,12 @@
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { join } from "node:path";
-import { artifacts, open, setup, waitDone } from "./helpers.mjs";
+import { artifacts, setup, waitDone, openFast } from "./helpers.mjs";
 
 const ctx = setup();
 const VIEW = { width: 1280, height: 720 };
 
-async function fastPage(path) {
-  const context = await ctx.browser.newContext({ viewport: VIEW });
-  await context.addInitScript(() => {
-    if (!localStorage.getItem("arclab.session.v1")) localStorage.setItem("arclab.session.v1", JSON.stringify({ v: 1, speed: "max" }));
-  });
-  return open(ctx, path, { context });
-}
+const fastPage = (path = "") => openFast(ctx, path, VIEW);
 
 const inside = (box) => box && box.y >= 0 && box.x >= 0 && box.y + box.height <= VIEW.height && box.x + box.width <= VIEW.width;
 
