@@ -130,6 +130,12 @@ fn set_rejects_unknown_keys_and_bad_values() {
     apply_set(&mut cfg, "rig.cogging=off").expect("removes cogging");
     assert!(cfg.rig.effect("cogging").is_none());
     apply_set(&mut cfg, "controller.gamma=[1,2,3,4]").expect("array edit");
+    let mut pid = cfg.clone();
+    apply_sets(&mut pid, &["controller=pid", "controller.kp_v_per_m=1800"]).expect("swaps the controller");
+    let ControllerConfig::Pid(g) = &pid.controller else { panic!("now pid") };
+    assert_eq!((g.kp_v_per_m, g.kd_v_s_per_m), (1800.0, PidGains::default().kd_v_s_per_m));
+    let msg = apply_set(&mut pid, "controller=pdi").expect_err("unknown controller").to_string();
+    assert!(msg.contains("pdi") && msg.contains("pid"), "names the nearest: {msg}");
     for raw in ["NaN", "inf", "-inf"] {
         let msg = apply_set(&mut cfg, &format!("k1_per_s={raw}")).expect_err("not finite").to_string();
         assert!(msg.contains("controller.k1_per_s") && msg.contains("finite"), "{msg}");

@@ -21,7 +21,9 @@ use crate::identify::model::design::FitReport;
 use crate::error::Result;
 use crate::identify::data::measurement::{ForceUnit, Measurement};
 use crate::identify::data::quality::{Quality, MAX_EXCLUDED_FRACTION};
-use crate::identify::views::analyse::{analyse, Analysis, PageViews};
+use crate::identify::model::rig::to_rig;
+use crate::identify::views::analyse::{analyse, travel_of, Analysis, PageViews};
+use crate::identify::views::closed_loop::{closed_loop_of, MeasuredLoop, Rung};
 use crate::identify::{check_motion, fit_kinds, prepare_inspected, EffectKind, IdentifyConfig, ModelEffect};
 
 /// Lists of effects whose fitted model, diagnosis and views a session keeps (the
@@ -230,6 +232,31 @@ impl Session {
         self.checked()?;
         let a = analysed(&self.data, &mut self.models, &mut self.analyses, effects, window_s)?;
         Ok(crate::identify::views::analyse::page_views(&self.data.s, a))
+    }
+}
+
+impl Session {
+    /// The ladder of `effects` run in the record's loop `lp`: the base, then each
+    /// effect added in the order given, each rung fitted here ([`Session::fitted`]) and
+    /// driven in closed loop on the record's reference
+    /// ([`crate::identify::views::closed_loop::closed_loop_of`]), over the travel
+    /// the motion views give it.
+    ///
+    /// # Errors
+    /// As [`Session::fitted`]; a record without `yd`; a fitted model the plant cannot run.
+    pub fn closed_loop_ladder(&mut self, lp: &MeasuredLoop, effects: &[EffectKind]) -> Result<Vec<Rung>> {
+        let travel = travel_of(self.signals());
+        let mut rungs = Vec::with_capacity(effects.len() + 1);
+        for i in 0..=effects.len() {
+            let f = self.fitted(&effects[..i])?.clone();
+            let rig = to_rig(&f.model, &f.fit.params, &f.fit.thetas, travel)?;
+            rungs.push(Rung {
+                effects: effects[..i].iter().map(ToString::to_string).collect(),
+                heldout_rms: f.fit.heldout_rms,
+                closed_loop: closed_loop_of(&rig, lp, &self.data.m)?,
+            });
+        }
+        Ok(rungs)
     }
 }
 

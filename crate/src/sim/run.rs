@@ -8,12 +8,12 @@
 use serde::{Deserialize, Serialize};
 
 use crate::error::{check_positive, Error, Result};
-use crate::sim::control::{Controller, ControllerConfig, LoopContext};
+use crate::sim::control::{ControlOutput, Controller, ControllerConfig, LoopContext};
 use crate::sim::metrics::{Metrics, MetricsConfig};
 use crate::sim::plant::{Plant, Rig};
-use crate::sim::sensor::{Sensor, SensorConfig};
+use crate::sim::sensor::{Measurement, Sensor, SensorConfig};
 pub use crate::sim::trace::Trace;
-use crate::sim::trajectory::{Trajectory, TrajectoryConfig};
+use crate::sim::trajectory::{RefSample, Trajectory, TrajectoryConfig};
 
 /// Bytes the record holds per sample: 26 columns of `f64` at most (time, reference,
 /// states, measurement, errors, command and applied input, saturation, 4 terms, 4
@@ -289,19 +289,9 @@ impl Simulation {
         let t = self.k as f64 * self.ts;
         let r = self.trajectory.sample(t);
         let st = self.plant.state();
-        let mut meas = self.sensor.measure(t, st.x_m);
         let window = self.config.sensor.velocity_average;
         let yd_then = self.trajectory.sample(t - window as f64 * self.ts).yd_m;
-        let vd_seen =
-            self.config.sensor.error_rate.reference_rate(r.yd_m, yd_then, r.vd_mps, window as f64 * self.ts);
-        meas.e_rate_mps = meas.v_mps - vd_seen;
-        let out = self.controller.update(&meas, &r);
-        if !out.u_v.is_finite() {
-            return Err(Error::Diverged {
-                t_s: t,
-                reason: format!("the controller's output is not finite ({})", out.u_v),
-            });
-        }
+        let (meas, out) = control_sample(&mut self.sensor, self.controller.as_mut(), t, st.x_m, &r, yd_then)?;
         let forces = self.plant.forces();
         let tr = &mut self.trace;
         tr.t_s.push(t);
@@ -372,6 +362,37 @@ impl Simulation {
     pub fn metrics(&self) -> Metrics {
         Metrics::compute(&self.trace, &self.config.metrics)
     }
+}
+
+/// The controller's side of one sample of the sampled-data loop: the sensor reads the
+/// true position `x_true_m` at `t_s`, the error rate is formed from the reference `r`
+/// and the reference `velocity_average` samples before (`yd_then_m`, by the sensor's
+/// [`crate::sim::sensor::ErrorRate`]), and the controller answers. The plant is then
+/// advanced under the output's `u_v` by the caller.
+///
+/// # Errors
+/// [`Error::Diverged`] when the controller's output is not finite.
+pub fn control_sample(
+    sensor: &mut Sensor,
+    controller: &mut dyn Controller,
+    t_s: f64,
+    x_true_m: f64,
+    r: &RefSample,
+    yd_then_m: f64,
+) -> Result<(Measurement, ControlOutput)> {
+    let cfg = *sensor.config();
+    let mut meas = sensor.measure(t_s, x_true_m);
+    let window_s = cfg.velocity_average as f64 * cfg.sample_period_s();
+    let vd_seen = cfg.error_rate.reference_rate(r.yd_m, yd_then_m, r.vd_mps, window_s);
+    meas.e_rate_mps = meas.v_mps - vd_seen;
+    let out = controller.update(&meas, r);
+    if !out.u_v.is_finite() {
+        return Err(Error::Diverged {
+            t_s,
+            reason: format!("the controller's output is not finite ({})", out.u_v),
+        });
+    }
+    Ok((meas, out))
 }
 
 /// The sampled velocity loop is stable while `kv Ts / m` stays below about 2 (`kv`: the

@@ -4,7 +4,8 @@
 //! `controller.gamma.3`, `sensor.resolution_m`, `rig.mass_v_s2_per_m`. Effects of the rig
 //! are addressed by name: `rig.lugre.sigma0_v_per_m=8000`; naming an absent effect adds
 //! its typical instance first (`rig.cogging.pitch_m=0.03`), and `rig.cogging=off` removes
-//! it. A key without a known prefix is taken as a controller gain (`k1_per_s=500`).
+//! it. A key without a known prefix is taken as a controller gain (`k1_per_s=500`);
+//! `controller=pid` swaps in the named controller with its default gains.
 //! Values are JSON (`[10,10,1,2000]`, `null`, `"tanh"`) or plain words.
 
 use serde_json::Value;
@@ -58,6 +59,11 @@ fn edit(config: &mut SimConfig, assignment: &str) -> Result<()> {
             format!("--set {}", echo(key)),
             "a key has an empty part (two dots, or a dot at an end); write e.g. controller.k1_per_s",
         ));
+    }
+    // `controller=NAME`: the named controller with its default gains (then edit them).
+    if path == ["controller"] && !raw.starts_with('{') {
+        config.controller = crate::sim::control::ControllerConfig::default_named(raw.trim_matches('"'))?;
+        return Ok(());
     }
     let mut root = serde_json::to_value(&*config).map_err(|e| Error::parse("--set", e.to_string()))?;
     if !TOP_LEVEL.contains(&path[0]) {

@@ -159,6 +159,7 @@ pub fn measure(cfg: SimConfig) -> Result<Measurement> {
         (_, TrajectoryConfig::Sweep { .. }) => "closed-loop frequency-sweep experiment",
         _ => "closed-loop experiment",
     };
+    let controller = crate::identify::views::closed_loop::controller_comment(&cfg.controller);
     let (trace, _) = simulate(cfg)?;
     Ok(Measurement {
         t_s: trace.t_s,
@@ -166,7 +167,7 @@ pub fn measure(cfg: SimConfig) -> Result<Measurement> {
         x_m: trace.x_meas_m,
         v_mps: None,
         yd_m: Some(trace.yd_m),
-        comments: vec![format!("arclab mystery rig: {what}")],
+        comments: vec![format!("arclab mystery rig: {what}"), controller],
         force_unit: crate::identify::data::measurement::ForceUnit::Volt,
     })
 }

@@ -247,6 +247,29 @@ pub struct FitArgs {
     /// units and standard errors, the record it came from) as JSON, for `arclab compare`.
     #[arg(long, value_name = "MODEL.json")]
     pub save: Option<PathBuf>,
+    /// The loop the record was measured in, for the closed-loop check.
+    #[command(flatten)]
+    pub closed_loop: LoopArgs,
+}
+
+/// The controller that closed the record's loop: with it, each rung of the ladder
+/// (the base, then each effect added in turn) is driven in closed loop on the record's
+/// `yd` and its motion compared with the measured one.
+#[derive(Debug, Args)]
+pub struct LoopArgs {
+    /// Run the fitted models in closed loop with this controller: a name (`arclab
+    /// controllers`), `record` (the one the record's `# controller:` comment names, as
+    /// mystery records do), or a JSON file holding a controller as `arclab config`
+    /// prints it. Needs a `yd` column.
+    #[arg(long = "closed-loop", value_name = "CONTROLLER")]
+    pub controller: Option<String>,
+    /// Set a gain of that controller (repeatable): key=value, e.g. kp_v_per_m=1800.
+    #[arg(long = "gain", value_name = "KEY=VALUE", requires = "controller")]
+    pub gains: Vec<String>,
+    /// The encoder's count [um] for the simulated sensor, when the record's position
+    /// steps do not show it (default: the quantum read from the record, else none).
+    #[arg(long = "encoder-um", value_name = "UM", requires = "controller")]
+    pub encoder_um: Option<f64>,
 }
 
 /// `arclab compare`.

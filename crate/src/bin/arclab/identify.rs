@@ -12,8 +12,13 @@ use arclab::Error;
 use arclab::identify::diagnosis::report::force;
 use arclab::identify::model::saved::{compare, SavedModel};
 
-use crate::args::{CompareArgs, DataArgs, DiagnoseArgs, FitArgs, StepsArgs};
-use crate::io::{print_json, read_text};
+use arclab::identify::views::closed_loop::{controller_in_comments, ladder_text, MeasuredLoop};
+use arclab::sim::control::ControllerConfig;
+use arclab::sim::run::SimConfig;
+use arclab::sim::settings::apply_sets;
+
+use crate::args::{CompareArgs, DataArgs, DiagnoseArgs, FitArgs, LoopArgs, StepsArgs};
+use crate::io::{print_json, read_json, read_text};
 
 /// The measurement read with the options given, prepared (filtered derivatives) and
 /// checked: the identification's session on it.
@@ -65,12 +70,73 @@ pub fn fit_cmd(a: &FitArgs) -> Result<(), Error> {
         std::fs::write(path, text + "\n")
             .map_err(|e| Error::Io(format!("writing {}: {e}", path.display())))?;
     }
-    let f = session.fitted(&candidates_named(&refs)?)?;
+    let kinds = candidates_named(&refs)?;
+    let lp = measured_loop(&a.closed_loop, &session)?;
+    let rungs = match &lp {
+        Some(lp) => session.closed_loop_ladder(lp, &kinds)?,
+        None => Vec::new(),
+    };
+    let f = session.fitted(&kinds)?;
     if a.data.json {
-        return print_json(&serde_json::json!({ "model": f.model, "fit": f.fit, "record": quality }));
+        let mut out = serde_json::json!({ "model": f.model, "fit": f.fit, "record": quality });
+        if let Some(lp) = &lp {
+            let light: Vec<_> = rungs
+                .iter()
+                .map(|r| {
+                    let c = &r.closed_loop;
+                    serde_json::json!({
+                        "effects": r.effects,
+                        "heldout_rms": r.heldout_rms,
+                        "position_error_rms_m": c.position_error_rms_m,
+                        "position_error_counts": c.position_error_counts(),
+                        "position_error_max_m": c.position_error_max_m,
+                        "tracking_rms_measured_m": c.tracking_rms_measured_m,
+                        "tracking_rms_simulated_m": c.tracking_rms_simulated_m,
+                        "input_error_rms": c.input_error_rms,
+                        "stopped": c.stopped,
+                    })
+                })
+                .collect();
+            out["closed_loop"] = serde_json::json!({ "loop": lp, "rungs": light });
+        }
+        return print_json(&out);
     }
     print!("{record}{}", fit_text(&f.fit));
+    if let Some(lp) = &lp {
+        print!("{}", ladder_text(lp, &rungs, session.measurement().force_unit));
+    }
     Ok(())
+}
+
+/// The loop of `--closed-loop`: the controller named, read from the record's comment
+/// or from a file, its gains edited by `--gain`, the encoder from `--encoder-um` or
+/// the record's own quantum.
+fn measured_loop(a: &LoopArgs, session: &Session) -> Result<Option<MeasuredLoop>, Error> {
+    let Some(spec) = a.controller.as_deref().map(str::trim) else { return Ok(None) };
+    let m = session.measurement();
+    let controller = if spec == "record" {
+        controller_in_comments(&m.comments)?.ok_or_else(|| {
+            Error::invalid(
+                "--closed-loop record",
+                "the record names no controller (no `# controller: {...}` comment line): name it and its gains, e.g. --closed-loop pid --gain kp_v_per_m=1800",
+            )
+        })?
+    } else if spec.ends_with(".json") {
+        let path = std::path::Path::new(spec);
+        serde_json::from_value(read_json(path)?)
+            .map_err(|e| Error::parse(path.display().to_string(), format!("not a controller: {e}")))?
+    } else {
+        ControllerConfig::default_named(spec)?
+    };
+    let mut cfg = SimConfig { controller, ..SimConfig::default() };
+    let sets: Vec<String> = a.gains.iter().map(|g| format!("controller.{}", g.trim())).collect();
+    apply_sets(&mut cfg, &sets)?;
+    let quantum_m = match a.encoder_um {
+        Some(q) if q.is_finite() && q >= 0.0 => q * 1e-6,
+        Some(q) => return Err(Error::invalid("--encoder-um", format!("{q} must be a finite count of at least 0 um"))),
+        None => session.signals().quantum_m.unwrap_or(0.0),
+    };
+    Ok(Some(MeasuredLoop::lab(cfg.controller, quantum_m)))
 }
 
 /// `arclab compare`.

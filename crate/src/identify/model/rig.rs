@@ -26,6 +26,17 @@ pub struct FittedRig {
     pub bristle_k_per_m: Option<f64>,
 }
 
+impl FittedRig {
+    /// A rig as it is: each effect's coefficients from its own fields (what
+    /// [`Plant::new`](crate::sim::plant::Plant::new) takes), the truth a fitted model is
+    /// judged against.
+    pub fn exact(rig: Rig) -> FittedRig {
+        let thetas = rig.effects.iter().map(|e| e.theta_vec(rig.mass_v_s2_per_m)).collect();
+        let bristle_k_per_m = None;
+        FittedRig { rig, thetas, bristle_k_per_m }
+    }
+}
+
 /// The fitted model (`effects` with the fit's `params` and each effect's coefficients
 /// `thetas`, as [`crate::identify::FitReport`] holds them), as a rig with travel `travel_m` (no
 /// saturation, an ideal current loop: the fit knows neither).

@@ -163,7 +163,7 @@ pub fn simulate_windows(s: &Signals, model: &FittedRig, window_s: f64) -> Result
 
 /// The travel a fitted rig is given for the motion windows: the data's range with a
 /// margin of the range on each side (leaving it counts as a diverged window).
-fn travel_of(s: &Signals) -> [f64; 2] {
+pub fn travel_of(s: &Signals) -> [f64; 2] {
     let (lo, hi) = s.x_m.iter().fold((f64::MAX, f64::MIN), |(a, b), x| (a.min(*x), b.max(*x)));
     let margin = (hi - lo).max(1e-3);
     [lo - margin, hi + margin]

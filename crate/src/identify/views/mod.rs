@@ -3,3 +3,4 @@
 //! lives, and its spectra.
 
 pub mod analyse;
+pub mod closed_loop;

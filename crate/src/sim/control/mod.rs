@@ -156,6 +156,21 @@ impl ControllerConfig {
         }
     }
 
+    /// The loop's static stiffness against a constant force \[V/m\]: the position gain
+    /// `kp` of PID, `ks k1` of the ARC family (`ks1 k1` for AC); `None` for the open-loop
+    /// steps. A force error `F` moves the position by about `F / k` at low frequency
+    /// (PID's integral removes it in the end).
+    pub fn position_stiffness_v_per_m(&self) -> Option<f64> {
+        let k1 = match self {
+            ControllerConfig::Pid(g) => return Some(g.kp_v_per_m),
+            ControllerConfig::PidFf(g) => return Some(g.pid.kp_v_per_m),
+            ControllerConfig::Dcarc(g) | ControllerConfig::Drc(g) | ControllerConfig::Ac(g) => g.k1_per_s,
+            ControllerConfig::ArcLugre(g) => g.k1_per_s,
+            ControllerConfig::Steps(_) => return None,
+        };
+        self.velocity_gain_v_s_per_m().map(|ks| ks * k1)
+    }
+
     /// Checks every gain and bound.
     ///
     /// # Errors

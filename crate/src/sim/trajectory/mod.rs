@@ -33,6 +33,7 @@ use crate::error::{check_finite, check_non_negative, check_positive, Error, Resu
 use crate::math::{cos, sin};
 
 mod ptp;
+pub mod recorded;
 
 use ptp::{rest, Ptp};
 
