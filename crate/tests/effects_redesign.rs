@@ -7,6 +7,16 @@
 //! value, the fits to 1e-9.
 //! Regenerate only for an intended change of physics, with
 //! `ARCLAB_BLESS=1 cargo test --release --test effects_redesign`.
+//!
+//! The fits' part was re-blessed once since (2026-12-18, the simulations' part kept
+//! from 8581778), for two intended changes: the payload candidate's column is the
+//! step times the measured acceleration filtered afterwards (it used the filtered
+//! acceleration and smeared the change: heavy-lunch + payload left 6.41 mV, now 0.490
+//! mV; the payload candidate on bumpy-road explained -618 % of the residual, now 0 %),
+//! and the candidate table is sorted by what each explains (Occam's choice no longer
+//! moves a simpler candidate to the top; it is said as a rule note). No other
+//! candidate's score moved by more than 1e-5 of the residual power except on
+//! heavy-lunch, whose residual the payload fix changed.
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use serde::{Deserialize, Serialize};

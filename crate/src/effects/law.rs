@@ -339,6 +339,9 @@ pub struct Record<'a> {
     pub v_mps: &'a [f64],
     /// Acceleration [m/s^2].
     pub a_mps2: &'a [f64],
+    /// Acceleration of the position as measured, by the same differences [m/s^2]: what
+    /// an inertia effect's coefficient multiplies before the identification filter.
+    pub a_raw_mps2: &'a [f64],
     /// The input as measured (a force proportional to it is filtered afterwards) \[V\].
     pub u_v: &'a [f64],
     /// The identification's smooth sign of the velocity, `tanh(v / eps)` with its
@@ -375,7 +378,11 @@ pub fn phi_columns<L: EffectLaw>(law: &L, r: &Record<'_>, cols: &mut Vec<Vec<f64
     let inertia = L::SPEC.role == Role::Inertia;
     for k in 0..r.len() {
         law.phi(&r.sample(k), &mut phi[..n]);
-        let scale = if inertia { r.a_mps2[k] } else { 1.0 };
+        // An inertia effect's coefficient may change in time (a payload): the column is
+        // the coefficient times the measured acceleration, filtered afterwards (its
+        // candidate is `filtered`), so it is filtered with the acceleration it multiplies
+        // as the input is; times the filtered acceleration it would smear the change.
+        let scale = if inertia { r.a_raw_mps2[k] } else { 1.0 };
         for (c, p) in cols[from..].iter_mut().zip(&phi[..n]) {
             c.push(if inertia { p * scale } else { *p });
         }

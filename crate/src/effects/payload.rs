@@ -40,7 +40,7 @@ impl EffectLaw for Payload {
         candidate: Some(Candidate {
             signature: "Payload change: the moving mass changed during the run, so after that time the inertial force no longer matches the model.",
             search: Search::RecordTime { margin: 0.05, n: 101 },
-            filtered: false,
+            filtered: true,
             replaces: &[],
             parameter_count: 2,
             rank: 4,

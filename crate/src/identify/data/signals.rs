@@ -28,6 +28,10 @@ pub struct Signals {
     pub v_mps: Vec<f64>,
     /// Acceleration [m/s^2].
     pub a_mps2: Vec<f64>,
+    /// Acceleration of the position as logged, by the same differences as
+    /// [`Signals::a_mps2`] (`(x[k+2] - 2 x[k] + x[k-2]) / 4 dt^2`), unfiltered: its filtered
+    /// form is `a_mps2`. For regressors that multiply it, filtered afterwards [m/s^2].
+    pub a_raw_mps2: Vec<f64>,
 
     /// `Sf(v)`, the smooth sign of the velocity.
     pub sign: Vec<f64>,
@@ -336,6 +340,7 @@ pub fn prepare_excluding(
         x_m: xf[lo..hi].to_vec(),
         v_mps: Vec::with_capacity(hi - lo),
         a_mps2: Vec::with_capacity(hi - lo),
+        a_raw_mps2: (lo..hi).map(|k| (x_m[k + 2] - 2.0 * x_m[k] + x_m[k - 2]) / (4.0 * dt * dt)).collect(),
         sign: Vec::new(),
         coulomb: Vec::new(),
         moving: Vec::new(),

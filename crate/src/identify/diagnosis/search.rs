@@ -34,6 +34,7 @@ struct Strided {
     x_m: Vec<f64>,
     v_mps: Vec<f64>,
     a_mps2: Vec<f64>,
+    a_raw_mps2: Vec<f64>,
     u_v: Vec<f64>,
     sign: Vec<f64>,
 }
@@ -46,6 +47,7 @@ impl Strided {
             x_m: pick(&s.x_m),
             v_mps: pick(&s.v_mps),
             a_mps2: pick(&s.a_mps2),
+            a_raw_mps2: pick(&s.a_raw_mps2),
             u_v: pick(&s.u_raw_v),
             sign: pick(&s.sign),
         }
@@ -57,6 +59,7 @@ impl Strided {
             x_m: &self.x_m,
             v_mps: &self.v_mps,
             a_mps2: &self.a_mps2,
+            a_raw_mps2: &self.a_raw_mps2,
             u_v: &self.u_v,
             sign: &self.sign,
         }

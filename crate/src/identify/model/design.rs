@@ -269,7 +269,15 @@ pub fn input_delayed_at(s: &Signals, delay_s: f64, idx: &[usize]) -> Vec<f64> {
 
 /// The record as an effect's regressors see it.
 pub fn record(s: &Signals) -> Record<'_> {
-    Record { t_s: &s.t_s, x_m: &s.x_m, v_mps: &s.v_mps, a_mps2: &s.a_mps2, u_v: &s.u_raw_v, sign: &s.sign }
+    Record {
+        t_s: &s.t_s,
+        x_m: &s.x_m,
+        v_mps: &s.v_mps,
+        a_mps2: &s.a_mps2,
+        a_raw_mps2: &s.a_raw_mps2,
+        u_v: &s.u_raw_v,
+        sign: &s.sign,
+    }
 }
 
 /// True when an effect of `effects` replaces the base model's `kind` (presliding its
