@@ -47,7 +47,7 @@ fn solve(name: &str, effect: &str) -> Params {
         "{name}: {before:e} -> {:e} V (floor {floor:e})",
         after.heldout_rms
     );
-    let top = &d.candidates[0];
+    let top = d.candidates.iter().find(|c| Some(c.effect) == d.verdict).expect("the verdict is a candidate");
     assert!(top.explained_fraction > 0.4, "{name}: explains {}", top.explained_fraction);
     assert!(!top.explanation.is_empty());
     top.params.iter().map(|(p, v)| (*p, *v)).collect()

@@ -6,7 +6,7 @@
 
 import { $, fig, fmt } from "./dom.js";
 import { DIAGNOSIS_STATUS } from "../kinds.js";
-import { collinearText, correlatedText, paramText, regionText, violationText, withInterval } from "./params.js";
+import { collinearText, correlatedText, loopError, paramText, regionText, violationText, withInterval } from "./params.js";
 import { blocks, keyOf, mV, modelName, store } from "./store.js";
 
 /** @typedef {(effects: string[]) => unknown} SetModel a new model, fitted and shown */
@@ -26,6 +26,11 @@ export function drawFigures(setModel) {
     fig(`motion fit (${s.window_s * 1e3} ms windows)`, `${fmt(s.motion_fit_percent, 4)} %`, was((q) => `${fmt(q.motion_fit_percent, 4)} %`), "fig-motion-fit"),
     fig("position error RMS", `${fmt(s.motion_error_rms_m * 1e6)} µm`, was((q) => `${fmt(q.motion_error_rms_m * 1e6)} µm`), "fig-motion-error"),
   );
+  const loop = s.closed_loop;
+  if (loop) {
+    const before = p?.closed_loop;
+    $("figs").append(fig(`closed loop (${loop.controller}) position error RMS`, loopError(loop), before ? `before ${loopError(before)}` : "", "fig-loop-error"));
+  }
   const chips = $("chips");
   chips.replaceChildren();
   for (const e of effects) {
@@ -118,6 +123,18 @@ export function drawDiagnosis(setModel) {
     p.dataset.testid = "model-notes";
     p.textContent = `The model ${modelName(effects)}: ${notes.join(" ")}`;
     box.append(p);
+  }
+  // How the rule chose, where the table sorted by what each explains does not show it.
+  if (d.rule_notes?.length) {
+    const ul = document.createElement("ul");
+    ul.className = "rule-notes";
+    ul.dataset.testid = "rule-notes";
+    for (const n of d.rule_notes) {
+      const li = document.createElement("li");
+      li.textContent = `Rule: ${n}.`;
+      ul.append(li);
+    }
+    box.append(ul);
   }
   drawRecord(d.record);
   const amb = $("ambiguity");

@@ -54,7 +54,7 @@ pub struct Candidate {
 pub struct Diagnosis {
     /// The model as it is.
     pub fit: FitReport,
-    /// Candidates, best (lowest held-out residual) first.
+    /// Candidates sorted by what each explains: lowest held-out residual first.
     pub candidates: Vec<Candidate>,
     /// The effect named (`None` when no physical candidate removes at least
     /// [`MIN_EXPLAINED`] of the residual power on most held-out blocks).
@@ -70,6 +70,10 @@ pub struct Diagnosis {
     /// When the two best candidates explain the same residual: which experiment tells
     /// them apart.
     pub ambiguity: Option<String>,
+    /// How the rule chose the verdict where the table alone does not show it (see
+    /// [`rule_notes`]): a simpler candidate named before a better one, a candidate
+    /// that passes the rule but is not named, the best one left out as not physical.
+    pub rule_notes: Vec<String>,
     /// Effects that could not be tested on this data, with the reason.
     pub untested: Vec<String>,
     /// The record's defects, left out of every fit (set by the
@@ -299,32 +303,9 @@ pub fn diagnose_fitted(
         });
     }
     cands.sort_by(|a, b| a.residual_rms_after.total_cmp(&b.residual_rms_after));
-    // Occam: a candidate with fewer parameters is named before the best one when the
-    // best does not remove at least MIN_EXPLAINED of what the simpler one leaves (an
-    // offset before a spring or an asymmetry, which hold a constant too and so always
-    // fit at least as well); among equals, the one the catalogue lists first.
-    if let Some(best) = cands.iter().position(|c| c.physical) {
-        let rank = |e: EffectKind| e.candidate().map_or(u8::MAX, |c| c.rank);
-        let rb = cands[best].residual_rms_after;
-        let simpler = cands
-            .iter()
-            .enumerate()
-            .filter(|(_, c)| c.physical && c.residual_rms_after > 0.0)
-            .filter(|(_, c)| 1.0 - (rb / c.residual_rms_after).powi(2) < OCCAM_MARGIN)
-            .min_by_key(|(_, c)| {
-                (c.effect.candidate().map_or(usize::MAX, |k| k.parameter_count), rank(c.effect))
-            })
-            .map(|(i, _)| i);
-        if let Some(i) = simpler {
-            let c = cands.remove(i);
-            cands.insert(0, c);
-        }
-    }
-    // A candidate outside its physical range is evidence against it, never a verdict.
-    let named = cands
-        .iter()
-        .find(|c| c.physical)
-        .filter(|c| c.explained_fraction >= MIN_EXPLAINED && c.blocks_improved.most());
+    let chosen = choose(&cands);
+    let named = chosen.map(|i| &cands[i]).filter(|c| passes(c));
+    let rule_notes = rule_notes(&cands, chosen);
     let verdict = named.map(|c| c.effect);
     let status = match (&verdict, floor.reached()) {
         (Some(_), _) => Status::Named,
@@ -354,6 +335,7 @@ pub fn diagnose_fitted(
         unexplained,
         regions,
         ambiguity,
+        rule_notes,
         untested,
         force_unit: ForceUnit::Volt,
         param_units: Default::default(),
@@ -367,6 +349,90 @@ pub fn diagnose_fitted(
 /// ([`pitch_range`]): the pitches below its shortest, whose force at the record's speed
 /// the identification filter removes, with the cut-off that reaches a quarter of it (at
 /// most 0.4 of the sample rate).
+/// True when a candidate passes the rule: it removes at least [`MIN_EXPLAINED`] of the
+/// held-out residual power, on most held-out blocks.
+fn passes(c: &Candidate) -> bool {
+    c.explained_fraction >= MIN_EXPLAINED && c.blocks_improved.most()
+}
+
+/// The candidate the rule looks at (an index into `cands`, sorted by residual): the
+/// best physical one, or, by Occam, a physical one with fewer parameters whose residual
+/// the best does not lower by [`OCCAM_MARGIN`] of its power (an offset before a spring
+/// or an asymmetry, which hold a constant too and so always fit at least as well);
+/// among equals, the one the catalogue ranks first. A candidate outside its physical
+/// range is evidence against it, never a verdict. The verdict is this one if it
+/// [`passes`], else none.
+fn choose(cands: &[Candidate]) -> Option<usize> {
+    let best = cands.iter().position(|c| c.physical)?;
+    let rank = |e: EffectKind| e.candidate().map_or(u8::MAX, |c| c.rank);
+    let rb = cands[best].residual_rms_after;
+    let simpler = cands
+        .iter()
+        .enumerate()
+        .filter(|(_, c)| c.physical && c.residual_rms_after > 0.0)
+        .filter(|(_, c)| 1.0 - (rb / c.residual_rms_after).powi(2) < OCCAM_MARGIN)
+        .min_by_key(|(_, c)| {
+            (c.effect.candidate().map_or(usize::MAX, |k| k.parameter_count), rank(c.effect))
+        });
+    Some(simpler.map_or(best, |(i, _)| i))
+}
+
+/// A candidate's share and blocks, as the table prints them.
+fn share(c: &Candidate) -> String {
+    format!("{:.1} % on {} held-out blocks", 100.0 * c.explained_fraction, c.blocks_improved)
+}
+
+/// The rule's choice in words where the table, sorted by what each explains, does not
+/// show it: the best candidate left out as not physical; a simpler one named before
+/// the best (with the margin it missed); the one looked at failing the rule while
+/// another passes it (why that one is not named).
+fn rule_notes(cands: &[Candidate], chosen: Option<usize>) -> Vec<String> {
+    let mut notes = Vec::new();
+    if let Some(top) = cands.first().filter(|c| !c.physical) {
+        notes.push(format!(
+            "{} explains the most ({}) but only with values outside their physical range: never a verdict",
+            top.effect,
+            share(top)
+        ));
+    }
+    let Some(i) = chosen else { return notes };
+    let c = &cands[i];
+    let best = cands.iter().position(|c| c.physical);
+    if let Some(b) = best.filter(|&b| b != i) {
+        let gain = 1.0 - (cands[b].residual_rms_after / c.residual_rms_after).powi(2);
+        notes.push(format!(
+            "{} is looked at before {}, which explains more ({} against {}): {} has more parameters and removes only {:.1} % of what {} leaves, under the {:.0} % it must to be preferred",
+            c.effect,
+            cands[b].effect,
+            share(&cands[b]),
+            share(c),
+            cands[b].effect,
+            100.0 * gain,
+            c.effect,
+            100.0 * OCCAM_MARGIN
+        ));
+    }
+    if !passes(c) {
+        let why = if c.explained_fraction < MIN_EXPLAINED {
+            format!("removes under the {:.0} % the rule asks", 100.0 * MIN_EXPLAINED)
+        } else {
+            format!("improves fewer than 4 in 5 of the held-out blocks ({})", c.blocks_improved)
+        };
+        match cands.iter().find(|o| o.physical && o.effect != c.effect && passes(o)) {
+            Some(o) => notes.push(format!(
+                "no verdict: {} explains the most among the physical candidates ({}) but {why}; {} passes the rule ({}) yet explains less, so the two may be one residual the record does not tell apart: add {} and diagnose again to see what is left",
+                c.effect,
+                share(c),
+                o.effect,
+                share(o),
+                o.effect
+            )),
+            None => notes.push(format!("no verdict: the best physical candidate, {} ({}), {why}", c.effect, share(c))),
+        }
+    }
+    notes
+}
+
 fn short_pitches_untried(s: &Signals, missing: &[EffectKind]) -> Option<String> {
     let periodic: Vec<String> = missing
         .iter()
@@ -410,5 +476,77 @@ mod par_tests {
         let want: Vec<u64> = items.iter().map(|&i| (0..(i % 5) * 20_000).fold(0, |a, k| a + k % 3)).collect();
         assert_eq!(out, want);
         assert!(par_map(&[] as &[u64], |&i| i).is_empty());
+    }
+}
+
+#[cfg(test)]
+mod rule_tests {
+    use super::*;
+
+    fn cand(effect: EffectKind, explained: f64, improved: usize, physical: bool) -> Candidate {
+        Candidate {
+            effect,
+            residual_rms_after: (1.0 - explained).sqrt(),
+            explained_fraction: explained,
+            blocks_improved: Blocks { improved, of: 5 },
+            params: Shown(Vec::new()),
+            explanation: effect.signature(),
+            physical,
+            violations: Vec::new(),
+            collinear: Vec::new(),
+        }
+    }
+
+    /// The case: the best candidate explains 20 % on 2 of 5 blocks, another
+    /// passes the rule (17.7 % on 4/5): no verdict, and the note says why, with both.
+    #[test]
+    fn a_candidate_that_passes_but_is_not_named_is_given_its_reason() {
+        let cands = vec![
+            cand(EffectKind::Delay, 0.20, 2, true),
+            cand(EffectKind::Stribeck, 0.177, 4, true),
+            cand(EffectKind::Offset, 0.01, 3, true),
+        ];
+        let chosen = choose(&cands);
+        assert_eq!(chosen, Some(0));
+        assert!(!passes(&cands[0]) && passes(&cands[1]));
+        let notes = rule_notes(&cands, chosen);
+        assert_eq!(notes.len(), 1, "{notes:?}");
+        assert!(
+            notes[0].contains("no verdict: delay explains the most")
+                && notes[0].contains("2/5")
+                && notes[0].contains("stribeck passes the rule (17.7 % on 4/5"),
+            "{}",
+            notes[0]
+        );
+        // When the best passes, nothing needs saying.
+        let good = vec![cand(EffectKind::Cogging, 0.9, 5, true), cand(EffectKind::Ripple, 0.3, 5, true)];
+        assert!(rule_notes(&good, choose(&good)).is_empty());
+    }
+
+    #[test]
+    fn occam_and_not_physical_are_said() {
+        // A spring (more parameters) removes 5 % of what an offset leaves: the offset is
+        // looked at first, and said so.
+        let cands = vec![
+            cand(EffectKind::Asymmetry, 0.99, 5, false),
+            cand(EffectKind::Spring, 0.905, 5, true),
+            cand(EffectKind::Offset, 0.90, 5, true),
+        ];
+        let chosen = choose(&cands);
+        assert_eq!(chosen.map(|i| cands[i].effect), Some(EffectKind::Offset));
+        let notes = rule_notes(&cands, chosen);
+        assert!(
+            notes
+                .iter()
+                .any(|n| n.contains("asymmetry explains the most")
+                    && n.contains("outside their physical range")),
+            "{notes:?}"
+        );
+        assert!(
+            notes
+                .iter()
+                .any(|n| n.contains("offset is looked at before spring") && n.contains("removes only 5.0 %")),
+            "{notes:?}"
+        );
     }
 }

@@ -195,6 +195,9 @@ pub fn diagnosis_text(d: &Diagnosis, model_names: &[&str], samples: usize) -> St
     for r in &d.unexplained {
         let _ = writeln!(out, "  left: {}", r.describe_in(u));
     }
+    for note in &d.rule_notes {
+        let _ = writeln!(out, "  rule: {note}");
+    }
     if let Some(amb) = &d.ambiguity {
         let _ = writeln!(out, "note: {amb}");
     }
