@@ -26,7 +26,12 @@ fn soft_pid() -> ControllerConfig {
     })
 }
 
-fn ladder(name: &str, seed: u64, controller: Option<ControllerConfig>, effects: &[&str]) -> (MeasuredLoop, Vec<Rung>) {
+fn ladder(
+    name: &str,
+    seed: u64,
+    controller: Option<ControllerConfig>,
+    effects: &[&str],
+) -> (MeasuredLoop, Vec<Rung>) {
     let mut cfg = experiment(&hidden_effects(name, seed).expect("a mystery"), seed);
     if let Some(c) = controller {
         cfg.controller = c;
@@ -78,6 +83,7 @@ fn the_model_with_the_hidden_effect_follows_the_measured_motion_and_the_base_doe
         ("sticky-slow", "stribeck", 8),
         ("one-way-street", "asymmetry", 9),
         ("bumpy-road", "cogging", 10),
+        ("heavy-lunch", "payload", 11),
     ];
     for (name, effect, seed) in cases {
         let (lp, rungs) = ladder(name, seed, Some(soft_pid()), &[effect]);

@@ -556,10 +556,29 @@ fn header_units_convert_positions_and_times_and_keep_the_force_unit() {
         u_unit: Some(InputUnit::Ampere),
         x_unit: Some(PositionUnit::Millimetre),
         count_m: None,
+        u_gain: None,
     };
     let a = parse_csv_with(&format!("t,u,x\n{}", scaled_lines(300, 1.0, 1.0, 1e3)), &opts).expect("A");
     assert_eq!(a.force_unit, ForceUnit::Ampere);
     assert!((a.x_m[100] - plain.x_m[100]).abs() < 1e-12);
+    // A header naming another unit than the option is refused, naming both; the same unit is fine.
+    let volts = format!("t,u [V],x\n{}", scaled_lines(300, 1.0, 1.0, 1.0));
+    let newtons = ParseOptions { u_unit: Some(InputUnit::Newton), ..ParseOptions::default() };
+    let e = parse_csv_with(&volts, &newtons).unwrap_err().to_string();
+    assert!(
+        e.contains("line 1") && e.contains("u [V]") && e.contains("says N") && e.contains("--u-gain"),
+        "{e}"
+    );
+    let same = ParseOptions { u_unit: Some(InputUnit::Volt), ..ParseOptions::default() };
+    assert_eq!(parse_csv_with(&volts, &same).expect("agrees").force_unit, ForceUnit::Volt);
+    // The force per volt reads volts as newtons: u times it.
+    let gain = ParseOptions { u_gain: Some(35.0), ..ParseOptions::default() };
+    let g = parse_csv_with(&volts, &gain).expect("volts to newtons");
+    assert_eq!(g.force_unit, ForceUnit::Newton);
+    assert!((g.u_v[100] - 35.0 * plain.u_v[100]).abs() < 1e-12 * (1.0 + g.u_v[100].abs()));
+    let in_n = format!("t,u [N],x\n{}", scaled_lines(300, 1.0, 1.0, 1.0));
+    let e = parse_csv_with(&in_n, &gain).unwrap_err().to_string();
+    assert!(e.contains("already") && e.contains("u [N]"), "{e}");
     // An unknown unit is named with its column.
     let e = parse_csv(&format!("t,u [lbf],x\n{}", scaled_lines(300, 1.0, 1.0, 1.0))).unwrap_err().to_string();
     assert!(e.contains("column \"u [lbf]\"") && e.contains("unknown unit \"lbf\""), "{e}");

@@ -324,3 +324,47 @@ test("the model's parameters show the CLI's 95 % intervals", async () => {
   assert.deepEqual(page.problems, [], "no console errors");
   await page.context().close();
 });
+
+test("a record that names its controller shows the model in its own loop: the base misses the motion, the hidden effect closes it, as the CLI says", async () => {
+  const file = join(tmp, "mystery-loop.csv");
+  // A soft PID loop (about 20 Hz), under which a 60 mV cogging moves the stage by tens of um.
+  cli("mystery", "bumpy-road", "--seed", "13", "--set", "controller=pid", "--set", "controller.kp_v_per_m=1800",
+    "--set", "controller.ki_v_per_m_s=27000", "--set", "controller.kd_v_s_per_m=30", "--out", file);
+  const native = JSON.parse(cli("fit", file, "--effects", "cogging", "--closed-loop", "record", "--json"));
+  const [base, withCogging] = native.closed_loop.rungs;
+  const page = await open(ctx, "model.html", { viewport: { width: 1600, height: 1000 } });
+  await page.waitForFunction(() => document.body.dataset.started === "1", null, { timeout: LONG });
+  await page.setInputFiles("[data-testid='csv-file']", file);
+  await ready(page, 1);
+  const shown = async () => page.textContent("[data-testid='fig-loop-error']");
+  const counts = (text) => Number(/\(([\d.]+) counts\)/.exec(text)?.[1]);
+  const first = await shown();
+  assert.ok(Math.abs(counts(first) - base.position_error_counts) < 0.01 * base.position_error_counts, `page ${first} against the CLI's ${base.position_error_counts} counts`);
+  assert.ok(await page.isVisible("[data-testid='chart-closed-loop']"));
+  assert.match(await page.textContent("[data-testid='chart-closed-loop'] .sub"), /misses the measured position by/);
+  await page.click("[data-testid='add-cogging']");
+  await ready(page, 2);
+  const second = await shown();
+  assert.ok(Math.abs(counts(second) - withCogging.position_error_counts) < 0.05, `page ${second} against the CLI's ${withCogging.position_error_counts}`);
+  assert.ok(counts(second) < 2 && counts(first) > 10, `${first} -> ${second}`);
+  const sub = await page.textContent("[data-testid='chart-closed-loop'] .sub");
+  assert.match(sub, /follows the measured position within 2 counts RMS/, sub);
+  assert.match(sub, /before \(base\)/, sub);
+  await page.screenshot({ path: join(artifacts, "model-closed-loop.png"), fullPage: true });
+  assert.deepEqual(page.problems, [], "no console errors");
+  await page.context().close();
+});
+
+test("under the lab's stiff default loop the page says the motion cannot judge the base model", async () => {
+  const file = join(tmp, "mystery-stiff.csv");
+  cli("mystery", "bumpy-road", "--seed", "14", "--out", file);
+  const page = await open(ctx, "model.html", { viewport: { width: 1500, height: 1000 } });
+  await page.waitForFunction(() => document.body.dataset.started === "1", null, { timeout: LONG });
+  await page.setInputFiles("[data-testid='csv-file']", file);
+  await ready(page, 1);
+  const sub = await page.textContent("[data-testid='chart-closed-loop'] .sub");
+  assert.match(sub, /^pid-ff on the record's yd/, sub);
+  assert.match(sub, /the motion cannot judge this model; the force residual does/, sub);
+  assert.deepEqual(page.problems, [], "no console errors");
+  await page.context().close();
+});

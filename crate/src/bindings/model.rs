@@ -70,7 +70,10 @@ impl ModelSession {
     /// As [`ModelSession::new`], with units for columns whose header names none (the
     /// page's unit selectors): `u_unit` one of `V`, `mV`, `N`, `A`; `x_unit` one of `m`,
     /// `mm`, `um`, `nm`, `counts` (the count size from `count_m` or a `# count_m = ...`
-    /// comment). Empty or absent means the default (V, m); a unit in the header wins.
+    /// comment). Empty or absent means the default (V, m); a header that names another
+    /// unit is refused. `u_gain` (N/V, the page's "force per volt") reads a `u` in volts
+    /// as newtons: u times it. `cutoff_hz` is the identification filter's cut-off (the
+    /// page's field; absent: 50 Hz), which sets the shortest pitch the search tries.
     ///
     /// # Errors
     /// As [`ModelSession::new`], and an unknown unit.
@@ -80,6 +83,8 @@ impl ModelSession {
         u_unit: Option<String>,
         x_unit: Option<String>,
         count_m: Option<f64>,
+        u_gain: Option<f64>,
+        cutoff_hz: Option<f64>,
     ) -> Result<ModelSession, JsError> {
         use crate::identify::data::measurement::{InputUnit, PositionUnit};
         // The page's strings become the core's units at once; a bad one names the valid.
@@ -90,8 +95,15 @@ impl ModelSession {
             u_unit: given(&u_unit).map(InputUnit::parse).transpose().map_err(js)?,
             x_unit: given(&x_unit).map(PositionUnit::parse).transpose().map_err(js)?,
             count_m,
+            u_gain,
         };
-        Self::from_measurement(crate::identify::data::measurement::parse_csv_with(csv, &opts).map_err(js)?)
+        let mut cfg = IdentifyConfig::default();
+        if let Some(hz) = cutoff_hz {
+            cfg.cutoff_hz = hz;
+        }
+        cfg.validate().map_err(js)?;
+        let m = crate::identify::data::measurement::parse_csv_with(csv, &opts).map_err(js)?;
+        Session::new(m, cfg).map(ModelSession).map_err(js)
     }
 
     fn from_measurement(m: Measurement) -> Result<ModelSession, JsError> {

@@ -25,6 +25,21 @@ const DETAIL_BUCKETS = 1500;
 // One section per task, so the page answers input between them.
 const yieldToPage = () => new Promise((ok) => setTimeout(ok, 0));
 
+/**
+ * The unit selectors and the force per volt, as the worker's load takes them; a force per
+ * volt that is not a number above 0 is refused here with the field named.
+ * @returns {{u: string, x: string, gain: number | undefined, cutoff: number | undefined}}
+ */
+function unitsChosen() {
+  const raw = /** @type {HTMLInputElement} */ ($("u-gain")).value.trim();
+  const gain = raw === "" ? undefined : Number(raw);
+  if (gain !== undefined && !(Number.isFinite(gain) && gain > 0)) throw new Error(`force per volt "${raw}" must be a number of N/V above 0, or empty`);
+  const rawCut = /** @type {HTMLInputElement} */ ($("cutoff")).value.trim();
+  const cutoff = rawCut === "" ? undefined : Number(rawCut);
+  if (cutoff !== undefined && !(Number.isFinite(cutoff) && cutoff > 0)) throw new Error(`cut-off "${rawCut}" must be a number of Hz above 0, or empty for 50 Hz`);
+  return { u: $("u-unit").value, x: $("x-unit").value, gain, cutoff };
+}
+
 export class ModelActions {
   /** @param {Ask} ask @param {() => ModelLesson | null} lesson */
   constructor(ask, lesson) {
@@ -218,7 +233,7 @@ export class ModelActions {
     return this.run(async () => {
       showMessage("");
       busy(`reading ${file.name}`);
-      const info = await this.ask("load", { file, units: { u: $("u-unit").value, x: $("x-unit").value } });
+      const info = await this.ask("load", { file, units: unitsChosen() });
       await this.loaded(info);
     });
   }
@@ -240,7 +255,8 @@ export class ModelActions {
     return this.run(async () => {
       showMessage("");
       const args = this.mysteryArgs();
-      const out = await this.ask("mystery", { ...args, load: true });
+      // The lab's own record: its units are known; the cut-off field applies.
+      const out = await this.ask("mystery", { ...args, load: true, units: { cutoff: unitsChosen().cutoff } });
       await this.loaded(out.info);
     });
   }

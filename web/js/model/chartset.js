@@ -7,7 +7,7 @@ import { $ } from "./dom.js";
 
 /**
  * @typedef {object} ChartSet
- * @property {Chart} force @property {Chart} resid @property {Chart} motion @property {Chart} merr
+ * @property {Chart} force @property {Chart} resid @property {Chart} motion @property {Chart} merr @property {Chart} loop
  * @property {Chart} st @property {Chart} sx @property {Chart} sv @property {Chart} sa
  * @property {Chart} px @property {Chart} pt @property {Chart} stepsTime @property {Chart} stepsCurve
  * @property {Chart} acf @property {Chart} xcf
@@ -25,6 +25,7 @@ export function makeCharts(F) {
   const mo = $("charts-motion");
   charts.motion = new Chart(mo, { id: "motion", title: "Motion: measured x and the model's x under the measured input", x: "time [s]", y: "x [mm]", height: 230 });
   charts.merr = new Chart(mo, { id: "motion-error", title: "Position error x − x_model", x: "time [s]", y: "error [µm]", height: 200 });
+  charts.loop = new Chart(mo, { id: "closed-loop", title: "Closed loop: x − x_model with the model in the record's own loop", x: "time [s]", y: "error [µm]", height: 200 });
   const sc = $("charts-scatter");
   /** @param {string} id @param {string} title @param {string} x */
   const sdef = (id, title, x) => new Chart(sc, { id, title, x, y: `residual [m${F}]`, scatter: true, height: 220 });

@@ -6,6 +6,7 @@
 import { C } from "./charts.js";
 import { charts } from "./chartset.js";
 import { fmt, scale } from "./dom.js";
+import { loopError } from "./params.js";
 import { mV, modelName, store } from "./store.js";
 
 /** @param {string} label */
@@ -63,4 +64,28 @@ export function drawMotion() {
   const w = windowS * 1e3;
   charts.motion.setSub(`the model restarts from the measured state every ${w} ms, so it cannot drift`);
   charts.merr.setSub(`RMS over the run ${fmt(current.summary.motion_error_rms_m * 1e6)} µm`);
+  drawLoop();
+}
+
+// The model in the record's own loop (the controller the record names, on its yd), over
+// the whole run, beside the model before: the position error a motion engineer reads.
+function drawLoop() {
+  const { current, previous, effects } = store.state;
+  if (!current) return;
+  const o = current.loop_overview;
+  const f = current.summary.closed_loop;
+  charts.loop.card.hidden = !o || !f;
+  if (!o || !f) return;
+  const name = modelName(effects);
+  const defs = [{ label: `x − x_model (${name}), closed loop`, color: C.model, width: 1.3 }];
+  const data = [o.t_s, scale(o.series[0], 1e6)];
+  const po = previous?.views?.loop_overview;
+  const pf = previous?.views?.summary.closed_loop;
+  if (previous && po && pf && po.t_s.length === o.t_s.length) {
+    defs.unshift(before(`before: ${modelName(previous.effects)}`));
+    data.splice(1, 0, scale(po.series[0], 1e6));
+  }
+  charts.loop.set(defs, data);
+  const was = previous && pf ? `; before (${modelName(previous.effects)}) ${loopError(pf)}` : "";
+  charts.loop.setSub(`${f.controller} on the record's yd, whole run, no restart: RMS ${loopError(f)}${was}. ${f.words}`);
 }

@@ -44,7 +44,7 @@ store.subscribe((change, state) => {
 
 async function start() {
   makeCharts(store.state.unit);
-  for (const id of ["u-unit", "x-unit"]) $(id).addEventListener("change", () => actions.reloadWithUnits());
+  for (const id of ["u-unit", "x-unit", "u-gain", "cutoff"]) $(id).addEventListener("change", () => actions.reloadWithUnits());
   const file = $("file");
   file.addEventListener("change", () => {
     const f = file.files?.[0];

@@ -127,3 +127,11 @@ export function withInterval(v, h) {
 export function correlatedText(c) {
   return `${c.params.map(paramName).join(" and ")} are nearly the same force on this record (their estimates correlate at ${c.correlation.toFixed(3)}): each one's interval is wide along the other; ${c.separate_by} would separate them`;
 }
+
+/**
+ * A closed-loop position error in µm, and in encoder counts when the record shows them.
+ * @param {import("./types.js").LoopFigures} f
+ */
+export function loopError(f) {
+  return `${fmt(f.position_error_rms_m * 1e6)} µm${f.position_error_counts != null ? ` (${fmt(f.position_error_counts, 2)} counts)` : ""}`;
+}

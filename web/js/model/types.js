@@ -78,6 +78,7 @@
  * @property {Region[]} unexplained
  * @property {string[]} regions
  * @property {string | null} ambiguity
+ * @property {string[]} [rule_notes] how the rule chose the verdict where the sorted table does not show it
  * @property {{position_noise_m: number, quantum_m: number | null, force_rms_v: number, ratio: number, blocks_at_floor: number}} floor
  * @property {{heldout_rms: number, violations: Violation[], collinear: Collinear[], interval_95?: Record<string, number>, correlated?: {params: string[], correlation: number, separate_by: string}[]}} fit the model's fit (interval_95: each fitted parameter's 95 % half-width)
  * @property {Record<string, string>} [param_units]
@@ -99,13 +100,28 @@
  * @typedef {object} Views
  * @property {{t_s: number[], series: number[][]}} overview measured u, predicted u, residual
  * @property {{residual_rms_v: number, heldout_rms_v: number, force_fit_percent: number, motion_fit_percent: number,
- *   motion_error_rms_m: number, window_s: number, params: Record<string, number>}} summary
+ *   motion_error_rms_m: number, window_s: number, params: Record<string, number>, closed_loop?: LoopFigures | null}} summary
  * @property {{t_s: number[], x_m: number[], v_mps: number[], a_mps2: number[], residual_v: number[], moving: boolean[]}} scatter
  * @property {{position_both: Spectrum | null, position_positive: Spectrum | null, position_negative: Spectrum | null, time: Spectrum}} spectra
  * @property {{acf_lag_s: number[], acf: number[], xcf_lag_s: number[], xcf: number[], band: number, samples: number, step_s: number,
  *   acf_outside_fraction: number, xcf_outside_fraction: number}} correlations
  * @property {Diagnosis} diagnosis
+ * @property {{t_s: number[], series: number[][]} | null} [loop_overview] measured x minus the model's x in the record's loop [m]
  * @property {number} analyse_ms
+ */
+
+/**
+ * The model run in the record's own closed loop (crate::identify::views::closed_loop::LoopFigures).
+ * @typedef {object} LoopFigures
+ * @property {string} controller
+ * @property {number} position_error_rms_m
+ * @property {number | null} position_error_counts
+ * @property {number} position_error_max_m
+ * @property {number} tracking_rms_measured_m
+ * @property {number} tracking_rms_simulated_m
+ * @property {number} quantum_m
+ * @property {[number, string] | null} stopped
+ * @property {string} words what the figures say, computed by the core
  */
 
 /** The motion of a window (`ModelSession.detail`): series [.., .., .., x measured, x simulated]. @typedef {{t_s: number[], series: number[][]}} Detail */

@@ -39,11 +39,11 @@ const progress = (id, phase) => scope.postMessage({ id, progress: phase });
 // read into the tab (measurement::MAX_FILE_BYTES).
 const MAX_FILE_BYTES = 1e9;
 
-/** @param {number} id @param {string} text @param {string} name @param {{u?: string, x?: string}} [units] */
+/** @param {number} id @param {string} text @param {string} name @param {{u?: string, x?: string, gain?: number, cutoff?: number}} [units] */
 function load(id, text, name, units = {}) {
   progress(id, `parsing ${name} (${(text.length / 1e6).toFixed(1)} MB) and filtering`);
   const t = performance.now();
-  const next = ModelSession.withUnits(text, units.u || undefined, units.x || undefined, undefined);
+  const next = ModelSession.withUnits(text, units.u || undefined, units.x || undefined, undefined, units.gain, units.cutoff);
   if (next.isSteps()) {
     // A carriage at rest under input steps is the presliding experiment: read it as
     // one (the motion fits have nothing to fit). A failure keeps the loaded session.
@@ -95,7 +95,7 @@ async function handle(msg) {
             : drawnMysteryCsv(seed);
       /** @type {{csv: string, info?: ReturnType<typeof load>}} */
       const out = { csv };
-      if (msg.load) out.info = load(id, csv, /** @type {string} */ (msg.label));
+      if (msg.load) out.info = load(id, csv, /** @type {string} */ (msg.label), msg.units);
       return out;
     }
     case "analyse": {

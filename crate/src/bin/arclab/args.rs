@@ -72,6 +72,15 @@ pub struct RunArgs {
     /// Edit one key of the configuration (repeatable): key=value.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub sets: Vec<String>,
+    /// Your own stage: the rig's mass, friction and effects from a model saved by
+    /// `arclab fit DATA.csv --effects ... --save MODEL.json` (the travel, amplifier and
+    /// current loop stay the preset's; --set edits come after).
+    #[arg(long = "rig-model", value_name = "MODEL.json")]
+    pub rig_model: Option<PathBuf>,
+    /// With --rig-model: the model's force unit per volt of the lab's command (N/V for
+    /// a model fitted in newtons: the motor's force constant times the amplifier's gain).
+    #[arg(long = "u-gain", value_name = "UNIT_PER_V", requires = "rig_model")]
+    pub u_gain: Option<f64>,
 }
 
 /// `arclab simulate`.
@@ -179,7 +188,8 @@ impl From<XUnit> for arclab::identify::data::measurement::PositionUnit {
     }
 }
 
-/// Units of a measurement file whose header names none (a unit in the header wins).
+/// Units of a measurement file whose header names none (a header naming another unit
+/// is refused), and the force per volt that reads volts as newtons.
 #[derive(Debug, Args)]
 pub struct UnitArgs {
     /// Unit of u when the header says none (`u [N]` in the header does the same).
@@ -191,6 +201,11 @@ pub struct UnitArgs {
     /// Size of one encoder count [m], for x in counts.
     #[arg(long = "count-m", value_name = "M")]
     pub count_m: Option<f64>,
+    /// The drive's force per volt of command [N/V] (the motor's force constant times the
+    /// amplifier's gain): a u in volts is read as newtons, u times it, so masses come out
+    /// in kg. (--u-unit N only names the unit of a u already in newtons.)
+    #[arg(long = "u-gain", value_name = "N_PER_V", allow_negative_numbers = true)]
+    pub u_gain: Option<f64>,
 }
 
 impl UnitArgs {
@@ -200,6 +215,7 @@ impl UnitArgs {
             u_unit: self.u_unit.map(Into::into),
             x_unit: self.x_unit.map(Into::into),
             count_m: self.count_m,
+            u_gain: self.u_gain,
         }
     }
 }
@@ -281,6 +297,10 @@ pub struct CompareArgs {
     /// The saved model (`arclab fit A.csv --effects ... --save MODEL.json`).
     #[arg(long, value_name = "MODEL.json")]
     pub model: PathBuf,
+    /// The loop this record was measured in: the saved model (and the same effects
+    /// refitted here) run in it on the record's `yd`.
+    #[command(flatten)]
+    pub closed_loop: LoopArgs,
 }
 
 /// `arclab steps`.

@@ -12,7 +12,11 @@ use arclab::Error;
 use arclab::identify::diagnosis::report::force;
 use arclab::identify::model::saved::{compare, SavedModel};
 
-use arclab::identify::views::closed_loop::{controller_in_comments, ladder_text, MeasuredLoop};
+use arclab::identify::model::rig::to_rig;
+use arclab::identify::views::analyse::travel_of;
+use arclab::identify::views::closed_loop::{
+    closed_loop_of, controller_in_comments, ladder_text, ClosedLoop, LoopFigures, MeasuredLoop,
+};
 use arclab::sim::control::ControllerConfig;
 use arclab::sim::run::SimConfig;
 use arclab::sim::settings::apply_sets;
@@ -133,7 +137,12 @@ fn measured_loop(a: &LoopArgs, session: &Session) -> Result<Option<MeasuredLoop>
     apply_sets(&mut cfg, &sets)?;
     let quantum_m = match a.encoder_um {
         Some(q) if q.is_finite() && q >= 0.0 => q * 1e-6,
-        Some(q) => return Err(Error::invalid("--encoder-um", format!("{q} must be a finite count of at least 0 um"))),
+        Some(q) => {
+            return Err(Error::invalid(
+                "--encoder-um",
+                format!("{q} must be a finite count of at least 0 um"),
+            ))
+        }
         None => session.signals().quantum_m.unwrap_or(0.0),
     };
     Ok(Some(MeasuredLoop::lab(cfg.controller, quantum_m)))
@@ -181,6 +190,28 @@ pub fn compare_cmd(a: &CompareArgs) -> Result<(), Error> {
     }
     for r in &c.regions {
         println!("where it fails: {}", r.describe_in(unit));
+    }
+    if let Some(lp) = measured_loop(&a.closed_loop, &session)? {
+        let travel = travel_of(session.signals());
+        let saved_rig = saved.rig(travel, 1.0)?;
+        let f = session.fitted(&saved.kinds())?.clone();
+        let refit_rig = to_rig(&f.model, &f.fit.params, &f.fit.thetas, travel)?;
+        let m = session.measurement();
+        let (cs, cr) = (closed_loop_of(&saved_rig, &lp, m)?, closed_loop_of(&refit_rig, &lp, m)?);
+        let words = LoopFigures::of(&cs, &lp, c.residual_rms, c.floor_rms, unit).words;
+        let counts =
+            |x: &ClosedLoop| x.position_error_counts().map_or(String::new(), |n| format!(" ({n:.1} counts)"));
+        println!(
+            "closed loop ({} on this record's yd, encoder {:.3} um, no noise): the saved model against the measured position {:.3} um RMS{}, at most {:.3} um; the same effects refitted here {:.3} um RMS{}",
+            lp.controller.name(),
+            lp.quantum_m * 1e6,
+            cs.position_error_rms_m * 1e6,
+            counts(&cs),
+            cs.position_error_max_m * 1e6,
+            cr.position_error_rms_m * 1e6,
+            counts(&cr)
+        );
+        println!("  {words}");
     }
     Ok(())
 }

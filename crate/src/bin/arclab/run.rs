@@ -3,6 +3,7 @@
 use std::io::Write;
 use std::path::Path;
 
+use arclab::identify::model::saved::SavedModel;
 use arclab::sim::control::ControllerConfig;
 use arclab::sim::convergence::assess;
 use arclab::sim::export::{csv_row_bytes, TraceCsvWriter};
@@ -15,7 +16,7 @@ use arclab::Error;
 use serde_json::json;
 
 use crate::args::{RunArgs, SimulateArgs};
-use crate::io::{create, print_json, read_json};
+use crate::io::{create, print_json, read_json, read_text};
 
 /// A CSV record above this size is written only after a note on standard error [bytes].
 const LARGE_FILE_BYTES: f64 = 100e6;
@@ -31,6 +32,10 @@ pub fn build_config(a: &RunArgs) -> Result<SimConfig, Error> {
             .map_err(|e| Error::parse(path.display().to_string(), e.to_string()))?,
         None => p.config(ControllerConfig::default_named(&a.controller)?),
     };
+    if let Some(path) = &a.rig_model {
+        let saved = SavedModel::parse(&read_text(path)?, &path.display().to_string())?;
+        cfg.rig = saved.lab_rig(a.u_gain, &cfg.rig)?;
+    }
     apply_sets(&mut cfg, &a.sets)?;
     cfg.validate()?;
     Ok(cfg)
@@ -100,6 +105,16 @@ pub fn simulate(a: &SimulateArgs) -> Result<(), Error> {
         None => sim.metrics(),
     };
     let estimates = assess(sim.trace(), &cfg);
+    // A run lost because the amplifier cannot drive the reference (a heavy stage on a
+    // fast move) says so before any guess about gains.
+    let run = run.map_err(|e| match e {
+        Error::Diverged { t_s, reason }
+            if feasible.verdict == arclab::sim::feasibility::FeasibilityVerdict::Infeasible =>
+        {
+            Error::Diverged { t_s, reason: format!("{reason}; but first: {}", feasible.message) }
+        }
+        other => other,
+    });
     run?;
     let r = p.reported.as_ref();
     let rows = [

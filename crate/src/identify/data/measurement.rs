@@ -242,7 +242,8 @@ fn unknown_unit(given: &str, column: &str, known: &[&str]) -> Error {
 }
 
 /// Units for the columns of a file whose header does not name them (the CLI's and the
-/// page's unit selector); a unit in the header wins.
+/// page's unit selector). A header that names another unit than the option is refused
+/// (naming both): neither silently relabels the other.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct ParseOptions {
     /// Unit of `u`; `None`: volts.
@@ -252,6 +253,9 @@ pub struct ParseOptions {
     /// Size of one encoder count \[m\] for `counts` (else read from a comment line
     /// `count_m = ...`).
     pub count_m: Option<f64>,
+    /// The drive's force per volt of `u` \[N/V\]: a `u` in volts (or millivolts) is
+    /// multiplied by it and read as newtons (`--u-gain`).
+    pub u_gain: Option<f64>,
 }
 
 /// Fewest samples a measurement may have: identification needs a few hundred.
@@ -697,6 +701,15 @@ enum Given {
     Position(PositionUnit),
 }
 
+impl Given {
+    fn symbol(self) -> &'static str {
+        match self {
+            Given::Input(u) => u.symbol(),
+            Given::Position(p) => p.symbol(),
+        }
+    }
+}
+
 /// The scale (and the force unit, for `u`) of a given unit.
 fn given_scale(given: Given) -> (Scale, Option<ForceUnit>) {
     match given {
@@ -795,11 +808,25 @@ pub fn parse_csv_with(text: &str, opts: &ParseOptions) -> Result<Measurement> {
                 Col::X | Col::Yd => opts.x_unit.map(Given::Position),
                 Col::T | Col::V => None,
             };
-            // A unit in the header wins over the options'.
+            let at = || format!("line {header_no}, column \"{name}\"");
             let scaled = match (unit, given) {
-                (Some(unit), _) => {
-                    Some(unit_scale(c, unit, &format!("line {header_no}, column \"{name}\""))?)
+                (Some(unit), Some(g)) => {
+                    let from_header = unit_scale(c, unit, &at())?;
+                    if from_header != given_scale(g) {
+                        return Err(Error::parse(
+                            at(),
+                            format!(
+                                "the header says {} [{}] and the unit option says {}: one of them is wrong (the header's unit is read when no option is given){}",
+                                c.name(),
+                                unit.trim(),
+                                g.symbol(),
+                                if c == Col::U { "; to turn a command in volts into newtons, give the drive's force per volt instead (--u-gain N_PER_V)" } else { "" }
+                            ),
+                        ));
+                    }
+                    Some(from_header)
                 }
+                (Some(unit), None) => Some(unit_scale(c, unit, &at())?),
                 (None, Some(g)) => Some(given_scale(g)),
                 (None, None) => None,
             };
@@ -826,6 +853,25 @@ pub fn parse_csv_with(text: &str, opts: &ParseOptions) -> Result<Measurement> {
             names[c.index()] = name.to_string();
         }
         col_of.push(col);
+    }
+    if let Some(g) = opts.u_gain {
+        let at = format!("line {header_no}, column \"{}\"", names[Col::U.index()]);
+        if !(g.is_finite() && g > 0.0) {
+            return Err(Error::invalid("--u-gain", format!("{g} N/V must be a finite number above 0")));
+        }
+        if force_unit != ForceUnit::Volt {
+            return Err(Error::parse(
+                at,
+                format!(
+                    "u is in {} already; the force per volt (--u-gain) converts a command in volts",
+                    force_unit.symbol()
+                ),
+            ));
+        }
+        if let Scale::By(k) = scales[Col::U.index()] {
+            scales[Col::U.index()] = Scale::By(k * g);
+        }
+        force_unit = ForceUnit::Newton;
     }
     let missing: Vec<Col> =
         Col::ALL.into_iter().filter(|c| c.required() && position[c.index()].is_none()).collect();

@@ -7,6 +7,7 @@
 //! exactly the fitted `phi . theta`.
 
 use crate::effects::coulomb::IDENTIFICATION_SIGN;
+use crate::effects::Role;
 use crate::effects::{Coulomb, Effect, EffectKind, Viscous};
 use crate::error::{Error, Result};
 use crate::identify::model::catalogue::{ModelEffect, Params};
@@ -35,6 +36,27 @@ impl FittedRig {
         let bristle_k_per_m = None;
         FittedRig { rig, thetas, bristle_k_per_m }
     }
+}
+
+/// Sub-steps per sample period `dt_s` that keep the plant's explicit velocity update
+/// stable against the rig's stiffest term (each effect's
+/// [`crate::effects::EffectLaw::stiffness`] with the coefficients `thetas` the plant is
+/// given: the slope of a smoothed sign, viscous and bristle damping, the stiffness of
+/// bristles and of a spring) and the lightest mass an inertia effect leaves.
+pub fn stable_substeps(rig: &Rig, thetas: &[Vec<f64>], dt_s: f64) -> usize {
+    let m0 = rig.mass_v_s2_per_m;
+    let (mut slope, mut stiffness, mut m) = (0.0, 0.0, m0);
+    for (e, theta) in rig.effects.iter().zip(thetas) {
+        let (s, k) = e.stiffness(theta);
+        slope += s;
+        stiffness += k;
+        if e.kind().role() == Role::Inertia {
+            m = m.min(m0 + theta.iter().sum::<f64>());
+        }
+    }
+    let by_damping = dt_s * slope / (0.3 * m);
+    let by_spring = dt_s * (stiffness / m).sqrt() / 0.3;
+    (by_damping.max(by_spring).ceil() as usize).clamp(1, 256)
 }
 
 /// The fitted model (`effects` with the fit's `params` and each effect's coefficients
@@ -167,7 +189,9 @@ mod tests {
                     }
                     let law = e.step(&mut st, &inp, theta);
                     f += match e.kind().role() {
-                        Role::Inertia => law * s.a_mps2[k],
+                        // The columns of an inertia effect take the measured position's
+                        // acceleration (filtered afterwards, as the input is).
+                        Role::Inertia => law * s.a_raw_mps2[k],
                         Role::Input => 0.0,
                         Role::Friction | Role::Force => law,
                     };

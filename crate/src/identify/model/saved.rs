@@ -17,9 +17,11 @@ use crate::identify::data::measurement::ForceUnit;
 use crate::identify::data::signals::Signals;
 use crate::identify::diagnosis::floor::noise_floor;
 use crate::identify::diagnosis::locate::{locate, Region};
-use crate::identify::model::catalogue::{EffectKind, ModelEffect, Param, VISCOUS};
-use crate::identify::model::design::{design, FitReport};
+use crate::identify::model::catalogue::{EffectKind, ModelEffect, Param, Params, VISCOUS};
+use crate::identify::model::design::{design, Design, FitReport};
 use crate::identify::model::lsq;
+use crate::identify::model::rig::{to_rig, FittedRig};
+use crate::sim::plant::Rig;
 
 /// The format tag of a saved model file.
 pub const FORMAT: &str = "arclab-model/1";
@@ -104,6 +106,82 @@ impl SavedModel {
     pub fn kinds(&self) -> Vec<EffectKind> {
         self.effects.iter().map(ModelEffect::kind).collect()
     }
+
+    /// The saved values of the model's columns on `s`, by the names its design gives
+    /// them there, with the design.
+    ///
+    /// # Errors
+    /// A parameter the model's columns need that the file lacks.
+    fn coefficients(&self, s: &Signals) -> Result<(Design, Vec<f64>)> {
+        let d = design(s, &self.effects);
+        let coef = d
+            .names
+            .iter()
+            .map(|p| {
+                self.params.get(p.key()).copied().ok_or_else(|| {
+                    Error::invalid("compare", format!("the model file has no value for \"{}\"", p.key()))
+                })
+            })
+            .collect::<Result<_>>()?;
+        Ok((d, coef))
+    }
+
+    /// The saved model as a plant over the travel `travel_m` ([`to_rig`]), its forces
+    /// divided by `gain` (1: as saved): each effect's coefficients are its saved
+    /// parameters by the names of its [`crate::effects::Identified::coefficients`]
+    /// (one the fit held at zero or dropped is zero), the base's mass, viscous and
+    /// Coulomb by theirs.
+    ///
+    /// # Errors
+    /// A base parameter the file lacks, a gain that is not finite and positive, or
+    /// values the plant cannot run.
+    pub fn rig(&self, travel_m: [f64; 2], gain: f64) -> Result<FittedRig> {
+        if !(gain.is_finite() && gain > 0.0) {
+            return Err(Error::invalid("--u-gain", format!("{gain} must be a finite number above 0")));
+        }
+        let get = |key: &str| self.params.get(key).copied().unwrap_or(0.0) / gain;
+        let mut params = Params::new();
+        // Coulomb is absent when an effect replaces it (presliding): `to_rig` names what
+        // it needs and lacks.
+        for p in crate::identify::model::catalogue::BASE_PARAMS {
+            if let Some(v) = self.params.get(p.key()) {
+                params.insert(p, v / gain);
+            }
+        }
+        let thetas: Vec<Vec<f64>> = self
+            .effects
+            .iter()
+            .map(|e| e.identified().coefficients().iter().map(|q| get(q.name)).collect())
+            .collect();
+        to_rig(&self.effects, &params, &thetas, travel_m)
+    }
+
+    /// The saved model as the lab's stage: the mass, friction and effects of
+    /// [`SavedModel::rig`] in the lab's volts, on `lab`'s travel, amplifier and current
+    /// loop. `u_gain` is how much of the model's force unit one volt of the lab's command
+    /// makes (N per V for a model in newtons); a model in volts needs none (1).
+    ///
+    /// # Errors
+    /// A model in newtons or amperes without a gain (the message says which to give),
+    /// or as [`SavedModel::rig`].
+    pub fn lab_rig(&self, u_gain: Option<f64>, lab: &Rig) -> Result<Rig> {
+        let gain = match (self.force_unit, u_gain) {
+            (_, Some(g)) => g,
+            (ForceUnit::Volt, None) => 1.0,
+            (unit, None) => {
+                return Err(Error::invalid(
+                    "--u-gain",
+                    format!(
+                        "the model's forces are in {} and the lab's in volts: give your drive's force per volt of command, --u-gain {}_PER_V (the motor's force constant times the amplifier's gain)",
+                        unit.symbol(),
+                        unit.symbol()
+                    ),
+                ))
+            }
+        };
+        let fitted = self.rig(lab.travel_m, gain)?;
+        Ok(Rig { saturation_v: lab.saturation_v, current_lag_s: lab.current_lag_s, ..fitted.rig })
+    }
 }
 
 /// A saved model judged on another record.
@@ -142,16 +220,7 @@ pub fn compare(m: &SavedModel, s: &Signals, force_unit: ForceUnit) -> Result<Com
             ),
         ));
     }
-    let d = design(s, &m.effects);
-    let coef: Vec<f64> = d
-        .names
-        .iter()
-        .map(|p| {
-            m.params.get(p.key()).copied().ok_or_else(|| {
-                Error::invalid("compare", format!("the model file has no value for \"{}\"", p.key()))
-            })
-        })
-        .collect::<Result<_>>()?;
+    let (d, coef) = m.coefficients(s)?;
     let cols: Vec<&[f64]> = d.cols.iter().map(Vec::as_slice).collect();
     let residual = lsq::residual(&cols, &coef, &d.y);
     let keep = &s.moving;

@@ -11,7 +11,6 @@
 
 use serde::Serialize;
 
-use crate::effects::Role;
 use crate::error::{Error, Result};
 use crate::identify::data::measurement::Measurement;
 use crate::identify::data::signals::Signals;
@@ -19,8 +18,11 @@ use crate::identify::data::spectrum::amplitude_spectrum;
 use crate::identify::diagnosis::diagnose::Diagnosis;
 use crate::identify::model::catalogue::{EffectKind, ModelEffect, Params};
 use crate::identify::model::design::{bristle_path, REST_SPEED_MPS};
-use crate::identify::model::rig::{to_rig, FittedRig};
-use crate::sim::plant::{Plant, Rig};
+use crate::identify::model::rig::{stable_substeps, to_rig, FittedRig};
+use crate::identify::views::closed_loop::{
+    closed_loop_of, controller_in_comments, LoopFigures, MeasuredLoop,
+};
+use crate::sim::plant::Plant;
 
 /// Two-sided 99 % quantile of the standard normal distribution.
 pub const Z_99: f64 = 2.576;
@@ -71,27 +73,6 @@ pub fn rms(x: &[f64]) -> f64 {
     } else {
         (x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt()
     }
-}
-
-/// Sub-steps per sample period `dt_s` that keep the plant's explicit velocity update
-/// stable against the rig's stiffest term (each effect's
-/// [`crate::effects::EffectLaw::stiffness`] with the coefficients `thetas` the plant is
-/// given: the slope of a smoothed sign, viscous and bristle damping, the stiffness of
-/// bristles and of a spring) and the lightest mass an inertia effect leaves.
-pub fn stable_substeps(rig: &Rig, thetas: &[Vec<f64>], dt_s: f64) -> usize {
-    let m0 = rig.mass_v_s2_per_m;
-    let (mut slope, mut stiffness, mut m) = (0.0, 0.0, m0);
-    for (e, theta) in rig.effects.iter().zip(thetas) {
-        let (s, k) = e.stiffness(theta);
-        slope += s;
-        stiffness += k;
-        if e.kind().role() == Role::Inertia {
-            m = m.min(m0 + theta.iter().sum::<f64>());
-        }
-    }
-    let by_damping = dt_s * slope / (0.3 * m);
-    let by_spring = dt_s * (stiffness / m).sqrt() / 0.3;
-    (by_damping.max(by_spring).ceil() as usize).clamp(1, 256)
 }
 
 /// The model's motion under the measured input, re-initialised from the measured
@@ -411,6 +392,9 @@ pub struct Prediction {
     pub window_s: f64,
     /// Windows where the simulation diverged.
     pub diverged_windows: usize,
+    /// The model's position in the record's own closed loop, when the record names its
+    /// controller and holds `yd` ([`crate::identify::views::closed_loop`]) \[m\].
+    pub x_loop_m: Option<Vec<f64>>,
 }
 
 /// Figures of one model against the measurement.
@@ -436,6 +420,9 @@ pub struct Summary {
     pub params: Params,
     /// The unit forces are in (the measurement's `u`).
     pub force_unit: crate::identify::data::measurement::ForceUnit,
+    /// The model in the record's own closed loop (the controller its comments name, on
+    /// its `yd`), over the whole record; `None` when the record names no controller.
+    pub closed_loop: Option<LoopFigures>,
 }
 
 /// One model fitted and diagnosed, with its prediction.
@@ -487,6 +474,22 @@ pub fn analyse(
     let sim = simulate_windows(s, &rig, window_s)?;
     let lo = offset_in(m, s)?;
     let x_meas_m = m.x_m[lo..lo + s.len()].to_vec();
+    // The record's own loop, when it names its controller (a comment it cannot read is
+    // an error of the record, said at loading; here it only means no loop view).
+    let in_loop = match (&m.yd_m, controller_in_comments(&m.comments)) {
+        (Some(_), Ok(Some(controller))) => {
+            let lp = MeasuredLoop::lab(controller, s.quantum_m.unwrap_or(0.0));
+            let c = closed_loop_of(&rig, &lp, m)?;
+            let figures =
+                LoopFigures::of(&c, &lp, fit.heldout_rms, diagnosis.floor.force_rms_v, m.force_unit);
+            let mut x = c.x_sim_m;
+            // A stopped run: the rest is not drawn.
+            x.resize(m.len(), f64::NAN);
+            Some((x[lo..lo + s.len()].to_vec(), figures))
+        }
+        _ => None,
+    };
+    let (x_loop_m, loop_figures) = in_loop.map_or((None, None), |(x, f)| (Some(x), Some(f)));
     let start_of: Vec<f64> = {
         let mut v = vec![0.0; s.len()];
         let mut starts = sim.starts.iter().peekable();
@@ -511,6 +514,7 @@ pub fn analyse(
         diverged_windows: sim.diverged,
         params: fit.params.clone(),
         force_unit: m.force_unit,
+        closed_loop: loop_figures,
     };
     let prediction = Prediction {
         t_s: s.t_s.clone(),
@@ -521,6 +525,7 @@ pub fn analyse(
         x_sim_m: sim.x_sim_m,
         window_s,
         diverged_windows: sim.diverged,
+        x_loop_m,
     };
     Ok(Analysis { model: model.to_vec(), diagnosis: diagnosis.clone(), prediction, summary })
 }
@@ -639,6 +644,9 @@ pub struct PageViews {
     pub spectra: Spectra,
     /// Residual correlations.
     pub correlations: Correlations,
+    /// Measured minus the model's position in the record's own closed loop over the
+    /// whole run \[m\], when the record names its controller.
+    pub loop_overview: Option<Envelope>,
 }
 
 /// Buckets of the whole-run overview.
@@ -665,7 +673,12 @@ pub fn page_views(s: &Signals, a: &Analysis) -> PageViews {
     let series: [&[f64]; 5] = [&p.u_meas_v, &pred, &resid, &p.x_meas_m, &p.x_sim_m];
     let overview = envelope(&p.t_s, &series, t0, t1, OVERVIEW_BUCKETS);
     let (scatter, spectra, correlations) = failure_views(s, p);
+    let loop_overview = p.x_loop_m.as_ref().map(|xl| {
+        let err: Vec<f64> = p.x_meas_m.iter().zip(xl).map(|(a, b)| a - b).collect();
+        envelope(&p.t_s, &[&err], t0, t1, OVERVIEW_BUCKETS)
+    });
     PageViews {
+        loop_overview,
         summary: a.summary.clone(),
         diagnosis: a.diagnosis.clone(),
         overview,

@@ -17,8 +17,7 @@ use serde::Serialize;
 
 use crate::error::{Error, Result};
 use crate::identify::data::measurement::ForceUnit;
-use crate::identify::model::rig::FittedRig;
-use crate::identify::views::analyse::stable_substeps;
+use crate::identify::model::rig::{stable_substeps, FittedRig};
 use crate::sim::control::{ControllerConfig, LoopContext};
 use crate::sim::plant::Plant;
 use crate::sim::run::{control_sample, DEFAULT_SUBSTEPS};
@@ -339,4 +338,72 @@ pub fn ladder_text(lp: &MeasuredLoop, rungs: &[Rung], unit: ForceUnit) -> String
     };
     let _ = writeln!(out, "  {line}");
     out
+}
+
+/// A model's closed-loop figures with what they say, for the model page (one model at a
+/// time, beside the one before).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LoopFigures {
+    /// The controller's name.
+    pub controller: &'static str,
+    /// RMS of measured minus simulated position \[m\].
+    pub position_error_rms_m: f64,
+    /// The same in encoder counts (`None` without a quantum).
+    pub position_error_counts: Option<f64>,
+    /// Largest |measured - simulated position| \[m\].
+    pub position_error_max_m: f64,
+    /// RMS of the measured tracking error \[m\].
+    pub tracking_rms_measured_m: f64,
+    /// RMS of the simulated tracking error \[m\].
+    pub tracking_rms_simulated_m: f64,
+    /// The simulated encoder's quantum \[m\] (0: none).
+    pub quantum_m: f64,
+    /// Where the simulation stopped, and why.
+    pub stopped: Option<(f64, String)>,
+    /// What the figures say ([`LoopFigures::of`]).
+    pub words: String,
+}
+
+impl LoopFigures {
+    /// The figures of `c`, a model whose held-out force residual is `heldout_rms` against
+    /// the record's noise floor `floor_rms` (forces in `unit`), run in the loop `lp`.
+    /// The words: where the run stopped; or that the model follows the measured motion
+    /// within [`INDISTINCT_COUNTS`] though its force residual is over 3x the floor (the
+    /// loop's stiffness holds that force error to a fraction of a count, so the motion
+    /// cannot judge it); or that it follows it; or that it misses it by so many counts.
+    pub fn of(c: &ClosedLoop, lp: &MeasuredLoop, heldout_rms: f64, floor_rms: f64, unit: ForceUnit) -> Self {
+        let n = c.position_error_counts().unwrap_or(c.position_error_rms_m / 1e-6);
+        let per = if c.quantum_m > 0.0 { "counts" } else { "um" };
+        let words = if let Some((t, why)) = &c.stopped {
+            format!("The model's loop stopped at {t:.3} s ({why}): the figures cover the run before it.")
+        } else if n < INDISTINCT_COUNTS {
+            match lp.controller.position_stiffness_v_per_m().filter(|_| heldout_rms > 3.0 * floor_rms) {
+                Some(k) => format!(
+                    "It follows the measured position within {INDISTINCT_COUNTS} {per} RMS although its force residual ({}) is {:.1}x the floor: this loop's stiffness of {} {}/m moves the position by only about {} under that force, so the motion cannot judge this model; the force residual does.",
+                    unit.format(heldout_rms),
+                    heldout_rms / floor_rms,
+                    crate::error::num(k),
+                    unit.symbol(),
+                    um(heldout_rms / k)
+                ),
+                None => format!("It follows the measured position within {INDISTINCT_COUNTS} {per} RMS."),
+            }
+        } else {
+            format!(
+                "It misses the measured position by {n:.1} {per} RMS (at most {}): a force is still missing from the model, or the loop is not the record's.",
+                um(c.position_error_max_m)
+            )
+        };
+        LoopFigures {
+            controller: c.controller,
+            position_error_rms_m: c.position_error_rms_m,
+            position_error_counts: c.position_error_counts(),
+            position_error_max_m: c.position_error_max_m,
+            tracking_rms_measured_m: c.tracking_rms_measured_m,
+            tracking_rms_simulated_m: c.tracking_rms_simulated_m,
+            quantum_m: c.quantum_m,
+            stopped: c.stopped.clone(),
+            words,
+        }
+    }
 }

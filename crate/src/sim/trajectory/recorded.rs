@@ -95,9 +95,10 @@ mod tests {
         for k in 2..n - 2 {
             let (r, e) = (rec.sample(k), exact[k]);
             assert_eq!(r.yd_m, e.yd_m);
-            dv = dv.max((r.vd_mps - e.vd_mps).abs());
-            // The sweep's acceleration steps at its start and end: skip those samples.
+            // The sweep's acceleration steps at its start and end (17.8 m/s^2 at 3 Hz):
+            // a difference across the step is off by about a dt / 4; skip those samples.
             if e.phase == exact[k - 1].phase && e.phase == exact[k + 1].phase {
+                dv = dv.max((r.vd_mps - e.vd_mps).abs());
                 da = da.max((r.ad_mps2 - e.ad_mps2).abs());
             }
         }
