@@ -8,6 +8,13 @@
 //!
 //! Both slots share the rig, the sensor and the trajectory, as on the page; only the
 //! controllers differ ([`Lesson::configs`] checks it).
+//!
+//! Each lesson isolates one mechanism, which its "Why" names ([`Counterfactual::mechanism`]):
+//! its counterfactual reruns both slots with that mechanism removed (the mass step
+//! undone, the disturbance off, the loop gain made equal) and says whether the gap
+//! between the slots closes, or opens where the lesson is about its absence
+//! ([`run_counterfactual`]). The lessons themselves are listed in
+//! [`crate::teach::lesson_list`].
 
 use serde::Serialize;
 
@@ -16,6 +23,8 @@ use crate::sim::metrics::Metrics;
 use crate::sim::run::SimConfig;
 use crate::sim::settings::apply_sets;
 use crate::teach::presets::config_for;
+
+pub use crate::teach::lesson_list::LESSONS;
 
 /// A figure of merit a claim is about.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -98,6 +107,42 @@ pub struct Slot {
     pub label: &'static str,
 }
 
+/// What the counterfactual run must show about the ratio B / A of the claim's figure.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(tag = "kind", rename_all = "kebab-case")]
+pub enum Expect {
+    /// The gap closes: neither slot is more than `factor` times the other.
+    Closes {
+        /// The largest ratio either way.
+        factor: f64,
+    },
+    /// A gap opens: A's figure is at least `factor` times smaller than B's (the lesson
+    /// is about the mechanism's absence: a right model, a coarse sensor, equal gain).
+    Opens {
+        /// The least ratio B / A.
+        factor: f64,
+    },
+}
+
+/// The run that removes a lesson's mechanism: the same two slots (or one replaced),
+/// with edits to the shared setup.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Counterfactual {
+    /// The mechanism the lesson isolates, in the words its "Why" uses (a test requires
+    /// the Why to contain them).
+    pub mechanism: &'static str,
+    /// What the counterfactual changes, as a phrase ("without the mass step").
+    pub change: &'static str,
+    /// Edits to the shared setup (rig, sensor, trajectory), after the lesson's own.
+    pub shared: &'static [&'static str],
+    /// Edits of each slot's controller (`controller.*`), after the lesson's own.
+    pub sets: [&'static [&'static str]; 2],
+    /// A slot replaced by another controller (`None`: the lesson's slot).
+    pub replace: [Option<Slot>; 2],
+    /// What the ratio must do without the mechanism.
+    pub expect: Expect,
+}
+
 /// A plot the lesson shows (the page's plot ids, [`PLOT_IDS`]).
 pub type PlotId = &'static str;
 
@@ -127,8 +172,11 @@ pub struct Lesson {
     pub window_s: Option<[f64; 2]>,
     /// The claim.
     pub claim: Claim,
-    /// The physics behind the claim, without numbers (the verdict quotes them).
+    /// The physics behind the claim, without numbers about the run (the verdict quotes
+    /// them); it names the mechanism the counterfactual removes.
     pub why: &'static str,
+    /// The run without the mechanism.
+    pub counterfactual: Counterfactual,
 }
 
 /// A lesson's verdict on two runs.
@@ -136,10 +184,23 @@ pub struct Lesson {
 pub struct Verdict {
     /// True when the claim held.
     pub held: bool,
-    /// The claim with the runs' numbers, and whether it held.
+    /// The claim, as a sentence (the verdict is in `held`; the page and the CLI say
+    /// "Claim held" or "Claim failed" before it).
     pub claim: String,
     /// The explanation shown after the run: the figures of both slots, then the physics.
     pub explanation: String,
+}
+
+/// The counterfactual's verdict: the ratio without the mechanism and whether it did
+/// what the lesson says.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CounterfactualVerdict {
+    /// True when the gap closed (or opened) as [`Counterfactual::expect`] says.
+    pub held: bool,
+    /// B / A of the claim's figure without the mechanism (`None`: a run lacks it).
+    pub ratio: Option<f64>,
+    /// The sentence, with both runs' figures.
+    pub text: String,
 }
 
 /// A length in µm with sensible digits.
@@ -161,19 +222,88 @@ impl Lesson {
     /// When the preset, a controller or an edit is invalid (a lesson's own bug; the
     /// test suite builds every lesson).
     pub fn configs(&self) -> Result<[SimConfig; 2]> {
-        let build = |slot: &Slot| -> Result<SimConfig> {
-            if let Some(bad) = slot.sets.iter().find(|s| !s.starts_with("controller.")) {
-                return Err(Error::invalid(
-                    format!("lesson {}", self.id),
-                    format!("a slot may only edit its controller, not {bad}"),
-                ));
+        Ok([self.build(&self.slots[0], &[], &[])?, self.build(&self.slots[1], &[], &[])?])
+    }
+
+    /// The counterfactual runs' configurations: the lesson's, with its mechanism removed
+    /// ([`Counterfactual`]).
+    ///
+    /// # Errors
+    /// As [`Lesson::configs`].
+    pub fn counterfactual_configs(&self) -> Result<[SimConfig; 2]> {
+        let cf = &self.counterfactual;
+        let build = |k: usize| -> Result<SimConfig> {
+            match cf.replace[k] {
+                Some(slot) => self.build(&slot, cf.shared, cf.sets[k]),
+                None => self.build(&self.slots[k], cf.shared, cf.sets[k]),
             }
-            let mut cfg = config_for(self.preset, slot.controller)?;
-            let sets: Vec<&str> = self.shared.iter().chain(slot.sets.iter()).copied().collect();
-            apply_sets(&mut cfg, &sets)?;
-            Ok(cfg)
         };
-        Ok([build(&self.slots[0])?, build(&self.slots[1])?])
+        Ok([build(0)?, build(1)?])
+    }
+
+    /// The two slots' labels in the counterfactual.
+    pub fn counterfactual_labels(&self) -> [&'static str; 2] {
+        let r = &self.counterfactual.replace;
+        [0, 1].map(|k| r[k].map_or(self.slots[k].label, |s| s.label))
+    }
+
+    fn build(&self, slot: &Slot, shared: &[&str], sets: &[&str]) -> Result<SimConfig> {
+        if let Some(bad) = slot.sets.iter().chain(sets).find(|s| !s.starts_with("controller.")) {
+            return Err(Error::invalid(
+                format!("lesson {}", self.id),
+                format!("a slot may only edit its controller, not {bad}"),
+            ));
+        }
+        let mut cfg = config_for(self.preset, slot.controller)?;
+        let all: Vec<&str> = self.shared.iter().chain(slot.sets).chain(shared).chain(sets).copied().collect();
+        apply_sets(&mut cfg, &all)?;
+        Ok(cfg)
+    }
+
+    /// The figure the claim is about.
+    pub fn figure(&self) -> Figure {
+        match self.claim {
+            Claim::ASmallerBy { figure, .. }
+            | Claim::Comparable { figure, .. }
+            | Claim::NoAdvantage { figure, .. }
+            | Claim::AWithin { figure, .. } => figure,
+        }
+    }
+
+    /// Judges the counterfactual on its two runs' figures (over the lesson's window).
+    pub fn judge_counterfactual(&self, a: &Metrics, b: &Metrics) -> CounterfactualVerdict {
+        let cf = &self.counterfactual;
+        let [la, lb] = self.counterfactual_labels();
+        let fig = self.figure();
+        let (Some(fa), Some(fb)) = (fig.of(a), fig.of(b)) else {
+            return CounterfactualVerdict {
+                held: false,
+                ratio: None,
+                text: format!("{}, the runs have no {}.", capitalise(cf.change), fig.words()),
+            };
+        };
+        let ratio = if fa > 0.0 { fb / fa } else { f64::INFINITY };
+        let (held, does) = match cf.expect {
+            Expect::Closes { factor } => {
+                (ratio <= factor && ratio >= 1.0 / factor, format!("the gap closes to within {factor}x"))
+            }
+            Expect::Opens { factor } => {
+                (ratio >= factor, format!("a gap of {factor}x or more opens for {la}"))
+            }
+        };
+        CounterfactualVerdict {
+            held,
+            ratio: Some(ratio),
+            text: format!(
+                "{}, {} {la}: {}, {lb}: {} ({}): {does}{}.",
+                capitalise(cf.change),
+                fig.words(),
+                um(fa),
+                um(fb),
+                compare(la, lb, ratio),
+                if held { "" } else { " (it did not)" },
+            ),
+        }
     }
 
     /// The figures of a run over the lesson's window.
@@ -187,12 +317,7 @@ impl Lesson {
     /// Judges the claim on the figures of A and B (over the lesson's window).
     pub fn evaluate(&self, a: &Metrics, b: &Metrics) -> Verdict {
         let [la, lb] = [self.slots[0].label, self.slots[1].label];
-        let fig = match self.claim {
-            Claim::ASmallerBy { figure, .. }
-            | Claim::Comparable { figure, .. }
-            | Claim::NoAdvantage { figure, .. }
-            | Claim::AWithin { figure, .. } => figure,
-        };
+        let fig = self.figure();
         let window = match self.window_s {
             Some([t0, t1]) => format!(" between t = {t0} s and {t1} s"),
             None => String::new(),
@@ -223,179 +348,55 @@ impl Lesson {
                 format!("{la}'s {} stays within {}{window}", fig.words(), um(bound_m)),
             ),
         };
-        let compare = if ratio >= 1.0 {
-            format!("{la} is {ratio:.1}x smaller")
-        } else {
-            format!("{lb} is {:.1}x smaller", 1.0 / ratio)
-        };
         Verdict {
             held,
-            claim: format!("{claim}: {}.", if held { "held" } else { "failed" }),
+            claim: format!("{claim}."),
             explanation: format!(
-                "{} {la}: {}, {lb}: {} ({compare}). {}",
+                "{} {la}: {}, {lb}: {} ({}).{} {}",
                 capitalise(fig.words()),
                 um(fa),
                 um(fb),
+                compare(la, lb, ratio),
+                clipped(la, a, lb, b),
                 self.why
             ),
         }
     }
 }
 
-fn capitalise(s: &str) -> String {
+/// Saturation that matters: at least this long in a run's window \[s\].
+pub const CLIPPED_MATTERS_S: f64 = 0.01;
+
+/// The sentence on the amplifier's clipping, when a run clipped for at least
+/// [`CLIPPED_MATTERS_S`] (empty otherwise).
+fn clipped(la: &str, a: &Metrics, lb: &str, b: &Metrics) -> String {
+    if a.saturated_s.max(b.saturated_s) < CLIPPED_MATTERS_S {
+        return String::new();
+    }
+    format!(
+        " The amplifier clipped the command for {:.2} s of {la}'s run and {:.2} s of {lb}'s.",
+        a.saturated_s, b.saturated_s
+    )
+}
+
+/// "A is 2.5x smaller", or "B is ...", or "equal" for a ratio within 0.5 % of 1.
+pub(crate) fn compare(la: &str, lb: &str, ratio: f64) -> String {
+    if (ratio - 1.0).abs() < 0.005 {
+        "equal".to_string()
+    } else if ratio >= 1.0 {
+        format!("{la} is {ratio:.2}x smaller")
+    } else {
+        format!("{lb} is {:.2}x smaller", 1.0 / ratio)
+    }
+}
+
+pub(crate) fn capitalise(s: &str) -> String {
     let mut c = s.chars();
     match c.next() {
         Some(f) => f.to_uppercase().collect::<String>() + c.as_str(),
         None => String::new(),
     }
 }
-
-const DCARC: Slot = Slot { controller: "dcarc", sets: &[], label: "DCARC" };
-const PID: Slot = Slot { controller: "pid", sets: &[], label: "PID" };
-const PID_FF: Slot = Slot { controller: "pid-ff", sets: &[], label: "PID + FF" };
-
-/// The payload run: 0.3 m back and forth at 1 m/s, 20 m/s^2, 10 cycles (11 s), the mass
-/// doubled at 2.75 s: within the 10 V amplifier at full acceleration with twice the mass.
-const PAYLOAD_RUN: &[&str] = &[
-    r#"trajectory={"type":"trapezoid","start_m":-0.15,"distance_m":0.3,"vmax_mps":1.0,"amax_mps2":20.0,"dwell_s":0.2,"cycles":10}"#,
-    "rig.payload.time_s=2.75",
-    "rig.payload.mass_ratio=2",
-];
-
-/// The drift run: a 0.1 m sine at 2 Hz for 8 s with a 0.5 ms current-loop lag that the
-/// controllers' model does not hold.
-const PROJECTION_RUN: &[&str] = &[
-    r#"trajectory={"type":"sine","center_m":0.0,"amplitude_m":0.1,"freq_hz":2.0,"cycles":16}"#,
-    "rig.current_lag_s=0.0005",
-];
-
-/// Every lesson, in teaching order.
-pub const LESSONS: &[Lesson] = &[
-    Lesson {
-        id: "pid-vs-dcarc",
-        title: "PID against DCARC at 2 m/s",
-        look_at: "The tracking error during each acceleration, and the control input's parts: DCARC's ua against PID's P, I and D.",
-        question: "Both loops have the same feedback bandwidth. Which makes the smaller error while the stage accelerates at 45 m/s², and why?",
-        preset: "paper-high-speed",
-        shared: &[],
-        slots: [DCARC, PID],
-        plots: &["error", "control"],
-        window_s: None,
-        claim: Claim::ASmallerBy { figure: Figure::MaxError, factor: 3.0 },
-        why: "DCARC's ua = m^ yd'' + B^ yd' + Af^ Sf(yd') - D0^ supplies the force the trajectory needs before any error appears; PID has the same feedback (kp = ks k1, kd = ks) but must first make an error to push.",
-    },
-    Lesson {
-        id: "feedforward-right-model",
-        title: "Feed-forward is enough while the model is right",
-        look_at: "The error traces of both slots, and DCARC's estimates against the rig's true values (dashed).",
-        question: "PID + FF carries DCARC's initial estimates as a fixed model. On the nominal rig, what does DCARC's adaptation add?",
-        preset: "paper-high-speed",
-        shared: &[],
-        slots: [DCARC, PID_FF],
-        plots: &["error", "estimate"],
-        window_s: None,
-        claim: Claim::Comparable { figure: Figure::MaxError, factor: 1.3 },
-        why: "With the model right, the fixed feed-forward and the adaptive one are the same force; adaptation only pays when the model is wrong.",
-    },
-    Lesson {
-        id: "payload-adaptation",
-        title: "The model goes wrong: a payload doubles the mass",
-        look_at: "The error after t = 2.75 s, and m^ climbing to the new mass (dashed).",
-        question: "At t = 2.75 s the moving mass doubles. Which controller's error comes back down, and what does m^ do?",
-        preset: "paper-high-speed",
-        shared: PAYLOAD_RUN,
-        slots: [DCARC, PID_FF],
-        plots: &["error", "estimate"],
-        window_s: Some([5.5, 11.0]),
-        claim: Claim::ASmallerBy { figure: Figure::RmsError, factor: 3.0 },
-        why: "DCARC's m^ adapts on every acceleration (its regressor -yd'' excites it) and its feed-forward becomes right again; PID + FF keeps the old mass, so every acceleration leaves half the inertial force to the feedback.",
-    },
-    Lesson {
-        id: "low-speed-friction",
-        title: "Friction at low speed: the reversal",
-        look_at: "The error around the reversal at t = 6.04 s, the bristle state z and its estimate z^.",
-        question: "At 2 mm/s the friction force changes sign at every reversal through presliding. Which model of friction copes?",
-        preset: "paper-low-speed-2",
-        shared: &[],
-        slots: [Slot { controller: "arc-lugre", sets: &[], label: "ARC-LuGre" }, DCARC],
-        plots: &["error", "friction", "control"],
-        window_s: Some([5.95, 6.45]),
-        claim: Claim::ASmallerBy { figure: Figure::MaxError, factor: 3.0 },
-        why: "ARC-LuGre carries the LuGre model with an observer of the bristle state z, so it knows the presliding spring and the bristle damping through the reversal; DCARC's Af^ Sf(yd') flips at once while the real friction follows the bristles, and its D0^ integral is slow (ks / Gamma_4 = 0.3 s).",
-    },
-    Lesson {
-        id: "robust-vs-adaptive",
-        title: "Adaptive without robust feedback is fragile",
-        look_at: "The error under a 5 Hz disturbance of 0.5 V, and AC's estimates wandering.",
-        question: "AC adapts like DCARC but has no robust term us2 and no projection. What happens under a disturbance its model does not hold?",
-        preset: "paper-high-speed",
-        shared: &["rig.disturbance.step_v=0", "rig.disturbance.sine_v=0.5", "rig.disturbance.sine_freq_hz=5"],
-        slots: [DCARC, Slot { controller: "ac", sets: &[], label: "AC" }],
-        plots: &["error", "estimate", "control"],
-        window_s: None,
-        claim: Claim::ASmallerBy { figure: Figure::MaxError, factor: 2.0 },
-        why: "ARC's robust feedback us2 = -ks2 p attenuates what adaptation cannot learn; AC has only us1 (ks1 = 200 of DCARC's 600), and its unprojected estimates chase the disturbance.",
-    },
-    Lesson {
-        id: "projection-drift",
-        title: "The projection keeps the estimates physical",
-        look_at: "m^ of both slots against its projection bounds (0.05 to 0.5), and the error, with a 0.5 ms current-loop lag the model does not hold.",
-        question: "Both slots run DCARC with Gamma_m raised to 100; B's projection is switched off. The amplifier's current loop lags 0.5 ms, which no term of the model holds. Where does each m^ go, and what does it cost?",
-        preset: "paper-high-speed",
-        shared: PROJECTION_RUN,
-        slots: [
-            Slot { controller: "dcarc", sets: &["controller.gamma=[100,10,1,2000]"], label: "DCARC" },
-            Slot {
-                controller: "dcarc",
-                sets: &["controller.gamma=[100,10,1,2000]", "controller.projection=false"],
-                label: "DCARC, no projection",
-            },
-        ],
-        plots: &["error", "estimate"],
-        window_s: None,
-        claim: Claim::ASmallerBy { figure: Figure::RmsError, factor: 1.3 },
-        why: "The lag delays the force behind u, which the adaptation reads as a lighter carriage: unprojected, m^ is driven through its lower bound to a negative mass and the model compensation then pushes the wrong way during each acceleration; the projection stops m^ at its bound (eq. 16) and leaves the rest to the robust feedback.",
-    },
-    Lesson {
-        id: "disturbance-rejection",
-        title: "A constant disturbance: D0^ against fixed feedback",
-        look_at: "The error at the last stop, after a 1 V step at t = 0.5 s, and D0^.",
-        question: "DRC has DCARC's feedback but adapts nothing. After a constant push of 1 V, whose error at a stop returns to the encoder's count?",
-        preset: "paper-high-speed",
-        shared: &["rig.disturbance.step_v=1.0"],
-        slots: [DCARC, Slot { controller: "drc", sets: &[], label: "DRC" }],
-        plots: &["error", "estimate"],
-        window_s: Some([1.5, 2.57]),
-        claim: Claim::ASmallerBy { figure: Figure::SteadyStopError, factor: 3.0 },
-        why: "D0^ integrates p and takes the constant push over with time constant ks / Gamma_4 = 0.3 s; DRC holds the error d / (ks k1) for as long as the push lasts.",
-    },
-    Lesson {
-        id: "real-stage",
-        title: "What the real stage adds: cogging, ripple, vibration, noise",
-        look_at: "The error with the paper's named imperfections switched on, against the paper's 20 µm.",
-        question: "The ideal simulated rig gives about 2 µm at 2 m/s; the paper's real stage showed up to 20 µm. Which of these effects costs the most?",
-        preset: "paper-high-speed",
-        shared: &["rig.cogging=on", "rig.ripple=on", "rig.vibration=on", "sensor.noise_std_m=2e-7"],
-        slots: [DCARC, PID],
-        plots: &["error", "control"],
-        window_s: None,
-        claim: Claim::AWithin { figure: Figure::MaxError, bound_m: 20e-6 },
-        why: "Cogging and ripple are forces periodic in position that no term of DCARC's model holds: the robust feedback and D0^ take them; vibration and noise enter through the measurement. Switch them off one by one in the rig panel to see each one's share.",
-    },
-    Lesson {
-        id: "sensor-noise",
-        title: "Why the paper did not run ARC-LuGre: noisy velocity",
-        look_at: "The error at 0.2 mm/s with the 0.5 µm encoder instead of the 20 nm laser, and z^.",
-        question: "ARC-LuGre's friction model is driven by the measured velocity. At 0.2 mm/s a 0.5 µm encoder gives a velocity quantum of 2.5 mm/s. Does its advantage survive?",
-        preset: "paper-low-speed-3",
-        shared: &["sensor.resolution_m=5e-7"],
-        slots: [Slot { controller: "arc-lugre", sets: &[], label: "ARC-LuGre" }, DCARC],
-        plots: &["error", "friction"],
-        window_s: None,
-        claim: Claim::NoAdvantage { figure: Figure::MaxError, factor: 1.5 },
-        why: "The backward difference of a 0.5 µm encoder at 5 kHz moves in steps of q / Ts = 2.5 mm/s, more than ten times the 0.2 mm/s of the run, so the observer's z^ and the model's g(v) see noise; DCARC builds its model from the desired trajectory and does not care. Set the sensor back to the 20 nm laser (sensor.resolution_m) and run both again to compare.",
-    },
-];
 
 /// The lesson with the given id.
 ///
@@ -413,9 +414,21 @@ pub fn lesson(id: &str) -> Result<&'static Lesson> {
 /// # Errors
 /// When a configuration is invalid or a run diverges.
 pub fn run(lesson: &Lesson) -> Result<(Verdict, [Metrics; 2])> {
-    let [ca, cb] = lesson.configs()?;
+    let [ma, mb] = figures_of(lesson, lesson.configs()?)?;
+    Ok((lesson.evaluate(&ma, &mb), [ma, mb]))
+}
+
+/// Runs a lesson's counterfactual (its mechanism removed) and judges it.
+///
+/// # Errors
+/// When a configuration is invalid or a run diverges.
+pub fn run_counterfactual(lesson: &Lesson) -> Result<(CounterfactualVerdict, [Metrics; 2])> {
+    let [ma, mb] = figures_of(lesson, lesson.counterfactual_configs()?)?;
+    Ok((lesson.judge_counterfactual(&ma, &mb), [ma, mb]))
+}
+
+fn figures_of(lesson: &Lesson, [ca, cb]: [SimConfig; 2]) -> Result<[Metrics; 2]> {
     let (ta, _) = crate::sim::run::simulate(ca.clone())?;
     let (tb, _) = crate::sim::run::simulate(cb.clone())?;
-    let (ma, mb) = (lesson.figures(&ta, &ca), lesson.figures(&tb, &cb));
-    Ok((lesson.evaluate(&ma, &mb), [ma, mb]))
+    Ok([lesson.figures(&ta, &ca), lesson.figures(&tb, &cb)])
 }

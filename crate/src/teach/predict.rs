@@ -134,9 +134,15 @@ mod tests {
         );
         let p = prediction(l);
         assert!(p.choices[0].text.contains("DCARC") && p.choices[3].text.contains("PID"), "{p:?}");
-        let within = crate::teach::lessons::lesson("real-stage").unwrap(); // within 20 µm
-        assert_eq!(outcome(within, &with_max(19e-6), &with_max(1.0)), Some("within"));
-        assert_eq!(outcome(within, &with_max(21e-6), &with_max(1e-9)), Some("beyond"));
+        // A bound claim (no lesson makes one today): within or beyond, whatever B does.
+        let within = Lesson {
+            claim: Claim::AWithin { figure: Figure::MaxError, bound_m: 20e-6 },
+            ..*crate::teach::lessons::lesson("real-stage").unwrap()
+        };
+        let p = prediction(&within);
+        assert_eq!(p.choices.iter().map(|c| c.id).collect::<Vec<_>>(), ["within", "beyond"]);
+        assert_eq!(outcome(&within, &with_max(19e-6), &with_max(1.0)), Some("within"));
+        assert_eq!(outcome(&within, &with_max(21e-6), &with_max(1e-9)), Some("beyond"));
     }
 
     #[test]

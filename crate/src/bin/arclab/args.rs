@@ -282,6 +282,12 @@ pub struct LessonArgs {
     /// Print the lesson, its verdict and the figures as JSON.
     #[arg(long)]
     pub json: bool,
+    /// Run every lesson and its counterfactual, and print who wins where and by how much.
+    #[arg(long, conflicts_with = "id")]
+    pub summary: bool,
+    /// With --summary: print it as CSV, one row per lesson.
+    #[arg(long, requires = "summary")]
+    pub csv: bool,
 }
 
 /// The experiment run on a mystery rig.

@@ -8,7 +8,7 @@
 //! arclab diagnose DATA.csv [--model MODEL.json] [--cutoff-hz HZ] [--json]
 //! arclab fit      DATA.csv --effects a,b,c [--cutoff-hz HZ] [--json]
 //! arclab steps    DATA.csv [--json]
-//! arclab lesson   [ID] [--json]
+//! arclab lesson   [ID] [--json] | --summary [--csv | --json]
 //! arclab mystery  [NAME|drawn] [--seed N] [--experiment sweep|steps] [--set key=value ...] [--out data.csv]
 //! ```
 

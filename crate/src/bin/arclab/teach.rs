@@ -3,9 +3,10 @@
 use arclab::identify::data::measurement::write_csv;
 use arclab::sim::control::ControllerKind;
 use arclab::sim::settings::apply_sets;
-use arclab::teach::lessons::{lesson, run as run_lesson, LESSONS};
+use arclab::teach::lessons::{lesson, run as run_lesson, run_counterfactual, LESSONS};
 use arclab::teach::mysteries::{experiment, hidden_effects, measure, mysteries, step_experiment};
 use arclab::teach::presets::{preset, PRESET_NAMES};
+use arclab::teach::summary::summary;
 use arclab::Error;
 use serde_json::json;
 
@@ -29,8 +30,41 @@ pub fn controllers() {
 }
 
 /// `arclab lesson [ID] [--json]`: list the lessons, or run one's two slots and judge its
-/// claim; a claim that did not hold is an error (exit 2).
+/// claim, then its counterfactual (the mechanism removed); a claim or a counterfactual
+/// that did not hold is an error (exit 2). `arclab lesson --summary [--csv] [--json]`:
+/// every lesson, who wins where and by how much.
 pub fn lesson_cmd(a: &LessonArgs) -> Result<(), Error> {
+    if a.summary {
+        let s = summary()?;
+        if a.csv {
+            print!("{}", s.csv());
+        } else if a.json {
+            print_json(&json!({ "summary": s, "lines": s.lines() }))?;
+        } else {
+            for r in &s.rows {
+                let fig = |x: Option<f64>| x.map_or("-".to_string(), |v| format!("{:.3}", v * 1e6));
+                println!(
+                    "{:<24} {:<22} {:>9} {:<22} {:>9} µm  {}",
+                    r.id,
+                    r.a,
+                    fig(r.a_m),
+                    r.b,
+                    fig(r.b_m),
+                    if r.held { "held" } else { "FAILED" }
+                );
+            }
+            println!();
+            for l in s.lines() {
+                println!("{l}");
+            }
+        }
+        let bad: Vec<&str> =
+            s.rows.iter().filter(|r| !r.held || !r.counterfactual_held).map(|r| r.id).collect();
+        if !bad.is_empty() {
+            return Err(Error::invalid("lesson --summary", format!("did not hold: {}", bad.join(", "))));
+        }
+        return Ok(());
+    }
     let Some(id) = &a.id else {
         for l in LESSONS {
             println!("{:<26} {}", l.id, l.title);
@@ -39,20 +73,29 @@ pub fn lesson_cmd(a: &LessonArgs) -> Result<(), Error> {
     };
     let l = lesson(id)?;
     let (v, [ma, mb]) = run_lesson(l)?;
+    let (cv, [ca, cb]) = run_counterfactual(l)?;
     if a.json {
-        print_json(&json!({ "lesson": l, "verdict": v, "figures": [ma, mb] }))?;
+        print_json(&json!({
+            "lesson": l,
+            "verdict": v,
+            "figures": [ma, mb],
+            "counterfactual": { "verdict": cv, "figures": [ca, cb] },
+        }))?;
     } else {
         println!("{}\n", l.title);
         println!("Look at: {}", l.look_at);
         println!("Question: {}\n", l.question);
         println!("A: {}, B: {}", l.slots[0].label, l.slots[1].label);
-        println!("Claim: {}", v.claim);
+        println!("Claim {}: {}", if v.held { "held" } else { "failed" }, v.claim);
         println!("{}", v.explanation);
+        println!("\nWithout the mechanism ({}): {}", l.counterfactual.mechanism, cv.text);
     }
-    if v.held {
-        Ok(())
-    } else {
+    if !v.held {
         Err(Error::invalid(format!("lesson {}", l.id), "its claim did not hold on this run"))
+    } else if !cv.held {
+        Err(Error::invalid(format!("lesson {}", l.id), "its counterfactual did not close the gap"))
+    } else {
+        Ok(())
     }
 }
 
