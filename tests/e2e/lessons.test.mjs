@@ -1,9 +1,12 @@
 // Every lesson runs from a fresh load through its link (?lesson=ID) and Play, and its claim holds
 // on the page's own run (body[data-lesson-claim="held"]), with the verdict the core
 // renders; an unknown lesson in a link says so. A screenshot of each lesson at 1280x720
-// (a projector) lands in tests/artifacts/.
+// (a projector) lands in tests/artifacts/. The summary across all lessons (the core's
+// lessonSummary: every lesson and its counterfactual) shows a row per lesson, downloads
+// the core's CSV and prints alone.
 import { test } from "node:test";
 import assert from "node:assert/strict";
+import { readFile } from "node:fs/promises";
 import { join } from "node:path";
 import { LONG, artifacts, messages, open, playLesson, setup } from "./helpers.mjs";
 
@@ -19,7 +22,8 @@ async function lessonIds() {
 
 test("every lesson's link runs it and its claim holds", async () => {
   const ids = await lessonIds();
-  assert.ok(ids.length >= 8, `${ids.length} lessons`);
+  assert.ok(ids.length >= 11, `${ids.length} lessons`);
+  assert.ok(ids.includes("low-speed-pid") && ids.includes("paper-low-speed-miss"), ids.join(", "));
   for (const id of ids) {
     const context = await ctx.browser.newContext({ viewport: { width: 1280, height: 720 } });
     // As fast as possible, remembered by the session as a lecturer's choice would be.
@@ -53,6 +57,40 @@ test("a lesson button applies the lesson; an unknown lesson in a link is named",
   const ctrl = await page.evaluate(() => window.arclab.state().ctrl.map((c) => c.type));
   assert.deepEqual(ctrl, ["dcarc", "pid"]);
   assert.match(page.url(), /lesson=pid-vs-dcarc/);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test("the summary across all lessons: a row per lesson, the core's CSV, printed alone", async () => {
+  const page = await open(ctx, "", { viewport: { width: 1280, height: 720 } });
+  await page.waitForFunction(() => document.body.classList.contains("ready"), null, { timeout: LONG });
+  const ids = await page.evaluate(() => window.arclab.lessons());
+  await page.getByTestId("lesson-summary-open").click();
+  await page.waitForFunction(() => document.querySelector("#lesson-summary")?.getAttribute("data-state") === "done", null, { timeout: LONG * 2 });
+  const rows = await page.$$eval("[data-testid='lesson-summary-table'] tbody tr", (trs) => trs.map((t) => t.dataset.lesson));
+  assert.deepEqual(rows, ids);
+  const lines = await page.getByTestId("lesson-summary-lines").textContent();
+  assert.match(lines, /PID wins 1 of \d+ lessons, by [\d.]+x: low-speed-pid\./, lines);
+  assert.match(lines, new RegExp(`${ids.length} of ${ids.length} claims held; in ${ids.length} of ${ids.length} the gap closed`), lines);
+  const failed = await page.$$eval("[data-testid='lesson-summary-table'] td.failed", (c) => c.length);
+  assert.equal(failed, 0, "every claim held and every gap closed (or opened) as its lesson says");
+  const [download] = await Promise.all([page.waitForEvent("download"), page.getByTestId("lesson-summary-csv").click()]);
+  const csv = await readFile(await download.path(), "utf8");
+  const csvLines = csv.trim().split("\n");
+  assert.match(csvLines[0], /^id,title,figure,a,b,a_um,b_um,ratio_b_over_a,winner,advantage,claim_held,without/);
+  assert.deepEqual(csvLines.slice(1).map((l) => l.split(",")[0]), ids);
+  assert.ok(csvLines.slice(1).every((l) => l.endsWith(",true")), csv);
+  await page.screenshot({ path: join(artifacts, "lesson-summary-1280.png") });
+  // Printed: the summary alone (the controls and plots hidden).
+  await page.evaluate(() => (document.body.dataset.print = "summary"));
+  await page.emulateMedia({ media: "print" });
+  const seen = await page.evaluate(() => ({
+    summary: getComputedStyle(document.querySelector("[data-testid='lesson-summary-table']")).visibility,
+    controls: getComputedStyle(document.querySelector("#controls")).visibility,
+    button: getComputedStyle(document.querySelector("[data-testid='lesson-summary-csv']")).display,
+  }));
+  assert.deepEqual(seen, { summary: "visible", controls: "hidden", button: "none" });
+  await page.screenshot({ path: join(artifacts, "lesson-summary-print.png"), fullPage: true });
   assert.deepEqual(page.problems, []);
   await page.close();
 });

@@ -113,8 +113,12 @@ export class App {
     this.topBar.build();
     this.buildPanels();
     this.setProjector(projectorWanted());
-    this.lessons = new LessonsView($("lessons-panel"), $("lesson-card"), JSON.parse(api.lessonsJson()), (/** @type {Lesson} */ l) =>
-      this.pickLesson(l),
+    this.lessons = new LessonsView(
+      $("lessons-panel"),
+      $("lesson-card"),
+      JSON.parse(api.lessonsJson()),
+      (/** @type {Lesson} */ l) => this.pickLesson(l),
+      () => api.lessonSummary(),
     );
     exerciseBuilder($("exercise-panel"), {
       getLesson: () => this.lessons.current?.id ?? null,

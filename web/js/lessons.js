@@ -12,6 +12,7 @@
 // file never writes a number about a run.
 
 import { el } from "./controls.js";
+import { SummaryView } from "./summary.js";
 
 /** @typedef {import("./types.js").Lesson} Lesson */
 /** @typedef {import("./types.js").Verdict} Verdict */
@@ -23,12 +24,22 @@ export class LessonsView {
    * @param {HTMLElement} panel @param {HTMLElement} card
    * @param {Lesson[]} lessons the core's (lessonsJson)
    * @param {(lesson: Lesson) => void} onPick
+   * @param {(() => import("./summary.js").LessonSummary) | null} [summarise] the core's
+   *   summary across every lesson (lessonSummary); without it, no summary button
    */
-  constructor(panel, card, lessons, onPick) {
+  constructor(panel, card, lessons, onPick, summarise = null) {
     this.panel = panel;
     this.card = card;
     this.lessons = lessons;
     this.onPick = onPick;
+    /** @type {SummaryView | null} the summary across every lesson, above the lesson card */
+    this.summary = null;
+    if (summarise) {
+      const host = el("section", { id: "lesson-summary", class: "lesson-card lesson-summary", "data-testid": "lesson-summary", "aria-label": "summary across all lessons" });
+      host.hidden = true;
+      this.card.before(host);
+      this.summary = new SummaryView(host, summarise);
+    }
     /** @type {Lesson | null} */
     this.current = null;
     /** @type {LessonState | null} */
@@ -69,6 +80,9 @@ export class LessonsView {
         text: "Each sets up both slots, the rig and the zoom, asks the class to predict, and runs on Play; after the run it checks its claim on the figures. Keys: N / P next / previous lesson.",
       }),
       el("ol", { class: "lesson-list" }, items),
+      this.summary
+        ? el("button", { type: "button", class: "small lesson-summary-open", "data-testid": "lesson-summary-open", text: "Summary across all lessons: who wins where", onclick: () => this.summary?.open() })
+        : null,
       el("a", { href: "model.html?lesson=mystery-found", class: "lesson-model-link", "data-testid": "lesson-mystery-found", text: "Then: model against measurement, a mystery rig found and fixed →" }),
     );
   }

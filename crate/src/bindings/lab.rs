@@ -4,7 +4,7 @@
 //! JSON text): a controller into [`Lab::retune`] and [`validate_controller`], and the
 //! answers of [`Lab::metrics`], [`Lab::metrics_window`], [`Lab::convergence`],
 //! [`Lab::series_names`], [`Lab::config`], [`pid_rule`], [`feasibility`] and
-//! [`lesson_verdict`] (their TypeScript shapes are the JSDoc types of `web/js/types.js`).
+//! [`lesson_verdict`] and [`lesson_summary`] (their TypeScript shapes are the JSDoc types of `web/js/types.js`).
 //! A whole configuration goes in as JSON text (once per run: the text the CLI reads and
 //! a shared link holds), and so do the core's pure descriptions (`*Json`: read once,
 //! memoized by the page, parsed into fresh objects it edits). Bulk numbers never cross
@@ -117,6 +117,30 @@ pub fn lesson_outcome(id: &str, a: &Lab, b: &Lab) -> Result<Option<String>, JsEr
     let fa = l.figures(a.0.trace(), a.0.config());
     let fb = l.figures(b.0.trace(), b.0.config());
     Ok(crate::teach::predict::outcome(l, &fa, &fb).map(str::to_string))
+}
+
+/// Every lesson and its counterfactual run, summed up (as `arclab lesson --summary`):
+/// `{rows, tallies, even, lines, csv, even_within}` ([`crate::teach::summary::Summary`], its
+/// [`lines`](crate::teach::summary::Summary::lines) and its
+/// [`csv`](crate::teach::summary::Summary::csv)). Runs 4 simulations per lesson: about
+/// a second or more.
+///
+/// # Errors
+/// When a lesson's configuration does not build or a run diverges (bugs the native
+/// tests catch).
+#[wasm_bindgen(js_name = lessonSummary)]
+pub fn lesson_summary() -> Result<JsValue, JsError> {
+    let s = crate::teach::summary::summary().map_err(js)?;
+    #[derive(serde::Serialize)]
+    struct Out<'a> {
+        #[serde(flatten)]
+        summary: &'a crate::teach::summary::Summary,
+        lines: Vec<String>,
+        csv: String,
+        even_within: f64,
+    }
+    let even_within = crate::teach::summary::EVEN_WITHIN;
+    to_js(&Out { summary: &s, lines: s.lines(), csv: s.csv(), even_within })
 }
 
 /// The presets as JSON: `[{name, description, reported}]`.
