@@ -98,6 +98,23 @@ fn the_why_texts_sentences_about_the_runs_hold() {
     let (slow_m, fast_m) = (peak(dcarc), peak(fast));
     assert!(fast_m < 0.9 * slow_m, "Γ4 x10: {fast_m} against {slow_m}");
 
+    // feedforward-right-model: "start both from half the true mass and DCARC's m̂ learns
+    // the mass": in the counterfactual DCARC's m̂ ends nearer the rig's mass than its start.
+    let l = lesson("feedforward-right-model").expect("lesson");
+    let [a, _] = l.counterfactual_configs().expect("configs");
+    let (m_true, m0) = (a.rig.mass_v_s2_per_m, 0.06);
+    let (t, _) = simulate(a).expect("runs");
+    let m_end = *t.estimates[0].last().expect("m̂");
+    assert!((m_end - m_true).abs() < 0.25 * (m0 - m_true).abs(), "m̂ ends at {m_end}, the rig's {m_true}");
+
+    // disturbance-rejection: "DRC holds the error d / (ks k1)": within one encoder count.
+    let l = lesson("disturbance-rejection").expect("lesson");
+    let [_, drc] = l.configs().expect("configs");
+    let (_, [_, b]) = run(l).expect("runs");
+    let held = 1.0 / (600.0 * 400.0);
+    let steady = b.steady_stop_error_m.expect("steady");
+    assert!((steady - held).abs() <= drc.sensor.resolution_m, "DRC {steady} against d / (ks k1) = {held}");
+
     // robust-vs-adaptive: at equal loop gain the two are the same loop here (us2 linear).
     let (_, [a, b]) = run(lesson("robust-vs-adaptive").expect("lesson")).expect("runs");
     assert_eq!(a.max_error_m, b.max_error_m);
@@ -198,4 +215,15 @@ fn the_payload_lesson_runs_the_comparisons_payload_run() {
     // use presets::payload_run_trajectory; the lesson writes it as --set text.
     let [a, _] = lesson("payload-adaptation").and_then(|l| l.configs()).expect("the lesson's configs");
     assert_eq!(a.trajectory, arclab::teach::presets::payload_run_trajectory());
+}
+
+#[test]
+fn the_cli_prints_the_summary_as_csv() {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_arclab"))
+        .args(["lesson", "--summary", "--csv"])
+        .output()
+        .expect("the CLI runs");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let csv = String::from_utf8(out.stdout).expect("utf-8");
+    assert_eq!(csv, summary().expect("summary").csv());
 }

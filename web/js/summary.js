@@ -111,7 +111,7 @@ export class SummaryView {
         el("td", { text: r.without }),
         el("td", { text: `${r.without_labels[0]}: ${um(r.a_without_m)} µm` }),
         el("td", { text: `${r.without_labels[1]}: ${um(r.b_without_m)} µm` }),
-        el("td", { class: r.counterfactual_held ? "held" : "failed", title: r.counterfactual, text: `${times(r.ratio_without)} (${r.counterfactual_held ? "as the lesson says" : "not as the lesson says"})` }),
+        el("td", { class: r.counterfactual_held ? "held" : "failed", title: r.counterfactual, text: `${times(r.ratio_without)}, ${r.counterfactual_held ? "held" : "failed"}` }),
       ),
     );
     this.host.dataset.state = "done";
