@@ -94,3 +94,21 @@ test("the summary across all lessons: a row per lesson, the core's CSV, printed 
   assert.deepEqual(page.problems, []);
   await page.close();
 });
+
+test("the Why, opened, shows the lesson's counterfactual: low-speed-pid's gap closes without the bristle damping", async () => {
+  const context = await ctx.browser.newContext({ viewport: { width: 1280, height: 720 } });
+  await context.addInitScript(() => localStorage.setItem("arclab.session.v1", JSON.stringify({ v: 1, speed: "max" })));
+  const page = await open(ctx, "?lesson=low-speed-pid", { context });
+  await playLesson(page, "low-speed-pid");
+  assert.equal(await page.evaluate(() => document.body.dataset.lessonClaim), "held");
+  assert.equal(await page.getByTestId("lesson-counterfactual").count(), 0, "not run before the Why opens");
+  await page.locator(".lesson-why summary").click();
+  const cf = page.getByTestId("lesson-counterfactual");
+  await cf.waitFor({ timeout: LONG });
+  const text = await cf.textContent();
+  assert.match(text, /bristle damping/, text);
+  assert.match(text, /PID: [\d.]+ µm, DCARC: [\d.]+ µm .*: the gap closes to within 1\.3x\./, text);
+  assert.match(await cf.getAttribute("class"), /\bheld\b/);
+  assert.deepEqual(page.problems, []);
+  await context.close();
+});

@@ -119,6 +119,7 @@ export class App {
       JSON.parse(api.lessonsJson()),
       (/** @type {Lesson} */ l) => this.pickLesson(l),
       () => api.lessonSummary(),
+      (id) => api.lessonCounterfactual(id),
     );
     exerciseBuilder($("exercise-panel"), {
       getLesson: () => this.lessons.current?.id ?? null,

@@ -17,6 +17,7 @@ import { SummaryView } from "./summary.js";
 /** @typedef {import("./types.js").Lesson} Lesson */
 /** @typedef {import("./types.js").Verdict} Verdict */
 /** @typedef {"armed" | "running" | "revealed" | "withheld"} LessonState */
+/** `lessonCounterfactual` (crate::teach::lessons::CounterfactualVerdict). @typedef {{held: boolean, ratio: number | null, text: string}} Counterfactual */
 
 export class LessonsView {
   // panel: the list's container; card: the lesson card; onPick(lesson): apply it (armed).
@@ -26,8 +27,11 @@ export class LessonsView {
    * @param {(lesson: Lesson) => void} onPick
    * @param {(() => import("./summary.js").LessonSummary) | null} [summarise] the core's
    *   summary across every lesson (lessonSummary); without it, no summary button
+   * @param {((id: string) => Counterfactual) | null} [counterfactual] the core's rerun of a
+   *   lesson's own setup without its mechanism (lessonCounterfactual), shown in the Why
    */
-  constructor(panel, card, lessons, onPick, summarise = null) {
+  constructor(panel, card, lessons, onPick, summarise = null, counterfactual = null) {
+    this.counterfactual = counterfactual;
     this.panel = panel;
     this.card = card;
     this.lessons = lessons;
@@ -257,6 +261,25 @@ export class LessonsView {
     }
     const why = el("details", { class: "lesson-why" }, el("summary", { text: "Why (W)" }), v.explanation);
     why.open = false; // the class answers first; the lecturer opens it (click, Enter or W)
+    // The counterfactual (the lesson's own setup rerun without its mechanism) is run by
+    // the core the first time the Why opens: two more runs, not spent before they are asked for.
+    const ask = this.counterfactual;
+    if (ask) {
+      const id = lesson.id;
+      why.addEventListener("toggle", () => {
+        if (!why.open || why.querySelector(".lesson-counterfactual")) return;
+        let text = "";
+        let held = false;
+        try {
+          const cf = ask(id);
+          held = cf.held;
+          text = `The lesson's own setup rerun by the core without its mechanism (${lesson.counterfactual.mechanism}): ${cf.text}`;
+        } catch (e) {
+          text = `The run without the lesson's mechanism failed: ${e instanceof Error ? e.message : String(e)}`;
+        }
+        why.append(el("p", { class: `lesson-counterfactual ${held ? "held" : "failed"}`, "data-testid": "lesson-counterfactual", text }));
+      });
+    }
     node.replaceChildren(
       el("strong", { text: v.held ? "Claim held. " : "Claim failed. " }),
       v.claim,

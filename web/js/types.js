@@ -67,6 +67,7 @@
  * @property {string[]} plots the plots it shows
  * @property {[number, number] | null} window_s the zoom it opens on
  * @property {string} why
+ * @property {{mechanism: string, change: string}} counterfactual the mechanism the lesson isolates, and what its rerun without it changes
  * @property {{question: string, choices: {id: string, text: string}[]}} prediction what the class predicts before the run (crate::teach::predict)
  */
 

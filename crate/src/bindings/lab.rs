@@ -119,6 +119,19 @@ pub fn lesson_outcome(id: &str, a: &Lab, b: &Lab) -> Result<Option<String>, JsEr
     Ok(crate::teach::predict::outcome(l, &fa, &fb).map(str::to_string))
 }
 
+/// Lesson `id`'s counterfactual: its own setup rerun with its mechanism removed, as an
+/// object `{held, ratio, text}` ([`crate::teach::lessons::run_counterfactual`]; two
+/// simulations, run when asked: the page asks when the Why is opened).
+///
+/// # Errors
+/// An unknown lesson id, or a run that fails (a bug the native tests catch).
+#[wasm_bindgen(js_name = lessonCounterfactual)]
+pub fn lesson_counterfactual(id: &str) -> Result<JsValue, JsError> {
+    let l = crate::teach::lessons::lesson(id).map_err(js)?;
+    let (v, _) = crate::teach::lessons::run_counterfactual(l).map_err(js)?;
+    to_js(&v)
+}
+
 /// Every lesson and its counterfactual run, summed up (as `arclab lesson --summary`):
 /// `{rows, tallies, even, lines, csv, even_within}` ([`crate::teach::summary::Summary`], its
 /// [`lines`](crate::teach::summary::Summary::lines) and its
