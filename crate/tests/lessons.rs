@@ -115,6 +115,24 @@ fn the_why_texts_sentences_about_the_runs_hold() {
     let steady = b.steady_stop_error_m.expect("steady");
     assert!((steady - held).abs() <= drc.sensor.resolution_m, "DRC {steady} against d / (ks k1) = {held}");
 
+    // low-speed-pid: "Let the damping fade ... and DCARC's peak falls within the paper's
+    // 2 µm": DCARC misses the paper's 2 µm with the lesson's rig and meets it without.
+    let l = lesson("low-speed-pid").expect("lesson");
+    let (_, [_, with]) = run(l).expect("runs");
+    let (_, [_, without]) = run_counterfactual(l).expect("runs");
+    let (w, wo) = (with.max_error_m.expect("max"), without.max_error_m.expect("max"));
+    assert!(w > 2e-6 && wo <= 2e-6, "DCARC's max {w} with the damping, {wo} without");
+
+    // sensor-noise: "moves in steps of q / Ts, more than ten times the speed of the run".
+    let l = lesson("sensor-noise").expect("lesson");
+    let [a, _] = l.configs().expect("configs");
+    let step_mps = a.sensor.resolution_m * a.sensor.sample_rate_hz;
+    let vmax_mps = match a.trajectory {
+        arclab::sim::trajectory::TrajectoryConfig::Trapezoid { vmax_mps, .. } => vmax_mps,
+        ref other => panic!("sensor-noise runs a trapezoid, not {other:?}"),
+    };
+    assert!(step_mps > 10.0 * vmax_mps, "q / Ts = {step_mps} m/s against {vmax_mps} m/s");
+
     // robust-vs-adaptive: at equal loop gain the two are the same loop here (us2 linear).
     let (_, [a, b]) = run(lesson("robust-vs-adaptive").expect("lesson")).expect("runs");
     assert_eq!(a.max_error_m, b.max_error_m);

@@ -252,7 +252,7 @@ pub const LESSONS: &[Lesson] = &[
         plots: &["error", "control", "friction"],
         window_s: None,
         claim: Claim::ASmallerBy { figure: Figure::MaxError, factor: 1.4 },
-        why: "Below the damping velocity vd the rig's bristle damping σ1 acts in full: every start and reversal pushes the carriage through a damper that DCARC's static model Âf Sf(v) + B̂ v does not hold, nor PID's. The feedback takes it up; PID's integral (its zero at k1 / 4) takes the missing force over far faster than DCARC's D̂0 (time constant ks / Γ4), so PID's peak is the smaller. Let the damping fade at a quarter of the velocity (vd = vs / 4) and the gap closes.",
+        why: "Below the damping velocity vd the rig's bristle damping σ1 acts in full: every start and reversal pushes the carriage through a damper that DCARC's static model Âf Sf(v) + B̂ v does not hold, nor PID's. The feedback takes it up; PID's integral (its zero at k1 / 4) takes the missing force over far faster than DCARC's D̂0 (time constant ks / Γ4), so PID's peak is the smaller. Let the damping fade at a quarter of the velocity (vd = vs / 4) and the gap closes, and DCARC's peak falls within the paper's 2 µm: this damping is why the simulated DCARC misses the paper's low-speed maximum (docs/paper-figures.md, exception 1).",
         counterfactual: Counterfactual {
             mechanism: "bristle damping",
             change: "with the bristle damping fading at a quarter of the velocity (vd = vs / 4)",
