@@ -9,6 +9,7 @@ import assert from "node:assert/strict";
 import { readFile } from "node:fs/promises";
 import { join } from "node:path";
 import { LONG, artifacts, messages, open, playLesson, setup } from "./helpers.mjs";
+import { axeViolations, describe } from "./axe.mjs";
 
 const ctx = setup();
 
@@ -81,6 +82,8 @@ test("the summary across all lessons: a row per lesson, the core's CSV, printed 
   assert.deepEqual(csvLines.slice(1).map((l) => l.split(",")[0]), ids);
   assert.ok(csvLines.slice(1).every((l) => l.endsWith(",true")), csv);
   await page.screenshot({ path: join(artifacts, "lesson-summary-1280.png") });
+  const violations = await axeViolations(page);
+  assert.deepEqual(violations, [], describe(violations));
   // Printed: the summary alone (the controls and plots hidden).
   await page.evaluate(() => (document.body.dataset.print = "summary"));
   await page.emulateMedia({ media: "print" });
