@@ -112,6 +112,7 @@ test("the Why, opened, shows the lesson's counterfactual: low-speed-pid's gap cl
   assert.match(text, /bristle damping/, text);
   assert.match(text, /PID: [\d.]+ µm, DCARC: [\d.]+ µm .*: the gap closes to within 1\.3x\./, text);
   assert.match(await cf.getAttribute("class"), /\bheld\b/);
+  await page.screenshot({ path: join(artifacts, "lesson-low-speed-pid-why-1280.png") });
   assert.deepEqual(page.problems, []);
   await context.close();
 });
