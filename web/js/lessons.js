@@ -12,10 +12,12 @@
 // file never writes a number about a run.
 
 import { el } from "./controls.js";
+import { SummaryView } from "./summary.js";
 
 /** @typedef {import("./types.js").Lesson} Lesson */
 /** @typedef {import("./types.js").Verdict} Verdict */
 /** @typedef {"armed" | "running" | "revealed" | "withheld"} LessonState */
+/** `lessonCounterfactual` (crate::teach::lessons::CounterfactualVerdict). @typedef {{held: boolean, ratio: number | null, text: string}} Counterfactual */
 
 export class LessonsView {
   // panel: the list's container; card: the lesson card; onPick(lesson): apply it (armed).
@@ -23,12 +25,25 @@ export class LessonsView {
    * @param {HTMLElement} panel @param {HTMLElement} card
    * @param {Lesson[]} lessons the core's (lessonsJson)
    * @param {(lesson: Lesson) => void} onPick
+   * @param {(() => import("./summary.js").LessonSummary) | null} [summarise] the core's
+   *   summary across every lesson (lessonSummary); without it, no summary button
+   * @param {((id: string) => Counterfactual) | null} [counterfactual] the core's rerun of a
+   *   lesson's own setup without its mechanism (lessonCounterfactual), shown in the Why
    */
-  constructor(panel, card, lessons, onPick) {
+  constructor(panel, card, lessons, onPick, summarise = null, counterfactual = null) {
+    this.counterfactual = counterfactual;
     this.panel = panel;
     this.card = card;
     this.lessons = lessons;
     this.onPick = onPick;
+    /** @type {SummaryView | null} the summary across every lesson, above the lesson card */
+    this.summary = null;
+    if (summarise) {
+      const host = el("section", { id: "lesson-summary", class: "lesson-card lesson-summary", "data-testid": "lesson-summary", "aria-label": "summary across all lessons" });
+      host.hidden = true;
+      this.card.before(host);
+      this.summary = new SummaryView(host, summarise);
+    }
     /** @type {Lesson | null} */
     this.current = null;
     /** @type {LessonState | null} */
@@ -69,6 +84,9 @@ export class LessonsView {
         text: "Each sets up both slots, the rig and the zoom, asks the class to predict, and runs on Play; after the run it checks its claim on the figures. Keys: N / P next / previous lesson.",
       }),
       el("ol", { class: "lesson-list" }, items),
+      this.summary
+        ? el("button", { type: "button", class: "small lesson-summary-open", "data-testid": "lesson-summary-open", text: "Summary across all lessons: who wins where", onclick: () => this.summary?.open() })
+        : null,
       el("a", { href: "model.html?lesson=mystery-found", class: "lesson-model-link", "data-testid": "lesson-mystery-found", text: "Then: model against measurement, a mystery rig found and fixed →" }),
     );
   }
@@ -243,6 +261,25 @@ export class LessonsView {
     }
     const why = el("details", { class: "lesson-why" }, el("summary", { text: "Why (W)" }), v.explanation);
     why.open = false; // the class answers first; the lecturer opens it (click, Enter or W)
+    // The counterfactual (the lesson's own setup rerun without its mechanism) is run by
+    // the core the first time the Why opens: two more runs, not spent before they are asked for.
+    const ask = this.counterfactual;
+    if (ask) {
+      const id = lesson.id;
+      why.addEventListener("toggle", () => {
+        if (!why.open || why.querySelector(".lesson-counterfactual")) return;
+        let text = "";
+        let held = false;
+        try {
+          const cf = ask(id);
+          held = cf.held;
+          text = `The lesson's own setup rerun by the core without its mechanism (${lesson.counterfactual.mechanism}): ${cf.text}`;
+        } catch (e) {
+          text = `The run without the lesson's mechanism failed: ${e instanceof Error ? e.message : String(e)}`;
+        }
+        why.append(el("p", { class: `lesson-counterfactual ${held ? "held" : "failed"}`, "data-testid": "lesson-counterfactual", text }));
+      });
+    }
     node.replaceChildren(
       el("strong", { text: v.held ? "Claim held. " : "Claim failed. " }),
       v.claim,
