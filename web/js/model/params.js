@@ -133,5 +133,5 @@ export function correlatedText(c) {
  * @param {import("./types.js").LoopFigures} f
  */
 export function loopError(f) {
-  return `${fmt(f.position_error_rms_m * 1e6)} µm${f.position_error_counts != null ? ` (${fmt(f.position_error_counts, 2)} counts)` : ""}`;
+  return `${fmt(f.position_error_rms_m * 1e6)} µm${f.position_error_counts != null ? ` (${fmt(f.position_error_counts, 3)} counts)` : ""}`;
 }

@@ -383,12 +383,14 @@ fn share(c: &Candidate) -> String {
 }
 
 /// The rule's choice in words where the table, sorted by what each explains, does not
-/// show it: the best candidate left out as not physical; a simpler one named before
-/// the best (with the margin it missed); the one looked at failing the rule while
-/// another passes it (why that one is not named).
+/// show it: the best candidate left out as not physical; a simpler one looked at before
+/// the best when either would be named (with the margin the best missed); the one
+/// looked at failing the rule while another passes it (why that one is not named).
+/// Nothing when the best candidate is the verdict, or when no candidate passes (the
+/// status says so).
 fn rule_notes(cands: &[Candidate], chosen: Option<usize>) -> Vec<String> {
     let mut notes = Vec::new();
-    if let Some(top) = cands.first().filter(|c| !c.physical) {
+    if let Some(top) = cands.first().filter(|c| !c.physical && passes(c)) {
         notes.push(format!(
             "{} explains the most ({}) but only with values outside their physical range: never a verdict",
             top.effect,
@@ -398,7 +400,8 @@ fn rule_notes(cands: &[Candidate], chosen: Option<usize>) -> Vec<String> {
     let Some(i) = chosen else { return notes };
     let c = &cands[i];
     let best = cands.iter().position(|c| c.physical);
-    if let Some(b) = best.filter(|&b| b != i) {
+    // Occam's choice matters only when one of the two would be named.
+    if let Some(b) = best.filter(|&b| b != i && (passes(&cands[b]) || passes(c))) {
         let gain = 1.0 - (cands[b].residual_rms_after / c.residual_rms_after).powi(2);
         notes.push(format!(
             "{} is looked at before {}, which explains more ({} against {}): {} has more parameters and removes only {:.1} % of what {} leaves, under the {:.0} % it must to be preferred",
@@ -418,16 +421,17 @@ fn rule_notes(cands: &[Candidate], chosen: Option<usize>) -> Vec<String> {
         } else {
             format!("improves fewer than 4 in 5 of the held-out blocks ({})", c.blocks_improved)
         };
-        match cands.iter().find(|o| o.physical && o.effect != c.effect && passes(o)) {
-            Some(o) => notes.push(format!(
+        // When nothing passes, the status says so; a candidate that passes while the one
+        // looked at does not is what the table alone would leave unexplained.
+        if let Some(o) = cands.iter().find(|o| o.physical && o.effect != c.effect && passes(o)) {
+            notes.push(format!(
                 "no verdict: {} explains the most among the physical candidates ({}) but {why}; {} passes the rule ({}) yet explains less, so the two may be one residual the record does not tell apart: add {} and diagnose again to see what is left",
                 c.effect,
                 share(c),
                 o.effect,
                 share(o),
                 o.effect
-            )),
-            None => notes.push(format!("no verdict: the best physical candidate, {} ({}), {why}", c.effect, share(c))),
+            ));
         }
     }
     notes
