@@ -98,8 +98,9 @@ fn dcarc_and_pid_run_on_your_stage() {
             ..SimConfig::default()
         };
         let (_, metrics) = simulate(cfg).expect("runs");
-        assert!(metrics.max_error_m.is_finite() && metrics.max_error_m > 0.0);
-        out.push(metrics.max_error_m);
+        let e = metrics.max_error_m.expect("the run moves");
+        assert!(e.is_finite() && e > 0.0, "{kind:?}: {e}");
+        out.push(e);
     }
     println!(
         "on the stage fitted from bumpy-road seed 41: DCARC {:.3} um, PID {:.3} um",
