@@ -154,7 +154,9 @@ fn a_run_exported_by_the_lab_loads_as_a_measurement() {
 /// page had a force law and an integrator of its own (`ForceModel`, symplectic Euler,
 /// deleted). Its figures, measured on these mysteries (seed 1, 0.1 s windows) at commit
 /// 3115481 before the deletion: the plant must give a motion fit within 0.05
-/// percentage points of them and a position error no more than 10 % above theirs.
+/// percentage points of them (or better) and a position error no more than 10 % above
+/// theirs. (Since, the payload candidate's column is filtered as the input is: heavy-lunch's
+/// motion fit rose from 99.06 to 99.96 %.)
 /// (Presliding is left out: the old law had no bristle damping, the plant's LuGre
 /// does, and its error fell from 32.0 to 5.9 um.)
 #[test]
@@ -173,7 +175,7 @@ fn the_plant_driven_motion_windows_match_the_old_force_law() {
         let (fit, err) = (a.summary.motion_fit_percent, a.summary.motion_error_rms_m);
         println!("{name} {effects:?}: fit {fit:.4} % (old {fit_old}), error {err:.4e} m (old {err_old:e})");
         assert_eq!(a.summary.diverged_windows, 0, "{name}");
-        assert!((fit - fit_old).abs() <= 0.05, "{name}: motion fit {fit} %, old {fit_old} %");
+        assert!(fit >= fit_old - 0.05, "{name}: motion fit {fit} %, old {fit_old} %");
         assert!(err <= 1.1 * err_old, "{name}: error {err:e} m, old {err_old:e} m");
     }
 }

@@ -99,7 +99,10 @@ fn edit(config: &mut SimConfig, assignment: &str) -> Result<()> {
         *slot = value;
     }
     let next: SimConfig = serde_json::from_value(root).map_err(|e| {
-        Error::parse(format!("--set {}", echo(key)), format!("value \"{}\" does not fit: {e}", echo(raw)))
+        Error::parse(
+            format!("--set {}", echo(key)),
+            format!("value \"{}\" does not fit: {}", echo(raw), echo(&e.to_string())),
+        )
     })?;
     // serde ignores fields it does not know inside a JSON value: read the edited place
     // back and name any key of the value that did not arrive.
