@@ -36,7 +36,7 @@ fn measurement_info(m: &Measurement) -> serde_json::Value {
         "range_m": m.range_m(),
         "has_v": m.v_mps.is_some(),
         "has_yd": m.yd_m.is_some(),
-        "comments": m.comments,
+        "comments": m.comments.iter().map(|c| crate::identify::views::closed_loop::comment_words(c)).collect::<Vec<_>>(),
         "force_unit": m.force_unit,
     })
 }

@@ -98,7 +98,9 @@ export class ModelLesson {
     this.verdictNode.className = `lesson-verdict ${held ? "held" : "failed"}`;
     this.verdictNode.replaceChildren(
       el("strong", { text: held ? "Claim held. " : "Claim failed. " }),
-      `Adding ${this.firstVerdict} explains the record down to its noise floor: ${held ? "held" : "not so"}. `,
+      held
+        ? `Adding ${this.firstVerdict} explains the record down to its noise floor. `
+        : `Adding ${this.firstVerdict} does not explain the record down to its noise floor. `,
       `The held-out residual went from ${force(baseRms)} to ${force(d.fit.heldout_rms)}, ${d.floor.ratio.toPrecision(3)}× the floor (${force(d.floor.force_rms_v)}); `,
       d.verdict == null ? "no other effect of the catalogue is named." : `the diagnosis still names ${d.verdict}.`,
     );

@@ -279,7 +279,7 @@ pub fn ladder_text(lp: &MeasuredLoop, rungs: &[Rung], unit: ForceUnit) -> String
     let _ = writeln!(
         out,
         "closed loop: the fitted model driven by {} on the record's yd ({enc}, no noise), against the measured position:",
-        lp.controller.name()
+        controller_words(&lp.controller)
     );
     let _ = writeln!(
         out,
@@ -405,5 +405,64 @@ impl LoopFigures {
             stopped: c.stopped.clone(),
             words,
         }
+    }
+}
+
+/// A controller in words, with its feedback gains (for the page's info line and the
+/// CLI's header): "pid-ff: kp 240000 V/m, ki 24000000 V/(m s), kd 600 V s/m, with
+/// feed-forward", "dcarc: k1 400 1/s, ks 600 V s/m".
+pub fn controller_words(c: &ControllerConfig) -> String {
+    let num = crate::error::num;
+    let pid = |g: &crate::sim::control::PidGains| {
+        format!(
+            "kp {} V/m, ki {} V/(m s), kd {} V s/m",
+            num(g.kp_v_per_m),
+            num(g.ki_v_per_m_s),
+            num(g.kd_v_s_per_m)
+        )
+    };
+    let gains = match c {
+        ControllerConfig::Pid(g) => pid(g),
+        ControllerConfig::PidFf(g) => format!("{}, with feed-forward", pid(&g.pid)),
+        _ => match (c.position_stiffness_v_per_m(), c.velocity_gain_v_s_per_m()) {
+            (Some(k), Some(ks)) => format!("k1 {} 1/s, ks {} V s/m", num(k / ks), num(ks)),
+            _ => "open loop".to_string(),
+        },
+    };
+    format!("{}: {gains}", c.name())
+}
+
+/// A record's comment as the page shows it: a controller comment
+/// ([`CONTROLLER_COMMENT`]) in words ([`controller_words`]), any other as it is.
+pub fn comment_words(comment: &str) -> String {
+    match controller_in_comments(&[comment.to_string()]) {
+        Ok(Some(c)) => format!("the loop's controller, {}", controller_words(&c)),
+        _ => comment.to_string(),
+    }
+}
+
+#[cfg(test)]
+mod words_tests {
+    use super::*;
+    use crate::sim::control::{ControllerKind, PidGains};
+
+    #[test]
+    fn a_controller_comment_reads_in_words_and_round_trips() {
+        let c = ControllerConfig::Pid(PidGains {
+            kp_v_per_m: 1800.0,
+            ki_v_per_m_s: 27000.0,
+            kd_v_s_per_m: 30.0,
+            ..PidGains::default()
+        });
+        let comment = controller_comment(&c);
+        assert_eq!(controller_in_comments(&[comment.clone()]).expect("parses"), Some(c));
+        assert_eq!(
+            comment_words(&comment),
+            "the loop's controller, pid: kp 1800 V/m, ki 27000 V/(m s), kd 30 V s/m"
+        );
+        let d = ControllerConfig::default_for(ControllerKind::Dcarc);
+        assert_eq!(controller_words(&d), "dcarc: k1 400 1/s, ks 600 V s/m");
+        assert_eq!(comment_words("arclab mystery rig"), "arclab mystery rig");
+        assert!(controller_in_comments(&["controller: {\"type\":\"pidd\"}".into()]).is_err());
     }
 }
