@@ -455,7 +455,7 @@ mod words_tests {
             ..PidGains::default()
         });
         let comment = controller_comment(&c);
-        assert_eq!(controller_in_comments(&[comment.clone()]).expect("parses"), Some(c));
+        assert_eq!(controller_in_comments(std::slice::from_ref(&comment)).expect("parses"), Some(c));
         assert_eq!(
             comment_words(&comment),
             "the loop's controller, pid: kp 1800 V/m, ki 27000 V/(m s), kd 30 V s/m"
