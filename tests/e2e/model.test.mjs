@@ -368,3 +368,59 @@ test("under the lab's stiff default loop the page says the motion cannot judge t
   assert.deepEqual(page.problems, [], "no console errors");
   await page.context().close();
 });
+
+test("a model saved on one record is checked on a second record of the rig and on another rig, as the CLI's compare, and opened in the lab as its stage", async () => {
+  const soft = ["--set", "controller=pid", "--set", "controller.kp_v_per_m=1800", "--set", "controller.ki_v_per_m_s=27000", "--set", "controller.kd_v_s_per_m=30"];
+  const [a, b, other] = [join(tmp, "val-a.csv"), join(tmp, "val-b.csv"), join(tmp, "val-other.csv")];
+  cli("mystery", "bumpy-road", "--seed", "16", ...soft, "--out", a);
+  cli("mystery", "bumpy-road", "--seed", "17", ...soft, "--out", b);
+  cli("mystery", "uneven-push", "--seed", "17", ...soft, "--out", other);
+  const page = await open(ctx, "model.html", { viewport: { width: 1600, height: 1000 } });
+  await page.waitForFunction(() => document.body.dataset.started === "1", null, { timeout: LONG });
+  await page.setInputFiles("[data-testid='csv-file']", a);
+  await ready(page, 1);
+  await page.click("[data-testid='add-cogging']");
+  await ready(page, 2);
+  const [download] = await Promise.all([page.waitForEvent("download"), page.click("[data-testid='save-model']")]);
+  const saved = join(tmp, "val-model.json");
+  await download.saveAs(saved);
+  const model = JSON.parse(readFileSync(saved, "utf8"));
+  assert.equal(model.format, "arclab-model/1");
+  assert.deepEqual(model.effects.map((e) => e.type), ["cogging"]);
+  // The CLI judges the page's file as it judges its own.
+  const native = JSON.parse(cli("compare", b, "--model", saved, "--json"));
+
+  await page.setInputFiles("[data-testid='csv-file']", b);
+  await ready(page, 3);
+  await page.click("[data-testid='check-saved']");
+  await page.waitForSelector("[data-testid='validation']:not([hidden])", { timeout: LONG });
+  const ratio = Number(await page.getAttribute("[data-testid='validation']", "data-floor-ratio"));
+  assert.ok(Math.abs(ratio - native.comparison.floor_ratio) < 1e-9 * native.comparison.floor_ratio, `page ${ratio} against the CLI's ${native.comparison.floor_ratio}`);
+  assert.ok(ratio < 1.3, `the same rig: ${ratio}x the floor`);
+  let text = await page.textContent("[data-testid='validation']");
+  assert.match(text, /In this record's own loop \(pid, on its yd\)/, text);
+  assert.match(text, /It follows the measured position within 2 counts RMS/, text);
+  assert.ok(Number(await page.getAttribute("[data-testid='validation']", "data-loop-counts")) < 2);
+  await page.screenshot({ path: join(artifacts, "model-validation.png"), fullPage: false });
+
+  await page.setInputFiles("[data-testid='csv-file']", other);
+  await ready(page, 4);
+  await page.setInputFiles("[data-testid='model-file']", saved);
+  await page.waitForFunction(() => Number(document.querySelector("[data-testid='validation']")?.dataset.floorRatio) > 10, null, { timeout: LONG });
+  text = await page.textContent("[data-testid='validation']");
+  assert.match(text, /Where it fails: /, text);
+  assert.match(text, /It misses the measured position by/, text);
+
+  // The fitted stage in the lab: its mass is the model's, in the lab's volts.
+  await page.setInputFiles("[data-testid='csv-file']", a);
+  await ready(page, 5);
+  await page.click("[data-testid='add-cogging']");
+  await ready(page, 6);
+  const [lab] = await Promise.all([page.context().waitForEvent("page"), page.click("[data-testid='open-lab']")]);
+  await lab.waitForFunction(() => window.arclab?.state, null, { timeout: LONG });
+  const rig = await lab.evaluate(() => window.arclab.state().rig);
+  assert.ok(Math.abs(rig.mass_v_s2_per_m - model.params.mass) < 1e-9, `lab mass ${rig.mass_v_s2_per_m} against the model's ${model.params.mass}`);
+  assert.ok(rig.effects.some((e) => e.type === "cogging"), JSON.stringify(rig.effects.map((e) => e.type)));
+  assert.deepEqual(page.problems, [], "no console errors");
+  await page.context().close();
+});

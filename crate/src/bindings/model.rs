@@ -6,6 +6,7 @@
 use wasm_bindgen::prelude::*;
 
 use crate::identify::data::measurement::{parse_csv, write_csv, Measurement};
+use crate::identify::model::saved::SavedModel;
 use crate::identify::views::analyse::{envelope, prediction_series};
 use crate::identify::{candidates_named, check_motion, moving_samples, EffectKind, IdentifyConfig, Session};
 use crate::teach::mysteries::{
@@ -188,6 +189,51 @@ impl ModelSession {
         let effects = self.effects(&effect_names(effects_json)?)?;
         let p = &self.0.analysis(&effects, window_s).map_err(js)?.prediction;
         to_json(&envelope(&p.t_s, &prediction_series(p), t0_s, t1_s, buckets))
+    }
+
+    /// The base plus `effects` (a JSON list of names) fitted here and saved as
+    /// `arclab fit --save` writes it (format `arclab-model/1`), `file` naming the record.
+    ///
+    /// # Errors
+    /// Unknown or unfittable effects.
+    #[wasm_bindgen(js_name = savedModelJson)]
+    pub fn saved_model_json(&mut self, effects_json: &str, file: &str) -> Result<String, JsError> {
+        let effects = self.effects(&effect_names(effects_json)?)?;
+        let samples = self.0.signals().len();
+        let f = self.0.fitted(&effects).map_err(js)?;
+        to_json(&SavedModel::new(&f.model, &f.fit, file, samples))
+    }
+
+    /// The base plus `effects` fitted here as the lab's stage (a rig as JSON, as the lab's
+    /// link takes it): [`SavedModel::lab_rig`] on the paper's travel and amplifier, the
+    /// forces divided by `u_gain` (the record's force unit per volt of the lab's
+    /// command; needed when the record is in newtons).
+    ///
+    /// # Errors
+    /// Unknown or unfittable effects, a record in N or A without `u_gain`.
+    #[wasm_bindgen(js_name = labRigJson)]
+    pub fn lab_rig_json(&mut self, effects_json: &str, u_gain: Option<f64>) -> Result<String, JsError> {
+        let saved: SavedModel = serde_json::from_str(&self.saved_model_json(effects_json, "")?)
+            .map_err(|e| JsError::new(&e.to_string()))?;
+        to_json(&saved.lab_rig(u_gain, &crate::sim::plant::Rig::paper()).map_err(js)?)
+    }
+
+    /// A saved model (`arclab fit --save`'s JSON, `source` naming its file) judged on
+    /// this record, nothing refitted, beside the same effects refitted here, and in the
+    /// record's own loop when it names its controller
+    /// ([`crate::identify::session::Validation`], as `arclab compare` prints it).
+    ///
+    /// # Errors
+    /// Text that is not a saved model, a model in another force unit.
+    #[wasm_bindgen(js_name = compareJson)]
+    pub fn compare_json(&mut self, saved_json: &str, source: &str) -> Result<String, JsError> {
+        let saved = SavedModel::parse(saved_json, source).map_err(js)?;
+        let lp = self.0.own_loop().map_err(js)?;
+        let v = self.0.validate_saved(&saved, lp.as_ref()).map_err(js)?;
+        let mut out = serde_json::to_value(&v).map_err(|e| JsError::new(&e.to_string()))?;
+        out["source"] = serde_json::to_value(&saved.source).map_err(|e| JsError::new(&e.to_string()))?;
+        out["effects"] = serde_json::to_value(saved.kinds()).map_err(|e| JsError::new(&e.to_string()))?;
+        to_json(&out)
     }
 
     /// The figures of a model without its diagnosis (for a ladder rung):

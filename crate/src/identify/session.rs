@@ -22,8 +22,11 @@ use crate::error::Result;
 use crate::identify::data::measurement::{ForceUnit, Measurement};
 use crate::identify::data::quality::{Quality, MAX_EXCLUDED_FRACTION};
 use crate::identify::model::rig::to_rig;
+use crate::identify::model::saved::{compare, Comparison, SavedModel};
 use crate::identify::views::analyse::{analyse, travel_of, Analysis, PageViews};
-use crate::identify::views::closed_loop::{closed_loop_of, MeasuredLoop, Rung};
+use crate::identify::views::closed_loop::{
+    closed_loop_of, controller_in_comments, LoopFigures, MeasuredLoop, Rung,
+};
 use crate::identify::{check_motion, fit_kinds, prepare_inspected, EffectKind, IdentifyConfig, ModelEffect};
 
 /// Lists of effects whose fitted model, diagnosis and views a session keeps (the
@@ -235,7 +238,65 @@ impl Session {
     }
 }
 
+/// A saved model judged on a session's record, nothing refitted ([`Session::validate_saved`]).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Validation {
+    /// The saved model's figures on this record.
+    pub comparison: Comparison,
+    /// The same effects refitted here: their force residual RMS (moving samples), in
+    /// the record's unit, for reference.
+    pub refit_residual_rms: f64,
+    /// In the record's loop, when one is given: the saved model's figures, then the
+    /// refitted model's.
+    pub closed_loop: Option<[LoopFigures; 2]>,
+}
+
 impl Session {
+    /// The saved model `saved` judged on this record without a refit
+    /// ([`crate::identify::model::saved::compare`]), beside the same effects refitted
+    /// here, and both run in the loop `lp` when it is given.
+    ///
+    /// # Errors
+    /// A record refused by its checks, a model in another force unit or lacking a
+    /// parameter, a loop the record cannot be replayed in (no `yd`).
+    pub fn validate_saved(&mut self, saved: &SavedModel, lp: Option<&MeasuredLoop>) -> Result<Validation> {
+        self.checked()?;
+        let unit = self.data.m.force_unit;
+        let comparison = compare(saved, &self.data.s, unit)?;
+        let f = self.fitted(&saved.kinds())?.clone();
+        let closed_loop = match lp {
+            None => None,
+            Some(lp) => {
+                let travel = travel_of(&self.data.s);
+                let mine = closed_loop_of(&saved.rig(travel, 1.0)?, lp, &self.data.m)?;
+                let refit = closed_loop_of(
+                    &to_rig(&f.model, &f.fit.params, &f.fit.thetas, travel)?,
+                    lp,
+                    &self.data.m,
+                )?;
+                Some([
+                    LoopFigures::of(&mine, lp, comparison.residual_rms, comparison.floor_rms, unit),
+                    LoopFigures::of(&refit, lp, f.fit.heldout_rms, comparison.floor_rms, unit),
+                ])
+            }
+        };
+        Ok(Validation { comparison, refit_residual_rms: f.fit.residual_rms, closed_loop })
+    }
+
+    /// The record's own loop, when it names its controller in a comment
+    /// ([`crate::identify::views::closed_loop::CONTROLLER_COMMENT`]) and holds `yd`:
+    /// that controller behind an encoder of the record's quantum.
+    ///
+    /// # Errors
+    /// A controller comment that is not a controller.
+    pub fn own_loop(&self) -> Result<Option<MeasuredLoop>> {
+        if self.data.m.yd_m.is_none() {
+            return Ok(None);
+        }
+        let q = self.data.s.quantum_m.unwrap_or(0.0);
+        Ok(controller_in_comments(&self.data.m.comments)?.map(|c| MeasuredLoop::lab(c, q)))
+    }
+
     /// The ladder of `effects` run in the record's loop `lp`: the base, then each
     /// effect added in the order given, each rung fitted here ([`Session::fitted`]) and
     /// driven in closed loop on the record's reference

@@ -5,7 +5,7 @@
 // job at a time, its failure shown in the message area.
 
 import { charts } from "./chartset.js";
-import { $, fmt } from "./dom.js";
+import { $, download, fmt } from "./dom.js";
 import { drawDiagnosis, drawFigures, drawLadder } from "./diagnosis.js";
 import { drawFit } from "./fit.js";
 import { busy, showMessage } from "./status.js";
@@ -280,13 +280,3 @@ export class ModelActions {
   }
 }
 
-/** @param {string} text @param {string} name */
-function download(text, name) {
-  const a = document.createElement("a");
-  a.href = URL.createObjectURL(new Blob([text], { type: "text/csv" }));
-  a.download = name;
-  document.body.append(a);
-  a.click();
-  a.remove();
-  setTimeout(() => URL.revokeObjectURL(a.href), 1000);
-}

@@ -29,3 +29,17 @@ export function fig(label, value, note, testid) {
   }
   return d;
 }
+
+/**
+ * Offers `text` as a file download named `name`.
+ * @param {string} text @param {string} name @param {string} [type] its MIME type
+ */
+export function download(text, name, type = "text/csv") {
+  const a = document.createElement("a");
+  a.href = URL.createObjectURL(new Blob([text], { type }));
+  a.download = name;
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+}

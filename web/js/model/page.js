@@ -18,6 +18,7 @@ import { drawMotion } from "./fit.js";
 import { ModelLesson } from "./lesson.js";
 import { busy, showMessage } from "./status.js";
 import { store } from "./store.js";
+import { wireModelTools } from "./validate.js";
 
 // The lab's message area (messages.js), with one entry: what cannot be used, and why.
 initMessages($("messages"));
@@ -63,6 +64,7 @@ async function start() {
     const f = e.dataTransfer?.files?.[0];
     if (f) actions.loadFile(f);
   });
+  wireModelTools(client.ask, (job) => actions.run(job));
   $("mystery-load").addEventListener("click", () => actions.loadMystery());
   $("mystery-download").addEventListener("click", () => actions.downloadMystery());
   $("window").addEventListener("change", () => actions.setWindow(Number($("window").value)));

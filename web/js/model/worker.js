@@ -6,7 +6,8 @@
 // Requests: {id, op: "load", file | csv, name} · {id, op: "mystery", name | seed,
 // experiment: "sweep" | "steps", load}
 // · {id, op: "analyse", effects, window_s} · {id, op: "detail", effects, window_s, t0, t1,
-// buckets} · {id, op: "rung", effects}.
+// buckets} · {id, op: "rung", effects} · {id, op: "saved", effects, record} · {id, op:
+// "labRig", effects, gain} · {id, op: "compare", json, source}.
 
 import init, {
   ModelSession,
@@ -18,9 +19,10 @@ import init, {
 
 /**
  * A request (see the header).
- * @typedef {{id: number, op: string, file?: File, csv?: string, name?: string, units?: {u?: string, x?: string},
+ * @typedef {{id: number, op: string, file?: File, csv?: string, name?: string,
+ *   units?: {u?: string, x?: string, gain?: number, cutoff?: number},
  *   seed?: number, experiment?: string, load?: boolean, label?: string, effects?: string[], window_s?: number,
- *   t0?: number, t1?: number, buckets?: number}} Request
+ *   t0?: number, t1?: number, buckets?: number, record?: string, gain?: number, json?: string, source?: string}} Request
  */
 
 /** The worker's side of the channel (the page is type-checked against the DOM's types). */
@@ -115,6 +117,19 @@ async function handle(msg) {
       if (!session) throw new Error("no measurement loaded");
       progress(id, `fitting base + ${msg.effects.join(" + ")}`);
       return JSON.parse(session.rung(JSON.stringify(msg.effects)));
+    }
+    case "saved": {
+      if (!session) throw new Error("no measurement loaded");
+      return session.savedModelJson(JSON.stringify(msg.effects), msg.record ?? "");
+    }
+    case "labRig": {
+      if (!session) throw new Error("no measurement loaded");
+      return session.labRigJson(JSON.stringify(msg.effects), msg.gain);
+    }
+    case "compare": {
+      if (!session) throw new Error("no measurement loaded");
+      progress(id, "judging the saved model on this record (and refitting its effects for reference)");
+      return JSON.parse(session.compareJson(msg.json ?? "", msg.source ?? "model file"));
     }
     default:
       throw new Error(`unknown request ${op}`);

@@ -12,10 +12,8 @@ use arclab::Error;
 use arclab::identify::diagnosis::report::force;
 use arclab::identify::model::saved::{compare, SavedModel};
 
-use arclab::identify::model::rig::to_rig;
-use arclab::identify::views::analyse::travel_of;
 use arclab::identify::views::closed_loop::{
-    closed_loop_of, controller_in_comments, ladder_text, ClosedLoop, LoopFigures, MeasuredLoop,
+    controller_in_comments, controller_words, ladder_text, LoopFigures, MeasuredLoop,
 };
 use arclab::sim::control::ControllerConfig;
 use arclab::sim::run::SimConfig;
@@ -192,26 +190,23 @@ pub fn compare_cmd(a: &CompareArgs) -> Result<(), Error> {
         println!("where it fails: {}", r.describe_in(unit));
     }
     if let Some(lp) = measured_loop(&a.closed_loop, &session)? {
-        let travel = travel_of(session.signals());
-        let saved_rig = saved.rig(travel, 1.0)?;
-        let f = session.fitted(&saved.kinds())?.clone();
-        let refit_rig = to_rig(&f.model, &f.fit.params, &f.fit.thetas, travel)?;
-        let m = session.measurement();
-        let (cs, cr) = (closed_loop_of(&saved_rig, &lp, m)?, closed_loop_of(&refit_rig, &lp, m)?);
-        let words = LoopFigures::of(&cs, &lp, c.residual_rms, c.floor_rms, unit).words;
-        let counts =
-            |x: &ClosedLoop| x.position_error_counts().map_or(String::new(), |n| format!(" ({n:.1} counts)"));
-        println!(
-            "closed loop ({} on this record's yd, encoder {:.3} um, no noise): the saved model against the measured position {:.3} um RMS{}, at most {:.3} um; the same effects refitted here {:.3} um RMS{}",
-            lp.controller.name(),
-            lp.quantum_m * 1e6,
-            cs.position_error_rms_m * 1e6,
-            counts(&cs),
-            cs.position_error_max_m * 1e6,
-            cr.position_error_rms_m * 1e6,
-            counts(&cr)
-        );
-        println!("  {words}");
+        let v = session.validate_saved(&saved, Some(&lp))?;
+        if let Some([mine, refit]) = &v.closed_loop {
+            let counts = |f: &LoopFigures| {
+                f.position_error_counts.map_or(String::new(), |n| format!(" ({n:.1} counts)"))
+            };
+            println!(
+                "closed loop ({} on this record's yd, encoder {:.3} um, no noise): the saved model against the measured position {:.3} um RMS{}, at most {:.3} um; the same effects refitted here {:.3} um RMS{}",
+                controller_words(&lp.controller),
+                lp.quantum_m * 1e6,
+                mine.position_error_rms_m * 1e6,
+                counts(mine),
+                mine.position_error_max_m * 1e6,
+                refit.position_error_rms_m * 1e6,
+                counts(refit)
+            );
+            println!("  {}", mine.words);
+        }
     }
     Ok(())
 }
