@@ -40,14 +40,17 @@ struct Strided {
 }
 
 impl Strided {
-    fn new(s: &Signals, idx: &[usize]) -> Self {
+    /// `approximate`: the filtered acceleration stands for the measured one, so a
+    /// column that the filter should take (a payload's step times the acceleration) is
+    /// approximated without it.
+    fn new(s: &Signals, idx: &[usize], approximate: bool) -> Self {
         let pick = |y: &[f64]| idx.iter().map(|&k| y[k]).collect();
         Strided {
             t_s: pick(&s.t_s),
             x_m: pick(&s.x_m),
             v_mps: pick(&s.v_mps),
             a_mps2: pick(&s.a_mps2),
-            a_raw_mps2: pick(&s.a_raw_mps2),
+            a_raw_mps2: pick(if approximate { &s.a_mps2 } else { &s.a_raw_mps2 }),
             u_v: pick(&s.u_raw_v),
             sign: pick(&s.sign),
         }
@@ -76,20 +79,42 @@ struct Objective<'a> {
     kind: EffectKind,
     /// The prepared base (`None`: build everything per trial).
     fast: Option<(lsq::FixedGram, Vec<lsq::Slot>)>,
-    /// The strided record, for a candidate whose columns need no filter.
+    /// The strided record, for a candidate whose columns need no filter (or, when
+    /// approximate, whose filter is left out).
     strided: Option<Strided>,
+    /// The filter of a filtered candidate's columns left out ([`Objective::approximate`]).
+    approximate: bool,
 }
 
 impl<'a> Objective<'a> {
     /// The objective for `kind` on top of `base`, whose design is `d`.
     fn new(s: &'a Signals, base: &'a [ModelEffect], d: &Design, kind: EffectKind) -> Self {
+        Self::with(s, base, d, kind, false)
+    }
+
+    /// As [`Objective::new`], a filtered candidate's columns taken without the filter at
+    /// the strided samples, the filtered acceleration standing for the measured one:
+    /// what the filter changes lies within a few of its time constants of a payload's
+    /// step (20 ms at 50 Hz), far inside a grid cell, so a grid over the record finds the
+    /// right cell at a sixth of the cost; the filtered objective then refines in it.
+    fn approximate(s: &'a Signals, base: &'a [ModelEffect], d: &Design, kind: EffectKind) -> Self {
+        Self::with(s, base, d, kind, true)
+    }
+
+    fn with(
+        s: &'a Signals,
+        base: &'a [ModelEffect],
+        d: &Design,
+        kind: EffectKind,
+        approximate: bool,
+    ) -> Self {
         let fast = if base.iter().any(|e| e.kind() == kind) { None } else { Self::prepare(s, base, d, kind) };
-        let unfiltered = kind.candidate().is_some_and(|c| !c.filtered);
+        let unfiltered = approximate || kind.candidate().is_some_and(|c| !c.filtered);
         let strided = match &fast {
-            Some((gram, _)) if unfiltered => Some(Strided::new(s, gram.strided_samples())),
+            Some((gram, _)) if unfiltered => Some(Strided::new(s, gram.strided_samples(), approximate)),
             _ => None,
         };
-        Objective { s, base, kind, fast, strided }
+        Objective { s, base, kind, fast, strided, approximate }
     }
 
     fn prepare(
@@ -165,7 +190,7 @@ impl<'a> Objective<'a> {
                 Some(design::input_delayed_at(s, delay_s, &idx))
             }
             None => {
-                let needs_filter = self.kind.candidate().is_some_and(|c| c.filtered);
+                let needs_filter = !self.approximate && self.kind.candidate().is_some_and(|c| c.filtered);
                 match &self.strided {
                     Some(st) => id.columns(&st.record(), cols),
                     None => id.columns(&record(s), cols),
@@ -349,7 +374,20 @@ pub(crate) fn candidate_given(
             let steps = (n - 1).max(1) as f64;
             let grid: Vec<f64> =
                 (0..n).map(|k| t0 + margin + (t1 - t0 - 2.0 * margin) * k as f64 / steps).collect();
-            one(s, bd, kind, false, &grid)
+            // The grid on the approximate objective, the refinement on the filtered one.
+            let (base, d) = bd;
+            let make = |p: f64| candidate_at(kind, &[p]);
+            let coarse = Objective::approximate(s, base, d, kind);
+            let fine = Objective::new(s, base, d, kind);
+            let vals = coarse.eval_many(&grid.iter().map(|g| make(*g)).collect::<Vec<_>>());
+            let best =
+                vals.iter().enumerate().filter(|(_, v)| v.is_finite()).min_by(|a, b| a.1.total_cmp(b.1));
+            best.map(|(i, _)| {
+                let (lo, hi) = (grid[i.saturating_sub(1)], grid[(i + 1).min(grid.len() - 1)]);
+                let mut f = |g: f64| fine.eval_many(&[make(g)]).first().copied().unwrap_or(f64::INFINITY);
+                let (x, fx) = golden(lo, hi, 18, &mut f);
+                make(if fx <= f(grid[i]) { x } else { grid[i] })
+            })
         }
         Search::Pitch { by_input } => {
             let make = |pitch_m: f64| candidate_at(kind, &[pitch_m]);
