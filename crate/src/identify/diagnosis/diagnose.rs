@@ -71,7 +71,7 @@ pub struct Diagnosis {
     /// them apart.
     pub ambiguity: Option<String>,
     /// How the rule chose the verdict where the table alone does not show it (see
-    /// [`rule_notes`]): a simpler candidate named before a better one, a candidate
+    /// `rule_notes`): a simpler candidate named before a better one, a candidate
     /// that passes the rule but is not named, the best one left out as not physical.
     pub rule_notes: Vec<String>,
     /// Effects that could not be tested on this data, with the reason.
