@@ -12,11 +12,13 @@
 //! from 8581778), for two intended changes: the payload candidate's column is the
 //! step times the measured acceleration filtered afterwards (it used the filtered
 //! acceleration and smeared the change: heavy-lunch + payload left 6.41 mV, now 0.490
-//! mV; the payload candidate on bumpy-road explained -618 % of the residual, now 0 %),
-//! and the candidate table is sorted by what each explains (Occam's choice no longer
-//! moves a simpler candidate to the top; it is said as a rule note). No other
-//! candidate's score moved by more than 1e-5 of the residual power except on
-//! heavy-lunch, whose residual the payload fix changed.
+//! mV; its time grid runs on the unfiltered approximation, the refinement on the
+//! filtered column), and the candidate table is sorted by what each explains (Occam's
+//! choice no longer moves a simpler candidate to the top; it is said as a rule note).
+//! No other candidate's score moved by more than 1e-5 of the residual power except on
+//! heavy-lunch, whose residual the payload fix changed, and the payload candidate on
+//! rigs without a payload, whose time is arbitrary there (bumpy-road: -618 % before,
+//! -518 % now: a step placed where the held-out blocks cannot see it).
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use serde::{Deserialize, Serialize};
