@@ -66,8 +66,26 @@ test("the summary across all lessons: a row per lesson, the core's CSV, printed 
   const page = await open(ctx, "", { viewport: { width: 1280, height: 720 } });
   await page.waitForFunction(() => document.body.classList.contains("ready"), null, { timeout: LONG });
   const ids = await page.evaluate(() => window.arclab.lessons());
+  // The 44 runs go in a worker: the page answers while they run (a 50 ms timer, started
+  // before the click, never fires more than 250 ms late).
+  await page.evaluate(() => {
+    const w = /** @type {any} */ (window);
+    w.summaryLag = 0;
+    let last = performance.now();
+    w.summaryTimer = setInterval(() => {
+      const now = performance.now();
+      w.summaryLag = Math.max(w.summaryLag, now - last - 50);
+      last = now;
+    }, 50);
+  });
   await page.getByTestId("lesson-summary-open").click();
   await page.waitForFunction(() => document.querySelector("#lesson-summary")?.getAttribute("data-state") === "done", null, { timeout: LONG * 2 });
+  const lag = await page.evaluate(() => {
+    const w = /** @type {any} */ (window);
+    clearInterval(w.summaryTimer);
+    return w.summaryLag;
+  });
+  assert.ok(lag < 250, `the page stalled ${lag} ms while the summary ran`);
   const rows = await page.$$eval("[data-testid='lesson-summary-table'] tbody tr", (trs) => trs.map((t) => t.dataset.lesson));
   assert.deepEqual(rows, ids);
   const lines = await page.getByTestId("lesson-summary-lines").textContent();

@@ -21,6 +21,7 @@ import { SLOTS, clearLocal, clone, defaultState } from "./state.js";
 import { RigPanel } from "./views/rig.js";
 import { SlotPanel } from "./views/slot.js";
 import { TrajectoryPanel } from "./views/trajectory.js";
+import { summaryInWorker } from "./summary.js";
 import { Exports } from "./app/exports.js";
 import { Figures } from "./app/figures.js";
 import { exposeHooks } from "./app/hooks.js";
@@ -118,7 +119,7 @@ export class App {
       $("lesson-card"),
       JSON.parse(api.lessonsJson()),
       (/** @type {Lesson} */ l) => this.pickLesson(l),
-      () => api.lessonSummary(),
+      () => summaryInWorker(),
       (id) => api.lessonCounterfactual(id),
     );
     exerciseBuilder($("exercise-panel"), {

@@ -25,7 +25,7 @@ export class LessonsView {
    * @param {HTMLElement} panel @param {HTMLElement} card
    * @param {Lesson[]} lessons the core's (lessonsJson)
    * @param {(lesson: Lesson) => void} onPick
-   * @param {(() => import("./summary.js").LessonSummary) | null} [summarise] the core's
+   * @param {(() => Promise<import("./summary.js").LessonSummary>) | null} [summarise] the core's
    *   summary across every lesson (lessonSummary); without it, no summary button
    * @param {((id: string) => Counterfactual) | null} [counterfactual] the core's rerun of a
    *   lesson's own setup without its mechanism (lessonCounterfactual), shown in the Why

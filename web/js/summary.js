@@ -57,7 +57,7 @@ function download(text, name) {
 export class SummaryView {
   /**
    * @param {HTMLElement} host where the summary shows (created hidden)
-   * @param {() => LessonSummary} compute the core's summary (runs every lesson: seconds)
+   * @param {() => Promise<LessonSummary>} compute the core's summary (runs every lesson: seconds, in a worker)
    */
   constructor(host, compute) {
     this.host = host;
@@ -75,16 +75,17 @@ export class SummaryView {
     }
     this.host.dataset.state = "computing";
     this.host.replaceChildren(el("h2", { text: "Summary across all lessons" }), el("p", { class: "note", text: "Running every lesson, and each again without its mechanism…" }));
-    // Let the note paint before the core runs the lessons.
-    setTimeout(() => {
-      try {
-        this.summary = this.compute();
-        this.render(this.summary);
-      } catch (e) {
+    // The core runs the lessons in a worker: the page keeps answering meanwhile.
+    this.compute().then(
+      (s) => {
+        this.summary = s;
+        if (!this.host.hidden) this.render(s);
+      },
+      (e) => {
         this.host.dataset.state = "error";
         this.host.replaceChildren(el("h2", { text: "Summary across all lessons" }), el("p", { class: "note", text: `The summary could not be computed: ${e instanceof Error ? e.message : String(e)}` }));
-      }
-    }, 30);
+      },
+    );
   }
 
   close() {
@@ -144,4 +145,25 @@ export class SummaryView {
     window.addEventListener("afterprint", done);
     window.print();
   }
+}
+
+/**
+ * The core's summary (`lessonSummary`) computed in a module worker (summary-worker.js),
+ * so the 44 runs do not freeze the page.
+ * @returns {Promise<LessonSummary>}
+ */
+export function summaryInWorker() {
+  return new Promise((resolve, reject) => {
+    const w = new Worker(new URL("./summary-worker.js", import.meta.url), { type: "module" });
+    w.onmessage = (e) => {
+      w.terminate();
+      if (e.data?.ok) resolve(e.data.result);
+      else reject(new Error(e.data?.error ?? "the summary's worker failed"));
+    };
+    w.onerror = (e) => {
+      w.terminate();
+      reject(new Error(e.message || "the summary's worker could not start"));
+    };
+    w.postMessage({});
+  });
 }
