@@ -10,7 +10,8 @@
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use arclab::sim::metrics::Metrics;
-use arclab::teach::lessons::{lesson, run, run_counterfactual, Claim, Expect, LESSONS};
+use arclab::teach::lesson_list::{lesson, LESSONS};
+use arclab::teach::lessons::{run, run_counterfactual, Claim, Expect};
 use arclab::teach::summary::{summary, CSV_HEADER};
 
 #[test]

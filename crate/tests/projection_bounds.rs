@@ -70,7 +70,7 @@ proptest! {
 #[test]
 fn without_projection_the_drift_case_leaves_the_bounds_and_with_it_stays_bounded() {
     use arclab::sim::control::ControllerConfig;
-    use arclab::teach::lessons::lesson;
+    use arclab::teach::lesson_list::lesson;
     let l = lesson("projection-drift").expect("lesson");
     let [with, without] = l.configs().expect("configs");
     let (ControllerConfig::Dcarc(gw), ControllerConfig::Dcarc(go)) =

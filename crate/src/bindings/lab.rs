@@ -66,14 +66,14 @@ pub fn describe() -> Result<JsValue, JsError> {
 
 /// The lessons as JSON: `[{id, title, look_at, question, plots, window_s, claim, slots,
 /// why, configs: [A, B], prediction: {question, choices: [{id, text}]}}]`
-/// ([`crate::teach::lessons::LESSONS`], [`crate::teach::predict::prediction`]).
+/// ([`crate::teach::lesson_list::LESSONS`], [`crate::teach::predict::prediction`]).
 ///
 /// # Errors
 /// When a lesson's configuration does not build (a bug the native tests catch).
 #[wasm_bindgen(js_name = lessonsJson)]
 pub fn lessons_json() -> Result<String, JsError> {
     let mut list = Vec::new();
-    for l in crate::teach::lessons::LESSONS {
+    for l in crate::teach::lesson_list::LESSONS {
         let mut v = serde_json::to_value(l).map_err(|e| JsError::new(&e.to_string()))?;
         let configs = l.configs().map_err(js)?;
         if let Some(obj) = v.as_object_mut() {
@@ -99,7 +99,7 @@ pub fn lessons_json() -> Result<String, JsError> {
 /// An unknown lesson id.
 #[wasm_bindgen(js_name = lessonVerdict)]
 pub fn lesson_verdict(id: &str, a: &Lab, b: &Lab) -> Result<JsValue, JsError> {
-    let l = crate::teach::lessons::lesson(id).map_err(js)?;
+    let l = crate::teach::lesson_list::lesson(id).map_err(js)?;
     let fa = l.figures(a.0.trace(), a.0.config());
     let fb = l.figures(b.0.trace(), b.0.config());
     to_js(&l.evaluate(&fa, &fb))
@@ -113,7 +113,7 @@ pub fn lesson_verdict(id: &str, a: &Lab, b: &Lab) -> Result<JsValue, JsError> {
 /// An unknown lesson id.
 #[wasm_bindgen(js_name = lessonOutcome)]
 pub fn lesson_outcome(id: &str, a: &Lab, b: &Lab) -> Result<Option<String>, JsError> {
-    let l = crate::teach::lessons::lesson(id).map_err(js)?;
+    let l = crate::teach::lesson_list::lesson(id).map_err(js)?;
     let fa = l.figures(a.0.trace(), a.0.config());
     let fb = l.figures(b.0.trace(), b.0.config());
     Ok(crate::teach::predict::outcome(l, &fa, &fb).map(str::to_string))
@@ -127,7 +127,7 @@ pub fn lesson_outcome(id: &str, a: &Lab, b: &Lab) -> Result<Option<String>, JsEr
 /// An unknown lesson id, or a run that fails (a bug the native tests catch).
 #[wasm_bindgen(js_name = lessonCounterfactual)]
 pub fn lesson_counterfactual(id: &str) -> Result<JsValue, JsError> {
-    let l = crate::teach::lessons::lesson(id).map_err(js)?;
+    let l = crate::teach::lesson_list::lesson(id).map_err(js)?;
     let (v, _) = crate::teach::lessons::run_counterfactual(l).map_err(js)?;
     to_js(&v)
 }

@@ -7,6 +7,7 @@
 //! are rendered from the runs ([`crate::teach::lessons::Lesson::evaluate`],
 //! [`crate::teach::lessons::Lesson::judge_counterfactual`]).
 
+use crate::error::{Error, Result};
 use crate::teach::lessons::{Claim, Counterfactual, Expect, Figure, Lesson, Slot};
 
 const DCARC: Slot = Slot { controller: "dcarc", sets: &[], label: "DCARC" };
@@ -287,3 +288,14 @@ pub const LESSONS: &[Lesson] = &[
         },
     },
 ];
+
+/// The lesson with the given id.
+///
+/// # Errors
+/// An unknown id; the error lists the lessons.
+pub fn lesson(id: &str) -> Result<&'static Lesson> {
+    LESSONS.iter().find(|l| l.id == id).ok_or_else(|| {
+        let ids: Vec<&str> = LESSONS.iter().map(|l| l.id).collect();
+        Error::unknown("lesson", id, &ids)
+    })
+}

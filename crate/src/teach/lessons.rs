@@ -24,8 +24,6 @@ use crate::sim::run::SimConfig;
 use crate::sim::settings::apply_sets;
 use crate::teach::presets::config_for;
 
-pub use crate::teach::lesson_list::LESSONS;
-
 /// A figure of merit a claim is about.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "kebab-case")]
@@ -396,17 +394,6 @@ pub(crate) fn capitalise(s: &str) -> String {
         Some(f) => f.to_uppercase().collect::<String>() + c.as_str(),
         None => String::new(),
     }
-}
-
-/// The lesson with the given id.
-///
-/// # Errors
-/// An unknown id; the error lists the lessons.
-pub fn lesson(id: &str) -> Result<&'static Lesson> {
-    LESSONS.iter().find(|l| l.id == id).ok_or_else(|| {
-        let ids: Vec<&str> = LESSONS.iter().map(|l| l.id).collect();
-        Error::unknown("lesson", id, &ids)
-    })
 }
 
 /// Runs a lesson's two slots and judges its claim.

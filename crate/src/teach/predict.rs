@@ -102,7 +102,7 @@ pub fn outcome(l: &Lesson, a: &Metrics, b: &Metrics) -> Option<&'static str> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::teach::lessons::LESSONS;
+    use crate::teach::lesson_list::LESSONS;
 
     fn with_max(e: f64) -> Metrics {
         Metrics {
@@ -126,7 +126,7 @@ mod tests {
             }
             assert_eq!(outcome(l, &Metrics::default(), &with_max(1e-6)), None, "{}", l.id);
         }
-        let l = crate::teach::lessons::lesson("pid-vs-dcarc").unwrap(); // A at least 3x smaller
+        let l = crate::teach::lesson_list::lesson("pid-vs-dcarc").unwrap(); // A at least 3x smaller
         let at = |r: f64| outcome(l, &with_max(1e-6), &with_max(r * 1e-6)).unwrap();
         assert_eq!(
             [at(9.0), at(3.0), at(2.0), at(1.0), at(0.5), at(1.0 / 3.0), at(0.1)],
@@ -137,7 +137,7 @@ mod tests {
         // A bound claim (no lesson makes one today): within or beyond, whatever B does.
         let within = Lesson {
             claim: Claim::AWithin { figure: Figure::MaxError, bound_m: 20e-6 },
-            ..*crate::teach::lessons::lesson("real-stage").unwrap()
+            ..*crate::teach::lesson_list::lesson("real-stage").unwrap()
         };
         let p = prediction(&within);
         assert_eq!(p.choices.iter().map(|c| c.id).collect::<Vec<_>>(), ["within", "beyond"]);
@@ -149,7 +149,7 @@ mod tests {
     fn a_held_ratio_claim_is_its_own_bin() {
         // A claim that held is borne out by the bin the claim names: the page judges a
         // prediction by the same figures the verdict quotes.
-        let l = crate::teach::lessons::lesson("pid-vs-dcarc").unwrap();
+        let l = crate::teach::lesson_list::lesson("pid-vs-dcarc").unwrap();
         let (a, b) = (with_max(2e-6), with_max(18e-6));
         assert!(l.evaluate(&a, &b).held);
         assert_eq!(outcome(l, &a, &b), Some("a-far"));

@@ -10,7 +10,8 @@ use serde::Serialize;
 
 use crate::error::Result;
 use crate::sim::metrics::Metrics;
-use crate::teach::lessons::{run, run_counterfactual, CounterfactualVerdict, Lesson, Verdict, LESSONS};
+use crate::teach::lesson_list::LESSONS;
+use crate::teach::lessons::{run, run_counterfactual, CounterfactualVerdict, Lesson, Verdict};
 
 /// Two figures closer than this ratio (either way) are even: no slot wins.
 pub const EVEN_WITHIN: f64 = 1.25;

@@ -3,7 +3,8 @@
 use arclab::identify::data::measurement::write_csv;
 use arclab::sim::control::ControllerKind;
 use arclab::sim::settings::apply_sets;
-use arclab::teach::lessons::{lesson, run as run_lesson, run_counterfactual, LESSONS};
+use arclab::teach::lesson_list::{lesson, LESSONS};
+use arclab::teach::lessons::{run as run_lesson, run_counterfactual};
 use arclab::teach::mysteries::{experiment, hidden_effects, measure, mysteries, step_experiment};
 use arclab::teach::presets::{preset, PRESET_NAMES};
 use arclab::teach::summary::summary;
