@@ -198,10 +198,15 @@ impl ModelSession {
     /// Unknown or unfittable effects.
     #[wasm_bindgen(js_name = savedModelJson)]
     pub fn saved_model_json(&mut self, effects_json: &str, file: &str) -> Result<String, JsError> {
+        to_json(&self.saved(effects_json, file)?)
+    }
+
+    /// The base plus `effects` fitted here, as a saved model of the record `file`.
+    fn saved(&mut self, effects_json: &str, file: &str) -> Result<SavedModel, JsError> {
         let effects = self.effects(&effect_names(effects_json)?)?;
         let samples = self.0.signals().len();
         let f = self.0.fitted(&effects).map_err(js)?;
-        to_json(&SavedModel::new(&f.model, &f.fit, file, samples))
+        Ok(SavedModel::new(&f.model, &f.fit, file, samples))
     }
 
     /// The base plus `effects` fitted here as the lab's stage (a rig as JSON, as the lab's
@@ -213,8 +218,7 @@ impl ModelSession {
     /// Unknown or unfittable effects, a record in N or A without `u_gain`.
     #[wasm_bindgen(js_name = labRigJson)]
     pub fn lab_rig_json(&mut self, effects_json: &str, u_gain: Option<f64>) -> Result<String, JsError> {
-        let saved: SavedModel = serde_json::from_str(&self.saved_model_json(effects_json, "")?)
-            .map_err(|e| JsError::new(&e.to_string()))?;
+        let saved = self.saved(effects_json, "")?;
         to_json(&saved.lab_rig(u_gain, &crate::sim::plant::Rig::paper()).map_err(js)?)
     }
 

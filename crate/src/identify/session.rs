@@ -90,6 +90,15 @@ struct Data {
 }
 
 impl Data {
+    /// The record's own loop ([`Session::own_loop`]).
+    fn own_loop(&self) -> Result<Option<MeasuredLoop>> {
+        if self.m.yd_m.is_none() {
+            return Ok(None);
+        }
+        let q = self.s.quantum_m.unwrap_or(0.0);
+        Ok(controller_in_comments(&self.m.comments)?.map(|c| MeasuredLoop::lab(c, q)))
+    }
+
     /// Fits the base plus `effects`, forces reported in the measurement's unit.
     fn fit(&self, effects: &[EffectKind]) -> Result<Fitted> {
         let (model, mut fit) = fit_kinds(&self.s, effects, &self.cfg)?;
@@ -290,11 +299,7 @@ impl Session {
     /// # Errors
     /// A controller comment that is not a controller.
     pub fn own_loop(&self) -> Result<Option<MeasuredLoop>> {
-        if self.data.m.yd_m.is_none() {
-            return Ok(None);
-        }
-        let q = self.data.s.quantum_m.unwrap_or(0.0);
-        Ok(controller_in_comments(&self.data.m.comments)?.map(|c| MeasuredLoop::lab(c, q)))
+        self.data.own_loop()
     }
 
     /// The ladder of `effects` run in the record's loop `lp`: the base, then each
@@ -394,7 +399,10 @@ fn analysed<'a>(
         return Ok(&analyses.items[i].1);
     }
     let (fitted, d) = diagnosed(data, models, effects)?;
-    let a = analyse(&data.m, &data.s, &fitted.model, d, window_s)?;
+    // A controller comment that does not read as one only means no loop view here (the
+    // record's checks say what is wrong with the record).
+    let own = data.own_loop().ok().flatten();
+    let a = analyse(&data.m, &data.s, &fitted.model, d, window_s, own.as_ref())?;
     Ok(analyses.insert(key, a))
 }
 

@@ -10,7 +10,7 @@ use arclab::identify::{candidates_named, IdentifyConfig, Session};
 use arclab::Error;
 
 use arclab::identify::diagnosis::report::force;
-use arclab::identify::model::saved::{compare, SavedModel};
+use arclab::identify::model::saved::SavedModel;
 
 use arclab::identify::views::closed_loop::{
     controller_in_comments, controller_words, ladder_text, LoopFigures, MeasuredLoop,
@@ -151,10 +151,18 @@ pub fn compare_cmd(a: &CompareArgs) -> Result<(), Error> {
     let saved = SavedModel::parse(&read_text(&a.model)?, &a.model.display().to_string())?;
     let mut session = load(&a.data)?;
     let unit = session.measurement().force_unit;
-    let c = compare(&saved, session.signals(), unit)?;
-    let refit = session.fitted(&saved.kinds())?.fit.clone();
+    // One judgement of the saved model (and of its loop, when asked for); the refit it
+    // holds for reference is the session's, fitted once.
+    let lp = measured_loop(&a.closed_loop, &session)?;
+    let v = session.validate_saved(&saved, lp.as_ref())?;
+    let c = &v.comparison;
     if a.data.json {
-        return print_json(&serde_json::json!({ "comparison": c, "refit": refit, "model": saved }));
+        let refit = &session.fitted(&saved.kinds())?.fit;
+        let mut out = serde_json::json!({ "comparison": c, "refit": refit, "model": saved });
+        if let Some(cl) = &v.closed_loop {
+            out["closed_loop"] = serde_json::to_value(cl).map_err(|e| Error::Io(e.to_string()))?;
+        }
+        return print_json(&out);
     }
     print!("{}", record_text(session.quality(), unit));
     let names: Vec<String> = saved.kinds().iter().map(ToString::to_string).collect();
@@ -173,10 +181,10 @@ pub fn compare_cmd(a: &CompareArgs) -> Result<(), Error> {
         force(c.floor_rms, unit),
         c.floor_ratio
     );
-    let above = 100.0 * (c.residual_rms / refit.residual_rms - 1.0);
+    let above = 100.0 * (c.residual_rms / v.refit_residual_rms - 1.0);
     println!(
         "the same effects refitted here: residual RMS {} (the saved model's is {:.1} % {})",
-        force(refit.residual_rms, unit),
+        force(v.refit_residual_rms, unit),
         above.abs(),
         if above >= 0.0 { "above it" } else { "below it" }
     );
@@ -189,24 +197,20 @@ pub fn compare_cmd(a: &CompareArgs) -> Result<(), Error> {
     for r in &c.regions {
         println!("where it fails: {}", r.describe_in(unit));
     }
-    if let Some(lp) = measured_loop(&a.closed_loop, &session)? {
-        let v = session.validate_saved(&saved, Some(&lp))?;
-        if let Some([mine, refit]) = &v.closed_loop {
-            let counts = |f: &LoopFigures| {
-                f.position_error_counts.map_or(String::new(), |n| format!(" ({n:.1} counts)"))
-            };
-            println!(
-                "closed loop ({} on this record's yd, encoder {:.3} um, no noise): the saved model against the measured position {:.3} um RMS{}, at most {:.3} um; the same effects refitted here {:.3} um RMS{}",
-                controller_words(&lp.controller),
-                lp.quantum_m * 1e6,
-                mine.position_error_rms_m * 1e6,
-                counts(mine),
-                mine.position_error_max_m * 1e6,
-                refit.position_error_rms_m * 1e6,
-                counts(refit)
-            );
-            println!("  {}", mine.words);
-        }
+    if let (Some(lp), Some([mine, refit])) = (&lp, &v.closed_loop) {
+        let counts =
+            |f: &LoopFigures| f.position_error_counts.map_or(String::new(), |n| format!(" ({n:.1} counts)"));
+        println!(
+            "closed loop ({} on this record's yd, encoder {:.3} um, no noise): the saved model against the measured position {:.3} um RMS{}, at most {:.3} um; the same effects refitted here {:.3} um RMS{}",
+            controller_words(&lp.controller),
+            lp.quantum_m * 1e6,
+            mine.position_error_rms_m * 1e6,
+            counts(mine),
+            mine.position_error_max_m * 1e6,
+            refit.position_error_rms_m * 1e6,
+            counts(refit)
+        );
+        println!("  {}", mine.words);
     }
     Ok(())
 }

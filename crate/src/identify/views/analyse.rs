@@ -19,9 +19,7 @@ use crate::identify::diagnosis::diagnose::Diagnosis;
 use crate::identify::model::catalogue::{EffectKind, ModelEffect, Params};
 use crate::identify::model::design::{bristle_path, REST_SPEED_MPS};
 use crate::identify::model::rig::{stable_substeps, to_rig, FittedRig};
-use crate::identify::views::closed_loop::{
-    closed_loop_of, controller_in_comments, LoopFigures, MeasuredLoop,
-};
+use crate::identify::views::closed_loop::{closed_loop_of, LoopFigures, MeasuredLoop};
 use crate::sim::plant::Plant;
 
 /// Two-sided 99 % quantile of the standard normal distribution.
@@ -452,7 +450,9 @@ fn offset_in(m: &Measurement, s: &Signals) -> Result<usize> {
 
 /// The views of `model`, fitted to the signals `s` of `m` and diagnosed (`diagnosis`,
 /// whose fit holds the output and the residual): the force prediction from that fit,
-/// the motion simulated over windows of `window_s`, and their figures. Nothing is
+/// the motion simulated over windows of `window_s`, the model in the record's own loop
+/// `own_loop` when it has one ([`crate::identify::Session::own_loop`]), and their
+/// figures. Nothing is
 /// fitted; [`crate::identify::Session::analysis`] runs the stages before it once.
 ///
 /// # Errors
@@ -464,6 +464,7 @@ pub fn analyse(
     model: &[ModelEffect],
     diagnosis: &Diagnosis,
     window_s: f64,
+    own_loop: Option<&MeasuredLoop>,
 ) -> Result<Analysis> {
     let fit = &diagnosis.fit;
     if fit.y.len() != s.len() || fit.residual.len() != s.len() {
@@ -474,22 +475,17 @@ pub fn analyse(
     let sim = simulate_windows(s, &rig, window_s)?;
     let lo = offset_in(m, s)?;
     let x_meas_m = m.x_m[lo..lo + s.len()].to_vec();
-    // The record's own loop, when it names its controller (a comment it cannot read is
-    // an error of the record, said at loading; here it only means no loop view).
-    let in_loop = match (&m.yd_m, controller_in_comments(&m.comments)) {
-        (Some(_), Ok(Some(controller))) => {
-            let lp = MeasuredLoop::lab(controller, s.quantum_m.unwrap_or(0.0));
-            let c = closed_loop_of(&rig, &lp, m)?;
-            let figures =
-                LoopFigures::of(&c, &lp, fit.heldout_rms, diagnosis.floor.force_rms_v, m.force_unit);
+    let (x_loop_m, loop_figures) = match own_loop {
+        Some(lp) => {
+            let c = closed_loop_of(&rig, lp, m)?;
+            let figures = LoopFigures::of(&c, lp, fit.heldout_rms, diagnosis.floor.force_rms_v, m.force_unit);
             let mut x = c.x_sim_m;
             // A stopped run: the rest is not drawn.
             x.resize(m.len(), f64::NAN);
-            Some((x[lo..lo + s.len()].to_vec(), figures))
+            (Some(x[lo..lo + s.len()].to_vec()), Some(figures))
         }
-        _ => None,
+        None => (None, None),
     };
-    let (x_loop_m, loop_figures) = in_loop.map_or((None, None), |(x, f)| (Some(x), Some(f)));
     let start_of: Vec<f64> = {
         let mut v = vec![0.0; s.len()];
         let mut starts = sim.starts.iter().peekable();
