@@ -19,6 +19,14 @@
 //! heavy-lunch, whose residual the payload fix changed, and the payload candidate on
 //! rigs without a payload, whose time is arbitrary there (bumpy-road: -618 % before,
 //! -518 % now: a step placed where the held-out blocks cannot see it).
+//!
+//! Both parts were re-blessed on 2026-12-22 (the fits now in today's parameter names)
+//! for one intended change of physics: the plant evaluates every force at the middle of
+//! its sub-step instead of the start (explicit Euler lagged a viscous force by half a
+//! sub-step, which identification saw as a mass lighter by `B h / 2`, 1e-5 of the
+//! mystery rigs' mass; `tests/substep_convergence.rs` checks the new step is second
+//! order). Before re-blessing, the first difference was the viscous rig's x at row 1:
+//! -0.19964013313927725 m before, -0.1996401403124962 m now (3.6e-8 relative).
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use serde::{Deserialize, Serialize};
@@ -109,6 +117,10 @@ struct FitRecord {
     verdict: Option<String>,
     /// The diagnosis' candidates: name and explained fraction.
     candidates: Vec<(String, f64)>,
+    /// True when `params` are in today's names and signs (blessed since 2026-12-22);
+    /// false for 8581778's names, read through [`renamed`].
+    #[serde(default)]
+    todays_names: bool,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -194,6 +206,7 @@ fn fit_record(mystery: &str, effects: &[&str]) -> FitRecord {
         params,
         verdict: d.verdict.map(|k| k.to_string()),
         candidates: d.candidates.iter().map(|c| (c.effect.to_string(), c.explained_fraction)).collect(),
+        todays_names: true,
     }
 }
 
@@ -246,7 +259,10 @@ fn the_redesign_keeps_every_force_and_every_fit() {
         let mut before: Vec<(String, f64)> = o
             .params
             .iter()
-            .filter_map(|(k, v)| renamed(k).map(|(name, sign)| (name.to_string(), sign * v)))
+            .filter_map(|(k, v)| match o.todays_names {
+                true => Some((k.clone(), *v)),
+                false => renamed(k).map(|(name, sign)| (name.to_string(), sign * v)),
+            })
             .collect();
         before.sort_by(|a, b| a.0.cmp(&b.0));
         assert_eq!(before.len(), n.params.len(), "{what}: {before:?} now {:?}", n.params);

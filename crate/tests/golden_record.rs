@@ -2,6 +2,11 @@
 //! suite (`tests/web.rs`) checks too: together they show native and wasm give the same
 //! record. Regenerate after an intended physics change with
 //! `ARCLAB_BLESS=1 cargo test --release --test golden_record`.
+//!
+//! Re-blessed on 2026-12-22 for the plant's sub-step evaluated at its middle (an intended
+//! change of physics, see `tests/substep_convergence.rs`): before it, paper-high-speed /
+//! dcarc's x at t = 0.005 s was -0.19943711327461805 m, now -0.19943713587432782 m
+//! (1.1e-7 relative).
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 mod common;

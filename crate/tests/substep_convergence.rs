@@ -58,3 +58,42 @@ fn encoder_figures_agree_within_one_count() {
         }
     }
 }
+
+/// A stage with viscous friction only, pushed from rest by a held input, has the exact
+/// motion `v = (u/B)(1 - exp(-t/tau))`, `tau = m/B`. The plant's sub-steps converge on
+/// it at second order: the error falls about 4x when the sub-steps double (explicit
+/// Euler, which evaluates the force at each sub-step's start, gives 2x and lags the
+/// viscous force by half a sub-step, a mass error of `B h / 2`).
+#[test]
+fn a_viscous_stage_converges_at_second_order_on_its_exact_motion() {
+    use arclab::effects::Viscous;
+    use arclab::sim::plant::{Effect, Plant, Rig};
+    let (m, b, u) = (0.2, 0.25, 0.5);
+    let rig = Rig {
+        mass_v_s2_per_m: m,
+        effects: vec![Effect::Viscous(Viscous { b_v_s_per_m: b })],
+        saturation_v: None,
+        current_lag_s: None,
+        travel_m: [-10.0, 10.0],
+    };
+    let dt = 2e-4;
+    let samples = 2000; // 0.4 s, about half a time constant (0.8 s)
+    let error = |substeps: usize| {
+        let mut p = Plant::new(rig.clone(), 0.0, dt).expect("rig");
+        for k in 0..samples {
+            p.advance(u, k as f64 * dt, dt, substeps).expect("step");
+        }
+        let (t, tau) = (samples as f64 * dt, m / b);
+        let v = u / b * (1.0 - (-t / tau).exp());
+        let x = u / b * (t - tau * (1.0 - (-t / tau).exp()));
+        let s = p.state();
+        ((s.v_mps - v) / v).abs().max(((s.x_m - x) / x).abs())
+    };
+    let (e1, e2, e4) = (error(1), error(2), error(4));
+    let (r1, r2) = (e1 / e2, e2 / e4);
+    assert!(
+        r1 > 3.5 && r2 > 3.5,
+        "errors {e1:e}, {e2:e}, {e4:e}: ratios {r1:.2}, {r2:.2} (second order gives 4)"
+    );
+    assert!(e1 < 1e-7, "one sub-step per 0.2 ms sample is already within {e1:e} relative");
+}

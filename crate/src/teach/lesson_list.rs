@@ -127,7 +127,11 @@ pub const LESSONS: &[Lesson] = &[
             shared: &["rig.lugre.sigma0_v_per_m=700000", "rig.lugre.sigma1_v_s_per_m=0"],
             sets: [&["controller.lugre.sigma0_v_per_m=700000", "controller.lugre.sigma1_v_s_per_m=0"], &[]],
             replace: [None, None],
-            expect: Expect::Closes { factor: 1.35 },
+            // Both figures are then at the laser's chatter level, and which count a sample
+            // falls on moves them: ARC-LuGre's is 0.264 / 0.151 / 0.264 um at 16 / 64 / 256
+            // plant sub-steps (DCARC's 0.181-0.184), a ratio of 0.83x to 1.46x, against
+            // the claim's 15.7x. The factor holds that spread.
+            expect: Expect::Closes { factor: 1.6 },
         },
     },
     Lesson {

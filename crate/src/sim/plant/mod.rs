@@ -3,9 +3,14 @@
 //! A [`Rig`] is the stage's description (mass, a list of [`Effect`]s with their true
 //! values, input saturation, current-loop lag, travel); a [`Plant`] is a rig in motion.
 //! The plant is advanced over one control sample at a time with the input held
-//! (zero-order hold), in `substeps` sub-steps (explicit velocity update, trapezoidal
-//! position update: exact for a force held over the sub-step); the LuGre bristle
-//! uses its exact exponential update inside each sub-step.
+//! (zero-order hold), in `substeps` sub-steps: every force law is evaluated at the
+//! sub-step's middle (position and velocity predicted from the last acceleration plus
+//! the input's step), then the velocity is updated explicitly and the position by the
+//! trapezoid (exact for a force held over the sub-step). Evaluating at the start
+//! instead (explicit Euler) lags a velocity-dependent force by half a sub-step, which
+//! made a viscous `B` look like a mass lighter by `B h / 2` to identification (1e-5 of
+//! the mystery rigs' mass). The LuGre bristle uses its exact exponential update inside
+//! each sub-step, at the middle's velocity.
 
 pub use crate::effects::{
     BristleDamping, Disturbance, Effect, EffectKind, EffectState, ForceInput, Harmonic, LuGre, LuGreInverse,
@@ -288,6 +293,7 @@ impl Plant {
         // Locals in the hot loop; written back once per sample.
         let (mut x, mut v, mut a) = (self.state.x_m, self.state.v_mps, self.state.a_mps2);
         let mut u_app = self.u_applied_v;
+        let mut u_prev = u_app;
         let (mut friction, mut dist) = (0.0, 0.0);
         let states = &mut self.states;
         let effects = &self.rig.effects;
@@ -298,7 +304,15 @@ impl Plant {
                 Some(k) => u_app + k * (u_cmd - u_app),
                 None => u_cmd,
             };
-            let inp = ForceInput { t_s, x_m: x, v_mps: v, u_v: u_app, h_s: h, inv_h };
+            // The forces act over the whole sub-step: each law sees the state at its
+            // middle, predicted from the last acceleration plus the input's change (the
+            // hold's step), so a velocity-dependent force does not lag half a sub-step
+            // (explicit Euler's lag made a viscous B act like a mass B h / 2 lighter).
+            let a_guess = a + (u_app - u_prev) * inv_mass;
+            u_prev = u_app;
+            let v_mid = v + 0.5 * h * a_guess;
+            let x_mid = x + 0.5 * h * v + 0.125 * h * h * a_guess;
+            let inp = ForceInput { t_s, x_m: x_mid, v_mps: v_mid, u_v: u_app, h_s: h, inv_h };
             let mut mass = m0;
             friction = 0.0;
             dist = 0.0;
