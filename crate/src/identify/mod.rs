@@ -13,6 +13,7 @@ pub mod data;
 pub mod diagnosis;
 pub mod experiments;
 pub mod model;
+pub mod searched;
 pub mod session;
 pub mod views;
 
@@ -104,7 +105,8 @@ pub fn fit_kinds(
         model.push(e);
     }
     refine(s, &mut model)?;
-    let report = fit(s, &model, cfg.folds)?;
+    let mut report = fit(s, &model, cfg.folds)?;
+    searched::add_searched_intervals(s, &model, &mut report, cfg.folds)?;
     Ok((model, report))
 }
 

@@ -75,8 +75,14 @@ pub struct FitReport {
     /// fewer): the 95 % interval is `value +- t_95(segments - 1) * std_error`.
     pub jackknife_segments: usize,
     /// The half-width of each `std_errors` entry's 95 % interval,
-    /// `t_95(jackknife_segments - 1) * std_error` (Student's t), in the parameter's unit.
+    /// `t_95(jackknife_segments - 1) * std_error` (Student's t), in the parameter's unit;
+    /// for the parameters of `refitted_intervals`, the whole fit's jackknife instead.
     pub interval_95: Params,
+    /// Parameters whose interval comes from the jackknife of the whole fit, searched
+    /// values searched again ([`crate::identify::searched`], Student's t of
+    /// `GROUPS - 1` degrees of freedom): every searched one, and each linear one whose
+    /// interval that widens.
+    pub refitted_intervals: Vec<Param>,
 }
 
 /// The unconstrained least-squares fit of a model's whole design, as the first step of
@@ -584,6 +590,7 @@ pub(crate) fn fit_view(
         std_errors,
         jackknife_segments: f.jackknife_segments,
         interval_95,
+        refitted_intervals: Vec::new(),
         correlated,
     })
 }
@@ -682,6 +689,14 @@ pub fn payload_interval(s: &Signals, t0_s: f64) -> (f64, f64) {
 impl TimeWindow for Signals {
     fn interval(&self, t_s: f64) -> (f64, f64) {
         payload_interval(self, t_s)
+    }
+
+    fn travelled_m(&self) -> Option<(f64, f64)> {
+        let span = crate::identify::diagnosis::locate::span(
+            self,
+            crate::identify::data::measurement::ForceUnit::Volt,
+        )?;
+        Some((span.x_min_m, span.x_max_m))
     }
 }
 

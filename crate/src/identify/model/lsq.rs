@@ -259,7 +259,7 @@ fn sse(s: &Sums, beta: &DVector<f64>) -> f64 {
 /// The edges of `segments` contiguous segments over `n` samples holding equal numbers of
 /// kept samples (equal lengths without a mask): a long record that moves only at its start
 /// must still give every fold moving samples to hold out.
-fn segment_edges(n: usize, keep: Option<&[bool]>, segments: usize) -> Vec<usize> {
+pub(crate) fn segment_edges(n: usize, keep: Option<&[bool]>, segments: usize) -> Vec<usize> {
     let by_time = || (0..=segments).map(|b| b * n / segments).collect();
     let Some(mask) = keep else {
         return by_time();
