@@ -105,7 +105,35 @@ fn a_cable_spring_is_named_spring_with_its_stiffness_and_rest_position() {
             let s = signals(&hidden, None, seed);
             let p = named_then_none(&s, "spring", &what);
             within(&format!("{what} k"), p[&Param(&arclab::effects::spring::STIFFNESS)], k, 0.05 * k);
-            within(&format!("{what} rest"), p[&Param(&arclab::effects::spring::REST)], rest, 0.01);
+            // The rest position is a value only on (or near) the travelled x; further
+            // out the data show a slope and a constant (issue 18: a rest outside the
+            // travel is not printed as a value), whose force at the travel's centre is
+            // the spring's there.
+            let on = arclab::identify::diagnosis::locate::span(
+                &s,
+                arclab::identify::data::measurement::ForceUnit::Volt,
+            )
+            .expect("fitted samples");
+            let fitted_rest = p.get(&Param(&arclab::effects::spring::REST));
+            if on.near_travel(rest) {
+                within(
+                    &format!("{what} rest"),
+                    *fitted_rest.expect("a rest on the travel is printed"),
+                    rest,
+                    0.01,
+                );
+            } else {
+                assert!(
+                    fitted_rest.is_none(),
+                    "{what}: a rest {rest} m off the travel is not a value: {fitted_rest:?}"
+                );
+                let (fk, fc) = (
+                    p[&Param(&arclab::effects::spring::STIFFNESS)],
+                    p[&Param(&arclab::effects::spring::CONSTANT)],
+                );
+                let xc = on.centre_m();
+                within(&format!("{what} force at the centre"), fk * xc + fc, k * (xc - rest), 0.002);
+            }
         }
     }
 }

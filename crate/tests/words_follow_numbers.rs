@@ -89,6 +89,8 @@ fn a_spring_resting_on_the_travel_pulls_towards_it_and_one_resting_far_outside_i
             assert!(rest < on.x_max_m, "rest {rest} m fitted at {fitted_rest} m on the travel");
             assert!(one_with(&w, &rest_words).is_some_and(|x| x.contains("inside the travelled")), "{w:?}");
             assert!(one_with(&w, "a force linear in position on this data").is_none(), "{w:?}");
+            let spring = d.candidates.iter().find(|c| c.effect == EffectKind::Spring).expect("a candidate");
+            assert!(spring.params.iter().any(|(p, _)| p.key() == "spring_rest"), "{:?}", spring.params);
         } else {
             assert!(rest > on.x_max_m + on.travel_m(), "rest {rest} m fitted at {fitted_rest} m");
             let line = one_with(&w, "a force linear in position on this data").expect("the slope is said");
@@ -97,6 +99,9 @@ fn a_spring_resting_on_the_travel_pulls_towards_it_and_one_resting_far_outside_i
             assert!(line.contains(&format!("a constant {mid} at the travel's centre")), "{line}");
             assert!(one_with(&w, "towards x =").is_none(), "no rest position is printed: {w:?}");
             assert!(!line.contains(&format!("{:.1}", fitted_rest * 1e3)), "{line}");
+            // Nor is it among the fitted parameters (the table and `fit` print those).
+            let spring = d.candidates.iter().find(|c| c.effect == EffectKind::Spring).expect("a candidate");
+            assert!(!spring.params.iter().any(|(p, _)| p.key() == "spring_rest"), "{:?}", spring.params);
             // Nor do the diagnosis' own words.
             assert!(one_with(&d.regions, "towards x =").is_none(), "{:?}", d.regions);
         }

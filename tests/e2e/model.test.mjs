@@ -149,12 +149,12 @@ test("a file whose header says u [N] shows forces in newtons in the CLI text, it
   writeFileSync(file, text);
   const words = cli("diagnose", file);
   assert.match(words, /forces in newtons/);
-  assert.match(words, /\n  mass\s+\S+ \+- \S+ N s\^2\/m/, words);
+  assert.match(words, /\n  mass\s+\S+ \+- \S+ kg\n/, words);
   assert.match(words, /noise floor: [-0-9.]+ m?N /, words);
   assert.doesNotMatch(words, /\d mV|\d V\b/, "no volts anywhere");
   const native = JSON.parse(cli("diagnose", file, "--json"));
   assert.equal(native.force_unit, "N");
-  assert.equal(native.param_units.mass, "N s^2/m");
+  assert.equal(native.param_units.mass, "kg", "N s^2/m is a kilogram");
   assert.equal(native.fit.force_unit, "N");
 
   const page = await open(ctx, "model.html", { viewport: { width: 1500, height: 1000 } });
@@ -165,7 +165,7 @@ test("a file whose header says u [N] shows forces in newtons in the CLI text, it
   const ylabel = await page.evaluate(() => window.modelPage.charts.resid.u.axes[1].label);
   assert.equal(ylabel, "residual [mN]");
   const units = await page.$$eval("#params td", (tds) => tds.map((t) => t.dataset.unit));
-  assert.ok(units.includes("N s^2/m"), `the mass in N s^2/m: ${units}`);
+  assert.ok(units.includes("kg"), `the mass in kg: ${units}`);
   const body = await page.textContent("main");
   assert.doesNotMatch(body, /\d mV\b/, "no millivolts on the page");
   await page.screenshot({ path: join(artifacts, "model-newtons.png"), fullPage: true });
@@ -199,7 +199,7 @@ test("a header without units takes the page's unit selectors, as the CLI's --u-u
   await ready(page, 1);
   assert.match(await page.textContent("[data-testid='fig-heldout']"), /\d m?N\b/, "held-out RMS in (m)N");
   const units = await page.$$eval("#params td", (tds) => tds.map((t) => t.dataset.unit));
-  assert.ok(units.includes("N s^2/m"), `the mass in N s^2/m: ${units}`);
+  assert.ok(units.includes("kg"), `the mass in kg: ${units}`);
   assert.deepEqual(page.problems, [], "no console errors");
   await page.context().close();
 });

@@ -419,12 +419,14 @@ impl Param {
         self.0.lower_bound
     }
 
-    /// Its unit with force in `force_unit` (`"N s^2/m"` for the mass when forces are in
-    /// newtons); empty for a pure number.
+    /// Its unit with force in `force_unit` (`"V s^2/m"` for the mass when forces are in
+    /// volts, `"kg"` when they are in newtons: N s^2/m is a kilogram); empty for a pure
+    /// number.
     pub fn unit(self, force_unit: &str) -> String {
         let d = self.0.dim;
         match (d.force_power, d.rest) {
             (0, rest) => rest.to_string(),
+            (1, " s^2/m") if force_unit == "N" => "kg".to_string(),
             (_, rest) => format!("{force_unit}{rest}"),
         }
     }
@@ -482,6 +484,13 @@ pub trait TimeWindow {
     /// The earliest and latest times a change at `t_s` may have happened at, as far as
     /// the record's accelerations show.
     fn interval(&self, t_s: f64) -> (f64, f64);
+
+    /// The lowest and highest position of the fitted samples \[m\]; `None` when the
+    /// record does not say (a report then prints no value that needs it, such as a
+    /// spring's rest position).
+    fn travelled_m(&self) -> Option<(f64, f64)> {
+        None
+    }
 }
 
 /// A fitted parameter outside its physical range.

@@ -115,12 +115,20 @@ impl Identified for Spring {
         crate::effects::Effect::Spring(*self)
     }
 
-    fn report(&self, theta: &[f64], _base: &Base, _w: &dyn TimeWindow) -> (Vec<(Param, f64)>, Vec<Violation>) {
+    /// The rest position `-c / k` is a value only where the data put it: on (or within
+    /// [`NEAR_TRAVEL`] of) the travelled range. Further out the fit is a constant plus a
+    /// slope on this data ([`Identified::region_on`] says so), and held at zero
+    /// stiffness the spring has no rest position at all.
+    fn report(&self, theta: &[f64], _base: &Base, w: &dyn TimeWindow) -> (Vec<(Param, f64)>, Vec<Violation>) {
         let (k, c) = (theta[0], theta[1]);
         let mut params = vec![(Param(&STIFFNESS), k)];
-        // (Held at zero stiffness the spring has no rest position.)
-        if k > 0.0 {
-            params.push((Param(&REST), -c / k));
+        let rest = -c / k;
+        let on_data = w.travelled_m().is_some_and(|(lo, hi)| {
+            let pad = NEAR_TRAVEL * (hi - lo);
+            rest >= lo - pad && rest <= hi + pad
+        });
+        if k > 0.0 && on_data {
+            params.push((Param(&REST), rest));
         }
         params.push((Param(&CONSTANT), c));
         (params, Vec::new())

@@ -6,7 +6,7 @@
 
 import { $, fig, fmt } from "./dom.js";
 import { DIAGNOSIS_STATUS } from "../kinds.js";
-import { collinearText, correlatedText, loopError, paramText, regionText, violationText, withInterval } from "./params.js";
+import { collinearText, correlatedText, loopError, paramText, prefixed, regionText, violationText, withInterval } from "./params.js";
 import { blocks, keyOf, mV, modelName, store } from "./store.js";
 
 /** @typedef {(effects: string[]) => unknown} SetModel a new model, fitted and shown */
@@ -53,11 +53,15 @@ export function drawFigures(setModel) {
   for (const [k, val] of Object.entries(s.params)) {
     const tr = document.createElement("tr");
     const a = document.createElement("th");
-    a.textContent = k;
+    // The core's name in words, its unit with the prefix that suits the value.
+    a.textContent = current.diagnosis.param_labels?.[k] ?? k;
+    a.dataset.key = k;
     const b = document.createElement("td");
     const unit = current.diagnosis.param_units?.[k] ?? "";
     const half = current.diagnosis.fit.interval_95?.[k];
-    b.textContent = `${half ? withInterval(val, half) : fmt(val, 5)}${unit ? " " + unit : ""}`;
+    const [shown, shownUnit] = prefixed(val, unit);
+    const scale = val === 0 ? 1 : shown / val;
+    b.textContent = `${half ? withInterval(shown, half * scale) : fmt(shown, 4)}${shownUnit ? " " + shownUnit.replace(/\^2/g, "²") : ""}`;
     if (half) b.dataset.interval = String(half);
     b.dataset.unit = unit;
     tr.append(a, b);

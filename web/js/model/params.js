@@ -13,34 +13,55 @@ import { mV, store } from "./store.js";
 // the core's parameter name -> [label, unit ("F": the data's force unit), scale from SI]
 /** @type {Record<string, [string, string, number]>} */
 const PARAM = {
-  mass: ["mass m", "F s²/m", 1],
+  mass: ["mass m", "M", 1],
   viscous: ["viscous B", "F s/m", 1],
   coulomb: ["Coulomb F_c", "F", 1],
-  cogging_amplitude: ["amplitude", "mF", 1e3],
+  cogging_amplitude: ["amplitude", "F", 1],
   cogging_pitch: ["pitch", "mm", 1e3],
   ripple_pitch: ["pitch", "mm", 1e3],
   ripple_fraction: ["ripple", "%", 100],
   mass_ratio: ["mass ratio", "", 1],
   payload_time: ["at t", "s", 1],
   stribeck_velocity: ["Stribeck v_s", "mm/s", 1e3],
-  stribeck_excess: ["Stribeck excess", "mF", 1e3],
-  offset: ["offset", "mF", 1e3],
-  coulomb_asymmetry: ["asymmetry", "mF", 1e3],
-  coulomb_plus: ["F_c+", "mF", 1e3],
-  coulomb_minus: ["F_c−", "mF", 1e3],
+  stribeck_excess: ["Stribeck excess", "F", 1],
+  offset: ["offset", "F", 1],
+  coulomb_asymmetry: ["asymmetry", "F", 1],
+  coulomb_plus: ["F_c+", "F", 1],
+  coulomb_minus: ["F_c−", "F", 1],
   viscous_plus: ["B+", "F s/m", 1],
   viscous_minus: ["B−", "F s/m", 1],
   stiffness: ["stiffness", "F/m", 1],
   spring_rest: ["rest at x", "mm", 1e3],
   stretch_start: ["stretch from x", "mm", 1e3],
   stretch_end: ["to", "mm", 1e3],
-  stretch_extra: ["extra friction", "mF", 1e3],
+  stretch_extra: ["extra friction", "F", 1],
   payload_time_earliest: ["between t", "s", 1],
   payload_time_latest: ["and", "s", 1],
   delay: ["delay", "ms", 1e3],
   sigma0: ["σ0", "F/m", 1],
   sigma1: ["σ1", "F/(m/s)", 1],
 };
+
+/**
+ * A value in `unit` with the prefix that keeps its mantissa between 1 and 1000 when the
+ * unit is the data's force unit alone ("20.9 N", never "20900 mN"; "40 mV", "3.1 µN");
+ * other units as they are.
+ * @param {number} val @param {string} unit
+ * @returns {[number, string]} the scaled value and its unit
+ */
+export function prefixed(val, unit) {
+  if (unit !== "V" && unit !== "N") return [val, unit];
+  const a = Math.abs(val);
+  if (a >= 1e3) return [val / 1e3, `k${unit}`];
+  if (a >= 1 || a === 0 || !Number.isFinite(a)) return [val, unit];
+  if (a >= 1e-3) return [val * 1e3, `m${unit}`];
+  return [val * 1e6, `µ${unit}`];
+}
+
+// A page unit template in the data's force unit: "F" is the force, "M" a mass (force
+// s²/m: kg when forces are in newtons).
+/** @param {string} u */
+const unitOf = (u) => (u === "M" ? (store.state.unit === "N" ? "kg" : `${store.state.unit} s²/m`) : u.replace("F", store.state.unit));
 
 /**
  * The parameters in words: with the page's label and scale where it has one, else by the
@@ -59,8 +80,8 @@ export function paramText(params, units = {}) {
         return `${k.replace(/_/g, " ")} ${fmt(val)}${unit ? " " + unit : ""}`;
       }
       const [label, u, f] = p;
-      const unit = u.replace("F", F);
-      return `${label} ${fmt(val * f)}${unit ? " " + unit : ""}`;
+      const [v, unit] = prefixed(val * f, unitOf(u));
+      return `${label} ${fmt(v)}${unit ? " " + unit : ""}`;
     })
     .join(", ");
 }
@@ -74,8 +95,8 @@ const paramName = (key) => PARAM[key]?.[0] ?? key;
 function paramValue(key, val) {
   const p = PARAM[key];
   if (!p) return fmt(val, 4);
-  const unit = p[1].replace("F", store.state.unit);
-  return `${fmt(val * p[2], 4)}${unit ? " " + unit : ""}`;
+  const [v, unit] = prefixed(val * p[2], unitOf(p[1]));
+  return `${fmt(v, 4)}${unit ? " " + unit : ""}`;
 }
 
 /** @param {Violation} v */

@@ -82,6 +82,7 @@
  * @property {{position_noise_m: number, quantum_m: number | null, force_rms_v: number, ratio: number, blocks_at_floor: number}} floor
  * @property {{heldout_rms: number, violations: Violation[], collinear: Collinear[], interval_95?: Record<string, number>, correlated?: {params: string[], correlation: number, separate_by: string}[]}} fit the model's fit (interval_95: each fitted parameter's 95 % half-width)
  * @property {Record<string, string>} [param_units]
+ * @property {Record<string, string>} [param_labels]
  * @property {RecordQuality} [record] the record's defects, left out of every fit
  */
 

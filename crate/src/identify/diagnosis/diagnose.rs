@@ -83,6 +83,9 @@ pub struct Diagnosis {
     pub force_unit: ForceUnit,
     /// The unit of every parameter of the fit and the candidates, in that unit.
     pub param_units: std::collections::BTreeMap<Param, String>,
+    /// The name in words of every parameter of the fit and the candidates
+    /// (`"cogging amplitude"` for `cogging_amplitude`).
+    pub param_labels: std::collections::BTreeMap<Param, &'static str>,
 }
 
 impl Diagnosis {
@@ -91,7 +94,9 @@ impl Diagnosis {
         self.force_unit = unit;
         self.fit.set_force_unit(unit);
         let keys = self.fit.params.keys().chain(self.candidates.iter().flat_map(|c| c.params.keys()));
-        self.param_units = keys.map(|p| (*p, p.unit(unit.symbol()))).collect();
+        let keys: Vec<Param> = keys.copied().collect();
+        self.param_units = keys.iter().map(|p| (*p, p.unit(unit.symbol()))).collect();
+        self.param_labels = keys.iter().map(|p| (*p, p.label())).collect();
     }
 }
 
@@ -216,13 +221,16 @@ fn unresolved_travel(effect: EffectKind, params: &Params, floor: &NoiseFloor) ->
     })
 }
 
-/// Diagnoses `model` against the signals: fits it, then every catalogue effect it lacks
-/// ([`diagnose_fitted`]).
+/// Diagnoses `model` against the signals: fits it (with its searched values' intervals,
+/// [`crate::identify::searched`], as [`crate::identify::fit_kinds`] gives them), then
+/// every catalogue effect it lacks ([`diagnose_fitted`]).
 ///
 /// # Errors
 /// When the model itself cannot be fitted.
 pub fn diagnose(s: &Signals, model: &[ModelEffect], folds: usize) -> Result<Diagnosis> {
-    diagnose_fitted(s, model, fit(s, model, folds)?, folds)
+    let mut base = fit(s, model, folds)?;
+    crate::identify::searched::add_searched_intervals(s, model, &mut base, folds)?;
+    diagnose_fitted(s, model, base, folds)
 }
 
 /// Diagnoses `model` from its fit `base` (as [`fit`] gives it, on `folds` blocks, with
@@ -339,6 +347,7 @@ pub fn diagnose_fitted(
         untested,
         force_unit: ForceUnit::Volt,
         param_units: Default::default(),
+        param_labels: Default::default(),
         record: Quality::default(),
     };
     d.set_force_unit(ForceUnit::Volt);
@@ -379,7 +388,28 @@ fn choose(cands: &[Candidate]) -> Option<usize> {
 
 /// A candidate's share and blocks, as the table prints them.
 fn share(c: &Candidate) -> String {
-    format!("{:.1} % on {} held-out blocks", 100.0 * c.explained_fraction, c.blocks_improved)
+    share_to(c, percent_decimals(&[c.explained_fraction]))
+}
+
+/// [`share`] with `decimals` digits after the point.
+fn share_to(c: &Candidate, decimals: usize) -> String {
+    format!("{:.*} % on {} held-out blocks", decimals, 100.0 * c.explained_fraction, c.blocks_improved)
+}
+
+/// Decimals that print each of `fractions` as a percentage that differs from 100 %
+/// when it does, and the fractions from each other when they differ (one decimal at
+/// least, six at most): "99.96 % against 99.9 %", never "100.0 % against 100.0 %".
+fn percent_decimals(fractions: &[f64]) -> usize {
+    let shown = |f: f64, d: usize| format!("{:.*}", d, 100.0 * f);
+    (1..=6)
+        .find(|&d| {
+            let distinct = fractions
+                .iter()
+                .enumerate()
+                .all(|(i, &a)| fractions[..i].iter().all(|&b| a == b || shown(a, d) != shown(b, d)));
+            distinct && fractions.iter().all(|&f| f >= 1.0 || shown(f, d) != shown(1.0, d))
+        })
+        .unwrap_or(6)
 }
 
 /// The rule's choice in words where the table, sorted by what each explains, does not
@@ -403,12 +433,13 @@ fn rule_notes(cands: &[Candidate], chosen: Option<usize>) -> Vec<String> {
     // Occam's choice matters only when one of the two would be named.
     if let Some(b) = best.filter(|&b| b != i && (passes(&cands[b]) || passes(c))) {
         let gain = 1.0 - (cands[b].residual_rms_after / c.residual_rms_after).powi(2);
+        let pair = percent_decimals(&[cands[b].explained_fraction, c.explained_fraction]);
         notes.push(format!(
             "{} is looked at before {}, which explains more ({} against {}): {} has more parameters and removes only {:.1} % of what {} leaves, under the {:.0} % it must to be preferred",
             c.effect,
             cands[b].effect,
-            share(&cands[b]),
-            share(c),
+            share_to(&cands[b], pair),
+            share_to(c, pair),
             cands[b].effect,
             100.0 * gain,
             c.effect,
@@ -525,6 +556,23 @@ mod rule_tests {
         // When the best passes, nothing needs saying.
         let good = vec![cand(EffectKind::Cogging, 0.9, 5, true), cand(EffectKind::Ripple, 0.3, 5, true)];
         assert!(rule_notes(&good, choose(&good)).is_empty());
+    }
+
+    #[test]
+    fn shares_near_all_are_printed_with_the_digits_that_tell_them_apart() {
+        assert_eq!(percent_decimals(&[0.177]), 1);
+        assert_eq!(percent_decimals(&[0.9996]), 2, "99.96 %, not 100.0 %");
+        assert_eq!(percent_decimals(&[0.99996, 0.9993]), 3);
+        assert_eq!(percent_decimals(&[1.0]), 1, "a whole explanation is 100.0 %");
+        // Occam's note on two candidates that both explain nearly everything.
+        let cands =
+            vec![cand(EffectKind::Spring, 0.99964, 5, true), cand(EffectKind::Offset, 0.99962, 5, true)];
+        let notes = rule_notes(&cands, choose(&cands));
+        assert!(
+            notes.iter().any(|n| n.contains("(99.964 % on 5/5 held-out blocks against 99.962 % on 5/5")),
+            "{notes:?}"
+        );
+        assert!(notes.iter().all(|n| !n.contains("100.0 %")), "{notes:?}");
     }
 
     #[test]

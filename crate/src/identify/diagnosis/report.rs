@@ -35,8 +35,28 @@ fn param_line(out: &mut String, p: Param, v: f64, half: Option<f64>, unit: Force
             let _ = writeln!(out, "  {:<28} {value:>14} +- {pm} {u}", p.label());
         }
         None => {
-            let _ = writeln!(out, "  {:<28} {v:>14.6} {u}", p.label());
+            let _ = writeln!(out, "  {:<28} {:>14} {u}", p.label(), significant(v, 4));
         }
+    }
+}
+
+/// `v` to `digits` significant digits (a value without an interval: a searched or a
+/// derived one), in scientific notation beyond 10^6 or below 10^-4; never `-0`.
+pub fn significant(v: f64, digits: usize) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return format!("{}", if v == 0.0 { 0.0 } else { v });
+    }
+    let mag = v.abs().log10().floor() as i32;
+    if !(-4..6).contains(&mag) {
+        return format!("{:.*e}", digits.saturating_sub(1), v);
+    }
+    let decimals = (digits as i32 - 1 - mag).max(0) as usize;
+    let text = format!("{v:.decimals$}");
+    // (A negative value that rounds to zero prints as "0.000", not "-0.000".)
+    if text.trim_start_matches('-').chars().all(|c| c == '0' || c == '.') {
+        text.trim_start_matches('-').to_string()
+    } else {
+        text
     }
 }
 
@@ -217,5 +237,17 @@ mod tests {
         assert_eq!(force(0.01234, ForceUnit::Volt), "12.34 mV");
         assert_eq!(force(-0.5, ForceUnit::Ampere), "-500.0 mA");
         assert_eq!(force(0.0, ForceUnit::Newton), "0 N");
+    }
+
+    #[test]
+    fn values_without_an_interval_keep_four_significant_digits() {
+        assert_eq!(significant(94.927245, 4), "94.93");
+        assert_eq!(significant(261483.99199, 4), "261484");
+        assert_eq!(significant(1.5999923, 4), "1.600");
+        assert_eq!(significant(0.0042031, 4), "0.004203");
+        assert_eq!(significant(-0.0000001, 4), "-1.000e-7");
+        assert_eq!(significant(-0.00001, 2), "-1.0e-5");
+        assert_eq!(significant(3.2e7, 3), "3.20e7");
+        assert_eq!(significant(0.0, 4), "0");
     }
 }

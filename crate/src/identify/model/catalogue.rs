@@ -82,7 +82,7 @@ mod tests {
 
     #[test]
     fn units_follow_the_force_unit() {
-        assert_eq!(Param::MASS.unit("N"), "N s^2/m");
+        assert_eq!(Param::MASS.unit("N"), "kg", "N s^2/m is a kilogram");
         assert_eq!(Param::MASS.unit("V"), "V s^2/m");
         assert_eq!(Param(&crate::effects::spring::STIFFNESS).unit("N"), "N/m");
         assert_eq!(Param(&crate::effects::cogging::PITCH).unit("N"), "m");
