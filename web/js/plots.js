@@ -74,6 +74,8 @@ export class Plots {
     this.root = root;
     this.onView = onView;
     this.projector = false;
+    /** px the lesson layout's other plots give up to fit the first screen (resize) */
+    this.lessonShrink = 0;
     this.extras = extras;
     this.getLabs = getLabs;
     this.onFirstTrace = onFirstTrace;
@@ -268,8 +270,46 @@ export class Plots {
     return label;
   }
 
+  // Projector mode with a lesson's card open: the card is a column left of the plots
+  // (style.css), and the plots share the first screen.
+  get lessonLayout() {
+    return this.projector && document.body.dataset.lesson !== undefined && !document.getElementById("lesson-card")?.hidden;
+  }
+
+  // The canvas heights of the lesson layout at 1280x720: the error plot's row (the figures
+  // beside it) and the rows of the lesson's other plots (an estimate a quarter of a row,
+  // any other plot a half) share the height of the window below the plots' top; a
+  // plot's head and legend (measured) come off its row. {error, other} in px.
+  lessonHeights() {
+    const top = this.root.getBoundingClientRect().top + window.scrollY;
+    const avail = window.innerHeight - top - 10;
+    const open = this.plots.filter((p) => !this.collapsed.has(group(p.def.id)));
+    /** @param {Plot} p */
+    const overhead = (p) => Math.max(40, p.section.offsetHeight - p.u.height);
+    const err = open.find((p) => p.def.id === "error");
+    const others = open.filter((p) => p !== err);
+    const units = others.reduce((s, p) => s + (p.def.mini ? 1 : 2), 0);
+    const rows = Math.ceil(units / 4);
+    // The error plot's head spans its card; beside the figures, its own legend is its overhead.
+    const head = err ? /** @type {HTMLElement} */ (err.section.querySelector(".plot-head")).offsetHeight + 12 : 0;
+    const legend = err ? Math.max(0, err.host.offsetHeight - err.u.height) : 0;
+    const otherOver = Math.max(0, ...others.map(overhead));
+    const side = /** @type {HTMLElement | undefined} */ (this.extras.error)?.offsetHeight ?? 0;
+    const gap = 6;
+    // The error plot takes 45 % of the height (the figures' height at least), the rest is
+    // the other rows'.
+    const errRow = rows ? Math.min(Math.max(side, avail * 0.4 - head), avail * 0.5 - head) : avail - head;
+    const error = Math.round(Math.min(420, Math.max(140, errRow - legend)));
+    const other = rows ? Math.round(Math.min(300, Math.max(80, (avail - head - Math.max(side, error + legend) - rows * gap) / rows - otherOver))) : 200;
+    return { error, other: Math.max(60, other - Math.ceil(this.lessonShrink / Math.max(1, rows))) };
+  }
+
   /** @param {PlotDef | undefined} def */
   plotHeight(def) {
+    if (this.lessonLayout && this.plots.length) {
+      const h = this.lessonHeights();
+      return def?.id === "error" ? h.error : h.other;
+    }
     if (this.projector) {
       if (def?.id === "error") return Math.round(Math.min(420, Math.max(220, window.innerHeight - 330)));
       return def?.mini ? 190 : 240;
@@ -286,17 +326,33 @@ export class Plots {
     const cs = getComputedStyle(p.section);
     const inset = ["paddingLeft", "paddingRight", "borderLeftWidth", "borderRightWidth"].reduce((s, k) => s + (parseFloat(cs[/** @type {any} */ (k)]) || 0), 0);
     const full = this.root.clientWidth - 2 - Math.ceil(inset);
+    // The lesson layout's grid (style.css) gives each plot its cell: the canvas fills it.
+    if (this.lessonLayout && !p.section.classList.contains("with-side")) return Math.max(160, p.section.clientWidth - Math.ceil(inset));
     if (p.def.mini) return Math.max(280, Math.floor(full / 2) - 12);
-    if (p.section.classList.contains("with-side")) return Math.max(300, Math.floor(full * 0.56) - 14);
+    if (p.section.classList.contains("with-side")) return Math.max(300, Math.floor(full * (this.lessonLayout ? 0.42 : 0.56)) - 14);
     return Math.max(300, full);
   }
 
   resize() {
-    for (const p of this.plots) {
-      if (this.collapsed.has(group(p.def.id))) continue;
-      const width = this.plotWidth(p);
-      const height = this.plotHeight(p.def);
-      if (p.u.width !== width || p.u.height !== height) p.u.setSize({ width, height });
+    // The lesson layout measures the heads, legends and figures it shares the screen
+    // with, which move as the plots are resized: a second pass settles it.
+    // What the estimate missed (a head that wrapped, a taller table) comes off the rows of
+    // the lesson's other plots, measured after the layout.
+    this.lessonShrink = 0;
+    const lesson = this.lessonLayout;
+    for (let pass = 0; pass < (lesson ? 4 : 1); pass++) {
+      for (const p of this.plots) {
+        if (this.collapsed.has(group(p.def.id))) continue;
+        const width = this.plotWidth(p);
+        const height = this.plotHeight(p.def);
+        if (p.u.width !== width || p.u.height !== height) p.u.setSize({ width, height });
+      }
+      if (lesson && pass >= 1) {
+        const hosts = this.plots.filter((p) => !this.collapsed.has(group(p.def.id))).map((p) => p.host.getBoundingClientRect().bottom + window.scrollY);
+        const over = Math.max(0, ...hosts) - (window.innerHeight - 4);
+        if (over <= 0.5) break;
+        this.lessonShrink += Math.ceil(over);
+      }
     }
     this.scheduleRedraw();
   }

@@ -160,6 +160,9 @@ export class Runs {
     const verdict = this.judgeLesson();
     announce([this.doneText(), verdict].filter(Boolean).join(" "));
     figures.render();
+    // The lesson layout shares the screen with heads and figures the run's end has changed
+    // (a saturation note, the figures' own height).
+    if (this.app.plots.lessonLayout) this.app.plots.resize();
     stage.draw(runner.labs, null, figures.maxErrorM);
     topBar.updatePlayButton();
     topBar.updateStatus();
