@@ -83,11 +83,16 @@ export class MetricsTable {
   // figures or null; window: [t0, t1] the figures cover, or null for the whole run.
   // An open-loop slot (input steps) tracks nothing: its e is the carriage's
   // displacement from the held reference, and the note says so.
-  /** @param {SlotFigures[]} slots @param {Record<string, number> | null} reported @param {number[] | null} [window] */
-  render(slots, reported, window = null) {
-    this.caption.textContent = window
-      ? `over the window t = ${window[0].toFixed(3)} s to ${window[1].toFixed(3)} s (the plots' zoom; Full run for all of it)`
-      : "over the whole run";
+  // `lesson`: the window is a lesson's, where its claim is judged, while the plots show
+  // its zoom (wider: the event before the window in view).
+  /** @param {SlotFigures[]} slots @param {Record<string, number> | null} reported @param {number[] | null} [window] @param {boolean} [lesson] */
+  render(slots, reported, window = null, lesson = false) {
+    const span = window ? `t = ${window[0].toFixed(3)} s to ${window[1].toFixed(3)} s` : "";
+    this.caption.textContent = !window
+      ? "over the whole run"
+      : lesson
+        ? `over the lesson's window ${span}, where its claim is judged (zoom in or out for the figures of the plots' view)`
+        : `over the window ${span} (the plots' zoom; Full run for all of it)`;
     this.caption.classList.toggle("windowed", Boolean(window));
     slots.forEach((s, i) => {
       this.heads[i].replaceChildren(

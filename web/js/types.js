@@ -65,7 +65,9 @@
  * @property {{controller: string, sets: string[], label: string}[]} slots how each slot is set up and named
  * @property {SimConfig[]} configs slot A's and slot B's
  * @property {string[]} plots the plots it shows
- * @property {[number, number] | null} window_s the zoom it opens on
+ * @property {[number, number] | null} window_s the window its claim is judged over
+ * @property {[number, number] | null} view_s the zoom it opens on: the window widened to show its run's events
+ * @property {number[]} events_s the times of its run's events (a payload added, a disturbance step)
  * @property {string} why
  * @property {{mechanism: string, change: string}} counterfactual the mechanism the lesson isolates, and what its rerun without it changes
  * @property {{question: string, choices: {id: string, text: string}[]}} prediction what the class predicts before the run (crate::teach::predict)

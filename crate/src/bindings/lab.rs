@@ -64,8 +64,9 @@ pub fn describe() -> Result<JsValue, JsError> {
     to_js(&crate::describe::describe().map_err(js)?)
 }
 
-/// The lessons as JSON: `[{id, title, look_at, question, plots, window_s, claim, slots,
-/// why, configs: [A, B], prediction: {question, choices: [{id, text}]}}]`
+/// The lessons as JSON: `[{id, title, look_at, question, plots, window_s, view_s,
+/// events_s, claim, slots, why, configs: [A, B], prediction: {question, choices: [{id,
+/// text}]}}]` (`view_s`: the zoom, the window widened to show the run's events).
 /// ([`crate::teach::lesson_list::LESSONS`], [`crate::teach::predict::prediction`]).
 ///
 /// # Errors
@@ -80,6 +81,14 @@ pub fn lessons_json() -> Result<String, JsError> {
             obj.insert(
                 "configs".into(),
                 serde_json::to_value(configs).map_err(|e| JsError::new(&e.to_string()))?,
+            );
+            obj.insert(
+                "view_s".into(),
+                serde_json::to_value(l.view_s().map_err(js)?).map_err(|e| JsError::new(&e.to_string()))?,
+            );
+            obj.insert(
+                "events_s".into(),
+                serde_json::to_value(l.events_s().map_err(js)?).map_err(|e| JsError::new(&e.to_string()))?,
             );
             obj.insert(
                 "prediction".into(),

@@ -18,6 +18,7 @@
 
 use serde::Serialize;
 
+use crate::effects::Effect;
 use crate::error::{Error, Result};
 use crate::sim::metrics::Metrics;
 use crate::sim::run::SimConfig;
@@ -147,6 +148,9 @@ pub type PlotId = &'static str;
 /// The lab page's plots, by id.
 pub const PLOT_IDS: &[PlotId] = &["error", "position", "control", "estimate", "friction"];
 
+/// How much of the run a lesson's zoom shows before and after an event \[s\].
+pub const EVENT_MARGIN_S: f64 = 0.15;
+
 /// A lesson.
 #[derive(Debug, Clone, Copy, Serialize)]
 pub struct Lesson {
@@ -221,6 +225,43 @@ impl Lesson {
     /// test suite builds every lesson).
     pub fn configs(&self) -> Result<[SimConfig; 2]> {
         Ok([self.build(&self.slots[0], &[], &[])?, self.build(&self.slots[1], &[], &[])?])
+    }
+
+    /// The times of the events in the lesson's run \[s\], from its rig: a payload added
+    /// (a mass ratio other than 1), a disturbance step switched on (a step other than 0 V).
+    ///
+    /// # Errors
+    /// As [`Lesson::configs`].
+    pub fn events_s(&self) -> Result<Vec<f64>> {
+        let [a, _] = self.configs()?;
+        let mut out = Vec::new();
+        for e in &a.rig.effects {
+            match e {
+                Effect::Payload(p) if p.mass_ratio != 1.0 => out.push(p.time_s),
+                Effect::Disturbance(d) if d.step_v != 0.0 => out.push(d.step_time_s),
+                _ => {}
+            }
+        }
+        Ok(out)
+    }
+
+    /// What the page's plots zoom on \[s\]: the lesson's window widened to show every
+    /// event of its run ([`Lesson::events_s`]) with [`EVENT_MARGIN_S`] on each side, so
+    /// that the zoom does not cut out the step the lesson is about. The claim is still
+    /// judged over [`Lesson::window_s`], and the page's figures say so while the zoom is
+    /// the lesson's (`None`: the whole run).
+    ///
+    /// # Errors
+    /// As [`Lesson::configs`].
+    pub fn view_s(&self) -> Result<Option<[f64; 2]>> {
+        let Some([mut t0, mut t1]) = self.window_s else {
+            return Ok(None);
+        };
+        for t in self.events_s()? {
+            t0 = t0.min((t - EVENT_MARGIN_S).max(0.0));
+            t1 = t1.max(t + EVENT_MARGIN_S);
+        }
+        Ok(Some([t0, t1]))
     }
 
     /// The counterfactual runs' configurations: the lesson's, with its mechanism removed

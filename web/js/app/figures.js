@@ -42,6 +42,8 @@ export class Figures {
     this.pending = false;
     // The largest error of the run so far [m]: the stage's magnification follows it.
     this.maxErrorM = 0;
+    /** @type {{view: number[], window: [number, number]} | null} a lesson's zoom and the window its claim is judged over: the figures' window while the plots show that zoom */
+    this.lessonWindow = null;
   }
 
   // The window the figures cover: the plots' zoom (a lesson's window is a zoom), or null
@@ -49,6 +51,8 @@ export class Figures {
   /** @returns {[number, number] | null} */
   window() {
     const plots = this.ctx.plots();
+    const l = this.lessonWindow;
+    if (l && plots && document.body.dataset.lesson !== undefined && Math.abs(plots.view.x0 - l.view[0]) < 1e-9 && Math.abs(plots.view.x1 - l.view[1]) < 1e-9) return l.window;
     if (!plots?.zoomed) return null;
     return [plots.view.x0, plots.view.x1];
   }
@@ -83,7 +87,7 @@ export class Figures {
       const type = s.ctrl[i].type;
       return { tag, name: slotName(i), metrics, status, openLoop: type === "steps" };
     });
-    this.table.render(slots, preset ? preset.reported : null, window);
+    this.table.render(slots, preset ? preset.reported : null, window, Boolean(window && window === this.lessonWindow?.window));
     for (const x of slots) {
       const m = x.metrics?.max_error_m;
       if (typeof m === "number" && Number.isFinite(m)) this.maxErrorM = Math.max(this.maxErrorM, m);
