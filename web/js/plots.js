@@ -12,7 +12,7 @@ import { fmtNum } from "./format.js";
 import { buildPlot } from "./plots/build.js";
 import { labelGutter } from "./plots/marks.js";
 import { plotsPng } from "./plots/export.js";
-import { DEFS, estimateChoices, group, plotDefs, seriesFor, yLabel } from "./plots/series.js";
+import { DEFS, estimateChoices, group, hat, plotDefs, seriesFor, yLabel } from "./plots/series.js";
 import { Sources, mergeJoin } from "./plots/sources.js";
 import { TimeView } from "./plots/view.js";
 
@@ -76,6 +76,10 @@ export class Plots {
     this.projector = false;
     /** px the lesson layout's other plots give up to fit the first screen (resize) */
     this.lessonShrink = 0;
+    /** a token: the newest settleLesson runs, older ones stop */
+    this.settling = 0;
+    /** the lesson's "Look at" text (showOnly) */
+    this.lookAt = "";
     this.extras = extras;
     this.getLabs = getLabs;
     this.onFirstTrace = onFirstTrace;
@@ -280,27 +284,41 @@ export class Plots {
   // beside it) and the rows of the lesson's other plots (an estimate a quarter of a row,
   // any other plot a half) share the height of the window below the plots' top; a
   // plot's head and legend (measured) come off its row. {error, other} in px.
+  // The plots the lesson layout fits on the first screen: every unfolded plot but the
+  // estimates its "Look at" does not name (by their symbol, "m̂", "D̂0", or all of them
+  // as "estimates"); those come after the first screen (style.css: .aside).
+  lessonOpen() {
+    const open = this.plots.filter((p) => !this.collapsed.has(group(p.def.id)));
+    const minis = open.filter((p) => p.def.mini && p.def.symbol);
+    const bySymbol = minis.filter((p) => this.lookAt.includes(hat(/** @type {string} */ (p.def.symbol))));
+    // Named by their symbols, those; as "estimates", all; not at all, none.
+    const named = bySymbol.length ? bySymbol : /estimate/i.test(this.lookAt) ? minis : [];
+    return open.filter((p) => !(p.def.mini && p.def.symbol) || named.includes(p));
+  }
+
   lessonHeights() {
     const top = this.root.getBoundingClientRect().top + window.scrollY;
     const avail = window.innerHeight - top - 10;
-    const open = this.plots.filter((p) => !this.collapsed.has(group(p.def.id)));
+    const open = this.lessonOpen();
     /** @param {Plot} p */
     const overhead = (p) => Math.max(40, p.section.offsetHeight - p.u.height);
     const err = open.find((p) => p.def.id === "error");
     const others = open.filter((p) => p !== err);
-    const units = others.reduce((s, p) => s + (p.def.mini ? 1 : 2), 0);
+    const units = others.length * 2;
     const rows = Math.ceil(units / 4);
     // The error plot's head spans its card; beside the figures, its own legend is its overhead.
     const head = err ? /** @type {HTMLElement} */ (err.section.querySelector(".plot-head")).offsetHeight + 12 : 0;
     const legend = err ? Math.max(0, err.host.offsetHeight - err.u.height) : 0;
     const otherOver = Math.max(0, ...others.map(overhead));
-    const side = /** @type {HTMLElement | undefined} */ (this.extras.error)?.offsetHeight ?? 0;
+    // The figures table beside the error plot, their note under the plot (style.css).
+    const side = document.getElementById("metrics")?.offsetHeight ?? 0;
+    const note = document.getElementById("metrics-note")?.offsetHeight ?? 0;
     const gap = 6;
-    // The error plot takes 45 % of the height (the figures' height at least), the rest is
-    // the other rows'.
+    // The error plot and the note under it take 40 % of the height at least (the table's
+    // height if taller, up to half), the rest is the other rows'.
     const errRow = rows ? Math.min(Math.max(side, avail * 0.4 - head), avail * 0.5 - head) : avail - head;
-    const error = Math.round(Math.min(420, Math.max(140, errRow - legend)));
-    const other = rows ? Math.round(Math.min(300, Math.max(80, (avail - head - Math.max(side, error + legend) - rows * gap) / rows - otherOver))) : 200;
+    const error = Math.round(Math.min(420, Math.max(140, errRow - legend - note)));
+    const other = rows ? Math.round(Math.min(300, Math.max(80, (avail - head - Math.max(side, error + legend + note) - rows * gap) / rows - otherOver))) : 200;
     return { error, other: Math.max(60, other - Math.ceil(this.lessonShrink / Math.max(1, rows))) };
   }
 
@@ -335,31 +353,57 @@ export class Plots {
 
   resize() {
     // The lesson layout measures the heads, legends and figures it shares the screen
-    // with, which move as the plots are resized: a second pass settles it.
-    // What the estimate missed (a head that wrapped, a taller table) comes off the rows of
-    // the lesson's other plots, measured after the layout.
+    // with, which move as the plots are resized (uPlot lays out after a microtask):
+    // settleLesson measures again on the next frames and takes what still overflows off
+    // the rows of the lesson's other plots.
     this.lessonShrink = 0;
     const lesson = this.lessonLayout;
-    for (let pass = 0; pass < (lesson ? 4 : 1); pass++) {
-      for (const p of this.plots) {
-        if (this.collapsed.has(group(p.def.id))) continue;
-        const width = this.plotWidth(p);
-        const height = this.plotHeight(p.def);
-        if (p.u.width !== width || p.u.height !== height) p.u.setSize({ width, height });
-      }
-      if (lesson && pass >= 1) {
-        const hosts = this.plots.filter((p) => !this.collapsed.has(group(p.def.id))).map((p) => p.host.getBoundingClientRect().bottom + window.scrollY);
-        const over = Math.max(0, ...hosts) - (window.innerHeight - 4);
-        if (over <= 0.5) break;
-        this.lessonShrink += Math.ceil(over);
-      }
+    // A lesson's one other plot takes the whole row under the error plot; the others a
+    // half each; the estimates its "Look at" does not name go after them.
+    const open = lesson ? this.lessonOpen() : [];
+    const others = open.filter((p) => p.def.id !== "error");
+    for (const p of this.plots) {
+      p.section.classList.toggle("wide", lesson && others.length === 1 && others[0] === p);
+      p.section.classList.toggle("aside", lesson && !this.collapsed.has(group(p.def.id)) && !open.includes(p));
     }
+    this.sizePass();
+    if (lesson) this.settleLesson(0);
     this.scheduleRedraw();
   }
 
-  // A lesson shows its plots and folds the others (each can be unfolded again).
-  /** @param {string[]} ids */
-  showOnly(ids) {
+  sizePass() {
+    for (const p of this.plots) {
+      if (this.collapsed.has(group(p.def.id))) continue;
+      const width = this.plotWidth(p);
+      const height = this.plotHeight(p.def);
+      if (p.u.width !== width || p.u.height !== height) p.u.setSize({ width, height });
+    }
+  }
+
+  /** @param {number} n the passes so far */
+  settleLesson(n) {
+    const token = (this.settling = (this.settling ?? 0) + 1);
+    requestAnimationFrame(() => {
+      if (token !== this.settling || !this.lessonLayout) return;
+      this.sizePass(); // with the heads and legends as they are now laid out
+      requestAnimationFrame(() => {
+        if (token !== this.settling) return;
+        const hosts = this.lessonOpen().map((p) => p.host.getBoundingClientRect().bottom + window.scrollY);
+        const over = Math.max(0, ...hosts) - (window.innerHeight - 4);
+        if (over <= 0.5 || n >= 5) return;
+        this.lessonShrink += Math.ceil(over);
+        this.sizePass();
+        this.scheduleRedraw();
+        this.settleLesson(n + 1);
+      });
+    });
+  }
+
+  // A lesson shows its plots and folds the others (each can be unfolded again); its
+  // "Look at" text says which estimates the lesson layout puts first (lessonOpen).
+  /** @param {string[]} ids @param {string} [lookAt] */
+  showOnly(ids, lookAt = "") {
+    this.lookAt = lookAt;
     this.collapsed = new Set(DEFS.map((d) => d.id).filter((id) => !ids.includes(id)));
     for (const p of this.plots) p.setFold();
     this.resize();
