@@ -149,6 +149,7 @@ export class App {
 
   /** @param {boolean} on */
   setProjector(on) {
+    this.stage.projector = on;
     setProjector(this.plots, on);
   }
 
@@ -276,10 +277,18 @@ export class App {
     history.replaceState(null, "", url);
     clearMessage("lesson");
     this.lessons.show(lesson);
+    // The stage's magnification is the lesson's, the same in every run: drawn so that the
+    // paper's bound on max |e| for the lesson's preset fits its lane (else the run's own).
+    const bound = this.presets.find((p) => p.name === lesson.preset)?.reported?.max_error_m ?? null;
+    this.stage.fixFactor(bound, "the paper's max |e| bound of");
     this.runs.holdPaused = true; // edits while armed rebuild the run, which still waits for Play
     this.runs.restart({ play: false });
-    this.plots.showOnly(lesson.plots);
-    if (lesson.window_s) this.plots.setView(lesson.window_s[0], lesson.window_s[1]);
+    this.plots.showOnly(lesson.plots, lesson.look_at);
+    // The zoom shows the run's events (the mass step, the disturbance step); while it is
+    // the lesson's, the figures are those of the window the claim is judged over.
+    const view = lesson.view_s ?? lesson.window_s;
+    this.figures.lessonWindow = view && lesson.window_s ? { view, window: lesson.window_s } : null;
+    if (view) this.plots.setView(view[0], view[1]);
   }
 
   // `?x=TOKEN`: an exercise handed out (exercise.js); a link that cannot be read says so

@@ -15,7 +15,7 @@ import { font } from "./plotstyle.js";
 const TRAVEL_M = 0.255; // half the travel of the paper's stage
 const MAGNET_PITCH_M = 0.03; // drawing only: the track's magnets, schematic
 const MAX_OFFSET_PX = 36;
-const HEIGHT_PX = 132;
+const HEIGHT = 132;
 const CARRIAGE_PX = 46;
 const STEPS = [1, 2, 5];
 const REDUCED = typeof matchMedia === "function" ? matchMedia("(prefers-reduced-motion: reduce)") : null;
@@ -59,6 +59,10 @@ export class StageView {
     this.canvas.setAttribute("role", "img");
     this.el.append(this.caption, this.canvas);
     this.k = 1;
+    /** @type {{k: number, why: string} | null} a lesson's fixed factor (fixFactor), else the run's */
+    this.fixed = null;
+    // Projector mode: labels of 16 px and more, the lanes apart to hold them.
+    this.projector = false;
     /** @type {{t: number | null, k: number, slots: {tag: string, x: number, yd: number, drawn: number}[]} | null} for the tests */
     this.last = null;
     /** @type {{i: number, tag: string, short: string}[]} */
@@ -82,7 +86,9 @@ export class StageView {
   /** @param {{i: number, tag: string, short: string}[]} slots */
   reset(slots) {
     this.slots = slots;
-    this.k = 0;
+    // Out of a lesson (closed), the run chooses its own factor again.
+    if (document.body.dataset.lesson === undefined) this.fixed = null;
+    this.k = this.fixed?.k ?? 0;
     if (this.reducedMotion) {
       this.last = null;
       this.canvas.getContext("2d")?.clearRect(0, 0, this.canvas.width, this.canvas.height);
@@ -94,10 +100,24 @@ export class StageView {
     }
   }
 
+  // A lesson's factor, the same in every run of it: the largest 1-2-5 factor that draws
+  // `scaleM` (the paper's bound on max |e| for the lesson's run) within MAX_OFFSET_PX;
+  // null goes back to the run's own factor.
+  /** @param {number | null} scaleM @param {string} [what] */
+  fixFactor(scaleM, what = "") {
+    const width = Math.max(300, Math.round(this.el.clientWidth || 600));
+    const k = scaleM ? magnification(scaleM, (width - 48 - CARRIAGE_PX) / (2 * TRAVEL_M)) : null;
+    this.fixed = k ? { k, why: `${what} ${(/** @type {number} */ (scaleM) * 1e6).toLocaleString("en")} µm drawn at most ${MAX_OFFSET_PX} px` } : null;
+    this.k = this.fixed?.k ?? 0;
+  }
+
   // Draws the slots' carriages at time t (the newest sample when t is null).
   /** @param {(Lab | null)[]} labs @param {number | null} [t] @param {number} [maxErrorM] */
   draw(labs, t = null, maxErrorM = 0) {
     const width = Math.max(300, Math.round(this.el.clientWidth || 600));
+    const big = this.projector;
+    const HEIGHT_PX = big ? 176 : HEIGHT;
+    const small = big ? 16 : 12;
     const dpr = window.devicePixelRatio || 1;
     if (this.canvas.width !== Math.round(width * dpr) || this.canvas.height !== Math.round(HEIGHT_PX * dpr)) {
       this.canvas.width = Math.round(width * dpr);
@@ -107,9 +127,11 @@ export class StageView {
     }
     const pad = 24;
     const pxPerM = (width - 2 * pad - CARRIAGE_PX) / (2 * TRAVEL_M);
-    const k = magnification(maxErrorM, pxPerM);
-    // The factor only shrinks during a run (a growing error), so it does not flicker.
-    if (k !== null) this.k = this.k === 0 ? k : Math.min(this.k, k);
+    const k = this.fixed ? this.fixed.k : magnification(maxErrorM, pxPerM);
+    // The factor only shrinks during a run (a growing error), so it does not flicker; a
+    // lesson's is fixed, the same in every run of it.
+    if (this.fixed) this.k = this.fixed.k;
+    else if (k !== null) this.k = this.k === 0 ? k : Math.min(this.k, k);
     const K = this.k || 1;
     /** @param {number} m */
     const X = (m) => pad + CARRIAGE_PX / 2 + (m + TRAVEL_M) * pxPerM;
@@ -117,7 +139,7 @@ export class StageView {
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     ctx.clearRect(0, 0, width, HEIGHT_PX);
     // The track: base, magnets, the travel's ends and a scale.
-    const lanes = [34, 86];
+    const lanes = big ? [48, 114] : [34, 86];
     ctx.fillStyle = "#d9dee5";
     ctx.fillRect(X(-TRAVEL_M) - CARRIAGE_PX / 2, 22, 2 * TRAVEL_M * pxPerM + CARRIAGE_PX, HEIGHT_PX - 44);
     for (let m = -TRAVEL_M, j = 0; m < TRAVEL_M; m += MAGNET_PITCH_M, j++) {
@@ -125,7 +147,7 @@ export class StageView {
       ctx.fillRect(X(m), 22, MAGNET_PITCH_M * pxPerM, HEIGHT_PX - 44);
     }
     ctx.fillStyle = "#4d5a6a";
-    ctx.font = font(12);
+    ctx.font = font(small);
     ctx.textAlign = "center";
     for (const mm of [-200, -100, 0, 100, 200]) {
       ctx.fillRect(X(mm / 1000) - 0.5, HEIGHT_PX - 22, 1, 5);
@@ -160,19 +182,19 @@ export class StageView {
       ctx.fillRect(X(drawn) - CARRIAGE_PX / 2, y - 9, CARRIAGE_PX, 18);
       ctx.globalAlpha = 1;
       ctx.fillStyle = "#fff";
-      ctx.font = font(12, 700);
+      ctx.font = font(small, 700);
       ctx.fillText(s.tag, X(drawn), y + 4);
       ctx.fillStyle = color;
       ctx.textAlign = "left";
-      ctx.font = font(12, 600);
+      ctx.font = font(small, 600);
       const label = `${s.tag} ${s.short}: e = ${((x - yd) * 1e6).toFixed(2)} µm`;
       const lw = ctx.measureText(label).width;
       const lx = Math.min(width - pad - lw, Math.max(pad, X(drawn) + CARRIAGE_PX / 2 + 6));
       // On a white box: the slot's colour is 6:1 on white, under 4.5:1 on the magnets.
       ctx.fillStyle = "rgba(255, 255, 255, 0.92)";
-      ctx.fillRect(lx - 3, y - 25, lw + 6, 16);
+      ctx.fillRect(lx - 3, y - (big ? 32 : 25), lw + 6, big ? 21 : 16);
       ctx.fillStyle = color;
-      ctx.fillText(label, lx, y - 13);
+      ctx.fillText(label, lx, y - (big ? 16 : 13));
       said.push(label);
       ctx.textAlign = "center";
       shown.push({ tag: s.tag, x, yd, drawn });
@@ -183,7 +205,7 @@ export class StageView {
         ? "The stage: press Play."
         : `The stage at t = ${time.toFixed(3)} s: each carriage at y_d + ${K.toLocaleString("en")} × e (the error drawn ${K.toLocaleString(
             "en",
-          )} times larger); dashed: where the reference is. ${t === null ? "" : "(At the plots' cursor.)"}`;
+          )} times larger${this.fixed ? `, fixed for this lesson: ${this.fixed.why}` : ""}); dashed: where the reference is. ${t === null ? "" : "(At the plots' cursor.)"}`;
     this.canvas.setAttribute("aria-label", [this.caption.textContent, ...said].join(" "));
   }
 }
