@@ -4,6 +4,7 @@
 
 import { Chart } from "./charts.js";
 import { $ } from "./dom.js";
+import { modelProjectorWanted } from "./projector.js";
 
 /**
  * @typedef {object} ChartSet
@@ -20,8 +21,10 @@ export const charts = /** @type {ChartSet} */ ({});
 export function makeCharts(F) {
   for (const id of ["charts-fit", "charts-motion", "charts-scatter", "charts-spectra", "charts-steps", "charts-corr"]) $(id).replaceChildren();
   const fit = $("charts-fit");
-  charts.force = new Chart(fit, { id: "force", title: "Force: measured input and the model's prediction", x: "time [s]", y: `u [${F}]`, height: 230 });
-  charts.resid = new Chart(fit, { id: "residual", title: "Force residual u − f_model(x, v, a)", x: "time [s]", y: `residual [m${F}]`, height: 210 });
+  // In projector mode the fit's two charts share the first screen with the verdict.
+  const short = modelProjectorWanted();
+  charts.force = new Chart(fit, { id: "force", title: "Force: measured input and the model's prediction", x: "time [s]", y: `u [${F}]`, height: short ? 175 : 230 });
+  charts.resid = new Chart(fit, { id: "residual", title: "Force residual u − f_model(x, v, a)", x: "time [s]", y: `residual [m${F}]`, height: short ? 160 : 210 });
   const mo = $("charts-motion");
   charts.motion = new Chart(mo, { id: "motion", title: "Motion: measured x and the model's x under the measured input", x: "time [s]", y: "x [mm]", height: 230 });
   charts.merr = new Chart(mo, { id: "motion-error", title: "Position error x − x_model", x: "time [s]", y: "error [µm]", height: 200 });

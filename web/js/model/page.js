@@ -16,6 +16,7 @@ import { connect } from "./client.js";
 import { $ } from "./dom.js";
 import { drawMotion } from "./fit.js";
 import { ModelLesson } from "./lesson.js";
+import { resizeWhenShown, setupModelProjector } from "./projector.js";
 import { busy, showMessage } from "./status.js";
 import { store } from "./store.js";
 import { wireModelTools } from "./validate.js";
@@ -44,7 +45,9 @@ store.subscribe((change, state) => {
 });
 
 async function start() {
+  setupModelProjector();
   makeCharts(store.state.unit);
+  resizeWhenShown(() => [charts.force, charts.resid]);
   for (const id of ["u-unit", "x-unit", "u-gain", "cutoff"]) $(id).addEventListener("change", () => actions.reloadWithUnits());
   const file = $("file");
   file.addEventListener("change", () => {
