@@ -281,6 +281,7 @@ export class App {
     // paper's bound on max |e| for the lesson's preset fits its lane (else the run's own).
     const bound = this.presets.find((p) => p.name === lesson.preset)?.reported?.max_error_m ?? null;
     this.stage.fixFactor(bound, "the paper's max |e| bound of");
+    this.plots.lookAt = lesson.look_at; // before the run is built: the terms it names are drawn
     this.runs.holdPaused = true; // edits while armed rebuild the run, which still waits for Play
     this.runs.restart({ play: false });
     this.plots.showOnly(lesson.plots, lesson.look_at);

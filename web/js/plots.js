@@ -161,8 +161,8 @@ export class Plots {
     this.firstTraceSeen = false;
     /** @param {Series[]} list */
     const thick = (list) => (this.projector ? list.map((x) => ({ ...x, width: x.width * PROJECTOR_WIDTH })) : list);
-    const specs = plotDefs(this.projector, choices, this.showTruth).map((def) => ({ def, series: thick(seriesFor(slots, def, this.estimate, this.showTruth)) }));
-    const signature = JSON.stringify([this.projector, this.showTruth, specs.map((s) => [s.def.id, s.series.map((x) => x.label), this.estimate])]);
+    const specs = plotDefs(this.projector, choices, this.showTruth).map((def) => ({ def, series: this.unfoldNamed(thick(seriesFor(slots, def, this.estimate, this.showTruth))) }));
+    const signature = JSON.stringify([this.projector, this.showTruth, this.lookAt, specs.map((s) => [s.def.id, s.series.map((x) => x.label), this.estimate])]);
     if (signature !== this.signature) this.build(specs);
     this.signature = signature;
     this.update();
@@ -212,6 +212,21 @@ export class Plots {
       this.visibility.observe(p.section);
     }
     this.resize();
+  }
+
+  // Projector mode folds the controller's terms; a lesson's "Look at" unfolds those it
+  // names by their symbol ("PID's I against DCARC's ua"), or all of them when it names
+  // "the control input's parts" (or terms) without a symbol.
+  /** @param {Series[]} list @returns {Series[]} */
+  unfoldNamed(list) {
+    const text = this.lookAt;
+    if (!text) return list;
+    /** @param {string} sym */
+    const word = (sym) => new RegExp(`(^|[^\\p{L}\\p{N}_])${sym.replace(/[.*+?^${}()|[\]\\]/g, "\\$&")}($|[^\\p{L}\\p{N}_])`, "u").test(text);
+    const terms = list.filter((x) => x.term && x.symbol);
+    const named = terms.filter((x) => word(/** @type {string} */ (x.symbol)));
+    const all = !named.length && /\b(parts|terms)\b/.test(text);
+    return list.map((x) => (x.term && (all || named.includes(x)) ? { ...x, unfold: true } : x));
   }
 
   // --- what build.js asks of the plots ---------------------------------------------
@@ -310,15 +325,15 @@ export class Plots {
     const head = err ? /** @type {HTMLElement} */ (err.section.querySelector(".plot-head")).offsetHeight + 12 : 0;
     const legend = err ? Math.max(0, err.host.offsetHeight - err.u.height) : 0;
     const otherOver = Math.max(0, ...others.map(overhead));
-    // The figures table beside the error plot, their note under the plot (style.css).
+    // The figures table beside the error plot, their note across under both (style.css).
     const side = document.getElementById("metrics")?.offsetHeight ?? 0;
     const note = document.getElementById("metrics-note")?.offsetHeight ?? 0;
     const gap = 6;
-    // The error plot and the note under it take 40 % of the height at least (the table's
-    // height if taller, up to half), the rest is the other rows'.
-    const errRow = rows ? Math.min(Math.max(side, avail * 0.4 - head), avail * 0.5 - head) : avail - head;
-    const error = Math.round(Math.min(420, Math.max(140, errRow - legend - note)));
-    const other = rows ? Math.round(Math.min(300, Math.max(80, (avail - head - Math.max(side, error + legend + note) - rows * gap) / rows - otherOver))) : 200;
+    // The error plot is as tall as the table beside it (35 % of the height at least, half
+    // at most), the rest is the other rows'.
+    const errRow = rows ? Math.min(Math.max(side, avail * 0.35 - head - note), avail * 0.5 - head - note) : avail - head - note;
+    const error = Math.round(Math.min(420, Math.max(140, errRow - legend)));
+    const other = rows ? Math.round(Math.min(300, Math.max(80, (avail - head - note - Math.max(side, error + legend) - rows * gap) / rows - otherOver))) : 200;
     return { error, other: Math.max(60, other - Math.ceil(this.lessonShrink / Math.max(1, rows))) };
   }
 
@@ -402,7 +417,7 @@ export class Plots {
   // A lesson shows its plots and folds the others (each can be unfolded again); its
   // "Look at" text says which estimates the lesson layout puts first (lessonOpen).
   /** @param {string[]} ids @param {string} [lookAt] */
-  showOnly(ids, lookAt = "") {
+  showOnly(ids, lookAt = this.lookAt) {
     this.lookAt = lookAt;
     this.collapsed = new Set(DEFS.map((d) => d.id).filter((id) => !ids.includes(id)));
     for (const p of this.plots) p.setFold();

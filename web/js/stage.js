@@ -63,7 +63,7 @@ export class StageView {
     this.fixed = null;
     // Projector mode: labels of 16 px and more, the lanes apart to hold them.
     this.projector = false;
-    /** @type {{t: number | null, k: number, slots: {tag: string, x: number, yd: number, drawn: number}[]} | null} for the tests */
+    /** @type {{t: number | null, k: number, slots: {tag: string, x: number, yd: number, drawn: number}[], labelPx: number, fixed: boolean} | null} for the tests */
     this.last = null;
     /** @type {{i: number, tag: string, short: string}[]} */
     this.slots = [];
@@ -199,7 +199,7 @@ export class StageView {
       ctx.textAlign = "center";
       shown.push({ tag: s.tag, x, yd, drawn });
     });
-    this.last = time === null ? null : { t: time, k: K, slots: shown };
+    this.last = time === null ? null : { t: time, k: K, slots: shown, labelPx: small, fixed: Boolean(this.fixed) };
     this.caption.textContent =
       time === null
         ? "The stage: press Play."

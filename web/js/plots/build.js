@@ -221,7 +221,7 @@ function options(h, def, series) {
         dash: s.dash?.length ? s.dash : undefined,
         spanGaps: true,
         // Projector mode folds the controller's terms away (a legend click shows them).
-        show: !(h.hidden.get(s.label) ?? (projector && s.term)),
+        show: !(h.hidden.get(s.label) ?? (projector && s.term && !s.unfold)),
         points: { show: false },
         /** @param {uPlot} u @param {number | null} v */
         value: (u, v) => (isNum(v) ? `${fmtNum(v, 4)} ${s.unit}` : "–"),

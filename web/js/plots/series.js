@@ -38,6 +38,8 @@
  * @property {number} width
  * @property {number[]} [dash]
  * @property {boolean} [term] a controller term (folded at a projector)
+ * @property {string} [symbol] a controller term's symbol ("ua", "I")
+ * @property {boolean} [unfold] a term a lesson's "Look at" names: not folded at a projector
  * @property {import("./marks.js").Marker} [marker] the slot's marker shape, drawn along the trace
  * @property {string} [ink] the end label's text colour when not the page's ink (a slot's colour, >= 4.5:1)
  * @property {string} [end] the label at the trace's end (the slot's tag, "true m"; the legend names it in full)
@@ -197,6 +199,7 @@ export function seriesFor(slots, def, estimate, truth = true) {
             lab(s, `term${t.index}`, 1, {
               label: termLabel(s.tag, t.symbol),
               term: true,
+              symbol: t.symbol,
               unit: "V",
               color: slotColors(s.tag).terms[j % 4],
               width: 1.3,
