@@ -102,6 +102,7 @@ test("every lesson, by its link in projector mode at 1280x720: armed until Play,
     assert.equal(await page.evaluate(() => document.body.dataset.lessonClaim ?? null), null, `${id}: no verdict before Play`);
     assert.doesNotMatch(await page.getByTestId("lesson-verdict").textContent(), /Claim (held|failed)/, id);
     assert.deepEqual(await page.evaluate(() => window.arclab.lengths()), [0, 0], `${id}: nothing ran`);
+    assert.equal((await firstScreen(page)).clipped, false, `${id}: armed, the figures table is not cut off on the right`);
     // The class predicts (key 1); once the run starts the choices fold to that one.
     await page.locator("body").press("1");
     const choices = await page.locator(".lesson-choice").count();

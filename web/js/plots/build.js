@@ -201,7 +201,7 @@ function options(h, def, series) {
       },
     },
     axes: [
-      { ...axisCommon, size: projector ? 40 : 34, space: projector ? 110 : 50, values: (u, splits) => splits.map((v) => `${tick(v)} s`) },
+      { ...axisCommon, size: projector ? 40 : 34, space: projector ? 75 : 50, values: (u, splits) => splits.map((v) => `${tick(v)} s`) },
       {
         ...axisCommon,
         label: h.yLabel(def),
