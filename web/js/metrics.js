@@ -91,7 +91,7 @@ export class MetricsTable {
     this.caption.textContent = !window
       ? "over the whole run"
       : lesson
-        ? `over ${span}, the lesson's window, where its claim is judged`
+        ? `over the lesson's window ${span}, where its claim is judged`
         : `over the window ${span} (the plots' zoom; Full run for all of it)`;
     this.caption.classList.toggle("windowed", Boolean(window));
     slots.forEach((s, i) => {
