@@ -162,7 +162,7 @@ export class Plots {
     /** @param {Series[]} list */
     const thick = (list) => (this.projector ? list.map((x) => ({ ...x, width: x.width * PROJECTOR_WIDTH })) : list);
     const specs = plotDefs(this.projector, choices, this.showTruth).map((def) => ({ def, series: this.unfoldNamed(thick(seriesFor(slots, def, this.estimate, this.showTruth))) }));
-    const signature = JSON.stringify([this.projector, this.showTruth, this.lookAt, specs.map((s) => [s.def.id, s.series.map((x) => x.label), this.estimate])]);
+    const signature = JSON.stringify([this.projector, this.showTruth, this.lessonLookAt, specs.map((s) => [s.def.id, s.series.map((x) => x.label), this.estimate])]);
     if (signature !== this.signature) this.build(specs);
     this.signature = signature;
     this.update();
@@ -214,12 +214,17 @@ export class Plots {
     this.resize();
   }
 
+  // The "Look at" of the lesson open ("" once it is closed).
+  get lessonLookAt() {
+    return document.body.dataset.lesson !== undefined ? this.lookAt : "";
+  }
+
   // Projector mode folds the controller's terms; a lesson's "Look at" unfolds those it
   // names by their symbol ("PID's I against DCARC's ua"), or all of them when it names
   // "the control input's parts" (or terms) without a symbol.
   /** @param {Series[]} list @returns {Series[]} */
   unfoldNamed(list) {
-    const text = this.lookAt;
+    const text = this.lessonLookAt;
     if (!text) return list;
     /** @param {string} sym */
     const word = (sym) => new RegExp(`(^|[^\\p{L}\\p{N}_])${sym.replace(/[.*+?^${}()|[\]\\]/g, "\\$&")}($|[^\\p{L}\\p{N}_])`, "u").test(text);
