@@ -12,7 +12,7 @@ import { fmtNum } from "./format.js";
 import { buildPlot } from "./plots/build.js";
 import { labelGutter } from "./plots/marks.js";
 import { plotsPng } from "./plots/export.js";
-import { DEFS, estimateChoices, group, plotDefs, seriesFor, yLabel } from "./plots/series.js";
+import { DEFS, estimateChoices, group, hat, plotDefs, seriesFor, yLabel } from "./plots/series.js";
 import { Sources, mergeJoin } from "./plots/sources.js";
 import { TimeView } from "./plots/view.js";
 
@@ -74,6 +74,12 @@ export class Plots {
     this.root = root;
     this.onView = onView;
     this.projector = false;
+    /** px the lesson layout's other plots give up to fit the first screen (resize) */
+    this.lessonShrink = 0;
+    /** a token: the newest settleLesson runs, older ones stop */
+    this.settling = 0;
+    /** the lesson's "Look at" text (showOnly) */
+    this.lookAt = "";
     this.extras = extras;
     this.getLabs = getLabs;
     this.onFirstTrace = onFirstTrace;
@@ -155,8 +161,8 @@ export class Plots {
     this.firstTraceSeen = false;
     /** @param {Series[]} list */
     const thick = (list) => (this.projector ? list.map((x) => ({ ...x, width: x.width * PROJECTOR_WIDTH })) : list);
-    const specs = plotDefs(this.projector, choices, this.showTruth).map((def) => ({ def, series: thick(seriesFor(slots, def, this.estimate, this.showTruth)) }));
-    const signature = JSON.stringify([this.projector, this.showTruth, specs.map((s) => [s.def.id, s.series.map((x) => x.label), this.estimate])]);
+    const specs = plotDefs(this.projector, choices, this.showTruth).map((def) => ({ def, series: this.unfoldNamed(thick(seriesFor(slots, def, this.estimate, this.showTruth))) }));
+    const signature = JSON.stringify([this.projector, this.showTruth, this.lessonLookAt, specs.map((s) => [s.def.id, s.series.map((x) => x.label), this.estimate])]);
     if (signature !== this.signature) this.build(specs);
     this.signature = signature;
     this.update();
@@ -206,6 +212,26 @@ export class Plots {
       this.visibility.observe(p.section);
     }
     this.resize();
+  }
+
+  // The "Look at" of the lesson open ("" once it is closed).
+  get lessonLookAt() {
+    return document.body.dataset.lesson !== undefined ? this.lookAt : "";
+  }
+
+  // Projector mode folds the controller's terms; a lesson's "Look at" unfolds those it
+  // names by their symbol ("PID's I against DCARC's ua"), or all of them when it names
+  // "the control input's parts" (or terms) without a symbol.
+  /** @param {Series[]} list @returns {Series[]} */
+  unfoldNamed(list) {
+    const text = this.lessonLookAt;
+    if (!text) return list;
+    /** @param {string} sym */
+    const word = (sym) => new RegExp(`(^|[^\\p{L}\\p{N}_])${sym.replace(/[.*+?^${}()|[\]\\]/g, "\\$&")}($|[^\\p{L}\\p{N}_])`, "u").test(text);
+    const terms = list.filter((x) => x.term && x.symbol);
+    const named = terms.filter((x) => word(/** @type {string} */ (x.symbol)));
+    const all = !named.length && /\b(parts|terms)\b/.test(text);
+    return list.map((x) => (x.term && (all || named.includes(x)) ? { ...x, unfold: true } : x));
   }
 
   // --- what build.js asks of the plots ---------------------------------------------
@@ -268,8 +294,60 @@ export class Plots {
     return label;
   }
 
+  // Projector mode with a lesson's card open: the card is a column left of the plots
+  // (style.css), and the plots share the first screen.
+  get lessonLayout() {
+    return this.projector && document.body.dataset.lesson !== undefined && !document.getElementById("lesson-card")?.hidden;
+  }
+
+  // The canvas heights of the lesson layout at 1280x720: the error plot's row (the figures
+  // beside it) and the rows of the lesson's other plots (an estimate a quarter of a row,
+  // any other plot a half) share the height of the window below the plots' top; a
+  // plot's head and legend (measured) come off its row. {error, other} in px.
+  // The plots the lesson layout fits on the first screen: every unfolded plot but the
+  // estimates its "Look at" does not name (by their symbol, "m̂", "D̂0", or all of them
+  // as "estimates"); those come after the first screen (style.css: .aside).
+  lessonOpen() {
+    const open = this.plots.filter((p) => !this.collapsed.has(group(p.def.id)));
+    const minis = open.filter((p) => p.def.mini && p.def.symbol);
+    const bySymbol = minis.filter((p) => this.lookAt.includes(hat(/** @type {string} */ (p.def.symbol))));
+    // Named by their symbols, those; as "estimates", all; not at all, none.
+    const named = bySymbol.length ? bySymbol : /estimate/i.test(this.lookAt) ? minis : [];
+    return open.filter((p) => !(p.def.mini && p.def.symbol) || named.includes(p));
+  }
+
+  lessonHeights() {
+    const top = this.root.getBoundingClientRect().top + window.scrollY;
+    const avail = window.innerHeight - top - 10;
+    const open = this.lessonOpen();
+    /** @param {Plot} p */
+    const overhead = (p) => Math.max(40, p.section.offsetHeight - p.u.height);
+    const err = open.find((p) => p.def.id === "error");
+    const others = open.filter((p) => p !== err);
+    const units = others.length * 2;
+    const rows = Math.ceil(units / 4);
+    // The error plot's head spans its card; beside the figures, its own legend is its overhead.
+    const head = err ? /** @type {HTMLElement} */ (err.section.querySelector(".plot-head")).offsetHeight + 12 : 0;
+    const legend = err ? Math.max(0, err.host.offsetHeight - err.u.height) : 0;
+    const otherOver = Math.max(0, ...others.map(overhead));
+    // The figures table beside the error plot, their note across under both (style.css).
+    const side = document.getElementById("metrics")?.offsetHeight ?? 0;
+    const note = document.getElementById("metrics-note")?.offsetHeight ?? 0;
+    const gap = 6;
+    // The error plot is as tall as the table beside it (35 % of the height at least, half
+    // at most), the rest is the other rows'.
+    const errRow = rows ? Math.min(Math.max(side, avail * 0.35 - head - note), avail * 0.5 - head - note) : avail - head - note;
+    const error = Math.round(Math.min(420, Math.max(140, errRow - legend)));
+    const other = rows ? Math.round(Math.min(300, Math.max(80, (avail - head - note - Math.max(side, error + legend) - rows * gap) / rows - otherOver))) : 200;
+    return { error, other: Math.max(60, other - Math.ceil(this.lessonShrink / Math.max(1, rows))) };
+  }
+
   /** @param {PlotDef | undefined} def */
   plotHeight(def) {
+    if (this.lessonLayout && this.plots.length) {
+      const h = this.lessonHeights();
+      return def?.id === "error" ? h.error : h.other;
+    }
     if (this.projector) {
       if (def?.id === "error") return Math.round(Math.min(420, Math.max(220, window.innerHeight - 330)));
       return def?.mini ? 190 : 240;
@@ -286,24 +364,66 @@ export class Plots {
     const cs = getComputedStyle(p.section);
     const inset = ["paddingLeft", "paddingRight", "borderLeftWidth", "borderRightWidth"].reduce((s, k) => s + (parseFloat(cs[/** @type {any} */ (k)]) || 0), 0);
     const full = this.root.clientWidth - 2 - Math.ceil(inset);
+    // The lesson layout's grid (style.css) gives each plot its cell: the canvas fills it.
+    if (this.lessonLayout && !p.section.classList.contains("with-side")) return Math.max(160, p.section.clientWidth - Math.ceil(inset));
     if (p.def.mini) return Math.max(280, Math.floor(full / 2) - 12);
-    if (p.section.classList.contains("with-side")) return Math.max(300, Math.floor(full * 0.56) - 14);
+    if (p.section.classList.contains("with-side")) return Math.max(300, Math.floor(full * (this.lessonLayout ? 0.42 : 0.56)) - 14);
     return Math.max(300, full);
   }
 
   resize() {
+    // The lesson layout measures the heads, legends and figures it shares the screen
+    // with, which move as the plots are resized (uPlot lays out after a microtask):
+    // settleLesson measures again on the next frames and takes what still overflows off
+    // the rows of the lesson's other plots.
+    this.lessonShrink = 0;
+    const lesson = this.lessonLayout;
+    // A lesson's one other plot takes the whole row under the error plot; the others a
+    // half each; the estimates its "Look at" does not name go after them.
+    const open = lesson ? this.lessonOpen() : [];
+    const others = open.filter((p) => p.def.id !== "error");
+    for (const p of this.plots) {
+      p.section.classList.toggle("wide", lesson && others.length === 1 && others[0] === p);
+      p.section.classList.toggle("aside", lesson && !this.collapsed.has(group(p.def.id)) && !open.includes(p));
+    }
+    this.sizePass();
+    if (lesson) this.settleLesson(0);
+    this.scheduleRedraw();
+  }
+
+  sizePass() {
     for (const p of this.plots) {
       if (this.collapsed.has(group(p.def.id))) continue;
       const width = this.plotWidth(p);
       const height = this.plotHeight(p.def);
       if (p.u.width !== width || p.u.height !== height) p.u.setSize({ width, height });
     }
-    this.scheduleRedraw();
   }
 
-  // A lesson shows its plots and folds the others (each can be unfolded again).
-  /** @param {string[]} ids */
-  showOnly(ids) {
+  /** @param {number} n the passes so far */
+  settleLesson(n) {
+    const token = (this.settling = (this.settling ?? 0) + 1);
+    requestAnimationFrame(() => {
+      if (token !== this.settling || !this.lessonLayout) return;
+      this.sizePass(); // with the heads and legends as they are now laid out
+      requestAnimationFrame(() => {
+        if (token !== this.settling) return;
+        const hosts = this.lessonOpen().map((p) => p.host.getBoundingClientRect().bottom + window.scrollY);
+        const over = Math.max(0, ...hosts) - (window.innerHeight - 4);
+        if (over <= 0.5 || n >= 5) return;
+        this.lessonShrink += Math.ceil(over);
+        this.sizePass();
+        this.scheduleRedraw();
+        this.settleLesson(n + 1);
+      });
+    });
+  }
+
+  // A lesson shows its plots and folds the others (each can be unfolded again); its
+  // "Look at" text says which estimates the lesson layout puts first (lessonOpen).
+  /** @param {string[]} ids @param {string} [lookAt] */
+  showOnly(ids, lookAt = this.lookAt) {
+    this.lookAt = lookAt;
     this.collapsed = new Set(DEFS.map((d) => d.id).filter((id) => !ids.includes(id)));
     for (const p of this.plots) p.setFold();
     this.resize();

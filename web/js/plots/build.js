@@ -201,7 +201,7 @@ function options(h, def, series) {
       },
     },
     axes: [
-      { ...axisCommon, size: projector ? 40 : 34, space: projector ? 110 : 50, values: (u, splits) => splits.map((v) => `${tick(v)} s`) },
+      { ...axisCommon, size: projector ? 40 : 34, space: projector ? 75 : 50, values: (u, splits) => splits.map((v) => `${tick(v)} s`) },
       {
         ...axisCommon,
         label: h.yLabel(def),
@@ -221,7 +221,7 @@ function options(h, def, series) {
         dash: s.dash?.length ? s.dash : undefined,
         spanGaps: true,
         // Projector mode folds the controller's terms away (a legend click shows them).
-        show: !(h.hidden.get(s.label) ?? (projector && s.term)),
+        show: !(h.hidden.get(s.label) ?? (projector && s.term && !s.unfold)),
         points: { show: false },
         /** @param {uPlot} u @param {number | null} v */
         value: (u, v) => (isNum(v) ? `${fmtNum(v, 4)} ${s.unit}` : "–"),
