@@ -24,6 +24,7 @@ import { el } from "./controls.js";
  * @property {number | null} advantage
  * @property {boolean} held
  * @property {string} claim
+ * @property {string | null} outcome the prediction choice the runs bear out (crate::teach::predict::outcome)
  * @property {string} without
  * @property {[string, string]} without_labels
  * @property {number | null} a_without_m

@@ -69,6 +69,7 @@
  * @property {string} why
  * @property {{mechanism: string, change: string}} counterfactual the mechanism the lesson isolates, and what its rerun without it changes
  * @property {{question: string, choices: {id: string, text: string}[]}} prediction what the class predicts before the run (crate::teach::predict)
+ * @property {{reference: string, sensor: string, rig: string[], slots: [string, string], figure: string}} setup the setup in words (crate::teach::setup)
  */
 
 /** `lessonVerdict`: whether a lesson's claim held (crate::teach::lessons::Verdict). @typedef {{held: boolean, claim: string, explanation: string}} Verdict */

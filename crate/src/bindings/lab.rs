@@ -65,8 +65,9 @@ pub fn describe() -> Result<JsValue, JsError> {
 }
 
 /// The lessons as JSON: `[{id, title, look_at, question, plots, window_s, claim, slots,
-/// why, configs: [A, B], prediction: {question, choices: [{id, text}]}}]`
-/// ([`crate::teach::lesson_list::LESSONS`], [`crate::teach::predict::prediction`]).
+/// why, configs: [A, B], prediction: {question, choices: [{id, text}]}, setup: {reference,
+/// sensor, rig, slots}}]` ([`crate::teach::lesson_list::LESSONS`],
+/// [`crate::teach::predict::prediction`], [`crate::teach::setup::setup`]).
 ///
 /// # Errors
 /// When a lesson's configuration does not build (a bug the native tests catch).
@@ -84,6 +85,11 @@ pub fn lessons_json() -> Result<String, JsError> {
             obj.insert(
                 "prediction".into(),
                 serde_json::to_value(crate::teach::predict::prediction(l))
+                    .map_err(|e| JsError::new(&e.to_string()))?,
+            );
+            obj.insert(
+                "setup".into(),
+                serde_json::to_value(crate::teach::setup::setup(l).map_err(js)?)
                     .map_err(|e| JsError::new(&e.to_string()))?,
             );
         }

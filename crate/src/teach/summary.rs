@@ -44,6 +44,9 @@ pub struct Row {
     pub held: bool,
     /// The claim.
     pub claim: String,
+    /// The prediction choice the runs bear out ([`crate::teach::predict::outcome`]; `None`:
+    /// a run lacks the figure).
+    pub outcome: Option<&'static str>,
     /// What the counterfactual removes ("without the mass step").
     pub without: &'static str,
     /// The counterfactual's slot labels.
@@ -115,6 +118,7 @@ pub fn row(
         advantage,
         held: v.held,
         claim: v.claim.clone(),
+        outcome: crate::teach::predict::outcome(l, a, b),
         without: l.counterfactual.change,
         without_labels: l.counterfactual_labels(),
         a_without_m: fig.of(ca),
@@ -264,6 +268,7 @@ mod tests {
             advantage: Some(advantage),
             held: true,
             claim: String::new(),
+            outcome: None,
             without: "without \"it\"",
             without_labels: ["A", "B"],
             a_without_m: Some(1e-6),
