@@ -1,8 +1,9 @@
-// WCAG 2.1 A and AA (axe-core, every rule of those tags) on both pages at 1280x720, in
+// WCAG 2.1 A and AA (axe-core, every rule of those tags) on the pages at 1280x720, in
 // the states a class sees: the lab after its default run, in projector mode, with a
-// lesson open and judged, with an exercise open (its answer revealed too), and the model
-// page after analysing a mystery rig. Any violation fails the test, printed with its
-// rule, the element's selector and axe's fix.
+// lesson open and judged, with an exercise open (its answer revealed too), the
+// worksheet and its answer sheet, and the model page after analysing a mystery rig.
+// Any violation fails the test, printed with its rule, the element's selector and
+// axe's fix.
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { LONG, open, playLesson, setup, waitDone, openFast } from "./helpers.mjs";
@@ -57,6 +58,17 @@ test("the lab with an exercise open (and its answer shown) has no WCAG 2.1 AA vi
   await expectClean(page, "lab with an exercise's answer shown");
   assert.deepEqual(page.problems, []);
   await page.context().close();
+});
+
+test("the worksheet and its answer sheet have no WCAG 2.1 AA violation", async () => {
+  for (const [path, what] of [["worksheet.html", "the student sheet"], ["worksheet.html?sheet=answers", "the answer sheet"]]) {
+    const page = await open(ctx, path, { viewport: VIEW });
+    await page.waitForFunction(() => document.body.dataset.done === "1" || document.body.dataset.failed === "1", null, { timeout: LONG * 3 });
+    assert.equal(await page.evaluate(() => document.body.dataset.done), "1", `${what} was made`);
+    await expectClean(page, what);
+    assert.deepEqual(page.problems, []);
+    await page.context().close();
+  }
 });
 
 test("the model page after analysing a mystery rig has no WCAG 2.1 AA violation", async () => {

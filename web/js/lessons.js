@@ -87,6 +87,14 @@ export class LessonsView {
       this.summary
         ? el("button", { type: "button", class: "small lesson-summary-open", "data-testid": "lesson-summary-open", text: "Summary across all lessons: who wins where", onclick: () => this.summary?.open() })
         : null,
+      el(
+        "p",
+        { class: "lesson-sheets" },
+        "To print: ",
+        el("a", { href: "worksheet.html", "data-testid": "lesson-worksheet", text: "the worksheet (questions, room to predict)" }),
+        " · ",
+        el("a", { href: "worksheet.html?sheet=answers", "data-testid": "lesson-answer-sheet", text: "its answer sheet (for the lecturer)" }),
+      ),
       el("a", { href: "model.html?lesson=mystery-found", class: "lesson-model-link", "data-testid": "lesson-mystery-found", text: "Then: model against measurement, a mystery rig found and fixed →" }),
     );
   }
