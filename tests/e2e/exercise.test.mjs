@@ -2,7 +2,8 @@
 // hidden payload change in the rig, the rig panel hidden, slot A locked, a question and
 // its answer); the link opens that setup for a student with the rig panel hidden, slot A
 // shown but not editable and the question on a card, and carries no answer (the
-// lecturer's own link does). Each leak closed: no true values drawn with the rig
+// lecturer's own link does), and the hidden rig only sealed (not readable when decoded
+// as the page decodes a link; the lecturer's link carries it). Each leak closed: no true values drawn with the rig
 // hidden; a locked trajectory not changed by the top bar, a reload, the lesson list or
 // the keys; through a lesson with the figures hidden, no claim, Why or figure until the
 // student asks. A broken exercise link says so and the page still runs.
@@ -35,6 +36,16 @@ function linkTexts(url) {
   });
 }
 
+// The tokens of a link decoded by the page's own decodeState (state.js), as JSON texts.
+function pageDecoded(page, url) {
+  const u = new URL(url);
+  const tokens = [u.searchParams.get("x"), new URLSearchParams(u.hash.slice(1)).get("s")].filter(Boolean);
+  return page.evaluate(async (ts) => {
+    const m = await import("./js/state.js");
+    return Promise.all(ts.map(async (t) => JSON.stringify(await m.decodeState(t))));
+  }, tokens);
+}
+
 const FAST = { v: 1, speed: "max" };
 async function fastContext() {
   const context = await ctx.browser.newContext({ viewport: { width: 1400, height: 1000 } });
@@ -58,6 +69,15 @@ test("a built exercise hides the rig with its payload change, locks slot A; the 
   assert.ok(linkTexts(url).some((t) => t.includes("What, and when?")), "the question is in it");
   const keyUrl = await lecturer.getByTestId("exercise-answer-url").inputValue();
   assert.ok(linkTexts(keyUrl).some((t) => t.includes(answer)), "the lecturer's link has the answer");
+  // The hidden rig is not readable in the students' link either: decoded as the page
+  // decodes a state (its own decodeState), no payload change and none of its values;
+  // the lecturer's link carries them.
+  const payload = await lecturer.evaluate(() => window.arclab.state().rig.effects.find((e) => e.type === "payload"));
+  assert.ok(payload, "the lecturer's rig has the payload change");
+  const readable = (texts) => texts.filter((t) => t.includes('"payload"') || t.includes(`"mass_ratio":${payload.mass_ratio}`) || t.includes(`"time_s":${payload.time_s}`));
+  assert.deepEqual(readable(linkTexts(url)), [], "the students' link carries the hidden rig readable");
+  assert.deepEqual(readable(await pageDecoded(lecturer, url)), [], "the page's own decodeState reads the hidden rig from the students' link");
+  assert.equal(readable(linkTexts(keyUrl)).length, 1, "the lecturer's link carries the rig");
 
   const student = await open(ctx, url.slice(ctx.url.length));
   await waitDone(student);
@@ -72,6 +92,18 @@ test("a built exercise hides the rig with its payload change, locks slot A; the 
   assert.ok(!html.includes(answer), "the answer is nowhere in the students' page");
   assert.match(await student.getByTestId("exercise-no-answer").textContent(), /lecturer has it/);
   assert.equal(await student.evaluate(() => document.getElementById("reset-all").disabled), true);
+  // What leaves the student's page keeps the rig sealed: Copy link and the saved session.
+  const shared = await student.evaluate(() => window.arclab.shareUrl());
+  assert.deepEqual(readable(linkTexts(shared)), [], "the student's Copy link carries the hidden rig readable");
+  assert.deepEqual(readable([await student.evaluate(() => localStorage.getItem("arclab.session.v1") ?? "")]), [], "the student's saved session holds the rig readable");
+  // The students' state without its exercise: the sealed rig is not opened.
+  const bare = new URL(url);
+  bare.searchParams.delete("x");
+  const unsealed = await open(ctx, bare.href.slice(ctx.url.length));
+  await waitDone(unsealed);
+  assert.equal(await unsealed.evaluate(() => window.arclab.state().rig.effects.some((e) => e.type === "payload")), false, "without the exercise the sealed rig stays sealed");
+  assert.ok((await messages(unsealed)).some((m) => /sealed/.test(m)), "and the page says so");
+  await unsealed.context().close();
 
   const key = await open(ctx, keyUrl.slice(ctx.url.length));
   await waitDone(key);

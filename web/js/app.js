@@ -10,14 +10,14 @@
 import init, * as wasm from "../pkg/arclab.js";
 import { memoized } from "./core.js";
 import { initLabels } from "./labels.js";
-import { applyExercise, exerciseBuilder, exerciseGuard, lessonsBlocked, readExercise } from "./exercise.js";
+import { applyExercise, exerciseBuilder, exerciseGuard, lessonsBlocked, readExercise, sealHidden, sealsAny, unsealHidden } from "./exercise.js";
 import { LessonsView } from "./lessons.js";
 import { clearMessage, clearMessages, initMessages, setMessage } from "./messages.js";
 import { Plots } from "./plots.js";
 import { Runner } from "./runner.js";
 import { StageView } from "./stage.js";
 import { labStore } from "./labstore.js";
-import { SLOTS, clearLocal, clone, defaultState } from "./state.js";
+import { SLOTS, clearLocal, clone, defaultState, setOutgoing } from "./state.js";
 import { RigPanel } from "./views/rig.js";
 import { SlotPanel } from "./views/slot.js";
 import { TrajectoryPanel } from "./views/trajectory.js";
@@ -94,7 +94,12 @@ export class App {
   async start() {
     const api = this.api;
     // A gain edit retunes the running slot as its check (one call to the core).
-    this.store = labStore(api, await restoreState(api), (i, ctrl) => this.runner.retune(i, ctrl));
+    // An exercise that hides a part: what it hides leaves the page sealed (the hash,
+    // Copy link, the saved session) and is unsealed only with the exercise open.
+    const exercise = await peekExercise();
+    if (sealsAny(exercise)) setOutgoing((s) => sealHidden(/** @type {import("./exercise.js").Exercise} */ (exercise), s));
+    const restored = await restoreState(api, (raw) => unsealHidden(exercise, raw));
+    this.store = labStore(api, restored, (i, ctrl) => this.runner.retune(i, ctrl));
     this.store.subscribe((change) => this.onChange(change));
 
     const ctx = {
@@ -125,6 +130,7 @@ export class App {
     exerciseBuilder($("exercise-panel"), {
       getLesson: () => this.lessons.current?.id ?? null,
       getStateUrl: () => this.store.persistNow(),
+      getState: () => this.state,
     });
     await this.openExercise();
     this.topBar.bindKeys();
@@ -339,6 +345,18 @@ export class App {
     clearMessages("");
     this.store.replace(defaultState(this.api));
     this.runs.restart();
+  }
+}
+
+// The exercise in `?x=`, read quietly (openExercise says what is wrong with a bad one),
+// or null.
+async function peekExercise() {
+  const token = new URLSearchParams(location.search).get("x");
+  if (!token) return null;
+  try {
+    return await readExercise(token);
+  } catch {
+    return null;
   }
 }
 

@@ -4,14 +4,15 @@
 // hidden while they tune gains, so a payload change in the rig is theirs to detect)
 // and which they see but cannot change, a question and its answer. The link opens the
 // same setup (the state in the hash, as Copy link does; the lesson in ?lesson=) with
-// the exercise in ?x=, a compressed JSON token. The students' link carries no answer:
-// the lecturer's own link (made beside it) carries it, to reveal in class. What a
+// the exercise in ?x=, a compressed JSON token. The students' link carries no answer
+// and what it hides only sealed (sealHidden): the lecturer's own link (made beside it)
+// carries both, to reveal in class. What a
 // locked or hidden part holds stays fixed whatever control tries to change it
 // (exerciseGuard, in the store), and the lessons stay closed while any part a lesson
 // would replace is held (lessonsBlocked).
 
 import { el } from "./controls.js";
-import { decodeState, encodeState } from "./state.js";
+import { clone, decodeState, encodeState, sealValue, unsealValue } from "./state.js";
 
 // The parts an exercise can hide or lock: [key, what the lecturer reads, element id].
 export const PARTS = [
@@ -60,6 +61,74 @@ const HOLDS = {
   "slot-B": (s) => [s.ctrl[1], s.slotNames[1]],
   rig: (s) => [s.rig, s.sensor, s.substeps],
 };
+
+// The fields of the state a hidden part holds, as [key, index] (index: one slot's entry
+// of a two-slot array): what the students' link, Copy link and saved session carry
+// sealed while the part is hidden (state.js, sealValue).
+/** @type {Record<string, [string, number | null][]>} */
+const SEALED = {
+  trajectory: [["traj", null], ["trajectory", null], ["metrics", null]],
+  "slot-A": [["ctrl", 0], ["slotNames", 0]],
+  "slot-B": [["ctrl", 1], ["slotNames", 1]],
+  rig: [["rig", null], ["sensor", null], ["substeps", null]],
+};
+
+// Whether an exercise hides a part whose values are sealed.
+/** @param {Exercise | null} ex */
+export function sealsAny(ex) {
+  return Boolean(ex?.hide.some((k) => SEALED[k]));
+}
+
+// The state as it leaves the page during an exercise: each hidden part's fields taken
+// out (a slot's entry left null) and carried in `sealed`, not readable as JSON.
+/** @param {Exercise} ex @param {import("./types.js").State} state @returns {any} */
+export function sealHidden(ex, state) {
+  const parts = ex.hide.filter((k) => SEALED[k]);
+  if (!parts.length) return state;
+  /** @type {any} */
+  const out = clone(state);
+  /** @type {Record<string, unknown>} */
+  const kept = {};
+  for (const part of parts) {
+    for (const [key, i] of SEALED[part]) {
+      const name = i === null ? key : `${key}.${i}`;
+      if (i === null) {
+        kept[name] = out[key];
+        delete out[key];
+      } else if (Array.isArray(out[key])) {
+        kept[name] = out[key][i];
+        out[key][i] = null;
+      }
+    }
+  }
+  out.sealed = sealValue({ parts, values: kept });
+  return out;
+}
+
+// A state read from a link or the saved session, its sealed parts put back when the
+// open exercise hides them (else dropped: the page's defaults stand in, so a sealed
+// link opened without its exercise shows nothing of what the exercise hid). Returns
+// the state and whether something sealed was dropped.
+/** @param {Exercise | null} ex @param {any} raw @returns {{raw: any, dropped: boolean}} */
+export function unsealHidden(ex, raw) {
+  if (raw === null || typeof raw !== "object" || typeof raw.sealed !== "string") return { raw, dropped: false };
+  const { sealed, ...rest } = raw;
+  /** @type {any} */
+  let inner;
+  try {
+    inner = unsealValue(sealed);
+  } catch {
+    return { raw: rest, dropped: true };
+  }
+  const parts = Array.isArray(inner?.parts) ? inner.parts : [];
+  if (!ex || !parts.every((/** @type {string} */ k) => ex.hide.includes(k))) return { raw: rest, dropped: true };
+  for (const [name, value] of Object.entries(inner.values ?? {})) {
+    const [key, i] = name.split(".");
+    if (i === undefined) rest[key] = value;
+    else if (Array.isArray(rest[key])) rest[key][Number(i)] = value;
+  }
+  return { raw: rest, dropped: false };
+}
 
 // A guard for the store (store.js `guard`): refuses any state whose locked or hidden
 // parts differ from `state`'s, naming the part.
@@ -128,9 +197,9 @@ export function applyExercise(ex, card) {
 // getStateUrl() resolves to the page's link with its state (Copy link's).
 /**
  * @param {HTMLElement} panel
- * @param {{getLesson: () => string | null, getStateUrl: () => Promise<string>}} hooks
+ * @param {{getLesson: () => string | null, getStateUrl: () => Promise<string>, getState: () => import("./types.js").State}} hooks
  */
-export function exerciseBuilder(panel, { getLesson, getStateUrl }) {
+export function exerciseBuilder(panel, { getLesson, getStateUrl, getState }) {
   /** @type {Record<string, {hide: HTMLInputElement, lock: HTMLInputElement}>} */
   const checks = {};
   const grid = el(
@@ -150,8 +219,8 @@ export function exerciseBuilder(panel, { getLesson, getStateUrl }) {
   const answer = el("textarea", { rows: 3, maxlength: MAX_TEXT, "data-testid": "exercise-answer", placeholder: "The answer they reveal after trying" });
   const withLesson = el("input", { type: "checkbox", "data-testid": "exercise-with-lesson", checked: true });
   const out = el("input", { readonly: true, "data-testid": "exercise-url", class: "exercise-url", "aria-label": "the students' link (no answer in it)" });
-  const keyOut = el("input", { readonly: true, "data-testid": "exercise-answer-url", class: "exercise-url", "aria-label": "your link, with the answer" });
-  const keyLabel = el("p", { class: "note", text: "Your link, with the answer (keep it; do not hand it out):" });
+  const keyOut = el("input", { readonly: true, "data-testid": "exercise-answer-url", class: "exercise-url", "aria-label": "your link, with the answer and the hidden values" });
+  const keyLabel = el("p", { class: "note", text: "Your link, with the answer and what the exercise hides (keep it; do not hand it out):" });
   const note = el("p", { class: "note", "aria-live": "polite" });
   const make = el("button", {
     type: "button",
@@ -179,11 +248,14 @@ export function exerciseBuilder(panel, { getLesson, getStateUrl }) {
       // The students' link carries no answer (a compressed token is readable by anyone
       // who decodes it); the answer travels only in the lecturer's own link. A lesson's
       // verdict needs no answer in any link: the page computes it from the run.
+      // What the exercise hides leaves in the students' link sealed (sealHidden); the
+      // lecturer's link carries it plainly.
       const keyUrl = new URL(url);
       url.searchParams.set("x", await encodeState({ ...ex, answer: "" }));
+      if (sealsAny(ex)) url.hash = `s=${await encodeState(sealHidden(ex, getState()))}`;
       out.value = url.href;
       out.hidden = false;
-      const keyed = Boolean(ex.answer);
+      const keyed = Boolean(ex.answer) || sealsAny(ex);
       if (keyed) {
         keyUrl.searchParams.set("x", await encodeState(ex));
         keyOut.value = keyUrl.href;
@@ -191,7 +263,8 @@ export function exerciseBuilder(panel, { getLesson, getStateUrl }) {
       keyOut.hidden = !keyed;
       keyLabel.hidden = !keyed;
       out.select();
-      note.textContent = `The students' link opens this setup${lesson && withLesson.checked ? ` through the lesson “${lesson}”` : ""} with the question and without the answer; select it and copy (Ctrl+C).${keyed ? " Your link below opens the same exercise with the answer to reveal." : ""}`;
+      const sealedWords = sealsAny(ex) ? " What it hides is sealed in it, not readable." : "";
+      note.textContent = `The students' link opens this setup${lesson && withLesson.checked ? ` through the lesson “${lesson}”` : ""} with the question and without the answer; select it and copy (Ctrl+C).${sealedWords}${keyed ? ` Your link below opens the same exercise${ex.answer ? " with the answer to reveal" : ""}, the hidden values readable in it.` : ""}`;
     },
   });
   out.hidden = true;

@@ -326,6 +326,53 @@ export async function decodeState(token) {
   }
 }
 
+// --- Sealing: what an exercise hides (the rig of a "what changed?" exercise) leaves the
+// page sealed, not as readable JSON: in the students' link, in their Copy link and in
+// their saved session. The seal is a keystream (xorshift32 from a random salt) over the
+// JSON, so decoding a link as the page decodes a state (decodeState) shows no hidden
+// value; the page unseals it only when the exercise that hides it is open
+// (exercise.js, unsealHidden). It is a classroom seal, not encryption: a student who
+// reads this code can undo it. The lecturer's own link carries the values plainly.
+
+/** @param {number} salt @param {Uint8Array} bytes */
+function xorStream(salt, bytes) {
+  let x = salt >>> 0 || 0x9e3779b9;
+  const out = new Uint8Array(bytes.length);
+  for (let i = 0; i < bytes.length; i++) {
+    x ^= x << 13;
+    x >>>= 0;
+    x ^= x >>> 17;
+    x ^= x << 5;
+    x >>>= 0;
+    out[i] = bytes[i] ^ (x & 0xff);
+  }
+  return out;
+}
+
+/** Seals a value: "<salt, 8 hex digits>.<base64url>". @param {unknown} value */
+export function sealValue(value) {
+  const salt = crypto.getRandomValues(new Uint32Array(1))[0];
+  return `${salt.toString(16).padStart(8, "0")}.${toB64url(xorStream(salt, new TextEncoder().encode(JSON.stringify(value))))}`;
+}
+
+/** What sealValue sealed; throws on a damaged seal. @param {string} text @returns {unknown} */
+export function unsealValue(text) {
+  const m = /^([0-9a-f]{8})\.([A-Za-z0-9_-]*)$/.exec(text);
+  if (!m) throw new Error("the sealed part is damaged");
+  const bytes = xorStream(parseInt(m[1], 16), fromB64url(m[2]));
+  return JSON.parse(new TextDecoder("utf-8", { fatal: true }).decode(bytes));
+}
+
+/** @type {(state: State) => unknown} what leaves the page (link, storage) */
+let outgoing = (state) => state;
+
+// The state as it leaves the page (writeHash, saveLocal): an exercise sets this to seal
+// what it hides (exercise.js, sealHidden).
+/** @param {(state: State) => unknown} f */
+export function setOutgoing(f) {
+  outgoing = f;
+}
+
 /** @param {string} [hash] */
 export function hashToken(hash = location.hash) {
   return new URLSearchParams(hash.replace(/^#/, "")).get("s");
@@ -334,7 +381,7 @@ export function hashToken(hash = location.hash) {
 /** @param {State} state @returns {Promise<string>} the page's link */
 export async function writeHash(state) {
   const url = new URL(location.href);
-  url.hash = `s=${await encodeState(state)}`;
+  url.hash = `s=${await encodeState(outgoing(state))}`;
   history.replaceState(null, "", url);
   return url.href;
 }
@@ -342,7 +389,7 @@ export async function writeHash(state) {
 /** @param {State} state */
 export function saveLocal(state) {
   try {
-    localStorage.setItem(STORAGE_KEY, JSON.stringify(state));
+    localStorage.setItem(STORAGE_KEY, JSON.stringify(outgoing(state)));
   } catch {
     // storage full or disabled (private mode): the URL still carries the state
   }

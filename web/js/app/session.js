@@ -11,15 +11,32 @@ import { decodeState, defaultState, hashToken, keepUnreadableLocal, loadLocal, n
 /** @typedef {typeof import("../../pkg/arclab.js")} Api */
 /** @typedef {import("../types.js").State} State */
 
-/** @param {Api} api @returns {Promise<State>} */
-export async function restoreState(api) {
+// What a link or the saved session held, its sealed parts put back or dropped (an
+// exercise's hidden parts: exercise.js, unsealHidden).
+/** @typedef {(raw: unknown) => {raw: unknown, dropped: boolean}} Unseal */
+
+/** @param {unknown} raw @param {Unseal} unseal */
+function opened(raw, unseal) {
+  const { raw: plain, dropped } = unseal(raw);
+  if (dropped) {
+    setMessage(
+      "sealed",
+      "This setup holds an exercise's hidden part, sealed: it opens only with the whole exercise link. The page uses the paper's defaults for that part.",
+      "info",
+    );
+  }
+  return plain;
+}
+
+/** @param {Api} api @param {Unseal} [unseal] @returns {Promise<State>} */
+export async function restoreState(api, unseal = (raw) => ({ raw, dropped: false })) {
   const token = hashToken();
   if (token) {
     try {
-      return normalizeState(await decodeState(token), api);
+      return normalizeState(opened(await decodeState(token), unseal), api);
     } catch (err) {
       const why = String(err?.message ?? err).slice(0, 400);
-      const fallback = lastSession(api);
+      const fallback = lastSession(api, unseal);
       setMessage(
         "link",
         `This link's configuration could not be used: ${why}. ${
@@ -29,18 +46,18 @@ export async function restoreState(api) {
       return fallback ?? defaultState(api);
     }
   }
-  return lastSession(api) ?? defaultState(api);
+  return lastSession(api, unseal) ?? defaultState(api);
 }
 
 // The last session from local storage, or null (none, or unusable: then kept aside
 // under another key and said so).
-/** @param {Api} api @returns {State | null} */
-function lastSession(api) {
+/** @param {Api} api @param {Unseal} unseal @returns {State | null} */
+function lastSession(api, unseal) {
   const saved = loadLocal();
   if (saved === null) return null;
   try {
     if (saved === undefined) throw new Error("it is not JSON");
-    return normalizeState(saved, api);
+    return normalizeState(opened(saved, unseal), api);
   } catch (err) {
     const kept = keepUnreadableLocal();
     setMessage(
