@@ -28,6 +28,10 @@ pub struct Description {
     pub effects: Vec<EffectDescription>,
     /// Every status and verdict the core's answers carry, by their serde names.
     pub statuses: Statuses,
+    /// Saturation shorter than this in a run is not worth a note \[s\]: the page's banner and
+    /// the lessons' verdicts say the amplifier clipped only from here
+    /// ([`crate::teach::lessons::CLIPPED_MATTERS_S`]).
+    pub saturation_matters_s: f64,
 }
 
 /// The statuses and verdicts the page tells apart, each list every variant of its enum.
@@ -188,7 +192,14 @@ pub fn describe() -> Result<Description> {
             })
         })
         .collect::<Result<_>>()?;
-    Ok(Description { controllers, presets, sensor: sensor_schema()?, effects, statuses: Statuses::all() })
+    Ok(Description {
+        controllers,
+        presets,
+        sensor: sensor_schema()?,
+        effects,
+        statuses: Statuses::all(),
+        saturation_matters_s: crate::teach::lessons::CLIPPED_MATTERS_S,
+    })
 }
 
 #[cfg(test)]

@@ -70,7 +70,7 @@ test("payload x2 warns before the run that it is infeasible, naming the peak in 
     assert.equal(f[slot].max_applied_control_v, "10.0", `${slot}: applied |u| is the 10 V limit`);
     assert.ok(Number(f[slot].saturated_s) > 0.05, `${slot}: ${f[slot].saturated_s} s at the limit`);
   }
-  assert.match(await page.textContent("#metrics-note"), /The amplifier limited u \(A for [\d.]+ s from t = /);
+  assert.match(await page.textContent("#metrics-note"), /The amplifier limited u for 10 ms or more \(A for [\d.]+ s from t = /);
   assert.match(await page.getByTestId("conv-caveat").textContent(), /frozen while the amplifier limited u/);
 
   // Back to the typical x1.3: the warning goes, with the marks' reason.
@@ -78,6 +78,24 @@ test("payload x2 warns before the run that it is infeasible, naming the peak in 
   await page.getByTestId("fx-payload-mass_ratio-reset").click();
   await waitDone(page, run2);
   assert.equal(await page.locator("#messages .message.warn").count(), 0);
+  assert.deepEqual(page.problems, []);
+  await page.close();
+});
+
+test("a clip shorter than the core's threshold is shaded but gets no banner; the threshold is said when one does", async () => {
+  // The paper's 2 m/s run: PID touches the 10 V limit for a fraction of a millisecond.
+  const page = await open(ctx);
+  await waitDone(page);
+  const matters = await page.evaluate(async () => (await import("./js/labels.js")).description().saturation_matters_s);
+  assert.equal(matters, 0.01, "the core's threshold");
+  const m = await page.evaluate(() => window.arclab.metrics());
+  const clipped = m.map((x) => x.saturated_s);
+  assert.ok(clipped.some((s) => s > 0) && clipped.every((s) => s < matters), `a short clip on this run: ${clipped}`);
+  const note = await page.textContent("#metrics-note");
+  assert.ok(!/amplifier limited u/.test(note), note);
+  assert.equal(await page.getByTestId("conv-caveat").count(), 0, "no frozen-adaptation caveat for it");
+  const bands = await page.evaluate(() => window.arclab.saturation());
+  assert.ok(bands.some((b) => b.intervals.length > 0), "still shaded on the plots");
   assert.deepEqual(page.problems, []);
   await page.close();
 });

@@ -38,5 +38,29 @@ test("each carriage is drawn at y_d + K e with K stated, and follows the cursor 
     return u.posToVal(u.cursor.left, "x");
   });
   assert.ok(Math.abs(hover.t - expected) < 1e-9, `stage at ${hover.t}, cursor at ${expected}`);
+  // One error across the page: zoomed in to single samples, the stage's e at the cursor
+  // is the error plot legend's e there (e = x_meas − y_d), to the digit.
+  await page.evaluate((t) => window.arclab.setView(t, t + 0.01), Math.max(0, hover.t - 0.005));
+  await page.mouse.move(box.x + box.width * 0.5 + 1, box.y + box.height / 2);
+  await page.mouse.move(box.x + box.width * 0.5, box.y + box.height / 2);
+  await page.waitForFunction(() => {
+    const s = window.arclab.stage();
+    const v = window.arclab.view();
+    return s && s.t > v.x0 && s.t < v.x1;
+  });
+  const pair = await page.evaluate(() => {
+    const u = window.arclab.plot("error");
+    const stage = window.arclab.stage();
+    return ["A", "B"].map((tag) => {
+      const k = u.series.findIndex((s) => String(s.label ?? "").startsWith(`${tag} `) && String(s.label).endsWith(" e"));
+      const legend = u.root.querySelectorAll(".u-legend .u-series")[k]?.querySelector(".u-value")?.textContent ?? "";
+      const drawn = stage.slots.find((s) => s.tag === tag);
+      return { tag, legend, stage: drawn ? drawn.label.replace(/^.*: e = /, "") : "", t: stage.t, tLegend: u.data[0][u.cursor.idx] };
+    });
+  });
+  for (const p of pair) {
+    assert.ok(Math.abs(p.t - p.tLegend) < 1e-4, `${p.tag}: the stage at t = ${p.t}, the legend at ${p.tLegend}`);
+    assert.equal(p.stage, p.legend, `${p.tag}: the stage's e and the legend's e at t = ${p.t}`);
+  }
   assert.deepEqual(page.problems, []);
 });

@@ -5,9 +5,21 @@
 
 import { el } from "./controls.js";
 import { ESTIMATE_STATUS } from "./kinds.js";
-import { fmtNum, isNum, splitName } from "./format.js";
+import { isNum, splitName } from "./format.js";
+import { description } from "./labels.js";
 
-const FROZEN_NOTE_S = 0.01;
+// A time constant with sensible digits (ms below a second); one longer than any run
+// (over 10^4 s: an estimate the run does not excite) is not printed as a number.
+/** @param {Convergence} c @returns {string} */
+export function tauText(c) {
+  const t = c.time_constant_s;
+  if (!isNum(t)) return "τ –";
+  if (t >= 1e4) return c.status === ESTIMATE_STATUS.NOT_EXCITED ? "" : "τ > 3 h";
+  if (t >= 100) return `τ ${t.toFixed(0)} s`;
+  if (t >= 1) return `τ ${t.toFixed(1)} s`;
+  return `τ ${(t * 1e3).toFixed(0)} ms`;
+}
+
 
 /** @typedef {import("./types.js").Convergence} Convergence */
 
@@ -37,7 +49,7 @@ export class ConvergenceView {
         el("span", { class: "conv-slot", text: `${s.tag} · ${s.short}${s.running ? " (so far)" : ""}` }),
         (s.items ?? []).map((c, k) => {
           const { symbol } = splitName(c.name);
-          const tau = isNum(c.time_constant_s) ? `τ ${fmtNum(c.time_constant_s, 3)} s` : "τ –";
+          const tau = tauText(c);
           return el(
             "span",
             {
@@ -48,7 +60,7 @@ export class ConvergenceView {
             },
             el("span", { class: "conv-name", text: hat(symbol) }),
             el("span", { class: "conv-status", text: c.status === ESTIMATE_STATUS.FROZEN ? "frozen by saturation" : c.status.replace(/-/g, " ") }),
-            el("span", { class: "conv-tau", text: tau }),
+            tau ? el("span", { class: "conv-tau", text: tau }) : null,
           );
         }),
       ),
@@ -57,7 +69,8 @@ export class ConvergenceView {
     // estimate that "converged" then may only have stopped, short of the truth.
     // (A few samples at the limit freeze nothing that matters: the figures table and the
     // shaded marks still show them.)
-    const frozen = shown.filter((s) => s.saturatedS >= FROZEN_NOTE_S);
+    const matters = description().saturation_matters_s;
+    const frozen = shown.filter((s) => s.saturatedS >= matters);
     const caveat = frozen.length
       ? el("p", {
           class: "conv-caveat",

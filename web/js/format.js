@@ -23,6 +23,19 @@ export function fmtNum(v, digits = 4) {
   return trimZeros(v.toFixed(decimals));
 }
 
+// A reading (a legend's value at the cursor, the stage's e): 4 significant digits and
+// never an exponent; a value within 1e-7 of zero (float noise in the plot's unit: 1e-7 µm
+// is 0.1 fm) reads 0, not -2.776e-11.
+/** @param {unknown} v */
+export function fmtReading(v) {
+  if (!isNum(v)) return DASH;
+  const a = Math.abs(v);
+  if (a < 1e-7) return "0";
+  if (a >= 1e5) return v.toFixed(0);
+  const decimals = Math.min(7, Math.max(0, 3 - Math.floor(Math.log10(a))));
+  return trimZeros(v.toFixed(decimals));
+}
+
 /** @param {string} s */
 function trimZeros(s) {
   return s.includes(".") ? s.replace(/\.?0+$/, "") : s;

@@ -79,6 +79,7 @@
  * @property {PresetInfo[]} presets
  * @property {ParamSpec[]} sensor
  * @property {EffectInfo[]} effects
+ * @property {number} saturation_matters_s saturation shorter than this in a run is not worth a note [s]
  */
 
 /** The controllers by kind, filled by initLabels. @type {Record<string, ControllerInfo>} */

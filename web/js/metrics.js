@@ -6,6 +6,7 @@
 
 import { DASH, fmtFigure, isNum } from "./format.js";
 import { el } from "./controls.js";
+import { description } from "./labels.js";
 
 // `paper`: the key of the preset's reported figure this row is held against. The
 // paper's "at a stop" is the steady state, the end of each stop (steady_stop_error_m);
@@ -145,14 +146,17 @@ export function ratioText(a, b, slots) {
 }
 
 // While the amplifier limits u, the error figures measure the amplifier, not the
-// controller: the note says so whenever a slot saturated.
+// controller: the note says so when a slot saturated for long enough to matter (the
+// core's threshold, describe().saturation_matters_s; shorter clips are still shaded and
+// counted in the table).
 /** @param {SlotFigures[]} slots */
 function saturatedNote(slots) {
-  const hit = slots.filter((s) => s.metrics && isNum(s.metrics.saturated_s) && s.metrics.saturated_s > 0);
+  const matters = description().saturation_matters_s;
+  const hit = slots.filter((s) => s.metrics && isNum(s.metrics.saturated_s) && s.metrics.saturated_s >= matters);
   if (!hit.length) return "";
   const parts = hit.map((s) => {
     const from = isNum(s.metrics.first_saturation_s) ? ` from t = ${s.metrics.first_saturation_s.toFixed(3)} s` : "";
     return `${s.tag} for ${s.metrics.saturated_s.toFixed(3)} s${from}`;
   });
-  return ` The amplifier limited u (${parts.join("; ")}): shaded on the control and error plots; there the errors say what the amplifier allows, not what the controller can do.`;
+  return ` The amplifier limited u for ${(matters * 1e3).toFixed(0)} ms or more (${parts.join("; ")}): shaded on the control and error plots; there the errors say what the amplifier allows, not what the controller can do.`;
 }

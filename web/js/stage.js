@@ -11,6 +11,7 @@
 
 import { COLORS } from "./plots/series.js";
 import { font } from "./plotstyle.js";
+import { fmtReading } from "./format.js";
 
 const TRAVEL_M = 0.255; // half the travel of the paper's stage
 const MAGNET_PITCH_M = 0.03; // drawing only: the track's magnets, schematic
@@ -37,13 +38,21 @@ export function magnification(errM, pxPerM) {
   return best;
 }
 
-// The value of a lab's column at time t (the last recorded sample at or before t).
+// The value of a lab's column at time t: the recorded sample nearest t (as the plots'
+// cursor and legend pick it).
 /** @param {Lab} lab @param {string} col @param {number} t @param {number} ts @returns {number | null} */
 function at(lab, col, t, ts) {
-  const d = lab.decimated(col, t - 2 * ts, t, 1);
+  const d = lab.decimated(col, t - 2 * ts, t + 2 * ts, 1);
   const n = d.length >> 1;
   let v = null;
-  for (let i = 0; i < n; i++) if (d[i] <= t + 1e-12) v = d[n + i];
+  let best = Infinity;
+  for (let i = 0; i < n; i++) {
+    const gap = Math.abs(d[i] - t);
+    if (gap < best) {
+      best = gap;
+      v = d[n + i];
+    }
+  }
   return Number.isFinite(v) ? v : null;
 }
 
@@ -131,7 +140,7 @@ export class StageView {
       ctx.fillRect(X(mm / 1000) - 0.5, HEIGHT_PX - 22, 1, 5);
       ctx.fillText(`${mm} mm`, X(mm / 1000), HEIGHT_PX - 5);
     }
-    /** @type {{tag: string, x: number, yd: number, drawn: number}[]} */
+    /** @type {{tag: string, x: number, yd: number, drawn: number, e: number, label: string}[]} */
     const shown = [];
     /** @type {string[]} */
     const said = [];
@@ -142,9 +151,12 @@ export class StageView {
       const ts = lab.samplePeriodS();
       const tt = time ?? (lab.len() - 1) * ts;
       time ??= tt;
-      const x = at(lab, "x", tt, ts);
+      // One error across the page: e = x_meas − y_d, the error plot's and the figures'
+      // (the measured position; the true error differs by the encoder's quantisation).
+      const e = at(lab, "e", tt, ts);
       const yd = at(lab, "yd", tt, ts);
-      if (x === null || yd === null) return;
+      if (e === null || yd === null) return;
+      const x = yd + e;
       const drawn = yd + K * (x - yd);
       const y = lanes[row % 2];
       const color = /** @type {Record<string, {main: string} | undefined>} */ (/** @type {unknown} */ (COLORS))[s.tag]?.main ?? "#333";
@@ -165,7 +177,7 @@ export class StageView {
       ctx.fillStyle = color;
       ctx.textAlign = "left";
       ctx.font = font(12, 600);
-      const label = `${s.tag} ${s.short}: e = ${((x - yd) * 1e6).toFixed(2)} µm`;
+      const label = `${s.tag} ${s.short}: e = ${fmtReading(e * 1e6)} µm`;
       const lw = ctx.measureText(label).width;
       const lx = Math.min(width - pad - lw, Math.max(pad, X(drawn) + CARRIAGE_PX / 2 + 6));
       // On a white box: the slot's colour is 6:1 on white, under 4.5:1 on the magnets.
@@ -175,13 +187,13 @@ export class StageView {
       ctx.fillText(label, lx, y - 13);
       said.push(label);
       ctx.textAlign = "center";
-      shown.push({ tag: s.tag, x, yd, drawn });
+      shown.push({ tag: s.tag, x, yd, drawn, e, label });
     });
     this.last = time === null ? null : { t: time, k: K, slots: shown };
     this.caption.textContent =
       time === null
         ? "The stage: press Play."
-        : `The stage at t = ${time.toFixed(3)} s: each carriage at y_d + ${K.toLocaleString("en")} × e (the error drawn ${K.toLocaleString(
+        : `The stage at t = ${time.toFixed(3)} s: each carriage at y_d + ${K.toLocaleString("en")} × e, e = x_meas − y_d as on the error plot (the error drawn ${K.toLocaleString(
             "en",
           )} times larger); dashed: where the reference is. ${t === null ? "" : "(At the plots' cursor.)"}`;
     this.canvas.setAttribute("aria-label", [this.caption.textContent, ...said].join(" "));

@@ -226,10 +226,11 @@ pub fn assess(trace: &Trace, config: &SimConfig) -> Vec<EstimateConvergence> {
                     "{name}: not excited: its regressor is a combination of the others on this run; it stays near its start ({final_value:.4})"
                 ),
                 (s, Some(t)) => format!(
-                    "{name}: {} at {final_value:.4} (time constant {} on this run, {:.0} of them; moved {drift:+.2e} over the last third)",
+                    "{name}: {} at {final_value:.4} (time constant {} on this run, {:.0} of them; moved {} of its projection range over the last third)",
                     s.label(),
                     seconds(t),
-                    duration / t
+                    duration / t,
+                    percent(drift, law.range[i])
                 ),
                 (s, None) => format!("{name}: {}", s.label()),
             };
@@ -238,12 +239,32 @@ pub fn assess(trace: &Trace, config: &SimConfig) -> Vec<EstimateConvergence> {
         .collect()
 }
 
+/// A time constant in words: ms below a second, whole seconds from 100 s, and "over 3 h"
+/// beyond 10^4 s (an estimate no run of a lecture's length excites; never 3.49e9 s).
 fn seconds(t: f64) -> String {
-    if t >= 100.0 {
+    if t >= 1e4 {
+        "over 3 h".to_string()
+    } else if t >= 100.0 {
         format!("{t:.0} s")
     } else if t >= 1.0 {
         format!("{t:.1} s")
     } else {
         format!("{:.0} ms", t * 1e3)
     }
+}
+
+/// A change as a signed percentage of a range, with sensible digits ("+0.012 %").
+fn percent(change: f64, range: f64) -> String {
+    if range <= 0.0 {
+        return "an unknown share".to_string();
+    }
+    let p = change / range * 100.0;
+    let digits = if p.abs() >= 10.0 {
+        1
+    } else if p.abs() >= 0.1 {
+        2
+    } else {
+        4
+    };
+    format!("{p:+.digits$} %").replace('-', "−")
 }

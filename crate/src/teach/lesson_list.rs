@@ -120,7 +120,7 @@ pub const LESSONS: &[Lesson] = &[
         plots: &["error", "friction", "control"],
         window_s: Some([5.95, 6.45]),
         claim: Claim::ASmallerBy { figure: Figure::MaxError, factor: 3.0 },
-        why: "ARC-LuGre carries the LuGre model with an observer of the bristle state z, so it knows the presliding bristles, their spring and their damping, through the reversal; DCARC's Âf Sf(ẏd) flips at once while the real friction follows the bristles, and its D̂0 integral is slow (time constant ks / Γ4). Make the bristles stiff and undamped, in the rig and in ARC-LuGre's model, and the gap closes.",
+        why: "ARC-LuGre carries the LuGre model with an observer of the bristle state z, so it knows the presliding bristles, their spring and their damping, through the reversal; DCARC's Âf Sf(ẏd) flips at once while the real friction follows the bristles, and its D̂0 integral is slow (time constant ks / Γ₄). Make the bristles stiff and undamped, in the rig and in ARC-LuGre's model, and the gap closes.",
         counterfactual: Counterfactual {
             mechanism: "presliding bristles",
             change: "with the bristles made stiff and undamped in the rig and in ARC-LuGre's model (no presliding)",
@@ -190,7 +190,7 @@ pub const LESSONS: &[Lesson] = &[
         plots: &["error", "estimate"],
         window_s: Some([1.5, 2.57]),
         claim: Claim::ASmallerBy { figure: Figure::SteadyStopError, factor: 3.0 },
-        why: "D̂0 integrates p and takes the constant push over with time constant ks / Γ4; DRC holds the error d / (ks k1) for as long as the push lasts. Without the push the two loops hold the stop alike.",
+        why: "D̂0 integrates p and takes the constant push over with time constant ks / Γ₄; DRC holds the error d / (ks k1) for as long as the push lasts. Without the push the two loops hold the stop alike.",
         counterfactual: Counterfactual {
             mechanism: "constant push",
             change: "without the 1 V step",
@@ -253,7 +253,7 @@ pub const LESSONS: &[Lesson] = &[
         plots: &["error", "control", "friction"],
         window_s: None,
         claim: Claim::ASmallerBy { figure: Figure::MaxError, factor: 1.4 },
-        why: "Below the damping velocity vd the rig's bristle damping σ1 acts in full: every start and reversal pushes the carriage through a damper that DCARC's static model Âf Sf(v) + B̂ v does not hold, nor PID's. The feedback takes it up; PID's integral (its zero at k1 / 4) takes the missing force over far faster than DCARC's D̂0 (time constant ks / Γ4), so PID's peak is the smaller. Let the damping fade at a quarter of the velocity (vd = vs / 4) and the gap closes, and DCARC's peak falls within the paper's 2 µm: this damping is why the simulated DCARC misses the paper's low-speed maximum (docs/paper-figures.md, exception 1).",
+        why: "Below the damping velocity vd the rig's bristle damping σ1 acts in full: every start and reversal pushes the carriage through a damper that DCARC's static model Âf Sf(v) + B̂ v does not hold, nor PID's. The feedback takes it up; PID's integral (its zero at k1 / 4) takes the missing force over far faster than DCARC's D̂0 (time constant ks / Γ₄), so PID's peak is the smaller. Let the damping fade at a quarter of the velocity (vd = vs / 4) and the gap closes, and DCARC's peak falls within the paper's 2 µm: this damping is why the simulated DCARC misses the paper's low-speed maximum (docs/paper-figures.md, exception 1).",
         counterfactual: Counterfactual {
             mechanism: "bristle damping",
             change: "with the bristle damping fading at a quarter of the velocity (vd = vs / 4)",
@@ -267,17 +267,17 @@ pub const LESSONS: &[Lesson] = &[
         id: "paper-low-speed-miss",
         title: "Why the simulated DCARC misses the paper at 0.2 mm/s",
         look_at: "The error at constant speed on the return stroke, D̂0, and the figures against the paper's 0.2 µm bound.",
-        question: "At 0.2 mm/s the simulated DCARC with the paper's gains misses the paper's bound at constant speed. B runs those gains; A the same with D̂0's adaptation rate Γ4 ten times larger. Which holds the cruise better, and what does the paper's rig not have?",
+        question: "At 0.2 mm/s the simulated DCARC with the paper's gains misses the paper's bound at constant speed. B runs those gains; A the same with D̂0's adaptation rate Γ₄ ten times larger. Which holds the cruise better, and what does the paper's rig not have?",
         preset: "paper-low-speed-3",
         shared: &[],
         slots: [
-            Slot { controller: "dcarc", sets: &["controller.gamma=[10,10,1,20000]"], label: "DCARC, Γ4 × 10" },
+            Slot { controller: "dcarc", sets: &["controller.gamma=[10,10,1,20000]"], label: "DCARC, Γ₄ × 10" },
             Slot { controller: "dcarc", sets: &[], label: "DCARC, the paper's Γ" },
         ],
         plots: &["error", "estimate", "friction"],
         window_s: None,
         claim: Claim::ASmallerBy { figure: Figure::ConstantSpeedError, factor: 3.0 },
-        why: "At rest Âf Sf(ẏd) is zero and D̂0 holds the loaded bristles. When the return stroke starts, D̂0 must swing by the friction DCARC's static model does not hold (the bristles' holding force, the Stribeck excess, the Coulomb level's mismatch with Âf) at its slow rate (time constant ks / Γ4), and the cruise figure counts from early in the cruise; ten times the rate swings it in time. Make the rig's friction what DCARC's model holds and the gap closes: the simulated rig's friction outside the static model, not the gains, is what makes DCARC miss the paper here (docs/paper-figures.md, exception 2).",
+        why: "At rest Âf Sf(ẏd) is zero and D̂0 holds the loaded bristles. When the return stroke starts, D̂0 must swing by the friction DCARC's static model does not hold (the bristles' holding force, the Stribeck excess, the Coulomb level's mismatch with Âf) at its slow rate (time constant ks / Γ₄), and the cruise figure counts from early in the cruise; ten times the rate swings it in time. Make the rig's friction what DCARC's model holds and the gap closes: the simulated rig's friction outside the static model, not the gains, is what makes DCARC miss the paper here (docs/paper-figures.md, exception 2).",
         counterfactual: Counterfactual {
             mechanism: "friction DCARC's static model does not hold",
             change: "with the rig's friction made DCARC's static model (stiff undamped bristles, no Stribeck excess, the Coulomb level of Âf)",
@@ -298,4 +298,73 @@ pub fn lesson(id: &str) -> Result<&'static Lesson> {
         let ids: Vec<&str> = LESSONS.iter().map(|l| l.id).collect();
         Error::unknown("lesson", id, &ids)
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::teach::predict::prediction;
+    use crate::teach::setup::setup;
+
+    /// Code names a class must not read, and numbers in exponent form.
+    fn code_names(text: &str) -> Vec<String> {
+        let mut found: Vec<String> = ["m^", "Af^", "z^", "Gamma_", "_hat", "^2", "yd'", "e+0", "e-0"]
+            .iter()
+            .filter(|bad| text.contains(**bad))
+            .map(|bad| bad.to_string())
+            .collect();
+        let chars: Vec<char> = text.chars().collect();
+        for w in chars.windows(3) {
+            if w[0].is_ascii_digit()
+                && (w[1] == 'e' || w[1] == 'E')
+                && (w[2].is_ascii_digit() || w[2] == '-' || w[2] == '+')
+            {
+                found.push(w.iter().collect());
+            }
+        }
+        found
+    }
+
+    #[test]
+    fn the_code_name_check_finds_what_it_looks_for() {
+        assert_eq!(code_names("m^ against m̂"), ["m^"]);
+        assert_eq!(code_names("a time constant of 3.49e9 s"), ["9e9"]);
+        assert_eq!(code_names("Gamma_4"), ["Gamma_"]);
+        assert!(code_names("m̂, Γ₄, ẑ, Âf Sf(ẏd), 3 ms, the encoder").is_empty());
+    }
+
+    #[test]
+    fn every_text_of_every_lesson_has_its_symbols_typeset_and_no_exponent() {
+        let summary = crate::teach::summary::summary().unwrap();
+        for l in LESSONS {
+            let p = prediction(l);
+            let s = setup(l).unwrap();
+            let row = summary.rows.iter().find(|r| r.id == l.id).unwrap();
+            let (v, _) = crate::teach::lessons::run(l).unwrap();
+            let mut texts = vec![
+                l.title.to_string(),
+                l.look_at.to_string(),
+                l.question.to_string(),
+                l.why.to_string(),
+                l.counterfactual.mechanism.to_string(),
+                l.counterfactual.change.to_string(),
+                p.question,
+                v.claim,
+                v.explanation,
+                row.counterfactual.clone(),
+                s.reference,
+                s.sensor,
+            ];
+            texts.extend(p.choices.into_iter().map(|c| c.text));
+            texts.extend(s.rig);
+            texts.extend(s.slots);
+            texts.extend(l.slots.iter().map(|x| x.label.to_string()));
+            for t in &texts {
+                assert!(code_names(t).is_empty(), "{}: {:?} in {t}", l.id, code_names(t));
+            }
+        }
+        for line in summary.lines() {
+            assert!(code_names(&line).is_empty(), "{line}");
+        }
+    }
 }

@@ -4,7 +4,7 @@
 // cursor and bindings: drag zooms, Shift+drag pans, double-click resets.
 
 import uPlot from "../../vendor/uPlot.esm.js";
-import { fmtNum, isNum } from "../format.js";
+import { fmtNum, fmtReading, isNum } from "../format.js";
 import { GRID, INK, font } from "../plotstyle.js";
 import { drawBands } from "../saturation.js";
 import { drawMarks } from "./marks.js";
@@ -224,7 +224,7 @@ function options(h, def, series) {
         show: !(h.hidden.get(s.label) ?? (projector && s.term)),
         points: { show: false },
         /** @param {uPlot} u @param {number | null} v */
-        value: (u, v) => (isNum(v) ? `${fmtNum(v, 4)} ${s.unit}` : "–"),
+        value: (u, v) => (isNum(v) ? `${fmtReading(v)} ${s.unit}` : "–"),
       })),
     ],
     hooks: {
