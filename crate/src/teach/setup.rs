@@ -259,7 +259,7 @@ pub fn sensor_words(s: &SensorConfig) -> String {
 /// When a lesson's configuration does not build (a bug the tests catch).
 pub fn setup(l: &Lesson) -> Result<Setup> {
     let [a, _] = l.configs()?;
-    let rig = l
+    let phrases: Vec<String> = l
         .shared
         .iter()
         .filter_map(|s| s.strip_prefix("rig."))
@@ -269,10 +269,29 @@ pub fn setup(l: &Lesson) -> Result<Setup> {
     Ok(Setup {
         reference: reference_words(&a.trajectory),
         sensor: sensor_words(&a.sensor),
-        rig,
+        rig: by_effect(phrases),
         slots: [slot_words(&l.slots[0])?, slot_words(&l.slots[1])?],
         figure: l.figure().words(),
     })
+}
+
+/// Consecutive phrases about one effect ("Payload change: ..."), said once with its title.
+fn by_effect(phrases: Vec<String>) -> Vec<String> {
+    let mut out: Vec<String> = Vec::new();
+    for p in phrases {
+        let merged = match (out.last_mut(), p.split_once(": ")) {
+            (Some(last), Some((title, rest))) if last.starts_with(&format!("{title}: ")) => {
+                last.push_str(" and ");
+                last.push_str(rest);
+                true
+            }
+            _ => false,
+        };
+        if !merged {
+            out.push(p);
+        }
+    }
+    out
 }
 
 #[cfg(test)]
@@ -290,7 +309,12 @@ mod tests {
                 assert!(!all.contains(bad), "{}: {bad:?} in {all}", l.id);
             }
             let shared_rig = l.shared.iter().filter(|e| e.starts_with("rig.")).count();
-            assert_eq!(s.rig.len(), shared_rig, "{}: one phrase per rig edit", l.id);
+            assert!(
+                s.rig.len() <= shared_rig && (s.rig.is_empty() == (shared_rig == 0)),
+                "{}: {:?}",
+                l.id,
+                s.rig
+            );
         }
     }
 
@@ -299,8 +323,11 @@ mod tests {
         let l = crate::teach::lesson_list::lesson("payload-adaptation").unwrap();
         let s = setup(l).unwrap();
         assert_eq!(s.reference, "0.3 m back and forth at 1 m/s, 20 m/s², 10 cycles");
-        assert!(s.rig.iter().any(|r| r.contains("when the payload is added, t = 2.75 s")), "{:?}", s.rig);
-        assert!(s.rig.iter().any(|r| r.contains("new mass / old mass, m ratio = 2")), "{:?}", s.rig);
+        assert_eq!(
+            s.rig,
+            ["Payload change: when the payload is added, t = 2.75 s and new mass / old mass, m ratio = 2"],
+            "one phrase per effect"
+        );
         let l = crate::teach::lesson_list::lesson("projection-drift").unwrap();
         let s = setup(l).unwrap();
         assert!(s.rig.contains(&"current lag 0.5 ms".to_string()), "{:?}", s.rig);
