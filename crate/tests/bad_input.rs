@@ -523,3 +523,19 @@ fn a_position_quantised_to_a_millimetre_names_a_coarse_encoder_beside_millimetre
     assert!(msg.contains("`x [mm]`") && msg.contains("the encoder resolves only 1 mm"), "{msg}");
     assert!(!msg.contains("looks like millimetres"), "{msg}");
 }
+
+#[test]
+fn an_error_pole_faster_than_the_sampled_loop_is_refused_naming_the_limit() {
+    // k1 Ts < 2 at 5 kHz: 9000 1/s is a (fast) loop, 10 000 and 1e300 are not.
+    for (k1, refused) in [(9000.0, false), (10_000.0, true), (1e300, true)] {
+        let mut cfg = config_for("paper-high-speed", "dcarc").expect("names");
+        match apply_set(&mut cfg, &format!("controller.k1_per_s={k1}")) {
+            Ok(()) => assert!(!refused, "k1 {k1} taken"),
+            Err(e) => {
+                assert!(refused, "k1 {k1} refused: {e}");
+                let text = e.to_string();
+                assert!(text.contains("controller.k1_per_s") && text.contains("k1 < 10000 1/s"), "{text}");
+            }
+        }
+    }
+}

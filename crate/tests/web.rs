@@ -107,15 +107,25 @@ fn live_tuning_and_page_helpers_work_in_wasm() {
     let config: serde_json::Value = typed(lab.config());
     assert_eq!(config["controller"]["kd_v_s_per_m"], 600.0, "a refused retune changes nothing");
     // With no run to retune, the controller alone is validated, with the same message.
-    let err = validate_controller(object(&bad)).err().map(JsValue::from).expect("rejected");
+    let err = validate_controller(object(&bad), 5000.0).err().map(JsValue::from).expect("rejected");
     let again = js_sys::Error::from(err).message().as_string().unwrap_or_default();
     assert_eq!(again, msg, "validateController says what retune says");
-    let err = validate_controller(JsValue::from_str("pid")).err().map(JsValue::from).expect("rejected");
+    let err =
+        validate_controller(JsValue::from_str("pid"), 5000.0).err().map(JsValue::from).expect("rejected");
     let msg = js_sys::Error::from(err).message().as_string().unwrap_or_default();
     assert!(msg.starts_with("controller: "), "{msg}");
 
     let good = default_controller_json("pid").map_err(JsValue::from).expect("pid");
-    assert!(validate_controller(object(&good)).is_ok());
+    assert!(validate_controller(object(&good), 5000.0).is_ok());
+    // An error pole no sampled loop follows is refused, with the limit at the loop's rate.
+    let mut fast: serde_json::Value =
+        serde_json::from_str(&default_controller_json("dcarc").map_err(JsValue::from).expect("dcarc"))
+            .expect("JSON");
+    fast["k1_per_s"] = serde_json::json!(1e300);
+    let err =
+        validate_controller(object(&fast.to_string()), 5000.0).err().map(JsValue::from).expect("rejected");
+    let msg = js_sys::Error::from(err).message().as_string().unwrap_or_default();
+    assert!(msg.contains("controller.k1_per_s") && msg.contains("k1 < 10000 1/s"), "{msg}");
     let faster = good.replace("\"kd_v_s_per_m\":600.0", "\"kd_v_s_per_m\":700.0");
     lab.retune(object(&faster)).map_err(JsValue::from).expect("valid retune");
     let config: serde_json::Value = typed(lab.config());

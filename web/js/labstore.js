@@ -45,10 +45,10 @@ export function checkSlots(api, candidate, slots = [0, 1]) {
 
 // The core's message for slot i's new gains, or null: retuned into the running session
 // (checked there, in the same call), or validated alone when nothing runs.
-/** @param {Api} api @param {ControllerConfig} controller @param {number} i @param {Retune} retune */
-export function checkGains(api, controller, i, retune) {
+/** @param {Api} api @param {ControllerConfig} controller @param {number} i @param {Retune} retune @param {number} sampleRateHz the loop's */
+export function checkGains(api, controller, i, retune, sampleRateHz) {
   try {
-    if (!retune(i, controller)) api.validateController(controller);
+    if (!retune(i, controller)) api.validateController(controller, sampleRateHz);
     return null;
   } catch (err) {
     return messageOf(err);
@@ -71,7 +71,7 @@ export function labStore(api, state, retune) {
       slotsOf(change).length === 1 ? { ...s, ctrl: s.ctrl.map((c, k) => (k === change.slot ? clone(c) : c)) } : clone(s),
     check: (candidate, change) => {
       if (change.part === "speed" || change.part === "name") return null;
-      if (change.part === "gains" && change.slot !== undefined) return checkGains(api, candidate.ctrl[change.slot], change.slot, retune);
+      if (change.part === "gains" && change.slot !== undefined) return checkGains(api, candidate.ctrl[change.slot], change.slot, retune, candidate.sensor.sample_rate_hz ?? NaN);
       return checkSlots(api, candidate, slotsOf(change));
     },
     persist: (s) => {

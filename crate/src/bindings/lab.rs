@@ -275,15 +275,16 @@ pub fn sample_count(config_json: &str) -> Result<usize, JsError> {
     Ok(cfg.sample_count())
 }
 
-/// Checks a controller configuration alone (its gains and bounds), given as a JS object,
-/// as [`Lab::retune`] checks it: what a gain edit changes, when no run is in progress to
-/// retune. The other parts of a configuration do not depend on the controller.
+/// Checks a controller configuration alone (its gains and bounds, and its error pole
+/// against the loop's `sample_rate_hz`), given as a JS object, as [`Lab::retune`] checks
+/// it: what a gain edit changes, when no run is in progress to retune. The other parts
+/// of a configuration do not depend on the controller.
 ///
 /// # Errors
 /// A malformed controller or an invalid value (named `controller.<gain>`).
 #[wasm_bindgen(js_name = validateController)]
-pub fn validate_controller(controller: JsValue) -> Result<(), JsError> {
-    controller_from(controller)?.validate().map_err(js)
+pub fn validate_controller(controller: JsValue, sample_rate_hz: f64) -> Result<(), JsError> {
+    controller_from(controller)?.validate_at(sample_rate_hz).map_err(js)
 }
 
 /// Checks a whole configuration without running it; the error names the first bad value.

@@ -84,7 +84,7 @@ impl SimConfig {
         self.rig.validate()?;
         self.sensor.validate()?;
         self.trajectory.validate()?;
-        self.controller.validate()?;
+        self.controller.validate_at(self.sensor.sample_rate_hz)?;
         self.metrics.validate()?;
         if !(1..=MAX_SUBSTEPS).contains(&self.substeps) {
             return Err(Error::invalid(
@@ -228,6 +228,7 @@ impl Simulation {
     /// # Errors
     /// When the new configuration is invalid or of another controller kind.
     pub fn retune(&mut self, config: ControllerConfig) -> Result<()> {
+        config.validate_at(self.config.sensor.sample_rate_hz)?;
         self.controller.retune(&config)?;
         self.config.controller = config;
         Ok(())

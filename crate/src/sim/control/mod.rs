@@ -81,6 +81,9 @@ impl LoopContext {
     }
 }
 
+/// The sampled error pole `k1 Ts` stays below this ([`ControllerConfig::validate_at`]).
+pub const SAMPLED_POLE_LIMIT: f64 = 2.0;
+
 /// A controller and its gains, as serde data: `{"type": "dcarc", "k1_per_s": 400, ...}`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "type", rename_all = "kebab-case")]
@@ -185,6 +188,42 @@ impl ControllerConfig {
             ControllerConfig::ArcLugre(g) => g.validate("controller."),
             ControllerConfig::Steps(s) => s.validate("controller."),
         }
+    }
+
+    /// [`ControllerConfig::validate`], and the ARC family's error pole `k1` one a loop
+    /// sampled at `sample_rate_hz` can realise: the error dynamics `s = -k1` taken one
+    /// sample at a time are stable only while `k1 Ts <` [`SAMPLED_POLE_LIMIT`]; beyond
+    /// it every correction overshoots, and a gain such as 1e300 commands 1e300 V. A
+    /// paper-like `k1` on a slow sample rate is the rate's fault, not the gain's: the run
+    /// then diverges and [`crate::sim::run::likely_cause`] names the rate, so only a `k1`
+    /// beyond the limit at the lab's 5 kHz as well is refused here.
+    ///
+    /// # Errors
+    /// As [`ControllerConfig::validate`], and such a `k1` (named, with the limit).
+    pub fn validate_at(&self, sample_rate_hz: f64) -> Result<()> {
+        self.validate()?;
+        let k1 = match self {
+            ControllerConfig::Dcarc(g) | ControllerConfig::Drc(g) | ControllerConfig::Ac(g) => g.k1_per_s,
+            ControllerConfig::ArcLugre(g) => g.k1_per_s,
+            _ => return Ok(()),
+        };
+        let lab_rate = crate::sim::sensor::SensorConfig::encoder().sample_rate_hz;
+        // (A rate not given, or not a rate, is the lab's: the sensor's own check names it.)
+        let rate = if sample_rate_hz.is_finite() && sample_rate_hz > 0.0 { sample_rate_hz } else { lab_rate };
+        let limit = SAMPLED_POLE_LIMIT * rate.max(lab_rate);
+        if k1 >= limit {
+            let num = crate::error::num;
+            return Err(crate::error::Error::invalid(
+                "controller.k1_per_s",
+                format!(
+                    "{} 1/s is faster than a {} Hz loop can follow: k1 Ts must stay below {SAMPLED_POLE_LIMIT} (k1 < {} 1/s here; the paper's is 400)",
+                    num(k1),
+                    num(rate),
+                    num(limit)
+                ),
+            ));
+        }
+        Ok(())
     }
 
     /// Builds the controller.
