@@ -93,7 +93,7 @@ test("a saved session that is not JSON is kept aside, said, and the page starts"
 test("absurd typed values end in a message, and the run stays finite", async () => {
   const page = await withSession("");
   await waitDone(page);
-  // A gain far beyond reason: taken, the run diverges and stops with a message; no NaN drawn.
+  // A gain far beyond reason (an error pole no 5 kHz loop follows): refused with a message; no NaN drawn.
   let run = await page.evaluate(() => Number(document.body.dataset.run));
   await typeValue(page, "gain-A-k1_per_s", "1e300");
   await page.waitForFunction(() => document.querySelectorAll("#messages .message").length > 0, null, { timeout: LONG });
