@@ -6,7 +6,7 @@
 
 import { $, fig, fmt } from "./dom.js";
 import { DIAGNOSIS_STATUS } from "../kinds.js";
-import { collinearText, correlatedText, loopError, paramText, prefixed, regionText, violationText, withInterval } from "./params.js";
+import { collinearText, correlatedText, loopError, paramText, percent, prefixed, regionText, violationText, withInterval } from "./params.js";
 import { blocks, keyOf, mV, modelName, store } from "./store.js";
 
 /** @typedef {(effects: string[]) => unknown} SetModel a new model, fitted and shown */
@@ -162,7 +162,7 @@ export function drawDiagnosis(setModel) {
     if (!c.physical) tr.classList.add("not-physical");
     let why = c.physical ? c.explanation : `Not physical here: ${c.violations.map(violationText).join("; ")}. ${c.explanation}`;
     if (c.collinear.length) why = `${c.collinear.map(collinearText).join("; ")}. ${why}`;
-    const cells = [c.effect, mV(c.residual_rms_after), `${fmt(100 * c.explained_fraction, 3)} %`, blocks(c.blocks_improved), paramText(own, d.param_units ?? {}), why];
+    const cells = [c.effect, mV(c.residual_rms_after), percent(c.explained_fraction), blocks(c.blocks_improved), paramText(own, d.param_units ?? {}), why];
     cells.forEach((text, i) => {
       const td = document.createElement("td");
       td.textContent = text;

@@ -43,6 +43,22 @@ const PARAM = {
 };
 
 /**
+ * A share (0..1) as a percentage with the digits that keep it off 100 % when it is not
+ * all (the core's `percent_decimals` rule for the rule notes): 0.177 -> "17.7 %",
+ * 0.9999735 -> "99.997 %", never "100 %" for less than all.
+ * @param {number} f
+ */
+export function percent(f) {
+  if (!Number.isFinite(f)) return "–";
+  if (f >= 1 || f < 0.999) return `${fmt(100 * f, 3)} %`;
+  for (let d = 1; d <= 6; d++) {
+    const s = (100 * f).toFixed(d);
+    if (s !== (100).toFixed(d)) return `${s} %`;
+  }
+  return `${(100 * f).toFixed(6)} %`;
+}
+
+/**
  * A value in `unit` with the prefix that keeps its mantissa between 1 and 1000 when the
  * unit is the data's force unit alone ("20.9 N", never "20900 mN"; "40 mV", "3.1 µN");
  * other units as they are.

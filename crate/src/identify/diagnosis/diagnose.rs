@@ -434,12 +434,17 @@ fn rule_notes(cands: &[Candidate], chosen: Option<usize>) -> Vec<String> {
     if let Some(b) = best.filter(|&b| b != i && (passes(&cands[b]) || passes(c))) {
         let gain = 1.0 - (cands[b].residual_rms_after / c.residual_rms_after).powi(2);
         let pair = percent_decimals(&[cands[b].explained_fraction, c.explained_fraction]);
+        let (more, less) = (share_to(&cands[b], pair), share_to(c, pair));
+        // Shares that agree to every digit shown are said to be the same.
+        let compared = if more == less {
+            format!("which explains as much ({} each)", share(c))
+        } else {
+            format!("which explains more ({more} against {less})")
+        };
         notes.push(format!(
-            "{} is looked at before {}, which explains more ({} against {}): {} has more parameters and removes only {:.1} % of what {} leaves, under the {:.0} % it must to be preferred",
+            "{} is looked at before {}, {compared}: {} has more parameters and removes only {:.1} % of what {} leaves, under the {:.0} % it must to be preferred",
             c.effect,
             cands[b].effect,
-            share_to(&cands[b], pair),
-            share_to(c, pair),
             cands[b].effect,
             100.0 * gain,
             c.effect,
@@ -573,6 +578,16 @@ mod rule_tests {
             "{notes:?}"
         );
         assert!(notes.iter().all(|n| !n.contains("100.0 %")), "{notes:?}");
+        // Equal to every digit: the same share, said once.
+        let same = vec![
+            cand(EffectKind::Asymmetry, 0.99997346, 5, true),
+            cand(EffectKind::Offset, 0.99997346, 5, true),
+        ];
+        let notes = rule_notes(&same, choose(&same));
+        assert!(
+            notes.iter().any(|n| n.contains("which explains as much (99.997 % on 5/5 held-out blocks each)")),
+            "{notes:?}"
+        );
     }
 
     #[test]
