@@ -25,11 +25,12 @@ pub const GROUPS: usize = 8;
 /// Puts into `report` (the fit of `model` on `s`) the jackknife intervals of every
 /// searched parameter, and widens each linear parameter's interval to the jackknife's
 /// where that is wider; lists both in [`FitReport::refitted_intervals`]. Nothing
-/// changes for a model without a searched parameter, or when a group's search finds
-/// nothing (the record is then too short to cut).
+/// changes for a model without a searched parameter, or when a group's search or refit
+/// finds nothing (the record is then too short to cut).
 ///
 /// # Errors
-/// When a refit fails.
+/// None in practice: a failed group leaves the intervals as they were (the `Result`
+/// keeps the callers' `?` for a future search that must report).
 pub fn add_searched_intervals(
     s: &Signals,
     model: &[ModelEffect],
@@ -52,12 +53,17 @@ pub fn add_searched_intervals(
             }
             let others: Vec<ModelEffect> =
                 mg.iter().enumerate().filter(|(j, _)| *j != i).map(|(_, e)| e.clone()).collect();
-            match search::candidate(&sg, &others, mg[i].kind())? {
-                Some(e) => mg[i] = e,
-                None => return Ok(()),
+            // (A group the search cannot do without leaves the intervals as they are:
+            // they are an addition, never a reason for the fit to fail.)
+            match search::candidate(&sg, &others, mg[i].kind()) {
+                Ok(Some(e)) => mg[i] = e,
+                _ => return Ok(()),
             }
         }
-        fits.push(fit_with(&sg, &mg, folds, false)?.params);
+        match fit_with(&sg, &mg, folds, false) {
+            Ok(f) => fits.push(f.params),
+            Err(_) => return Ok(()),
+        }
     }
     let t95 = lsq::t_quantile_95(GROUPS - 1);
     let linear: Vec<Param> = report.std_errors.keys().copied().collect();
