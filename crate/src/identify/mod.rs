@@ -158,9 +158,7 @@ pub fn refine(s: &Signals, model: &mut [ModelEffect]) -> Result<()> {
         if model[i].identified().searched().is_empty() {
             continue;
         }
-        let others: Vec<ModelEffect> =
-            model.iter().enumerate().filter(|(j, _)| *j != i).map(|(_, e)| e.clone()).collect();
-        if let Some(e) = search::candidate(s, &others, model[i].kind())? {
+        if let Some(e) = search::candidate_again(s, model, i)? {
             model[i] = e;
         }
     }

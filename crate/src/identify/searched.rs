@@ -51,11 +51,9 @@ pub fn add_searched_intervals(
             if mg[i].identified().searched().is_empty() {
                 continue;
             }
-            let others: Vec<ModelEffect> =
-                mg.iter().enumerate().filter(|(j, _)| *j != i).map(|(_, e)| e.clone()).collect();
             // (A group the search cannot do without leaves the intervals as they are:
             // they are an addition, never a reason for the fit to fail.)
-            match search::candidate(&sg, &others, mg[i].kind()) {
+            match search::candidate_again(&sg, &mg, i) {
                 Ok(Some(e)) => mg[i] = e,
                 _ => return Ok(()),
             }

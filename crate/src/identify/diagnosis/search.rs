@@ -342,6 +342,18 @@ pub fn candidate(s: &Signals, base: &[ModelEffect], kind: EffectKind) -> Result<
     }
 }
 
+/// Effect `i` of `model` searched again with the others in place ([`candidate`] of its
+/// kind on the rest of the model): how a refinement, and the jackknife of
+/// [`crate::identify::searched`], find its searched values anew.
+///
+/// # Errors
+/// As [`candidate`].
+pub fn candidate_again(s: &Signals, model: &[ModelEffect], i: usize) -> Result<Option<ModelEffect>> {
+    let others: Vec<ModelEffect> =
+        model.iter().enumerate().filter(|(j, _)| *j != i).map(|(_, e)| e.clone()).collect();
+    candidate(s, &others, model[i].kind())
+}
+
 /// As [`candidate`], given the design `d` of `base` ([`design`]; the searches add
 /// their trial columns to it) and the base model's residual when it is at hand (the
 /// position-periodic and stretch candidates start from it).

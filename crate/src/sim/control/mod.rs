@@ -164,14 +164,22 @@ impl ControllerConfig {
     /// steps. A force error `F` moves the position by about `F / k` at low frequency
     /// (PID's integral removes it in the end).
     pub fn position_stiffness_v_per_m(&self) -> Option<f64> {
-        let k1 = match self {
-            ControllerConfig::Pid(g) => return Some(g.kp_v_per_m),
-            ControllerConfig::PidFf(g) => return Some(g.pid.kp_v_per_m),
-            ControllerConfig::Dcarc(g) | ControllerConfig::Drc(g) | ControllerConfig::Ac(g) => g.k1_per_s,
-            ControllerConfig::ArcLugre(g) => g.k1_per_s,
-            ControllerConfig::Steps(_) => return None,
-        };
-        self.velocity_gain_v_s_per_m().map(|ks| ks * k1)
+        match self {
+            ControllerConfig::Pid(g) => Some(g.kp_v_per_m),
+            ControllerConfig::PidFf(g) => Some(g.pid.kp_v_per_m),
+            _ => Some(self.velocity_gain_v_s_per_m()? * self.k1_per_s()?),
+        }
+    }
+
+    /// The ARC family's error pole `k1` [1/s]; `None` for PID and the open-loop steps.
+    pub fn k1_per_s(&self) -> Option<f64> {
+        match self {
+            ControllerConfig::Dcarc(g) | ControllerConfig::Drc(g) | ControllerConfig::Ac(g) => {
+                Some(g.k1_per_s)
+            }
+            ControllerConfig::ArcLugre(g) => Some(g.k1_per_s),
+            _ => None,
+        }
     }
 
     /// Checks every gain and bound.
@@ -202,11 +210,7 @@ impl ControllerConfig {
     /// As [`ControllerConfig::validate`], and such a `k1` (named, with the limit).
     pub fn validate_at(&self, sample_rate_hz: f64) -> Result<()> {
         self.validate()?;
-        let k1 = match self {
-            ControllerConfig::Dcarc(g) | ControllerConfig::Drc(g) | ControllerConfig::Ac(g) => g.k1_per_s,
-            ControllerConfig::ArcLugre(g) => g.k1_per_s,
-            _ => return Ok(()),
-        };
+        let Some(k1) = self.k1_per_s() else { return Ok(()) };
         let lab_rate = crate::sim::sensor::SensorConfig::encoder().sample_rate_hz;
         // (A rate not given, or not a rate, is the lab's: the sensor's own check names it.)
         let rate = if sample_rate_hz.is_finite() && sample_rate_hz > 0.0 { sample_rate_hz } else { lab_rate };
