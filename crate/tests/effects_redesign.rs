@@ -27,6 +27,17 @@
 //! mystery rigs' mass; `tests/substep_convergence.rs` checks the new step is second
 //! order). Before re-blessing, the first difference was the viscous rig's x at row 1:
 //! -0.19964013313927725 m before, -0.1996401403124962 m now (3.6e-8 relative).
+//!
+//! The fits' part was re-blessed on 2026-12-22 again (simulations unchanged, checked
+//! equal) for two intended changes of the identification: a friction stretch may have
+//! smooth edges, searched from sharp to the stretch's length (the stretch candidate's
+//! score moved, at most 1.5e-4 of the residual power: bumpy-road + cogging 5.4e-5 ->
+//! -9.1e-5, which moved it below offset, spring and asymmetry in the order; uphill's
+//! model now reports `stretch_edge` = 0), and a candidate in the role of a model effect
+//! with searched values is scored with those searched again beside it, as the ladder
+//! adds it (sticky-slow + stribeck: presliding 2.20 % -> 1.92 %; springy-start +
+//! presliding: stribeck 0 -> -0.26 %; droop and ripple beside ripple and cogging by at
+//! most 1.7e-4).
 #![cfg(not(target_arch = "wasm32"))] // native suite (`cargo test`); the wasm one is web.rs
 
 use serde::{Deserialize, Serialize};

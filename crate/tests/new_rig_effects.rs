@@ -145,6 +145,7 @@ fn friction_raised_on_a_40_mm_stretch_is_located_to_5_mm() {
     for (start, extra) in [(-0.03, 0.03), (0.005, 0.06)] {
         let end = start + 0.04;
         let hidden = [Effect::PositionFriction(arclab::effects::PositionFriction {
+            edge_m: 0.0,
             start_m: start,
             end_m: end,
             extra_v: extra,

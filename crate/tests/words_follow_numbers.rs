@@ -53,6 +53,7 @@ fn a_stretch_of_more_friction_is_raised_and_one_of_less_is_lowered() {
     let shape = SignShape::Tanh { eps_mps: 1e-4 };
     for extra in [0.04, -0.04] {
         let hidden = [Effect::PositionFriction(arclab::effects::PositionFriction {
+            edge_m: 0.0,
             start_m: 0.005,
             end_m: 0.045,
             extra_v: extra,

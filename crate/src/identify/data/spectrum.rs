@@ -1,4 +1,5 @@
-//! Amplitude spectra of uniformly sampled signals, for the model page's views
+//! Amplitude spectra of uniformly sampled signals, for the diagnosis (a peak outside the
+//! searched pitches) and the model page's views
 //! ([`views::position_spectrum`](crate::identify::views::analyse::position_spectrum) over position,
 //! [`views::time_spectrum`](crate::identify::views::analyse::time_spectrum) over time).
 //!
@@ -9,7 +10,10 @@
 use std::cell::RefCell;
 
 use realfft::RealFftPlanner;
+use serde::Serialize;
 
+use crate::error::{Error, Result};
+use crate::identify::model::design::REST_SPEED_MPS;
 use crate::math::cos;
 
 thread_local! {
@@ -47,6 +51,107 @@ pub fn amplitude_spectrum(y: &[f64], step: f64, pad: usize, max_freq: f64) -> (V
     let freq = (0..=top).map(|k| k as f64 * df).collect();
     let amp = out[..=top].iter().map(|c| 2.0 * c.re.hypot(c.im) / wsum).collect();
     (freq, amp)
+}
+
+/// Direction of motion a position spectrum is taken over.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Direction {
+    /// Every moving sample.
+    Both,
+    /// Samples moving towards +x.
+    Positive,
+    /// Samples moving towards -x.
+    Negative,
+}
+
+/// An amplitude spectrum: for each frequency the amplitude of the sinusoid it holds.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Spectrum {
+    /// Frequencies (cycles per metre or Hz, as the producer says).
+    pub freq: Vec<f64>,
+    /// Amplitude at each frequency \[V\].
+    pub amplitude_v: Vec<f64>,
+    /// Frequency of the largest amplitude (0 when empty).
+    pub peak_freq: f64,
+}
+
+/// The spectrum of `freq` and `amplitude_v`, its peak found (the zero frequency left
+/// out).
+pub(crate) fn with_peak(freq: Vec<f64>, amplitude_v: Vec<f64>) -> Spectrum {
+    let peak_freq = amplitude_v
+        .iter()
+        .enumerate()
+        .skip(1)
+        .max_by(|a, b| a.1.total_cmp(b.1))
+        .map_or(0.0, |(k, _)| freq[k]);
+    Spectrum { freq, amplitude_v, peak_freq }
+}
+
+/// Grid points of the position spectrum's resampling.
+pub const POSITION_BINS: usize = 4096;
+
+/// Spectrum of the residual over position [cycles per metre]: the residual of the
+/// samples moving in `dir` (faster than [`REST_SPEED_MPS`]) is averaged on a uniform
+/// grid of [`POSITION_BINS`] points over the travelled range (empty cells
+/// interpolated), then Fourier-transformed, up to `max_per_m`.
+///
+/// # Errors
+/// Fewer than 16 grid cells visited, or no travel.
+pub fn position_spectrum(
+    x_m: &[f64],
+    v_mps: &[f64],
+    r: &[f64],
+    dir: Direction,
+    max_per_m: f64,
+) -> Result<Spectrum> {
+    let take = |v: f64| match dir {
+        Direction::Both => v.abs() > REST_SPEED_MPS,
+        Direction::Positive => v > REST_SPEED_MPS,
+        Direction::Negative => v < -REST_SPEED_MPS,
+    };
+    let (mut lo, mut hi) = (f64::MAX, f64::MIN);
+    for (x, v) in x_m.iter().zip(v_mps) {
+        if take(*v) {
+            lo = lo.min(*x);
+            hi = hi.max(*x);
+        }
+    }
+    if hi.partial_cmp(&lo) != Some(std::cmp::Ordering::Greater) {
+        return Err(Error::invalid("views.position_spectrum", format!("no travel moving {dir:?}")));
+    }
+    let bins = POSITION_BINS;
+    let dx = (hi - lo) / (bins - 1) as f64;
+    let mut sum = vec![0.0; bins];
+    let mut count = vec![0usize; bins];
+    for ((x, v), e) in x_m.iter().zip(v_mps).zip(r) {
+        if take(*v) {
+            let b = (((x - lo) / dx).round() as usize).min(bins - 1);
+            sum[b] += e;
+            count[b] += 1;
+        }
+    }
+    let filled: Vec<usize> = (0..bins).filter(|&b| count[b] > 0).collect();
+    if filled.len() < 16 {
+        return Err(Error::invalid(
+            "views.position_spectrum",
+            format!("only {} of {bins} position cells visited moving {dir:?}", filled.len()),
+        ));
+    }
+    let mut grid = vec![0.0; bins];
+    for w in filled.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let (ya, yb) = (sum[a] / count[a] as f64, sum[b] / count[b] as f64);
+        for (j, g) in grid.iter_mut().enumerate().take(b + 1).skip(a) {
+            *g = ya + (yb - ya) * (j - a) as f64 / (b - a) as f64;
+        }
+    }
+    let (first, last) = (filled[0], filled[filled.len() - 1]);
+    let (y0, y1) = (sum[first] / count[first] as f64, sum[last] / count[last] as f64);
+    grid[..first].iter_mut().for_each(|g| *g = y0);
+    grid[last..].iter_mut().for_each(|g| *g = y1);
+    let (f, a) = amplitude_spectrum(&grid, dx, 8, max_per_m);
+    Ok(with_peak(f, a))
 }
 
 #[cfg(test)]

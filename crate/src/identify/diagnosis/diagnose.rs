@@ -11,6 +11,7 @@ use crate::identify::data::quality::Quality;
 use crate::identify::data::signals::Signals;
 use crate::identify::diagnosis::floor::{noise_floor, NoiseFloor};
 use crate::identify::diagnosis::locate::{locate, Region};
+use crate::identify::diagnosis::ranges::{search_range, SearchRange};
 use crate::identify::diagnosis::search::{candidate_given, pitch_range, SHORTEST_PITCH_M};
 use crate::identify::model::bounds::Violation;
 use crate::identify::model::catalogue::{candidates, EffectKind, Param, Params, Shown, COULOMB};
@@ -47,6 +48,9 @@ pub struct Candidate {
     /// Its parameters that are the same force as the model's on this data (then held
     /// at zero: the candidate adds nothing the model does not already have).
     pub collinear: Vec<crate::identify::model::design::Collinearity>,
+    /// Where its first searched value was looked for on this record (`None`: nothing
+    /// is searched).
+    pub searched_over: Option<SearchRange>,
 }
 
 /// The diagnosis of a model against data.
@@ -161,8 +165,9 @@ pub fn explaining(cands: &[Candidate]) -> Vec<crate::identify::diagnosis::locate
 
 /// What became of one candidate of the catalogue.
 enum Outcome {
-    /// Searched and fitted: its report.
-    Fitted(Box<FitReport>),
+    /// Searched and fitted: its report, whether the model's friction laws were
+    /// searched again beside it, and the candidate's own parameters.
+    Fitted(Box<FitReport>, bool, Vec<Param>),
     /// Not tested, and why.
     Untested(String),
 }
@@ -199,6 +204,14 @@ fn par_map<T: Sync, R: Send>(items: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> 
         }
     }
     items.iter().map(f).collect()
+}
+
+/// True when `model` holds an effect with searched values in `candidate`'s role
+/// (friction beside friction, a position force beside another): the candidate is then
+/// scored with them searched again.
+fn role_shared(model: &[ModelEffect], candidate: EffectKind) -> bool {
+    let role = candidate.role();
+    model.iter().any(|e| e.kind().role() == role && !e.identified().searched().is_empty())
 }
 
 /// A presliding fit whose bristle travel `Fc / sigma0` is finer than the data's position
@@ -266,21 +279,41 @@ pub fn diagnose_fitted(
         };
         let mut effects = model.to_vec();
         effects.push(c.clone());
+        // A model effect's searched values found without a candidate of its role stood
+        // in for it (presliding's bristle stiffness found before the Stribeck excess is
+        // stiffer than the bristles are): they are searched again beside it, as the
+        // ladder does when it adds the candidate ([`crate::identify::refine`]).
+        let joint = role_shared(model, effect);
+        if joint {
+            crate::identify::refine(s, &mut effects)?;
+        }
         // (The candidate's own residual is not needed: only its held-out scores.)
-        let added = Design::added(s, &c);
-        Ok(match fit_view(s, &d.with_effect(model, &c, &added), &effects, folds, false) {
-            Ok(f) => Outcome::Fitted(Box::new(f)),
+        let fitted = if joint {
+            crate::identify::model::design::fit_with(s, &effects, folds, false)
+        } else {
+            let added = Design::added(s, &c);
+            fit_view(s, &d.with_effect(model, &c, &added), &effects, folds, false)
+        };
+        let mine = c.identified();
+        let own: Vec<Param> = mine
+            .coefficients()
+            .iter()
+            .map(Param)
+            .chain(mine.searched().into_iter().map(|(p, _)| p))
+            .collect();
+        Ok(match fitted {
+            Ok(f) => Outcome::Fitted(Box::new(f), joint, own),
             Err(_) => Outcome::Untested(format!(
                 "{effect}: its regressor is indistinguishable from the model's on this data"
             )),
         })
     });
-    if let Some(note) = short_pitches_untried(s, &missing) {
+    if let Some(note) = short_pitches_untried(s, &missing, &base.residual) {
         untested.push(note);
     }
     for (&effect, outcome) in missing.iter().zip(outcomes) {
-        let f = match outcome? {
-            Outcome::Fitted(f) => f,
+        let (f, joint, own_params) = match outcome? {
+            Outcome::Fitted(f, joint, own) => (f, joint, own),
             Outcome::Untested(why) => {
                 untested.push(why);
                 continue;
@@ -289,11 +322,14 @@ pub fn diagnose_fitted(
         let improved = f.heldout_block_ms.iter().zip(&base.heldout_block_ms).filter(|(a, b)| a < b).count();
         let params = Shown(f.shown.last().cloned().unwrap_or_default());
         // Only the candidate's own parameters count against it (a base model already
-        // outside its range is reported with the model's fit).
+        // outside its range is reported with the model's fit). Scored jointly, a base
+        // friction law's coefficient held at its sign bound is the next model's to
+        // report, not the candidate's: its own coefficients still count.
         let mut own: Vec<_> = f
             .violations
             .iter()
             .filter(|v| !base.violations.iter().any(|b| b.param == v.param))
+            .filter(|v| !(joint && v.projected && !own_params.contains(&v.param)))
             .cloned()
             .collect();
         own.extend(unresolved_travel(effect, &f.params, &floor));
@@ -308,6 +344,7 @@ pub fn diagnose_fitted(
             physical: own.is_empty(),
             violations: own,
             collinear,
+            searched_over: search_range(s, effect),
         });
     }
     cands.sort_by(|a, b| a.residual_rms_after.total_cmp(&b.residual_rms_after));
@@ -473,7 +510,7 @@ fn rule_notes(cands: &[Candidate], chosen: Option<usize>) -> Vec<String> {
     notes
 }
 
-fn short_pitches_untried(s: &Signals, missing: &[EffectKind]) -> Option<String> {
+fn short_pitches_untried(s: &Signals, missing: &[EffectKind], residual: &[f64]) -> Option<String> {
     let periodic: Vec<String> = missing
         .iter()
         .filter(|k| k.candidate().is_some_and(|c| matches!(c.search, Search::Pitch { .. })))
@@ -495,13 +532,51 @@ fn short_pitches_untried(s: &Signals, missing: &[EffectKind]) -> Option<String> 
     } else {
         "a slower record would show them".to_string()
     };
+    let peak = peak_below(s, residual, r.shortest_m, r.longest_m).map_or(String::new(), |(pitch_m, amp_v)| {
+        let moving: Vec<f64> = (0..s.len()).filter(|&k| s.moving[k]).map(|k| residual[k]).collect();
+        let rms = (moving.iter().map(|r| r * r).sum::<f64>() / moving.len().max(1) as f64).sqrt();
+        format!(
+            "; the residual's largest peak over position is at a pitch of {:.2} mm (an amplitude {:.0} % of the residual's RMS), outside the searched pitches",
+            pitch_m * 1e3,
+            100.0 * amp_v / rms.max(1e-300)
+        )
+    });
     Some(format!(
-        "{} with a pitch below {:.1} mm: at this record's RMS speed of {:.3} m/s the force of a shorter pitch lies above half the {} Hz cut-off, which the identification filter removes; {advice}",
+        "{} with a pitch below {:.1} mm: at this record's RMS speed of {:.3} m/s the force of a shorter pitch lies above half the {} Hz cut-off, which the identification filter removes{peak}; {advice}",
         periodic.join(" and "),
         r.shortest_m * 1e3,
         r.v_rms_mps,
         s.cutoff_hz
     ))
+}
+
+/// How many times the median amplitude of the residual's position spectrum a peak
+/// stands to be named a line.
+const PEAK_OVER_MEDIAN: f64 = 8.0;
+
+/// The pitch \[m\] and amplitude \[V\] of the residual's largest peak over position
+/// when it lies below the searched pitches (`shortest_m` to `longest_m`; pitches
+/// longer than `longest_m` are not periodic forces on this travel): a periodic force
+/// the search cannot reach.
+fn peak_below(s: &Signals, residual: &[f64], shortest_m: f64, longest_m: f64) -> Option<(f64, f64)> {
+    use crate::identify::data::spectrum::{position_spectrum, Direction};
+    if residual.len() != s.len() {
+        return None;
+    }
+    let sp = position_spectrum(&s.x_m, &s.v_mps, residual, Direction::Both, 1.0 / SHORTEST_PITCH_M).ok()?;
+    let band: Vec<(f64, f64)> = sp
+        .freq
+        .iter()
+        .zip(&sp.amplitude_v)
+        .filter(|(k, _)| **k >= 1.0 / longest_m)
+        .map(|(k, a)| (*k, *a))
+        .collect();
+    let (k, amp) = *band.iter().max_by(|a, b| a.1.total_cmp(&b.1))?;
+    // A line, not the noise's own largest bin: [`PEAK_OVER_MEDIAN`] times the band's median.
+    let mut amps: Vec<f64> = band.iter().map(|b| b.1).collect();
+    amps.sort_by(f64::total_cmp);
+    let median = amps[amps.len() / 2];
+    (k > 1.0 / shortest_m && amp > PEAK_OVER_MEDIAN * median).then_some((1.0 / k, amp))
 }
 
 #[cfg(test)]
@@ -534,6 +609,7 @@ mod rule_tests {
             physical,
             violations: Vec::new(),
             collinear: Vec::new(),
+            searched_over: None,
         }
     }
 

@@ -6,5 +6,6 @@
 pub mod diagnose;
 pub mod floor;
 pub mod locate;
+pub mod ranges;
 pub mod report;
 pub mod search;

@@ -177,6 +177,9 @@ pub fn diagnosis_text(d: &Diagnosis, model_names: &[&str], samples: usize) -> St
             c.blocks_improved,
             params.join(", ")
         );
+        if let Some(r) = &c.searched_over {
+            let _ = writeln!(out, "{:<17} searched: {}", "", r.text);
+        }
         for v in &c.violations {
             let _ = writeln!(out, "{:<17} not physical here: {v}", "");
         }

@@ -7,14 +7,13 @@
 use crate::effects::{Record, Search};
 use crate::error::Result;
 use crate::identify::data::signals::Signals;
+use crate::identify::diagnosis::ranges::{moving_travel, record_times};
+pub use crate::identify::diagnosis::ranges::{pitch_range, PitchRange, MIN_PERIODS, SHORTEST_PITCH_M};
 use crate::identify::model::catalogue::{candidate_at, EffectKind, ModelEffect};
 use crate::identify::model::design;
 use crate::identify::model::design::{design, record, replaced, Design};
 use crate::identify::model::lsq;
 use crate::math::{cos, sin};
-
-/// Fewest periods of a position-periodic effect inside the travelled range.
-pub const MIN_PERIODS: f64 = 3.0;
 
 /// Every how many samples the search objective looks at.
 pub const SEARCH_STRIDE: usize = 4;
@@ -381,11 +380,9 @@ pub(crate) fn candidate_given(
             one(s, bd, kind, false, &grid)
         }
         Search::RecordTime { margin, n } => {
-            let (t0, t1) = (s.t_s[0], s.t_s[s.len() - 1]);
-            let margin = margin * (t1 - t0);
+            let (lo, hi) = record_times(s, margin);
             let steps = (n - 1).max(1) as f64;
-            let grid: Vec<f64> =
-                (0..n).map(|k| t0 + margin + (t1 - t0 - 2.0 * margin) * k as f64 / steps).collect();
+            let grid: Vec<f64> = (0..n).map(|k| lo + (hi - lo) * k as f64 / steps).collect();
             // The grid on the approximate objective, the refinement on the filtered one.
             let (base, d) = bd;
             let make = |p: f64| candidate_at(kind, &[p]);
@@ -423,32 +420,6 @@ pub(crate) fn candidate_given(
     })
 }
 
-/// No periodic force is searched below this pitch \[m\].
-pub const SHORTEST_PITCH_M: f64 = 1e-3;
-
-/// The pitches a periodic force (cogging, ripple) is searched over on a record.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PitchRange {
-    /// The shortest: `2 v_rms / fc` (a force of this pitch at the record's RMS speed
-    /// has a frequency of half the cut-off, and still passes the identification filter),
-    /// but not below [`SHORTEST_PITCH_M`] \[m\].
-    pub shortest_m: f64,
-    /// The longest: the travelled range over [`MIN_PERIODS`] \[m\].
-    pub longest_m: f64,
-    /// The record's RMS speed \[m/s\].
-    pub v_rms_mps: f64,
-}
-
-/// The pitch range of [`PitchRange`] on `s`.
-pub fn pitch_range(s: &Signals) -> PitchRange {
-    let v_rms = (s.v_mps.iter().map(|v| v * v).sum::<f64>() / s.len().max(1) as f64).sqrt();
-    PitchRange {
-        shortest_m: (2.0 * v_rms / s.cutoff_hz).max(SHORTEST_PITCH_M),
-        longest_m: s.range_m() / MIN_PERIODS,
-        v_rms_mps: v_rms,
-    }
-}
-
 /// The base model's residual: the one the caller already has (same length as the
 /// data), else fitted now.
 fn residual_or_fit<'a>(
@@ -462,10 +433,15 @@ fn residual_or_fit<'a>(
     })
 }
 
-/// A candidate of `kind` on the stretch `[a, b]` (its searched values are the stretch's
-/// ends).
+/// A candidate of `kind` on the stretch `[a, b]` with sharp edges (its searched values
+/// are the stretch's ends).
 pub fn stretch_effect(kind: EffectKind, start_m: f64, end_m: f64) -> ModelEffect {
     candidate_at(kind, &[start_m, end_m])
+}
+
+/// A candidate of `kind` on the stretch `[a, b]` with edges `edge_m` wide.
+fn smooth_stretch(kind: EffectKind, start_m: f64, end_m: f64, edge_m: f64) -> ModelEffect {
+    candidate_at(kind, &[start_m, end_m, edge_m])
 }
 
 /// Bins of the friction profile along the travel.
@@ -474,7 +450,8 @@ const STRETCH_BINS: usize = 50;
 /// The stretch of travel where friction differs: the residual's Coulomb-like part per
 /// position bin (`sum r Sf / sum Sf^2`, over the moving samples) about its median,
 /// the strongest bin grown over its neighbours of the same sign above half of it;
-/// then each edge by golden section on the least-squares residual, twice in turn.
+/// then each end by golden section on the least-squares residual, twice in turn, the
+/// edges' width (sharp when nothing is gained) and the ends once more with it.
 /// `None` when the stretch would cover most of the travel (that is the Coulomb level
 /// itself) or the travel is too short.
 fn stretch(
@@ -484,10 +461,7 @@ fn stretch(
     r: &[f64],
 ) -> Option<ModelEffect> {
     let idx: Vec<usize> = (0..s.len()).filter(|&k| s.moving[k]).collect();
-    let (x0, x1) = idx.iter().fold((f64::MAX, f64::MIN), |(a, b), &k| (a.min(s.x_m[k]), b.max(s.x_m[k])));
-    if x1 <= x0 || !x1.is_finite() || !x0.is_finite() {
-        return None;
-    }
+    let (x0, x1) = moving_travel(s)?;
     let w = (x1 - x0) / STRETCH_BINS as f64;
     let (mut num, mut den) = (vec![0.0; STRETCH_BINS], vec![0.0; STRETCH_BINS]);
     for &k in &idx {
@@ -516,18 +490,29 @@ fn stretch(
         return None;
     }
     let obj = Objective::new(s, base, d, kind);
-    let (mut lo, mut hi) = (x0 + a as f64 * w, x0 + (b + 1) as f64 * w);
+    let cost = |c: ModelEffect| obj.eval_many(&[c]).first().copied().unwrap_or(f64::INFINITY);
+    let (mut lo, mut hi, mut edge) = (x0 + a as f64 * w, x0 + (b + 1) as f64 * w, 0.0);
+    let ends = |lo: &mut f64, hi: &mut f64, edge: f64| {
+        let (l, _) = golden(*lo - 1.5 * w, (*lo + 1.5 * w).min(*hi - 0.5 * w), 14, &mut |g| {
+            cost(smooth_stretch(kind, g, *hi, edge.min(*hi - g)))
+        });
+        *lo = l;
+        let (h, _) = golden((*hi - 1.5 * w).max(*lo + 0.5 * w), *hi + 1.5 * w, 14, &mut |g| {
+            cost(smooth_stretch(kind, *lo, g, edge.min(g - *lo)))
+        });
+        *hi = h;
+    };
     for _ in 0..2 {
-        let (l, _) = golden(lo - 1.5 * w, (lo + 1.5 * w).min(hi - 0.5 * w), 14, &mut |g| {
-            obj.eval_many(&[stretch_effect(kind, g, hi)]).first().copied().unwrap_or(f64::INFINITY)
-        });
-        lo = l;
-        let (h, _) = golden((hi - 1.5 * w).max(lo + 0.5 * w), hi + 1.5 * w, 14, &mut |g| {
-            obj.eval_many(&[stretch_effect(kind, lo, g)]).first().copied().unwrap_or(f64::INFINITY)
-        });
-        hi = h;
+        ends(&mut lo, &mut hi, edge);
     }
-    Some(stretch_effect(kind, lo, hi))
+    // The edges' width, from sharp to the stretch's length, and the ends again with it
+    // (a smooth edge seen as sharp puts each end a little inside or outside).
+    let (e, fe) = golden(0.0, hi - lo, 16, &mut |g| cost(smooth_stretch(kind, lo, hi, g)));
+    if fe < cost(smooth_stretch(kind, lo, hi, 0.0)) {
+        edge = e;
+        ends(&mut lo, &mut hi, edge);
+    }
+    Some(smooth_stretch(kind, lo, hi, edge.min(hi - lo)))
 }
 
 #[cfg(test)]
