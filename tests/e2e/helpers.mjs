@@ -62,12 +62,13 @@ export async function waitDone(page, afterRun = 0) {
 
 export const runId = (page) => page.evaluate(() => Number(document.body.dataset.run ?? 0));
 
-// The figures table as {A: {key: text}, B: {...}, paper: {...}}.
+// The figures table as {A: {key: text}, B: {...}, paper: {...}} (and C: {...} with slot C on).
 export function figures(page) {
   return page.$$eval("[data-testid^='metric-']", (cells) => {
     const out = { A: {}, B: {}, paper: {} };
     for (const c of cells) {
-      const [, slot, key] = c.dataset.testid.match(/^metric-(A|B|paper)-(.*)$/);
+      const [, slot, key] = c.dataset.testid.match(/^metric-(A|B|C|paper)-(.*)$/);
+      out[slot] ??= {};
       out[slot][key] = c.textContent;
     }
     return out;

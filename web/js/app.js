@@ -1,10 +1,10 @@
 // @ts-check
 // ARC Lab page, composed: the wasm core (pkg/arclab.js); the store (store.js: state.js's
-// state, validated and persisted in one place); the runner (runner.js: both wasm
-// sessions); the plots, the stage and the figures; the panels (views/), the lessons and
+// state, validated and persisted in one place); the runner (runner.js: a wasm session
+// per slot); the plots, the stage and the figures; the panels (views/), the lessons and
 // the exercise. Every control edits the store; the App follows the store's changes: a
 // gain retunes the running slot, a controller rebuilds its slot, anything shared
-// restarts both (app/runs.js). The top bar, the exports, the projector mode, where the
+// (or slot C turned on or off) restarts every slot (app/runs.js). The top bar, the exports, the projector mode, where the
 // state starts from and the test hooks live in app/.
 
 import init, * as wasm from "../pkg/arclab.js";
@@ -163,6 +163,7 @@ export class App {
     this.trajectoryPanel?.build();
     for (const p of this.slotPanels) p.build();
     this.rigPanel?.build();
+    this.topBar.showSlots();
   }
 
   // What an accepted edit means for the run and the other panels.
@@ -175,14 +176,25 @@ export class App {
         runs.applyGains();
         this.slotPanels[i].refreshName();
         runs.scheduleRelabel();
-        // k1 or ks of one slot move the other slot's rule; its own gains may now follow it.
+        // k1 or ks of one slot move the other slots' rules; its own gains may now follow one.
         for (const p of this.slotPanels) p.refreshRule();
         break;
       }
       case "controller": {
         const i = /** @type {number} */ (change.slot);
         this.slotPanels[i].build();
-        this.slotPanels[1 - i].refreshRule();
+        for (const p of this.slotPanels) if (p.i !== i) p.refreshRule();
+        runs.restart({ keepView: true });
+        break;
+      }
+      case "slots": {
+        // Slot C on or off (or the three controllers set): the panels, the top bar's
+        // exports and the run follow; an off slot's messages go.
+        this.buildPanels();
+        SLOTS.forEach((_, i) => {
+          if (i < this.state.ctrl.length) return;
+          for (const prefix of [`gain:${i}:`, `run:${i}`, `traj:gains:${i}`]) clearMessages(prefix);
+        });
         runs.restart({ keepView: true });
         break;
       }
@@ -250,7 +262,8 @@ export class App {
     if (next) this.pickLesson(next);
   }
 
-  // A lesson replaces the whole setup (trajectory, rig, sensor, both controllers), folds
+  // A lesson replaces the whole setup (trajectory, rig, sensor, the controllers: two
+  // slots, slot C off), folds
   // the plots it does not use and zooms on its window, then waits armed at t = 0: the
   // class predicts, the run starts on Play, the verdict follows the run.
   /** @param {Lesson} lesson */

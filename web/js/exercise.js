@@ -12,13 +12,14 @@
 // would replace is held (lessonsBlocked).
 
 import { el } from "./controls.js";
-import { clone, decodeState, encodeState, sealValue, unsealValue } from "./state.js";
+import { SLOTS, clone, decodeState, encodeState, sealValue, unsealValue } from "./state.js";
 
-// The parts an exercise can hide or lock: [key, what the lecturer reads, element id].
+// The parts an exercise can hide or lock: [key, what the lecturer reads, element id]. A
+// slot is one part ("slot-A", "slot-B", "slot-C"); slot C's holds whether it is on too.
+/** @type {[string, string, string][]} */
 export const PARTS = [
   ["trajectory", "Trajectory", "trajectory-panel"],
-  ["slot-A", "Slot A", "slot-A"],
-  ["slot-B", "Slot B", "slot-B"],
+  ...SLOTS.map((tag) => /** @type {[string, string, string]} */ ([`slot-${tag}`, `Slot ${tag}`, `slot-${tag}`])),
   ["rig", "Rig and sensor", "rig-panel"],
   ["lessons", "Lessons list", "lessons-panel"],
   ["figures", "Figures table", "figures"],
@@ -54,22 +55,21 @@ export function normalizeExercise(raw) {
 
 // The parts of the page's state each exercise part holds: what a lock (or a hiding)
 // keeps fixed, whatever control tries to change it (exercise.test.mjs tries each).
+// A slot's part holds its controller and name (null while the slot is off).
 /** @type {Record<string, (s: import("./types.js").State) => unknown>} */
 const HOLDS = {
   trajectory: (s) => [s.traj, s.trajectory, s.metrics],
-  "slot-A": (s) => [s.ctrl[0], s.slotNames[0]],
-  "slot-B": (s) => [s.ctrl[1], s.slotNames[1]],
+  ...Object.fromEntries(SLOTS.map((tag, i) => [`slot-${tag}`, (/** @type {import("./types.js").State} */ s) => [s.ctrl[i] ?? null, s.slotNames[i] ?? null]])),
   rig: (s) => [s.rig, s.sensor, s.substeps],
 };
 
 // The fields of the state a hidden part holds, as [key, index] (index: one slot's entry
-// of a two-slot array): what the students' link, Copy link and saved session carry
+// of a per-slot array): what the students' link, Copy link and saved session carry
 // sealed while the part is hidden (state.js, sealValue).
 /** @type {Record<string, [string, number | null][]>} */
 const SEALED = {
   trajectory: [["traj", null], ["trajectory", null], ["metrics", null]],
-  "slot-A": [["ctrl", 0], ["slotNames", 0]],
-  "slot-B": [["ctrl", 1], ["slotNames", 1]],
+  ...Object.fromEntries(SLOTS.map((tag, i) => [`slot-${tag}`, [["ctrl", i], ["slotNames", i]]])),
   rig: [["rig", null], ["sensor", null], ["substeps", null]],
 };
 
@@ -95,7 +95,8 @@ export function sealHidden(ex, state) {
       if (i === null) {
         kept[name] = out[key];
         delete out[key];
-      } else if (Array.isArray(out[key])) {
+      } else if (Array.isArray(out[key]) && i < out[key].length) {
+        // (a slot that is off has no entry: nothing to seal)
         kept[name] = out[key][i];
         out[key][i] = null;
       }

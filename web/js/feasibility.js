@@ -33,11 +33,11 @@ export function checkFeasibility(api, configs) {
   });
   const warned = checks.map((c, i) => ({ c, tag: SLOTS[i] })).filter((w) => w.c && WARN.has(w.c.verdict));
   if (!warned.length) return { checks, notice: null };
-  // Both slots share rig and reference, so their checks agree: one sentence for both
-  // (the slot is named only when they differ).
+  // The slots share rig and reference, so their checks agree: one sentence for all of
+  // them (the slot is named only when they differ).
   const texts = [...new Set(warned.map(({ c }) => c.message))];
   const body =
-    texts.length === 1 && warned.length === SLOTS.length
+    texts.length === 1 && warned.length === configs.length
       ? texts[0]
       : warned.map(({ c, tag }) => `Slot ${tag}: ${c.message}`).join(" ");
   // A number keeps its unit on its line ("17 %", "11.69 V").

@@ -85,3 +85,7 @@ export function splitName(name) {
   const m = /^(.*?)\s*\[(.*)\]\s*$/.exec(name);
   return m ? { symbol: m[1], unit: prettyUnit(m[2]) } : { symbol: name, unit: "" };
 }
+
+// "A and B", "A, B and C": the tags of a list of slots in words.
+/** @param {string[]} tags */
+export const tagList = (tags) => (tags.length > 1 ? `${tags.slice(0, -1).join(", ")} and ${tags[tags.length - 1]}` : tags.join(""));

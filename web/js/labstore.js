@@ -7,8 +7,9 @@
 // the shared parts did not change and are not sent.
 //
 // A lab change is {part, slot?}: part "gains" (a slot's gains: live tuning), "controller"
-// (a slot's controller type: rebuilt), "trajectory", "rig", "sensor" (shared: both slots
-// restart), "preset", "speed", "name" (a slot's typed name), or "all" (a lesson, a reset:
+// (a slot's controller type: rebuilt), "trajectory", "rig", "sensor" (shared: every slot
+// restarts), "slots" (slot C turned on or off, or the three controllers set: every slot
+// rebuilt), "preset", "speed", "name" (a slot's typed name), or "all" (a lesson, a reset:
 // everything is rebuilt).
 
 import { checkConfig, clone, saveLocal, slotConfig, writeHash } from "./state.js";
@@ -24,17 +25,18 @@ import { Store } from "./store.js";
  * @typedef {(slot: number, controller: ControllerConfig) => boolean} Retune
  */
 
-// The slots a lab change touches: a slot's gains or controller are its own, the rest is shared.
-/** @param {Change} change */
-const slotsOf = (change) =>
-  (change.part === "gains" || change.part === "controller") && change.slot !== undefined ? [change.slot] : [0, 1];
+// The slots a lab change touches in `state`: a slot's gains or controller are its own,
+// the rest is shared by every slot.
+/** @param {Change} change @param {State} state */
+const slotsOf = (change, state) =>
+  (change.part === "gains" || change.part === "controller") && change.slot !== undefined ? [change.slot] : state.ctrl.map((_, i) => i);
 
 /** The message of a caught error. @param {any} err @returns {string} */
 const messageOf = (err) => String(err?.message ?? err);
 
-// The core's message for a candidate lab state (the given slots), or null.
-/** @param {Api} api @param {State} candidate @param {number[]} slots */
-export function checkSlots(api, candidate, slots = [0, 1]) {
+// The core's message for a candidate lab state (the given slots, else all of them), or null.
+/** @param {Api} api @param {State} candidate @param {number[]} [slots] */
+export function checkSlots(api, candidate, slots = candidate.ctrl.map((_, i) => i)) {
   try {
     for (const i of slots) checkConfig(api, slotConfig(candidate, i));
     return null;
@@ -68,11 +70,11 @@ export function checkGains(api, controller, i, retune, sampleRateHz) {
 export function labStore(api, state, retune) {
   return new Store(state, {
     draft: (s, change) =>
-      slotsOf(change).length === 1 ? { ...s, ctrl: s.ctrl.map((c, k) => (k === change.slot ? clone(c) : c)) } : clone(s),
+      slotsOf(change, s).length === 1 ? { ...s, ctrl: s.ctrl.map((c, k) => (k === change.slot ? clone(c) : c)) } : clone(s),
     check: (candidate, change) => {
       if (change.part === "speed" || change.part === "name") return null;
       if (change.part === "gains" && change.slot !== undefined) return checkGains(api, candidate.ctrl[change.slot], change.slot, retune, candidate.sensor.sample_rate_hz ?? NaN);
-      return checkSlots(api, candidate, slotsOf(change));
+      return checkSlots(api, candidate, slotsOf(change, candidate));
     },
     persist: (s) => {
       saveLocal(s);

@@ -1,10 +1,10 @@
 // @ts-check
 // The figures table: the paper's figures of merit for each slot over the plots' window
-// (the whole run, the zoomed window or a lesson's), how many times smaller one slot's
-// figure is than the other's, and what the paper reports for the preset (its numbers
+// (the whole run, the zoomed window or a lesson's), how many times smaller the smallest
+// figure is than the next one (of two slots: than the other's), and what the paper reports for the preset (its numbers
 // are bounds read from its figures: "≤ 20 µm"); a figure above that bound is marked.
 
-import { DASH, fmtFigure, isNum } from "./format.js";
+import { DASH, fmtFigure, isNum, tagList } from "./format.js";
 import { el } from "./controls.js";
 import { description } from "./labels.js";
 
@@ -23,8 +23,6 @@ const ROWS = [
   { key: "saturated_s", short: "u at its limit", label: "time the amplifier limits u", unit: "s", k: 1, alert: true, noRatio: true },
 ];
 
-const SLOT_TAGS = ["A", "B"];
-
 /** @typedef {import("./types.js").Metrics} Metrics */
 /** One slot's column: its tag, name, figures (null: none yet), status and whether it runs open loop. @typedef {{tag: string, name: string, metrics: Metrics | null, status: string, openLoop: boolean}} SlotFigures */
 
@@ -36,16 +34,28 @@ export class MetricsTable {
     this.cells = new Map();
     /** @type {HTMLElement[]} */
     this.heads = [];
+    this.tags = "";
+    this.caption = el("caption", { "data-testid": "metrics-window", text: "over the whole run" });
+    this.build(["A", "B"]);
+  }
+
+  // The table's rows and a column per slot (its cells kept by "tag:key"): built again
+  // when slot C is turned on or off.
+  /** @param {string[]} tags */
+  build(tags) {
+    this.tags = tags.join();
+    this.cells.clear();
+    this.heads = [];
     const head = el(
       "tr",
       {},
       el("th", { scope: "col", text: "figure" }),
-      SLOT_TAGS.map((tag) => {
+      tags.map((tag) => {
         const th = el("th", { scope: "col", class: `slot-${tag}`, "data-testid": `metrics-head-${tag}` });
         this.heads.push(th);
         return th;
       }),
-      el("th", { scope: "col", class: "ratio", text: "A against B" }),
+      el("th", { scope: "col", class: "ratio", text: tags.length === 2 ? `${tags[0]} against ${tags[1]}` : "smallest against the next" }),
       el("th", { scope: "col", class: "paper", text: "paper reports" }),
     );
     const body = ROWS.map((row) =>
@@ -59,25 +69,19 @@ export class MetricsTable {
           el("span", { class: "short", text: `${row.short} ` }),
           el("span", { class: "unit", text: `[${row.unit}]` }),
         ),
-        SLOT_TAGS.map((tag) => {
-          const td = el("td", { class: `num slot-${tag}`, "data-testid": `metric-${tag}-${row.key}`, text: DASH });
+        [...tags, "ratio", "paper"].map((tag) => {
+          const td = el("td", {
+            class: tag === "ratio" ? "ratio" : `num ${tag === "paper" ? "paper" : `slot-${tag}`}`,
+            "data-testid": tag === "ratio" ? `ratio-${row.key}` : `metric-${tag}-${row.key}`,
+            text: DASH,
+          });
           this.cells.set(`${tag}:${row.key}`, td);
           return td;
         }),
-        (() => {
-          const td = el("td", { class: "ratio", "data-testid": `ratio-${row.key}`, text: DASH });
-          this.cells.set(`ratio:${row.key}`, td);
-          return td;
-        })(),
-        (() => {
-          const td = el("td", { class: "num paper", "data-testid": `metric-paper-${row.key}`, text: DASH });
-          this.cells.set(`paper:${row.key}`, td);
-          return td;
-        })(),
       ),
     );
-    this.caption = el("caption", { "data-testid": "metrics-window", text: "over the whole run" });
-    table.replaceChildren(this.caption, el("thead", {}, head), el("tbody", {}, body));
+    this.table.classList.toggle("three", tags.length > 2);
+    this.table.replaceChildren(this.caption, el("thead", {}, head), el("tbody", {}, body));
   }
 
   // slots: [{tag, name, metrics | null, status, openLoop}]; reported: the preset's
@@ -95,6 +99,8 @@ export class MetricsTable {
         ? `over the lesson's window ${span}, where its claim is judged`
         : `over the window ${span} (the plots' zoom; Full run for all of it)`;
     this.caption.classList.toggle("windowed", Boolean(window));
+    const tags = slots.map((s) => s.tag);
+    if (tags.join() !== this.tags) this.build(tags);
     slots.forEach((s, i) => {
       this.heads[i].replaceChildren(
         el("span", { class: "swatch", "aria-hidden": "true" }),
@@ -107,9 +113,9 @@ export class MetricsTable {
       slots.forEach((s, i) => {
         const td = this.cells.get(`${s.tag}:${row.key}`);
         td.textContent = fmtFigure(values[i]);
-        // The smaller error (or effort) of the two is bold: the comparison at a glance.
-        const other = values[1 - i];
-        td.classList.toggle("best", isNum(values[i]) && isNum(other) && values[i] < other * 0.999);
+        // The smallest error (or effort) of the slots is bold: the comparison at a glance.
+        const others = values.filter((_, k) => k !== i);
+        td.classList.toggle("best", isNum(values[i]) && others.every((o) => isNum(o) && values[i] < o * 0.999));
         // Time at the limit is never a merit: any of it is flagged, in both slots.
         if (row.alert) td.classList.toggle("alert", isNum(values[i]) && values[i] > 0);
       });
@@ -125,29 +131,36 @@ export class MetricsTable {
         else delete td.dataset.miss;
         td.title = miss ? `above the paper's bound, ${paper} ${row.unit}` : "";
       });
-      this.cells.get(`ratio:${row.key}`).textContent = row.noRatio ? DASH : ratioText(values[0], values[1], slots);
+      this.cells.get(`ratio:${row.key}`).textContent = row.noRatio ? DASH : ratioText(values, slots);
     }
     const open = slots.filter((s) => s.openLoop).map((s) => s.tag);
     const openNote = open.length
-      ? ` ${open.join(" and ")} ${open.length > 1 ? "run" : "runs"} open loop (input steps): e is the displacement from the held position, not a tracking error.`
+      ? ` ${tagList(open)} ${open.length > 1 ? "run" : "runs"} open loop (input steps): e is the displacement from the held position, not a tracking error.`
       : "";
+    const bold = `Bold: the ${tags.length === 2 ? "smaller" : "smallest"} of ${tagList(tags)}`;
     this.note.textContent =
       (reported
-        ? `Paper (DCARC on the real rig): ${reported.note}. Bold: the smaller of A and B; ✗: above the paper's bound.`
-        : "The paper reports no figures for this run. Bold: the smaller of A and B.") + saturatedNote(slots) + openNote;
+        ? `Paper (DCARC on the real rig): ${reported.note}. ${bold}; ✗: above the paper's bound.`
+        : `The paper reports no figures for this run. ${bold}.`) + saturatedNote(slots) + openNote;
   }
 }
 
-// "A 9.1× smaller", "B 2.0× smaller" or "about equal" (within 5 %).
-/** @param {unknown} a @param {unknown} b @param {{tag: string}[]} slots */
-export function ratioText(a, b, slots) {
-  if (!isNum(a) || !isNum(b) || a < 0 || b < 0) return DASH;
-  if (a === 0 && b === 0) return "both 0";
-  const [small, big, tag] = a <= b ? [a, b, slots[0].tag] : [b, a, slots[1].tag];
+// The smallest figure against the next one: of two slots "A 9.1× smaller", "B 2.0×
+// smaller" or "about equal" (within 5 %); of three, the next one is named ("C 2.0×
+// smaller than A", "C and A about equal", "all about equal" within 5 %). A dash when a slot has no figure.
+/** @param {unknown[]} values one per slot @param {{tag: string}[]} slots */
+export function ratioText(values, slots) {
+  if (!values.every((v) => isNum(v) && v >= 0)) return DASH;
+  const nums = /** @type {number[]} */ (values);
+  const [k0, k1] = nums.map((_, k) => k).sort((p, q) => nums[p] - nums[q]);
+  const [small, big, tag] = [nums[k0], nums[k1], slots[k0].tag];
+  const than = nums.length > 2 ? slots[k1].tag : "";
+  if (small === 0 && big === 0) return than ? `${tag} and ${than} both 0` : "both 0";
   if (small === 0) return `${tag} is 0`;
+  if (than && Math.max(...nums) / small < 1.05) return "all about equal";
   const r = big / small;
-  if (r < 1.05) return "about equal";
-  return `${tag} ${r < 100 ? r.toPrecision(2) : r.toFixed(0)}× smaller`;
+  if (r < 1.05) return than ? `${tag} and ${than} about equal` : "about equal";
+  return `${tag} ${r < 100 ? r.toPrecision(2) : r.toFixed(0)}× smaller${than ? ` than ${than}` : ""}`;
 }
 
 // While the amplifier limits u, the error figures measure the amplifier, not the

@@ -1,13 +1,13 @@
 // @ts-check
 // PID's stated tuning rule beside its gains: the rule in the core's words
-// (pidRule), the ARC loop it is matched to (the other slot's k1 and its velocity
-// gain by the core's law, ks = ks1 + ks2, or ks1 alone for AC; the paper's DCARC gains
-// when that slot is not an ARC controller), the gains the rule gives, whether the slot's
+// (pidRule), the ARC loop it is matched to (the first other slot running an ARC
+// controller: its k1 and its velocity gain by the core's law, ks = ks1 + ks2, or ks1
+// alone for AC; the paper's DCARC gains when no other slot runs one), the gains the rule gives, whether the slot's
 // gains follow it, and a button that applies it. Families and laws come from the core
 // (describe(), read by labels.js).
 
 import { el } from "./controls.js";
-import { fmtNum } from "./format.js";
+import { fmtNum, tagList } from "./format.js";
 import { CONTROLLERS, controllerShort } from "./labels.js";
 import { SLOTS, getPath } from "./state.js";
 
@@ -38,23 +38,24 @@ function arcLoop(ctrl) {
 }
 
 /**
- * The ARC loop slot i's PID is matched to.
+ * The ARC loop slot i's PID is matched to: the first other slot's that runs an ARC
+ * controller (of two slots: the other's), else the paper's DCARC gains.
  * @param {any} api the wasm bindings
  * @param {any} state the page state
  * @param {number} i
  * @returns {{ k1: number, ks: number, ksText: string, from: string }}
  */
 export function ruleSource(api, state, i) {
-  const j = 1 - i;
-  const other = state.ctrl[j];
-  if (ARC_FAMILY.has(other.type)) {
-    return { ...arcLoop(other), from: `slot ${SLOTS[j]}'s ${controllerShort(other.type)}` };
+  /** @type {any[]} */
+  const ctrl = state.ctrl;
+  const others = ctrl.map((_, k) => k).filter((k) => k !== i);
+  const j = others.find((k) => ARC_FAMILY.has(ctrl[k].type));
+  if (j !== undefined) {
+    return { ...arcLoop(ctrl[j]), from: `slot ${SLOTS[j]}'s ${controllerShort(ctrl[j].type)}` };
   }
   const d = JSON.parse(api.defaultControllerJson("dcarc"));
-  return {
-    ...arcLoop(d),
-    from: `the paper's ${controllerShort("dcarc")} gains (slot ${SLOTS[j]} is not an ARC controller)`,
-  };
+  const none = others.length > 1 ? `slots ${tagList(others.map((k) => SLOTS[k]))} run no ARC controller` : `slot ${SLOTS[others[0]]} is not an ARC controller`;
+  return { ...arcLoop(d), from: `the paper's ${controllerShort("dcarc")} gains (${none})` };
 }
 
 /**
@@ -76,7 +77,7 @@ const same = (a, b) => Math.abs(a - b) <= 1e-9 * Math.max(1, Math.abs(b));
 
 /**
  * The rule box of slot i. getState() -> the page state; onApply(gains) sets the
- * slot's kp, ki, kd to the rule's. refresh() re-reads the other slot's loop.
+ * slot's kp, ki, kd to the rule's. refresh() re-reads the other slots' loops.
  * @param {{ api: any, getState: () => any, i: number, onApply: (gains: Record<string, number>) => void }} opts
  * @returns {{ el: HTMLElement, refresh: () => void }}
  */

@@ -8,7 +8,7 @@
 // plots off screen skipped while a run grows, line widths adapted to dense traces.
 
 import uPlot from "../vendor/uPlot.esm.js";
-import { fmtNum } from "./format.js";
+import { fmtNum, tagList } from "./format.js";
 import { buildPlot } from "./plots/build.js";
 import { labelGutter } from "./plots/marks.js";
 import { plotsPng } from "./plots/export.js";
@@ -499,7 +499,7 @@ export class Plots {
     const hit = this.saturation.filter((b) => b.intervals.length);
     node.hidden = hit.length === 0;
     node.textContent = hit.length
-      ? `shaded: the amplifier at its limit in slot${hit.length > 1 ? "s" : ""} ${hit.map((b) => b.tag).join(" and ")} (for how long: the figures table)`
+      ? `shaded: the amplifier at its limit in slot${hit.length > 1 ? "s" : ""} ${tagList(hit.map((b) => b.tag))} (for how long: the figures table)`
       : "";
   }
 

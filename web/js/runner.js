@@ -1,6 +1,7 @@
 // @ts-check
-// The two simulation sessions (slots A and B) and the transport: both labs advance by
-// the same number of samples in each animation frame, so they stay on one time axis.
+// The simulation sessions (one per slot: A, B and C when it is on) and the transport:
+// every lab advances by the same number of samples in each animation frame, so they
+// stay on one time axis.
 // Real time: the samples of the elapsed wall time; 10x: ten times that; as fast as
 // possible: as many as fit in a time budget per frame, then one redraw. That budget
 // adapts so the whole frame (simulation, redraw, the browser's raster) keeps to about
@@ -32,13 +33,14 @@ export class Runner {
     this.onFrame = onFrame;
     this.onSlotError = onSlotError;
     this.onDone = onDone;
-    /** @type {(Lab | null)[]} */
-    this.labs = [null, null];
+    /** @type {(Lab | null)[]} one per slot of the run loaded */
+    this.labs = [];
     /** @type {(string | null)[]} */
-    this.errors = [null, null];
+    this.errors = [];
     // Whether each lab has finished (its end, or an error), as of its last advance: read
     // without asking the core (a gain edit asks whether the run goes on).
-    this.ended = [true, true];
+    /** @type {boolean[]} */
+    this.ended = [];
     this.playing = false;
     this.speed = "realtime";
     this.acc = 0;
@@ -51,12 +53,13 @@ export class Runner {
     this.tick = this.tick.bind(this);
   }
 
-  // Builds both sessions from their SimConfigs; a slot whose config is rejected stays
-  // empty and reports why, the other still runs.
+  // Builds a session per SimConfig (one per slot); a slot whose config is rejected stays
+  // empty and reports why, the others still run.
   /** @param {SimConfig[]} configs */
   load(configs) {
     this.stop();
     this.free();
+    this.errors = configs.map(() => null);
     configs.forEach((cfg, i) => {
       try {
         const lab = new this.wasm.Lab(JSON.stringify(cfg));
@@ -77,8 +80,8 @@ export class Runner {
 
   free() {
     for (const lab of this.labs) lab?.free();
-    this.labs = [null, null];
-    this.ended = [true, true];
+    this.labs = [];
+    this.ended = [];
   }
 
   get samplePeriod() {

@@ -16,7 +16,7 @@ import { fmtReading } from "./format.js";
 const TRAVEL_M = 0.255; // half the travel of the paper's stage
 const MAGNET_PITCH_M = 0.03; // drawing only: the track's magnets, schematic
 const MAX_OFFSET_PX = 36;
-const HEIGHT = 132;
+const HEIGHT = 132; // with two slots; each slot beyond adds a lane (draw: gap)
 const CARRIAGE_PX = 46;
 const STEPS = [1, 2, 5];
 const REDUCED = typeof matchMedia === "function" ? matchMedia("(prefers-reduced-motion: reduce)") : null;
@@ -125,7 +125,10 @@ export class StageView {
   draw(labs, t = null, maxErrorM = 0) {
     const width = Math.max(300, Math.round(this.el.clientWidth || 600));
     const big = this.projector;
-    const HEIGHT_PX = big ? 176 : HEIGHT;
+    // A lane per slot, `gap` apart: two slots fill the height, a third adds a lane.
+    const gap = big ? 66 : 52;
+    const lanes = this.slots.map((_, row) => (big ? 48 : 34) + row * gap);
+    const HEIGHT_PX = (big ? 176 : HEIGHT) + Math.max(0, this.slots.length - 2) * gap;
     const small = big ? 16 : 12;
     const dpr = window.devicePixelRatio || 1;
     if (this.canvas.width !== Math.round(width * dpr) || this.canvas.height !== Math.round(HEIGHT_PX * dpr)) {
@@ -148,7 +151,6 @@ export class StageView {
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     ctx.clearRect(0, 0, width, HEIGHT_PX);
     // The track: base, magnets, the travel's ends and a scale.
-    const lanes = big ? [48, 114] : [34, 86];
     ctx.fillStyle = "#d9dee5";
     ctx.fillRect(X(-TRAVEL_M) - CARRIAGE_PX / 2, 22, 2 * TRAVEL_M * pxPerM + CARRIAGE_PX, HEIGHT_PX - 44);
     for (let m = -TRAVEL_M, j = 0; m < TRAVEL_M; m += MAGNET_PITCH_M, j++) {
@@ -180,7 +182,7 @@ export class StageView {
       if (e === null || yd === null) return;
       const x = yd + e;
       const drawn = yd + K * (x - yd);
-      const y = lanes[row % 2];
+      const y = lanes[row];
       const color = /** @type {Record<string, {main: string} | undefined>} */ (/** @type {unknown} */ (COLORS))[s.tag]?.main ?? "#333";
       // The reference: where the carriage should be.
       ctx.setLineDash([5, 4]);

@@ -1,6 +1,6 @@
 // @ts-check
-// The page's whole configuration as one plain object (trajectory, rig, sensor, both
-// controllers, speed) and how it travels: into a SimConfig per slot, into the URL
+// The page's whole configuration as one plain object (trajectory, rig, sensor, the
+// slots' controllers, speed) and how it travels: into a SimConfig per slot, into the URL
 // hash (so a copied link reproduces the run) and into localStorage (so a reload
 // resumes the last session).
 
@@ -16,12 +16,19 @@ import { CUSTOM_TRAJECTORIES as CUSTOM } from "./labels.js";
 const CUSTOM_TRAJECTORIES = CUSTOM;
 
 export const SPEEDS = { realtime: "Real time", "10x": "10× real time", max: "As fast as possible" };
-export const SLOTS = ["A", "B"];
+// The slots the page can run, by tag: A and B always, C when it is turned on (a third
+// controller on the same rig and reference). A state's slots are its `ctrl` entries:
+// `ctrl.length` of them, MIN_SLOTS to SLOTS.length.
+export const SLOTS = ["A", "B", "C"];
+export const MIN_SLOTS = 2;
+// The controller a slot gets when it is turned on: slot C's is ARC with the LuGre
+// observer, so A, B and C run the three controllers of the paper.
+const ADDED_CONTROLLER = "arc-lugre";
 const STORAGE_KEY = "arclab.session.v1";
 const BAD_STORAGE_KEY = "arclab.session.v1.unreadable";
 
 // The longest run the page starts, per slot: 1.2 million samples (240 s at 5 kHz), a
-// record of 250 MB per slot (26 columns of f64), 500 MB for both: a browser tab stays
+// record of 250 MB per slot (26 columns of f64), 750 MB for three: a browser tab stays
 // responsive. The core's own limit (1 GB, crate::sim::MAX_SAMPLES) is for the CLI.
 export const PAGE_MAX_SAMPLES = 1_200_000;
 const RECORD_BYTES_PER_SAMPLE = 26 * 8;
@@ -92,7 +99,7 @@ export function defaultState(wasm) {
   };
 }
 
-// The SimConfig of slot i: both slots share everything but the controller.
+// The SimConfig of slot i: the slots share everything but the controller.
 /** @param {State} state @param {number} i @param {ControllerConfig} [controller] @returns {SimConfig} */
 export function slotConfig(state, i, controller = state.ctrl[i]) {
   return {
@@ -127,6 +134,25 @@ export function presetGains(choice, type, wasm) {
 /** @param {string} choice @param {string} type @param {Api} wasm @returns {ControllerConfig} */
 export function controllerFor(choice, type, wasm) {
   return { ...JSON.parse(wasm.defaultControllerJson(type)), ...clone(presetGains(choice, type, wasm)) };
+}
+
+// Turns the slots after the first `n` off, or turns slots on up to `n`, each with its
+// default controller on this run (slot C: ARC-LuGre) and no typed name.
+/** @param {State} state @param {number} n @param {Api} wasm */
+export function setSlotCount(state, n, wasm) {
+  const count = Math.min(SLOTS.length, Math.max(MIN_SLOTS, n));
+  state.ctrl = state.ctrl.slice(0, count);
+  while (state.ctrl.length < count) state.ctrl.push(controllerFor(state.traj, ADDED_CONTROLLER, wasm));
+  state.slotNames = state.ctrl.map((_, i) => state.slotNames[i] ?? "");
+}
+
+// The paper's three controllers side by side: A PID, B DCARC, C ARC-LuGre, each with its
+// default gains on this run (as when each is picked), the typed names cleared.
+export const THREE_CONTROLLERS = ["pid", "dcarc", ADDED_CONTROLLER];
+/** @param {State} state @param {Api} wasm */
+export function setThreeControllers(state, wasm) {
+  state.ctrl = THREE_CONTROLLERS.map((type) => controllerFor(state.traj, type, wasm));
+  state.slotNames = state.ctrl.map(() => "");
 }
 
 /** @param {string} k */
@@ -223,18 +249,19 @@ export function normalizeState(raw, wasm) {
         });
     }
   }
+  // As many slots as the link had (an older link: two), MIN_SLOTS to SLOTS.length.
   if (Array.isArray(raw.ctrl)) {
-    s.ctrl = [0, 1].map((i) => {
+    const n = Math.min(SLOTS.length, Math.max(MIN_SLOTS, raw.ctrl.length));
+    s.ctrl = Array.from({ length: n }, (_, i) => {
       const c = raw.ctrl[i];
-      if (!isObj(c) || !names.controllers.includes(c.type)) return d.ctrl[i];
+      if (!isObj(c) || !names.controllers.includes(c.type)) return d.ctrl[i] ?? controllerFor(s.traj, ADDED_CONTROLLER, wasm);
       return deepMerge(JSON.parse(wasm.defaultControllerJson(c.type)), c);
     });
   }
   if (typeof raw.speed === "string" && raw.speed in SPEEDS) s.speed = raw.speed;
-  if (Array.isArray(raw.slotNames)) {
-    s.slotNames = [0, 1].map((i) => (typeof raw.slotNames[i] === "string" ? raw.slotNames[i].replace(/\s+/g, " ").trim().slice(0, 40) : ""));
-  }
-  for (let i = 0; i < 2; i++) checkConfig(wasm, slotConfig(s, i));
+  const typed = Array.isArray(raw.slotNames) ? raw.slotNames : [];
+  s.slotNames = s.ctrl.map((_, i) => (typeof typed[i] === "string" ? typed[i].replace(/\s+/g, " ").trim().slice(0, 40) : ""));
+  s.ctrl.forEach((_, i) => checkConfig(wasm, slotConfig(s, i)));
   return s;
 }
 

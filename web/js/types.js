@@ -37,7 +37,7 @@
  */
 
 /**
- * The lab page's whole configuration (state.js): both slots share all but the controller.
+ * The lab page's whole configuration (state.js): the slots share all but the controller.
  * @typedef {object} State
  * @property {number} v
  * @property {string} traj the trajectory's choice: a preset's name or `custom-<type>`
@@ -46,7 +46,7 @@
  * @property {object} metrics
  * @property {RigConfig} rig
  * @property {number} substeps
- * @property {ControllerConfig[]} ctrl slot A's and slot B's controllers
+ * @property {ControllerConfig[]} ctrl the slots' controllers: A and B, and C when it is on (state.js SLOTS)
  * @property {string[]} slotNames typed names ("": named from the gains)
  * @property {string} speed
  */

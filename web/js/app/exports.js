@@ -44,7 +44,7 @@ export class Exports {
   async png() {
     const { state, slotPanels, runner, plots } = this.app;
     const label = /** @type {Record<string, string>} */ (PRESETS)[state.traj] ?? /** @type {Record<string, {label: string}>} */ (CUSTOM_TRAJECTORIES)[state.traj]?.label;
-    const heading = `ARC Lab · ${label} · A ${slotPanels[0].name} vs B ${slotPanels[1].name} · t = ${runner.time.toFixed(3)} s`;
+    const heading = `ARC Lab · ${label} · ${state.ctrl.map((_, i) => `${SLOTS[i]} ${slotPanels[i].name}`).join(" vs ")} · t = ${runner.time.toFixed(3)} s`;
     try {
       const blob = await plots.exportPng(heading);
       download(blob, `arclab-${this.fileStem()}-plots.png`);

@@ -1,5 +1,5 @@
 // @ts-check
-// The figures of merit of both slots over the plots' window (the whole run, a zoom, a
+// The figures of merit of every slot over the plots' window (the whole run, a zoom, a
 // lesson's window) beside what the paper reports, and under the estimate plot whether
 // each estimate converged: both computed by the core over the record (O(n)), so
 // refreshed a few times a second during a run, at once on a zoom or at the end.
@@ -72,7 +72,8 @@ export class Figures {
     const s = state();
     const preset = presets.find((p) => p.name === s.traj);
     const window = this.window();
-    const slots = SLOTS.map((tag, i) => {
+    const slots = s.ctrl.map((ctrl, i) => {
+      const tag = SLOTS[i];
       const lab = runner.labs[i];
       /** @type {Metrics | null} */
       let metrics = null;
@@ -84,8 +85,7 @@ export class Figures {
       } else {
         status = "(not run)";
       }
-      const type = s.ctrl[i].type;
-      return { tag, name: slotName(i), metrics, status, openLoop: type === "steps" };
+      return { tag, name: slotName(i), metrics, status, openLoop: ctrl.type === "steps" };
     });
     this.table.render(slots, preset ? preset.reported : null, window, Boolean(window && window === this.lessonWindow?.window));
     for (const x of slots) {
@@ -99,9 +99,10 @@ export class Figures {
   // the core, refreshed with the figures).
   /** @param {(Metrics | null)[]} metrics */
   renderConvergence(metrics) {
-    const { runner, slotName } = this.ctx;
+    const { runner, slotName, state } = this.ctx;
     this.convergence.render(
-      SLOTS.map((tag, i) => {
+      state().ctrl.map((_, i) => {
+        const tag = SLOTS[i];
         const lab = runner.labs[i];
         const items = lab && lab.len() > 0 ? labConvergence(lab) : null;
         return {

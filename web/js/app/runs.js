@@ -1,12 +1,12 @@
 // @ts-check
-// The run of both slots: rebuilt at t = 0 when anything shared changes (debounced while a
+// The run of every slot: rebuilt at t = 0 when anything shared changes (debounced while a
 // value is being typed), retuned live when a slot's gains change, relabelled when a name
 // changes; each animation frame redraws the plots, the stage and (a few times a second)
 // the figures; the end of a run judges the lesson's claim.
 
 import { announce } from "../announce.js";
 import { checkFeasibility } from "../feasibility.js";
-import { fmtFigure, splitName } from "../format.js";
+import { fmtFigure, splitName, tagList } from "../format.js";
 import { hintFor } from "../hints.js";
 import { controllerLong } from "../labels.js";
 import { clearMessages, setMessage } from "../messages.js";
@@ -48,7 +48,7 @@ export class Runs {
     this.firstTraceMs = null;
     this.holdPaused = false; // the lecturer paused: rebuilt runs wait at t = 0 for Play
     /** @type {unknown[]} */
-    this.feasibility = [null, null];
+    this.feasibility = [];
   }
 
   /** @param {boolean} keepView */
@@ -57,7 +57,7 @@ export class Runs {
     this.restartTimer = setTimeout(() => this.restart({ keepView }), RESTART_DEBOUNCE_MS);
   }
 
-  // Rebuilds both labs at t = 0 and draws the reference; plays unless the lecturer paused.
+  // Rebuilds every slot's lab at t = 0 and draws the reference; plays unless the lecturer paused.
   restart({ keepView = false, play = !this.holdPaused } = {}) {
     const { api, runner, plots, stage, figures, topBar } = this.app;
     if (play) this.holdPaused = false;
@@ -66,7 +66,7 @@ export class Runs {
     document.body.dataset.done = "0";
     document.body.dataset.run = String(this.runId);
     clearMessages("run:");
-    const configs = SLOTS.map((_, i) => slotConfig(this.app.state, i));
+    const configs = this.app.state.ctrl.map((_, i) => slotConfig(this.app.state, i));
     // Before the run: can the amplifier drive this reference at all? Said, never hidden.
     const { checks, notice } = checkFeasibility(api, configs);
     this.feasibility = checks;
@@ -184,7 +184,7 @@ export class Runs {
     const shown = parts.filter(Boolean);
     const failed = runner.errors.map((e, i) => (e ? SLOTS[i] : null)).filter(Boolean);
     return `Run finished at t = ${runner.time.toFixed(3)} s.${shown.length && !hidden ? ` Max |e| over the motion: ${shown.join(", ")}.` : ""}${
-      failed.length ? ` Slot ${failed.join(" and ")} stopped early: see the message.` : ""
+      failed.length ? ` Slot ${tagList(/** @type {string[]} */ (failed))} stopped early: see the message.` : ""
     }`;
   }
 

@@ -80,12 +80,21 @@ export class TopBar {
     this.updatePlayButton();
   }
 
+  // A slot's CSV button while the slot is on (slot C's is hidden while C is off).
+  showSlots() {
+    SLOTS.forEach((tag, i) => {
+      $(`csv-${tag}`).hidden = i >= this.app.state.ctrl.length;
+    });
+    this.updatePlayButton();
+  }
+
   updatePlayButton() {
     const playing = this.app.runner.playing;
     const b = $("play");
     b.innerHTML = playing ? `${ICON.pause}<span>Pause</span>` : `${ICON.play}<span>Play</span>`;
     b.setAttribute("aria-pressed", String(playing));
-    b.title = playing ? "Pause both slots (Space)" : "Play both slots (Space)";
+    const slots = this.app.state?.ctrl.length === 3 ? "all three slots" : "both slots";
+    b.title = playing ? `Pause ${slots} (Space)` : `Play ${slots} (Space)`;
   }
 
   updateStatus() {

@@ -1,15 +1,17 @@
 // @ts-check
 // One controller slot's panel: the controller, its gains (sliders from the wasm schema)
 // and, for PID, its tuning rule. Every edit goes through the store, checked by the core
-// for this slot; the run follows the store's change (live tuning, or a rebuild).
+// for this slot; the run follows the store's change (live tuning, or a rebuild). A slot
+// past the first two (C) may be off: its panel then offers to turn it on, alone or with
+// the paper's three controllers in A, B and C; on, its head has a button that turns it off.
 
 import { el, paramList, selectRow } from "../controls.js";
-import { displayUnit, fmtNum } from "../format.js";
-import { CONTROLLERS, controllerLong, gainGroup, PROJECTION_GROUP } from "../labels.js";
+import { displayUnit, fmtNum, tagList } from "../format.js";
+import { CONTROLLERS, controllerLong, controllerShort, gainGroup, PROJECTION_GROUP } from "../labels.js";
 import { clearMessage, clearMessages, setMessage } from "../messages.js";
 import { cleanName, slotName, usedSpecs, usesGain } from "../naming.js";
 import { PID_FAMILY, ruleBox } from "../pidrule.js";
-import { SLOTS, controllerFor, getPath, setPath } from "../state.js";
+import { MIN_SLOTS, SLOTS, THREE_CONTROLLERS, controllerFor, getPath, setPath, setSlotCount, setThreeControllers } from "../state.js";
 
 /** @param {string} id */
 const $ = (id) => /** @type {HTMLElement} */ (document.getElementById(id));
@@ -26,7 +28,7 @@ export const SHAPE_OPTIONS = [
 const CONTROLLER_WORDS = CONTROLLERS;
 
 export class SlotPanel {
-  /** @param {PanelContext} ctx @param {number} i the slot's index (0: A, 1: B) */
+  /** @param {PanelContext} ctx @param {number} i the slot's index (0: A, 1: B, 2: C) */
   constructor(ctx, i) {
     this.ctx = ctx;
     this.i = i;
@@ -38,6 +40,7 @@ export class SlotPanel {
     this.nameText = "";
   }
 
+  /** @returns {import("../types.js").ControllerConfig | undefined} undefined while the slot is off */
   get ctrl() {
     return this.ctx.store.state.ctrl[this.i];
   }
@@ -46,6 +49,7 @@ export class SlotPanel {
   // per state (the store replaces the state object on every accepted edit).
   get name() {
     const { store, schemas, api } = this.ctx;
+    if (!this.ctrl) return "";
     if (this.nameFor !== store.state) {
       this.nameFor = store.state;
       this.nameText = slotName(store.state, this.i, schemas.ctrl[this.ctrl.type], api);
@@ -56,9 +60,10 @@ export class SlotPanel {
   // The name field's placeholder follows the gains (the typed name, if any, stays).
   refreshName() {
     const input = /** @type {HTMLInputElement | null} */ (document.getElementById(`name-${this.tag}`));
-    if (!input) return;
+    const ctrl = this.ctrl;
+    if (!input || !ctrl) return;
     const { store, schemas, api } = this.ctx;
-    input.placeholder = slotName({ ...store.state, slotNames: ["", ""] }, this.i, schemas.ctrl[this.ctrl.type], api);
+    input.placeholder = slotName({ ...store.state, slotNames: [] }, this.i, schemas.ctrl[ctrl.type], api);
   }
 
   // A new controller type: its default gains (with what the run's preset sets).
@@ -83,11 +88,81 @@ export class SlotPanel {
     this.build();
   }
 
+  // Turns this slot (and those before it) on, or this slot (and those after it) off; the
+  // focus goes to what the rebuilt panel offers next (its controller, or the way back on).
+  /** @param {boolean} on */
+  setOn(on) {
+    const { api, store } = this.ctx;
+    const { i, tag } = this;
+    const err = store.edit({ part: "slots" }, (d) => setSlotCount(d, on ? i + 1 : i, api));
+    this.slotsEdited(err, on ? `Slot ${tag} cannot be turned on` : `Slot ${tag} cannot be turned off`, on ? `ctrl-${tag}` : `slot-on-${tag}`);
+  }
+
+  // The paper's three controllers side by side: A PID, B DCARC, C ARC-LuGre.
+  setThree() {
+    const { api, store } = this.ctx;
+    const err = store.edit({ part: "slots" }, (d) => setThreeControllers(d, api));
+    this.slotsEdited(err, "The three controllers cannot be set", `ctrl-${this.tag}`);
+  }
+
+  /** @param {string | null} err @param {string} what @param {string} focus the id focused after the edit */
+  slotsEdited(err, what, focus) {
+    if (err) {
+      setMessage(`slots:${this.i}`, `${what}: ${err}.`);
+      return;
+    }
+    clearMessages(`slots:`);
+    document.getElementById(focus)?.focus();
+  }
+
+  // The slot's tag in its head: a coloured disc, "Slot A" to a screen reader.
+  tagHead() {
+    const { tag } = this;
+    return el("h2", {}, el("span", { class: "slot-tag", text: tag }), el("span", { class: "sr", text: `Slot ${tag}` }));
+  }
+
+  // An off slot's panel: its tag, a button that turns it on and one that sets the
+  // paper's three controllers.
+  buildOff() {
+    const { tag } = this;
+    const three = THREE_CONTROLLERS.map((type, k) => `${SLOTS[k]} ${controllerShort(type)}`).join(", ");
+    $(`slot-${tag}`).replaceChildren(
+      el(
+        "div",
+        { class: "slot-head" },
+        this.tagHead(),
+        el("button", {
+          type: "button",
+          id: `slot-on-${tag}`,
+          "data-testid": `slot-on-${tag}`,
+          text: "+ third controller",
+          title: `Run a third controller in slot ${tag} on the same rig and reference (${controllerShort(THREE_CONTROLLERS[this.i])} to start with)`,
+          onclick: () => this.setOn(true),
+        }),
+        el("button", {
+          type: "button",
+          id: `three-controllers-${tag}`,
+          "data-testid": "three-controllers",
+          text: "PID, DCARC, ARC-LuGre",
+          title: `The paper's three controllers side by side: ${three}, each with its default gains`,
+          onclick: () => this.setThree(),
+        }),
+      ),
+      el("p", { class: "help", text: `Off: ${tagList(SLOTS.slice(0, this.i))} run. A third slot draws a third controller on the same rig and reference, in every plot and the figures table.` }),
+    );
+  }
+
   build() {
     const { names, schemas, store, api } = this.ctx;
     const { i, tag } = this;
     const panel = $(`slot-${tag}`);
     const ctrl = this.ctrl;
+    panel.classList.toggle("off", !ctrl);
+    if (!ctrl) {
+      this.rule = null;
+      this.buildOff();
+      return;
+    }
     const select = el(
       "select",
       { id: `ctrl-${tag}`, "data-testid": `ctrl-${tag}`, "aria-label": `Slot ${tag} controller` },
@@ -149,9 +224,23 @@ export class SlotPanel {
       el(
         "div",
         { class: "slot-head" },
-        el("h2", {}, el("span", { class: "slot-tag", text: tag }), el("span", { class: "sr", text: `Slot ${tag}` })),
+        this.tagHead(),
         select,
         resetAll,
+        ...(i >= MIN_SLOTS
+          ? [
+              el("button", {
+                type: "button",
+                class: "small",
+                id: `slot-off-${tag}`,
+                "data-testid": `slot-off-${tag}`,
+                text: "✕ off",
+                "aria-label": `Turn slot ${tag} off`,
+                title: `Turn slot ${tag} off: ${tagList(SLOTS.slice(0, i))} run on`,
+                onclick: () => this.setOn(false),
+              }),
+            ]
+          : []),
       ),
       el("p", { class: "help", text: CONTROLLER_WORDS[ctrl.type]?.help ?? "" }),
       this.nameRow(),
@@ -178,7 +267,7 @@ export class SlotPanel {
       const text = cleanName(input.value);
       input.value = text;
       this.ctx.store.edit({ part: "name", slot: i }, (d) => {
-        d.slotNames = [...(d.slotNames ?? ["", ""])];
+        d.slotNames = [...(d.slotNames ?? [])];
         d.slotNames[i] = text;
       });
     });
