@@ -1,5 +1,5 @@
 // WCAG 2.1 A and AA (axe-core, every rule of those tags) on the pages at 1280x720, in
-// the states a class sees: the lab after its default run, in projector mode, with a
+// the states a class sees: the lab after its default run, with three slots, in projector mode, with a
 // lesson open and judged, with an exercise open (its answer revealed too), the
 // worksheet and its answer sheet, and the model page after analysing a mystery rig.
 // Any violation fails the test, printed with its rule, the element's selector and
@@ -32,6 +32,22 @@ test("the lab in projector mode has no WCAG 2.1 AA violation", async () => {
   const page = await fastPage("?projector=1");
   await waitDone(page);
   await expectClean(page, "lab in projector mode");
+  assert.deepEqual(page.problems, []);
+  await page.context().close();
+});
+
+test("the lab with three slots (slot C on), at the desk and in projector mode, has no WCAG 2.1 AA violation", async () => {
+  const page = await fastPage("");
+  await waitDone(page);
+  await expectClean(page, "lab with slot C off (its panel offering it)");
+  const n = await page.evaluate(() => Number(document.body.dataset.run));
+  await page.getByTestId("three-controllers").click();
+  await waitDone(page, n);
+  assert.equal(await page.locator("[data-testid^='metric-C-']").count() > 0, true, "slot C's column");
+  await expectClean(page, "lab with three slots");
+  await page.evaluate(() => window.arclab.projector(true));
+  await page.waitForFunction(() => window.arclab.plot("estimate-0"));
+  await expectClean(page, "lab with three slots in projector mode");
   assert.deepEqual(page.problems, []);
   await page.context().close();
 });
