@@ -25,6 +25,8 @@ for (const [w, h, projector] of [
   const page = await context.newPage();
   await page.goto(server.url);
   await done(page, 0);
+  const tag = projector ? "projector" : "desk";
+  if (!projector) await page.locator("#slot-C").screenshot({ path: join(out, `three-${tag}-${w}-slotC-off.png`) });
   const n = await run(page);
   await page.getByTestId("three-controllers").click();
   await done(page, n);
@@ -34,13 +36,14 @@ for (const [w, h, projector] of [
     await page.waitForTimeout(500);
     if ((await run(page)) > m) await done(page, m);
   }
-  const tag = projector ? "projector" : "desk";
   await page.evaluate(() => window.scrollTo(0, 0));
   await page.screenshot({ path: join(out, `three-${tag}-${w}-top.png`) });
   await page.screenshot({ path: join(out, `three-${tag}-${w}-full.png`), fullPage: true });
   if (!projector) {
     await page.locator("#figures").scrollIntoViewIfNeeded();
     await page.screenshot({ path: join(out, `three-${tag}-${w}-figures.png`) });
+    await page.getByTestId("stage").screenshot({ path: join(out, `three-${tag}-${w}-stage.png`) });
+    await page.locator("#plot-control").screenshot({ path: join(out, `three-${tag}-${w}-control.png`) });
     await page.locator("#slot-C").scrollIntoViewIfNeeded();
     await page.screenshot({ path: join(out, `three-${tag}-${w}-slotC.png`) });
   }

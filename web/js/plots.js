@@ -10,7 +10,7 @@
 import uPlot from "../vendor/uPlot.esm.js";
 import { fmtNum, tagList } from "./format.js";
 import { buildPlot } from "./plots/build.js";
-import { labelGutter } from "./plots/marks.js";
+import { labelGutter, labelsHeight } from "./plots/marks.js";
 import { plotsPng } from "./plots/export.js";
 import { DEFS, estimateChoices, group, hat, plotDefs, seriesFor, yLabel } from "./plots/series.js";
 import { Sources, mergeJoin } from "./plots/sources.js";
@@ -391,11 +391,20 @@ export class Plots {
     this.scheduleRedraw();
   }
 
+  // The canvas height that holds the end labels of a plot's shown traces stacked (three
+  // slots' controller terms: a dozen) above its axes.
+  /** @param {Plot} p */
+  labelRoom(p) {
+    const shown = p.series.filter((x, k) => x.end && p.u.series[k + 1]?.show !== false).length;
+    const axes = p.u.bbox.height ? p.u.height - p.u.bbox.height / (uPlot.pxRatio || 1) : 60;
+    return Math.ceil(labelsHeight(shown, this.projector) + axes);
+  }
+
   sizePass() {
     for (const p of this.plots) {
       if (this.collapsed.has(group(p.def.id))) continue;
       const width = this.plotWidth(p);
-      const height = this.plotHeight(p.def);
+      const height = this.lessonLayout ? this.plotHeight(p.def) : Math.max(this.plotHeight(p.def), this.labelRoom(p));
       if (p.u.width !== width || p.u.height !== height) p.u.setSize({ width, height });
     }
   }

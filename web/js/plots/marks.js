@@ -144,6 +144,11 @@ export function labelGutter(specs, projector) {
   return Math.ceil(Math.max(...texts.map((t) => ctx.measureText(/** @type {string} */ (t)).width)) + 8 + 10);
 }
 
+// The height (CSS px) the end labels of `count` traces take stacked: a plot shorter than
+// that would push the top ones out of it (plots.js sizes each plot to hold its own).
+/** @param {number} count @param {boolean} projector */
+export const labelsHeight = (count, projector) => count * (projector ? 16 : 13) * 1.35;
+
 // The end labels: just right of each trace's last point (in the gutter right of the plot
 // once the trace reaches the window's end), boxed in white and framed in the line's colour
 // (the text in the slot's colour or the page's ink, at least 4.5:1 on white), moved apart vertically where they would overlap,
@@ -157,7 +162,7 @@ function drawLabels(ctx, labels, box, dpr, projector) {
   const px = (projector ? 16 : 13) * dpr;
   ctx.font = `600 ${px}px ${FAMILY}`;
   ctx.textBaseline = "middle";
-  const h = px * 1.35;
+  const h = labelsHeight(1, projector) * dpr;
   const placed = labels
     .map((l) => ({ ...l, w: ctx.measureText(l.text).width + 8 * dpr, ly: l.y }))
     .sort((a, b) => a.y - b.y);

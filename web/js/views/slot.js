@@ -148,7 +148,7 @@ export class SlotPanel {
           onclick: () => this.setThree(),
         }),
       ),
-      el("p", { class: "help", text: `Off: ${tagList(SLOTS.slice(0, this.i))} run. A third slot draws a third controller on the same rig and reference, in every plot and the figures table.` }),
+      el("p", { class: "help", text: `Off: only ${tagList(SLOTS.slice(0, this.i))} run. A third slot draws a third controller on the same rig and reference, in every plot and the figures table.` }),
     );
   }
 
