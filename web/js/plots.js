@@ -8,9 +8,9 @@
 // plots off screen skipped while a run grows, line widths adapted to dense traces.
 
 import uPlot from "../vendor/uPlot.esm.js";
-import { fmtNum } from "./format.js";
+import { fmtNum, tagList } from "./format.js";
 import { buildPlot } from "./plots/build.js";
-import { labelGutter } from "./plots/marks.js";
+import { labelGutter, labelsHeight } from "./plots/marks.js";
 import { plotsPng } from "./plots/export.js";
 import { DEFS, estimateChoices, group, hat, plotDefs, seriesFor, yLabel } from "./plots/series.js";
 import { Sources, mergeJoin } from "./plots/sources.js";
@@ -391,11 +391,20 @@ export class Plots {
     this.scheduleRedraw();
   }
 
+  // The canvas height that holds the end labels of a plot's shown traces stacked (three
+  // slots' controller terms: a dozen) above its axes.
+  /** @param {Plot} p */
+  labelRoom(p) {
+    const shown = p.series.filter((x, k) => x.end && p.u.series[k + 1]?.show !== false).length;
+    const axes = p.u.bbox.height ? p.u.height - p.u.bbox.height / (uPlot.pxRatio || 1) : 60;
+    return Math.ceil(labelsHeight(shown, this.projector) + axes);
+  }
+
   sizePass() {
     for (const p of this.plots) {
       if (this.collapsed.has(group(p.def.id))) continue;
       const width = this.plotWidth(p);
-      const height = this.plotHeight(p.def);
+      const height = this.lessonLayout ? this.plotHeight(p.def) : Math.max(this.plotHeight(p.def), this.labelRoom(p));
       if (p.u.width !== width || p.u.height !== height) p.u.setSize({ width, height });
     }
   }
@@ -499,7 +508,7 @@ export class Plots {
     const hit = this.saturation.filter((b) => b.intervals.length);
     node.hidden = hit.length === 0;
     node.textContent = hit.length
-      ? `shaded: the amplifier at its limit in slot${hit.length > 1 ? "s" : ""} ${hit.map((b) => b.tag).join(" and ")} (for how long: the figures table)`
+      ? `shaded: the amplifier at its limit in slot${hit.length > 1 ? "s" : ""} ${tagList(hit.map((b) => b.tag))} (for how long: the figures table)`
       : "";
   }
 
