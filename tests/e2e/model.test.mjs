@@ -45,6 +45,12 @@ test("a mystery CSV shows the native verdict; adding it lowers the ladder; remov
   assert.equal(await page.textContent("[data-testid='verdict-name']"), native.verdict, "same verdict as the CLI");
   const first = await page.$eval("[data-testid='candidates'] tr[data-testid^='cand-']", (tr) => tr.dataset.testid.slice(5));
   assert.equal(first, native.candidates[0].effect, "same best candidate as the CLI");
+  // Each searched candidate says where it was searched on this record, in the CLI's words.
+  for (const c of native.candidates.filter((c) => c.searched_over)) {
+    assert.equal(await page.textContent(`[data-testid='searched-${c.effect}']`), `searched: ${c.searched_over.text}`, c.effect);
+  }
+  const cog = native.candidates.find((c) => c.effect === "cogging");
+  assert.ok(cog?.searched_over?.from_record && cog.searched_over.lo > 0 && cog.searched_over.hi > cog.searched_over.lo, "cogging's pitch range from the record");
   const shownRms = await page.textContent("[data-testid='fig-heldout']");
   assert.match(shownRms, new RegExp(`${Number((native.fit.heldout_rms * 1e3).toPrecision(3))} mV`), "same held-out RMS");
   const info = await page.textContent("[data-testid='info']");

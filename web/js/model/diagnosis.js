@@ -168,6 +168,14 @@ export function drawDiagnosis(setModel) {
       td.textContent = text;
       if (i === 5) td.className = "why";
       if (i === 0) td.className = "eff";
+      // Where its searched value was looked for on this record, in the core's words.
+      if (i === 4 && c.searched_over) {
+        const range = document.createElement("div");
+        range.className = "searched";
+        range.dataset.testid = `searched-${c.effect}`;
+        range.textContent = `searched: ${c.searched_over.text}`;
+        td.append(range);
+      }
       tr.append(td);
     });
     const td = document.createElement("td");

@@ -34,6 +34,7 @@ const PARAM = {
   spring_rest: ["rest at x", "mm", 1e3],
   stretch_start: ["stretch from x", "mm", 1e3],
   stretch_end: ["to", "mm", 1e3],
+  stretch_edge: ["edges", "mm", 1e3],
   stretch_extra: ["extra friction", "F", 1],
   payload_time_earliest: ["between t", "s", 1],
   payload_time_latest: ["and", "s", 1],

@@ -66,6 +66,7 @@
  * @property {Violation[]} violations
  * @property {Collinear[]} collinear
  * @property {string} explanation
+ * @property {{param: string, lo: number, hi: number, unit: string, from_record: boolean, text: string} | null} [searched_over] where its searched value was looked for on this record
  */
 
 /**
