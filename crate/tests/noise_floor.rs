@@ -173,3 +173,51 @@ fn a_bristle_travel_finer_than_the_encoder_is_not_a_verdict() {
     let d = diagnose(&s, &[], id.folds).expect("diagnoses");
     assert_eq!(d.verdict, Some(arclab::sim::plant::EffectKind::Presliding));
 }
+
+/// "x the floor" cannot compare records or cut-offs: the floor is the noise's filtered
+/// acceleration, which grows with the cut-off and with a record's position noise. The
+/// residual beyond the floor (`sqrt(r^2 - floor^2)`) is the force the model misses,
+/// which does not: on one rig it stays put across cut-offs and records while the floor
+/// moves severalfold.
+#[test]
+fn the_force_beyond_the_floor_compares_cutoffs_and_records_where_the_ratio_cannot() {
+    let hidden_stribeck = hidden("sticky-slow");
+    let measure_at = |seed: u64, noise_m: f64, cutoff_hz: f64| {
+        let mut c = experiment(&hidden_stribeck, seed);
+        c.sensor.noise_std_m = noise_m;
+        let data = measure(c).expect("experiment runs");
+        let s = prepare_measurement(&data, &IdentifyConfig { cutoff_hz, ..IdentifyConfig::default() })
+            .expect("prepares");
+        diagnose(&s, &[], 5).expect("diagnoses").floor
+    };
+    let runs: Vec<(String, arclab::identify::diagnosis::floor::NoiseFloor)> = [
+        (44, 0.2e-6, 30.0),
+        (44, 0.2e-6, 50.0),
+        (44, 0.2e-6, 100.0),
+        (45, 0.2e-6, 50.0),
+        (46, 0.05e-6, 50.0),
+        (47, 0.4e-6, 50.0),
+    ]
+    .iter()
+    .map(|&(seed, noise, fc)| {
+        (format!("seed {seed}, noise {noise:e} m, {fc} Hz"), measure_at(seed, noise, fc))
+    })
+    .collect();
+    for (what, f) in &runs {
+        println!(
+            "{what}: floor {:.3e} V, ratio {:.2}, beyond {:.3e} V",
+            f.force_rms_v, f.ratio, f.beyond_rms_v
+        );
+    }
+    let spread = |g: &dyn Fn(&arclab::identify::diagnosis::floor::NoiseFloor) -> f64| {
+        let v: Vec<f64> = runs.iter().map(|(_, f)| g(f)).collect();
+        v.iter().copied().fold(f64::MIN, f64::max) / v.iter().copied().fold(f64::MAX, f64::min)
+    };
+    let (floor, ratio, beyond) =
+        (spread(&|f| f.force_rms_v), spread(&|f| f.ratio), spread(&|f| f.beyond_rms_v));
+    println!("spread: floor {floor:.2}x, ratio {ratio:.2}x, beyond {beyond:.2}x");
+    assert!(floor > 3.0 && ratio > 3.0, "the floor and the ratio move: {floor:.2}x, {ratio:.2}x");
+    // (Not exactly: the misfit at the reversals has content above a low cut-off, which
+    // the filter takes too: 2.63 mV at 30 Hz against 3.13 mV at 100 Hz on seed 44.)
+    assert!(beyond < 1.3, "the force beyond the floor stays put: {beyond:.2}x");
+}

@@ -84,7 +84,7 @@ export function drawDiagnosis(setModel) {
   const floor = document.createElement("p");
   floor.dataset.testid = "noise-floor";
   const q = d.floor.quantum_m != null ? `, encoder quantum ${fmt(d.floor.quantum_m * 1e6, 3)} µm` : "";
-  floor.textContent = `Noise floor (measured from this record: position noise ${fmt(d.floor.position_noise_m * 1e6, 3)} µm${q}, carried through the same filtered derivatives): ${mV(d.floor.force_rms_v)}; the held-out residual ${mV(d.fit.heldout_rms)} is ${fmt(d.floor.ratio, 3)}× the floor, ${fmt(100 * d.floor.blocks_at_floor, 3)} % of the held-out blocks within it.`;
+  floor.textContent = `Noise floor (measured from this record: position noise ${fmt(d.floor.position_noise_m * 1e6, 3)} µm${q}, carried through the same filtered derivatives at the ${fmt(d.floor.cutoff_hz, 3)} Hz cut-off): ${mV(d.floor.force_rms_v)}; the held-out residual ${mV(d.fit.heldout_rms)} is ${fmt(d.floor.ratio, 3)}× the floor, ${fmt(100 * d.floor.blocks_at_floor, 3)} % of the held-out blocks within it. Beyond the noise: ${mV(d.floor.beyond_rms_v)} RMS, the force the model misses (the floor grows with the cut-off, this does not: it compares records and cut-offs).`;
   if (d.verdict == null || !best) {
     h.innerHTML = `Verdict: <strong data-testid="verdict-name">none</strong>`;
     const p = document.createElement("p");

@@ -80,7 +80,7 @@
  * @property {string[]} regions
  * @property {string | null} ambiguity
  * @property {string[]} [rule_notes] how the rule chose the verdict where the sorted table does not show it
- * @property {{position_noise_m: number, quantum_m: number | null, force_rms_v: number, ratio: number, blocks_at_floor: number}} floor
+ * @property {{cutoff_hz: number, position_noise_m: number, quantum_m: number | null, force_rms_v: number, ratio: number, blocks_at_floor: number, beyond_rms_v: number}} floor the noise floor at the filter's cut-off; beyond_rms_v: the held-out residual beyond it
  * @property {{heldout_rms: number, violations: Violation[], collinear: Collinear[], interval_95?: Record<string, number>, correlated?: {params: string[], correlation: number, separate_by: string}[]}} fit the model's fit (interval_95: each fitted parameter's 95 % half-width)
  * @property {Record<string, string>} [param_units]
  * @property {Record<string, string>} [param_labels]

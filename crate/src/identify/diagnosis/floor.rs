@@ -32,6 +32,8 @@ pub const FLOOR_TOLERANCE: f64 = 1.5;
 /// The measured noise floor of a record.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct NoiseFloor {
+    /// The identification filter's cut-off the floor is measured at \[Hz\].
+    pub cutoff_hz: f64,
     /// The encoder quantum found in the record \[m\], if it is quantised.
     pub quantum_m: Option<f64>,
     /// Estimated white position noise, quantisation included (RMS) \[m\].
@@ -43,6 +45,12 @@ pub struct NoiseFloor {
     pub blocks_at_floor: f64,
     /// Held-out residual RMS over the floor.
     pub ratio: f64,
+    /// The held-out residual beyond the noise, `sqrt(residual^2 - floor^2)` (0 when
+    /// within it) \[V\]: the size of the force the model misses. The floor itself
+    /// grows with the cut-off (the noise's acceleration, about `fc^2.5`) and with a
+    /// record's position noise; this does not, so it compares records of one rig and
+    /// cut-offs where "x the floor" cannot (`tests/noise_floor.rs` measures both).
+    pub beyond_rms_v: f64,
 }
 
 impl NoiseFloor {
@@ -89,11 +97,13 @@ pub fn noise_floor(
     let floor_ms = (FLOOR_TOLERANCE * force_rms_v).powi(2);
     let at = heldout_block_ms.iter().filter(|b| **b <= floor_ms).count();
     NoiseFloor {
+        cutoff_hz: s.cutoff_hz,
         quantum_m: s.quantum_m,
         position_noise_m: sigma,
         force_rms_v,
         blocks_at_floor: at as f64 / heldout_block_ms.len().max(1) as f64,
         ratio: if force_rms_v > 0.0 { heldout_rms_v / force_rms_v } else { f64::MAX },
+        beyond_rms_v: (heldout_rms_v.powi(2) - force_rms_v.powi(2)).max(0.0).sqrt(),
     }
 }
 

@@ -198,11 +198,13 @@ pub fn diagnosis_text(d: &Diagnosis, model_names: &[&str], samples: usize) -> St
     }
     let _ = writeln!(
         out,
-        "noise floor: {} (position noise {:.3} um{}); held-out residual {:.2}x the floor",
+        "noise floor: {} at the {} Hz cut-off (position noise {:.3} um{}); held-out residual {:.2}x the floor, {} RMS beyond it",
         force(d.floor.force_rms_v, u),
+        d.floor.cutoff_hz,
         d.floor.position_noise_m * 1e6,
         d.floor.quantum_m.map_or_else(String::new, |q| format!(", encoder quantum {:.3} um", q * 1e6)),
-        d.floor.ratio
+        d.floor.ratio,
+        force(d.floor.beyond_rms_v, u)
     );
     match d.verdict {
         Some(v) => {
