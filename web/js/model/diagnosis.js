@@ -84,7 +84,7 @@ export function drawDiagnosis(setModel) {
   const floor = document.createElement("p");
   floor.dataset.testid = "noise-floor";
   const q = d.floor.quantum_m != null ? `, encoder quantum ${fmt(d.floor.quantum_m * 1e6, 3)} µm` : "";
-  floor.textContent = `Noise floor (measured from this record: position noise ${fmt(d.floor.position_noise_m * 1e6, 3)} µm${q}, carried through the same filtered derivatives at the ${fmt(d.floor.cutoff_hz, 3)} Hz cut-off): ${mV(d.floor.force_rms_v)}; the held-out residual ${mV(d.fit.heldout_rms)} is ${fmt(d.floor.ratio, 3)}× the floor, ${fmt(100 * d.floor.blocks_at_floor, 3)} % of the held-out blocks within it. Beyond the noise: ${mV(d.floor.beyond_rms_v)} RMS, the force the model misses (the floor grows with the cut-off, this does not: it compares records and cut-offs).`;
+  floor.textContent = `Noise floor (measured from this record: position noise ${fmt(d.floor.position_noise_m * 1e6, 3)} µm${q}, carried through the same filtered derivatives at the ${fmt(d.floor.cutoff_hz, 3)} Hz cut-off): ${mV(d.floor.force_rms_v)}; the held-out residual ${mV(d.fit.heldout_rms)} is ${fmt(d.floor.ratio, 3)}× the floor, ${fmt(100 * d.floor.blocks_at_floor, 3)} % of the held-out blocks within it. Beyond the noise: ${mV(d.floor.beyond_rms_v)} RMS${d.status === DIAGNOSIS_STATUS.AT_NOISE_FLOOR ? ", within the floor's own tolerance" : ", the force the model misses"} (the floor grows with the cut-off, this does not: it compares records and cut-offs).`;
   if (d.verdict == null || !best) {
     h.innerHTML = `Verdict: <strong data-testid="verdict-name">none</strong>`;
     const p = document.createElement("p");
@@ -106,7 +106,7 @@ export function drawDiagnosis(setModel) {
     h.innerHTML = `Verdict: <strong data-testid="verdict-name"></strong> is missing`;
     /** @type {HTMLElement} */ (h.querySelector("strong")).textContent = d.verdict;
     const p = document.createElement("p");
-    p.textContent = `${best.explanation} Adding it removes ${fmt(100 * best.explained_fraction, 3)} % of the held-out residual power (better on ${blocks(best.blocks_improved)} folds).`;
+    p.textContent = `${best.explanation} Adding it removes ${percent(best.explained_fraction)} of the held-out residual power (better on ${blocks(best.blocks_improved)} folds).`;
     box.append(h, p, floor);
   }
   // The effect just added, when the data cannot tell it from another force of the model.

@@ -61,12 +61,14 @@ export function percent(f) {
 
 /**
  * A value in `unit` with the prefix that keeps its mantissa between 1 and 1000 when the
- * unit is the data's force unit alone ("20.9 N", never "20900 mN"; "40 mV", "3.1 µN");
- * other units as they are.
+ * unit is the data's force unit alone ("20.9 N", never "20900 mN"; "40 mV", "3.1 µN"),
+ * a length under a metre in mm ("20.000 mm", not "0.02 m"); other units as they are.
  * @param {number} val @param {string} unit
  * @returns {[number, string]} the scaled value and its unit
  */
 export function prefixed(val, unit) {
+  // A length under a metre (a pitch, a stretch's end) in millimetres.
+  if (unit === "m") return Math.abs(val) < 1 ? [val * 1e3, "mm"] : [val, unit];
   if (unit !== "V" && unit !== "N") return [val, unit];
   const a = Math.abs(val);
   if (a >= 1e3) return [val / 1e3, `k${unit}`];
