@@ -49,6 +49,9 @@ export function fmtFigure(v) {
   if (a >= 100) return v.toFixed(0);
   if (a >= 10) return v.toFixed(1);
   if (a >= 1) return v.toFixed(2);
+  // A figure that is not zero never reads 0.000 (0.4 ms at the amplifier's limit is not
+  // none): one significant digit, down to a millionth.
+  if (a > 0 && a < 0.0005) return a < 1e-6 ? `${v < 0 ? "> −" : "< "}0.000001` : v.toFixed(-Math.floor(Math.log10(a)));
   return v.toFixed(3);
 }
 
