@@ -282,10 +282,21 @@ pub fn diagnose_fitted(
         // A model effect's searched values found without a candidate of its role stood
         // in for it (presliding's bristle stiffness found before the Stribeck excess is
         // stiffer than the bristles are): they are searched again beside it, as the
-        // ladder does when it adds the candidate ([`crate::identify::refine`]).
+        // ladder does when it adds the candidate ([`crate::identify::refine`], here for
+        // the effects of its role alone).
         let joint = role_shared(model, effect);
         if joint {
-            crate::identify::refine(s, &mut effects)?;
+            // Those of its role only, then the candidate itself, with them in place.
+            let role = effect.role();
+            for i in 0..effects.len() {
+                let e = &effects[i];
+                if e.kind().role() == role && !e.identified().searched().is_empty() {
+                    if let Some(again) = crate::identify::diagnosis::search::candidate_again(s, &effects, i)?
+                    {
+                        effects[i] = again;
+                    }
+                }
+            }
         }
         // (The candidate's own residual is not needed: only its held-out scores.)
         let fitted = if joint {
