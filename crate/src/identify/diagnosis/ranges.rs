@@ -126,12 +126,14 @@ fn display_unit(unit: &'static str, hi: f64) -> (f64, &'static str) {
     }
 }
 
-/// Three significant digits, plain below 10 000.
+/// Three significant digits, never in exponent form (a class reads these on the page):
+/// 3 000 000 is written 3000000, not 3.00e6.
 fn digits(v: f64) -> String {
     if v == 0.0 {
         "0".into()
     } else if v.abs() >= 1e4 {
-        format!("{v:.2e}")
+        let step = 10f64.powi(v.abs().log10().floor() as i32 - 2);
+        format!("{:.0}", (v / step).round() * step)
     } else {
         let d = (2 - v.abs().log10().floor() as i32).clamp(0, 6) as usize;
         format!("{v:.d$}")
@@ -165,7 +167,8 @@ mod tests {
         assert_eq!(digits(15.2345), "15.2");
         assert_eq!(digits(0.2), "0.200");
         assert_eq!(digits(50.0), "50.0");
-        assert_eq!(digits(3e6), "3.00e6");
+        assert_eq!(digits(3e6), "3000000");
+        assert_eq!(digits(12_345.0), "12300");
         assert_eq!(digits(100.0), "100");
     }
 }

@@ -412,7 +412,8 @@ impl LoopFigures {
 /// CLI's header): "pid-ff: kp 240000 V/m, ki 24000000 V/(m s), kd 600 V s/m, with
 /// feed-forward", "dcarc: k1 400 1/s, ks 600 V s/m".
 pub fn controller_words(c: &ControllerConfig) -> String {
-    let num = crate::error::num;
+    // Gains as plain numbers (the page shows these words): 24000000, not 2.400e7.
+    let num = |x: f64| if x.abs() >= 1e6 { format!("{x:.0}") } else { crate::error::num(x) };
     let pid = |g: &crate::sim::control::PidGains| {
         format!(
             "kp {} V/m, ki {} V/(m s), kd {} V s/m",
@@ -462,6 +463,11 @@ mod words_tests {
         );
         let d = ControllerConfig::default_for(ControllerKind::Dcarc);
         assert_eq!(controller_words(&d), "dcarc: k1 400 1/s, ks 600 V s/m");
+        // Large gains in plain digits, as the doc says: the page shows these words.
+        assert_eq!(
+            controller_words(&ControllerConfig::default_for(ControllerKind::PidFf)),
+            "pid-ff: kp 240000 V/m, ki 24000000 V/(m s), kd 600 V s/m, with feed-forward"
+        );
         assert_eq!(comment_words("arclab mystery rig"), "arclab mystery rig");
         assert!(controller_in_comments(&["controller: {\"type\":\"pidd\"}".into()]).is_err());
     }
