@@ -216,7 +216,7 @@ mod tests {
         let ac = &v["controllers"][5];
         assert_eq!(ac["kind"], "ac");
         assert_eq!(ac["family"], "arc-family");
-        assert_eq!(ac["velocity_gain"]["text"], "ks = ks1");
+        assert_eq!(ac["velocity_gain"]["text"], "kₛ = kₛ₁");
         let ks2 = ac["gains"].as_array().and_then(|g| g.iter().find(|s| s["key"] == "ks2_v_s_per_m"));
         assert_eq!(ks2.map(|s| s["used"].clone()), Some(serde_json::json!(false)));
         assert_eq!(ks2.map(|s| s["group"].clone()), Some(serde_json::json!("Feedback")));

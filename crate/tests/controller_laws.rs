@@ -246,7 +246,7 @@ fn pid_defaults_follow_the_stated_rule() {
     let faster = PidGains::same_bandwidth(800.0, 600.0);
     assert_eq!(faster.kp_v_per_m, 2.0 * rule.kp_v_per_m);
     assert_eq!(faster.ki_v_per_m_s, 4.0 * rule.ki_v_per_m_s);
-    assert!(PID_RULE.contains("kp = ks k1") && PID_RULE.contains("k1/4"));
+    assert!(PID_RULE.contains("kp = kₛ k₁") && PID_RULE.contains("k₁/4"));
 }
 
 /// The run of `controller` on the paper's 2 m/s stage: (e, u) at every sample.

@@ -152,7 +152,7 @@ test("PID's rule is stated beside its gains and auto-tune applies it after k1 or
   // k1 and ks2 of slot A change: B's rule follows them, and the button applies it.
   await typeValue(page, "gain-A-k1_per_s", "500");
   await typeValue(page, "gain-A-ks2_v_s_per_m", "200");
-  assert.match(await page.getByTestId("pid-rule-now-B").textContent(), /k1 = 500 1\/s, ks = ks1 \+ ks2 = 400 V s\/m/);
+  assert.match(await page.getByTestId("pid-rule-now-B").textContent(), /k₁ = 500 1\/s, kₛ = kₛ₁ \+ kₛ₂ = 400 V s\/m/);
   assert.match(await page.getByTestId("pid-rule-follows-B").textContent(), /differ from the rule/);
   await page.waitForFunction(() => document.body.dataset.done === "1", null, { timeout: LONG });
   const run = await runId(page);
@@ -170,7 +170,7 @@ test("PID's rule is stated beside its gains and auto-tune applies it after k1 or
   const run2 = await runId(page);
   await page.selectOption("#ctrl-A", "pid-ff");
   await waitDone(page, run2);
-  assert.match(await page.getByTestId("pid-rule-now-B").textContent(), /paper's DCARC gains \(slot A is not an ARC controller\): k1 = 400/);
+  assert.match(await page.getByTestId("pid-rule-now-B").textContent(), /paper's DCARC gains \(slot A is not an ARC controller\): k₁ = 400/);
   assert.match(await page.getByTestId("pid-rule-now-A").textContent(), /slot B is not an ARC controller/);
   const run3 = await runId(page);
   await page.getByTestId("autotune-B").click();

@@ -36,7 +36,7 @@ test("at 1280x720 the projector mode shows the error plot and the figures on one
   assert.ok(await page.evaluate(() => parseFloat(getComputedStyle(document.documentElement).fontSize)) >= 19);
   // The controller's terms are folded (hidden, a legend click shows them), named in words.
   const terms = await page.evaluate(() => window.arclab.plot("control").series.filter((s) => / \(/.test(s.label ?? "")).map((s) => [s.label, s.show]));
-  for (const word of ["A ua (model compensation)", "A us1 (linear feedback)", "A us2 (robust term)", "B P (proportional)"]) {
+  for (const word of ["A uₐ (model compensation)", "A uₛ₁ (linear feedback)", "A uₛ₂ (robust term)", "B P (proportional)"]) {
     assert.ok(terms.some(([l]) => l === word), `${word} in ${JSON.stringify(terms)}`);
   }
   assert.ok(terms.every(([, show]) => show === false), "terms folded");

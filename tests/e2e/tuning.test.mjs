@@ -50,7 +50,7 @@ test("invalid gains are refused with a message naming the gain", async () => {
 
   await typeValue(page, "gain-A-ks2_v_s_per_m", "abc");
   shown = (await messages(page)).join("\n");
-  assert.match(shown, /ks2: “abc” is not a number/);
+  assert.match(shown, /kₛ₂: “abc” is not a number/);
 
   // Nothing was applied: the state keeps the previous gains, the figures stay.
   const state = await page.evaluate(() => window.arclab.state());

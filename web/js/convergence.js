@@ -5,7 +5,7 @@
 
 import { el } from "./controls.js";
 import { ESTIMATE_STATUS } from "./kinds.js";
-import { isNum, splitName } from "./format.js";
+import { hat, isNum, splitName } from "./format.js";
 import { description } from "./labels.js";
 
 // A time constant with sensible digits (ms below a second); one longer than any run
@@ -23,11 +23,9 @@ export function tauText(c) {
 
 /** @typedef {import("./types.js").Convergence} Convergence */
 
-/** @param {string} symbol */
-const hat = (symbol) => `${symbol[0]}\u0302${symbol.slice(1)}`;
 
 const LEGEND =
-  "converged: excited (the run lasts ≥ 3 τ) and steady over its last third · settling: excited, still moving · not excited: the run is short against τ, so the estimate stays near its start, right or wrong · not adapted: Γ = 0 · frozen by saturation: a tenth or more of its excitation came while the amplifier clipped u and adaptation was stopped, so it stopped, it did not converge. τ = ks/(Γ s), s the estimate's own share of the regressor's excitation.";
+  "converged: excited (the run lasts ≥ 3 τ) and steady over its last third · settling: excited, still moving · not excited: the run is short against τ, so the estimate stays near its start, right or wrong · not adapted: Γ = 0 · frozen by saturation: a tenth or more of its excitation came while the amplifier clipped u and adaptation was stopped, so it stopped, it did not converge. τ = kₛ/(Γ s), s the estimate's own share of the regressor's excitation.";
 
 export class ConvergenceView {
   constructor() {
@@ -48,13 +46,15 @@ export class ConvergenceView {
         { class: `conv-row slot-${s.tag}` },
         el("span", { class: "conv-slot", text: `${s.tag} · ${s.short}${s.running ? " (so far)" : ""}` }),
         (s.items ?? []).map((c, k) => {
-          const { symbol } = splitName(c.name);
+          const { symbol, unit } = splitName(c.name);
           const tau = tauText(c);
+          // The core's message names the estimate by its key ("D0 [V]"): the page sets its symbol.
+          const message = c.message.split(c.name).join(`${hat(symbol)}${unit ? ` [${unit}]` : ""}`);
           return el(
             "span",
             {
               class: `conv-item ${c.status}`,
-              title: c.message,
+              title: message,
               "data-testid": `conv-${s.tag}-${k}`,
               "data-status": c.status,
             },

@@ -86,6 +86,18 @@ export function splitName(name) {
   return m ? { symbol: m[1], unit: prettyUnit(m[2]) } : { symbol: name, unit: "" };
 }
 
+// The paper's symbols as a class reads them (the core names them in ASCII, "D0", "us1",
+// "ks"): the index set below, D₀, uₛ₁, uₐ, kₛ; and an estimate's hat on its letter, D̂₀.
+const SUBSCRIPT = "₀₁₂₃₄₅₆₇₈₉";
+/** @param {string} symbol */
+export const symbolText = (symbol) =>
+  symbol.replace(/^([uk])([as])(?=\d|$)/, (_, x, i) => x + (i === "a" ? "ₐ" : "ₛ")).replace(/(?<=\p{L})\d+$/u, (d) => [...d].map((c) => SUBSCRIPT[Number(c)]).join(""));
+/** @param {string} symbol */
+export const hat = (symbol) => {
+  const t = symbolText(symbol);
+  return `${t[0]}\u0302${t.slice(1)}`;
+};
+
 // "A and B", "A, B and C": the tags of a list of slots in words.
 /** @param {string[]} tags */
 export const tagList = (tags) => (tags.length > 1 ? `${tags.slice(0, -1).join(", ")} and ${tags[tags.length - 1]}` : tags.join(""));

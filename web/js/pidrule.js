@@ -117,7 +117,7 @@ export function ruleBox({ api, getState, i, onApply }) {
     const ctrl = state.ctrl[i];
     const follows = RULE_KEYS.every((k) => same(ctrl[k], gains[k]));
     now.replaceChildren(
-      `From ${source.from}: k1 = ${fmtNum(source.k1)} 1/s, ${source.ksText} = ${fmtNum(source.ks)} V s/m → `,
+      `From ${source.from}: k₁ = ${fmtNum(source.k1)} 1/s, ${source.ksText} = ${fmtNum(source.ks)} V s/m → `,
       el("b", {
         text: `kp = ${fmtNum(gains.kp_v_per_m)} V/m, ki = ${fmtNum(gains.ki_v_per_m_s)} V/(m s), kd = ${fmtNum(gains.kd_v_s_per_m)} V s/m`,
       }),

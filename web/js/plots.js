@@ -305,7 +305,7 @@ export class Plots {
   // any other plot a half) share the height of the window below the plots' top; a
   // plot's head and legend (measured) come off its row. {error, other} in px.
   // The plots the lesson layout fits on the first screen: every unfolded plot but the
-  // estimates its "Look at" does not name (by their symbol, "m̂", "D̂0", or all of them
+  // estimates its "Look at" does not name (by their symbol, "m̂", "D̂₀", or all of them
   // as "estimates"); those come after the first screen (style.css: .aside).
   lessonOpen() {
     const open = this.plots.filter((p) => !this.collapsed.has(group(p.def.id)));

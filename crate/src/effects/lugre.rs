@@ -247,13 +247,13 @@ impl crate::effects::EffectLaw for LuGre {
         physics: "LuGre dynamic friction: the contact behaves like elastic bristles, so before sliding the stage moves a few micrometres like a spring (presliding), and friction lags velocity changes. It holds Coulomb, Stribeck and viscous friction in one model.",
         role: crate::effects::Role::Friction,
         fields: &[
-            crate::effects::field("alpha0_v", "α0", "V", 0.0, 0.5, false, "Coulomb level"),
-            crate::effects::field("alpha1_v", "α1", "V", 0.0, 0.3, false, "stiction excess"),
-            crate::effects::field("vs_mps", "vs", "m/s", 1e-4, 0.05, true, "Stribeck velocity"),
-            crate::effects::field("sigma0_v_per_m", "σ0", "V/m", 1e3, 5e4, true, "bristle stiffness"),
-            crate::effects::field("sigma1_v_s_per_m", "σ1", "V/(m/s)", 0.0, 3000.0, false, "bristle damping at rest"),
-            crate::effects::field("damping.vd_mps", "vd", "m/s", 1e-4, 0.05, true, "velocity scale of sigma1(v)"),
-            crate::effects::field("alpha2_v_s_per_m", "α2", "V/(m/s)", 0.0, 1.0, false, "viscous friction"),
+            crate::effects::field("alpha0_v", "α₀", "V", 0.0, 0.5, false, "Coulomb level"),
+            crate::effects::field("alpha1_v", "α₁", "V", 0.0, 0.3, false, "stiction excess"),
+            crate::effects::field("vs_mps", "vₛ", "m/s", 1e-4, 0.05, true, "Stribeck velocity"),
+            crate::effects::field("sigma0_v_per_m", "σ₀", "V/m", 1e3, 5e4, true, "bristle stiffness"),
+            crate::effects::field("sigma1_v_s_per_m", "σ₁", "V/(m/s)", 0.0, 3000.0, false, "bristle damping at rest"),
+            crate::effects::field("damping.vd_mps", "vd", "m/s", 1e-4, 0.05, true, "velocity scale of σ₁(v)"),
+            crate::effects::field("alpha2_v_s_per_m", "α₂", "V/(m/s)", 0.0, 1.0, false, "viscous friction"),
         ],
         // Its parameters enter the bristle dynamics nonlinearly; the identification's
         // form of it is the presliding candidate (linear in Fc and sigma1 along the

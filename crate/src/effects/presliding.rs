@@ -113,8 +113,8 @@ impl EffectLaw for Presliding {
         role: Role::Friction,
         fields: &[
             field("coulomb_v", "Fc", "V", 0.0, 0.5, false, "Coulomb level the bristles carry"),
-            field("sigma0_v_per_m", "σ0", "V/m", 1e3, 5e4, true, "bristle stiffness"),
-            field("sigma1_v_s_per_m", "σ1", "V/(m/s)", 0.0, 3000.0, false, "bristle damping at rest"),
+            field("sigma0_v_per_m", "σ₀", "V/m", 1e3, 5e4, true, "bristle stiffness"),
+            field("sigma1_v_s_per_m", "σ₁", "V/(m/s)", 0.0, 3000.0, false, "bristle damping at rest"),
         ],
         candidate: Some(Candidate {
             signature: "Presliding (LuGre bristles): before gross sliding the contact behaves like a stiff spring, so after every reversal the friction builds up over micrometres of travel instead of jumping.",

@@ -40,8 +40,8 @@ impl EffectLaw for Stribeck {
         physics: "Stribeck effect: friction is higher near zero velocity (stiction) and falls to the Coulomb level within a few mm/s.",
         role: Role::Friction,
         fields: &[
-            field("alpha1_v", "α1", "V", 0.0, 0.3, false, "stiction excess over Coulomb"),
-            field("vs_mps", "vs", "m/s", 1e-4, 0.05, true, "Stribeck velocity"),
+            field("alpha1_v", "α₁", "V", 0.0, 0.3, false, "stiction excess over Coulomb"),
+            field("vs_mps", "vₛ", "m/s", 1e-4, 0.05, true, "Stribeck velocity"),
         ],
         candidate: Some(Candidate {
             signature: "Stribeck effect: friction rises above the Coulomb level as the velocity approaches zero (stiction); the residual sits at low speed on both sides of every reversal.",

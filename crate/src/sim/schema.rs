@@ -129,16 +129,16 @@ fn gain_specs(defaults: &Value, rows: &[GainRow]) -> Result<Vec<ParamSpec>> {
 use GainGroup as G;
 
 const ARC_ROWS: &[GainRow] = &[
-    (G::Feedback, "k1_per_s", "k1", "1/s", 10.0, 4000.0, true, "bandwidth of p = e' + k1 e"),
-    (G::Feedback, "ks1_v_s_per_m", "ks1", "V/(m/s)", 0.0, 3000.0, false, "stabilising feedback us1 = -ks1 p"),
-    (G::Feedback, "ks2_v_s_per_m", "ks2", "V/(m/s)", 0.0, 3000.0, false, "robust feedback us2 = -ks2 p"),
+    (G::Feedback, "k1_per_s", "k₁", "1/s", 10.0, 4000.0, true, "bandwidth of p = e' + k₁ e"),
+    (G::Feedback, "ks1_v_s_per_m", "kₛ₁", "V/(m/s)", 0.0, 3000.0, false, "stabilising feedback uₛ₁ = −kₛ₁ p"),
+    (G::Feedback, "ks2_v_s_per_m", "kₛ₂", "V/(m/s)", 0.0, 3000.0, false, "robust feedback uₛ₂ = −kₛ₂ p"),
     (G::Adaptation, "gamma.0", "Γ m", "-", 0.0, 1000.0, false, "adaptation rate of the mass"),
     (G::Adaptation, "gamma.1", "Γ B", "-", 0.0, 1000.0, false, "adaptation rate of viscous friction"),
     (G::Adaptation, "gamma.2", "Γ Af", "-", 0.0, 100.0, false, "adaptation rate of Coulomb friction"),
     (
         G::Adaptation,
         "gamma.3",
-        "Γ D0",
+        "Γ D₀",
         "-",
         0.0,
         20000.0,
@@ -148,7 +148,7 @@ const ARC_ROWS: &[GainRow] = &[
     (G::InitialEstimates, "theta0.0", "m̂(0)", "V s²/m", 0.05, 0.5, false, "initial mass estimate"),
     (G::InitialEstimates, "theta0.1", "B̂(0)", "V s/m", 0.0, 0.5, false, "initial viscous estimate"),
     (G::InitialEstimates, "theta0.2", "Âf(0)", "V", 0.0, 0.5, false, "initial Coulomb estimate"),
-    (G::InitialEstimates, "theta0.3", "D̂0(0)", "V", -1.0, 1.0, false, "initial disturbance estimate"),
+    (G::InitialEstimates, "theta0.3", "D̂₀(0)", "V", -1.0, 1.0, false, "initial disturbance estimate"),
     (
         G::SignShape,
         "shape.eps_mps",
@@ -165,8 +165,8 @@ const ARC_ROWS: &[GainRow] = &[
     (G::Projection, "theta_max.1", "B max", "V s/m", 0.0, 2.0, false, "projection: upper bound of B̂"),
     (G::Projection, "theta_min.2", "Af min", "V", 0.0, 0.5, false, "projection: lower bound of Âf"),
     (G::Projection, "theta_max.2", "Af max", "V", 0.0, 2.0, false, "projection: upper bound of Âf"),
-    (G::Projection, "theta_min.3", "D0 min", "V", -5.0, 0.0, false, "projection: lower bound of D̂0"),
-    (G::Projection, "theta_max.3", "D0 max", "V", 0.0, 5.0, false, "projection: upper bound of D̂0"),
+    (G::Projection, "theta_min.3", "D₀ min", "V", -5.0, 0.0, false, "projection: lower bound of D̂₀"),
+    (G::Projection, "theta_max.3", "D₀ max", "V", 0.0, 5.0, false, "projection: upper bound of D̂₀"),
 ];
 
 const PID_ROWS: &[GainRow] = &[
@@ -211,11 +211,11 @@ const PID_FF_ROWS: &[GainRow] = &[
 ];
 
 const ARC_LUGRE_ROWS: &[GainRow] = &[
-    (G::Feedback, "k1_per_s", "k1", "1/s", 10.0, 4000.0, true, "bandwidth of p = e' + k1 e"),
-    (G::Feedback, "ks1_v_s_per_m", "ks1", "V/(m/s)", 0.0, 3000.0, false, "stabilising feedback us1 = -ks1 p"),
-    (G::Feedback, "ks2_v_s_per_m", "ks2", "V/(m/s)", 0.0, 3000.0, false, "robust feedback us2 = -ks2 p"),
+    (G::Feedback, "k1_per_s", "k₁", "1/s", 10.0, 4000.0, true, "bandwidth of p = e' + k₁ e"),
+    (G::Feedback, "ks1_v_s_per_m", "kₛ₁", "V/(m/s)", 0.0, 3000.0, false, "stabilising feedback uₛ₁ = −kₛ₁ p"),
+    (G::Feedback, "ks2_v_s_per_m", "kₛ₂", "V/(m/s)", 0.0, 3000.0, false, "robust feedback uₛ₂ = −kₛ₂ p"),
     (G::AssumedModel, "mass_v_s2_per_m", "m", "V s²/m", 0.05, 0.5, false, "mass the controller assumes"),
-    (G::Adaptation, "gamma_d", "γD", "-", 0.0, 20000.0, false, "adaptation rate of D0"),
+    (G::Adaptation, "gamma_d", "γD", "-", 0.0, 20000.0, false, "adaptation rate of D̂₀"),
     (G::Adaptation, "gamma_z", "γz", "-", 0.0, 1.0, false, "friction-state observer gain"),
     (
         G::Adaptation,
@@ -230,7 +230,7 @@ const ARC_LUGRE_ROWS: &[GainRow] = &[
     (
         G::AssumedModel,
         "lugre.sigma0_v_per_m",
-        "σ0",
+        "σ₀",
         "V/m",
         1e3,
         5e4,
@@ -240,19 +240,19 @@ const ARC_LUGRE_ROWS: &[GainRow] = &[
     (
         G::AssumedModel,
         "lugre.sigma1_v_s_per_m",
-        "σ1",
+        "σ₁",
         "V/(m/s)",
         0.0,
         3000.0,
         false,
         "bristle damping the controller assumes",
     ),
-    (G::AssumedModel, "lugre.alpha0_v", "α0", "V", 0.0, 0.5, false, "Coulomb level the controller assumes"),
-    (G::AssumedModel, "lugre.alpha1_v", "α1", "V", 0.0, 0.5, false, "stiction excess the controller assumes"),
+    (G::AssumedModel, "lugre.alpha0_v", "α₀", "V", 0.0, 0.5, false, "Coulomb level the controller assumes"),
+    (G::AssumedModel, "lugre.alpha1_v", "α₁", "V", 0.0, 0.5, false, "stiction excess the controller assumes"),
     (
         G::AssumedModel,
         "lugre.vs_mps",
-        "vs",
+        "vₛ",
         "m/s",
         1e-4,
         0.05,
@@ -262,16 +262,16 @@ const ARC_LUGRE_ROWS: &[GainRow] = &[
     (
         G::AssumedModel,
         "lugre.alpha2_v_s_per_m",
-        "α2",
+        "α₂",
         "V/(m/s)",
         0.0,
         1.0,
         false,
         "viscous friction the controller assumes",
     ),
-    (G::InitialEstimates, "d0_initial_v", "D̂0(0)", "V", -1.0, 1.0, false, "initial disturbance estimate"),
-    (G::Projection, "d0_min_v", "D0 min", "V", -5.0, 0.0, false, "projection: lower bound of D̂0"),
-    (G::Projection, "d0_max_v", "D0 max", "V", 0.0, 5.0, false, "projection: upper bound of D̂0"),
+    (G::InitialEstimates, "d0_initial_v", "D̂₀(0)", "V", -1.0, 1.0, false, "initial disturbance estimate"),
+    (G::Projection, "d0_min_v", "D₀ min", "V", -5.0, 0.0, false, "projection: lower bound of D̂₀"),
+    (G::Projection, "d0_max_v", "D₀ max", "V", 0.0, 5.0, false, "projection: upper bound of D̂₀"),
 ];
 
 const STEPS_ROWS: &[GainRow] = &[

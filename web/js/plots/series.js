@@ -3,6 +3,8 @@
 // the series of each, named and coloured per slot, each with the source it is read
 // from (a record column, the reference, an estimate's true value, a constant).
 
+import { hat, symbolText } from "../format.js";
+
 /** @typedef {import("../types.js").PlotSlot} PlotSlot */
 /** @typedef {import("../types.js").SeriesName} SeriesName */
 
@@ -82,8 +84,7 @@ export const DEFS = [
   { id: "friction", title: "Friction state", sub: "bristle deflection z of each rig; dashed: observer ẑ", unit: "µm", minSpan: 0.5 },
 ];
 
-/** @param {string} symbol */
-export const hat = (symbol) => `${symbol[0]}\u0302${symbol.slice(1)}`;
+export { hat };
 
 // What each controller term is, for the legends (the core names them ua, us1, ...).
 /** @type {Record<string, string>} */
@@ -97,7 +98,7 @@ const TERM_WORDS = {
   FF: "feed-forward",
 };
 /** @param {string} tag @param {string} symbol */
-const termLabel = (tag, symbol) => `${tag} ${symbol}${TERM_WORDS[symbol] ? ` (${TERM_WORDS[symbol]})` : ""}`;
+const termLabel = (tag, symbol) => `${tag} ${symbolText(symbol)}${TERM_WORDS[symbol] ? ` (${TERM_WORDS[symbol]})` : ""}`;
 
 // The plot ids a lesson or a fold names: the projector's estimate-k plots are "estimate".
 /** @param {string} id */
@@ -173,13 +174,13 @@ export function seriesFor(slots, def, estimate, truth = true) {
     }
     if (truthFrom && truth) {
       out.push({
-        label: `true ${symbol}`,
+        label: `true ${symbolText(symbol)}`,
         unit: truthFrom.unit,
         src: { truth: truthFrom.slot, index: truthFrom.index, k: 1 },
         color: COLORS.truth,
         width: 2,
         dash: [12, 6],
-        end: `true ${symbol}`,
+        end: `true ${symbolText(symbol)}`,
       });
     }
     return { truthFrom, bounds };
@@ -206,7 +207,7 @@ export function seriesFor(slots, def, estimate, truth = true) {
               dash: TERM_DASH[j % 4],
               marker: undefined,
               ink: undefined,
-              end: `${s.tag} ${t.symbol}`,
+              end: `${s.tag} ${symbolText(t.symbol)}`,
             }),
           ),
         );
@@ -220,7 +221,7 @@ export function seriesFor(slots, def, estimate, truth = true) {
     const { truthFrom, bounds } = estimates(symbol);
     if (bounds && truthFrom) {
       for (const [word, v] of /** @type {[string, number][]} */ ([["min", bounds[0]], ["max", bounds[1]]])) {
-        out.push({ label: `${symbol} ${word} (projection)`, unit: truthFrom.unit, src: { constant: v }, color: "#6b7684", width: 1.5, dash: [2, 4], end: word });
+        out.push({ label: `${hat(symbol)} ${word} (projection)`, unit: truthFrom.unit, src: { constant: v }, color: "#6b7684", width: 1.5, dash: [2, 4], end: word });
       }
     }
   } else if (id === "friction") {
@@ -234,10 +235,10 @@ export function seriesFor(slots, def, estimate, truth = true) {
 
 /** The y axis label of a plot. @param {PlotDef} def @param {SeriesName[]} choices @param {string | null} estimate */
 export function yLabel(def, choices, estimate) {
-  if (def.mini) return `${def.symbol} [${def.unit}]`;
+  if (def.mini) return `${hat(def.symbol ?? "")} [${def.unit}]`;
   if (def.id === "estimate") {
     const e = choices.find((c) => c.symbol === estimate);
-    return e ? `${estimate} [${e.unit}]` : "θ̂ (none)";
+    return e ? `${hat(estimate ?? "")} [${e.unit}]` : "θ̂ (none)";
   }
   /** @type {Record<string, string>} */
   const sym = { error: "e", position: "x, y_d", control: "u", friction: "z" };

@@ -111,7 +111,7 @@ export class RigPanel {
       class: "small",
       id: "reset-rig",
       text: "↺ paper rig",
-      title: "The paper's rig: m = 0.12, LuGre friction with velocity-dependent σ1, 10 V amplifier",
+      title: "The paper's rig: m = 0.12, LuGre friction with velocity-dependent σ₁, 10 V amplifier",
       onclick: () => {
         this.ctx.store.edit({ part: "rig" }, (/** @type {any} */ d) => {
           d.rig = clone(this.paperRig);
@@ -235,15 +235,15 @@ export class RigPanel {
       box.append(
         selectRow({
           id: "fx-lugre-damping",
-          label: "σ1 form",
+          label: "σ₁ form",
           options: [
-            ["velocity-dependent", "σ1(v) = σ1 exp(−(v/vd)²)"],
-            ["constant", "constant σ1 (original LuGre)"],
+            ["velocity-dependent", "σ₁(v) = σ₁ exp(−(v/vd)²)"],
+            ["constant", "constant σ₁ (original LuGre)"],
           ],
           value: fx.damping?.type ?? "velocity-dependent",
-          help: "constant σ1 = 1176 gives tens of volts at every high-speed reversal",
+          help: "constant σ₁ = 1176 gives tens of volts at every high-speed reversal",
           onChange: (v) => {
-            this.commitShared("rig", "rig:lugre:damping", "LuGre σ1 damping", (/** @type {any} */ rig) => {
+            this.commitShared("rig", "rig:lugre:damping", "LuGre σ₁ damping", (/** @type {any} */ rig) => {
               const e = rig.effects.find((/** @type {any} */ x) => x.type === "lugre");
               if (e.damping?.vd_mps !== undefined) this.fxMemory.lugreVd = e.damping.vd_mps;
               // Back to sigma1(v): the velocity scale it had, else the core's (LuGre::paper).
@@ -256,8 +256,8 @@ export class RigPanel {
           id: "fx-lugre-stribeck",
           label: "g(v) form",
           options: [
-            ["exponential", "α0 + α1 exp(−|v/vs|), eq. 27"],
-            ["gaussian", "α0 + α1 exp(−(v/vs)²), eq. 8"],
+            ["exponential", "α₀ + α₁ exp(−|v/vₛ|), eq. 27"],
+            ["gaussian", "α₀ + α₁ exp(−(v/vₛ)²), eq. 8"],
           ],
           value: fx.stribeck ?? "exponential",
           onChange: (v) =>

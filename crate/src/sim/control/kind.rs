@@ -59,8 +59,10 @@ pub struct VelocityGain {
 }
 
 const KS_ARC: VelocityGain =
-    VelocityGain { symbol: "ks", keys: &["ks1_v_s_per_m", "ks2_v_s_per_m"], text: "ks = ks1 + ks2" };
-const KS_AC: VelocityGain = VelocityGain { symbol: "ks", keys: &["ks1_v_s_per_m"], text: "ks = ks1" };
+    VelocityGain {
+        symbol: "kₛ", keys: &["ks1_v_s_per_m", "ks2_v_s_per_m"], text: "kₛ = kₛ₁ + kₛ₂"
+    };
+const KS_AC: VelocityGain = VelocityGain { symbol: "kₛ", keys: &["ks1_v_s_per_m"], text: "kₛ = kₛ₁" };
 const KD: VelocityGain = VelocityGain { symbol: "kd", keys: &["kd_v_s_per_m"], text: "kd" };
 
 /// The projection's bounds of DCARC's configuration, by key.
@@ -201,7 +203,7 @@ impl ControllerKind {
             ControllerKind::Ac => "Adaptation without the robust term: fragile to disturbances.",
             ControllerKind::Steps => {
                 "No feedback: the input rises in small held steps, then falls (the paper's Fig. 2). \
-                 Below break-away each step settles at about u/σ0 (presliding). Pick the trajectory \
+                 Below break-away each step settles at about u/σ₀ (presliding). Pick the trajectory \
                  “Hold at rest” and the 20 nm laser to watch it."
             }
         }
