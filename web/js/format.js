@@ -36,6 +36,18 @@ export function fmtReading(v) {
   return trimZeros(v.toFixed(decimals));
 }
 
+// A number a class reads in a sentence (the model page's values, its charts' ranges in
+// words): `digits` significant digits and never an exponent: 0.000139, not 1.39e-4;
+// 24000000, not 2.4e7.
+/** @param {unknown} v @param {number} [digits] */
+export function fmtPlain(v, digits = 3) {
+  if (!isNum(v)) return DASH;
+  if (v === 0) return "0";
+  const r = Number(v.toPrecision(digits));
+  const decimals = Math.min(20, Math.max(0, digits - 1 - Math.floor(Math.log10(Math.abs(r)))));
+  return trimZeros(r.toFixed(decimals));
+}
+
 /** @param {string} s */
 function trimZeros(s) {
   return s.includes(".") ? s.replace(/\.?0+$/, "") : s;

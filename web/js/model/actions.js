@@ -5,7 +5,7 @@
 // job at a time, its failure shown in the message area.
 
 import { charts } from "./chartset.js";
-import { $, download, fmt } from "./dom.js";
+import { $, download, fmt, typeset } from "./dom.js";
 import { drawDiagnosis, drawFigures, drawLadder } from "./diagnosis.js";
 import { drawFit } from "./fit.js";
 import { busy, showMessage } from "./status.js";
@@ -174,7 +174,7 @@ export class ModelActions {
     h.textContent = info.name;
     const p = document.createElement("span");
     p.className = "note";
-    p.textContent = `${info.samples.toLocaleString("en")} samples, ${fmt(info.duration_s, 4)} s at ${fmt(info.sample_rate_hz, 4)} Hz, travel ${fmt(info.range_m * 1e3)} mm${info.has_yd ? ", with yd" : ""}${info.has_v ? ", with v" : ""}; loaded in ${fmt(info.load_ms / 1000, 2)} s. ${info.comments.length ? "“" + info.comments.join(" · ") + "”" : ""}`;
+    p.textContent = `${info.samples.toLocaleString("en")} samples, ${fmt(info.duration_s, 4)} s at ${fmt(info.sample_rate_hz, 4)} Hz, travel ${fmt(info.range_m * 1e3)} mm${info.has_yd ? ", with yd" : ""}${info.has_v ? ", with v" : ""}; loaded in ${fmt(info.load_ms / 1000, 2)} s. ${info.comments.length ? "“" + typeset(info.comments.join(" · ")) + "”" : ""}`;
     el.append(h, p);
     document.body.dataset.loadMs = String(info.load_ms);
   }

@@ -3,7 +3,7 @@
 // subtitle saying what is drawn, axes labelled with their units, legible fonts.
 
 import uPlot from "../../vendor/uPlot.esm.js";
-import { fmtNum } from "../format.js";
+import { fmtPlain } from "../format.js";
 import { GRID, INK, font } from "../plotstyle.js";
 
 export const C = {
@@ -195,7 +195,7 @@ function summarize(def, seriesDefs, data) {
       if (v < lo) lo = v;
       if (v > hi) hi = v;
     }
-    return lo <= hi ? `from ${fmtNum(lo, 3)} to ${fmtNum(hi, 3)}` : "no data";
+    return lo <= hi ? `from ${fmtPlain(lo, 3)} to ${fmtPlain(hi, 3)}` : "no data";
   };
   const parts = seriesDefs.map((s, k) => `${s.label} ${range(data[k + 1])}`);
   return `${def.title}: ${def.x} ${range(data[0])}; ${def.y}: ${parts.join("; ")}.`;

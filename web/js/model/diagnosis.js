@@ -4,7 +4,7 @@
 // noise floor measured from the record, the candidates ranked, and the ladder of the
 // held-out error against each model version.
 
-import { $, fig, fmt } from "./dom.js";
+import { $, fig, fmt, typeset } from "./dom.js";
 import { DIAGNOSIS_STATUS } from "../kinds.js";
 import { collinearText, correlatedText, loopError, paramText, percent, prefixed, regionText, violationText, withInterval } from "./params.js";
 import { blocks, keyOf, mV, modelName, store } from "./store.js";
@@ -54,7 +54,7 @@ export function drawFigures(setModel) {
     const tr = document.createElement("tr");
     const a = document.createElement("th");
     // The core's name in words, its unit with the prefix that suits the value.
-    a.textContent = current.diagnosis.param_labels?.[k] ?? k;
+    a.textContent = typeset(current.diagnosis.param_labels?.[k] ?? k);
     a.dataset.key = k;
     const b = document.createElement("td");
     const unit = current.diagnosis.param_units?.[k] ?? "";
@@ -106,7 +106,7 @@ export function drawDiagnosis(setModel) {
     h.innerHTML = `Verdict: <strong data-testid="verdict-name"></strong> is missing`;
     /** @type {HTMLElement} */ (h.querySelector("strong")).textContent = d.verdict;
     const p = document.createElement("p");
-    p.textContent = `${best.explanation} Adding it removes ${fmt(100 * best.explained_fraction, 3)} % of the held-out residual power (better on ${blocks(best.blocks_improved)} folds).`;
+    p.textContent = `${typeset(best.explanation)} Adding it removes ${fmt(100 * best.explained_fraction, 3)} % of the held-out residual power (better on ${blocks(best.blocks_improved)} folds).`;
     box.append(h, p, floor);
   }
   // The effect just added, when the data cannot tell it from another force of the model.
@@ -125,7 +125,7 @@ export function drawDiagnosis(setModel) {
     const p = document.createElement("p");
     p.className = "constraint-notes";
     p.dataset.testid = "model-notes";
-    p.textContent = `The model ${modelName(effects)}: ${notes.join(" ")}`;
+    p.textContent = `The model ${modelName(effects)}: ${typeset(notes.join(" "))}`;
     box.append(p);
   }
   // How the rule chose, where the table sorted by what each explains does not show it.
@@ -135,7 +135,7 @@ export function drawDiagnosis(setModel) {
     ul.dataset.testid = "rule-notes";
     for (const n of d.rule_notes) {
       const li = document.createElement("li");
-      li.textContent = `Rule: ${n}.`;
+      li.textContent = `Rule: ${typeset(n)}.`;
       ul.append(li);
     }
     box.append(ul);
@@ -143,7 +143,7 @@ export function drawDiagnosis(setModel) {
   drawRecord(d.record);
   const amb = $("ambiguity");
   amb.hidden = !d.ambiguity;
-  amb.textContent = d.ambiguity ? `Ambiguous: ${d.ambiguity}` : "";
+  amb.textContent = d.ambiguity ? `Ambiguous: ${typeset(d.ambiguity)}` : "";
   const t = $("cands");
   t.replaceChildren();
   const head = document.createElement("tr");
@@ -189,7 +189,7 @@ export function drawDiagnosis(setModel) {
     tr.append(td);
     t.append(tr);
   }
-  $("untested").textContent = d.untested.length ? `Not tested: ${d.untested.join("; ")}.` : "";
+  $("untested").textContent = d.untested.length ? `Not tested: ${typeset(d.untested.join("; "))}.` : "";
 }
 
 /**
@@ -208,7 +208,7 @@ function drawRecord(q) {
   const ul = document.createElement("ul");
   for (const w of words) {
     const li = document.createElement("li");
-    li.textContent = w;
+    li.textContent = typeset(w);
     ul.append(li);
   }
   box.append(h, ul);

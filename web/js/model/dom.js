@@ -1,10 +1,12 @@
 // @ts-check
 // Small DOM and number helpers shared by the model page's views.
 
+import { fmtPlain } from "../format.js";
+
 /** The page's element `id` (typed for the inputs the page reads). @param {string} id */
 export const $ = (id) => /** @type {HTMLElement & HTMLInputElement & HTMLSelectElement} */ (document.getElementById(id));
-/** @param {number} v @param {number} [d] significant digits */
-export const fmt = (v, d = 3) => (Number.isFinite(v) ? Number(v.toPrecision(d)).toString() : "–");
+/** @param {number} v @param {number} [d] significant digits, never in exponent form */
+export const fmt = (v, d = 3) => fmtPlain(v, d);
 /** @param {number[]} a @param {number} k */
 export const scale = (a, k) => a.map((v) => v * k);
 
@@ -43,3 +45,17 @@ export function download(text, name, type = "text/csv") {
   a.remove();
   setTimeout(() => URL.revokeObjectURL(a.href), 1000);
 }
+
+/**
+ * The core's words for the terminal are plain ASCII ("sigma0", "k1", "um", "R^2"); the
+ * page sets their symbols (σ₀, k₁, µm, R²). Machine keys (`sigma0_v_per_m`) are left alone.
+ * @param {string} text
+ */
+export const typeset = (text) =>
+  text
+    .replace(/\bsigma([01])\b/g, (_, i) => `σ${"₀₁"[i]}`)
+    .replace(/\balpha([01])\b/g, (_, i) => `α${"₀₁"[i]}`)
+    .replace(/\bk1\b/g, "k₁")
+    .replace(/\bks\b/g, "kₛ")
+    .replace(/ um\b/g, " µm")
+    .replace(/R\^2/g, "R²");

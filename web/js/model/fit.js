@@ -5,7 +5,7 @@
 
 import { C } from "./charts.js";
 import { charts } from "./chartset.js";
-import { fmt, scale } from "./dom.js";
+import { fmt, scale, typeset } from "./dom.js";
 import { loopError } from "./params.js";
 import { mV, modelName, store } from "./store.js";
 
@@ -87,5 +87,5 @@ function drawLoop() {
   }
   charts.loop.set(defs, data);
   const was = previous && pf ? `; before (${modelName(previous.effects)}) ${loopError(pf)}` : "";
-  charts.loop.setSub(`${f.controller} on the record's yd, whole run, no restart: RMS ${loopError(f)}${was}. ${f.words}`);
+  charts.loop.setSub(`${f.controller} on the record's yd, whole run, no restart: RMS ${loopError(f)}${was}. ${typeset(f.words)}`);
 }

@@ -3,7 +3,7 @@
 // unit), and the sentences built from them (not physical here, the same force, where
 // the residual is left).
 
-import { fmt } from "./dom.js";
+import { fmt, typeset } from "./dom.js";
 import { mV, store } from "./store.js";
 
 /** @typedef {import("./types.js").Violation} Violation */
@@ -22,7 +22,7 @@ const PARAM = {
   ripple_fraction: ["ripple", "%", 100],
   mass_ratio: ["mass ratio", "", 1],
   payload_time: ["at t", "s", 1],
-  stribeck_velocity: ["Stribeck v_s", "mm/s", 1e3],
+  stribeck_velocity: ["Stribeck vₛ", "mm/s", 1e3],
   stribeck_excess: ["Stribeck excess", "F", 1],
   offset: ["offset", "F", 1],
   coulomb_asymmetry: ["asymmetry", "F", 1],
@@ -39,8 +39,8 @@ const PARAM = {
   payload_time_earliest: ["between t", "s", 1],
   payload_time_latest: ["and", "s", 1],
   delay: ["delay", "ms", 1e3],
-  sigma0: ["σ0", "F/m", 1],
-  sigma1: ["σ1", "F/(m/s)", 1],
+  sigma0: ["σ₀", "F/m", 1],
+  sigma1: ["σ₁", "F/(m/s)", 1],
 };
 
 /**
@@ -118,7 +118,7 @@ function paramValue(key, val) {
 
 /** @param {Violation} v */
 export function violationText(v) {
-  return `${paramName(v.param)} = ${paramValue(v.param, v.value)} is outside ${v.range} (${v.meaning})${v.projected ? ", held at the bound" : ""}`;
+  return `${paramName(v.param)} = ${paramValue(v.param, v.value)} is outside ${typeset(v.range)} (${typeset(v.meaning)})${v.projected ? ", held at the bound" : ""}`;
 }
 
 /** @param {Collinear} k */
@@ -163,7 +163,7 @@ export function withInterval(v, h) {
  * @param {{params: string[], correlation: number, separate_by: string}} c
  */
 export function correlatedText(c) {
-  return `${c.params.map(paramName).join(" and ")} are nearly the same force on this record (their estimates correlate at ${c.correlation.toFixed(3)}): each one's interval is wide along the other; ${c.separate_by} would separate them`;
+  return `${c.params.map(paramName).join(" and ")} are nearly the same force on this record (their estimates correlate at ${c.correlation.toFixed(3)}): each one's interval is wide along the other; ${typeset(c.separate_by)} would separate them`;
 }
 
 /**

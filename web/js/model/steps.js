@@ -3,7 +3,7 @@
 // fit, a staircase to read. The report is the core's (steps_json, as `arclab steps`).
 
 import { C } from "./charts.js";
-import { $, fig, fmt, scale } from "./dom.js";
+import { $, fig, fmt, scale, typeset } from "./dom.js";
 
 /** @param {import("./types.js").Info} info @param {import("./chartset.js").ChartSet} charts */
 export function renderSteps(info, charts) {
@@ -19,13 +19,13 @@ export function renderSteps(info, charts) {
   h.querySelector("strong").textContent = r.verdict;
   const p = document.createElement("p");
   // The core writes plain ASCII (for the terminal); the page sets the symbols.
-  const text = r.summary.replace(/sigma0/g, "σ0").replace(/ um\b/g, " µm").replace(/R\^2/g, "R²");
+  const text = typeset(r.summary);
   p.textContent = text.charAt(0).toUpperCase() + text.slice(1);
   box.append(h, p);
   /** @param {number | null} b */
   const brk = (b) => (b == null ? "none in range" : `${fmt(b, 3)} V`);
   $("steps-figs").replaceChildren(
-    fig("bristle stiffness σ0", r.sigma0_v_per_m == null ? "–" : `${fmt(r.sigma0_v_per_m, 4)} V/m`, "initial slope of the curve", "fig-sigma0"),
+    fig("bristle stiffness σ₀", r.sigma0_v_per_m == null ? "–" : `${fmt(r.sigma0_v_per_m, 4)} V/m`, "initial slope of the curve", "fig-sigma0"),
     fig("friction level g", r.friction_level_v == null ? "–" : `${fmt(r.friction_level_v, 3)} V`, "where the curve bends to", "fig-friction-level"),
     fig("noise at rest", `${fmt(r.noise_m * 1e9, 2)} nm`, "per sample", "fig-noise"),
     fig("break-away +x / −x", `${brk(r.breakaway_v[0])} / ${brk(r.breakaway_v[1])}`, "first level that did not settle", "fig-breakaway"),

@@ -6,7 +6,7 @@
 // number shown is the core's, formatted; the sentences about the loop are the core's.
 
 import { encodeState } from "../state.js";
-import { $, download, fmt } from "./dom.js";
+import { $, download, fmt, typeset } from "./dom.js";
 import { loopError, regionText } from "./params.js";
 import { mV, modelName, store } from "./store.js";
 
@@ -49,7 +49,7 @@ export function validationText(v) {
   lines.push(c.regions.length ? `Where it fails: ${c.regions.map(regionText).join("; ")}.` : "Where it fails: nowhere in particular.");
   if (v.closed_loop) {
     const [mine, refit] = v.closed_loop;
-    lines.push(`In this record's own loop (${mine.controller}, on its yd): the saved model against the measured position ${loopError(mine)} RMS; refitted here ${loopError(refit)}. ${mine.words}`);
+    lines.push(`In this record's own loop (${mine.controller}, on its yd): the saved model against the measured position ${loopError(mine)} RMS; refitted here ${loopError(refit)}. ${typeset(mine.words)}`);
   }
   return lines;
 }
