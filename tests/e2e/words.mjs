@@ -9,6 +9,15 @@ export const CODE_NAMES = [
   [/z\^/, "z^ (ẑ)"],
   [/Gamma_/, "Gamma_ (Γ)"],
   [/_hat\b/, "_hat"],
+  [/\bD0\b|D\^0|D0_hat/, "D0 (D̂₀)"],
+  [/\bsigma\d\b/, "sigma0, sigma1 (σ₀, σ₁)"],
+  [/\balpha\d\b/, "alpha0, alpha1 (α₀, α₁)"],
+  [/\bk[12]\b/, "k1 (k₁)"],
+  [/\bks\d?\b/, "ks, ks1, ks2 (kₛ, kₛ₁, kₛ₂)"],
+  [/\bus\d\b/, "us1, us2 (uₛ₁, uₛ₂)"],
+  [/[\/(=]\s*vs\b|\bvs\s*[\/)=]/, "vs, the Stribeck velocity (vₛ)"],
+  // Half typeset: a Greek letter or a hatted symbol with its index in plain digits.
+  [/[σαΓθ]\d|\u0302\d/, "σ0, D̂0, Γ4 (σ₀, D̂₀, Γ₄)"],
   [/\d(\.\d+)?e[+-]?\d/, "a number in exponent form (3.49e9)"],
   [/e\+0/, "e+0"],
 ];
