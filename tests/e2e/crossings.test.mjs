@@ -87,7 +87,7 @@ test("a k1 slider event on slot A during a run: one call that checks and retunes
   console.log(`refused k1 = 0 on slot A during a run: ${JSON.stringify(refused)}`);
   assert.deepEqual(refused.calls, ["Lab.prototype.retune"]);
   assert.equal(refused.jsonCrossings, 0);
-  assert.match((await messages(page)).join("\n"), /Slot A.*k1.*controller\.k1_per_s.*must be > 0/s);
+  assert.match((await messages(page)).join("\n"), /Slot A.*k₁.*controller\.k1_per_s.*must be > 0/s);
   assert.equal(await page.evaluate(() => window.arclab.configs()[0].controller.k1_per_s), after);
   assert.deepEqual(page.problems, []);
   await context.close();

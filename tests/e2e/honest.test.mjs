@@ -144,7 +144,7 @@ test("PID's rule is stated beside its gains and auto-tune applies it after k1 or
   });
   const { rule: words } = rule;
   assert.equal(await page.getByTestId("pid-rule-B").textContent(), words, "the core's words, not retyped");
-  assert.match(words, /kp = ks k1, kd = ks/);
+  assert.match(words, /kp = kₛ k₁, kd = kₛ/);
   assert.match(words, /nominal model \(m0, B0, Af0 = DCARC's initial estimates\)/);
   assert.match(await page.getByTestId("pid-rule-follows-B").textContent(), /follow the rule/);
   assert.ok(await page.getByTestId("autotune-B").isDisabled(), "nothing to tune at the defaults");

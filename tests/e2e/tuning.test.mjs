@@ -46,7 +46,7 @@ test("invalid gains are refused with a message naming the gain", async () => {
 
   await typeValue(page, "gain-A-k1_per_s", "0");
   shown = (await messages(page)).join("\n");
-  assert.match(shown, /Slot A.*k1.*controller\.k1_per_s.*must be > 0/s);
+  assert.match(shown, /Slot A.*k₁.*controller\.k1_per_s.*must be > 0/s);
 
   await typeValue(page, "gain-A-ks2_v_s_per_m", "abc");
   shown = (await messages(page)).join("\n");

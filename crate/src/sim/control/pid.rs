@@ -48,7 +48,7 @@ impl Default for PidGains {
 pub const PID_INTEGRAL_CORNER_OF_K1: f64 = 0.25;
 
 /// The rule behind PID's default gains, in words (shown on the page beside the gains).
-pub const PID_RULE: &str = "PID gets the ARC loop's own feedback: uₛ = −kₛ p with p = e' + k₁ e is the PD law kp = kₛ k₁, kd = kₛ (same closed-loop bandwidth: e falls with k₁, p with kₛ/m); the integral adds a zero at k₁/4 (ki = kp k₁/4), a quarter of the error bandwidth, so it removes steady errors without eating the phase margin. PID + FF adds the nominal model (m₀, B₀, Af₀ = DCARC's initial estimates) as fixed feed-forward.";
+pub const PID_RULE: &str = "PID gets the ARC loop's own feedback: uₛ = −kₛ p with p = e' + k₁ e is the PD law kp = kₛ k₁, kd = kₛ (same closed-loop bandwidth: e falls with k₁, p with kₛ/m); the integral adds a zero at k₁/4 (ki = kp k₁/4), a quarter of the error bandwidth, so it removes steady errors without eating the phase margin. PID + FF adds the nominal model (m0, B0, Af0 = DCARC's initial estimates) as fixed feed-forward.";
 
 impl PidGains {
     /// The stated rule ([`PID_RULE`]): the PD part of the ARC loop with error bandwidth
