@@ -36,6 +36,18 @@ export function fmtReading(v) {
   return trimZeros(v.toFixed(decimals));
 }
 
+// A number a class reads in a sentence (the model page's values, its charts' ranges in
+// words): `digits` significant digits and never an exponent: 0.000139, not 1.39e-4;
+// 24000000, not 2.4e7.
+/** @param {unknown} v @param {number} [digits] */
+export function fmtPlain(v, digits = 3) {
+  if (!isNum(v)) return DASH;
+  if (v === 0) return "0";
+  const r = Number(v.toPrecision(digits));
+  const decimals = Math.min(20, Math.max(0, digits - 1 - Math.floor(Math.log10(Math.abs(r)))));
+  return trimZeros(r.toFixed(decimals));
+}
+
 /** @param {string} s */
 function trimZeros(s) {
   return s.includes(".") ? s.replace(/\.?0+$/, "") : s;
@@ -88,6 +100,18 @@ export function splitName(name) {
   const m = /^(.*?)\s*\[(.*)\]\s*$/.exec(name);
   return m ? { symbol: m[1], unit: prettyUnit(m[2]) } : { symbol: name, unit: "" };
 }
+
+// The paper's symbols as a class reads them (the core names them in ASCII, "D0", "us1",
+// "ks"): the index set below, D₀, uₛ₁, uₐ, kₛ; and an estimate's hat on its letter, D̂₀.
+const SUBSCRIPT = "₀₁₂₃₄₅₆₇₈₉";
+/** @param {string} symbol */
+export const symbolText = (symbol) =>
+  symbol.replace(/^([uk])([as])(?=\d|$)/, (_, x, i) => x + (i === "a" ? "ₐ" : "ₛ")).replace(/(?<=\p{L})\d+$/u, (d) => [...d].map((c) => SUBSCRIPT[Number(c)]).join(""));
+/** @param {string} symbol */
+export const hat = (symbol) => {
+  const t = symbolText(symbol);
+  return `${t[0]}\u0302${t.slice(1)}`;
+};
 
 // "A and B", "A, B and C": the tags of a list of slots in words.
 /** @param {string[]} tags */

@@ -4,7 +4,7 @@
 // noise floor measured from the record, the candidates ranked, and the ladder of the
 // held-out error against each model version.
 
-import { $, fig, fmt } from "./dom.js";
+import { $, fig, fmt, typeset } from "./dom.js";
 import { DIAGNOSIS_STATUS } from "../kinds.js";
 import { collinearText, correlatedText, loopError, paramText, percent, prefixed, regionText, violationText, withInterval } from "./params.js";
 import { blocks, keyOf, mV, modelName, store } from "./store.js";
@@ -54,7 +54,7 @@ export function drawFigures(setModel) {
     const tr = document.createElement("tr");
     const a = document.createElement("th");
     // The core's name in words, its unit with the prefix that suits the value.
-    a.textContent = current.diagnosis.param_labels?.[k] ?? k;
+    a.textContent = typeset(current.diagnosis.param_labels?.[k] ?? k);
     a.dataset.key = k;
     const b = document.createElement("td");
     const unit = current.diagnosis.param_units?.[k] ?? "";
@@ -84,7 +84,14 @@ export function drawDiagnosis(setModel) {
   const floor = document.createElement("p");
   floor.dataset.testid = "noise-floor";
   const q = d.floor.quantum_m != null ? `, encoder quantum ${fmt(d.floor.quantum_m * 1e6, 3)} µm` : "";
-  floor.textContent = `Noise floor (measured from this record: position noise ${fmt(d.floor.position_noise_m * 1e6, 3)} µm${q}, carried through the same filtered derivatives at the ${fmt(d.floor.cutoff_hz, 3)} Hz cut-off): ${mV(d.floor.force_rms_v)}; the held-out residual ${mV(d.fit.heldout_rms)} is ${fmt(d.floor.ratio, 3)}× the floor, ${fmt(100 * d.floor.blocks_at_floor, 3)} % of the held-out blocks within it. Beyond the noise: ${mV(d.floor.beyond_rms_v)} RMS${d.status === DIAGNOSIS_STATUS.AT_NOISE_FLOOR ? ", within the floor's own tolerance" : ", the force the model misses"} (the floor grows with the cut-off, this does not: it compares records and cut-offs).`;
+  floor.textContent = `Noise floor (measured from this record: position noise ${fmt(d.floor.position_noise_m * 1e6, 3)} µm${q}, carried through the same filtered derivatives at the ${fmt(d.floor.cutoff_hz, 3)} Hz cut-off): ${mV(d.floor.force_rms_v)}; the held-out residual ${mV(d.fit.heldout_rms)} is ${fmt(d.floor.ratio, 3)}× the floor, ${fmt(100 * d.floor.blocks_at_floor, 3)} % of the held-out blocks within it. `;
+  // The force beyond the floor compares records and cut-offs (left out in projector mode,
+  // where the verdict, the figures and the ladder share the first screen).
+  const beyond = document.createElement("span");
+  beyond.className = "floor-beyond";
+  beyond.dataset.testid = "floor-beyond";
+  beyond.textContent = `Beyond the noise: ${mV(d.floor.beyond_rms_v)} RMS${d.status === DIAGNOSIS_STATUS.AT_NOISE_FLOOR ? ", within the floor's own tolerance" : ", the force the model misses"} (the floor grows with the cut-off, this does not: it compares records and cut-offs).`;
+  floor.append(beyond);
   if (d.verdict == null || !best) {
     h.innerHTML = `Verdict: <strong data-testid="verdict-name">none</strong>`;
     const p = document.createElement("p");
@@ -106,7 +113,7 @@ export function drawDiagnosis(setModel) {
     h.innerHTML = `Verdict: <strong data-testid="verdict-name"></strong> is missing`;
     /** @type {HTMLElement} */ (h.querySelector("strong")).textContent = d.verdict;
     const p = document.createElement("p");
-    p.textContent = `${best.explanation} Adding it removes ${percent(best.explained_fraction)} of the held-out residual power (better on ${blocks(best.blocks_improved)} folds).`;
+    p.textContent = `${typeset(best.explanation)} Adding it removes ${percent(best.explained_fraction)} of the held-out residual power (better on ${blocks(best.blocks_improved)} folds).`;
     box.append(h, p, floor);
   }
   // The effect just added, when the data cannot tell it from another force of the model.
@@ -125,7 +132,7 @@ export function drawDiagnosis(setModel) {
     const p = document.createElement("p");
     p.className = "constraint-notes";
     p.dataset.testid = "model-notes";
-    p.textContent = `The model ${modelName(effects)}: ${notes.join(" ")}`;
+    p.textContent = `The model ${modelName(effects)}: ${typeset(notes.join(" "))}`;
     box.append(p);
   }
   // How the rule chose, where the table sorted by what each explains does not show it.
@@ -135,7 +142,7 @@ export function drawDiagnosis(setModel) {
     ul.dataset.testid = "rule-notes";
     for (const n of d.rule_notes) {
       const li = document.createElement("li");
-      li.textContent = `Rule: ${n}.`;
+      li.textContent = `Rule: ${typeset(n)}.`;
       ul.append(li);
     }
     box.append(ul);
@@ -143,7 +150,7 @@ export function drawDiagnosis(setModel) {
   drawRecord(d.record);
   const amb = $("ambiguity");
   amb.hidden = !d.ambiguity;
-  amb.textContent = d.ambiguity ? `Ambiguous: ${d.ambiguity}` : "";
+  amb.textContent = d.ambiguity ? `Ambiguous: ${typeset(d.ambiguity)}` : "";
   const t = $("cands");
   t.replaceChildren();
   const head = document.createElement("tr");
@@ -189,7 +196,7 @@ export function drawDiagnosis(setModel) {
     tr.append(td);
     t.append(tr);
   }
-  $("untested").textContent = d.untested.length ? `Not tested: ${d.untested.join("; ")}.` : "";
+  $("untested").textContent = d.untested.length ? `Not tested: ${typeset(d.untested.join("; "))}.` : "";
 }
 
 /**
@@ -208,7 +215,7 @@ function drawRecord(q) {
   const ul = document.createElement("ul");
   for (const w of words) {
     const li = document.createElement("li");
-    li.textContent = w;
+    li.textContent = typeset(w);
     ul.append(li);
   }
   box.append(h, ul);
