@@ -151,11 +151,24 @@ pub fn ladder(s: &Signals, max_steps: usize, cfg: &IdentifyConfig) -> Result<(Ve
 /// # Errors
 /// When a model cannot be fitted.
 pub fn refine(s: &Signals, model: &mut [ModelEffect]) -> Result<()> {
+    refine_where(s, model, |_| true)
+}
+
+/// As [`refine`], for the effects whose kind `take` accepts (the diagnosis scores a
+/// candidate with those of its role searched again beside it).
+///
+/// # Errors
+/// When a model cannot be fitted.
+pub(crate) fn refine_where(
+    s: &Signals,
+    model: &mut [ModelEffect],
+    take: impl Fn(EffectKind) -> bool,
+) -> Result<()> {
     if model.len() < 2 {
         return Ok(());
     }
     for i in 0..model.len() {
-        if model[i].identified().searched().is_empty() {
+        if !take(model[i].kind()) || model[i].identified().searched().is_empty() {
             continue;
         }
         if let Some(e) = search::candidate_again(s, model, i)? {

@@ -165,7 +165,7 @@ pub fn explaining(cands: &[Candidate]) -> Vec<crate::identify::diagnosis::locate
 
 /// What became of one candidate of the catalogue.
 enum Outcome {
-    /// Searched and fitted: its report, whether the model's friction laws were
+    /// Searched and fitted: its report, whether the model's effects of its role were
     /// searched again beside it, and the candidate's own parameters.
     Fitted(Box<FitReport>, bool, Vec<Param>),
     /// Not tested, and why.
@@ -288,17 +288,8 @@ pub fn diagnose_fitted(
         if joint {
             // Those of its role only, then the candidate itself, with them in place.
             let role = effect.role();
-            for i in 0..effects.len() {
-                let e = &effects[i];
-                if e.kind().role() == role && !e.identified().searched().is_empty() {
-                    if let Some(again) = crate::identify::diagnosis::search::candidate_again(s, &effects, i)?
-                    {
-                        effects[i] = again;
-                    }
-                }
-            }
+            crate::identify::refine_where(s, &mut effects, |k| k.role() == role)?;
         }
-        // (The candidate's own residual is not needed: only its held-out scores.)
         let fitted = if joint {
             crate::identify::model::design::fit_with(s, &effects, folds, false)
         } else {
